@@ -1,0 +1,183 @@
+"""Command line: run one scenario with overrides, draw figures, check claims, render the report.
+
+    python -m mamp list
+    python -m mamp run consensus regulation_fast --set gain=0.5 --outdir /tmp/k05
+    python -m mamp figure fig_2_6
+    python -m mamp claims && python -m mamp check
+    python -m mamp report
+
+The workflow rules call the same commands, so a rule and a hand-run do the same thing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+import yaml
+
+from mamp.repro import paths
+from mamp.repro.config import apply_overrides, load_config, scenario_params
+from mamp.repro.errors import MampError
+from mamp.repro.provenance import provenance_record
+from mamp.repro.results import SimulationResult, load_result, save_result, save_table
+from mamp.studies import all_studies, find_figure, find_table, get_study
+
+
+def parse_overrides(items: Sequence[str]) -> dict[str, object]:
+    """``key=value`` pairs; values are read as YAML (numbers, lists, booleans)."""
+    overrides = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise MampError(f"--set expects key=value, got {item!r}")
+        overrides[key.strip()] = yaml.safe_load(value)
+    return overrides
+
+
+def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], config_path: Path | None,
+                 outdir: Path | None) -> tuple[SimulationResult, list[Path]]:
+    """Simulate one scenario and save it; returns the result and the files written."""
+    config = load_config(config_path)
+    params = apply_overrides(scenario_params(config, study_id, scenario), overrides)
+    study = get_study(study_id)
+    kind = params.get("kind")
+    if kind not in study.kinds:
+        raise MampError(f"scenario {scenario!r} has kind {kind!r}; study {study_id!r} knows {sorted(study.kinds)}")
+    result = study.kinds[kind](params)
+    record = provenance_record(study_id, scenario, params)
+    record["overrides"] = overrides
+    result = SimulationResult(result.arrays, result.metrics, result.trajectory, record)
+    folder = outdir or paths.scenario_dir(study_id, scenario)
+    return result, save_result(result, folder)
+
+
+def load_scenarios(study_id: str, scenarios: Sequence[str], results_root: Path | None) -> dict[str, SimulationResult]:
+    base = results_root or paths.results_dir()
+    return {name: load_result(base / study_id / name) for name in scenarios}
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    config = load_config(args.config)
+    for study in all_studies():
+        print(f"{study.id}  (Sec. {study.section}) {study.title}")
+        for name, params in config.get(study.id, {}).get("scenarios", {}).items():
+            print(f"  scenario  {name:<20} kind={params['kind']}")
+        for spec in study.figures:
+            print(f"  figure    {spec.name:<20} from {', '.join(spec.scenarios)}")
+        for spec in study.tables:
+            print(f"  table     {spec.name:<20} from {', '.join(spec.scenarios)}")
+    return 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    result, written = run_scenario(args.study, args.scenario, parse_overrides(args.set), args.config, args.outdir)
+    print(f"{args.study}/{args.scenario}: wrote")
+    for path in written:
+        print(f"  {path}")
+    for key, value in result.metrics.items():
+        print(f"  {key} = {value}")
+    return 0
+
+
+def cmd_figure(args: argparse.Namespace) -> int:
+    study, spec = find_figure(args.name)
+    fig, data = spec.draw(load_scenarios(study.id, spec.scenarios, args.results))
+    from mamp.repro.style import save_figure
+
+    for path in save_figure(fig, data, spec.name, args.root):
+        print(path)
+    return 0
+
+
+def cmd_table(args: argparse.Namespace) -> int:
+    study, spec = find_table(args.name)
+    frame = spec.build(load_scenarios(study.id, spec.scenarios, args.results))
+    csv_path, md_path = paths.table_file(spec.name, "csv", args.root), paths.table_file(spec.name, "md", args.root)
+    save_table(frame, csv_path, md_path, spec.title)
+    print(csv_path)
+    print(md_path)
+    return 0
+
+
+def cmd_claims(args: argparse.Namespace) -> int:
+    from mamp.repro.claims import claims_table, load_claims, results_lookup, status_counts, write_claims_table
+
+    table = claims_table(load_claims(), results_lookup(args.results))
+    for path in write_claims_table(table, args.root):
+        print(path)
+    print(status_counts(table).to_string())
+    return 0
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    import pandas as pd
+
+    from mamp.repro.claims import failed_claims
+
+    table_path = args.table or paths.table_file("claims", "csv")
+    if not table_path.is_file():
+        print(f"{table_path} is missing: run 'snakemake claims' first", file=sys.stderr)
+        return 2
+    table = pd.read_csv(table_path, keep_default_na=False)
+    failed = failed_claims(table)
+    print(f"{len(table)} claims: " + ", ".join(f"{n} {s}" for s, n in table["status"].value_counts().items()))
+    if len(failed):
+        print("FAILED claims:", file=sys.stderr)
+        for _, row in failed.iterrows():
+            print(f"  {row['id']}: reproduced {row['reproduced']} outside {row['band']} ({row['note']})", file=sys.stderr)
+        return 1
+    return 0
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from mamp.repro.report import render_report
+
+    print(render_report(timeout=args.timeout))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="mamp", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("list", help="list studies, scenarios, figures and tables")
+    p.add_argument("--config", type=Path, help="config file (default workflow/config/config.yaml)")
+    p.set_defaults(func=cmd_list)
+    p = sub.add_parser("run", help="simulate one scenario and save its results")
+    p.add_argument("study")
+    p.add_argument("scenario")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a scenario parameter (dotted keys reach nested ones); repeatable")
+    p.add_argument("--config", type=Path, help="config file (default workflow/config/config.yaml)")
+    p.add_argument("--outdir", type=Path, help="output folder (default results/<study>/<scenario>)")
+    p.set_defaults(func=cmd_run)
+    for name, func, helptext in (("figure", cmd_figure, "draw one figure from saved results"),
+                                 ("table", cmd_table, "build one table from saved results")):
+        p = sub.add_parser(name, help=helptext)
+        p.add_argument("name")
+        p.add_argument("--results", type=Path, help="results folder (default results/)")
+        p.add_argument("--root", type=Path, help="project root for the outputs (default: this project)")
+        p.set_defaults(func=func)
+    p = sub.add_parser("claims", help="evaluate paper/claims.yaml into tables/claims.{csv,md}")
+    p.add_argument("--results", type=Path, help="results folder (default results/)")
+    p.add_argument("--root", type=Path, help="project root for the outputs")
+    p.set_defaults(func=cmd_claims)
+    p = sub.add_parser("check", help="exit 1 when any claim failed")
+    p.add_argument("--table", type=Path, help="claims table (default tables/claims.csv)")
+    p.set_defaults(func=cmd_check)
+    p = sub.add_parser("report", help="execute paper/report.py and render paper/report.html")
+    p.add_argument("--timeout", type=int, default=600, help="seconds allowed per notebook cell")
+    p.set_defaults(func=cmd_report)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (MampError, KeyError) as error:
+        message = error.args[0] if isinstance(error, KeyError) and error.args else str(error)
+        print(f"mamp: error: {message}", file=sys.stderr)
+        return 2

@@ -1,0 +1,42 @@
+"""The registry of studies: study id -> its :class:`~mamp.repro.study.Study`.
+
+Adding a study means adding its package under ``src/mamp/<id>/`` exposing ``STUDY`` and
+one line here (see CONTRIBUTING.md).
+"""
+
+from __future__ import annotations
+
+import importlib
+
+from mamp.repro.study import FigureSpec, Study, TableSpec
+
+STUDY_MODULES = {
+    "consensus": "mamp.consensus",
+}
+
+
+def get_study(study_id: str) -> Study:
+    if study_id not in STUDY_MODULES:
+        raise KeyError(f"unknown study {study_id!r}; known: {sorted(STUDY_MODULES)}")
+    return importlib.import_module(STUDY_MODULES[study_id]).STUDY
+
+
+def all_studies() -> list[Study]:
+    return [get_study(study_id) for study_id in STUDY_MODULES]
+
+
+def find_figure(name: str) -> tuple[Study, FigureSpec]:
+    """The study that owns figure ``name`` and its spec."""
+    for study in all_studies():
+        for spec in study.figures:
+            if spec.name == name:
+                return study, spec
+    raise KeyError(f"no study draws figure {name!r}")
+
+
+def find_table(name: str) -> tuple[Study, TableSpec]:
+    for study in all_studies():
+        for spec in study.tables:
+            if spec.name == name:
+                return study, spec
+    raise KeyError(f"no study builds table {name!r}")

@@ -1,0 +1,129 @@
+$schema: "http://json-schema.org/draft-07/schema#"
+description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
+type: object
+additionalProperties: false
+required: [consensus]
+properties:
+  consensus:
+    description: Sec. 2.1, consensus control of a planar soft robot.
+    type: object
+    additionalProperties: false
+    required: [scenarios]
+    properties:
+      scenarios:
+        type: object
+        description: Scenario name -> parameters; the kind selects the simulation.
+        additionalProperties:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [regulation, tracking, spacing_study, rate_sweep]}
+          allOf:
+            - if: {properties: {kind: {const: regulation}}}
+              then: {$ref: "#/definitions/regulation"}
+            - if: {properties: {kind: {const: tracking}}}
+              then: {$ref: "#/definitions/tracking"}
+            - if: {properties: {kind: {const: spacing_study}}}
+              then: {$ref: "#/definitions/spacing_study"}
+            - if: {properties: {kind: {const: rate_sweep}}}
+              then: {$ref: "#/definitions/rate_sweep"}
+
+definitions:
+  positive: {type: number, exclusiveMinimum: 0}
+  point: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+  integrator:
+    type: object
+    additionalProperties: false
+    required: [rtol, atol]
+    properties:
+      rtol: {$ref: "#/definitions/positive", description: relative tolerance of DOP853}
+      atol: {$ref: "#/definitions/positive", description: absolute tolerance of DOP853}
+  limits:
+    type: array
+    items: {$ref: "#/definitions/positive"}
+    minItems: 2
+    maxItems: 2
+    description: prismatic link length limits [min, max] in m
+  regulation:
+    type: object
+    additionalProperties: false
+    required: [kind, n_segments, gain, gamma_m, duration_s, initial_lengths_m, initial_directions_deg,
+               target_m, link_length_limits_m, samples, snapshot_times_s, overshoot_threshold, integrator]
+    properties:
+      kind: {const: regulation}
+      n_segments: {type: integer, minimum: 1, description: number of segments N}
+      gain: {$ref: "#/definitions/positive", description: controller gain K in 1/s (Eq. 2.5)}
+      gamma_m: {$ref: "#/definitions/positive", description: gamma-ball radius in m}
+      duration_s: {$ref: "#/definitions/positive", description: simulated time in s}
+      initial_lengths_m: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      initial_directions_deg: {type: array, items: {type: number}, minItems: 1}
+      target_m: {$ref: "#/definitions/point", description: target tip position Gp_d in m}
+      link_length_limits_m: {$ref: "#/definitions/limits"}
+      samples: {type: integer, minimum: 2}
+      snapshot_times_s: {type: array, items: {type: number, minimum: 0}}
+      overshoot_threshold: {$ref: "#/definitions/positive"}
+      integrator: {$ref: "#/definitions/integrator"}
+  letters:
+    type: object
+    additionalProperties: false
+    required: [origin_m, height_m, width_a_m, width_u_m, gap_m, crossbar_fraction]
+    properties:
+      origin_m: {$ref: "#/definitions/point"}
+      height_m: {$ref: "#/definitions/positive"}
+      width_a_m: {$ref: "#/definitions/positive"}
+      width_u_m: {$ref: "#/definitions/positive"}
+      gap_m: {$ref: "#/definitions/positive"}
+      crossbar_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  tracking_fields: &tracking_fields
+    kind: {enum: [tracking, spacing_study]}
+    n_segments: {type: integer, minimum: 1}
+    gain: {$ref: "#/definitions/positive", description: controller gain K in 1/s}
+    gamma_m: {$ref: "#/definitions/positive"}
+    total_length_m: {$ref: "#/definitions/positive"}
+    initial_bend_deg: {type: number}
+    spacing_m: {$ref: "#/definitions/positive", description: largest spacing of the points of P in m}
+    letters: {$ref: "#/definitions/letters"}
+    link_length_limits_m: {$ref: "#/definitions/limits"}
+    samples_per_interval: {type: integer, minimum: 4}
+    rmse_time_step_s: {$ref: "#/definitions/positive"}
+    snapshot_count: {type: integer, minimum: 2}
+    max_dwell_factor: {$ref: "#/definitions/positive"}
+    integrator: {$ref: "#/definitions/integrator"}
+  tracking:
+    type: object
+    additionalProperties: false
+    required: &tracking_required [kind, n_segments, gain, gamma_m, total_length_m, initial_bend_deg, spacing_m,
+               letters, link_length_limits_m, samples_per_interval, rmse_time_step_s, snapshot_count,
+               max_dwell_factor, integrator]
+    properties: *tracking_fields
+  spacing_study:
+    type: object
+    additionalProperties: false
+    required: [kind, n_segments, gain, gamma_m, total_length_m, initial_bend_deg, spacing_m,
+               letters, link_length_limits_m, samples_per_interval, rmse_time_step_s, snapshot_count,
+               max_dwell_factor, integrator, spacings_m]
+    properties:
+      <<: *tracking_fields
+      spacings_m: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+  rate_sweep:
+    type: object
+    additionalProperties: false
+    required: [kind, n_segments, gain_ratio_min, gain_ratio_max, gain_ratio_count, segment_length_m,
+               length_variation, bend_per_segment_deg, seed, target_fraction, target_direction_deg,
+               fit_window, horizon_decades, samples, integrator]
+    properties:
+      kind: {const: rate_sweep}
+      n_segments: {type: array, items: {type: integer, minimum: 2}, minItems: 1}
+      gain_ratio_min: {$ref: "#/definitions/positive"}
+      gain_ratio_max: {$ref: "#/definitions/positive"}
+      gain_ratio_count: {type: integer, minimum: 2}
+      segment_length_m: {$ref: "#/definitions/positive"}
+      length_variation: {type: number, minimum: 0, exclusiveMaximum: 1}
+      bend_per_segment_deg: {type: number}
+      seed: {type: integer}
+      target_fraction: {$ref: "#/definitions/positive"}
+      target_direction_deg: {type: number}
+      fit_window: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+      horizon_decades: {$ref: "#/definitions/positive"}
+      samples: {type: integer, minimum: 20}
+      integrator: {$ref: "#/definitions/integrator"}

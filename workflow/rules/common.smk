@@ -1,0 +1,97 @@
+# Generic rules: simulate a scenario, draw a figure, build a table. Studies declare their
+# scenarios (config), figures and tables (mamp.<study>.STUDY); their rule files name the
+# targets. Every rule calls the command line `python -m mamp`, as a user would.
+from pathlib import Path
+
+from mamp.repro.config import params_hash
+from mamp.studies import STUDY_MODULES, all_studies, find_figure, find_table
+
+PY = sys.executable
+SRC = Path("src/mamp")
+RESULT_FILES = ("data.npz", "metrics.json", "trajectory.csv", "provenance.json")
+SIMULATION_SUPPORT = [str(SRC / "repro" / f) for f in ("results.py", "provenance.py", "config.py", "errors.py")]
+
+
+def study_sources(study):
+    """Source files whose change must rerun a study's simulations (not its plotting code)."""
+    files = sorted(str(p) for p in (SRC / study).rglob("*.py") if p.name != "figures.py")
+    return files + SIMULATION_SUPPORT
+
+
+def result_files(study, scenario):
+    return [f"results/{study}/{scenario}/{name}" for name in RESULT_FILES]
+
+
+def figure_files(name):
+    return [f"figures/{name}.{suffix}" for suffix in ("pdf", "png", "csv")]
+
+
+def table_files(name):
+    return [f"tables/{name}.{suffix}" for suffix in ("csv", "md")]
+
+
+def drawing_inputs(study, scenarios):
+    data = [f"results/{study}/{s}/{f}" for s in scenarios for f in ("data.npz", "metrics.json")]
+    return data + [str(SRC / study / "figures.py"), str(SRC / "repro" / "style.py")]
+
+
+ALL_FIGURES = [f for study in all_studies() for spec in study.figures for f in figure_files(spec.name)]
+ALL_TABLES = [f for study in all_studies() for spec in study.tables for f in table_files(spec.name)]
+
+
+wildcard_constraints:
+    study="|".join(STUDY_MODULES),
+    scenario="[A-Za-z0-9_]+",
+
+
+rule simulate:
+    message:
+        "Simulating {wildcards.study}/{wildcards.scenario}"
+    input:
+        lambda wc: study_sources(wc.study),
+        CONFIGFILE,
+    output:
+        data="results/{study}/{scenario}/data.npz",
+        metrics="results/{study}/{scenario}/metrics.json",
+        trajectory="results/{study}/{scenario}/trajectory.csv",
+        provenance="results/{study}/{scenario}/provenance.json",
+    params:
+        # reruns a scenario when its own parameters change (not the git revision)
+        config_hash=lambda wc: params_hash(config[wc.study]["scenarios"][wc.scenario]),
+    log:
+        "logs/{study}/{scenario}.log",
+    shell:
+        "{PY} -m mamp run {wildcards.study} {wildcards.scenario} --config {CONFIGFILE} > {log} 2>&1"
+
+
+rule figure:
+    message:
+        "Drawing {wildcards.name}"
+    input:
+        lambda wc: drawing_inputs(find_figure(wc.name)[0].id, find_figure(wc.name)[1].scenarios),
+    output:
+        pdf="figures/{name}.pdf",
+        png="figures/{name}.png",
+        csv="figures/{name}.csv",
+    wildcard_constraints:
+        name="fig_[A-Za-z0-9_]+",
+    log:
+        "logs/figures/{name}.log",
+    shell:
+        "{PY} -m mamp figure {wildcards.name} > {log} 2>&1"
+
+
+rule table:
+    message:
+        "Building {wildcards.name}"
+    input:
+        lambda wc: drawing_inputs(find_table(wc.name)[0].id, find_table(wc.name)[1].scenarios),
+    output:
+        csv="tables/{name}.csv",
+        md="tables/{name}.md",
+    wildcard_constraints:
+        name="table_[A-Za-z0-9_]+",
+    log:
+        "logs/tables/{name}.log",
+    shell:
+        "{PY} -m mamp table {wildcards.name} > {log} 2>&1"
