@@ -39,7 +39,7 @@
   kind: quantitative
   metric: regulation_fast:tip_error_max_rel_deviation
   band: {max: 1.0e-6}
-  band_reason: As for K = 0.0382.
+  band_reason: Exact by Eq. 2.23-2.26; integration error (rtol 1e-11) stays far below 1e-6 over the run.
   note: Compared while ||E|| >= gamma.
 
 - id: consensus.faster_with_larger_gain
@@ -75,7 +75,7 @@
   kind: quantitative
   metric: regulation_fast:closed_form_max_rel_deviation
   band: {max: 1.0e-6}
-  band_reason: As for K = 0.0382.
+  band_reason: Exact for the linear consensus system of Eq. 2.19; only integration error (rtol 1e-11) remains.
   note: max over t of ||P_sim(t) - P_2.28(t)|| / ||P(0)||.
 
 - id: consensus.limit_slow
@@ -123,7 +123,7 @@
   kind: quantitative
   metric: regulation_fast:gamma_entry_time_rel_error
   band: {max: 1.0e-6}
-  band_reason: As for K = 0.0382.
+  band_reason: Exact by Eq. 2.36; the solver's event location is accurate to far better than 1e-6.
   note: Entry time found by the solver's event detection on ||E|| = gamma.
 
 - id: consensus.no_overshoot_below_lambda2

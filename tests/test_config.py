@@ -54,7 +54,7 @@ def test_snakemake_refuses_a_misspelled_config_before_running(tmp_path, root, co
     bad = tmp_path / "bad.yaml"
     bad.write_text(yaml.safe_dump(broken))
     completed = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "--configfile", str(bad), "fig_2_5"],
+        [sys.executable, "-m", "snakemake", "-n", "fig_2_5", "--configfile", str(bad)],
         cwd=root, capture_output=True, text=True,
     )
     assert completed.returncode != 0

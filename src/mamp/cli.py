@@ -12,6 +12,7 @@ The workflow rules call the same commands, so a rule and a hand-run do the same 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -38,10 +39,19 @@ def parse_overrides(items: Sequence[str]) -> dict[str, object]:
 
 
 def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], config_path: Path | None,
-                 outdir: Path | None) -> tuple[SimulationResult, list[Path]]:
-    """Simulate one scenario and save it; returns the result and the files written."""
-    config = load_config(config_path)
-    params = apply_overrides(scenario_params(config, study_id, scenario), overrides)
+                 outdir: Path | None, params_json: str | None = None) -> tuple[SimulationResult, list[Path]]:
+    """Simulate one scenario and save it; returns the result and the files written.
+
+    The parameters come from the validated config file, or verbatim from ``params_json``
+    (the workflow passes the scenario's entry of its own, already validated, config).
+    """
+    if params_json is not None:
+        base = json.loads(params_json)
+        if not isinstance(base, dict):
+            raise MampError("--params-json must be a JSON object")
+    else:
+        base = scenario_params(load_config(config_path), study_id, scenario)
+    params = apply_overrides(base, overrides)
     study = get_study(study_id)
     kind = params.get("kind")
     if kind not in study.kinds:
@@ -73,7 +83,8 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    result, written = run_scenario(args.study, args.scenario, parse_overrides(args.set), args.config, args.outdir)
+    result, written = run_scenario(args.study, args.scenario, parse_overrides(args.set), args.config, args.outdir,
+                                   args.params_json)
     print(f"{args.study}/{args.scenario}: wrote")
     for path in written:
         print(f"  {path}")
@@ -152,6 +163,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="override a scenario parameter (dotted keys reach nested ones); repeatable")
     p.add_argument("--config", type=Path, help="config file (default workflow/config/config.yaml)")
     p.add_argument("--outdir", type=Path, help="output folder (default results/<study>/<scenario>)")
+    p.add_argument("--params-json", help="the scenario's parameters as JSON instead of the config file")
     p.set_defaults(func=cmd_run)
     for name, func, helptext in (("figure", cmd_figure, "draw one figure from saved results"),
                                  ("table", cmd_table, "build one table from saved results")):

@@ -1,9 +1,9 @@
 # Generic rules: simulate a scenario, draw a figure, build a table. Studies declare their
 # scenarios (config), figures and tables (mamp.<study>.STUDY); their rule files name the
 # targets. Every rule calls the command line `python -m mamp`, as a user would.
+import json
 from pathlib import Path
 
-from mamp.repro.config import params_hash
 from mamp.studies import STUDY_MODULES, all_studies, find_figure, find_table
 
 PY = sys.executable
@@ -49,19 +49,19 @@ rule simulate:
         "Simulating {wildcards.study}/{wildcards.scenario}"
     input:
         lambda wc: study_sources(wc.study),
-        CONFIGFILE,
     output:
         data="results/{study}/{scenario}/data.npz",
         metrics="results/{study}/{scenario}/metrics.json",
         trajectory="results/{study}/{scenario}/trajectory.csv",
         provenance="results/{study}/{scenario}/provenance.json",
     params:
-        # reruns a scenario when its own parameters change (not the git revision)
-        config_hash=lambda wc: params_hash(config[wc.study]["scenarios"][wc.scenario]),
+        # the scenario's parameters from the validated config (so --configfile/--config
+        # are honoured); a change of them reruns this scenario only, a new commit does not
+        spec=lambda wc: json.dumps(config[wc.study]["scenarios"][wc.scenario], sort_keys=True),
     log:
         "logs/{study}/{scenario}.log",
     shell:
-        "{PY} -m mamp run {wildcards.study} {wildcards.scenario} --config {CONFIGFILE} > {log} 2>&1"
+        "{PY} -m mamp run {wildcards.study} {wildcards.scenario} --params-json {params.spec:q} > {log} 2>&1"
 
 
 rule figure:

@@ -74,12 +74,16 @@ def configuration_snapshots(result: SimulationResult) -> tuple[Figure, pd.DataFr
     target = result.arrays["target"] * CM
     fig, ax = new_figure(figsize=(5.6, 4.6))
     rows = []
+    labelled: list[np.ndarray] = []
     for k, i in enumerate(index):
         first, last = k == 0, k == len(index) - 1
         colour = "k" if first else (PALETTE[0] if last else "0.65")
         label = "initial" if first else ("final" if last else ("intermediate" if k == 1 else None))
         ax.plot(joints[i, :, 0], joints[i, :, 1], "-o", color=colour, ms=3, lw=1.4 if first or last else 1, label=label)
-        ax.annotate(f"{t[i]:g} s", joints[i, -1, :2], fontsize=7, color="0.3", xytext=(3, 3), textcoords="offset points")
+        tip = joints[i, -1, :2]
+        if all(np.linalg.norm(tip - other) > 0.12 for other in labelled):  # skip labels that would overlap
+            ax.annotate(f"{t[i]:.3g} s", tip, fontsize=7, color="0.3", xytext=(3, 3), textcoords="offset points")
+            labelled.append(tip)
         for j, point in enumerate(joints[i]):
             rows.append({"t_s": t[i], "joint": j, "x_cm": point[0], "y_cm": point[1]})
     ax.plot(*target[:2], "*", color=PALETTE[1], ms=12, label=r"target $p_d$")
@@ -113,7 +117,13 @@ def fig_2_9(results) -> tuple[Figure, pd.DataFrame]:
         ax.plot(joints[:, 0], joints[:, 1], "-o", color="0.6", ms=2, lw=0.8, label="configurations" if k == 0 else None)
         ax.annotate(f"{time:.0f} s", joints[-1, :2], fontsize=7, color="0.35", xytext=(3, -9), textcoords="offset points")
     tip = a["tip"] * CM
-    ax.plot(tip[:, 0], tip[:, 1], color=PALETTE[0], lw=1.0, label="tip path")
+    labels = a["point_labels"]
+    index = a["target_index"]
+    on_letter = (labels[index] != "transit") & (labels[index] == labels[np.maximum(index - 1, 0)]) & (index > 0)
+    ax.plot(np.where(on_letter, tip[:, 0], np.nan), np.where(on_letter, tip[:, 1], np.nan), color=PALETTE[0], lw=1.0,
+            label="tip path on the letters")
+    ax.plot(np.where(~on_letter, tip[:, 0], np.nan), np.where(~on_letter, tip[:, 1], np.nan), color=PALETTE[0], lw=0.8,
+            ls="--", alpha=0.7, label="tip path: approach and transits")
     points = a["points"] * CM
     ax.plot(points[:, 0], points[:, 1], ".", color="k", ms=1.5, label="points of $\\mathcal{P}$")
     ax.plot(0, 0, "ks", ms=6, label="base")

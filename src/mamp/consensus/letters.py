@@ -83,20 +83,28 @@ Piece = Line | Arc
 
 
 def letter_a(width: float, height: float, crossbar_fraction: float) -> list[Piece]:
-    """An "A" drawn in one stroke: up the left leg, down the right, back up to the bar, across."""
+    """An "A" in one stroke: up the left leg, down to the bar, across and back, down the right leg.
+
+    The bar is traced twice so that the stroke ends at the bottom right, next to the "S".
+    """
     c = crossbar_fraction
     left, apex, right = np.array([0.0, 0.0]), np.array([width / 2, height]), np.array([width, 0.0])
     bar_right = np.array([width - c * width / 2, c * height])
     bar_left = np.array([c * width / 2, c * height])
-    return [Line(left, apex), Line(apex, right), Line(right, bar_right), Line(bar_right, bar_left)]
+    return [Line(left, apex), Line(apex, bar_right), Line(bar_right, bar_left), Line(bar_left, bar_right),
+            Line(bar_right, right)]
 
 
 def letter_s(height: float) -> list[Piece]:
-    """An "S" of two 270-degree circular arcs of radius ``height / 4`` (width ``height / 2``)."""
+    """An "S" of two 270-degree circular arcs of radius ``height / 4`` (width ``height / 2``).
+
+    Drawn from its lower-left end to its upper-right end, so it starts next to the "A"
+    and ends next to the "U".
+    """
     r = height / 4
-    upper = Arc(np.array([r, 3 * r]), r, 0.0, 1.5 * np.pi)
-    lower = Arc(np.array([r, r]), r, 0.5 * np.pi, -1.5 * np.pi)
-    return [upper, lower]
+    lower = Arc(np.array([r, r]), r, np.pi, 1.5 * np.pi)
+    upper = Arc(np.array([r, 3 * r]), r, 1.5 * np.pi, -1.5 * np.pi)
+    return [lower, upper]
 
 
 def letter_u(width: float, height: float) -> list[Piece]:

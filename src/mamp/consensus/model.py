@@ -25,14 +25,15 @@ def chord_vector(arc_length: float, bending_angle: float) -> np.ndarray:
 
     .. math:: {}^i p_i = [L \\sin\\alpha/\\alpha,\\; L (1-\\cos\\alpha)/\\alpha,\\; 0]^T
 
-    with the straight-segment limit ``[L, 0, 0]`` at ``alpha = 0``.
+    with the straight-segment limit ``[L, 0, 0]`` at ``alpha = 0``. Written as
+    ``sinc`` terms, ``(1 - cos a)/a = (a/2) sinc^2(a/2)``, to stay exact for small angles.
     """
     if arc_length <= 0:
         raise ParameterError(f"arc_length must be positive, got {arc_length!r}")
     a = float(bending_angle)
-    if abs(a) < 1e-8:
-        return np.array([arc_length * (1 - a * a / 6), arc_length * a / 2, 0.0])
-    return np.array([arc_length * np.sin(a) / a, arc_length * (1 - np.cos(a)) / a, 0.0])
+    sinc = np.sinc(a / np.pi)  # sin(a) / a
+    half_sinc = np.sinc(a / (2 * np.pi))  # sin(a/2) / (a/2)
+    return np.array([arc_length * sinc, arc_length * (a / 2) * half_sinc**2, 0.0])
 
 
 def arc_from_chord(local_chord: np.ndarray) -> tuple[float, float]:

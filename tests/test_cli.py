@@ -1,0 +1,59 @@
+"""The command line: list, run with overrides, errors, check."""
+
+import json
+import subprocess
+import sys
+
+import pandas as pd
+
+from mamp.cli import main
+
+
+def test_list_shows_studies_scenarios_and_figures(capsys):
+    assert main(["list"]) == 0
+    out = capsys.readouterr().out
+    for word in ("consensus", "regulation_slow", "asu", "fig_2_9", "table_2_rates"):
+        assert word in out
+
+
+def test_run_with_overrides_writes_results_and_provenance(tmp_path, capsys):
+    outdir = tmp_path / "k05"
+    code = main(["run", "consensus", "regulation_fast", "--set", "gain=0.5", "--set", "duration_s=15",
+                 "--outdir", str(outdir)])
+    assert code == 0
+    out = capsys.readouterr().out
+    assert str(outdir / "metrics.json") in out
+    metrics = json.loads((outdir / "metrics.json").read_text())
+    assert metrics["gain"] == 0.5
+    provenance = json.loads((outdir / "provenance.json").read_text())
+    assert provenance["overrides"] == {"gain": 0.5, "duration_s": 15}
+    assert provenance["params"]["gain"] == 0.5
+
+
+def test_unknown_override_is_an_error_naming_it(capsys):
+    assert main(["run", "consensus", "regulation_fast", "--set", "gian=0.5"]) == 2
+    assert "gian" in capsys.readouterr().err
+
+
+def test_bad_value_is_an_error_naming_the_parameter(capsys):
+    assert main(["run", "consensus", "regulation_fast", "--set", "gain=-1"]) == 2
+    assert "gain K" in capsys.readouterr().err
+
+
+def test_unknown_scenario_lists_the_known_ones(capsys):
+    assert main(["run", "consensus", "nope"]) == 2
+    assert "regulation_slow" in capsys.readouterr().err
+
+
+def test_check_exits_nonzero_on_a_failed_claim(tmp_path):
+    table = tmp_path / "claims.csv"
+    pd.DataFrame([{"id": "a", "status": "reproduced", "reproduced": 1, "band": "[0, 2]", "note": ""},
+                  {"id": "b", "status": "failed", "reproduced": 3, "band": "[0, 2]", "note": ""}]).to_csv(table, index=False)
+    assert main(["check", "--table", str(table)]) == 1
+    pd.DataFrame([{"id": "a", "status": "reproduced", "reproduced": 1, "band": "[0, 2]", "note": ""}]).to_csv(table, index=False)
+    assert main(["check", "--table", str(table)]) == 0
+
+
+def test_module_entry_point_runs():
+    completed = subprocess.run([sys.executable, "-m", "mamp", "--help"], capture_output=True, text=True)
+    assert completed.returncode == 0 and "run" in completed.stdout
