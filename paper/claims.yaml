@@ -208,7 +208,7 @@
   metric: asu_spacing:rmse_increases_with_spacing
   band: {equals: true}
   band_reason: The tip cuts the chords between points, so a coarser spacing must deviate more from the curved strokes.
-  note: Spacings 1, 2, 5 and 10 mm; the table tables/consensus_rmse_spacing gives the values.
+  note: Spacings 1, 2, 5 and 10 mm; tables/table_2_rmse_spacing gives the values.
 
 - id: consensus.tip_rate_is_K
   study: consensus

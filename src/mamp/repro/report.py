@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import base64
 import html
+import re
 from pathlib import Path
 
 import pandas as pd
@@ -64,9 +65,10 @@ def figure_html(name: str, caption: str, note: str = "", root: Path | None = Non
         return f"<p><b>{name}</b>: missing ({path})</p>"
     encoded = base64.b64encode(path.read_bytes()).decode()
     extra = f"<br><i>Reproduction note:</i> {html.escape(note)}" if note else ""
-    return (f"<figure><img src='data:image/png;base64,{encoded}' style='max-width:100%'>"
-            f"<figcaption><b>{name.replace('_', ' ').replace('fig', 'Fig.', 1)}</b> "
-            f"(dissertation caption): {html.escape(caption)}{extra}</figcaption></figure>")
+    numbered = re.fullmatch(r"fig_(\d+)_(\d+)", name)
+    title = f"Fig. {numbered[1]}.{numbered[2]}</b> (dissertation caption)" if numbered else f"{name}</b>"
+    return (f"<figure><img src='data:image/png;base64,{encoded}' style='max-width:760px;width:100%'>"
+            f"<figcaption><b>{title}: {html.escape(caption)}{extra}</figcaption></figure>")
 
 
 def study_figures_html(study: Study, root: Path | None = None) -> str:
@@ -94,7 +96,7 @@ CSS = """<style>
 body { font-family: sans-serif; max-width: 1150px; margin: auto; }
 table.claims, table.score, table.data { border-collapse: collapse; font-size: 0.85em; margin: 0.5em 0 1.5em 0; }
 table.claims td, table.claims th, table.score td, table.score th, table.data td, table.data th {
-  border: 1px solid #bbb; padding: 3px 6px; vertical-align: top; }
+  border: 1px solid #bbb; padding: 3px 6px; vertical-align: top; text-align: left; }
 figure { margin: 1em 0 2em 0; } figcaption { font-size: 0.9em; color: #333; }
 </style>"""
 
