@@ -26,5 +26,6 @@ rule all:
     input:
         ALL_FIGURES,
         ALL_TABLES,
+        ALL_BENCHMARKS,
         "tables/claims.csv",
         "paper/report.html",

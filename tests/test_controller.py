@@ -114,3 +114,12 @@ def test_switching_rule_eq_2_8():
     assert tracking_target_index(np.array([1.0, 0.0]), targets, 1, 0.01) == 1
     with pytest.raises(ParameterError, match="gamma"):
         tracking_target_index(np.zeros(2), targets, 0, 0.0)
+
+
+@given(states, targets, gains)
+def test_benchmark_baseline_computes_the_same_law(state, target, gain):
+    from mamp.consensus.benchmark import naive_rates
+
+    neighbours = chain_neighbours(state.n_segments)
+    np.testing.assert_allclose(naive_rates(state, neighbours, target, gain), robot_rates(state, neighbours, target, gain),
+                               atol=1e-10)

@@ -106,7 +106,8 @@ def test_report_has_scorecard_figures_claims_and_errata(pipeline):
 def test_every_figure_and_table_has_a_named_target(root):
     rules = subprocess.run([sys.executable, "-m", "snakemake", "--list-rules"], cwd=root, capture_output=True,
                            text=True, check=True).stdout.split()
-    for name in FIGURES + TABLES + [study.id for study in all_studies()] + ["all", "check", "report", "claims"]:
+    benchmarks = [spec.name for study in all_studies() for spec in study.benchmarks]
+    for name in FIGURES + TABLES + benchmarks + [study.id for study in all_studies()] + ["all", "check", "report", "claims"]:
         assert name in rules, f"no rule named {name}"
 
 

@@ -24,7 +24,7 @@ from mamp.repro.config import apply_overrides, load_config, scenario_params
 from mamp.repro.errors import MampError
 from mamp.repro.provenance import provenance_record
 from mamp.repro.results import SimulationResult, load_result, save_result, save_table
-from mamp.studies import all_studies, find_figure, find_table, get_study
+from mamp.studies import all_studies, find_benchmark, find_figure, find_table, get_study
 
 
 def parse_overrides(items: Sequence[str]) -> dict[str, object]:
@@ -79,6 +79,8 @@ def cmd_list(args: argparse.Namespace) -> int:
             print(f"  figure    {spec.name:<20} from {', '.join(spec.scenarios)}")
         for spec in study.tables:
             print(f"  table     {spec.name:<20} from {', '.join(spec.scenarios)}")
+        for spec in study.benchmarks:
+            print(f"  benchmark {spec.name:<20} {spec.title}")
     return 0
 
 
@@ -110,6 +112,15 @@ def cmd_table(args: argparse.Namespace) -> int:
     save_table(frame, csv_path, md_path, spec.title)
     print(csv_path)
     print(md_path)
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    _, spec = find_benchmark(args.name)
+    frame = spec.run()
+    csv_path, md_path = paths.table_file(spec.name, "csv", args.root), paths.table_file(spec.name, "md", args.root)
+    save_table(frame, csv_path, md_path, spec.title)
+    print(frame.to_string(index=False))
     return 0
 
 
@@ -172,6 +183,10 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--results", type=Path, help="results folder (default results/)")
         p.add_argument("--root", type=Path, help="project root for the outputs (default: this project)")
         p.set_defaults(func=func)
+    p = sub.add_parser("bench", help="run one benchmark and write its table")
+    p.add_argument("name")
+    p.add_argument("--root", type=Path, help="project root for the outputs")
+    p.set_defaults(func=cmd_bench)
     p = sub.add_parser("claims", help="evaluate paper/claims.yaml into tables/claims.{csv,md}")
     p.add_argument("--results", type=Path, help="results folder (default results/)")
     p.add_argument("--root", type=Path, help="project root for the outputs")

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import importlib
 
-from mamp.repro.study import FigureSpec, Study, TableSpec
+from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 
 STUDY_MODULES = {
     "consensus": "mamp.consensus",
@@ -40,3 +40,11 @@ def find_table(name: str) -> tuple[Study, TableSpec]:
             if spec.name == name:
                 return study, spec
     raise KeyError(f"no study builds table {name!r}")
+
+
+def find_benchmark(name: str) -> tuple[Study, BenchmarkSpec]:
+    for study in all_studies():
+        for spec in study.benchmarks:
+            if spec.name == name:
+                return study, spec
+    raise KeyError(f"no study runs benchmark {name!r}")

@@ -41,6 +41,7 @@ rule report:
     input:
         ALL_FIGURES,
         ALL_TABLES,
+        ALL_BENCHMARKS,
         "tables/claims.csv",
         "paper/report.py",
         "paper/errata.yaml",

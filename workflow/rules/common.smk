@@ -4,7 +4,7 @@
 import json
 from pathlib import Path
 
-from mamp.studies import STUDY_MODULES, all_studies, find_figure, find_table
+from mamp.studies import STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table
 
 PY = sys.executable
 SRC = Path("src/mamp")
@@ -37,6 +37,7 @@ def drawing_inputs(study, scenarios):
 
 ALL_FIGURES = [f for study in all_studies() for spec in study.figures for f in figure_files(spec.name)]
 ALL_TABLES = [f for study in all_studies() for spec in study.tables for f in table_files(spec.name)]
+ALL_BENCHMARKS = [f for study in all_studies() for spec in study.benchmarks for f in table_files(spec.name)]
 
 
 wildcard_constraints:
@@ -95,3 +96,19 @@ rule table:
         "logs/tables/{name}.log",
     shell:
         "{PY} -m mamp table {wildcards.name} > {log} 2>&1"
+
+
+rule benchmark:
+    message:
+        "Benchmarking {wildcards.name}"
+    input:
+        lambda wc: study_sources(find_benchmark(wc.name)[0].id),
+    output:
+        csv="tables/{name}.csv",
+        md="tables/{name}.md",
+    wildcard_constraints:
+        name="bench_[A-Za-z0-9_]+",
+    log:
+        "logs/benchmarks/{name}.log",
+    shell:
+        "{PY} -m mamp bench {wildcards.name} > {log} 2>&1"

@@ -53,7 +53,13 @@ rule table_2_rmse_spacing:
         table_files("table_2_rmse_spacing"),
 
 
+rule bench_2_controller:
+    input:
+        table_files("bench_2_controller"),
+
+
 rule consensus:
     input:
         [f for spec in find_figure("fig_2_4")[0].figures for f in figure_files(spec.name)],
         [f for spec in find_figure("fig_2_4")[0].tables for f in table_files(spec.name)],
+        [f for spec in find_figure("fig_2_4")[0].benchmarks for f in table_files(spec.name)],

@@ -29,7 +29,7 @@ from mamp.consensus.simulation import (
     simulate_tracking,
 )
 from mamp.repro.results import SimulationResult
-from mamp.repro.study import FigureSpec, Study, TableSpec
+from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 
 __all__ = ["STUDY", "robot_rates", "segment_rate", "simulate_regulation", "simulate_tracking",
            "simulate_rate_sweep", "simulate_spacing_study"]
@@ -101,4 +101,14 @@ STUDY = Study(
         TableSpec("table_2_rmse_spacing", "ASU RMSE versus point spacing", ("asu_spacing",),
                   figures.table_2_rmse_spacing),
     ),
+    benchmarks=(
+        BenchmarkSpec("bench_2_controller", "Time per evaluation of Eq. (2.3) for the whole robot",
+                      lambda: _controller_benchmark()),
+    ),
 )
+
+
+def _controller_benchmark():
+    from mamp.consensus.benchmark import controller_benchmark
+
+    return controller_benchmark()

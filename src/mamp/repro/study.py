@@ -42,6 +42,15 @@ class TableSpec:
 
 
 @dataclass(frozen=True)
+class BenchmarkSpec:
+    """A benchmark writing ``tables/<name>.{csv,md}`` (timings are never asserted)."""
+
+    name: str
+    title: str
+    run: Callable[[], pd.DataFrame]
+
+
+@dataclass(frozen=True)
 class Study:
     """One dissertation section: its scenario kinds, figures and tables."""
 
@@ -51,6 +60,7 @@ class Study:
     kinds: Mapping[str, Runner]
     figures: tuple[FigureSpec, ...]
     tables: tuple[TableSpec, ...] = ()
+    benchmarks: tuple[BenchmarkSpec, ...] = ()
 
     def figure(self, name: str) -> FigureSpec:
         return _by_name(self.figures, name, "figure", self.id)
