@@ -14,6 +14,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from mamp.consensus import figures
+from mamp.consensus.observations import observations
 from mamp.consensus.controller import robot_rates, segment_rate
 from mamp.consensus.settings import (
     RateSweepSettings,
@@ -53,10 +54,20 @@ def run_rate_sweep(params: Mapping[str, Any]) -> SimulationResult:
 
 REGULATION = ("regulation_slow", "regulation_fast")
 
+SUMMARY = (
+    "A 5-segment robot regulated to a point with K = 0.0382 < lambda2 = 0.382 and K = 0.764 > lambda2 "
+    "(Figs 2.4-2.8), a 15-segment robot tracking \"ASU\" (Fig. 2.9), and the K-versus-lambda2 sweep. The "
+    "simulation integrates each segment's joint state under the decentralized law of Eq. (2.3); the tip "
+    "and the global vectors are recomputed from the joint state, so the consensus dynamics of Eq. (2.19) "
+    "are checked, not assumed."
+)
+
 STUDY = Study(
     id="consensus",
     section="2.1",
     title="Position stabilization and trajectory tracking of 2D multi-segment manipulators",
+    summary=SUMMARY,
+    observations=observations,
     kinds={
         "regulation": run_regulation,
         "tracking": run_tracking,

@@ -137,6 +137,7 @@ def simulate_regulation(settings: RegulationSettings) -> SimulationResult:
         "gamma_entry_time_s": entry_time,
         "gamma_entry_time_predicted_s": predicted_entry,
         "gamma_entry_time_rel_error": abs(entry_time - predicted_entry) / predicted_entry,
+        "overshoot_threshold": settings.overshoot_threshold,
         "overshoot_count": int(np.sum(excursions > settings.overshoot_threshold)),
         "overshoot_max_rel": float(excursions.max()),
         "max_link_length_m": float(lengths.max()),

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import pandas as pd
@@ -61,6 +62,8 @@ class Study:
     figures: tuple[FigureSpec, ...]
     tables: tuple[TableSpec, ...] = ()
     benchmarks: tuple[BenchmarkSpec, ...] = ()
+    summary: str = ""  # the report's introduction to the study (Markdown)
+    observations: Callable[[Path], str] | None = None  # results folder -> Markdown, beyond the claims
 
     def figure(self, name: str) -> FigureSpec:
         return _by_name(self.figures, name, "figure", self.id)

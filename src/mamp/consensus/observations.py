@@ -1,0 +1,38 @@
+"""What the Sec. 2.1 runs show beyond the claims, for the report (Markdown from saved results)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from mamp.repro.results import load_result
+
+
+def observations(results_dir: Path) -> str:
+    slow = load_result(results_dir / "consensus" / "regulation_slow", trajectory=False)
+    fast = load_result(results_dir / "consensus" / "regulation_fast", trajectory=False)
+    asu = load_result(results_dir / "consensus" / "asu", trajectory=False).metrics
+    threshold = slow.metrics.get("overshoot_threshold", 0.05)
+    n = fast.arrays["lengths"].shape[1]
+    overshooting = [i for i in range(1, n + 1) if fast.metrics[f"overshoot_link_{i}"] > threshold]
+    fifth = fast.arrays["lengths"][:, -1]
+    motion = "contracts" if fifth.min() < fifth[0] - 1e-9 and fifth.max() <= fifth[0] + 1e-9 else "elongates"
+    listed = ", ".join(f"{i} ({100 * fast.metrics[f'overshoot_link_{i}']:.0f} %)" for i in overshooting) or "none"
+    return f"""
+**Observations beyond the claims.**
+
+- K = 0.0382: the links first shorten towards their common length and dip by up to
+  {100 * slow.metrics['overshoot_max_rel']:.1f} % of the final length outside the range between
+  their initial and final values before settling, under the {100 * threshold:.0f} % that counts as an
+  overshoot.
+- K = 0.764: the links that leave that range by more than {100 * threshold:.0f} % of the final length
+  are {listed}. With our target the last link first *{motion}* (from {100 * fifth[0]:.2f} cm, within
+  [{100 * fifth.min():.2f}, {100 * fifth.max():.2f}] cm); the dissertation's fifth link elongates. Its
+  direction of motion depends on where the target lies relative to the initial tip, which the
+  dissertation does not give.
+- ASU: {asu['n_points']} points, {asu['total_time_s']:.0f} s, average RMSE {asu['rmse_mean_cm']:.4f} cm
+  ({asu['rmse_mean_percent_of_length']:.3f} % of 15 cm) against the paper's 0.024 cm (0.16 %). The
+  spacing table shows that our letters reach the paper's value at a spacing between 5 and 10 mm.
+  Link lengths range over [{100 * asu['min_link_length_m']:.3g}, {100 * asu['max_link_length_m']:.3g}] cm
+  during the run: Eq. (2.8) knows no joint limits, and the 0.2-cm lower limit used for the
+  reachability check is crossed in a transient.
+"""

@@ -1,0 +1,1 @@
+"""Kinematic models shared by several studies (the unicycle of Sec. 3.2-3.6)."""

@@ -1,0 +1,108 @@
+"""The unicycle (differential-drive) robot, Eq. (3.23) / (3.56), and its integrators.
+
+State ``[x, y, theta]`` (m, m, rad), input ``[v, omega]`` (m/s, rad/s); arrays may carry
+leading batch dimensions (several robots at once). The plant is integrated exactly for
+piecewise-constant inputs (:func:`step_exact`) or by RK4; the forward-Euler step of
+Eq. (3.57)-(3.58) is the NMPC prediction model, so the two differ on purpose.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
+
+
+def _check(state: np.ndarray, control: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    state = np.asarray(state, dtype=float)
+    control = np.asarray(control, dtype=float)
+    if state.shape[-1:] != (3,):
+        raise ParameterError(f"state must end in [x, y, theta] (size 3), got shape {state.shape}")
+    if control.shape[-1:] != (2,):
+        raise ParameterError(f"control must end in [v, omega] (size 2), got shape {control.shape}")
+    return state, control
+
+
+def rhs(state: np.ndarray, control: np.ndarray) -> np.ndarray:
+    """``[v cos(theta), v sin(theta), omega]``, Eq. (3.23)."""
+    state, control = _check(state, control)
+    v, omega = control[..., 0], control[..., 1]
+    theta = state[..., 2]
+    return np.stack([v * np.cos(theta), v * np.sin(theta), omega], axis=-1)
+
+
+def step_euler(state: np.ndarray, control: np.ndarray, dt: float) -> np.ndarray:
+    """Forward Euler, Eq. (3.57)-(3.58): the NMPC prediction model."""
+    return np.asarray(state, dtype=float) + require_positive("dt", dt) * rhs(state, control)
+
+
+def step_rk4(state: np.ndarray, control: np.ndarray, dt: float) -> np.ndarray:
+    """One classical Runge-Kutta step with the input held constant."""
+    dt = require_positive("dt", dt)
+    k1 = rhs(state, control)
+    k2 = rhs(state + 0.5 * dt * k1, control)
+    k3 = rhs(state + 0.5 * dt * k2, control)
+    k4 = rhs(state + dt * k3, control)
+    return np.asarray(state, dtype=float) + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+def step_exact(state: np.ndarray, control: np.ndarray, dt: float) -> np.ndarray:
+    """Exact solution of Eq. (3.23) over ``dt`` for constant ``(v, omega)``.
+
+    Along an arc, ``x += v (sin(theta + omega dt) - sin(theta)) / omega`` and
+    ``y -= v (cos(theta + omega dt) - cos(theta)) / omega``; written with
+    ``sinc`` so that ``omega -> 0`` gives the straight line without a branch.
+    """
+    state, control = _check(state, control)
+    dt = require_positive("dt", dt)
+    v, omega = control[..., 0], control[..., 1]
+    theta = state[..., 2]
+    half = 0.5 * omega * dt
+    chord = v * dt * np.sinc(half / np.pi)  # length of the chord of the arc
+    heading = theta + half  # the chord points halfway through the turn
+    return np.stack(
+        [state[..., 0] + chord * np.cos(heading), state[..., 1] + chord * np.sin(heading), theta + omega * dt],
+        axis=-1,
+    )
+
+
+STEPPERS: dict[str, Callable[[np.ndarray, np.ndarray, float], np.ndarray]] = {
+    "exact": step_exact, "rk4": step_rk4, "euler": step_euler,
+}
+
+
+def simulate(
+    state0: np.ndarray,
+    controller: Callable[[float, np.ndarray], np.ndarray],
+    dt: float,
+    steps: int,
+    method: str = "exact",
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Zero-order-hold closed loop: ``u_k = controller(t_k, x_k)``, then one plant step.
+
+    Returns times (steps + 1,), states (steps + 1, ..., 3) and inputs (steps, ..., 2).
+    """
+    if method not in STEPPERS:
+        raise ParameterError(f"method must be one of {sorted(STEPPERS)}, got {method!r}")
+    require_int_at_least("steps", steps, 1)
+    step = STEPPERS[method]
+    states = [np.asarray(state0, dtype=float)]
+    inputs = []
+    for k in range(steps):
+        u = np.asarray(controller(k * dt, states[-1]), dtype=float)
+        inputs.append(u)
+        states.append(step(states[-1], u, dt))
+    return np.arange(steps + 1) * dt, np.stack(states), np.stack(inputs)
+
+
+def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
+    """Angle(s) wrapped to [-pi, pi)."""
+    return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
+
+
+def heading_quaternion(theta: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+    """``(q_z, q_w) = (sin(theta/2), cos(theta/2))``, the planar heading quaternion, Eq. (3.25)."""
+    half = 0.5 * np.asarray(theta, dtype=float)
+    return np.sin(half), np.cos(half)
