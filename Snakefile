@@ -17,7 +17,14 @@ validate(config, "workflow/config/schema.yaml")
 
 
 include: "workflow/rules/common.smk"
-include: "workflow/rules/consensus.smk"
+
+
+# one rule file per study, named by its id (src/mamp/studies.py lists the studies)
+for study_id in STUDY_MODULES:
+
+    include: f"workflow/rules/{study_id}.smk"
+
+
 include: "workflow/rules/claims.smk"
 
 

@@ -1,4 +1,4 @@
-$schema: "http://json-schema.org/draft-07/schema#"
+$schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
@@ -20,15 +20,15 @@ properties:
             kind: {enum: [regulation, tracking, spacing_study, rate_sweep]}
           allOf:
             - if: {properties: {kind: {const: regulation}}}
-              then: {$ref: "#/definitions/regulation"}
+              then: {$ref: "#/$defs/regulation"}
             - if: {properties: {kind: {const: tracking}}}
-              then: {$ref: "#/definitions/tracking"}
+              then: {$ref: "#/$defs/tracking"}
             - if: {properties: {kind: {const: spacing_study}}}
-              then: {$ref: "#/definitions/spacing_study"}
+              then: {$ref: "#/$defs/spacing_study"}
             - if: {properties: {kind: {const: rate_sweep}}}
-              then: {$ref: "#/definitions/rate_sweep"}
+              then: {$ref: "#/$defs/rate_sweep"}
 
-definitions:
+$defs:
   positive: {type: number, exclusiveMinimum: 0}
   point: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
   integrator:
@@ -36,11 +36,11 @@ definitions:
     additionalProperties: false
     required: [rtol, atol]
     properties:
-      rtol: {$ref: "#/definitions/positive", description: relative tolerance of DOP853}
-      atol: {$ref: "#/definitions/positive", description: absolute tolerance of DOP853}
+      rtol: {$ref: "#/$defs/positive", description: relative tolerance of DOP853}
+      atol: {$ref: "#/$defs/positive", description: absolute tolerance of DOP853}
   limits:
     type: array
-    items: {$ref: "#/definitions/positive"}
+    items: {$ref: "#/$defs/positive"}
     minItems: 2
     maxItems: 2
     description: prismatic link length limits [min, max] in m
@@ -52,43 +52,43 @@ definitions:
     properties:
       kind: {const: regulation}
       n_segments: {type: integer, minimum: 1, description: number of segments N}
-      gain: {$ref: "#/definitions/positive", description: controller gain K in 1/s (Eq. 2.5)}
-      gamma_m: {$ref: "#/definitions/positive", description: gamma-ball radius in m}
-      duration_s: {$ref: "#/definitions/positive", description: simulated time in s}
-      initial_lengths_m: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      gain: {$ref: "#/$defs/positive", description: controller gain K in 1/s (Eq. 2.5)}
+      gamma_m: {$ref: "#/$defs/positive", description: gamma-ball radius in m}
+      duration_s: {$ref: "#/$defs/positive", description: simulated time in s}
+      initial_lengths_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
       initial_directions_deg: {type: array, items: {type: number}, minItems: 1}
-      target_m: {$ref: "#/definitions/point", description: target tip position Gp_d in m}
-      link_length_limits_m: {$ref: "#/definitions/limits"}
+      target_m: {$ref: "#/$defs/point", description: target tip position Gp_d in m}
+      link_length_limits_m: {$ref: "#/$defs/limits"}
       samples: {type: integer, minimum: 2}
       snapshot_times_s: {type: array, items: {type: number, minimum: 0}}
-      overshoot_threshold: {$ref: "#/definitions/positive"}
-      integrator: {$ref: "#/definitions/integrator"}
+      overshoot_threshold: {$ref: "#/$defs/positive"}
+      integrator: {$ref: "#/$defs/integrator"}
   letters:
     type: object
     additionalProperties: false
     required: [origin_m, height_m, width_a_m, width_u_m, gap_m, crossbar_fraction]
     properties:
-      origin_m: {$ref: "#/definitions/point"}
-      height_m: {$ref: "#/definitions/positive"}
-      width_a_m: {$ref: "#/definitions/positive"}
-      width_u_m: {$ref: "#/definitions/positive"}
-      gap_m: {$ref: "#/definitions/positive"}
+      origin_m: {$ref: "#/$defs/point"}
+      height_m: {$ref: "#/$defs/positive"}
+      width_a_m: {$ref: "#/$defs/positive"}
+      width_u_m: {$ref: "#/$defs/positive"}
+      gap_m: {$ref: "#/$defs/positive"}
       crossbar_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
   tracking_fields: &tracking_fields
     kind: {enum: [tracking, spacing_study]}
     n_segments: {type: integer, minimum: 1}
-    gain: {$ref: "#/definitions/positive", description: controller gain K in 1/s}
-    gamma_m: {$ref: "#/definitions/positive"}
-    total_length_m: {$ref: "#/definitions/positive"}
+    gain: {$ref: "#/$defs/positive", description: controller gain K in 1/s}
+    gamma_m: {$ref: "#/$defs/positive"}
+    total_length_m: {$ref: "#/$defs/positive"}
     initial_bend_deg: {type: number}
-    spacing_m: {$ref: "#/definitions/positive", description: largest spacing of the points of P in m}
-    letters: {$ref: "#/definitions/letters"}
-    link_length_limits_m: {$ref: "#/definitions/limits"}
+    spacing_m: {$ref: "#/$defs/positive", description: largest spacing of the points of P in m}
+    letters: {$ref: "#/$defs/letters"}
+    link_length_limits_m: {$ref: "#/$defs/limits"}
     samples_per_interval: {type: integer, minimum: 4}
-    rmse_time_step_s: {$ref: "#/definitions/positive"}
+    rmse_time_step_s: {$ref: "#/$defs/positive"}
     snapshot_count: {type: integer, minimum: 2}
-    max_dwell_factor: {$ref: "#/definitions/positive"}
-    integrator: {$ref: "#/definitions/integrator"}
+    max_dwell_factor: {$ref: "#/$defs/positive"}
+    integrator: {$ref: "#/$defs/integrator"}
   tracking:
     type: object
     additionalProperties: false
@@ -104,7 +104,7 @@ definitions:
                max_dwell_factor, integrator, spacings_m]
     properties:
       <<: *tracking_fields
-      spacings_m: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      spacings_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
   rate_sweep:
     type: object
     additionalProperties: false
@@ -114,16 +114,16 @@ definitions:
     properties:
       kind: {const: rate_sweep}
       n_segments: {type: array, items: {type: integer, minimum: 2}, minItems: 1}
-      gain_ratio_min: {$ref: "#/definitions/positive"}
-      gain_ratio_max: {$ref: "#/definitions/positive"}
+      gain_ratio_min: {$ref: "#/$defs/positive"}
+      gain_ratio_max: {$ref: "#/$defs/positive"}
       gain_ratio_count: {type: integer, minimum: 2}
-      segment_length_m: {$ref: "#/definitions/positive"}
+      segment_length_m: {$ref: "#/$defs/positive"}
       length_variation: {type: number, minimum: 0, exclusiveMaximum: 1}
       bend_per_segment_deg: {type: number}
       seed: {type: integer}
-      target_fraction: {$ref: "#/definitions/positive"}
+      target_fraction: {$ref: "#/$defs/positive"}
       target_direction_deg: {type: number}
-      fit_window: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
-      horizon_decades: {$ref: "#/definitions/positive"}
+      fit_window: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
+      horizon_decades: {$ref: "#/$defs/positive"}
       samples: {type: integer, minimum: 20}
-      integrator: {$ref: "#/definitions/integrator"}
+      integrator: {$ref: "#/$defs/integrator"}

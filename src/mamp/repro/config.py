@@ -28,7 +28,7 @@ def load_yaml(path: Path) -> Any:
 
 def validation_errors(config: Mapping[str, Any], schema: Mapping[str, Any]) -> list[str]:
     """Every schema violation as ``'<path>: <message>'``, sorted by path."""
-    validator = jsonschema.Draft7Validator(schema)
+    validator = jsonschema.Draft202012Validator(schema)
     messages = []
     for error in validator.iter_errors(config):
         where = "/".join(str(part) for part in error.absolute_path) or "<top>"
