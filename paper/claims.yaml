@@ -245,3 +245,211 @@
   band: {equals: 0}
   band_reason: A run without a fit would silently drop out of the two rate claims above.
   note: At least 10 samples inside the fit window for both signals.
+
+# ---------------------------------------------------------------- Sec. 3.1 omni
+- id: omni.circle_classical_pose
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.4a
+  statement: "Simulation, circle reference, classical: the maximum pose error norm over one cycle after the transient is 0.62 m."
+  paper: 0.62
+  unit: m
+  kind: qualitative
+  metric: readings:circle_classical_pose_nearest
+  band: {abs: 0.067}
+  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
+  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+
+- id: omni.circle_classical_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.4a
+  statement: "Simulation, circle reference, classical: the maximum twist error norm over one cycle after the transient is 0.27 m/s."
+  paper: 0.27
+  unit: m/s
+  kind: qualitative
+  metric: readings:circle_classical_twist_nearest
+  band: {abs: 0.032}
+  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
+  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+
+- id: omni.circle_hinf_eq_3_20_pose
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.4b
+  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum pose error norm over one cycle after the transient is 0.1 m."
+  paper: 0.1
+  unit: m
+  kind: qualitative
+  metric: readings:circle_hinf_eq_3_20_pose_nearest
+  band: {abs: 0.06}
+  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
+  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+
+- id: omni.circle_hinf_eq_3_20_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.4b
+  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum twist error norm over one cycle after the transient is 0.2 m/s."
+  paper: 0.2
+  unit: m/s
+  kind: qualitative
+  metric: readings:circle_hinf_eq_3_20_twist_nearest
+  band: {abs: 0.07}
+  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
+  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+
+- id: omni.bowtie_classical_pose
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.6a
+  statement: "Simulation, bowtie reference, classical: the maximum pose error norm over one cycle after the transient is 0.3 m."
+  paper: 0.3
+  unit: m
+  kind: qualitative
+  metric: readings:bowtie_classical_pose_nearest
+  band: {abs: 0.08}
+  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
+  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+
+- id: omni.bowtie_classical_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.6a
+  statement: "Simulation, bowtie reference, classical: the maximum twist error norm over one cycle after the transient is 0.18 m/s."
+  paper: 0.18
+  unit: m/s
+  kind: qualitative
+  metric: readings:bowtie_classical_twist_nearest
+  band: {abs: 0.023}
+  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
+  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+
+- id: omni.bowtie_hinf_eq_3_20_pose
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.6b
+  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum pose error norm over one cycle after the transient is 0.1 m."
+  paper: 0.1
+  unit: m
+  kind: qualitative
+  metric: readings:bowtie_hinf_eq_3_20_pose_nearest
+  band: {abs: 0.06}
+  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
+  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+
+- id: omni.bowtie_hinf_eq_3_20_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.6b
+  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum twist error norm over one cycle after the transient is 0.22 m/s."
+  paper: 0.22
+  unit: m/s
+  kind: qualitative
+  metric: readings:bowtie_hinf_eq_3_20_twist_nearest
+  band: {abs: 0.027}
+  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
+  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+
+- id: omni.hinf_lowers_max_pose_error
+  study: omni
+  where: Sec. 3.1.3, Figs 3.4 and 3.6
+  statement: With the gain of Eq. 3.20 the H-infinity controller lowers the maximum pose error below the classical controller's on both references.
+  paper: lower on both
+  unit: predicate
+  kind: qualitative
+  metric: readings:hinf_lowers_max_pose_in_every_reading
+  band: {equals: true}
+  band_reason: The paper's central simulation claim, required to hold in every reading of the grid, not just in one.
+  note: Minimum over readings and both references of (classical - H-infinity) maximum pose error, which must be positive.
+
+- id: omni.eq_3_20_stabilizes
+  study: omni
+  where: Eq. 3.20, Eq. 3.15
+  statement: The printed gain of Eq. 3.20 gives a Hurwitz closed loop A + B2 K.
+  paper: stabilizing
+  unit: max Re(eig) [1/s]
+  kind: qualitative
+  metric: lmi:eq_3_20_max_real_eigenvalue
+  band: {max: -1.0e-6}
+  band_reason: An H-infinity-optimal gain must stabilize; the mass and inertia are not given (m = 1 kg, d = 0.1 m chosen), so stability, not a number, is the predicate.
+  note: Whether Eq. 3.20 is consistent with any LMI formulation is reported in the LMI table (its closed-loop norm in each formulation's channels).
+
+- id: omni.literal_lmi_gamma_is_one
+  study: omni
+  where: Eq. 3.16 with Eq. 3.7-3.8
+  statement: Taken literally (the reference passes straight to the error through D11 = [I 0 0; 0 0 0]), the bounded real lemma has the optimal gamma = 1.
+  paper: not reported
+  unit: gamma
+  kind: quantitative
+  metric: lmi:literal_gamma
+  band: {min: 1.0, max: 1.001}
+  band_reason: "||T|| >= sigma_max(D11) = 1 for every gain, and the infimum 1 is approached as the gains grow; the LMI margin (1e-7) and floor on P (1e-7) keep the solver's gamma a hair above 1."
+  note: The printed LMI is garbled (its right side reads D11^T); we solve the standard bounded-real-lemma LMI.
+
+- id: omni.literal_lmi_gains_unbounded
+  study: omni
+  where: Eq. 3.16
+  statement: The literal min-gamma problem drives P to its floor and the gain to very large values (the optimum is not attained).
+  paper: not reported
+  unit: "||K||"
+  kind: qualitative
+  metric: lmi:literal_gain_norm
+  band: {min: 1000.0}
+  band_reason: Measured before filing at 1e5-1e6; the predicate is only that the gain runs away (more than 1e3), which Eq. 3.20's gain (norm 53) does not.
+  note: Backing off to 1.05 gamma* and minimizing a bound on the gain gives finite gains (LMI table).
+
+- id: omni.lmi_certificates_hold
+  study: omni
+  where: Eq. 3.15-3.16
+  statement: For every formulation solved, the closed-loop H-infinity norm computed independently (frequency sweep) does not exceed the LMI's gamma, and every design is Hurwitz.
+  paper: not reported
+  unit: predicate
+  kind: quantitative
+  metric: lmi:lmi_bound_holds
+  band: {equals: true}
+  band_reason: The bounded real lemma certifies ||T|| < gamma; a violation would mean a wrong LMI or an inaccurate solver answer.
+  note: Solver hygiene (Clarabel, margins, status and P > 0 checked).
+
+- id: omni.norm_by_two_methods
+  study: omni
+  where: Eq. 3.15
+  statement: The closed-loop H-infinity norms of the finite designs agree between a frequency sweep and Hamiltonian bisection.
+  paper: not reported
+  unit: max relative difference
+  kind: quantitative
+  metric: lmi:sweep_vs_hamiltonian_max_rel
+  band: {max: 1.0e-6}
+  band_reason: Both methods are exact up to the sweep's refinement (xatol 1e-10 in log-frequency) and the bisection tolerance (1e-9).
+  note: The literal min-gamma design is too ill-conditioned for the Hamiltonian test and is excluded.
+
+- id: omni.wheel_pipeline_matches
+  study: omni
+  where: Eq. 3.21-3.22, Sec. 3.1.4
+  statement: Passing the controller's wrench through wheel torques (Eq. 3.22) and measuring the pose by wheel odometry (Eq. 3.21) reproduces the direct simulation.
+  paper: not reported
+  unit: max abs difference of the error norms [m, m/s]
+  kind: quantitative
+  metric: wheels:max_abs_difference
+  band: {max: 1.0e-3}
+  band_reason: "With consistent maps the round trip is exact; what remains is the implicit integrator's tolerance (Radau, rtol 1e-8) and the direct run's linear input interpolation over 5 ms, about dt^2/8 max|w''| ||G|| = 3e-6 x 4 x 13 = 2e-4."
+  note: Eq. 3.21 is read with -r/3 as its third first-row entry so that Eq. 3.22 is its transpose (errata).
+
+- id: omni.experiment_circle
+  study: omni
+  where: Sec. 3.1.4, Fig. 3.9
+  statement: "Experiment, circle: H-infinity reduces the maximum pose error from 0.4 m to 0.11 m and the twist error from 0.24 m/s to 0.13 m/s."
+  paper: "0.4 -> 0.11 m; 0.24 -> 0.13 m/s"
+  unit: m, m/s
+  kind: not-computational
+  note: Physical experiment on the robot of Fig. 3.7; no data. The wheel-level simulation exercises the same pipeline.
+
+- id: omni.experiment_bowtie
+  study: omni
+  where: Sec. 3.1.4, Fig. 3.11
+  statement: "Experiment, bowtie: H-infinity reduces the maximum pose error from 0.23 m to 0.12 m and the twist error from 0.12 m/s to 0.07 m/s."
+  paper: "0.23 -> 0.12 m; 0.12 -> 0.07 m/s"
+  unit: m, m/s
+  kind: not-computational
+  note: Physical experiment; no data.
+
+- id: omni.abstract_reductions
+  study: omni
+  where: Sec. 3.1 (abstract)
+  statement: Up to 47.8 % and 45.8 % decrease in the maximum pose and twist errors over a full cycle with H-infinity.
+  paper: "47.8 %, 45.8 %"
+  unit: "%"
+  kind: not-computational
+  note: The experimental numbers give 72.5 % / 45.8 % (circle) and 47.8 % / 41.7 % (bowtie); the abstract's pair mixes the two references. No data to recompute.

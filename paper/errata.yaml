@@ -47,3 +47,57 @@
       "Large overshoots" is not defined.
   reading: >-
       A link overshoots when its length leaves the interval between its initial and its final value by more than 5 % of the final value.
+- study: omni
+  where: Eq. 3.16
+  issue: >-
+      The printed LMI is garbled (its right side reads D11^T), and taken literally with the realization of Eq. 3.7-3.8
+      (D11 = [I 0 0; 0 0 0]: the reference passes straight to the error) its optimum gamma = 1 is not attained: P runs to
+      its floor and the gain to about 1e7.
+  reading: >-
+      The standard bounded-real-lemma LMI for u = K X. Reported: the literal min-gamma design (degenerate), the literal
+      problem backed off to 1.05 gamma* with the smallest gain bound, and a weighted error-coordinate formulation
+      (w = d, z = [e; 0.1 u]), each with gamma, K, eigenvalues and the norm by a frequency sweep and by Hamiltonian
+      bisection. Our own gain in the simulations is the backed-off literal design.
+- study: omni
+  where: Sec. 3.1.1, Eq. 3.5, 3.9, 3.12
+  issue: >-
+      The mass m and the wheel distance d are not given; Eq. 3.9 adds the reference acceleration without M, and Eq. 3.12
+      (with "e" where Lambda e belongs) holds only for M = I. Eq. 3.5 writes B_p = M^-1 [0; I] (a 3 x 3 times a 6 x 3).
+  reading: >-
+      m = 1 kg (M = I in the plane, where Eq. 3.12 holds as printed) and d = 0.1 m (only the heading channel and the
+      wheel maps use it); m = 2.5 kg and the mass-corrected feedforward M x_r'' are run as alternative readings.
+      B_p = [0; M^-1].
+- study: omni
+  where: Sec. 3.1.3, Figs 3.4 and 3.6
+  issue: >-
+      Whether the plotted errors use the true or the measured (noisy) state, which window "one complete cycle after the
+      transient" is, and the initial state are not given.
+  reading: >-
+      Primary reading (fixed before any run): start at rest at the origin, true-state errors, maxima over the second
+      cycle [2 pi, 4 pi] s. The grid of 32 readings (mass 1 or 2.5 kg, printed or mass feedforward, start at the origin
+      or on the reference, true or measured errors, second or last cycle) is run and tabulated; each paper number is
+      checked against the nearest reading, and the best single reading is reported.
+- study: omni
+  where: Eq. 3.19
+  issue: >-
+      The noise vector is printed with five entries and a stray transpose; the disturbance with four column slots for
+      three entries.
+  reading: >-
+      n = [0.15 sin 2t, 0.1 sin 3t, 0, 0.25 sin 4t, 0.25 sin 2t, 0] (the text says the first three entries hit the pose,
+      the last three the twist) and d = [0.05 sin(t/2), 0.15 sin(t/4), 0], a wrench added to the control input
+      (B1 = [0 B_p 0]).
+- study: omni
+  where: Eq. 3.21-3.22
+  issue: >-
+      The first row of the odometry matrix of Eq. 3.21 reads [2r/3, -r/3, +r/3], but Eq. 3.22 (the torque map) is the
+      transpose of [2r/3, -r/3, -r/3]; only the latter is symmetric for wheels 120 degrees apart.
+  reading: >-
+      [2r/3, -r/3, -r/3], so that Eq. 3.22 is the transpose of Eq. 3.21 and wheel power equals body power (tested).
+      r = 0.03 m (chosen).
+- study: omni
+  where: Sec. 3.1 abstract
+  issue: >-
+      "Up to 47.8 % and 45.8 %" decreases: the experimental numbers give 72.5 % (circle pose), 45.8 % (circle twist),
+      47.8 % (bowtie pose) and 41.7 % (bowtie twist).
+  reading: >-
+      Listed as not-computational (no data); the abstract's pair mixes the two references.

@@ -39,3 +39,13 @@ def test_provenance_records_versions_hash_and_revision():
     assert record["params_hash"] and record["git_revision"]
     assert "numpy" in record["packages"] and record["python"].startswith("3.")
     json.dumps(record)
+
+
+def test_object_arrays_are_stored_as_numbers_or_text(tmp_path):
+    result = SimulationResult({"names": np.array(["a", "bc"], dtype=object), "mixed": np.array([1, 2.5], dtype=object)}, {})
+    save_result(result, tmp_path)
+    back = load_result(tmp_path)
+    assert back.arrays["names"].tolist() == ["a", "bc"]
+    assert back.arrays["mixed"].dtype == float
+    with pytest.raises(TypeError, match="bad"):
+        save_result(SimulationResult({"bad": np.array([1, "x"], dtype=object)}, {}), tmp_path)

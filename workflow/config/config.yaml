@@ -66,3 +66,67 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       horizon_decades: 9.5
       samples: 1500
       integrator: {rtol: 1.0e-12, atol: 1.0e-16}
+
+omni:                            # Sec. 3.1, H-infinity vs classical tracking, omnidirectional robot
+  common: &omni_common
+    robot:
+      mass_kg: 1.0               # m: not given (chosen: M = I in the plane, where Eq. 3.12 holds as printed)
+      wheel_distance_m: 0.1      # d: not given (chosen, a small three-wheeled robot; sets I = m d^2 / 2)
+      wheel_radius_m: 0.03       # r: not given (chosen; only the wheel-level variant uses it)
+    gains:
+      classical_pose_gain: 0.5   # Lambda = 0.5 I, Sec. 3.1.3
+      classical_twist_gain: 0.25 # K = 0.25 I, Sec. 3.1.3
+      hinf_eq_3_20:              # K_Hinf as printed, Eq. 3.20
+        - [5.01, 0.0, 0.0, 12.33, 0.0, 0.0]
+        - [0.0, 5.01, 0.0, 0.0, 12.33, 0.0]
+        - [0.0, 0.0, 35.31, 0.0, 0.0, 39.54]
+    design:
+      backoff_factor: 1.05       # chosen: gamma = 1.05 gamma* (the issue's suggestion), smallest gain
+      error_weight: 1.0          # W_e of the weighted formulation (chosen)
+      control_weight: 0.1        # W_u of the weighted formulation (chosen)
+      margin: 1.0e-7             # strictness margin of the LMIs
+      p_floor: 1.0e-7            # P >= p_floor I in the min-gamma problems
+  scenarios:
+    circle: &omni_tracking       # Figs 3.3, 3.4
+      kind: tracking
+      <<: *omni_common
+      reference: circle          # Eq. 3.17
+      reading:                   # the primary reading (errata): chosen before any run
+        mass_kg: 1.0
+        feedforward: printed     # u_ff = x_r'' as printed in Eq. 3.9 / 3.14
+        initial_state: origin    # at rest at the origin, so the robot "approaches" the trajectory
+      error_signal: "true"       # plotted errors of the true state
+      window: second_cycle       # "one complete cycle after the initial transient": [2 pi, 4 pi] s
+      duration_s: 50.0           # Sec. 3.1.3: 50 s
+      dt_s: 0.005
+    bowtie:                      # Figs 3.5, 3.6
+      <<: *omni_tracking
+      reference: bowtie          # Eq. 3.18
+    lmi:                         # Eq. 3.16 and its known degeneracy
+      kind: lmi
+      <<: *omni_common
+    readings:                    # known problems 2 and 3: the plausible readings and their spread
+      kind: readings
+      <<: *omni_common
+      masses_kg: [1.0, 2.5]      # chosen: M = I, and a plausible 2.5-kg robot
+      feedforwards: [printed, mass]
+      initial_states: [origin, reference]
+      error_signals: ["true", measured]
+      windows: [second_cycle, last_cycle]
+      primary: {mass_kg: 1.0, feedforward: printed, initial_state: origin, error_signal: "true", window: second_cycle}
+      paper_maxima:              # Sec. 3.1.3, the maxima over one cycle (m, m/s)
+        circle_classical_pose: 0.62
+        circle_classical_twist: 0.27
+        circle_hinf_eq_3_20_pose: 0.1
+        circle_hinf_eq_3_20_twist: 0.2
+        bowtie_classical_pose: 0.3
+        bowtie_classical_twist: 0.18
+        bowtie_hinf_eq_3_20_pose: 0.1
+        bowtie_hinf_eq_3_20_twist: 0.22
+      duration_s: 50.0
+      dt_s: 0.005
+    wheels:                      # Sec. 3.1.4 pipeline (odometry Eq. 3.21, torques Eq. 3.22) in simulation
+      <<: *omni_tracking
+      kind: wheel_level
+      rtol: 1.0e-8
+      atol: 1.0e-10

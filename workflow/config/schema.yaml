@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus]
+required: [consensus, omni]
 properties:
   consensus:
     description: Sec. 2.1, consensus control of a planar soft robot.
@@ -27,6 +27,29 @@ properties:
               then: {$ref: "#/$defs/spacing_study"}
             - if: {properties: {kind: {const: rate_sweep}}}
               then: {$ref: "#/$defs/rate_sweep"}
+  omni:
+    description: Sec. 3.1, H-infinity versus classical tracking of an omnidirectional robot.
+    type: object
+    additionalProperties: false
+    required: [scenarios]
+    properties:
+      common: {$ref: "#/$defs/omni_common"}
+      scenarios:
+        type: object
+        additionalProperties:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [tracking, lmi, readings, wheel_level]}
+          allOf:
+            - if: {properties: {kind: {const: tracking}}}
+              then: {$ref: "#/$defs/omni_tracking"}
+            - if: {properties: {kind: {const: lmi}}}
+              then: {$ref: "#/$defs/omni_lmi"}
+            - if: {properties: {kind: {const: readings}}}
+              then: {$ref: "#/$defs/omni_readings"}
+            - if: {properties: {kind: {const: wheel_level}}}
+              then: {$ref: "#/$defs/omni_wheels"}
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -127,3 +150,117 @@ $defs:
       horizon_decades: {$ref: "#/$defs/positive"}
       samples: {type: integer, minimum: 20}
       integrator: {$ref: "#/$defs/integrator"}
+  omni_common:
+    type: object
+    additionalProperties: false
+    required: [robot, gains, design]
+    properties:
+      robot:
+        type: object
+        additionalProperties: false
+        required: [mass_kg, wheel_distance_m, wheel_radius_m]
+        properties:
+          mass_kg: {$ref: "#/$defs/positive", description: robot mass m in kg}
+          wheel_distance_m: {$ref: "#/$defs/positive", description: wheel distance d in m}
+          wheel_radius_m: {$ref: "#/$defs/positive", description: wheel radius r in m}
+      gains:
+        type: object
+        additionalProperties: false
+        required: [classical_pose_gain, classical_twist_gain, hinf_eq_3_20]
+        properties:
+          classical_pose_gain: {$ref: "#/$defs/positive"}
+          classical_twist_gain: {$ref: "#/$defs/positive"}
+          hinf_eq_3_20:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: array, minItems: 6, maxItems: 6, items: {type: number}}
+      design:
+        type: object
+        additionalProperties: false
+        required: [backoff_factor, error_weight, control_weight, margin, p_floor]
+        properties:
+          backoff_factor: {type: number, exclusiveMinimum: 1}
+          error_weight: {$ref: "#/$defs/positive"}
+          control_weight: {$ref: "#/$defs/positive"}
+          margin: {$ref: "#/$defs/positive"}
+          p_floor: {$ref: "#/$defs/positive"}
+  omni_reading:
+    type: object
+    additionalProperties: false
+    required: [mass_kg, feedforward, initial_state]
+    properties:
+      mass_kg: {$ref: "#/$defs/positive"}
+      feedforward: {enum: [printed, mass]}
+      initial_state: {enum: [origin, reference]}
+  omni_tracking_fields: &omni_tracking_fields
+    kind: {enum: [tracking, wheel_level]}
+    robot: {}
+    gains: {}
+    design: {}
+    reference: {enum: [circle, bowtie]}
+    reading: {$ref: "#/$defs/omni_reading"}
+    error_signal: {enum: ["true", measured]}
+    window: {enum: [second_cycle, last_cycle]}
+    duration_s: {$ref: "#/$defs/positive"}
+    dt_s: {$ref: "#/$defs/positive"}
+  omni_tracking:
+    allOf: [{$ref: "#/$defs/omni_common_fields"}]
+    type: object
+    additionalProperties: false
+    required: [kind, robot, gains, design, reference, reading, error_signal, window, duration_s, dt_s]
+    properties: *omni_tracking_fields
+  omni_wheels:
+    allOf: [{$ref: "#/$defs/omni_common_fields"}]
+    type: object
+    additionalProperties: false
+    required: [kind, robot, gains, design, reference, reading, error_signal, window, duration_s, dt_s, rtol, atol]
+    properties:
+      <<: *omni_tracking_fields
+      rtol: {$ref: "#/$defs/positive"}
+      atol: {$ref: "#/$defs/positive"}
+  omni_lmi:
+    allOf: [{$ref: "#/$defs/omni_common_fields"}]
+    type: object
+    additionalProperties: false
+    required: [kind, robot, gains, design]
+    properties:
+      kind: {const: lmi}
+      robot: {}
+      gains: {}
+      design: {}
+  omni_readings:
+    allOf: [{$ref: "#/$defs/omni_common_fields"}]
+    type: object
+    additionalProperties: false
+    required: [kind, robot, gains, design, masses_kg, feedforwards, initial_states, error_signals, windows, primary,
+               paper_maxima, duration_s, dt_s]
+    properties:
+      kind: {const: readings}
+      robot: {}
+      gains: {}
+      design: {}
+      masses_kg: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+      feedforwards: {type: array, items: {enum: [printed, mass]}, minItems: 1}
+      initial_states: {type: array, items: {enum: [origin, reference]}, minItems: 1}
+      error_signals: {type: array, items: {enum: ["true", measured]}, minItems: 1}
+      windows: {type: array, items: {enum: [second_cycle, last_cycle]}, minItems: 1}
+      primary:
+        type: object
+        additionalProperties: false
+        required: [mass_kg, feedforward, initial_state, error_signal, window]
+        properties:
+          mass_kg: {$ref: "#/$defs/positive"}
+          feedforward: {enum: [printed, mass]}
+          initial_state: {enum: [origin, reference]}
+          error_signal: {enum: ["true", measured]}
+          window: {enum: [second_cycle, last_cycle]}
+      paper_maxima: {type: object, additionalProperties: {$ref: "#/$defs/positive"}}
+      duration_s: {$ref: "#/$defs/positive"}
+      dt_s: {$ref: "#/$defs/positive"}
+  omni_common_fields:
+    description: robot, gains and design of the omni study, validated once here
+    properties:
+      robot: {$ref: "#/$defs/omni_common/properties/robot"}
+      gains: {$ref: "#/$defs/omni_common/properties/gains"}
+      design: {$ref: "#/$defs/omni_common/properties/design"}

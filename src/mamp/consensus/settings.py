@@ -7,29 +7,14 @@ documented choice where the dissertation is silent.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, TypeVar
+from typing import Any
 
 import numpy as np
 
 from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
-
-T = TypeVar("T")
-
-
-def from_params(cls: type[T], params: Mapping[str, Any]) -> T:
-    """Build a settings dataclass from a parameter mapping, rejecting unknown keys."""
-    names = {f.name for f in dataclasses.fields(cls)}
-    given = {k: v for k, v in params.items() if k != "kind"}
-    unknown = sorted(set(given) - names)
-    if unknown:
-        raise ConfigError(f"unknown parameter(s) {unknown} for {cls.__name__}; known: {sorted(names)}")
-    missing = sorted(names - set(given))
-    if missing:
-        raise ConfigError(f"missing parameter(s) {missing} for {cls.__name__}")
-    return cls(**given)
+from mamp.repro.params import from_params
 
 
 @dataclass(frozen=True)

@@ -56,11 +56,25 @@ def _plain(value: Any) -> Metric:
     raise TypeError(f"metric values must be scalars, got {type(value).__name__}")
 
 
+def storable_array(name: str, value: Any) -> np.ndarray:
+    """An array npz can hold without pickling: object arrays become float or text arrays."""
+    array = np.asarray(value)
+    if array.dtype != object:
+        return array
+    try:
+        return array.astype(float)
+    except (TypeError, ValueError):
+        pass
+    if all(isinstance(item, str) for item in array.ravel()):
+        return array.astype(str)
+    raise TypeError(f"array {name!r} mixes types that npz cannot store without pickling")
+
+
 def save_result(result: SimulationResult, folder: Path) -> list[Path]:
     """Write the result's files into ``folder`` and return their paths."""
     folder.mkdir(parents=True, exist_ok=True)
     written = []
-    np.savez_compressed(folder / "data.npz", **{k: np.asarray(v) for k, v in result.arrays.items()})
+    np.savez_compressed(folder / "data.npz", **{k: storable_array(k, v) for k, v in result.arrays.items()})
     written.append(folder / "data.npz")
     metrics = {key: _plain(value) for key, value in result.metrics.items()}
     (folder / "metrics.json").write_text(json.dumps(metrics, indent=2, sort_keys=True) + "\n")

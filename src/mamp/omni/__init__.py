@@ -1,0 +1,81 @@
+"""Sec. 3.1: H-infinity versus classical trajectory tracking of a three-wheeled omnidirectional robot.
+
+Dissertation Sec. 3.1: the point-mass model and LMI realization (Eq. 3.1-3.8), the
+classical controller (Eq. 3.9-3.12), the H-infinity state feedback by the bounded real
+lemma (Eq. 3.13-3.16), the simulations (Eq. 3.17-3.20) and the wheel-level maps of the
+experiments (Eq. 3.21-3.22).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from mamp.omni import figures
+from mamp.omni.lmi import bounded_gain, hinf_norm_hamiltonian, hinf_norm_sweep, minimum_gamma
+from mamp.omni.observations import observations
+from mamp.omni.settings import lmi_from_params, readings_from_params, tracking_from_params, wheel_from_params
+from mamp.omni.simulation import simulate_lmi, simulate_readings, simulate_tracking, simulate_wheels
+from mamp.repro.results import SimulationResult
+from mamp.repro.study import FigureSpec, Study, TableSpec
+
+__all__ = ["STUDY", "minimum_gamma", "bounded_gain", "hinf_norm_sweep", "hinf_norm_hamiltonian",
+           "simulate_tracking", "simulate_readings"]
+
+
+def run_tracking(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_tracking(tracking_from_params(params))
+
+
+def run_lmi(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_lmi(lmi_from_params(params))
+
+
+def run_readings(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_readings(readings_from_params(params))
+
+
+def run_wheels(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_wheels(wheel_from_params(params))
+
+
+THIRD_PANEL = "Panel (c), our own LMI gain (literal bounded real lemma backed off to 1.05 gamma*), is an addition."
+
+STUDY = Study(
+    id="omni",
+    section="3.1",
+    title="H-infinity versus classical trajectory tracking of a holonomic robot",
+    summary=(
+        "The omnidirectional robot as a point mass tracks a circle and a bowtie under the disturbance and noise of "
+        "Eq. (3.19), with the classical controller and the H-infinity gain of Eq. (3.20), and with our own gain from "
+        "the bounded real lemma. The mass, the initial state, the cycle of the maxima and whether the errors are true "
+        "or measured are not given: the figures use the primary reading (m = 1 kg, printed feedforward, start at rest "
+        "at the origin, true-state errors, maxima over the second cycle) and the readings table runs all 32 readings."
+    ),
+    observations=observations,
+    kinds={"tracking": run_tracking, "lmi": run_lmi, "readings": run_readings, "wheel_level": run_wheels},
+    figures=(
+        FigureSpec("fig_3_3", "Trajectory of a Simulated Three-Wheeled Omnidirectional Robot that Tracks the Circular "
+                   "Reference Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The Full-State "
+                   "Feedback H-infinity-Optimal Controller.", ("circle",), figures.fig_3_3, note=THIRD_PANEL),
+        FigureSpec("fig_3_4", "Norm of the Pose and Twist Errors Over 50 s of the Simulations in which the Robot Tracks "
+                   "the Circular Reference Trajectory Using (a) The Classical Full-State Feedback Controller, (b) The "
+                   "Full-State Feedback H-infinity-Optimal Controller.", ("circle",), figures.fig_3_4,
+                   note=THIRD_PANEL + " Shaded: the cycle of the maxima (dashed)."),
+        FigureSpec("fig_3_5", "Trajectory of a Simulated Three-Wheeled Omnidirectional Robot that Tracks the Bowtie "
+                   "Reference Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The Full-State "
+                   "Feedback H-infinity-Optimal Controller.", ("bowtie",), figures.fig_3_5, note=THIRD_PANEL),
+        FigureSpec("fig_3_6", "Norm of the Pose and Twist Errors Over 50 s of the Simulations in which the Robot Tracks "
+                   "the Bowtie Reference Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The "
+                   "Full-State Feedback H-infinity-Optimal Controller.", ("bowtie",), figures.fig_3_6,
+                   note=THIRD_PANEL + " Shaded: the cycle of the maxima (dashed)."),
+        FigureSpec("fig_3_readings", "Not in the dissertation: the eight maxima of Sec. 3.1.3 in every reading of the "
+                   "grid (grey), the primary reading (blue) and the paper's values (red).", ("readings",),
+                   figures.fig_3_readings),
+    ),
+    tables=(
+        TableSpec("table_3_lmi", "H-infinity formulations: gamma, gains and independent norm checks", ("lmi",),
+                  figures.table_3_lmi),
+        TableSpec("table_3_readings", "Maxima over one cycle in every reading", ("readings",), figures.table_3_readings),
+    ),
+)

@@ -1,0 +1,108 @@
+"""Figs 3.3-3.6 (with a third panel for our own LMI gain), the readings figure and tables."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from mamp.omni.simulation import CONTROLLERS, window_mask
+from mamp.repro.style import PALETTE, new_figure
+
+TITLES = {"classical": "(a) classical (Eq. 3.9)", "hinf_eq_3_20": "(b) H-infinity, Eq. 3.20 gain",
+          "hinf_own": "(c) H-infinity, our LMI gain"}
+
+
+def trajectories(result) -> tuple:
+    """Figs 3.3 / 3.5: the robot's path against the reference, one panel per controller."""
+    a = result.arrays
+    fig, axes = new_figure(ncols=3, figsize=(12, 4.2))
+    frames = []
+    for ax, name in zip(axes, CONTROLLERS):
+        x = a[f"{name}_x"]
+        ax.plot(a["x_ref"][:, 0], a["x_ref"][:, 1], "r--", lw=1.2, label="reference")
+        ax.plot(x[:, 0], x[:, 1], color=PALETTE[0], lw=1.0, label="robot")
+        ax.plot(*x[0, :2], "ko", ms=4, label="start")
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_title(TITLES[name], fontsize=10)
+        frames.append(pd.DataFrame({"controller": name, "t_s": a["t"], "x_m": x[:, 0], "y_m": x[:, 1],
+                                    "x_ref_m": a["x_ref"][:, 0], "y_ref_m": a["x_ref"][:, 1]}))
+    axes[0].legend(fontsize=8)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def error_norms(result) -> tuple:
+    """Figs 3.4 / 3.6: ||e|| and ||e'|| over 50 s, dashed at their maxima over the chosen cycle."""
+    a, m = result.arrays, result.metrics
+    signal, window = m["error_signal"], m["window"]
+    mask = window_mask(a["t"], window, 2 * np.pi)
+    fig, axes = new_figure(ncols=3, figsize=(12, 3.8), sharey=True)
+    top = 1.15 * max([1.0] + [m[f"{name}_{q}_max"] for name in CONTROLLERS for q in ("pose", "twist")])
+    frames = []
+    for ax, name in zip(axes, CONTROLLERS):
+        pose, twist = a[f"{name}_pose_error_{signal}"], a[f"{name}_twist_error_{signal}"]
+        ax.plot(a["t"], pose, color="k", lw=1.0, label=r"$\|e(t)\|_2$ [m]")
+        ax.plot(a["t"], twist, color=PALETTE[0], lw=1.0, label=r"$\|\dot e(t)\|_2$ [m/s]")
+        ax.axhline(m[f"{name}_pose_max"], color="k", ls="--", lw=0.9, label=f"max {m[f'{name}_pose_max']:.2f} m")
+        ax.axhline(m[f"{name}_twist_max"], color=PALETTE[0], ls="--", lw=0.9, label=f"max {m[f'{name}_twist_max']:.2f} m/s")
+        ax.axvspan(a["t"][mask][0], a["t"][mask][-1], color="0.9", zorder=0)
+        ax.set_xlabel("time t [s]")
+        ax.set_title(TITLES[name], fontsize=10)
+        ax.set_ylim(0, top)
+        ax.legend(fontsize=7, loc="upper right")
+        frames.append(pd.DataFrame({"controller": name, "t_s": a["t"], "pose_error_m": pose, "twist_error_m_s": twist}))
+    axes[0].set_ylabel(f"error norm ({signal} state)")
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def fig_3_3(results):
+    return trajectories(results["circle"])
+
+
+def fig_3_4(results):
+    return error_norms(results["circle"])
+
+
+def fig_3_5(results):
+    return trajectories(results["bowtie"])
+
+
+def fig_3_6(results):
+    return error_norms(results["bowtie"])
+
+
+PAPER_KEYS = ("circle_classical_pose", "circle_classical_twist", "circle_hinf_eq_3_20_pose", "circle_hinf_eq_3_20_twist",
+              "bowtie_classical_pose", "bowtie_classical_twist", "bowtie_hinf_eq_3_20_pose", "bowtie_hinf_eq_3_20_twist")
+PAPER_VALUES = (0.62, 0.27, 0.1, 0.2, 0.3, 0.18, 0.1, 0.22)  # Sec. 3.1.3, for the figure's red marks only
+
+
+def fig_3_readings(results):
+    """Every reading's maxima against the paper's eight numbers."""
+    a = results["readings"].arrays
+    m = results["readings"].metrics
+    fig, ax = new_figure(figsize=(9, 4.4))
+    rows = []
+    for k, key in enumerate(PAPER_KEYS):
+        values = a[key]
+        jitter = np.linspace(-0.25, 0.25, len(values))
+        ax.plot(k + jitter, values, "o", ms=3, color="0.55", label="readings" if k == 0 else None)
+        ax.plot(k, m[f"{key}_primary"], "D", ms=7, mfc="none", color=PALETTE[0], label="primary reading" if k == 0 else None)
+        ax.plot(k, PAPER_VALUES[k], "x", ms=10, mew=2, color=PALETTE[1], label="paper" if k == 0 else None)
+        rows += [{"quantity": key, "value": v} for v in values]
+    ax.set_xticks(range(len(PAPER_KEYS)))
+    ax.set_xticklabels([k.replace("_eq_3_20", "").replace("_", "\n") for k in PAPER_KEYS], fontsize=7)
+    ax.set_ylabel("maximum over one cycle [m or m/s]")
+    ax.set_yscale("log")
+    ax.legend(fontsize=8)
+    return fig, pd.DataFrame(rows)
+
+
+def table_3_lmi(results):
+    a = results["lmi"].arrays
+    return pd.DataFrame({key: a[key] for key in a})
+
+
+def table_3_readings(results):
+    a = results["readings"].arrays
+    return pd.DataFrame({key: a[key] for key in a})

@@ -1,0 +1,27 @@
+"""Building frozen settings dataclasses from plain parameter mappings."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from typing import Any, TypeVar
+
+from mamp.repro.errors import ConfigError
+
+T = TypeVar("T")
+
+
+def from_params(cls: type[T], params: Mapping[str, Any]) -> T:
+    """Build a settings dataclass from a parameter mapping, rejecting unknown and missing keys.
+
+    The key ``kind`` (the scenario's simulation kind) is ignored.
+    """
+    names = {f.name for f in dataclasses.fields(cls)}
+    given = {k: v for k, v in params.items() if k != "kind"}
+    unknown = sorted(set(given) - names)
+    if unknown:
+        raise ConfigError(f"unknown parameter(s) {unknown} for {cls.__name__}; known: {sorted(names)}")
+    missing = sorted(names - set(given))
+    if missing:
+        raise ConfigError(f"missing parameter(s) {missing} for {cls.__name__}")
+    return cls(**given)
