@@ -245,3 +245,443 @@
   band: {equals: 0}
   band_reason: A run without a fit would silently drop out of the two rate claims above.
   note: At least 10 samples inside the fit window for both signals.
+
+# ---------------------------------------------------------------- Sec. 3.6 uav
+- id: uav.matlab_1.velocity_converges
+  study: uav
+  where: Eq. 3.124, Fig. 3.56
+  statement: 'MATLAB scenario 1 (3 UAVs, 60 s): the velocity errors e_i'' of the flying UAVs converge to zero.'
+  paper: -> 0
+  unit: m/s (max over the last 5 s)
+  kind: qualitative
+  metric: matlab_1:velocity_error_final_mps
+  band:
+    max: 0.001
+  band_reason: 'The paper gives no rate or gains; predicate chosen before the run: below 1 mm/s over the last 5 s (the chosen gains give error modes decaying at about 0.5/s or faster, so a non-converging run stays far above).'
+  note: Gains, start positions and target plan are chosen (errata).
+
+- id: uav.matlab_1.distances_constant
+  study: uav
+  where: Eq. 3.125, Fig. 3.56
+  statement: 'MATLAB scenario 1 (3 UAVs, 60 s): the pairwise distances of the flying UAVs converge to constants (a fixed formation).'
+  paper: -> constant
+  unit: m (max drift over the last 5 s)
+  kind: qualitative
+  metric: matlab_1:distance_drift_final_m
+  band:
+    max: 0.001
+  band_reason: 'No numbers in the paper; predicate: no pairwise distance moves by more than 1 mm over the last 5 s.'
+  note: Formation of the flying UAVs only; the failed UAV is on the ground.
+
+- id: uav.matlab_1.centroid_tracks
+  study: uav
+  where: Eq. 3.129, Fig. 3.56
+  statement: 'MATLAB scenario 1 (3 UAVs, 60 s): the centroid of the flying UAVs tracks the target (at the flight altitude above it).'
+  paper: sum e_i = 0
+  unit: m (max over the last 5 s)
+  kind: qualitative
+  metric: matlab_1:centroid_error_final_m
+  band:
+    max: 0.001
+  band_reason: 'Eq. 3.129 is exact at equilibrium; predicate: the centroid is within 1 mm of the raised target over the last 5 s.'
+  note: e_i is measured from the target raised to the flight altitude (errata). Vertex centroid, as in Eq. 3.129.
+
+- id: uav.matlab_1.min_distance
+  study: uav
+  where: Sec. 3.6.2 (collision avoidance), Fig. 3.56
+  statement: 'MATLAB scenario 1 (3 UAVs, 60 s): the UAVs never collide; the minimum pairwise distance over the run exceeds the safety distance 0.1 m.'
+  paper: '> 0'
+  unit: m
+  kind: qualitative
+  metric: matlab_1:min_distance_m
+  band:
+    min: 0.1
+  band_reason: The paper only claims r_ij > 0; the safety distance 0.1 m (about a Crazyflie 2.1's 92 mm motor-to-motor size) is chosen. Recomputed from the sampled trajectories of all UAVs (flying and failed) in 3D.
+  note: Also checked from trajectory.csv in the tests.
+
+- id: uav.matlab_1.lyapunov_nonincreasing
+  study: uav
+  where: Eq. 3.122-3.123, Fig. 3.56
+  statement: 'MATLAB scenario 1 (3 UAVs, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
+  paper: 0
+  unit: max increase of H between samples / H(t0)
+  kind: quantitative
+  metric: matlab_1:H_max_increase_rel
+  band:
+    max: 1.0e-08
+  band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1).
+
+- id: uav.matlab_2.velocity_converges
+  study: uav
+  where: Eq. 3.124, Fig. 3.57
+  statement: 'MATLAB scenario 2 (5 UAVs, one fails at 20 s, 60 s): the velocity errors e_i'' of the flying UAVs converge to zero.'
+  paper: -> 0
+  unit: m/s (max over the last 5 s)
+  kind: qualitative
+  metric: matlab_2:velocity_error_final_mps
+  band:
+    max: 0.001
+  band_reason: 'The paper gives no rate or gains; predicate chosen before the run: below 1 mm/s over the last 5 s (the chosen gains give error modes decaying at about 0.5/s or faster, so a non-converging run stays far above).'
+  note: Gains, start positions and target plan are chosen (errata).
+
+- id: uav.matlab_2.distances_constant
+  study: uav
+  where: Eq. 3.125, Fig. 3.57
+  statement: 'MATLAB scenario 2 (5 UAVs, one fails at 20 s, 60 s): the pairwise distances of the flying UAVs converge to constants (a fixed formation).'
+  paper: -> constant
+  unit: m (max drift over the last 5 s)
+  kind: qualitative
+  metric: matlab_2:distance_drift_final_m
+  band:
+    max: 0.001
+  band_reason: 'No numbers in the paper; predicate: no pairwise distance moves by more than 1 mm over the last 5 s.'
+  note: Formation of the flying UAVs only; the failed UAV is on the ground.
+
+- id: uav.matlab_2.centroid_tracks
+  study: uav
+  where: Eq. 3.129, Fig. 3.57
+  statement: 'MATLAB scenario 2 (5 UAVs, one fails at 20 s, 60 s): the centroid of the flying UAVs tracks the target (at the flight altitude above it).'
+  paper: sum e_i = 0
+  unit: m (max over the last 5 s)
+  kind: qualitative
+  metric: matlab_2:centroid_error_final_m
+  band:
+    max: 0.001
+  band_reason: 'Eq. 3.129 is exact at equilibrium; predicate: the centroid is within 1 mm of the raised target over the last 5 s.'
+  note: e_i is measured from the target raised to the flight altitude (errata). Vertex centroid, as in Eq. 3.129.
+
+- id: uav.matlab_2.min_distance
+  study: uav
+  where: Sec. 3.6.2 (collision avoidance), Fig. 3.57
+  statement: 'MATLAB scenario 2 (5 UAVs, one fails at 20 s, 60 s): the UAVs never collide; the minimum pairwise distance over the run exceeds the safety distance 0.1 m.'
+  paper: '> 0'
+  unit: m
+  kind: qualitative
+  metric: matlab_2:min_distance_m
+  band:
+    min: 0.1
+  band_reason: The paper only claims r_ij > 0; the safety distance 0.1 m (about a Crazyflie 2.1's 92 mm motor-to-motor size) is chosen. Recomputed from the sampled trajectories of all UAVs (flying and failed) in 3D.
+  note: Also checked from trajectory.csv in the tests.
+
+- id: uav.matlab_2.lyapunov_nonincreasing
+  study: uav
+  where: Eq. 3.122-3.123, Fig. 3.57
+  statement: 'MATLAB scenario 2 (5 UAVs, one fails at 20 s, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
+  paper: 0
+  unit: max increase of H between samples / H(t0)
+  kind: quantitative
+  metric: matlab_2:H_max_increase_rel
+  band:
+    max: 1.0e-08
+  band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1).
+
+- id: uav.gazebo_1.velocity_converges
+  study: uav
+  where: Eq. 3.124, Fig. 3.59
+  statement: 'Gazebo-like scenario 1 (3 UAVs, 100 s): the velocity errors e_i'' of the flying UAVs converge to zero.'
+  paper: -> 0
+  unit: m/s (max over the last 5 s)
+  kind: qualitative
+  metric: gazebo_1:velocity_error_final_mps
+  band:
+    max: 0.001
+  band_reason: 'The paper gives no rate or gains; predicate chosen before the run: below 1 mm/s over the last 5 s (the chosen gains give error modes decaying at about 0.5/s or faster, so a non-converging run stays far above).'
+  note: Gains, start positions and target plan are chosen (errata). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.gazebo_1.distances_constant
+  study: uav
+  where: Eq. 3.125, Fig. 3.59
+  statement: 'Gazebo-like scenario 1 (3 UAVs, 100 s): the pairwise distances of the flying UAVs converge to constants (a fixed formation).'
+  paper: -> constant
+  unit: m (max drift over the last 5 s)
+  kind: qualitative
+  metric: gazebo_1:distance_drift_final_m
+  band:
+    max: 0.001
+  band_reason: 'No numbers in the paper; predicate: no pairwise distance moves by more than 1 mm over the last 5 s.'
+  note: Formation of the flying UAVs only; the failed UAV is on the ground. The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.gazebo_1.centroid_tracks
+  study: uav
+  where: Eq. 3.129, Fig. 3.59
+  statement: 'Gazebo-like scenario 1 (3 UAVs, 100 s): the centroid of the flying UAVs tracks the target (at the flight altitude above it).'
+  paper: sum e_i = 0
+  unit: m (max over the last 5 s)
+  kind: qualitative
+  metric: gazebo_1:centroid_error_final_m
+  band:
+    max: 0.001
+  band_reason: 'Eq. 3.129 is exact at equilibrium; predicate: the centroid is within 1 mm of the raised target over the last 5 s.'
+  note: e_i is measured from the target raised to the flight altitude (errata). Vertex centroid, as in Eq. 3.129. The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.gazebo_1.min_distance
+  study: uav
+  where: Sec. 3.6.2 (collision avoidance), Fig. 3.59
+  statement: 'Gazebo-like scenario 1 (3 UAVs, 100 s): the UAVs never collide; the minimum pairwise distance over the run exceeds the safety distance 0.1 m.'
+  paper: '> 0'
+  unit: m
+  kind: qualitative
+  metric: gazebo_1:min_distance_m
+  band:
+    min: 0.1
+  band_reason: The paper only claims r_ij > 0; the safety distance 0.1 m (about a Crazyflie 2.1's 92 mm motor-to-motor size) is chosen. Recomputed from the sampled trajectories of all UAVs (flying and failed) in 3D.
+  note: Also checked from trajectory.csv in the tests. The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.gazebo_1.lyapunov_nonincreasing
+  study: uav
+  where: Eq. 3.122-3.123, Fig. 3.59
+  statement: 'Gazebo-like scenario 1 (3 UAVs, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
+  paper: 0
+  unit: max increase of H between samples / H(t0)
+  kind: quantitative
+  metric: gazebo_1:H_max_increase_rel
+  band:
+    max: 1.0e-08
+  band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.gazebo_2.velocity_converges
+  study: uav
+  where: Eq. 3.124, Fig. 3.60
+  statement: 'Gazebo-like scenario 2 (4 UAVs, one fails at 30 s, 100 s): the velocity errors e_i'' of the flying UAVs converge to zero.'
+  paper: -> 0
+  unit: m/s (max over the last 5 s)
+  kind: qualitative
+  metric: gazebo_2:velocity_error_final_mps
+  band:
+    max: 0.001
+  band_reason: 'The paper gives no rate or gains; predicate chosen before the run: below 1 mm/s over the last 5 s (the chosen gains give error modes decaying at about 0.5/s or faster, so a non-converging run stays far above).'
+  note: Gains, start positions and target plan are chosen (errata). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.gazebo_2.distances_constant
+  study: uav
+  where: Eq. 3.125, Fig. 3.60
+  statement: 'Gazebo-like scenario 2 (4 UAVs, one fails at 30 s, 100 s): the pairwise distances of the flying UAVs converge to constants (a fixed formation).'
+  paper: -> constant
+  unit: m (max drift over the last 5 s)
+  kind: qualitative
+  metric: gazebo_2:distance_drift_final_m
+  band:
+    max: 0.001
+  band_reason: 'No numbers in the paper; predicate: no pairwise distance moves by more than 1 mm over the last 5 s.'
+  note: Formation of the flying UAVs only; the failed UAV is on the ground. The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.gazebo_2.centroid_tracks
+  study: uav
+  where: Eq. 3.129, Fig. 3.60
+  statement: 'Gazebo-like scenario 2 (4 UAVs, one fails at 30 s, 100 s): the centroid of the flying UAVs tracks the target (at the flight altitude above it).'
+  paper: sum e_i = 0
+  unit: m (max over the last 5 s)
+  kind: qualitative
+  metric: gazebo_2:centroid_error_final_m
+  band:
+    max: 0.001
+  band_reason: 'Eq. 3.129 is exact at equilibrium; predicate: the centroid is within 1 mm of the raised target over the last 5 s.'
+  note: e_i is measured from the target raised to the flight altitude (errata). Vertex centroid, as in Eq. 3.129. The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.gazebo_2.min_distance
+  study: uav
+  where: Sec. 3.6.2 (collision avoidance), Fig. 3.60
+  statement: 'Gazebo-like scenario 2 (4 UAVs, one fails at 30 s, 100 s): the UAVs never collide; the minimum pairwise distance over the run exceeds the safety distance 0.1 m.'
+  paper: '> 0'
+  unit: m
+  kind: qualitative
+  metric: gazebo_2:min_distance_m
+  band:
+    min: 0.1
+  band_reason: The paper only claims r_ij > 0; the safety distance 0.1 m (about a Crazyflie 2.1's 92 mm motor-to-motor size) is chosen. Recomputed from the sampled trajectories of all UAVs (flying and failed) in 3D.
+  note: Also checked from trajectory.csv in the tests. The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.gazebo_2.lyapunov_nonincreasing
+  study: uav
+  where: Eq. 3.122-3.123, Fig. 3.60
+  statement: 'Gazebo-like scenario 2 (4 UAVs, one fails at 30 s, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
+  paper: 0
+  unit: max increase of H between samples / H(t0)
+  kind: quantitative
+  metric: gazebo_2:H_max_increase_rel
+  band:
+    max: 1.0e-08
+  band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+
+- id: uav.lyapunov_balance
+  study: uav
+  where: Eq. 3.123, Appendix
+  statement: H(t) + int_t0^t sum_i e_i' Lambda K1 e_i' dt = H(t0) on every failure-free interval (H' equals Eq. 3.123, not just <= 0), summed over the four scenarios.
+  paper: 0
+  unit: sum of max relative deviations
+  kind: quantitative
+  metric: '{matlab_1:H_balance_max_rel} + {matlab_2:H_balance_max_rel} + {gazebo_1:H_balance_max_rel} + {gazebo_2:H_balance_max_rel}'
+  band:
+    max: 4.0e-08
+  band_reason: 'The dissipation integral is integrated with the state (rtol 1e-11); the identity is exact, so only integration error remains: 1e-8 per scenario, about 1000 times the tolerance.'
+  note: A tight check that the simulated dynamics are those of Eq. 3.121 with H of Eq. 3.122.
+
+- id: uav.centroid_closed_form
+  study: uav
+  where: Eq. 3.128
+  statement: The forces of the potential cancel in the sum (sum_i h_i = 0), so the centroid error obeys m c'' + k1 lam c' + k1 c = 0 exactly; summed over the four scenarios.
+  paper: 0
+  unit: m (sum of max deviations)
+  kind: quantitative
+  metric: '{matlab_1:centroid_closed_form_max_dev_m} + {matlab_2:centroid_closed_form_max_dev_m} + {gazebo_1:centroid_closed_form_max_dev_m} + {gazebo_2:centroid_closed_form_max_dev_m}'
+  band:
+    max: 4.0e-07
+  band_reason: Exact by Eq. 3.128 (pairwise forces are antisymmetric); the simulated centroid is compared with the matrix-exponential solution from the start of each interval; 1e-7 m per scenario allows integration error only.
+  note: The reason the centroid reconverges after a failure at a rate set by k1, lam and m alone.
+
+- id: uav.matlab_2.reconverges
+  study: uav
+  where: Sec. 3.6.3, Fig. 3.57
+  statement: After the failure at t = 20 s the centroid of the remaining UAVs soon converges back to the target.
+  paper: soon
+  unit: s (time to stay within 2 cm)
+  kind: qualitative
+  metric: matlab_2:reconvergence_time_s
+  band:
+    max: 10.0
+  band_reason: 'The paper gives no time (''soon''); predicate: the centroid error falls below 2 cm within 10 s and stays there. The centroid''s linear dynamics (Eq. 3.128) with the chosen gains decay at 0.5/s, so a jump of a few tens of cm takes about 4-8 s.'
+  note: Reconvergence time reported in the figures and the report.
+
+- id: uav.gazebo_2.reconverges
+  study: uav
+  where: Sec. 3.6.3, Fig. 3.60b
+  statement: After the failure at t = 30 s the centroid of the remaining UAVs soon converges back to the target.
+  paper: soon
+  unit: s (time to stay within 2 cm)
+  kind: qualitative
+  metric: gazebo_2:reconvergence_time_s
+  band:
+    max: 10.0
+  band_reason: 'The paper gives no time (''soon''); predicate: the centroid error falls below 2 cm within 10 s and stays there. The centroid''s linear dynamics (Eq. 3.128) with the chosen gains decay at 0.5/s, so a jump of a few tens of cm takes about 4-8 s.'
+  note: Reconvergence time reported in the figures and the report.
+
+- id: uav.matlab_2.reconvergence_predicted
+  study: uav
+  where: Eq. 3.128
+  statement: The reconvergence time after the failure equals the one predicted by the centroid's closed-form linear dynamics.
+  paper: 0
+  unit: s (simulated - predicted)
+  kind: quantitative
+  metric: '{matlab_2:reconvergence_time_s} - {matlab_2:reconvergence_time_predicted_s}'
+  band:
+    abs: 0.04
+  band_reason: Both are read on the same 0.02-s sample grid; the band is two samples.
+  note: 'Beyond the dissertation: reconvergence is set by the centroid ODE, not by the formation.'
+
+- id: uav.script_circle.converges
+  study: uav
+  where: Author's script (documented alternative)
+  statement: With the published script's law and values (k1 = 1, k2 = 1, k3 = 0.02, a = 1, m = 0.05) and its circle (v = 0.1 m/s, r = 0.25 m), the velocity errors converge to zero.
+  paper: -> 0
+  unit: m/s (max over the last 5 s)
+  kind: qualitative
+  metric: script_circle:velocity_error_final_mps
+  band:
+    max: 0.001
+  band_reason: 'Predicate as for the dissertation''s law: below 1 mm/s over the last 5 s.'
+  note: The script's law is Eq. 3.116 with lam = k2/k1 and K2 = k3 (same family); 3 UAVs and their start are chosen.
+
+- id: uav.script_circle.min_distance
+  study: uav
+  where: Author's script (documented alternative)
+  statement: With the script's values the UAVs stay above the safety distance 0.1 m.
+  paper: '> 0'
+  unit: m
+  kind: qualitative
+  metric: script_circle:min_distance_m
+  band:
+    min: 0.1
+  band_reason: Chosen safety distance 0.1 m, as for the other runs; the weak potential (k3 = 0.02) gives a tighter formation.
+  note: Recomputed from the sampled trajectories.
+
+- id: uav.script_circle.lyapunov_nonincreasing
+  study: uav
+  where: Eq. 3.123 (script's law)
+  statement: With the script's values the mass-weighted H is non-increasing.
+  paper: 0
+  unit: max increase of H between samples / H(t0)
+  kind: quantitative
+  metric: script_circle:H_max_increase_rel
+  band:
+    max: 1.0e-08
+  band_reason: Exact for the continuous-time loop; allowed discretization error 1e-8 H(t0) with rtol 1e-11 (samples every 0.05 s).
+  note: Eq. 3.122 as printed (no mass) is also evaluated and reported in the observations.
+
+- id: uav.sweep.all_reconverge
+  study: uav
+  where: Beyond the dissertation
+  statement: In every run of the sweep (N = 4, 5, 6; 1 to N-2 failures at random times, 3 seeds) the centroid reconverges to within 2 cm after every failure before the next one.
+  paper: 'true'
+  unit: ''
+  kind: qualitative
+  metric: failure_sweep:all_reconverged
+  band:
+    equals: true
+  band_reason: Predicate chosen before the runs; failures are at least 8 s apart and the last at most 20 s before the end.
+  note: The dissertation claims robustness to 'one or more' failures (Sec. 3.6.4) without numbers.
+
+- id: uav.sweep.min_distance
+  study: uav
+  where: Beyond the dissertation
+  statement: In every run of the sweep the minimum pairwise distance stays above the safety distance 0.1 m.
+  paper: '> 0'
+  unit: m
+  kind: qualitative
+  metric: failure_sweep:min_distance_m
+  band:
+    min: 0.1
+  band_reason: Chosen safety distance; random ground starts at least 0.8 m apart.
+  note: All UAV pairs, flying and failed, in 3D.
+
+- id: uav.sweep.lyapunov_nonincreasing
+  study: uav
+  where: Eq. 3.123, beyond the dissertation
+  statement: In every run of the sweep H is non-increasing on every failure-free interval.
+  paper: 0
+  unit: max increase of H between samples / H(t0)
+  kind: quantitative
+  metric: failure_sweep:H_max_increase_rel
+  band:
+    max: 1.0e-06
+  band_reason: The sweep integrates at rtol 1e-9 (to keep the pipeline short); allowed discretization error 1e-6 H(t0), 1000 times the tolerance.
+  note: 27 runs.
+
+- id: uav.experiment_one_uav
+  study: uav
+  where: Fig. 3.61
+  statement: One Crazyflie tracks the Turtlebot3's circular trajectory while keeping a specific distance (20 s).
+  paper: reported
+  unit: ''
+  kind: not-computational
+  note: Physical experiment; no data. Listed, not reproduced.
+
+- id: uav.experiment_three_uavs
+  study: uav
+  where: Fig. 3.62
+  statement: Three Crazyflies track the moving Turtlebot3 without colliding; their centre tracks the target (30 s).
+  paper: reported
+  unit: ''
+  kind: not-computational
+  note: Physical experiment; no data. Listed, not reproduced.
+
+- id: uav.experiment_failure
+  study: uav
+  where: Fig. 3.63
+  statement: Four Crazyflies; one lands at t = 15 s; the distance between the centre of the remaining three and the target jumps and then returns to about its earlier value (40 s).
+  paper: reported
+  unit: ''
+  kind: not-computational
+  note: Physical experiment; no data. Listed, not reproduced.
+
+- id: uav.gazebo_runs
+  study: uav
+  where: Figs 3.59, 3.60
+  statement: The Gazebo simulations (robot simulator with quadrotor dynamics) show collision-free tracking and reconvergence after the failure.
+  paper: reported
+  unit: ''
+  kind: not-computational
+  note: Gazebo is not run here; the gazebo_1 and gazebo_2 scenarios are the double-integrator simulation with the Gazebo scenarios' UAV counts and times.

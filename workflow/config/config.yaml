@@ -66,3 +66,96 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       horizon_decades: 9.5
       samples: 1500
       integrator: {rtol: 1.0e-12, atol: 1.0e-16}
+
+uav:                             # Sec. 3.6, UAVs tracking a ground robot, robust to UAV failure
+  scenarios:
+    matlab_1: &matlab            # Fig. 3.56: MATLAB scenario 1
+      kind: tracking
+      law: dissertation          # Eq. 3.116-3.118 (s_i = e_i + Lambda e_i')
+      gains: &gains              # chosen: the dissertation gives no gains, mass or a
+        m: 1.0                   # Eq. 3.121-3.122: "without loss of generality, m = 1"
+        k1: 1.0                  # K1 = k1 I (Eq. 3.116), chosen (the script's k1 = 1)
+        lam: 1.0                 # Lambda = lam I (Eq. 3.117), chosen
+        k2: 1.0                  # K2 = k2 I (Eq. 3.116), chosen
+        a: 1.0                   # Eq. 3.115, chosen (the script's a = 1)
+      duration_s: 60.0           # Sec. 3.6.3: 60 s
+      takeoff_s: 8.0             # chosen: "take off simultaneously ... before starting the tracking task"
+      altitude_m: 1.0            # chosen: constant flight altitude above the target
+      gravity_mps2: 9.81         # chosen: a failed UAV "drops to the ground"
+      initial_positions_m:       # chosen: "arbitrary initial configurations on the ground"
+        - [-1.5, -2.0]
+        - [2.0, -1.0]
+        - [-0.5, 2.5]
+      target: &target            # chosen: "a trajectory that includes a small circle"
+        start: [0.0, 0.0, 0.0]   # x [m], y [m], heading [deg]
+        speed_mps: 0.2
+        segments:                # [duration_s, omega_deg_s]; the last turn rate holds to the end
+          - [12.0, 0.0]          # straight
+          - [15.707963267948966, 22.918311805232928]  # one full circle of radius 0.5 m (omega = 0.4 rad/s)
+          - [15.0, -6.0]         # a gentle right turn
+          - [1.0, 0.0]           # straight to the end
+      failures: []
+      sample_dt_s: 0.02          # output sampling (H is checked on these samples)
+      reconvergence_tolerance_m: 0.02   # chosen: centroid within 2 cm of the target counts as converged
+      settle_window_s: 5.0       # the last 5 s are "at convergence"
+      integrator: &tight {rtol: 1.0e-11, atol: 1.0e-12}
+    matlab_2:                    # Fig. 3.57: MATLAB scenario 2
+      <<: *matlab
+      initial_positions_m:       # chosen
+        - [-1.5, -2.0]
+        - [2.0, -1.0]
+        - [-0.5, 2.5]
+        - [1.5, 1.5]
+        - [-2.5, 0.5]
+      failures:
+        - {uav: 2, time_s: 20.0} # Sec. 3.6.3: one UAV fails at t = 20 s (which one: chosen)
+    gazebo_1: &gazebo            # Fig. 3.59: the Gazebo scenario 1, simulated with the same double integrator
+      <<: *matlab
+      duration_s: 100.0          # Sec. 3.6.3: 100 s
+      target:                    # chosen: a longer drive with a small circle
+        start: [0.0, 0.0, 90.0]
+        speed_mps: 0.1
+        segments:
+          - [20.0, 0.0]
+          - [31.41592653589793, 11.459155902616464]   # one full circle of radius 0.5 m (omega = 0.2 rad/s)
+          - [20.0, -4.0]
+          - [1.0, 0.0]
+      initial_positions_m:       # chosen
+        - [1.5, -1.0]
+        - [-1.5, -1.5]
+        - [0.5, 2.0]
+    gazebo_2:                    # Fig. 3.60: the Gazebo scenario 2 (4 UAVs, one fails at 30 s)
+      <<: *gazebo
+      initial_positions_m:       # chosen
+        - [1.5, -1.0]
+        - [-1.5, -1.5]
+        - [0.5, 2.0]
+        - [-2.0, 1.0]
+      failures:
+        - {uav: 3, time_s: 30.0} # Sec. 3.6.3: one UAV fails at t = 30 s (which one: chosen)
+    script_circle:               # the author's published script, run as a documented alternative
+      <<: *matlab
+      law: script                # u = m a_t - k1 e - k2 e' - k3 grad V
+      gains: {m: 0.05, k1: 1.0, k2: 1.0, k3: 0.02, a: 1.0}   # the script's values
+      sample_dt_s: 0.05          # the script's dt (here the recording step; the integrator is adaptive)
+      target:                    # the script: a circle at v = 0.1 m/s of radius 0.25 m
+        start: [0.0, 0.0, 0.0]
+        speed_mps: 0.1
+        segments:
+          - [1.0, 22.918311805232928]  # omega = v / r = 0.4 rad/s, held to the end
+      initial_positions_m:       # chosen (the script's UAV count and start are not part of the facts given)
+        - [-1.5, -2.0]
+        - [2.0, -1.0]
+        - [-0.5, 2.5]
+    failure_sweep:               # beyond the dissertation: 1 to N-2 UAVs fail at random times
+      <<: *matlab
+      kind: failure_sweep
+      duration_s: 70.0
+      sample_dt_s: 0.05
+      integrator: {rtol: 1.0e-9, atol: 1.0e-10}
+      n_uavs: [4, 5, 6]          # chosen formation sizes
+      seeds: [0, 1, 2]           # one run per seed and failure count
+      failure_window_s: [15.0, 50.0]   # chosen: after take-off and initial convergence
+      min_failure_gap_s: 8.0     # chosen: failures at least 8 s apart
+      start_box_m: 3.0           # ground positions uniform in [-3, 3]^2 m (chosen)
+      min_start_distance_m: 0.8  # chosen
