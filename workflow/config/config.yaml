@@ -72,7 +72,7 @@ uav:                             # Sec. 3.6, UAVs tracking a ground robot, robus
     matlab_1: &matlab            # Fig. 3.56: MATLAB scenario 1
       kind: tracking
       law: dissertation          # Eq. 3.116-3.118 (s_i = e_i + Lambda e_i')
-      gains: &gains              # chosen: the dissertation gives no gains, mass or a
+      gains:                     # chosen: the dissertation gives no gains, mass or a
         m: 1.0                   # Eq. 3.121-3.122: "without loss of generality, m = 1"
         k1: 1.0                  # K1 = k1 I (Eq. 3.116), chosen (the script's k1 = 1)
         lam: 1.0                 # Lambda = lam I (Eq. 3.117), chosen
@@ -86,7 +86,7 @@ uav:                             # Sec. 3.6, UAVs tracking a ground robot, robus
         - [-1.5, -2.0]
         - [2.0, -1.0]
         - [-0.5, 2.5]
-      target: &target            # chosen: "a trajectory that includes a small circle"
+      target:                    # chosen: "a trajectory that includes a small circle"
         start: [0.0, 0.0, 0.0]   # x [m], y [m], heading [deg]
         speed_mps: 0.2
         segments:                # [duration_s, omega_deg_s]; the last turn rate holds to the end
@@ -98,7 +98,7 @@ uav:                             # Sec. 3.6, UAVs tracking a ground robot, robus
       sample_dt_s: 0.02          # output sampling (H is checked on these samples)
       reconvergence_tolerance_m: 0.02   # chosen: centroid within 2 cm of the target counts as converged
       settle_window_s: 5.0       # the last 5 s are "at convergence"
-      integrator: &tight {rtol: 1.0e-11, atol: 1.0e-12}
+      integrator: {rtol: 1.0e-11, atol: 1.0e-12}
     matlab_2:                    # Fig. 3.57: MATLAB scenario 2
       <<: *matlab
       initial_positions_m:       # chosen

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus]
+required: [consensus, uav]
 properties:
   consensus:
     description: Sec. 2.1, consensus control of a planar soft robot.
@@ -27,6 +27,26 @@ properties:
               then: {$ref: "#/$defs/spacing_study"}
             - if: {properties: {kind: {const: rate_sweep}}}
               then: {$ref: "#/$defs/rate_sweep"}
+
+  uav:
+    description: Sec. 3.6, UAVs tracking a ground robot with collision avoidance.
+    type: object
+    additionalProperties: false
+    required: [scenarios]
+    properties:
+      scenarios:
+        type: object
+        description: Scenario name -> parameters; the kind selects the simulation.
+        additionalProperties:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [tracking, failure_sweep]}
+          allOf:
+            - if: {properties: {kind: {const: tracking}}}
+              then: {$ref: "#/$defs/uav_tracking"}
+            - if: {properties: {kind: {const: failure_sweep}}}
+              then: {$ref: "#/$defs/uav_failure_sweep"}
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -127,3 +147,73 @@ $defs:
       horizon_decades: {$ref: "#/$defs/positive"}
       samples: {type: integer, minimum: 20}
       integrator: {$ref: "#/$defs/integrator"}
+  uav_gains:
+    type: object
+    description: dissertation law {m, k1, lam, k2, a} (Eq. 3.114-3.118) or the script's {m, k1, k2, k3, a}
+    additionalProperties: false
+    properties:
+      m: {$ref: "#/$defs/positive", description: UAV mass in kg (Eq. 3.114)}
+      k1: {$ref: "#/$defs/positive", description: K1 = k1 I (Eq. 3.116)}
+      lam: {$ref: "#/$defs/positive", description: Lambda = lam I in s (Eq. 3.117)}
+      k2: {$ref: "#/$defs/positive", description: K2 = k2 I (Eq. 3.116), or the script's derivative gain}
+      k3: {$ref: "#/$defs/positive", description: the script's potential gain}
+      a: {$ref: "#/$defs/positive", description: potential constant in m^2 (Eq. 3.115)}
+    oneOf:
+      - required: [m, k1, lam, k2, a]
+        not: {required: [k3]}
+      - required: [m, k1, k2, k3, a]
+        not: {required: [lam]}
+  uav_target:
+    type: object
+    additionalProperties: false
+    required: [start, speed_mps, segments]
+    properties:
+      start: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: "[x m, y m, heading deg]"}
+      speed_mps: {$ref: "#/$defs/positive"}
+      segments:
+        type: array
+        minItems: 1
+        items: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "[duration s, omega deg/s]"}
+  uav_tracking_fields: &uav_tracking_fields
+    kind: {enum: [tracking, failure_sweep]}
+    law: {enum: [dissertation, script]}
+    gains: {$ref: "#/$defs/uav_gains"}
+    duration_s: {$ref: "#/$defs/positive"}
+    takeoff_s: {$ref: "#/$defs/positive"}
+    altitude_m: {$ref: "#/$defs/positive"}
+    gravity_mps2: {$ref: "#/$defs/positive"}
+    initial_positions_m: {type: array, minItems: 2, items: {$ref: "#/$defs/point"}}
+    target: {$ref: "#/$defs/uav_target"}
+    failures:
+      type: array
+      items:
+        type: object
+        additionalProperties: false
+        required: [uav, time_s]
+        properties:
+          uav: {type: integer, minimum: 1}
+          time_s: {type: number}
+    sample_dt_s: {$ref: "#/$defs/positive"}
+    reconvergence_tolerance_m: {$ref: "#/$defs/positive"}
+    settle_window_s: {$ref: "#/$defs/positive"}
+    integrator: {$ref: "#/$defs/integrator"}
+  uav_tracking:
+    type: object
+    additionalProperties: false
+    required: [kind, law, gains, duration_s, takeoff_s, altitude_m, gravity_mps2, initial_positions_m, target,
+               failures, sample_dt_s, reconvergence_tolerance_m, settle_window_s, integrator]
+    properties: *uav_tracking_fields
+  uav_failure_sweep:
+    type: object
+    additionalProperties: false
+    required: [kind, law, gains, duration_s, takeoff_s, altitude_m, gravity_mps2, initial_positions_m, target,
+               failures, sample_dt_s, reconvergence_tolerance_m, settle_window_s, integrator, n_uavs, seeds,
+               failure_window_s, min_failure_gap_s, start_box_m, min_start_distance_m]
+    properties:
+      <<: *uav_tracking_fields
+      n_uavs: {type: array, minItems: 1, items: {type: integer, minimum: 3}}
+      seeds: {type: array, minItems: 1, items: {type: integer}}
+      failure_window_s: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+      min_failure_gap_s: {$ref: "#/$defs/positive"}
+      start_box_m: {$ref: "#/$defs/positive"}
+      min_start_distance_m: {$ref: "#/$defs/positive"}

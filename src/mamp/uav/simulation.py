@@ -206,8 +206,9 @@ def _result(settings: TrackingSettings, target: GroundTarget, grid: np.ndarray, 
     checks = [_interval_checks(settings, iv) for iv in intervals]
     final = grid >= settings.duration_s - settings.settle_window_s - EPS
     alive = np.nonzero(active[-1])[0]
-    drift = np.abs(all_dist[final][:, alive][:, :, alive] - all_dist[-1][alive][:, alive])
-    drift = np.where(np.isfinite(drift), drift, 0.0)
+    sub = all_dist[final][:, alive][:, :, alive]
+    off = ~np.eye(alive.size, dtype=bool)
+    drift = np.abs(sub[:, off] - sub[-1][off][None, :])
     failure_times = np.array([f.time_s for f in settings.failures])
     ends = list(failure_times[1:]) + [settings.duration_s]
     reconv, reconv_pred = [], []

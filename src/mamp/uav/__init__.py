@@ -1,0 +1,85 @@
+"""Sec. 3.6: velocity tracking of a ground target by multiple UAVs with collision avoidance.
+
+Salimi Lafmejani et al. (2020), dissertation Sec. 3.6: double-integrator UAVs
+(Eq. 3.114), the feedforward-PD law with the potential V = r + a / r (Eq. 3.115-3.118),
+the Lyapunov analysis (Eq. 3.119-3.129, Appendix Eq. 3.130-3.135), the MATLAB and
+Gazebo scenarios (Figs 3.56, 3.57, 3.59, 3.60) and UAV failure. The ground target is
+the shared unicycle (:mod:`mamp.robots.unicycle`).
+
+Entry points: :func:`control` (the law), :func:`lyapunov`, :func:`simulate_tracking`,
+:func:`simulate_failure_sweep` and ``STUDY`` (what the workflow runs).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from mamp.repro.results import SimulationResult
+from mamp.repro.study import FigureSpec, Study, TableSpec
+from mamp.uav import figures
+from mamp.uav.model import GroundTarget, control, lyapunov, lyapunov_rate, potential, potential_gradient_sum
+from mamp.uav.observations import observations
+from mamp.uav.settings import Gains, sweep_from_params, tracking_from_params
+from mamp.uav.simulation import simulate_failure_sweep, simulate_tracking
+
+__all__ = ["STUDY", "Gains", "GroundTarget", "control", "lyapunov", "lyapunov_rate", "potential",
+           "potential_gradient_sum", "simulate_tracking", "simulate_failure_sweep"]
+
+
+def run_tracking(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_tracking(tracking_from_params(params))
+
+
+def run_failure_sweep(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_failure_sweep(sweep_from_params(params))
+
+
+SUMMARY = (
+    "Double-integrator UAVs (Eq. 3.114) take off from arbitrary ground positions to 1 m and then track a "
+    "unicycle ground robot driving a path with a small circle, under the law of Eq. 3.116-3.118 "
+    "(feedforward PD on s_i = e_i + Lambda e_i' plus the gradient of V = r + a/r). The MATLAB scenarios "
+    "(3 UAVs; 5 UAVs with a failure at 20 s) and the Gazebo scenarios (3 UAVs; 4 UAVs with a failure at "
+    "30 s) are run with the same double-integrator simulation: Gazebo and the Crazyflie experiments are not "
+    "reproducible here. A failed UAV falls to the ground and leaves the others' potential. The closed loop "
+    "is integrated with DOP853 at rtol 1e-11, so H of Eq. 3.122 is checked against Eq. 3.123 on the "
+    "trajectory, and the centroid against its exact linear dynamics (Eq. 3.128). Gains, mass, a, start "
+    "positions and the target's plan are not given and are chosen (m = 1 as in the analysis; errata). The "
+    "author's published script (m = 0.05, k3 = 0.02, a 0.25-m circle) is run as an alternative, and a sweep "
+    "of 1 to N-2 failures at random times goes beyond the dissertation."
+)
+
+STUDY = Study(
+    id="uav",
+    section="3.6",
+    title="Velocity tracking of a ground target by multiple UAVs with collision avoidance",
+    summary=SUMMARY,
+    observations=observations,
+    kinds={"tracking": run_tracking, "failure_sweep": run_failure_sweep},
+    figures=(
+        FigureSpec("fig_3_56", "Robot Trajectories During a MATLAB Simulation of Scenario 1.", ("matlab_1",),
+                   figures.fig_3_56, note="Gains, start positions and the target's plan are chosen (errata)."),
+        FigureSpec("fig_3_57", "Robot Trajectories During a MATLAB Simulation of Scenario 2. The Position at "
+                   "which One UAV Fails is Indicated by a Small Black Circle.", ("matlab_2",), figures.fig_3_57),
+        FigureSpec("fig_3_59", "Robot Trajectories During a Gazebo Simulation of Scenario 1. (a) View in x-y "
+                   "Plane of the Target and UAV Trajectories; (b) View in x-y Plane of Trajectories of the Target "
+                   "and Center of UAV Formation.", ("gazebo_1",), figures.fig_3_59,
+                   note="Gazebo is not run: the double-integrator simulation with the Gazebo scenario's UAV count "
+                        "and duration."),
+        FigureSpec("fig_3_60", "Robot Trajectories During a Gazebo Simulation of Scenario 2. The Position at "
+                   "which One UAV Fails is Indicated by a Small Black Circle. (a) Target and UAV trajectories; "
+                   "(b) Target and Center of UAV Formation.", ("gazebo_2",), figures.fig_3_60,
+                   note="Gazebo is not run: the double-integrator simulation with the Gazebo scenario's UAV count, "
+                        "failure time and duration."),
+        FigureSpec("fig_3_lyapunov", "Not in the dissertation: H of Eq. 3.122 (left) and the centroid error of "
+                   "Eq. 3.129 (right) over the four scenarios; H falls on every failure-free interval and drops "
+                   "when a failed UAV leaves the sum.", figures.SCENARIOS, figures.fig_3_lyapunov),
+        FigureSpec("fig_3_failure_sweep", "Not in the dissertation: longest reconvergence time of the centroid "
+                   "(to 2 cm) and minimum pairwise distance when 1 to N-2 UAVs fail at random times "
+                   "(N = 4, 5, 6; 3 seeds).", ("failure_sweep",), figures.fig_3_failure_sweep),
+    ),
+    tables=(
+        TableSpec("table_3_failure_sweep", "Failure sweep: reconvergence time and minimum distance",
+                  ("failure_sweep",), figures.table_3_failure_sweep),
+    ),
+)
