@@ -47,3 +47,57 @@
       "Large overshoots" is not defined.
   reading: >-
       A link overshoots when its length leaves the interval between its initial and its final value by more than 5 % of the final value.
+- study: uav
+  where: Eq. 3.117, 3.122, Sec. 3.6.3
+  issue: >-
+      The error e_i = x_i - x_t is measured from the target on the ground (z = 0), so Eq. 3.129 (sum e_i = 0) would put the centroid of the UAVs on the ground, while the text has the UAVs fly "at a constant altitude above the WMR".
+  reading: >-
+      e_i is measured from the target raised to the flight altitude, x_t + h e_z (h = 1 m, chosen), in all three axes. All UAVs start their tracking at the same altitude, so the plane z = h is invariant and the formation is planar.
+- study: uav
+  where: Sec. 3.6.3 (take-off)
+  issue: >-
+      The UAVs "take off simultaneously to fly at a constant altitude ... before starting the tracking task"; how the take-off is controlled, and whether it is part of the analysis, is not said.
+  reading: >-
+      A take-off phase of 8 s (chosen): each UAV climbs vertically under a PD on the altitude error with the same K1 and Lambda (u_z = -k1 (z - h + lam z')), x-y held. Tracking by Eq. 3.116 starts at 8 s for all UAVs; the Lyapunov analysis (H, Eq. 3.122-3.123) and the distance bound are evaluated from then on.
+- study: uav
+  where: Eq. 3.118
+  issue: >-
+      h_i is written as a sum of grad V_ij "over i != j" without saying with respect to which variable the gradient is taken, and whether -K2 h_i attracts or repels.
+  reading: >-
+      grad is with respect to x_i, h_i = sum_{j != i} (1 - a / r_ij^2) p_ij with p_ij = (x_i - x_j) / r_ij, as in the Appendix (Eq. 3.133, 3.135); -K2 h_i then repels below r = sqrt(a) and attracts above, as the minimum of V = r + a/r at r = sqrt(a) implies.
+- study: uav
+  where: Eq. 3.121-3.123
+  issue: >-
+      The analysis sets m = 1 "without loss of generality", but H of Eq. 3.122 has no mass on the kinetic term; for m != 1 (e.g. the published script's m = 0.05) that H is not a Lyapunov function of Eq. 3.121 (in the script run it rises by about a third of H(t0)).
+  reading: >-
+      H = k2 sum_{i<j} V_ij + 1/2 sum_i (m e_i'.e_i' + e_i' K1 e_i), equal to Eq. 3.122 at m = 1, for which Eq. 3.123 holds for any m. The primary runs use m = 1 (the analysis's value); Eq. 3.122 as printed is also evaluated and reported.
+- study: uav
+  where: Sec. 3.6.2-3.6.3 (parameters)
+  issue: >-
+      No gains, mass, potential constant, start positions or target velocities are given for any simulation.
+  reading: >-
+      m = 1, k1 = 1, lam = 1, k2 = 1, a = 1 (k1 and a as in the published script); ground starts and target plans (constant speed 0.2 or 0.1 m/s, a straight, a full circle of radius 0.5 m, a gentle turn) in workflow/config/config.yaml. The convergence claims are therefore qualitative predicates.
+- study: uav
+  where: Published script vs Eq. 3.116-3.117
+  issue: >-
+      The author's script uses u = m a_t - k1 e - k2 e' - k3 grad V (k1 = 1, k2 = 1, k3 = 0.02, a = 1, m = 0.05, dt = 0.05) with a circle of v = 0.1 m/s, r = 0.25 m, not the s_i = e_i + Lambda e_i' form.
+  reading: >-
+      The two are the same family: K1 = k1, lam = k2 / k1, K2 = k3. The dissertation's form is primary; the script's values are run as scenario script_circle (3 UAVs, chosen starts), integrated with the same adaptive solver and recorded every dt = 0.05 s.
+- study: uav
+  where: Sec. 3.6.3 (failure)
+  issue: >-
+      Which UAV fails, and how a failed UAV "drops to the ground", is not specified.
+  reading: >-
+      UAV 2 (MATLAB scenario 2) and UAV 3 (Gazebo scenario 2) fail (chosen). A failed UAV is no longer controlled: it falls under gravity (9.81 m/s^2), keeping its horizontal velocity, stays where it lands, and leaves the sums of h_i, H and the centroid of the others. The minimum distance is taken over all UAV pairs, flying or not.
+- study: uav
+  where: Figs 3.59b, 3.60b
+  issue: >-
+      The text plots "the geometric center of the convex hull of the UAVs", while Eq. 3.129 is about the mean of their positions; the two differ for four or more UAVs.
+  reading: >-
+      The mean of the flying UAVs' positions (Eq. 3.129), which is what the analysis predicts tracks the target.
+- study: uav
+  where: Sec. 3.6.3 (Gazebo simulations)
+  issue: >-
+      The Gazebo simulations (quadrotor dynamics, firmware-like control) cannot be reproduced here.
+  reading: >-
+      Scenarios gazebo_1 and gazebo_2 are the same double-integrator simulation with the Gazebo scenarios' UAV counts (3; 4), failure time (30 s) and duration (100 s). The Gazebo runs themselves and the Crazyflie experiments are not-computational claims.

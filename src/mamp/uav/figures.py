@@ -38,7 +38,7 @@ def _xy_panel(ax, result: SimulationResult) -> pd.DataFrame:
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return pd.concat(frames, ignore_index=True)
 
 
@@ -62,12 +62,12 @@ def _centroid_panel(ax, result: SimulationResult) -> pd.DataFrame:
 
 
 def xy_figure(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
-    fig, ax = new_figure(figsize=(6.0, 5.0))
+    fig, ax = new_figure(figsize=(7.4, 5.0))
     return fig, _xy_panel(ax, result)
 
 
 def two_panel_figure(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
-    fig, (ax_a, ax_b) = new_figure(ncols=2, figsize=(10.0, 4.6))
+    fig, (ax_a, ax_b) = new_figure(ncols=2, figsize=(12.0, 4.8))
     paths = _xy_panel(ax_a, result)
     centre = _centroid_panel(ax_b, result)
     ax_a.set_title("(a) target and UAV trajectories", fontsize=9)
@@ -102,7 +102,7 @@ def fig_3_lyapunov(results) -> tuple[Figure, pd.DataFrame]:
         colour = PALETTE[k]
         ax_h.plot(t, h, color=colour, label=name)
         keep = t >= r.metrics["takeoff_s"]
-        ax_c.semilogy(t[keep], np.maximum(c[keep], 1e-12), color=colour, label=name)
+        ax_c.semilogy(t[keep], c[keep], color=colour, label=name)
         for t_f in r.arrays["failure_times"]:
             ax_h.axvline(t_f, color=colour, ls=":", lw=1)
             ax_c.axvline(t_f, color=colour, ls=":", lw=1)
@@ -113,6 +113,7 @@ def fig_3_lyapunov(results) -> tuple[Figure, pd.DataFrame]:
     ax_h.set_ylabel("H (Eq. 3.122) [J with m = 1]")
     ax_h.set_yscale("log")
     ax_h.set_title("H during tracking; dotted: UAV failure", fontsize=9)
+    ax_c.set_ylim(1e-11, None)
     ax_c.set_xlabel("time t [s]")
     ax_c.set_ylabel(r"centroid error $\|\frac{1}{N}\sum_i e_i\|$ [m]")
     ax_h.legend(fontsize=8)
@@ -123,7 +124,7 @@ def fig_3_lyapunov(results) -> tuple[Figure, pd.DataFrame]:
 def sweep_table(results) -> pd.DataFrame:
     a = results["failure_sweep"].arrays
     columns = ("n_uavs", "failures", "seed", "failure_times_s", "reconvergence_max_s", "min_distance_m",
-               "distance_bound_m", "H_max_increase_rel", "velocity_error_final_mps")
+               "min_distance_after_first_failure_m", "distance_bound_m", "H_max_increase_rel", "velocity_error_final_mps")
     return pd.DataFrame({c: a[c] for c in columns})
 
 
@@ -146,6 +147,7 @@ def fig_3_failure_sweep(results) -> tuple[Figure, pd.DataFrame]:
     ax_d.set_xlabel("number of failed UAVs")
     ax_d.set_ylabel("minimum pairwise distance [m]")
     ax_d.set_ylim(0.0, None)
+    ax_r.set_ylim(0.0, None)
     for ax in (ax_r, ax_d):
         ax.set_xticks(sorted(set(table["failures"])))
         ax.legend(fontsize=8)

@@ -1,0 +1,135 @@
+"""Sec. 3.6 closed loop: safety, Lyapunov decrease, centroid and failures, from the trajectories."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from mamp.repro.config import load_config, scenario_params
+from mamp.repro.results import save_result
+from mamp.uav import run_tracking
+from mamp.uav.settings import tracking_from_params
+from mamp.uav.simulation import centroid_closed_form
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config()
+
+
+@pytest.fixture(scope="module")
+def failure_run(config, tmp_path_factory):
+    """MATLAB scenario 2 (5 UAVs, one fails at 20 s), saved and read back as a user would."""
+    params = scenario_params(config, "uav", "matlab_2")
+    result = run_tracking(params)
+    folder = tmp_path_factory.mktemp("matlab_2")
+    save_result(result, folder)
+    return params, result, pd.read_csv(folder / "trajectory.csv")
+
+
+def test_trajectory_table_has_the_agents_and_columns(failure_run):
+    _, _, table = failure_run
+    assert list(table.columns) == ["t", "agent", "x", "y", "z", "theta"]
+    assert set(table["agent"]) == {f"uav_{i}" for i in range(1, 6)} | {"target"}
+    assert table.loc[table["agent"] != "target", "theta"].isna().all()
+    assert table.loc[table["agent"] == "target", "theta"].notna().all()
+    assert (table.loc[table["agent"] == "target", "z"] == 0.0).all()
+
+
+def test_minimum_distance_recomputed_from_the_csv(failure_run):
+    """No two UAVs (flying or failed) come closer than the safety distance, from trajectory.csv alone."""
+    _, result, table = failure_run
+    uavs = table[table["agent"] != "target"].pivot(index="t", columns="agent", values=["x", "y", "z"])
+    names = sorted(set(uavs.columns.get_level_values(1)))
+    pts = np.stack([uavs[[("x", n), ("y", n), ("z", n)]].to_numpy() for n in names], axis=1)
+    d = np.linalg.norm(pts[:, :, None] - pts[:, None], axis=-1)
+    iu = np.triu_indices(len(names), 1)
+    smallest = d[:, iu[0], iu[1]].min()
+    assert smallest == pytest.approx(result.metrics["min_distance_m"], rel=1e-8)
+    assert smallest > 0.1
+
+
+def test_failed_uav_falls_to_the_ground_and_the_rest_keep_altitude(failure_run):
+    params, result, table = failure_run
+    failed = f"uav_{params['failures'][0]['uav']}"
+    t_f = params["failures"][0]["time_s"]
+    track = table[table["agent"] == failed]
+    late = track[track["t"] > t_f + 1.0]
+    assert np.allclose(late["z"], 0.0)
+    assert late["x"].nunique() == 1 and late["y"].nunique() == 1
+    flying = table[(table["agent"] != failed) & (table["agent"] != "target") & (table["t"] > 40.0)]
+    assert np.allclose(flying["z"], params["altitude_m"], atol=1e-6)
+    assert result.metrics["n_flying_at_end"] == 4
+
+
+def test_h_never_increases_and_drops_at_the_failure(failure_run):
+    """Eq. (3.123) on each failure-free interval; removing a UAV removes positive terms from H."""
+    params, result, _ = failure_run
+    t, h = result.arrays["t"], result.arrays["H"]
+    t_f = params["failures"][0]["time_s"]
+    for sel in ((t >= params["takeoff_s"]) & (t < t_f), t > t_f):
+        assert np.all(np.diff(h[sel]) <= 1e-9 * h[sel][0])
+    before = h[t < t_f][-1]
+    after = h[t > t_f][0]
+    assert after < before
+
+
+def test_centroid_follows_its_closed_form_after_the_failure(config, failure_run):
+    """Eq. (3.128): the centroid error of the flying UAVs obeys m c'' + k1 lam c' + k1 c = 0."""
+    params, result, _ = failure_run
+    settings = tracking_from_params(params)
+    a = result.arrays
+    t, active = a["t"], a["active"]
+    lift = np.array([0.0, 0.0, params["altitude_m"]])
+    t_f = params["failures"][0]["time_s"]
+    sel = np.nonzero(t > t_f + 1e-9)[0]
+    e = a["pos"][sel] - (a["target_pos"][sel] + lift)[:, None]
+    e_dot = a["vel"][sel] - a["target_vel"][sel][:, None]
+    flying = active[sel[0]]
+    c = e[:, flying].mean(axis=1)
+    c_dot = e_dot[:, flying].mean(axis=1)
+    predicted = centroid_closed_form(c[0], c_dot[0], t[sel] - t[sel[0]], settings)
+    assert np.max(np.linalg.norm(c - predicted, axis=1)) < 1e-7
+
+
+def test_centroid_jumps_by_the_removed_uav_share(failure_run):
+    """Dropping UAV f moves the centroid of the rest by (c - e_f) / (N - 1)."""
+    params, result, _ = failure_run
+    a = result.arrays
+    t = a["t"]
+    t_f = params["failures"][0]["time_s"]
+    k = int(np.argmin(np.abs(t - t_f)))
+    assert abs(t[k] - t_f) < 1e-9
+    f = params["failures"][0]["uav"] - 1
+    pos = a["pos"][k]
+    rest = np.delete(pos, f, axis=0)
+    n = pos.shape[0]
+    assert np.allclose(rest.mean(axis=0) - pos.mean(axis=0), (pos.mean(axis=0) - pos[f]) / (n - 1), atol=1e-12)
+
+
+def test_velocity_errors_and_distances_settle(failure_run):
+    """Eq. (3.124)-(3.125) and (3.129) at the end of the run."""
+    _, result, _ = failure_run
+    m = result.metrics
+    assert m["velocity_error_final_mps"] < 1e-6
+    assert m["distance_drift_final_m"] < 1e-6
+    assert m["centroid_error_final_m"] < 1e-6
+    assert m["reconvergence_time_s"] == pytest.approx(m["reconvergence_time_predicted_s"], abs=0.04)
+
+
+def test_uav_stay_on_the_ground_position_during_take_off(failure_run):
+    params, result, _ = failure_run
+    a = result.arrays
+    take = a["t"] <= params["takeoff_s"]
+    start = np.array(params["initial_positions_m"])
+    assert np.allclose(a["pos"][take][:, :, :2], start[None], atol=1e-12)
+    assert np.all(a["pos"][take][:, :, 2] >= -1e-12)
+
+
+def test_script_law_with_m_not_1_breaks_printed_h_but_not_the_mass_weighted_h(config):
+    """With m = 0.05, Eq. (3.122) as printed (no mass on e'.e') can rise; the mass-weighted H cannot."""
+    params = scenario_params(config, "uav", "script_circle")
+    params["duration_s"] = 20.0
+    params["settle_window_s"] = 2.0
+    m = run_tracking(params).metrics
+    assert m["H_max_increase_rel"] < 1e-8
+    assert m["H_printed_max_increase_rel"] > 1e-3
