@@ -133,3 +133,37 @@ def test_script_law_with_m_not_1_breaks_printed_h_but_not_the_mass_weighted_h(co
     m = run_tracking(params).metrics
     assert m["H_max_increase_rel"] < 1e-8
     assert m["H_printed_max_increase_rel"] > 1e-3
+
+
+@pytest.mark.parametrize(("scenario", "gain_ratio"), [("matlab_1", 1.0), ("script_circle", 0.02)])
+def test_three_uavs_settle_in_the_equilateral_triangle_of_eq_3127(config, scenario, gain_ratio):
+    """Eq. (3.127) for N = 3: an equilateral triangle of side r around the target with
+    k1 r / sqrt(3) = k2 sqrt(3) (a / r^2 - 1), i.e. r^3 + 3 (k2/k1) r^2 - 3 (k2/k1) a = 0 (a = 1)."""
+    from mamp.uav.model import potential_gradient_sum
+    from mamp.uav.settings import gains_from
+
+    params = scenario_params(config, "uav", scenario)
+    result = run_tracking(params)
+    gains = gains_from(params["law"], params["gains"])
+    assert gains.k2 / gains.k1 == pytest.approx(gain_ratio)
+    roots = np.roots([1.0, 3 * gain_ratio, 0.0, -3 * gain_ratio * gains.a])
+    side = float(max(r.real for r in roots if abs(r.imag) < 1e-12))
+    p = result.arrays["pos"][-1]
+    d = np.linalg.norm(p[:, None] - p[None], axis=-1)[np.triu_indices(3, 1)]
+    assert np.allclose(d, side, atol=1e-6)
+    e = p - (result.arrays["target_pos"][-1] + np.array([0.0, 0.0, params["altitude_m"]]))
+    assert np.allclose(gains.k1 * e + gains.k2 * potential_gradient_sum(p, gains.a), 0.0, atol=1e-6)
+
+
+def test_small_failure_sweep(config):
+    from mamp.uav import run_failure_sweep
+
+    params = scenario_params(config, "uav", "failure_sweep")
+    params.update(n_uavs=[4], seeds=[0], duration_s=60.0, failure_window_s=[15.0, 40.0])
+    result = run_failure_sweep(params)
+    assert list(result.arrays["failures"]) == [1, 2]
+    assert result.metrics["all_reconverged"]
+    assert result.metrics["min_distance_m"] > 0.1
+    for times in result.arrays["failure_times_s"]:
+        t = np.array(times.split(), dtype=float)
+        assert np.all((t >= 15.0) & (t <= 40.0)) and np.all(np.diff(t) >= params["min_failure_gap_s"])

@@ -35,6 +35,7 @@ def _xy_panel(ax, result: SimulationResult) -> pd.DataFrame:
         ax.plot(x, y, "o", mfc="none", mec="k", ms=8, mew=1.5,
                 label=f"UAV {i + 1} fails (t = {result.arrays['failure_times'][k]:g} s)")
     ax.plot([], [], "s", color="0.4", mfc="none", ms=5, label="start (ground)")
+    ax.plot([], [], "o", color="0.4", ms=5, label="end")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_aspect("equal", adjustable="datalim")

@@ -19,13 +19,15 @@ def observations(results_dir: Path) -> str:
             extra = (f"; after the failure the centroid is back within 2 cm in {r['reconvergence_time_s']:.2f} s "
                      f"(closed form of Eq. 3.128: {r['reconvergence_time_predicted_s']:.2f} s)")
         lines.append(
-            f"- {name}: {r['n_uavs']} UAVs; closest approach {r['min_distance_m']:.3f} m (the H-bound of "
-            f"Eq. 3.122 guarantees only {r['distance_bound_m']:.3f} m); centroid within 2 cm "
+            f"- {name}: {r['n_uavs']} UAVs; closest approach {r['min_distance_m']:.3f} m at t = "
+            f"{r['min_distance_time_s']:.1f} s (the H-bound of Eq. 3.122 guarantees only {r['distance_bound_m']:.3f} m); "
+            f"final formation's closest pair {r['formation_min_distance_final_m']:.3f} m; centroid within 2 cm "
             f"{r['initial_convergence_time_s']:.1f} s after take-off{extra}.")
     s = m["script_circle"]
     lines += [
         f"- The published script's values (m = 0.05, k3 = 0.02) track the 0.25-m circle with a tighter formation "
-        f"(closest approach {s['min_distance_m']:.3f} m). With m = 0.05, H of Eq. 3.122 as printed (kinetic term "
+        f"(final closest pair {s['formation_min_distance_final_m']:.3f} m against "
+        f"{m['matlab_1']['formation_min_distance_final_m']:.3f} m for matlab_1). With m = 0.05, H of Eq. 3.122 as printed (kinetic term "
         f"without the mass) is *not* monotone: it rises by {100 * s['H_printed_max_increase_rel']:.0f} % of H(t0) "
         f"between samples, while the mass-weighted H falls as Eq. 3.123 says (largest rise "
         f"{s['H_max_increase_rel']:.1e}). The dissertation's 'm = 1 without loss of generality' hides this.",
@@ -34,7 +36,8 @@ def observations(results_dir: Path) -> str:
     lines += [
         f"- Failure sweep ({w['runs']} runs, up to {w['failures_max']} failures): longest reconvergence "
         f"{w['reconvergence_max_s']:.2f} s (median {w['reconvergence_median_s']:.2f} s), smallest distance "
-        f"{w['min_distance_m']:.3f} m. Between failures the centroid obeys the linear ODE of Eq. 3.128, so "
+        f"{w['min_distance_m']:.3f} m over the runs and {w['min_distance_after_failures_m']:.3f} m after the first "
+        f"failure. Between failures the centroid obeys the linear ODE of Eq. 3.128, so "
         f"the reconvergence time is set by the centroid's jump at the failure and by k1, lam and m.",
         "- The take-off (vertical PD to 1 m, 8 s) is not part of the analysis; H is evaluated from its end.",
         "",
