@@ -73,3 +73,10 @@ def test_sweep_window_outside_the_tracking_phase_is_rejected(config):
     params = scenario(config, "failure_sweep", failure_window_s=[2.0, 50.0])
     with pytest.raises(ParameterError, match="failure_window_s"):
         run_failure_sweep(params)
+
+
+def test_sweep_without_its_keys_is_rejected(config):
+    params = scenario(config, "failure_sweep")
+    del params["seeds"]
+    with pytest.raises(ConfigError, match="seeds"):
+        run_failure_sweep(params)

@@ -220,6 +220,9 @@ class SweepSettings:
 def sweep_from_params(params: Mapping[str, Any]) -> SweepSettings:
     given = {k: v for k, v in params.items() if k != "kind"}
     sweep_keys = {"n_uavs", "seeds", "failure_window_s", "min_failure_gap_s", "start_box_m", "min_start_distance_m"}
+    missing = sorted(sweep_keys - set(given))
+    if missing:
+        raise ConfigError(f"missing parameter(s) {missing} for the failure sweep")
     base = {k: v for k, v in given.items() if k not in sweep_keys}
     base["failures"] = []
-    return SweepSettings(base=tracking_from_params(base), **{k: given[k] for k in sweep_keys if k in given})
+    return SweepSettings(base=tracking_from_params(base), **{k: given[k] for k in sweep_keys})
