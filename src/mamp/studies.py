@@ -13,6 +13,7 @@ from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 STUDY_MODULES = {
     "consensus": "mamp.consensus",
     "omni": "mamp.omni",
+    "uav": "mamp.uav",
 }
 
 
