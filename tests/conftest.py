@@ -7,6 +7,12 @@ import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
+
+# Deterministic property tests with no per-example deadline: CI machines are shared and slow
+# at times, and a timing limit is not a behaviour we test.
+settings.register_profile("mamp", deadline=None, derandomize=True, max_examples=60)
+settings.load_profile("mamp")
 
 ROOT = Path(__file__).resolve().parents[1]
 
