@@ -245,3 +245,334 @@
   band: {equals: 0}
   band_reason: A run without a fit would silently drop out of the two rate claims above.
   note: At least 10 samples inside the fit window for both signals.
+
+# ---------------------------------------------------------------- Sec. 3.2 quaternion
+- id: quaternion.portrait_negative_monotone
+  study: quaternion
+  where: Theorem 3.2.4, Fig. 3.13a
+  statement: With k_w < k_v < 0, beta evolves monotonically along every trajectory of (3.32)-(3.33) (m = -1, 0, 1).
+  paper: monotone
+  unit: fraction of trajectories
+  kind: quantitative
+  metric: portrait_negative:beta_monotone_fraction
+  band: {min: 1.0}
+  band_reason: Exact by Eq. 3.36 (tan(beta/2) is a pure exponential); every trajectory must be monotone.
+  note: 72 trajectories, rho0 in 0.5-2 m, beta0 / pi in (-3, 3) away from the equilibria; gains -0.1, -0.5 (those of Fig. 3.14, Fig. 3.13 gives none).
+
+- id: quaternion.portrait_negative_converges
+  study: quaternion
+  where: Theorem 3.2.4, Fig. 3.13a
+  statement: With k_w < k_v < 0, every trajectory starting in ((2m-1) pi, (2m+1) pi) converges to (rho, beta) = (0, 2 m pi).
+  paper: converges
+  unit: fraction of trajectories
+  kind: quantitative
+  metric: portrait_negative:converged_fraction
+  band: {min: 1.0}
+  band_reason: "The basin is the whole open interval (Theorem 3.2.4); after 150 s Eq. 3.36/3.42 give |beta - 2 m pi| < 1e-20 and rho < 1e-3 m for these starts."
+  note: Converged means |beta(T) - 2 m pi| < 1e-3 rad and rho(T) < 1 mm.
+
+- id: quaternion.portrait_positive_monotone
+  study: quaternion
+  where: Corollary 3.2.5, Fig. 3.13b
+  statement: With 0 < k_v < k_w, beta evolves monotonically along every trajectory (m = -1, 0, 1).
+  paper: monotone
+  unit: fraction of trajectories
+  kind: quantitative
+  metric: portrait_positive:beta_monotone_fraction
+  band: {min: 1.0}
+  band_reason: Exact by Eq. 3.36 with beta shifted by pi.
+  note: Gains 0.1, 0.5 (those of Fig. 3.14's cases 7-12).
+
+- id: quaternion.portrait_positive_converges
+  study: quaternion
+  where: Corollary 3.2.5, Fig. 3.13b
+  statement: With 0 < k_v < k_w, every trajectory converges to (0, (2m+1) pi).
+  paper: converges
+  unit: fraction of trajectories
+  kind: quantitative
+  metric: portrait_positive:converged_fraction
+  band: {min: 1.0}
+  band_reason: Corollary 3.2.5 with the basin (2 m pi, 2 (m+1) pi); the run is long enough by the closed form.
+  note: Converged means |beta(T) - (2m+1) pi| < 1e-3 rad and rho(T) < 1 mm.
+
+- id: quaternion.linearization
+  study: quaternion
+  where: Sec. 3.2.1, below Eq. 3.33
+  statement: Linearized, the equilibria (0, n pi) with even n are stable and those with odd n unstable for k_w < k_v < 0.
+  paper: even stable, odd unstable
+  unit: boolean
+  kind: quantitative
+  metric: portrait_negative:linearization_as_stated
+  band: {equals: true}
+  band_reason: A sign pattern of exactly computed eigenvalues (central differences of a linear-in-rho system).
+  note: n = -3..3; the converse for positive gains is portrait_positive:linearization_as_stated (shown in the report).
+
+- id: quaternion.beta_closed_form
+  study: quaternion
+  where: Eq. 3.34-3.36
+  statement: beta(t) = 2 atan(tan(beta0/2) exp(k_beta t)) on the branch of beta0.
+  paper: exact
+  unit: rad (max abs error)
+  kind: quantitative
+  metric: portrait_negative:beta_closed_form_max_abs_error_rad
+  band: {max: 1.0e-7}
+  band_reason: Exact; DOP853 at rtol 1e-11 leaves errors near 1e-10 rad.
+  note: Integrated reduced system against the closed form, 72 trajectories.
+
+- id: quaternion.fig_3_14_converge
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.14
+  statement: From each of the 12 initial configurations the robot is stabilized to the origin.
+  paper: 12 of 12
+  unit: fraction of runs with rho(T) < 1 mm
+  kind: qualitative
+  metric: fig_3_14:converged_fraction
+  band: {min: 1.0}
+  band_reason: The initial configurations are not given (chosen); the predicate is that every run ends within 1 mm of the origin after 200 s.
+  note: Full unicycle (Eq. 3.23) under Eq. 3.29-3.30 computed from x, y, q_z, q_w. Cases 4, 6 have beta0 = 0, 2 pi; cases 7, 10 have beta0 = pi, -pi.
+
+- id: quaternion.remark_special_converge
+  study: quaternion
+  where: Remark 3.2.6, Fig. 3.14 cases 4, 6, 7, 10
+  statement: With the gain sign the remark prescribes, the special initial angles beta0 = 2 m pi (negative gains) and (2m+1) pi (positive gains) converge.
+  paper: 4 of 4
+  unit: runs
+  kind: quantitative
+  metric: fig_3_14:special_converged_count
+  band: {equals: 4}
+  band_reason: The four special cases start at stable equilibria of beta; rho then decays as rho0 exp(-|k_v| t), 3 m to 6e-9 m in 200 s.
+  note: Special means |sin(beta0)| < 1e-9, detected from the initial state.
+
+- id: quaternion.remark_other_sign_diverges
+  study: quaternion
+  where: Remark 3.2.6
+  statement: The same four special initial angles make rho diverge when the other gain sign is used.
+  paper: 4 of 4
+  unit: runs with rho(T) > 10 rho(0) and rho non-decreasing
+  kind: quantitative
+  metric: remark_other_sign:special_diverged_count
+  band: {equals: 4}
+  band_reason: On the invariant line sin(beta) = 0 with cos(beta) k_v > 0, rho = rho0 exp(|k_v| t) exactly, a factor 403 in 60 s.
+  note: The unstable beta-equilibrium amplifies round-off by exp(0.4 t) = 3e10 in 60 s, far too little to leave the line from ~1e-16.
+
+- id: quaternion.rho_closed_form
+  study: quaternion
+  where: Eq. 3.39-3.42
+  statement: rho(t) follows the closed form of Eq. 3.42 along the unicycle simulations.
+  paper: exact
+  unit: max relative error
+  kind: quantitative
+  metric: fig_3_14:rho_closed_form_max_rel_error
+  band: {max: 1.0e-6}
+  band_reason: Exact for the closed loop (3.31); integration at rtol 1e-11 leaves ~1e-9. Compared while the closed form is >= 1e-6 m.
+  note: Eq. 3.42 as printed lacks its integration constant (rho(0) != rho0, errata); the form with the constant, rho0 [zeta/(1+zeta)^2 / (zeta0/(1+zeta0)^2)]^(k_v/2k_beta), is compared. The printed form's error at t = 0 is reported in the observations.
+
+- id: quaternion.rho_closed_form_divergent
+  study: quaternion
+  where: Eq. 3.42, Remark 3.2.6
+  statement: The closed form also describes the divergent runs (eta0 = 0 or infinity).
+  paper: exact
+  unit: max relative error
+  kind: quantitative
+  metric: remark_other_sign:rho_closed_form_max_rel_error
+  band: {max: 1.0e-6}
+  band_reason: Exact (rho0 exp(|k_v| t) on the line); integration error only.
+  note: The normalized form is finite at eta0 = 0 and eta0 = infinity, where Eq. 3.42 as printed is 0 or undefined.
+
+- id: quaternion.fig_3_15_nav_no_collision
+  study: quaternion
+  where: Theorem 3.2.7, Fig. 3.15a
+  statement: With the navigation function, the robot avoids every obstacle and the boundary from all 7 initial configurations.
+  paper: 0 collisions
+  unit: runs whose clearance reached 0
+  kind: qualitative
+  metric: fig_3_15_nav:collisions
+  band: {equals: 0}
+  band_reason: Layout and initial configurations are not given (chosen before any run by a rule independent of the obstacles); the predicate is the theorem's claim of no collision.
+  note: Literal ("polar") reading of Eq. 3.44, k_v = -0.5, k_w = 2 k_v. Clearance recomputed from the trajectory in the tests.
+
+- id: quaternion.fig_3_15_nav_converge
+  study: quaternion
+  where: Theorem 3.2.7, Fig. 3.15a
+  statement: With the navigation function, the robot reaches the origin from all 7 initial configurations.
+  paper: 7 of 7
+  unit: fraction of runs with rho < 1 mm
+  kind: qualitative
+  metric: fig_3_15_nav:converged_fraction
+  band: {min: 1.0}
+  band_reason: Initial configurations chosen; predicate from the theorem ("almost any initial position").
+  note: A run ends at a collision, at rho = 1 mm, or after 2000 s.
+
+- id: quaternion.fig_3_15_art_no_collision
+  study: quaternion
+  where: Theorem 3.2.7, Fig. 3.15b
+  statement: With the attractive-repulsive field, the robot avoids every obstacle from all 7 initial configurations.
+  paper: 0 collisions
+  unit: runs whose clearance reached 0
+  kind: qualitative
+  metric: fig_3_15_art:collisions
+  band: {equals: 0}
+  band_reason: Layout and starts chosen before any run; predicate from the theorem.
+  note: Literal ("polar") reading of Eq. 3.44, k_w = 2 k_v.
+
+- id: quaternion.fig_3_15_art_converge
+  study: quaternion
+  where: Theorem 3.2.7, Fig. 3.15b
+  statement: With the attractive-repulsive field, the robot reaches the origin from all 7 initial configurations.
+  paper: 7 of 7
+  unit: fraction of runs with rho < 1 mm
+  kind: qualitative
+  metric: fig_3_15_art:converged_fraction
+  band: {min: 1.0}
+  band_reason: Starts chosen; predicate from the theorem.
+  note: A run ends at a collision, at rho = 1 mm, or after 200 s.
+
+- id: quaternion.lemma_3_2_8_invariant_nav
+  study: quaternion
+  where: Lemma 3.2.8, Eq. 3.51-3.52
+  statement: rho / sin(beta) is constant along the trajectories of Eq. 3.45 (navigation function).
+  paper: constant
+  unit: max relative deviation
+  kind: quantitative
+  metric: fig_3_15_nav:invariant_max_rel_deviation
+  band: {max: 1.0e-6}
+  band_reason: Exact by Eq. 3.51 for k_w = 2 k_v; integration at rtol 1e-10 leaves far less than 1e-6.
+  note: Computed from the unicycle state (x, y, theta), over each run until it ends.
+
+- id: quaternion.lemma_3_2_8_invariant_art
+  study: quaternion
+  where: Lemma 3.2.8, Eq. 3.51-3.52
+  statement: rho / sin(beta) is constant along the trajectories of Eq. 3.45 (attractive-repulsive field).
+  paper: constant
+  unit: max relative deviation
+  kind: quantitative
+  metric: fig_3_15_art:invariant_max_rel_deviation
+  band: {max: 1.0e-6}
+  band_reason: Exact by Eq. 3.51; integration error only.
+  note: Near an obstacle the field's gradient grows without bound, which only speeds the motion along the same path.
+
+- id: quaternion.lyapunov_nonincreasing_nav
+  study: quaternion
+  where: Eq. 3.48-3.49
+  statement: V = rho tan^2(beta/2) is non-increasing along the closed loop (navigation function).
+  paper: non-increasing
+  unit: largest increase between samples / V(0)
+  kind: quantitative
+  metric: fig_3_15_nav:v_max_rel_increase
+  band: {max: 1.0e-7}
+  band_reason: Eq. 3.49 is <= 0 for k_v < 0; a sample-to-sample increase can only be integration error (~1e-10 V).
+  note: V computed as rho (1 - cos beta) / (1 + cos beta) from the state.
+
+- id: quaternion.lyapunov_nonincreasing_art
+  study: quaternion
+  where: Eq. 3.48-3.49
+  statement: V = rho tan^2(beta/2) is non-increasing along the closed loop (attractive-repulsive field).
+  paper: non-increasing
+  unit: largest increase between samples / V(0)
+  kind: quantitative
+  metric: fig_3_15_art:v_max_rel_increase
+  band: {max: 1.0e-7}
+  band_reason: Eq. 3.49 <= 0 for k_v < 0; integration error only.
+  note: As above.
+
+- id: quaternion.sin_beta_sign_nav
+  study: quaternion
+  where: Lemma 3.2.8
+  statement: sin(beta) never changes sign (navigation function runs).
+  paper: never
+  unit: sign changes over all runs
+  kind: quantitative
+  metric: fig_3_15_nav:sin_beta_sign_changes
+  band: {equals: 0}
+  band_reason: Follows from the invariant rho / sin(beta) with rho > 0; exact.
+  note: Counted on the saved samples of every run.
+
+- id: quaternion.sin_beta_sign_art
+  study: quaternion
+  where: Lemma 3.2.8
+  statement: sin(beta) never changes sign (attractive-repulsive runs).
+  paper: never
+  unit: sign changes over all runs
+  kind: quantitative
+  metric: fig_3_15_art:sin_beta_sign_changes
+  band: {equals: 0}
+  band_reason: Exact consequence of the invariant.
+  note: Counted on the saved samples of every run.
+
+- id: quaternion.fig_3_16_sim_converge
+  study: quaternion
+  where: Sec. 3.2.2, Figs 3.16-3.17 (simulated counterpart)
+  statement: With k_v = -0.5, k_w = -1.5 (backward) and k_v = 0.5, k_w = 1.5 (forward) the robot is stabilized to the target in both scenarios.
+  paper: 4 of 4
+  unit: fraction of runs with rho(T) < 1 mm
+  kind: qualitative
+  metric: fig_3_16_sim:converged_fraction
+  band: {min: 1.0}
+  band_reason: The experiments' initial configurations are not given (chosen); predicate from the text.
+  note: A simulation standing in for the experiments; the experiments themselves are claim quaternion.experiments_position.
+
+- id: quaternion.fig_3_16_sim_no_cusps
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.16 ("without oscillations or cusps")
+  statement: The trajectories have no cusps (the speed v never changes sign).
+  paper: no cusps
+  unit: sign changes of v over all runs
+  kind: qualitative
+  metric: fig_3_16_sim:v_sign_changes
+  band: {equals: 0}
+  band_reason: A cusp of a unicycle path needs v to change sign; predicate stands in for the visual statement.
+  note: v = k_v rho keeps the sign of k_v while rho > 0.
+
+- id: quaternion.fig_3_18_sim_no_collision
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.18 (simulated counterpart)
+  statement: With 6 obstacles inside a 2.5 m boundary, the robot converges without collision for both fields.
+  paper: 0 collisions
+  unit: collisions over both fields
+  kind: qualitative
+  metric: "{fig_3_18_sim_nav:collisions} + {fig_3_18_sim_art:collisions}"
+  band: {equals: 0}
+  band_reason: Layout and starts chosen (not given); predicate from the text.
+  note: Two starts per field, k_v = -0.5, k_w = 2 k_v.
+
+- id: quaternion.fig_3_18_sim_converge
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.18 (simulated counterpart)
+  statement: The robot converges to the target for both fields.
+  paper: all
+  unit: converged runs over both fields (of 4)
+  kind: qualitative
+  metric: "{fig_3_18_sim_nav:converged_count} + {fig_3_18_sim_art:converged_count}"
+  band: {equals: 4}
+  band_reason: Starts chosen; predicate from the text.
+  note: Converged means rho < 1 mm before the end of the run.
+
+- id: quaternion.fig_3_19_sim_phi_to_zero
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.19 (simulated counterpart)
+  statement: phi and ||grad phi|| converge to zero as the robot approaches the target.
+  paper: to zero
+  unit: largest phi(T) / phi(0) over both fields
+  kind: qualitative
+  metric: "{fig_3_18_sim_nav:phi_final_rel_max} + {fig_3_18_sim_art:phi_final_rel_max}"
+  band: {max: 1.0e-4}
+  band_reason: Near the goal phi ~ c rho^2, and rho falls from ~2 m to 1 mm, so phi / phi(0) ~ 1e-6 or less; 1e-4 allows for the shape of phi.
+  note: Sum of the two fields' ratios; ||grad phi|| is in the metrics and Fig. 3.19 (sim).
+
+- id: quaternion.experiments_position
+  study: quaternion
+  where: Sec. 3.2.2, Figs 3.16-3.17
+  statement: On a TurtleBot3 Burger the position controller stabilizes the robot smoothly in four experiments (two per gain sign).
+  paper: experiment
+  unit: ""
+  kind: not-computational
+  note: Physical experiment; the simulated counterpart is fig_3_16_sim / fig_3_17_sim.
+
+- id: quaternion.experiments_avoidance
+  study: quaternion
+  where: Sec. 3.2.2, Figs 3.18-3.19
+  statement: On a TurtleBot3 Burger the obstacle-avoidance controller reaches the target among 6 obstacles with both fields, phi and ||grad phi|| going to zero.
+  paper: experiment
+  unit: ""
+  kind: not-computational
+  note: Physical experiment; the simulated counterpart is fig_3_18_sim / fig_3_19_sim.

@@ -66,3 +66,163 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       horizon_decades: 9.5
       samples: 1500
       integrator: {rtol: 1.0e-12, atol: 1.0e-16}
+
+quaternion:                      # Sec. 3.2, quaternion-based stabilization of a nonholonomic robot
+  scenarios:
+    portrait_negative: &portrait # Fig. 3.13a: reduced system (3.32)-(3.33), k_w < k_v < 0
+      kind: portrait
+      k_v: -0.1                  # chosen: Fig. 3.13 gives no gains; those of Fig. 3.14 (cases 1-6)
+      k_w: -0.5
+      rho0_m: [0.5, 1.0, 1.5, 2.0]   # chosen grid of initial radii
+      beta0_over_pi: [-2.9, -2.5, -2.1, -1.9, -1.5, -1.1, -0.9, -0.5, -0.1, 0.1, 0.5, 0.9, 1.1, 1.5, 1.9, 2.1, 2.5, 2.9]  # m = -1, 0, 1 (Fig. 3.13a)
+      duration_s: 150.0          # chosen: 60 / |k_beta| and 15 / |k_v|
+      samples: 1501
+      beta_tolerance_rad: 1.0e-3 # |beta(T) - 2 m pi| that counts as converged
+      rho_tolerance_m: 1.0e-3
+      integrator: &tight_q {rtol: 1.0e-11, atol: 1.0e-13}
+    portrait_positive:           # Fig. 3.13b: 0 < k_v < k_w
+      <<: *portrait
+      k_v: 0.1                   # chosen: the gains of Fig. 3.14 (cases 7-12)
+      k_w: 0.5
+      beta0_over_pi: [-1.9, -1.5, -1.1, -0.9, -0.5, -0.1, 0.1, 0.5, 0.9, 1.1, 1.5, 1.9, 2.1, 2.5, 2.9, 3.1, 3.5, 3.9]  # (2m+1) pi for m = -1, 0, 1
+    fig_3_14: &position          # Fig. 3.14: 12 initial configurations (chosen: not given)
+      kind: position
+      cases:                     # 1-6: k_v = -0.1, k_w = -0.5; 7-12: k_v = 0.1, k_w = 0.5 (Fig. 3.14 caption)
+        - {label: "1", x_m: 3.0, y_m: 2.0, theta_deg: 120.0, k_v: -0.1, k_w: -0.5}
+        - {label: "2", x_m: -3.0, y_m: 3.0, theta_deg: -30.0, k_v: -0.1, k_w: -0.5}
+        - {label: "3", x_m: -2.0, y_m: -3.0, theta_deg: 160.0, k_v: -0.1, k_w: -0.5}
+        - {label: "4", x_m: 3.0, y_m: 0.0, theta_deg: 0.0, k_v: -0.1, k_w: -0.5}      # beta0 = 0 (Remark 3.2.6)
+        - {label: "5", x_m: 1.0, y_m: -3.5, theta_deg: 45.0, k_v: -0.1, k_w: -0.5}
+        - {label: "6", x_m: 0.0, y_m: -2.5, theta_deg: 270.0, k_v: -0.1, k_w: -0.5}   # beta0 = 2 pi (Remark 3.2.6)
+        - {label: "7", x_m: 2.0, y_m: 2.0, theta_deg: 225.0, k_v: 0.1, k_w: 0.5}      # beta0 = pi (Remark 3.2.6)
+        - {label: "8", x_m: -2.5, y_m: 1.5, theta_deg: 90.0, k_v: 0.1, k_w: 0.5}
+        - {label: "9", x_m: -3.0, y_m: -1.0, theta_deg: -60.0, k_v: 0.1, k_w: 0.5}
+        - {label: "10", x_m: -3.0, y_m: 0.0, theta_deg: 0.0, k_v: 0.1, k_w: 0.5}     # beta0 = -pi (Remark 3.2.6)
+        - {label: "11", x_m: 2.5, y_m: -2.5, theta_deg: 30.0, k_v: 0.1, k_w: 0.5}
+        - {label: "12", x_m: 0.5, y_m: 3.5, theta_deg: 200.0, k_v: 0.1, k_w: 0.5}
+      duration_s: 200.0          # chosen: 19 / |k_v| after beta has settled
+      samples: 2001
+      rho_tolerance_m: 1.0e-3    # chosen: converged when rho(T) < 1 mm
+      divergence_factor: 10.0    # chosen: diverged when rho(T) > 10 rho(0) and rho never decreased
+      integrator: *tight_q
+    remark_other_sign:           # Remark 3.2.6: cases 4, 6, 7, 10 with the other gain sign
+      <<: *position
+      cases:
+        - {label: "4", x_m: 3.0, y_m: 0.0, theta_deg: 0.0, k_v: 0.1, k_w: 0.5}
+        - {label: "6", x_m: 0.0, y_m: -2.5, theta_deg: 270.0, k_v: 0.1, k_w: 0.5}
+        - {label: "7", x_m: 2.0, y_m: 2.0, theta_deg: 225.0, k_v: -0.1, k_w: -0.5}
+        - {label: "10", x_m: -3.0, y_m: 0.0, theta_deg: 0.0, k_v: -0.1, k_w: -0.5}
+      duration_s: 60.0           # chosen: rho grows by exp(|k_v| 60) = 403 on the unstable line
+    fig_3_16_sim:                # simulated counterpart of the experiments of Figs 3.16-3.17
+      <<: *position
+      cases:                     # gains: Fig. 3.16 caption; initial configurations chosen (lab-sized)
+        - {label: "a1", x_m: 1.5, y_m: 1.0, theta_deg: 90.0, k_v: -0.5, k_w: -1.5}
+        - {label: "a2", x_m: -1.0, y_m: 1.5, theta_deg: -45.0, k_v: -0.5, k_w: -1.5}
+        - {label: "b1", x_m: 1.5, y_m: 1.0, theta_deg: 90.0, k_v: 0.5, k_w: 1.5}
+        - {label: "b2", x_m: -1.0, y_m: 1.5, theta_deg: -45.0, k_v: 0.5, k_w: 1.5}
+      duration_s: 40.0           # chosen: 20 / |k_v|
+    fig_3_15_nav: &avoid         # Fig. 3.15a: navigation function on a disk of 4.5 m, 9 obstacles
+      kind: avoidance
+      field: &field_315
+        type: navigation
+        obstacles:               # chosen layout (not given): 3 inner (r 0.4 m at 1.5 m), 6 outer (r 0.5 m at 3 m)
+          - [1.299, 0.75, 0.4]
+          - [-1.299, 0.75, 0.4]
+          - [0.0, -1.5, 0.4]
+          - [3.0, 0.0, 0.5]
+          - [1.5, 2.5981, 0.5]
+          - [-1.5, 2.5981, 0.5]
+          - [-3.0, 0.0, 0.5]
+          - [-1.5, -2.5981, 0.5]
+          - [1.5, -2.5981, 0.5]
+        boundary_radius_m: 4.5   # Sec. 3.2.2: circular environment of radius 4.5 m
+        kappa: 6.0               # chosen: Rimon-Koditschek exponent
+        attraction: 1.0          # unused by a navigation function
+        repulsion: 0.02          # unused by a navigation function
+        influence_m: 0.5         # unused by a navigation function
+      reading: polar             # alpha = atan(y / x), as Eq. (3.27) and the proof of Theorem 3.2.7 (errata)
+      k_v: -0.5                  # chosen: Fig. 3.15 gives no gains; k_v of Fig. 3.16a
+      k_w: -1.0                  # Theorem 3.2.7: k_w = 2 k_v
+      require_theorem_gains: true
+      starts:                    # chosen: 7 starts at 4 m, polar angles 15 + 360 k / 7 deg, beta0 = 45 deg
+        - [3.8637, 1.0353, 60.0]
+        - [1.5996, 3.6662, 111.4286]
+        - [-1.8691, 3.5365, 162.8571]
+        - [-3.9303, 0.7436, 214.2857]
+        - [-3.0319, -2.6091, 265.7143]
+        - [0.1496, -3.9972, 317.1429]
+        - [3.2184, -2.3753, 368.5714]
+      random_starts: 0
+      random_radius_m: 4.3
+      random_margin_m: 0.1
+      seed: 3
+      duration_s: 2000.0         # chosen: the navigation function's gradient is small (mu ~ 0.1 rho near the goal)
+      samples: 4001
+      rho_tolerance_m: 1.0e-3    # chosen: converged at 1 mm
+      integrator: &avoid_int {rtol: 1.0e-10, atol: 1.0e-12}
+    fig_3_15_art: &avoid_art     # Fig. 3.15b: attractive-repulsive field, unbounded plane, same obstacles
+      <<: *avoid
+      field: &field_315_art
+        <<: *field_315
+        type: attractive_repulsive
+        boundary_radius_m: null  # Sec. 3.2.2: unbounded environment
+        attraction: 1.0          # chosen: k_a [1/s]
+        repulsion: 0.02          # chosen: eta
+        influence_m: 0.5         # chosen: d_0 [m]
+      duration_s: 200.0
+    fig_3_15_nav_gradient:       # the "gradient" reading of Eq. (3.44) (errata): alpha = direction of grad phi
+      <<: *avoid
+      reading: gradient
+    fig_3_15_art_gradient:
+      <<: *avoid_art
+      reading: gradient
+    fig_3_15_nav_ratio3:         # Theorem 3.2.7 violated: k_w = 3 k_v (the ratio of the experiments' gains)
+      <<: *avoid
+      k_w: -1.5
+      require_theorem_gains: false
+    fig_3_15_nav_ratio1p2:       # Theorem 3.2.7 violated: k_w = 1.2 k_v
+      <<: *avoid
+      k_w: -0.6
+      require_theorem_gains: false
+    sweep_nav_polar: &sweep      # beyond the dissertation: 30 seeded random starts in the free space
+      <<: *avoid
+      random_starts: 30
+    sweep_nav_gradient:
+      <<: *sweep
+      reading: gradient
+    sweep_art_polar: &sweep_art
+      <<: *avoid_art
+      random_starts: 30
+    sweep_art_gradient:
+      <<: *sweep_art
+      reading: gradient
+    fig_3_18_sim_nav: &avoid_318 # simulated counterpart of Figs 3.18a and 3.19: 6 obstacles, 2.5 m boundary
+      <<: *avoid
+      field: &field_318
+        type: navigation
+        obstacles:               # chosen layout (not given): 6 obstacles of radius 0.2 m on a 1.2 m ring
+          - [1.0392, 0.6, 0.2]
+          - [0.0, 1.2, 0.2]
+          - [-1.0392, 0.6, 0.2]
+          - [-1.0392, -0.6, 0.2]
+          - [0.0, -1.2, 0.2]
+          - [1.0392, -0.6, 0.2]
+        boundary_radius_m: 2.5   # Sec. 3.2.2: virtual circular boundary of radius 2.5 m
+        kappa: 4.0               # chosen
+        attraction: 1.0          # unused by a navigation function
+        repulsion: 0.02          # unused by a navigation function
+        influence_m: 0.3         # unused by a navigation function
+      starts:                    # chosen: two starts with beta0 = 45 deg
+        - [2.0, 0.5, 59.0362]
+        - [-1.5, 1.6, 178.1524]
+      duration_s: 600.0
+    fig_3_18_sim_art:            # simulated counterpart of Figs 3.18b and 3.19
+      <<: *avoid_318
+      field:
+        <<: *field_318
+        type: attractive_repulsive
+        boundary_radius_m: null  # the attractive-repulsive field needs no boundary
+        attraction: 1.0          # chosen
+        repulsion: 0.02          # chosen
+        influence_m: 0.3         # chosen
+      duration_s: 100.0

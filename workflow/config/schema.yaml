@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus]
+required: [consensus, quaternion]
 properties:
   consensus:
     description: Sec. 2.1, consensus control of a planar soft robot.
@@ -27,6 +27,28 @@ properties:
               then: {$ref: "#/$defs/spacing_study"}
             - if: {properties: {kind: {const: rate_sweep}}}
               then: {$ref: "#/$defs/rate_sweep"}
+
+  quaternion:
+    description: Sec. 3.2, quaternion-based position stabilization of a nonholonomic robot.
+    type: object
+    additionalProperties: false
+    required: [scenarios]
+    properties:
+      scenarios:
+        type: object
+        description: Scenario name -> parameters; the kind selects the simulation.
+        additionalProperties:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [portrait, position, avoidance]}
+          allOf:
+            - if: {properties: {kind: {const: portrait}}}
+              then: {$ref: "#/$defs/q_portrait"}
+            - if: {properties: {kind: {const: position}}}
+              then: {$ref: "#/$defs/q_position"}
+            - if: {properties: {kind: {const: avoidance}}}
+              then: {$ref: "#/$defs/q_avoidance"}
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -126,4 +148,79 @@ $defs:
       fit_window: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
       horizon_decades: {$ref: "#/$defs/positive"}
       samples: {type: integer, minimum: 20}
+      integrator: {$ref: "#/$defs/integrator"}
+  q_portrait:
+    type: object
+    additionalProperties: false
+    required: [kind, k_v, k_w, rho0_m, beta0_over_pi, duration_s, samples, beta_tolerance_rad, rho_tolerance_m,
+               integrator]
+    properties:
+      kind: {const: portrait}
+      k_v: {type: number, description: gain k_v in 1/s (Eq. 3.28)}
+      k_w: {type: number, description: gain k_omega in 1/s (Eq. 3.28)}
+      rho0_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+      beta0_over_pi: {type: array, items: {type: number}, minItems: 1}
+      duration_s: {$ref: "#/$defs/positive"}
+      samples: {type: integer, minimum: 2}
+      beta_tolerance_rad: {$ref: "#/$defs/positive"}
+      rho_tolerance_m: {$ref: "#/$defs/positive"}
+      integrator: {$ref: "#/$defs/integrator"}
+  q_case:
+    type: object
+    additionalProperties: false
+    required: [label, x_m, y_m, theta_deg, k_v, k_w]
+    properties:
+      label: {type: string}
+      x_m: {type: number}
+      y_m: {type: number}
+      theta_deg: {type: number}
+      k_v: {type: number}
+      k_w: {type: number}
+  q_position:
+    type: object
+    additionalProperties: false
+    required: [kind, cases, duration_s, samples, rho_tolerance_m, divergence_factor, integrator]
+    properties:
+      kind: {const: position}
+      cases: {type: array, items: {$ref: "#/$defs/q_case"}, minItems: 1}
+      duration_s: {$ref: "#/$defs/positive"}
+      samples: {type: integer, minimum: 2}
+      rho_tolerance_m: {$ref: "#/$defs/positive"}
+      divergence_factor: {$ref: "#/$defs/positive"}
+      integrator: {$ref: "#/$defs/integrator"}
+  q_field:
+    type: object
+    additionalProperties: false
+    required: [type, obstacles, boundary_radius_m, kappa, attraction, repulsion, influence_m]
+    properties:
+      type: {enum: [navigation, attractive_repulsive]}
+      obstacles:
+        type: array
+        items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+        description: circular obstacles [cx, cy, r] in m
+      boundary_radius_m: {oneOf: [{$ref: "#/$defs/positive"}, {type: "null"}]}
+      kappa: {$ref: "#/$defs/positive"}
+      attraction: {$ref: "#/$defs/positive"}
+      repulsion: {$ref: "#/$defs/positive"}
+      influence_m: {$ref: "#/$defs/positive"}
+  q_avoidance:
+    type: object
+    additionalProperties: false
+    required: [kind, field, reading, k_v, k_w, require_theorem_gains, starts, random_starts, random_radius_m,
+               random_margin_m, seed, duration_s, samples, rho_tolerance_m, integrator]
+    properties:
+      kind: {const: avoidance}
+      field: {$ref: "#/$defs/q_field"}
+      reading: {enum: [polar, gradient]}
+      k_v: {type: number}
+      k_w: {type: number}
+      require_theorem_gains: {type: boolean}
+      starts: {type: array, items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}}
+      random_starts: {type: integer, minimum: 0}
+      random_radius_m: {$ref: "#/$defs/positive"}
+      random_margin_m: {type: number, minimum: 0}
+      seed: {type: integer}
+      duration_s: {$ref: "#/$defs/positive"}
+      samples: {type: integer, minimum: 2}
+      rho_tolerance_m: {$ref: "#/$defs/positive"}
       integrator: {$ref: "#/$defs/integrator"}
