@@ -159,6 +159,7 @@ quaternion:                      # Sec. 3.2, quaternion-based stabilization of a
       duration_s: 2000.0         # chosen: the navigation function's gradient is small (mu ~ 0.1 rho near the goal)
       samples: 4001
       rho_tolerance_m: 1.0e-3    # chosen: converged at 1 mm
+      contact_m: 1.0e-3          # chosen: clearance <= 1 mm is a collision (no solver follows the diverging gradient of the attractive-repulsive field to contact)
       integrator: &avoid_int {rtol: 1.0e-10, atol: 1.0e-12}
     fig_3_15_art: &avoid_art     # Fig. 3.15b: attractive-repulsive field, unbounded plane, same obstacles
       <<: *avoid

@@ -207,7 +207,7 @@ $defs:
     type: object
     additionalProperties: false
     required: [kind, field, reading, k_v, k_w, require_theorem_gains, starts, random_starts, random_radius_m,
-               random_margin_m, seed, duration_s, samples, rho_tolerance_m, integrator]
+               random_margin_m, seed, duration_s, samples, rho_tolerance_m, contact_m, integrator]
     properties:
       kind: {const: avoidance}
       field: {$ref: "#/$defs/q_field"}
@@ -223,4 +223,5 @@ $defs:
       duration_s: {$ref: "#/$defs/positive"}
       samples: {type: integer, minimum: 2}
       rho_tolerance_m: {$ref: "#/$defs/positive"}
+      contact_m: {$ref: "#/$defs/positive", description: clearance in m that counts as a collision}
       integrator: {$ref: "#/$defs/integrator"}

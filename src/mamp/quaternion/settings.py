@@ -194,6 +194,7 @@ class AvoidanceSettings:
     duration_s: float
     samples: int
     rho_tolerance_m: float
+    contact_m: float                # clearance that counts as contact (a collision)
     integrator: Integrator
 
     def __post_init__(self) -> None:
@@ -224,6 +225,7 @@ class AvoidanceSettings:
         require_positive("duration_s", self.duration_s)
         require_int_at_least("samples", self.samples, 2)
         require_positive("rho_tolerance_m", self.rho_tolerance_m)
+        require_positive("contact_m", self.contact_m)
         object.__setattr__(self, "integrator", _integrator(self.integrator))
 
 

@@ -65,7 +65,8 @@ def integrate(rhs: RHS, state0: np.ndarray, duration: float, samples: int, integ
     sol = solve_ivp(rhs, (0.0, duration), state0, method="DOP853", t_eval=grid, events=events,
                     rtol=integrator.rtol, atol=integrator.atol)
     if sol.status == -1:
-        raise RuntimeError(f"integration failed: {sol.message}")
+        raise RuntimeError(f"integration failed at t = {sol.t[-1]:.6g} s, state {np.round(sol.y[:, -1], 6).tolist()}: "
+                           f"{sol.message}")
     t, y = sol.t, sol.y.T
     ended = None
     if sol.status == 1:
@@ -252,7 +253,8 @@ def simulate_avoidance(settings: AvoidanceSettings) -> SimulationResult:
     """Eq. (3.44) with a potential field from every start (Figs 3.15, 3.18-3.19).
 
     A run ends when ``rho`` falls below the tolerance (converged), when the clearance
-    reaches zero (a collision), or at ``duration_s``.
+    falls to ``contact_m`` (a collision: the attractive-repulsive gradient grows without
+    bound at contact, so no solver follows it to zero clearance), or at ``duration_s``.
     """
     fld = build_field(settings.field)
     obstacles = fld.obstacles
@@ -266,7 +268,7 @@ def simulate_avoidance(settings: AvoidanceSettings) -> SimulationResult:
         return float(np.hypot(s[0], s[1]) - settings.rho_tolerance_m)
 
     def collided(_t: float, s: np.ndarray) -> float:
-        return float(obstacles.clearance(s[0], s[1]))
+        return float(obstacles.clearance(s[0], s[1])) - settings.contact_m
 
     converged.terminal = collided.terminal = True
     converged.direction = collided.direction = -1.0
@@ -281,12 +283,14 @@ def simulate_avoidance(settings: AvoidanceSettings) -> SimulationResult:
         clearance = obstacles.clearance(s[:, 0], s[:, 1])
         rho, sin_b, cos_b = polar(s)
         invariant = rho / np.abs(sin_b) ** p
+        lemma_ratio = rho / sin_b
         v_lyap = theory.lyapunov_v_from_sin_cos(rho, sin_b, cos_b)
         rows.append({
             "start": i, "x0": x, "y0": y, "theta0_deg": heading,
             "converged": ended == 0, "collided": ended == 1, "t_end": t[-1], "rho_end": rho[-1],
             "min_clearance": float(clearance.min()),
             "invariant_max_rel_deviation": float(np.max(np.abs(invariant / invariant[0] - 1))),
+            "lemma_ratio_max_rel_deviation": float(np.max(np.abs(lemma_ratio / lemma_ratio[0] - 1))),
             "v_max_rel_increase": float(max(np.max(np.diff(v_lyap)), 0.0) / v_lyap[0]) if v_lyap[0] > 0 else 0.0,
             "sin_beta_sign_changes": sign_changes(sin_b),
             "phi_final_rel": float(phi[-1] / phi[0]), "mu_final_rel": float(mu[-1] / mu[0]),
@@ -304,6 +308,8 @@ def simulate_avoidance(settings: AvoidanceSettings) -> SimulationResult:
         "invariant_max_rel_deviation": table["invariant_max_rel_deviation"].to_numpy(),
         "obstacles": np.array(settings.field.obstacles, dtype=float).reshape(-1, 3),
         "boundary_radius": np.array(np.nan if settings.field.boundary_radius_m is None else settings.field.boundary_radius_m),
+        "kappa": np.array(settings.field.kappa), "attraction": np.array(settings.field.attraction),
+        "repulsion": np.array(settings.field.repulsion), "influence_m": np.array(settings.field.influence_m),
     })
     metrics = {
         "field": settings.field.type, "reading": settings.reading, "k_v": k_v, "k_w": k_w,
@@ -315,6 +321,8 @@ def simulate_avoidance(settings: AvoidanceSettings) -> SimulationResult:
         "collision_free_fraction": float(1 - table["collided"].mean()),
         "min_clearance_m": float(table["min_clearance"].min()),
         "invariant_max_rel_deviation": float(table["invariant_max_rel_deviation"].max()),
+        "invariant_exponent": float(p),
+        "lemma_ratio_max_rel_deviation": float(table["lemma_ratio_max_rel_deviation"].max()),
         "v_max_rel_increase": float(table["v_max_rel_increase"].max()),
         "sin_beta_sign_changes": int(table["sin_beta_sign_changes"].sum()),
         "phi_final_rel_max": float(table["phi_final_rel"].max()),

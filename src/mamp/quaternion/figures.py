@@ -1,0 +1,275 @@
+"""Figures 3.13-3.15 and the simulated counterparts of the experiments (Figs 3.16-3.19).
+
+Each function takes saved results (scenario -> result) and returns the figure and a table
+of exactly what it plots. Lengths in m, angles in rad, times in s.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle
+
+from mamp.quaternion.fields import AttractiveRepulsive, NavigationFunction, Obstacles
+from mamp.repro.results import SimulationResult
+from mamp.repro.style import PALETTE, new_figure
+
+GREEN = "#2ca02c"
+DARK_GREEN = "#006400"
+YELLOW = "#d4a017"
+
+
+def runs_of(result: SimulationResult) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The (t, state) of every run of a result."""
+    a = result.arrays
+    return [(a["t"][a["run"] == k], a["state"][a["run"] == k]) for k in np.unique(a["run"])]
+
+
+def heading_arrow(ax, state: np.ndarray, length: float) -> None:
+    """A green arrow at the initial configuration, pointing along the heading."""
+    x, y, th = state
+    ax.annotate("", xy=(x + length * np.cos(th), y + length * np.sin(th)), xytext=(x, y),
+                arrowprops={"arrowstyle": "-|>", "color": GREEN, "lw": 1.8})
+
+
+def portrait_panel(ax, result: SimulationResult, title: str) -> pd.DataFrame:
+    a = result.arrays
+    rho, beta = a["rho"], a["beta"]
+    for k in range(rho.shape[1]):
+        ax.plot(rho[:, k], beta[:, k] / np.pi, color=PALETTE[0], lw=0.8, alpha=0.8)
+        mid = np.searchsorted(-np.abs(beta[:, k] - a["target_beta"][k]), -0.5 * abs(beta[0, k] - a["target_beta"][k]))
+        mid = min(max(mid, 1), rho.shape[0] - 1)
+        ax.annotate("", xy=(rho[mid, k], beta[mid, k] / np.pi), xytext=(rho[mid - 1, k], beta[mid - 1, k] / np.pi),
+                    arrowprops={"arrowstyle": "-|>", "color": PALETTE[0], "lw": 0.8})
+    orders = a["equilibrium_order"]
+    stable = a["equilibrium_stable"]
+    ax.plot(np.zeros(stable.sum()), orders[stable], "o", color=GREEN, ms=8, label="stable equilibrium")
+    ax.plot(np.zeros((~stable).sum()), orders[~stable], "o", mfc="none", mec=GREEN, ms=8, mew=1.5,
+            label="unstable equilibrium")
+    ax.plot(a["rho0"], a["beta0"] / np.pi, ".", color="k", ms=3, label="initial state")
+    ax.set_xlabel(r"$\rho$ [m]")
+    ax.set_ylabel(r"$\beta / \pi$")
+    ax.set_title(title)
+    ax.set_xlim(-0.1, None)
+    low, high = np.floor(a["beta0"].min() / np.pi) - 0.2, np.ceil(a["beta0"].max() / np.pi) + 0.2
+    ax.set_ylim(low, high)
+    ax.legend(fontsize=7, loc="upper right")
+    k_index = np.repeat(np.arange(rho.shape[1])[None, :], rho.shape[0], axis=0)
+    return pd.DataFrame({"trajectory": k_index.ravel(), "t_s": np.repeat(a["t"], rho.shape[1]),
+                         "rho_m": rho.ravel(), "beta_rad": beta.ravel()})
+
+
+def fig_3_13(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 3.13: phase portraits of (3.32)-(3.33) for negative and positive gains."""
+    fig, (ax, bx) = new_figure(ncols=2, figsize=(10, 5))
+    frames = []
+    for axis, name, tag in ((ax, "portrait_negative", "(a)"), (bx, "portrait_positive", "(b)")):
+        r = results[name]
+        title = f"{tag} $k_v$ = {r.metrics['k_v']:g}, $k_\\omega$ = {r.metrics['k_w']:g}"
+        frame = portrait_panel(axis, r, title)
+        frame.insert(0, "panel", tag)
+        frames.append(frame)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def trajectories_panel(ax, result: SimulationResult, labels=None, colour="k", ls="-", arrow=0.4) -> pd.DataFrame:
+    rows = []
+    for k, (t, s) in enumerate(runs_of(result)):
+        label = labels[k] if labels is not None else str(k + 1)
+        ax.plot(s[:, 0], s[:, 1], color=colour, ls=ls, lw=1.2)
+        heading_arrow(ax, s[0], arrow)
+        ax.annotate(label, s[0, :2], xytext=(-10, 6), textcoords="offset points", fontsize=8)
+        rows.append(pd.DataFrame({"run": label, "t_s": t, "x_m": s[:, 0], "y_m": s[:, 1], "theta_rad": s[:, 2]}))
+    ax.plot(0, 0, "o", color=DARK_GREEN, ms=7, label="target (origin)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    return pd.concat(rows, ignore_index=True)
+
+
+def fig_3_14(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 3.14: 12 initial configurations stabilized to the origin; headings as green arrows."""
+    r = results["fig_3_14"]
+    fig, ax = new_figure(figsize=(6.4, 6.0))
+    data = trajectories_panel(ax, r, labels=[str(v) for v in r.arrays["labels"]])
+    ax.plot([], [], color="k", label="trajectory")
+    ax.plot([], [], color=GREEN, lw=1.8, label="initial heading")
+    ax.set_title("1-6: $k_v$ = -0.1, $k_\\omega$ = -0.5;  7-12: $k_v$ = 0.1, $k_\\omega$ = 0.5")
+    ax.legend(fontsize=8, loc="lower left")
+    return fig, data
+
+
+def field_of(result: SimulationResult, kind: str, params: dict[str, float]):
+    a = result.arrays
+    obstacles = a["obstacles"]
+    boundary = float(a["boundary_radius"])
+    ob = Obstacles(obstacles[:, :2], obstacles[:, 2], None if np.isnan(boundary) else boundary)
+    if kind == "navigation":
+        return NavigationFunction(ob, params["kappa"])
+    return AttractiveRepulsive(ob, params["attraction"], params["repulsion"], params["influence_m"])
+
+
+def draw_world(ax, result: SimulationResult, contour_values=None, extent: float = 4.6) -> None:
+    a = result.arrays
+    for cx, cy, r in a["obstacles"]:
+        ax.add_patch(Circle((cx, cy), r, color="0.45", alpha=0.85, zorder=2))
+    boundary = float(a["boundary_radius"])
+    if np.isfinite(boundary):
+        ax.add_patch(Circle((0, 0), boundary, fill=False, color=PALETTE[0], lw=1.5, zorder=2))
+    ax.set_xlim(-extent, extent)
+    ax.set_ylim(-extent, extent)
+
+
+def field_contours(ax, values: np.ndarray, grid: np.ndarray, log: bool) -> None:
+    shown = np.log10(np.clip(values, 1e-6, None)) if log else values
+    ax.contour(grid, grid, shown, levels=18, cmap="viridis", linewidths=0.6, alpha=0.7, zorder=1)
+
+
+def avoidance_panel(ax, result: SimulationResult, title: str, field_kind: str, extent: float) -> pd.DataFrame:
+    a = result.arrays
+    grid = np.linspace(-extent, extent, 241)
+    gx, gy = np.meshgrid(grid, grid)
+    draw_world(ax, result, extent=extent)
+    field = field_of(result, field_kind, FIELD_PARAMS[field_kind](result))
+    with np.errstate(all="ignore"):
+        phi, _, _ = field.value_and_gradient(gx, gy)
+        free = field.obstacles.clearance(gx, gy) > 0
+    field_contours(ax, np.where(free, phi, np.nan), grid, log=field_kind != "navigation")
+    rows = []
+    for k, (t, s) in enumerate(runs_of(result)):
+        ax.plot(s[:, 0], s[:, 1], color="k", lw=1.2, zorder=3)
+        heading_arrow(ax, s[0], 0.45)
+        ax.annotate(str(k + 1), s[0, :2], xytext=(6, -10), textcoords="offset points", fontsize=8)
+        if a["collided"][k]:
+            ax.plot(*s[-1, :2], "x", color=PALETTE[1], ms=9, mew=2, zorder=4)
+        rows.append(pd.DataFrame({"run": k + 1, "t_s": t, "x_m": s[:, 0], "y_m": s[:, 1], "theta_rad": s[:, 2],
+                                  "collided": bool(a["collided"][k])}))
+    ax.plot(0, 0, "o", color=DARK_GREEN, ms=7, zorder=4, label="target")
+    ax.plot([], [], "x", color=PALETTE[1], ms=8, mew=2, label="collision (clearance 1 mm)")
+    ax.plot([], [], color=GREEN, lw=1.8, label="initial heading")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    return pd.concat(rows, ignore_index=True)
+
+
+# the field parameters are not in the arrays; the figures redraw the field from these
+FIELD_PARAMS = {
+    "navigation": lambda r: {"kappa": float(r.arrays["kappa"])},
+    "attractive_repulsive": lambda r: {"attraction": float(r.arrays["attraction"]),
+                                       "repulsion": float(r.arrays["repulsion"]),
+                                       "influence_m": float(r.arrays["influence_m"])},
+}
+
+
+def two_fields(results, nav: str, art: str, extent: float, suffix: str = "") -> tuple[Figure, pd.DataFrame]:
+    fig, (ax, bx) = new_figure(ncols=2, figsize=(11, 5.6))
+    frames = []
+    for axis, name, kind, tag in ((ax, nav, "navigation", r"(a) $\varphi = \psi$, navigation function"),
+                                  (bx, art, "attractive_repulsive", r"(b) $\varphi = U$, attractive-repulsive")):
+        r = results[name]
+        m = r.metrics
+        title = (f"{tag}{suffix}\n$k_v$ = {m['k_v']:g}, $k_\\omega$ = {m['k_w']:g}: "
+                 f"{m['converged_count']}/{m['runs']} converged, {m['collisions']} collisions")
+        frame = avoidance_panel(axis, r, title, kind, extent)
+        frame.insert(0, "field", kind)
+        frames.append(frame)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def fig_3_15(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 3.15: Eq. (3.44) with (a) the navigation function, (b) the attractive-repulsive field."""
+    return two_fields(results, "fig_3_15_nav", "fig_3_15_art", 4.8)
+
+
+def fig_3_15_gradient(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 3.15 redone with alpha read as the direction of grad phi (errata)."""
+    return two_fields(results, "fig_3_15_nav_gradient", "fig_3_15_art_gradient", 4.8,
+                      r" [$\alpha$ = direction of $\nabla\varphi$]")
+
+
+def fig_3_16_sim(results) -> tuple[Figure, pd.DataFrame]:
+    """Simulated counterpart of Fig. 3.16: (a) negative gains (backward), (b) positive (forward)."""
+    r = results["fig_3_16_sim"]
+    labels = [str(v) for v in r.arrays["labels"]]
+    fig, axes = new_figure(ncols=2, figsize=(10, 4.8))
+    frames = []
+    runs = runs_of(r)
+    for axis, prefix, title in ((axes[0], "a", "(a) $k_v$ = -0.5, $k_\\omega$ = -1.5 (backward)"),
+                                (axes[1], "b", "(b) $k_v$ = 0.5, $k_\\omega$ = 1.5 (forward)")):
+        for k, label in enumerate(labels):
+            if not label.startswith(prefix):
+                continue
+            t, s = runs[k]
+            axis.plot(s[:, 0], s[:, 1], color=YELLOW, ls="--", lw=2, label=f"scenario {label[1:]}")
+            heading_arrow(axis, s[0], 0.3)
+            axis.annotate(f"scenario {label[1:]}", s[0, :2], xytext=(5, 5), textcoords="offset points", fontsize=8)
+            frames.append(pd.DataFrame({"run": label, "t_s": t, "x_m": s[:, 0], "y_m": s[:, 1], "theta_rad": s[:, 2]}))
+        axis.plot(0, 0, "o", color=DARK_GREEN, ms=7, label="target")
+        axis.set_aspect("equal")
+        axis.set_xlabel("x [m]")
+        axis.set_ylabel("y [m]")
+        axis.set_title(title + " [simulated]", fontsize=9)
+        axis.legend(fontsize=7)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def fig_3_17_sim(results) -> tuple[Figure, pd.DataFrame]:
+    """Simulated counterpart of Fig. 3.17: rho over time, with the closed form of Eq. (3.42)."""
+    r = results["fig_3_16_sim"]
+    labels = [str(v) for v in r.arrays["labels"]]
+    fig, ax = new_figure()
+    frames = []
+    for k, (t, s) in enumerate(runs_of(r)):
+        rho = np.hypot(s[:, 0], s[:, 1])
+        gains = f"$k_v$ = {r.arrays['k_v'][k]:g}, $k_\\omega$ = {r.arrays['k_w'][k]:g}"
+        ax.plot(t, rho, color=PALETTE[k], label=f"{gains}, scenario {labels[k][1:]}")
+        frames.append(pd.DataFrame({"run": labels[k], "t_s": t, "rho_m": rho}))
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel(r"distance to target $\rho$ [m]")
+    ax.set_title("simulated counterpart of the experiments")
+    ax.legend(fontsize=8)
+    ax.set_xlim(0, 20)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def fig_3_18_sim(results) -> tuple[Figure, pd.DataFrame]:
+    """Simulated counterpart of Fig. 3.18: 6 obstacles, a 2.5 m boundary for the navigation function."""
+    return two_fields(results, "fig_3_18_sim_nav", "fig_3_18_sim_art", 2.7, " [simulated]")
+
+
+def fig_3_19_sim(results) -> tuple[Figure, pd.DataFrame]:
+    """Simulated counterpart of Fig. 3.19: phi and ||grad phi|| over time for both fields."""
+    fig, axes = new_figure(ncols=2, nrows=2, figsize=(10, 6.4))
+    frames = []
+    for col, (name, tag) in enumerate((("fig_3_18_sim_nav", r"$\varphi = \psi$"),
+                                       ("fig_3_18_sim_art", r"$\varphi = U$"))):
+        r = results[name]
+        a = r.arrays
+        for k in np.unique(a["run"]):
+            sel = a["run"] == k
+            axes[0, col].plot(a["t"][sel], a["phi"][sel], color=PALETTE[k], label=f"start {k + 1}")
+            axes[1, col].plot(a["t"][sel], a["mu"][sel], color=PALETTE[k], label=f"start {k + 1}")
+            frames.append(pd.DataFrame({"field": name, "run": k + 1, "t_s": a["t"][sel], "phi": a["phi"][sel],
+                                        "grad_norm": a["mu"][sel]}))
+        axes[0, col].set_title(f"{tag} [simulated]")
+        axes[0, col].set_ylabel(r"$\varphi(\mathbf{x})$")
+        axes[1, col].set_ylabel(r"$\|\nabla\varphi(\mathbf{x})\|$ [1/m]")
+        axes[1, col].set_xlabel("time t [s]")
+        axes[0, col].legend(fontsize=8)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def table_3_avoidance(results) -> pd.DataFrame:
+    """Collisions and convergence of Eq. (3.44) by field, reading of alpha, gains and starts."""
+    rows = []
+    for name, r in results.items():
+        m = r.metrics
+        rows.append({"scenario": name, "field": m["field"], "reading": m["reading"], "k_v": m["k_v"], "k_w": m["k_w"],
+                     "k_w / k_v": m["gain_ratio_kw_over_kv"], "runs": m["runs"], "converged": m["converged_count"],
+                     "collisions": m["collisions"], "invariant max rel. dev.": m["invariant_max_rel_deviation"],
+                     "V max rel. increase": m["v_max_rel_increase"], "sin(beta) sign changes": m["sin_beta_sign_changes"]})
+    return pd.DataFrame(rows)
