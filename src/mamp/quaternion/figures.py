@@ -122,8 +122,10 @@ def draw_world(ax, result: SimulationResult, contour_values=None, extent: float 
 
 
 def field_contours(ax, values: np.ndarray, grid: np.ndarray, log: bool) -> None:
+    """Contours at quantiles of the field over the free space, so that every region shows lines."""
     shown = np.log10(np.clip(values, 1e-6, None)) if log else values
-    ax.contour(grid, grid, shown, levels=18, cmap="viridis", linewidths=0.6, alpha=0.7, zorder=1)
+    levels = np.unique(np.nanquantile(shown, np.linspace(0.02, 0.98, 20)))
+    ax.contour(grid, grid, shown, levels=levels, cmap="viridis", linewidths=0.6, alpha=0.7, zorder=1)
 
 
 def avoidance_panel(ax, result: SimulationResult, title: str, field_kind: str, extent: float) -> pd.DataFrame:
@@ -245,8 +247,8 @@ def fig_3_19_sim(results) -> tuple[Figure, pd.DataFrame]:
     """Simulated counterpart of Fig. 3.19: phi and ||grad phi|| over time for both fields."""
     fig, axes = new_figure(ncols=2, nrows=2, figsize=(10, 6.4))
     frames = []
-    for col, (name, tag) in enumerate((("fig_3_18_sim_nav", r"$\varphi = \psi$"),
-                                       ("fig_3_18_sim_art", r"$\varphi = U$"))):
+    for col, (name, tag, unit) in enumerate((("fig_3_18_sim_nav", r"$\varphi = \psi$", "1/m"),
+                                             ("fig_3_18_sim_art", r"$\varphi = U$", "m/s"))):
         r = results[name]
         a = r.arrays
         for k in np.unique(a["run"]):
@@ -256,8 +258,8 @@ def fig_3_19_sim(results) -> tuple[Figure, pd.DataFrame]:
             frames.append(pd.DataFrame({"field": name, "run": k + 1, "t_s": a["t"][sel], "phi": a["phi"][sel],
                                         "grad_norm": a["mu"][sel]}))
         axes[0, col].set_title(f"{tag} [simulated]")
-        axes[0, col].set_ylabel(r"$\varphi(\mathbf{x})$")
-        axes[1, col].set_ylabel(r"$\|\nabla\varphi(\mathbf{x})\|$ [1/m]")
+        axes[0, col].set_ylabel(r"$\varphi(\mathbf{x})$" + (" [-]" if unit == "1/m" else r" [m$^2$/s]"))
+        axes[1, col].set_ylabel(r"$\|\nabla\varphi(\mathbf{x})\|$" + f" [{unit}]")
         axes[1, col].set_xlabel("time t [s]")
         axes[0, col].legend(fontsize=8)
     return fig, pd.concat(frames, ignore_index=True)

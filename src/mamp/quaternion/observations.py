@@ -23,6 +23,7 @@ def observations(results_dir: Path) -> str:
     art = load_result(results_dir / "quaternion" / "fig_3_15_art", trajectory=False)
     same = bool(np.array_equal(nav.arrays["collided"], art.arrays["collided"]))
     which = ", ".join(str(k + 1) for k in np.flatnonzero(nav.arrays["collided"])) or "none"
+    sim_nav = _metrics(results_dir, "fig_3_18_sim_nav")
     m = {name: _metrics(results_dir, name) for name in (
         "fig_3_15_nav_gradient", "fig_3_15_art_gradient", "fig_3_15_nav_ratio3", "fig_3_15_nav_ratio1p2",
         "sweep_nav_polar", "sweep_nav_gradient", "sweep_art_polar", "sweep_art_gradient")}
@@ -43,6 +44,8 @@ def observations(results_dir: Path) -> str:
   Near an obstacle the growing gradient speeds the robot *into* it. The collision-avoidance part of
   Theorem 3.2.7 therefore holds only for starts whose obstacle-free path misses the obstacles; the
   bound on mu in Eq. (3.54) is circular (and inverted: Eq. 3.45 gives mu = rho0 beta' / (k_v sin beta0)).
+- Consistently, phi is not descended: in the simulated Fig. 3.19 runs the navigation function first
+  *rises* by up to {100 * sim_nav['phi_max_rel_rise']:.0f} % of its initial value before it falls.
 - 30 seeded random starts in the free space (k_w = 2 k_v): navigation function
   {_line(m['sweep_nav_polar'])}; attractive-repulsive {_line(m['sweep_art_polar'])} (the navigation
   function's boundary at 4.5 m also counts as an obstacle, which the unbounded field lacks).

@@ -293,7 +293,7 @@ def simulate_avoidance(settings: AvoidanceSettings) -> SimulationResult:
             "lemma_ratio_max_rel_deviation": float(np.max(np.abs(lemma_ratio / lemma_ratio[0] - 1))),
             "v_max_rel_increase": float(max(np.max(np.diff(v_lyap)), 0.0) / v_lyap[0]) if v_lyap[0] > 0 else 0.0,
             "sin_beta_sign_changes": sign_changes(sin_b),
-            "phi_final_rel": float(phi[-1] / phi[0]), "mu_final_rel": float(mu[-1] / mu[0]),
+            "phi_final_rel": float(phi[-1] / phi[0]), "phi_max_rel_rise": float(np.max(phi) / phi[0] - 1), "mu_final_rel": float(mu[-1] / mu[0]),
         })
         runs.append((f"start_{i + 1}", t, s))
         series["phi"].append(phi)
@@ -326,6 +326,7 @@ def simulate_avoidance(settings: AvoidanceSettings) -> SimulationResult:
         "v_max_rel_increase": float(table["v_max_rel_increase"].max()),
         "sin_beta_sign_changes": int(table["sin_beta_sign_changes"].sum()),
         "phi_final_rel_max": float(table["phi_final_rel"].max()),
+        "phi_max_rel_rise": float(table["phi_max_rel_rise"].max()),
         "mu_final_rel_max": float(table["mu_final_rel"].max()),
         "rho_tolerance_m": settings.rho_tolerance_m,
         "t_end_max_s": float(table["t_end"].max()),
