@@ -52,13 +52,15 @@ def observations(results_dir: Path) -> str:
 - Reading alpha in Eq. (3.44) as the direction of grad phi (errata) does not rescue it: Fig. 3.15 starts
   {_line(m['fig_3_15_nav_gradient'])} (navigation), {_line(m['fig_3_15_art_gradient'])} (attractive-
   repulsive); random starts {_line(m['sweep_nav_gradient'])} and {_line(m['sweep_art_gradient'])}.
-  Its turning radius |v / omega| = rho |k_v / k_w| is far larger than an obstacle's zone of influence.
+  Its turning radius |v / omega| >= rho |k_v / k_w| (= rho / 2) is far larger than an obstacle's zone of influence.
 - Theorem 3.2.7's k_w = 2 k_v violated: k_w = 3 k_v (the experiments' ratio) gives
   {_line(r3)}; k_w = 1.2 k_v gives {_line(r12)}. rho / sin(beta) is then not constant (deviation up to
   {r3['lemma_ratio_max_rel_deviation']:.2g} and {r12['lemma_ratio_max_rel_deviation']:.2g}), but
   rho |sin beta|^(-k_v/(k_w-k_v)) is (to {max(r3['invariant_max_rel_deviation'], r12['invariant_max_rel_deviation']):.1e}).
   dV/dt = mu k_v tan^2(beta/2) (cos beta + 2 (k_w/k_v - 1)) stays <= 0 whenever k_w / k_v >= 1.5
-  (largest sampled increase of V: {r3['v_max_rel_increase']:.1e} V0 for the ratio 3, {r12['v_max_rel_increase']:.1e} V0
-  for 1.2), so k_w = 2 k_v is sufficient, not necessary, for convergence; the collisions are the same
-  story as above.
+  (largest sampled increase of V: {r3['v_max_rel_increase']:.1e} V0 for the ratio 3); for the ratio 1.2 it
+  turns positive only where cos(beta) < -0.4, which these starts (beta0 = 45 deg, beta monotone towards 0)
+  never reach (largest increase {r12['v_max_rel_increase']:.1e} V0). So k_w = 2 k_v is sufficient, not
+  necessary, for convergence; the collisions are the same story as above (paths differ with the ratio,
+  not with the field).
 """
