@@ -53,3 +53,8 @@ rule quaternion:
         [f for spec in find_figure("fig_3_13")[0].figures for f in figure_files(spec.name)],
         [f for spec in find_figure("fig_3_13")[0].tables for f in table_files(spec.name)],
         [f for spec in find_figure("fig_3_13")[0].benchmarks for f in table_files(spec.name)],
+
+
+rule bench_3_quaternion_controller:
+    input:
+        table_files("bench_3_quaternion_controller"),

@@ -20,7 +20,7 @@ from mamp.quaternion.observations import observations
 from mamp.quaternion.settings import AvoidanceSettings, PortraitSettings, PositionSettings, from_params
 from mamp.quaternion.simulation import simulate_avoidance, simulate_portrait, simulate_position
 from mamp.repro.results import SimulationResult
-from mamp.repro.study import FigureSpec, Study, TableSpec
+from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 
 __all__ = ["STUDY", "position_control", "avoidance_control", "avoidance_control_gradient", "simulate_position",
            "simulate_portrait", "simulate_avoidance"]
@@ -105,4 +105,14 @@ STUDY = Study(
         TableSpec("table_3_avoidance", "Eq. (3.44): collisions and convergence by field, reading of alpha, gains "
                   "and starts (the sweeps use 30 seeded random starts)", AVOIDANCE, figures.table_3_avoidance),
     ),
+    benchmarks=(
+        BenchmarkSpec("bench_3_quaternion_controller", "Time per evaluation of Eq. (3.29)-(3.30) and Eq. (3.44)",
+                      lambda: _controller_benchmark()),
+    ),
 )
+
+
+def _controller_benchmark():
+    from mamp.quaternion.benchmark import controller_benchmark
+
+    return controller_benchmark()

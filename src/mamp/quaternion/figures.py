@@ -51,10 +51,10 @@ def portrait_panel(ax, result: SimulationResult, title: str) -> pd.DataFrame:
     ax.set_xlabel(r"$\rho$ [m]")
     ax.set_ylabel(r"$\beta / \pi$")
     ax.set_title(title)
-    ax.set_xlim(-0.1, None)
+    ax.set_xlim(-0.1, 3.4)
     low, high = np.floor(a["beta0"].min() / np.pi) - 0.2, np.ceil(a["beta0"].max() / np.pi) + 0.2
     ax.set_ylim(low, high)
-    ax.legend(fontsize=7, loc="upper right")
+    ax.legend(fontsize=7, loc="center right", framealpha=0.9, frameon=True)
     k_index = np.repeat(np.arange(rho.shape[1])[None, :], rho.shape[0], axis=0)
     return pd.DataFrame({"trajectory": k_index.ravel(), "t_s": np.repeat(a["t"], rho.shape[1]),
                          "rho_m": rho.ravel(), "beta_rad": beta.ravel()})
