@@ -51,7 +51,7 @@ def portrait_panel(ax, result: SimulationResult, title: str) -> pd.DataFrame:
     ax.set_xlabel(r"$\rho$ [m]")
     ax.set_ylabel(r"$\beta / \pi$")
     ax.set_title(title)
-    ax.set_xlim(-0.1, 3.4)
+    ax.set_xlim(-0.1, 4.3)  # room for the legend right of the trajectories
     low, high = np.floor(a["beta0"].min() / np.pi) - 0.2, np.ceil(a["beta0"].max() / np.pi) + 0.2
     ax.set_ylim(low, high)
     ax.legend(fontsize=7, loc="center right", framealpha=0.9, frameon=True)
