@@ -1036,6 +1036,9 @@
   band: {equals: 0}
   band_reason: Layout and initial configurations are not given (chosen before any run by a rule independent of the obstacles); the predicate is the theorem's claim of no collision.
   note: Literal ("polar") reading of Eq. 3.44, k_v = -0.5, k_w = 2 k_v. Clearance recomputed from the trajectory in the tests.
+  known_failure:
+    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too."
+    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
 
 - id: quaternion.fig_3_15_nav_converge
   study: quaternion
@@ -1048,6 +1051,9 @@
   band: {min: 1.0}
   band_reason: Initial configurations chosen; predicate from the theorem ("almost any initial position").
   note: A run ends at a collision, at rho = 1 mm, or after 2000 s.
+  known_failure:
+    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too; the converge claim fails because colliding runs end at contact."
+    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
 
 - id: quaternion.fig_3_15_art_no_collision
   study: quaternion
@@ -1060,6 +1066,9 @@
   band: {equals: 0}
   band_reason: Layout and starts chosen before any run; predicate from the theorem.
   note: Literal ("polar") reading of Eq. 3.44, k_w = 2 k_v.
+  known_failure:
+    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too."
+    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
 
 - id: quaternion.fig_3_15_art_converge
   study: quaternion
@@ -1072,6 +1081,9 @@
   band: {min: 1.0}
   band_reason: Starts chosen; predicate from the theorem.
   note: A run ends at a collision, at rho = 1 mm, or after 200 s.
+  known_failure:
+    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too; the converge claim fails because colliding runs end at contact."
+    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
 
 - id: quaternion.lemma_3_2_8_invariant_nav
   study: quaternion

@@ -50,9 +50,15 @@ display(Markdown(
 # %%
 display(HTML(R.scorecard_html(claims)))
 failed = claims[claims["status"] == "failed"]
-if len(failed):
-    display(Markdown("**Failed claims:** " + ", ".join(f"`{i}`" for i in failed["id"])))
-else:
+explained = failed[failed["known_failure"] != ""]
+unexplained = failed[failed["known_failure"] == ""]
+if len(unexplained):
+    display(Markdown("**Failed claims (unexplained):** " + ", ".join(f"`{i}`" for i in unexplained["id"])))
+if len(explained):
+    display(Markdown(
+        "**Failed claims the project explains** (the dissertation's statement does not hold; the reason and the "
+        "test that shows it are in the claims tables below): " + ", ".join(f"`{i}`" for i in explained["id"])))
+if not len(failed):
     display(Markdown("No claim failed."))
 
 # %%

@@ -99,3 +99,21 @@ def test_shipped_claims_parse_and_every_computational_claim_has_a_band_reason():
     for c in claims:
         if c.kind != "not-computational":
             assert c.band is not None and len(c.band_reason) > 20, c.id
+
+
+def test_known_failures_stay_failed_and_are_separated():
+    from mamp.repro.claims import stale_known_failures, unexplained_failures
+
+    known = claim(id="x.k", known_failure={"reason": "the paper's law cannot avoid obstacles", "evidence": "t.py::test_x"})
+    plain = claim(id="x.p")
+    table = claims_table([known, plain], lookup_from({"run": {"value": 5.0}}))
+    assert list(table["status"]) == ["failed", "failed"]
+    assert list(unexplained_failures(table)["id"]) == ["x.p"]
+    assert "failed (explained)" in status_counts(table).columns
+    passing = claims_table([known], lookup_from({"run": {"value": 1.0}}))
+    assert list(stale_known_failures(passing)["id"]) == ["x.k"]
+
+
+def test_known_failure_needs_reason_and_evidence():
+    with pytest.raises(ClaimError, match="known_failure"):
+        claim(known_failure={"reason": "because"})

@@ -25,8 +25,20 @@ TABLES = [spec.name for study in all_studies() for spec in study.tables]
 @pytest.mark.pipeline
 @pytest.mark.parametrize("claim", CLAIMS, ids=[c.id for c in CLAIMS])
 def test_claim_holds_on_fresh_results(pipeline, claim):
+    """Every claim holds, except known failures, which must keep failing (strict expected failure)."""
     row = evaluate(claim, results_lookup(pipeline / "results"))
-    assert row["status"] != "failed", f"{claim.id}: reproduced {row['reproduced']} outside {row['band']} ({row['note']})"
+    if claim.known_failure:
+        assert row["status"] == "failed", f"{claim.id} is marked as a known failure but now passes: remove the mark"
+    else:
+        assert row["status"] != "failed", f"{claim.id}: reproduced {row['reproduced']} outside {row['band']} ({row['note']})"
+
+
+@pytest.mark.parametrize("claim", [c for c in CLAIMS if c.known_failure], ids=[c.id for c in CLAIMS if c.known_failure])
+def test_known_failures_name_an_existing_test(root, claim):
+    """The evidence of a known failure is a test that exists (and so runs in this suite)."""
+    path, _, name = claim.evidence.partition("::")
+    assert (root / path).is_file(), claim.evidence
+    assert f"def {name}(" in (root / path).read_text(), claim.evidence
 
 
 @pytest.mark.pipeline

@@ -137,21 +137,28 @@ def cmd_claims(args: argparse.Namespace) -> int:
 def cmd_check(args: argparse.Namespace) -> int:
     import pandas as pd
 
-    from mamp.repro.claims import failed_claims
+    from mamp.repro.claims import failed_claims, stale_known_failures, unexplained_failures
 
     table_path = args.table or paths.table_file("claims", "csv")
     if not table_path.is_file():
         print(f"{table_path} is missing: run 'snakemake claims' first", file=sys.stderr)
         return 2
     table = pd.read_csv(table_path, keep_default_na=False)
-    failed = failed_claims(table)
+    if "known_failure" not in table.columns:
+        table["known_failure"] = ""
     print(f"{len(table)} claims: " + ", ".join(f"{n} {s}" for s, n in table["status"].value_counts().items()))
-    if len(failed):
-        print("FAILED claims:", file=sys.stderr)
-        for _, row in failed.iterrows():
-            print(f"  {row['id']}: reproduced {row['reproduced']} outside {row['band']} ({row['note']})", file=sys.stderr)
-        return 1
-    return 0
+    known = failed_claims(table)
+    known = known[known["known_failure"] != ""]
+    for _, row in known.iterrows():
+        print(f"  failed (explained): {row['id']}: reproduced {row['reproduced']} outside {row['band']}; "
+              f"{row['known_failure']}")
+    unexplained, stale = unexplained_failures(table), stale_known_failures(table)
+    for _, row in unexplained.iterrows():
+        print(f"FAILED: {row['id']}: reproduced {row['reproduced']} outside {row['band']} ({row['note']})", file=sys.stderr)
+    for _, row in stale.iterrows():
+        print(f"STALE known failure: {row['id']} now has status {row['status']}: remove its known_failure mark",
+              file=sys.stderr)
+    return 1 if len(unexplained) or len(stale) else 0
 
 
 def cmd_report(args: argparse.Namespace) -> int:

@@ -10,6 +10,12 @@ was seen. Statuses (DESIGN.md):
   is checked instead, and holds;
 - ``failed``: outside the band, or the metric is missing;
 - ``not-computational``: a physical experiment with no data; listed, never faked.
+
+A claim may carry ``known_failure: {reason, evidence}``: the project has shown *why* the
+dissertation's statement does not hold (``evidence`` names the test that demonstrates
+the mechanism). Its status stays ``failed`` in every table and in the report; the check
+then treats it like a strict expected failure: it must keep failing (a known failure
+that starts to pass is an error), and only unexplained failures stop the pipeline.
 """
 
 from __future__ import annotations
@@ -33,7 +39,7 @@ from mamp.repro.results import load_metrics
 KINDS = ("quantitative", "qualitative", "not-computational")
 STATUSES = ("reproduced", "qualitative", "failed", "not-computational")
 COLUMNS = ("id", "study", "where", "statement", "paper", "reproduced", "unit", "band", "status", "note",
-           "metric", "band_reason")
+           "metric", "band_reason", "known_failure", "evidence")
 REQUIRED = ("id", "study", "where", "statement", "paper", "unit", "kind", "note")
 REFERENCE = re.compile(r"\{([A-Za-z0-9_.\-]+):([A-Za-z0-9_.\-]+)\}")
 
@@ -95,6 +101,8 @@ class Claim:
     metric: str | None = None
     band: Band | None = None
     band_reason: str = ""
+    known_failure: str = ""   # why the dissertation's statement fails, when the project has shown it
+    evidence: str = ""        # the test that demonstrates that mechanism
 
     def references(self) -> list[tuple[str, str]]:
         """The ``(scenario, key)`` pairs the metric expression reads."""
@@ -112,9 +120,12 @@ def claim_from_entry(entry: Mapping[str, Any]) -> Claim:
     claim_id = entry.get("id", "<no id>")
     if missing:
         raise ClaimError(f"claim {claim_id}: missing fields {missing}")
-    unknown = set(entry) - set(REQUIRED) - {"metric", "band", "band_reason"}
+    unknown = set(entry) - set(REQUIRED) - {"metric", "band", "band_reason", "known_failure"}
     if unknown:
         raise ClaimError(f"claim {claim_id}: unknown fields {sorted(unknown)}")
+    known = entry.get("known_failure") or {}
+    if known and (set(known) != {"reason", "evidence"} or not all(known.values())):
+        raise ClaimError(f"claim {claim_id}: known_failure needs exactly a reason and an evidence (a test), got {known}")
     kind = entry["kind"]
     if kind not in KINDS:
         raise ClaimError(f"claim {claim_id}: kind must be one of {KINDS}, got {kind!r}")
@@ -127,7 +138,8 @@ def claim_from_entry(entry: Mapping[str, Any]) -> Claim:
             raise ClaimError(f"claim {claim_id}: a {kind} claim needs a {key}")
     band = parse_band(entry["band"], entry["paper"], claim_id)
     return Claim(**{k: entry[k] for k in REQUIRED}, metric=entry["metric"], band=band,
-                 band_reason=entry["band_reason"])
+                 band_reason=entry["band_reason"], known_failure=known.get("reason", ""),
+                 evidence=known.get("evidence", ""))
 
 
 def load_claims(path: Path | None = None) -> list[Claim]:
@@ -203,6 +215,7 @@ def evaluate(claim: Claim, lookup: MetricLookup) -> dict[str, Any]:
         "id": claim.id, "study": claim.study, "where": claim.where, "statement": claim.statement,
         "paper": claim.paper, "unit": claim.unit, "note": claim.note, "metric": claim.metric or "",
         "band": claim.band.text() if claim.band else "", "band_reason": claim.band_reason,
+        "known_failure": claim.known_failure, "evidence": claim.evidence,
     }
     if claim.kind == "not-computational":
         return {**row, "reproduced": "", "status": "not-computational"}
@@ -240,11 +253,27 @@ def format_value(value: Any) -> str:
 
 
 def status_counts(table: pd.DataFrame) -> pd.DataFrame:
-    """Claims by study and status (the report's scorecard)."""
-    counts = pd.crosstab(table["study"], table["status"]).reindex(columns=list(STATUSES), fill_value=0)
+    """Claims by study and status (the report's scorecard); failures split into explained or not."""
+    labels = table["status"].where(
+        ~((table["status"] == "failed") & (table["known_failure"].fillna("").astype(str) != "")), "failed (explained)")
+    columns = ["reproduced", "qualitative", "failed", "failed (explained)", "not-computational"]
+    counts = pd.crosstab(table["study"], labels).reindex(columns=columns, fill_value=0)
     counts.loc["all"] = counts.sum()
     return counts
 
 
+def unexplained_failures(table: pd.DataFrame) -> pd.DataFrame:
+    """Failed claims without a shown reason: these stop the check and the tests."""
+    known = table["known_failure"].fillna("").astype(str) != ""
+    return table[(table["status"] == "failed") & ~known]
+
+
+def stale_known_failures(table: pd.DataFrame) -> pd.DataFrame:
+    """Claims marked as known failures that no longer fail: the mark must go."""
+    known = table["known_failure"].fillna("").astype(str) != ""
+    return table[known & (table["status"] != "failed")]
+
+
 def failed_claims(table: pd.DataFrame) -> pd.DataFrame:
+    """Every failed claim, explained or not."""
     return table[table["status"] == "failed"]

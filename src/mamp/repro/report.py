@@ -15,12 +15,12 @@ from pathlib import Path
 import pandas as pd
 
 from mamp.repro import paths
-from mamp.repro.claims import STATUSES, format_value, status_counts
+from mamp.repro.claims import format_value, status_counts
 from mamp.repro.config import load_yaml
 from mamp.repro.study import Study
 
 STATUS_COLOURS = {"reproduced": "#d9f2d9", "qualitative": "#fff3c4", "failed": "#f8d0d0",
-                  "not-computational": "#e4e4e4"}
+                  "failed (explained)": "#f3c6e0", "not-computational": "#e4e4e4"}
 
 
 def claims_frame(root: Path | None = None) -> pd.DataFrame:
@@ -29,11 +29,11 @@ def claims_frame(root: Path | None = None) -> pd.DataFrame:
 
 def scorecard_html(table: pd.DataFrame) -> str:
     counts = status_counts(table)
-    header = "".join(f"<th>{s}</th>" for s in STATUSES)
+    header = "".join(f"<th>{s}</th>" for s in counts.columns)
     rows = "".join(
         f"<tr><td><b>{study}</b></td>" + "".join(
             f"<td style='background:{STATUS_COLOURS[s] if counts.loc[study, s] else 'white'}'>{counts.loc[study, s]}</td>"
-            for s in STATUSES) + "</tr>"
+            for s in counts.columns) + "</tr>"
         for study in counts.index
     )
     return f"<table class='score'><tr><th>study</th>{header}</tr>{rows}</table>"
@@ -42,6 +42,10 @@ def scorecard_html(table: pd.DataFrame) -> str:
 def claims_html(table: pd.DataFrame, study: str) -> str:
     rows = []
     for _, row in table[table["study"] == study].iterrows():
+        known = ""
+        if str(row.get("known_failure", "")):
+            known = (f"<br><small><b>explained:</b> {html.escape(str(row['known_failure']))} "
+                     f"(evidence: <code>{html.escape(str(row['evidence']))}</code>)</small>")
         reproduced = row["reproduced"]
         try:
             reproduced = format_value(float(reproduced))
@@ -53,7 +57,7 @@ def claims_html(table: pd.DataFrame, study: str) -> str:
             f"<td>{html.escape(row['statement'])}</td><td>{html.escape(str(row['paper']))}</td>"
             f"<td>{html.escape(str(reproduced))}</td><td>{html.escape(str(row['unit']))}</td>"
             f"<td>{html.escape(row['band'])}<br><small>{html.escape(row['band_reason'])}</small></td>"
-            f"<td><b>{row['status']}</b></td><td><small>{html.escape(row['note'])}</small></td></tr>"
+            f"<td><b>{row['status']}</b>{known}</td><td><small>{html.escape(row['note'])}</small></td></tr>"
         )
     head = "".join(f"<th>{h}</th>" for h in ("claim", "statement", "paper", "reproduced", "unit", "band", "status", "note"))
     return f"<table class='claims'><tr>{head}</tr>{''.join(rows)}</table>"
