@@ -1,0 +1,110 @@
+"""The pseudo-inverse Jacobian regulator of Sec. 2.2.2, fast and dense.
+
+Eq. (2.54): ``Q_dot = -K J_v^+ E``. The robot Jacobian (Eq. 2.50) stacks the blocks
+``Ad_{T_{i-1}} J_i``; with the adjoint of Eq. (2.49) taken about the tip (its position
+vector ``o_i - p_tip`` from the tip to the end-effector origin of segment i), the upper
+half of each block is the tip's linear velocity per unit leg rate:
+
+    J_v,i = [G R_{i-1},  hat(o_i - p_tip) G R_{i-1}] J_i        (3 x 6).
+
+:func:`joint_rates` exploits the chain: ``J_v^+ E = J_v^T (J_v J_v^T)^{-1} E`` with
+``J_v J_v^T = sum_i J_v,i J_v,i^T`` (3 x 3), so one step is linear in N and never forms
+the 6 x 6N matrix. :func:`joint_rates_dense` is the baseline: the dense Jacobian built
+segment by segment in a Python loop and ``numpy.linalg.pinv``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from mamp.octopus.model import (
+    SingularJacobianError,
+    check_segments_regular,
+    frames_from_base,
+    frames_from_tip,
+    hat,
+    inverse_jacobians,
+)
+from mamp.repro.errors import require_positive
+
+RANK_TOLERANCE = 1e-12  # smallest eigenvalue of J_v J_v^T relative to the largest
+
+
+@dataclass(frozen=True)
+class Step:
+    """One controller evaluation: leg rates (N, 6), segment twists (N, 6), tip error."""
+
+    rates: np.ndarray
+    twists: np.ndarray
+    error: np.ndarray
+    frames: np.ndarray
+
+
+def _blocks(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float, frames: np.ndarray
+            ) -> tuple[np.ndarray, np.ndarray]:
+    """``J_i^{-1}`` (N, 6, 6) and the adjoint rows ``M_i = [G R_{i-1}, hat(o_i - p_tip) G R_{i-1}]`` (N, 3, 6)."""
+    inverse = inverse_jacobians(p, R, radii, alpha)
+    check_segments_regular(inverse)
+    rot_prev = frames[:-1, :3, :3]
+    arm = frames[1:, :3, 3] - frames[-1, :3, 3]
+    M = np.concatenate([rot_prev, hat(arm) @ rot_prev], axis=2)
+    return inverse, M
+
+
+def _solve_error(G: np.ndarray, error: np.ndarray) -> np.ndarray:
+    eig = np.linalg.eigvalsh(G)
+    if not eig[0] > RANK_TOLERANCE * max(eig[-1], np.finfo(float).tiny):
+        raise SingularJacobianError(
+            f"J_v has lost full row rank (eigenvalues of J_v J_v^T: {eig}); Eq. (2.56) does not hold here"
+        )
+    return np.linalg.solve(G, error)
+
+
+def joint_rates(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float, target: np.ndarray,
+                gain: float, tip: np.ndarray | None = None) -> Step:
+    """Eq. (2.54) for the whole arm in O(N): the least-norm leg rates ``-K J_v^+ E``.
+
+    ``tip`` is the measured tip pose ``G T_N`` (assumption 3); the other frames follow
+    from it by Eq. (2.52). Without it, the tip is computed by Eq. (2.45).
+    """
+    require_positive("gain K", gain)
+    if tip is None:
+        tip = frames_from_base(p, R)[-1]
+    frames = frames_from_tip(tip, p, R)
+    error = tip[:3, 3] - np.asarray(target, float)                      # Eq. (2.53)
+    inverse, M = _blocks(p, R, radii, alpha, frames)
+    X = np.linalg.solve(inverse.transpose(0, 2, 1), M.transpose(0, 2, 1))  # J_v,i^T = J_i^T M_i^T (N, 6, 3)
+    G = np.einsum("nki,nkj->ij", X, X)                                  # J_v J_v^T
+    y = _solve_error(G, error)
+    rates = -gain * (X @ y)                                             # Eq. (2.54)
+    twists = np.linalg.solve(inverse, rates[..., None])[..., 0]         # xi_i = J_i Q_dot_i
+    return Step(rates, twists, error, frames)
+
+
+def robot_jacobian_dense(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float,
+                         frames: np.ndarray) -> np.ndarray:
+    """Eq. (2.50) as a dense 6 x 6N matrix, block by block in a Python loop (baseline)."""
+    n = p.shape[0]
+    inverse = inverse_jacobians(p, R, radii, alpha)
+    tip = frames[-1, :3, 3]
+    J = np.zeros((6, 6 * n))
+    for i in range(n):
+        J_i = np.linalg.inv(inverse[i])                                  # Eq. (2.48)
+        rot = frames[i, :3, :3]
+        ad = np.zeros((6, 6))                                            # Eq. (2.49), about the tip
+        ad[:3, :3] = rot
+        ad[:3, 3:] = hat(frames[i + 1, :3, 3] - tip) @ rot
+        ad[3:, 3:] = rot
+        J[:, 6 * i: 6 * i + 6] = ad @ J_i
+    return J
+
+
+def joint_rates_dense(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float, target: np.ndarray,
+                      gain: float) -> np.ndarray:
+    """Baseline Eq. (2.54): dense J_robot (Eq. 2.50), ``numpy.linalg.pinv`` of its upper half; (N, 6)."""
+    frames = frames_from_base(p, R)
+    J = robot_jacobian_dense(p, R, radii, alpha, frames)
+    error = frames[-1, :3, 3] - np.asarray(target, float)
+    return (-gain * np.linalg.pinv(J[:3]) @ error).reshape(-1, 6)

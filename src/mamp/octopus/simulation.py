@@ -1,0 +1,349 @@
+"""Simulations of Sec. 2.2.3: the switching tracker along the five references, the N sweep,
+and the controller timing of Table 2.1. Pure functions: settings in, SimulationResult out.
+
+The state is each segment's end-effector pose in its base frame, ``(p_i, q_i)`` with a
+unit quaternion ``q_i``. The controller (Eq. 2.54) gives leg rates, each segment
+Jacobian (Eq. 2.48) turns them into a twist ``xi_i = J_i Q_dot_i`` that moves the pose,
+the base radius follows Eq. (2.44) and the leg lengths are recovered by Eq. (2.40).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pandas as pd
+from scipy.integrate import solve_ivp
+from scipy.spatial import cKDTree
+
+from mamp.octopus.controller import joint_rates, joint_rates_dense
+from mamp.octopus.model import (
+    SingularJacobianError,
+    frames_from_base,
+    initial_arm,
+    isovolumetric_radius,
+    leg_lengths,
+    quaternion_rate,
+    quaternion_to_matrix,
+    rotation_exp,
+    segment_volume,
+    twist_angles,
+)
+from mamp.octopus.settings import SweepSettings, TimingSettings, TrackingSettings, with_segments
+from mamp.octopus.trajectories import reference, target_points
+from mamp.repro.bench import time_per_call
+from mamp.repro.results import SimulationResult
+
+CURVE_SAMPLES = 20001  # dense samples of the reference curve for the distance of the RMSE
+
+
+@dataclasses.dataclass(frozen=True)
+class Arm:
+    """The fixed data of one arm: per-segment volume s_i and radius ratio alpha."""
+
+    n: int
+    alpha: float
+    volume: float
+
+    def unpack(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        p = y[: 3 * self.n].reshape(self.n, 3)
+        q = y[3 * self.n:].reshape(self.n, 4)
+        return p, q / np.linalg.norm(q, axis=1, keepdims=True), quaternion_to_matrix(q)
+
+    def radii(self, p: np.ndarray) -> np.ndarray:
+        """Eq. (2.44): base radii keeping every segment's volume at s_i."""
+        return isovolumetric_radius(self.volume, np.linalg.norm(p, axis=1), self.alpha)
+
+    def tip(self, y: np.ndarray) -> np.ndarray:
+        p, _, R = self.unpack(y)
+        return frames_from_base(p, R)[-1]
+
+
+def initial_state(settings: TrackingSettings) -> tuple[Arm, np.ndarray]:
+    """The vertical initial configuration (Sec. 2.2.3) as a state vector."""
+    lengths, _, alpha, volume = initial_arm(settings.n_segments, settings.base_radius_m, settings.initial_length_m,
+                                            settings.taper_ratio)
+    n = settings.n_segments
+    p = np.column_stack([np.zeros(n), np.zeros(n), lengths])
+    q = np.tile([1.0, 0.0, 0.0, 0.0], (n, 1))
+    return Arm(n, alpha, volume), np.concatenate([p.ravel(), q.ravel()])
+
+
+def closed_loop(arm: Arm, target: np.ndarray, gain: float):
+    """Right-hand side: poses driven by the twists of Eq. (2.54)'s leg rates (Eq. 2.47-2.48)."""
+
+    def rhs(_t: float, y: np.ndarray) -> np.ndarray:
+        p, q, R = arm.unpack(y)
+        step = joint_rates(p, R, arm.radii(p), arm.alpha, target, gain)
+        return np.concatenate([step.twists[:, :3].ravel(), quaternion_rate(q, step.twists[:, 3:]).ravel()])
+
+    return rhs
+
+
+def velocity_gram_min_ratio(arm: Arm, y: np.ndarray) -> float:
+    """Smallest / largest eigenvalue of J_v J_v^T: full row rank of J_v when > 0."""
+    from mamp.octopus.controller import _blocks
+    from mamp.octopus.model import frames_from_base as base_frames
+
+    p, _, R = arm.unpack(y)
+    frames = base_frames(p, R)
+    inverse, M = _blocks(p, R, arm.radii(p), arm.alpha, frames)
+    X = np.linalg.solve(inverse.transpose(0, 2, 1), M.transpose(0, 2, 1))
+    eig = np.linalg.eigvalsh(np.einsum("nki,nkj->ij", X, X))
+    return float(eig[0] / eig[-1])
+
+
+def arclength_resample(points: np.ndarray, step: float) -> np.ndarray:
+    """Points along a polyline at equal arc-length steps (the end point included)."""
+    seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    grid = np.append(np.arange(0.0, s[-1], step), s[-1])
+    return np.column_stack([np.interp(grid, s, points[:, k]) for k in range(points.shape[1])])
+
+
+def distance_to_polyline(samples: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """Distance of each sample to the polyline through ``vertices``."""
+    a, b = vertices[:-1], vertices[1:]
+    ab = b - a
+    rel = samples[:, None, :] - a[None]
+    u = np.clip(np.einsum("sij,ij->si", rel, ab) / np.einsum("ij,ij->i", ab, ab), 0.0, 1.0)
+    nearest = a[None] + u[..., None] * ab[None]
+    return np.linalg.norm(samples[:, None, :] - nearest, axis=2).min(axis=1)
+
+
+def tracking_rmse(tip_path: np.ndarray, name: str, points: np.ndarray, step: float) -> dict[str, float]:
+    """RMSE of the tip path against the reference, sampled uniformly in arc length along the path.
+
+    ``rmse_m`` (primary): distance to the exact curve of Eq. (2.63)-(2.67);
+    ``rmse_polyline_m``: distance to the polyline through the m points of P.
+    """
+    samples = arclength_resample(tip_path, step)
+    curve = reference(name, np.linspace(0.0, 1.0, CURVE_SAMPLES))
+    d_curve, _ = cKDTree(curve).query(samples)
+    d_poly = distance_to_polyline(samples, points)
+    return {"rmse_m": float(np.sqrt(np.mean(d_curve**2))), "rmse_polyline_m": float(np.sqrt(np.mean(d_poly**2))),
+            "max_deviation_m": float(d_curve.max())}
+
+
+def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
+    """Eq. (2.58): drive the tip into the gamma-ball of each point of P in turn (Figs 2.12-2.15)."""
+    gain, gamma = settings.gain, settings.gamma_m
+    arm, y = initial_state(settings)
+    points = target_points(settings.trajectory, settings.n_points)
+    t_now = 0.0
+    switch_times, dwell, dwell_predicted = [0.0], [], []
+    failures, singular = 0, ""
+    sample_t, sample_y, sample_index = [], [], []
+    loop_dev = 0.0
+    m = settings.samples_per_interval
+    for index, point in enumerate(points):
+        e_start_vec = arm.tip(y)[:3, 3] - point
+        e_start = float(np.linalg.norm(e_start_vec))
+        if e_start <= gamma:  # already inside: Eq. (2.58) switches at once
+            dwell.append(0.0)
+            dwell_predicted.append(0.0)
+            switch_times.append(t_now)
+            continue
+        predicted = -np.log(gamma / e_start) / gain                    # Eq. (2.62)
+
+        def inside(_t: float, yy: np.ndarray, point: np.ndarray = point) -> float:
+            return float(np.linalg.norm(arm.tip(yy)[:3, 3] - point) - gamma)
+
+        inside.terminal = True
+        inside.direction = -1.0
+        try:
+            sol = solve_ivp(closed_loop(arm, point, gain), (t_now, t_now + settings.max_dwell_factor * predicted), y,
+                            method="DOP853", events=[inside], dense_output=True,
+                            rtol=settings.integrator.rtol, atol=settings.integrator.atol)
+        except SingularJacobianError as error:
+            singular = f"point {index}: {error}"
+            break
+        if sol.status == 1:
+            t_end, y_end = float(sol.t_events[0][0]), sol.y_events[0][0]
+        else:
+            failures += 1
+            t_end, y_end = float(sol.t[-1]), sol.y[:, -1]
+        tau = -np.log(1 - np.arange(m) / m * (1 - gamma / e_start)) / gain
+        tau = tau[tau < t_end - t_now]
+        ys = sol.sol(t_now + tau)
+        for k, dt in enumerate(tau):                                   # Eq. (2.60)
+            e = arm.tip(ys[:, k])[:3, 3] - point
+            loop_dev = max(loop_dev, float(np.linalg.norm(e - e_start_vec * np.exp(-gain * dt))) / e_start)
+        sample_t.append(t_now + tau)
+        sample_y.append(ys)
+        sample_index += [index] * len(tau)
+        dwell.append(t_end - t_now)
+        dwell_predicted.append(predicted)
+        t_now, y = t_end, y_end
+        switch_times.append(t_now)
+    sample_t.append(np.array([t_now]))
+    sample_y.append(y[:, None])
+    sample_index.append(len(dwell) - 1 if dwell else 0)
+    return _tracking_result(settings, arm, points, np.concatenate(sample_t), np.hstack(sample_y),
+                            np.array(sample_index), np.array(switch_times), np.array(dwell), np.array(dwell_predicted),
+                            failures, singular, loop_dev)
+
+
+def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t: np.ndarray, Y: np.ndarray,
+                     target_index: np.ndarray, switch_times: np.ndarray, dwell: np.ndarray, dwell_predicted: np.ndarray,
+                     failures: int, singular: str, loop_dev: float) -> SimulationResult:
+    n, count = arm.n, len(t)
+    origins = np.empty((count, n + 1, 3))
+    normals = np.empty((count, 3))
+    lengths, radii = np.empty((count, n)), np.empty((count, n))
+    twists = np.empty((count, n))
+    legs = np.empty((count, n, 6))
+    axial = np.empty((count, n))
+    for k in range(count):
+        p, q, R = arm.unpack(Y[:, k])
+        frames = frames_from_base(p, R)
+        origins[k] = frames[:, :3, 3]
+        normals[k] = frames[-1, :3, 2]
+        lengths[k] = np.linalg.norm(p, axis=1)
+        radii[k] = arm.radii(p)
+        twists[k] = twist_angles(q)
+        legs[k] = leg_lengths(p, R, radii[k], arm.alpha)              # Eq. (2.40)
+        axial[k] = p[:, 2]
+    tip = origins[:, -1]
+    volumes = segment_volume(lengths, radii, arm.alpha)               # Eq. (2.43)
+    total = lengths.sum(axis=1)
+    bending = np.degrees(np.arccos(np.clip(normals[:, 2], -1.0, 1.0)))
+    reached = len(dwell) == len(points) and not singular
+    tracking = t >= switch_times[1] if len(switch_times) > 1 else np.zeros(count, bool)
+    path = tip[tracking] if tracking.sum() >= 2 else tip
+    rmse = tracking_rmse(path, settings.trajectory, points, settings.rmse_step_m)
+    valid = dwell_predicted > 0
+    snapshot_times = np.linspace(0.0, t[-1], settings.snapshot_count)
+    snapshot_index = np.array([int(np.argmin(np.abs(t - s))) for s in snapshot_times])
+    gram = [velocity_gram_min_ratio(arm, Y[:, k]) for k in np.unique(np.linspace(0, count - 1, 40).astype(int))] \
+        if not singular else [0.0]
+    initial = settings.initial_length_m
+    metrics = {
+        "trajectory": settings.trajectory,
+        "n_segments": n,
+        "alpha": arm.alpha,
+        "segment_volume_m3": arm.volume,
+        "points_reached": int(len(dwell)),
+        "all_points_reached": bool(reached),
+        "switch_failures": int(failures),
+        "singular": singular or "none",
+        "total_time_s": float(t[-1]),
+        "closed_loop_max_rel_deviation": loop_dev,
+        "dwell_max_rel_error": float(np.max(np.abs(dwell[valid] - dwell_predicted[valid]) / dwell_predicted[valid]))
+        if valid.any() else None,
+        "volume_max_rel_deviation": float(np.max(np.abs(volumes / arm.volume - 1.0))),
+        "initial_length_m": initial,
+        "rmse_cm": 100 * rmse["rmse_m"],
+        "rmse_polyline_cm": 100 * rmse["rmse_polyline_m"],
+        "max_deviation_cm": 100 * rmse["max_deviation_m"],
+        "rmse_percent_of_length": 100 * rmse["rmse_m"] / initial,
+        "elongation_fraction": float(total.max() / initial - 1.0),
+        "shortening_fraction": float(1.0 - total.min() / initial),
+        "segment_elongation_max": float(np.max(lengths / lengths[0] - 1.0)),
+        "segment_shortening_max": float(np.max(1.0 - lengths / lengths[0])),
+        "bending_max_deg": float(bending.max()),
+        "twist_max_deg": float(np.degrees(np.abs(twists).max())),
+        "total_twist_max_deg": float(np.degrees(np.abs(twists.sum(axis=1)).max())),
+        "min_axial_extent_m": float(axial.min()),
+        "min_leg_length_m": float(legs.min()),
+        "jv_min_eig_ratio": float(min(gram)),
+        "jv_full_rank": bool(min(gram) > 1e-12),
+    }
+    arrays = {
+        "t": t, "tip": tip, "target_index": target_index, "points": points, "switch_times": switch_times,
+        "dwell": dwell, "dwell_predicted": dwell_predicted, "lengths": lengths, "radii": radii, "volumes": volumes,
+        "twist": twists, "bending_deg": bending, "total_length": total, "legs": legs,
+        "snapshot_index": snapshot_index, "snapshot_origins": origins[snapshot_index],
+        "snapshot_radii": radii[snapshot_index], "state": Y.T,
+        "reference": reference(settings.trajectory, np.linspace(0.0, 1.0, 400)),
+    }
+    rows = pd.DataFrame({
+        "t": np.repeat(t, n), "agent": np.tile([f"segment_{i + 1}" for i in range(n)], count),
+        "x": origins[:, 1:, 0].ravel(), "y": origins[:, 1:, 1].ravel(), "z": origins[:, 1:, 2].ravel(),
+        "theta": twists.ravel(),
+    })
+    return SimulationResult(arrays, metrics, rows)
+
+
+def run_is_effective(metrics: dict, threshold_percent: float) -> bool:
+    """Tracking is effective when every point is reached in time, J_v keeps full rank, no
+    segment folds over its base, and the RMSE stays within ``threshold_percent`` of the length."""
+    return bool(metrics["all_points_reached"] and metrics["switch_failures"] == 0 and metrics["singular"] == "none"
+                and metrics["min_axial_extent_m"] > 0 and metrics["rmse_percent_of_length"] <= threshold_percent)
+
+
+def simulate_sweep(settings: SweepSettings) -> SimulationResult:
+    """Every reference for every N of the list: RMSE and effectiveness against N (Sec. 2.2.3)."""
+    rows = []
+    for n in settings.n_segments_list:
+        for name in settings.trajectories:
+            metrics = simulate_tracking(with_segments(settings.tracking, n, name)).metrics
+            rows.append({"N": n, "trajectory": name, "rmse_cm": metrics["rmse_cm"],
+                         "rmse_percent": metrics["rmse_percent_of_length"],
+                         "points_reached": metrics["points_reached"], "switch_failures": metrics["switch_failures"],
+                         "singular": metrics["singular"] != "none", "min_axial_extent_m": metrics["min_axial_extent_m"],
+                         "effective": run_is_effective(metrics, settings.effective_rmse_percent)})
+    table = pd.DataFrame(rows)
+    per_n = table.groupby("N")["effective"].all()
+    ns = sorted(per_n.index)
+    smallest = next((n for n in ns if all(per_n[k] for k in ns if k >= n)), None)
+    metrics = {"smallest_effective_n": smallest, "runs": len(table),
+               "effective_runs": int(table["effective"].sum())}
+    for n in ns:
+        metrics[f"effective_at_{n}"] = bool(per_n[n])
+        metrics[f"rmse_mean_cm_at_{n}"] = float(table.loc[table["N"] == n, "rmse_cm"].mean())
+    arrays = {col: table[col].to_numpy() for col in table.columns if col != "trajectory"}
+    arrays["trajectory"] = table["trajectory"].to_numpy().astype(str)
+    return SimulationResult(arrays, metrics)
+
+
+def timing_state(n: int, settings: TimingSettings) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, np.ndarray]:
+    """A seeded bent arm of N segments and a target near its tip, for timing."""
+    lengths, _, alpha, volume = initial_arm(n, settings.base_radius_m, settings.initial_length_m, settings.taper_ratio)
+    rng = np.random.default_rng(settings.seed + n)
+    w = rng.normal(size=(n, 3))
+    w *= np.radians(settings.bend_deg) / np.linalg.norm(w, axis=1, keepdims=True)
+    R = rotation_exp(w)
+    p = lengths[:, None] * (rotation_exp(w / 2) @ np.array([0.0, 0.0, 1.0]))
+    radii = isovolumetric_radius(volume, np.linalg.norm(p, axis=1), alpha)
+    target = frames_from_base(p, R)[-1][:3, 3] + np.array([0.1, -0.1, 0.1])
+    return p, R, radii, alpha, target
+
+
+PAPER_TABLE_2_1_MS = {10: 32.14, 15: 77.48, 20: 91.17, 25: 135.84, 30: 192.66}
+
+
+def simulate_timing(settings: TimingSettings) -> SimulationResult:
+    """Table 2.1: time per controller step, O(N) solve and dense baseline, in the same process."""
+    rows = []
+    for n in settings.n_segments_list:
+        p, R, radii, alpha, target = timing_state(n, settings)
+        fast = joint_rates(p, R, radii, alpha, target, settings.gain).rates
+        dense = joint_rates_dense(p, R, radii, alpha, target, settings.gain)
+        agreement = float(np.max(np.abs(fast - dense)) / np.max(np.abs(dense)))
+        repeats = settings.repeats if n < settings.large_n else settings.large_repeats
+        number = max(1, settings.calls_per_sample if n < settings.large_n else 1)
+        t_fast = time_per_call(lambda: joint_rates(p, R, radii, alpha, target, settings.gain), repeats, number) * 1e3
+        t_dense = time_per_call(lambda: joint_rates_dense(p, R, radii, alpha, target, settings.gain), repeats,
+                                number) * 1e3
+        rows.append({"N": n, "fast_median_ms": np.median(t_fast), "fast_q25_ms": np.percentile(t_fast, 25),
+                     "fast_q75_ms": np.percentile(t_fast, 75), "dense_median_ms": np.median(t_dense),
+                     "dense_q25_ms": np.percentile(t_dense, 25), "dense_q75_ms": np.percentile(t_dense, 75),
+                     "samples": repeats, "calls_per_sample": number, "agreement_max_rel": agreement,
+                     "paper_ms": PAPER_TABLE_2_1_MS.get(n, np.nan)})
+    table = pd.DataFrame(rows)
+    arrays = {col: table[col].to_numpy() for col in table.columns}
+    large = table[table["N"] >= 100]
+    slope = float(np.polyfit(np.log(large["N"]), np.log(large["fast_median_ms"]), 1)[0]) if len(large) >= 2 else None
+    dense_slope = float(np.polyfit(np.log(large["N"]), np.log(large["dense_median_ms"]), 1)[0]) \
+        if len(large) >= 2 else None
+    metrics = {"loglog_slope_fast_n_ge_100": slope, "loglog_slope_dense_n_ge_100": dense_slope,
+               "agreement_max_rel": float(table["agreement_max_rel"].max()), "n_max": int(table["N"].max())}
+    for row in rows:
+        n = row["N"]
+        metrics[f"fast_ms_at_{n}"] = float(row["fast_median_ms"])
+        metrics[f"dense_ms_at_{n}"] = float(row["dense_median_ms"])
+        metrics[f"speedup_vs_dense_at_{n}"] = float(row["dense_median_ms"] / row["fast_median_ms"])
+        if n in PAPER_TABLE_2_1_MS:
+            metrics[f"speedup_vs_paper_at_{n}"] = float(PAPER_TABLE_2_1_MS[n] / row["fast_median_ms"])
+    return SimulationResult(arrays, metrics)
