@@ -12,6 +12,7 @@ from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 
 STUDY_MODULES = {
     "consensus": "mamp.consensus",
+    "octopus": "mamp.octopus",
 }
 
 

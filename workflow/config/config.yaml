@@ -66,3 +66,64 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       horizon_decades: 9.5
       samples: 1500
       integrator: {rtol: 1.0e-12, atol: 1.0e-16}
+
+octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewart segments
+  scenarios:
+    line: &octopus_line          # Fig. 2.12
+      kind: tracking
+      trajectory: line           # Eq. 2.63
+      n_segments: 20             # Sec. 2.2.3: 20 segments
+      base_radius_m: 0.25        # Sec. 2.2.3: radius of the base of the robot 0.25 m
+      initial_length_m: 5.0      # Sec. 2.2.3: initial length 5 m, vertical initial configuration
+      taper_ratio: 0.095         # Sec. 2.2.3: "alpha initially 0.095", read as tip / base radius of the arm (errata)
+      gain: 20.0                 # Sec. 2.2.3: K = 20
+      n_points: 21               # Sec. 2.2.3: m = 21 target points including start and end
+      gamma_m: 0.05              # Sec. 2.2.3: gamma = 0.05 (read in m, errata)
+      max_dwell_factor: 3.0      # chosen: a switch later than 3 x Eq. 2.62's T_i is a failure
+      samples_per_interval: 16   # chosen: stored samples per switching interval
+      snapshot_count: 7          # chosen: configurations drawn in Figs 2.12a-2.15a
+      rmse_step_m: 0.005         # chosen: arc-length step of the RMSE samples (gamma / 10)
+      integrator: {rtol: 1.0e-10, atol: 1.0e-12}
+    ellipse:                     # Fig. 2.13
+      <<: *octopus_line
+      trajectory: ellipse        # Eq. 2.64
+    sinusoid:                    # Fig. 2.14
+      <<: *octopus_line
+      trajectory: sinusoid       # Eq. 2.65
+    reach:                       # Fig. 2.15
+      <<: *octopus_line
+      trajectory: reach          # Eq. 2.66
+    fetch:                       # Fig. 2.15
+      <<: *octopus_line
+      trajectory: fetch          # Eq. 2.67
+    segment_sweep:               # Sec. 2.2.3: "not effective ... lower than 15" segments
+      <<: *octopus_line
+      kind: sweep
+      n_segments_list: [5, 10, 15, 20, 30]  # chosen grid around the paper's 15
+      taper_ratios: [0.095]      # Sec. 2.2.3 (errata)
+      trajectories: [line, ellipse, sinusoid, reach, fetch]
+      effective_rmse_percent: 0.3  # Sec. 2.2.3: RMSE "less than 0.3 %" of the initial length
+      samples_per_interval: 4    # chosen: only the metrics are kept
+      integrator: {rtol: 1.0e-8, atol: 1.0e-10}
+    taper_sweep:                 # beyond the dissertation: the spread over readings of alpha = 0.095 (errata)
+      <<: *octopus_line
+      kind: sweep
+      n_segments_list: [20]      # Sec. 2.2.3
+      taper_ratios: [0.095, 0.358, 0.7, 1.0]  # 0.095 (our reading), 0.95^20 (alpha = 0.95 per segment), 0.7, no taper
+      trajectories: [line, ellipse, sinusoid, reach, fetch]
+      effective_rmse_percent: 0.3  # Sec. 2.2.3
+      samples_per_interval: 4    # chosen: only the metrics are kept
+      integrator: {rtol: 1.0e-8, atol: 1.0e-10}
+    timing:                      # Table 2.1
+      kind: timing
+      n_segments_list: [10, 15, 20, 25, 30, 100, 300, 1000]  # Table 2.1's N, extended to 1000
+      repeats: 30                # chosen: timing samples per N
+      calls_per_sample: 10       # chosen
+      large_n: 300               # chosen: from this N on ...
+      large_repeats: 5           # ... 5 samples of one call
+      bend_deg: 10.0             # chosen: random bend per segment of the timed configuration
+      seed: 3
+      gain: 20.0                 # Sec. 2.2.3: K = 20
+      base_radius_m: 0.25        # Sec. 2.2.3
+      initial_length_m: 5.0      # Sec. 2.2.3
+      taper_ratio: 0.095         # Sec. 2.2.3 (errata)

@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus]
+required: [consensus, octopus]
 properties:
   consensus:
     description: Sec. 2.1, consensus control of a planar soft robot.
@@ -27,6 +27,28 @@ properties:
               then: {$ref: "#/$defs/spacing_study"}
             - if: {properties: {kind: {const: rate_sweep}}}
               then: {$ref: "#/$defs/rate_sweep"}
+
+  octopus:
+    description: Sec. 2.2, octopus-inspired arm of Gough-Stewart segments.
+    type: object
+    additionalProperties: false
+    required: [scenarios]
+    properties:
+      scenarios:
+        type: object
+        description: Scenario name -> parameters; the kind selects the simulation.
+        additionalProperties:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [tracking, sweep, timing]}
+          allOf:
+            - if: {properties: {kind: {const: tracking}}}
+              then: {$ref: "#/$defs/octopus_tracking"}
+            - if: {properties: {kind: {const: sweep}}}
+              then: {$ref: "#/$defs/octopus_sweep"}
+            - if: {properties: {kind: {const: timing}}}
+              then: {$ref: "#/$defs/octopus_timing"}
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -127,3 +149,54 @@ $defs:
       horizon_decades: {$ref: "#/$defs/positive"}
       samples: {type: integer, minimum: 20}
       integrator: {$ref: "#/$defs/integrator"}
+  octopus_tracking_fields: &octopus_tracking_fields
+    kind: {enum: [tracking, sweep]}
+    trajectory: {enum: [line, ellipse, sinusoid, reach, fetch], description: reference of Eq. 2.63-2.67}
+    n_segments: {type: integer, minimum: 1, description: number of segments N}
+    base_radius_m: {$ref: "#/$defs/positive", description: base radius of the arm in m}
+    initial_length_m: {$ref: "#/$defs/positive", description: initial length of the arm in m}
+    taper_ratio: {type: number, exclusiveMinimum: 0, maximum: 1, description: tip / base radius (alpha reading)}
+    gain: {$ref: "#/$defs/positive", description: controller gain K in 1/s (Eq. 2.54)}
+    n_points: {type: integer, minimum: 2, description: m points of P (Eq. 2.57)}
+    gamma_m: {$ref: "#/$defs/positive", description: gamma-ball radius in m}
+    max_dwell_factor: {$ref: "#/$defs/positive"}
+    samples_per_interval: {type: integer, minimum: 2}
+    snapshot_count: {type: integer, minimum: 2}
+    rmse_step_m: {$ref: "#/$defs/positive"}
+    integrator: {$ref: "#/$defs/integrator"}
+  octopus_tracking:
+    type: object
+    additionalProperties: false
+    required: [kind, trajectory, n_segments, base_radius_m, initial_length_m, taper_ratio, gain, n_points, gamma_m,
+               max_dwell_factor, samples_per_interval, snapshot_count, rmse_step_m, integrator]
+    properties: *octopus_tracking_fields
+  octopus_sweep:
+    type: object
+    additionalProperties: false
+    required: [kind, trajectory, n_segments, base_radius_m, initial_length_m, taper_ratio, gain, n_points, gamma_m,
+               max_dwell_factor, samples_per_interval, snapshot_count, rmse_step_m, integrator, n_segments_list,
+               taper_ratios, trajectories, effective_rmse_percent]
+    properties:
+      <<: *octopus_tracking_fields
+      n_segments_list: {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      taper_ratios: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, minItems: 1}
+      trajectories: {type: array, items: {enum: [line, ellipse, sinusoid, reach, fetch]}, minItems: 1}
+      effective_rmse_percent: {$ref: "#/$defs/positive"}
+  octopus_timing:
+    type: object
+    additionalProperties: false
+    required: [kind, n_segments_list, repeats, calls_per_sample, large_n, large_repeats, bend_deg, seed, gain,
+               base_radius_m, initial_length_m, taper_ratio]
+    properties:
+      kind: {const: timing}
+      n_segments_list: {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      repeats: {type: integer, minimum: 3}
+      calls_per_sample: {type: integer, minimum: 1}
+      large_n: {type: integer, minimum: 1}
+      large_repeats: {type: integer, minimum: 3}
+      bend_deg: {type: number}
+      seed: {type: integer}
+      gain: {$ref: "#/$defs/positive"}
+      base_radius_m: {$ref: "#/$defs/positive"}
+      initial_length_m: {$ref: "#/$defs/positive"}
+      taper_ratio: {type: number, exclusiveMinimum: 0, maximum: 1}

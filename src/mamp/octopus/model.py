@@ -114,7 +114,7 @@ def inverse_jacobians(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: fl
     """
     legs, rb = leg_vectors(p, R, radii, alpha)
     s = legs / np.linalg.norm(legs, axis=1, keepdims=True)
-    moment = np.cross(rb, s, axis=1)
+    moment = cross3(rb, s)
     return np.concatenate([s, moment], axis=1).transpose(0, 2, 1)
 
 
@@ -125,14 +125,28 @@ def segment_jacobians(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: fl
     return np.linalg.inv(inverse)
 
 
-def check_segments_regular(inverse: np.ndarray, max_condition: float = 1e12) -> None:
-    """Raise :class:`SingularJacobianError` naming the first singular segment (Eq. 2.48)."""
-    cond = np.linalg.cond(inverse)
-    bad = np.flatnonzero(~np.isfinite(cond) | (cond > max_condition))
+def cross3(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Cross products along axis 1 of (N, 3, K) arrays (faster than ``numpy.cross`` here)."""
+    return np.stack([u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1], u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2],
+                     u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]], axis=1)
+
+
+def check_segments_regular(inverse: np.ndarray, min_ratio: float = 1e-12) -> None:
+    """Raise :class:`SingularJacobianError` naming the first singular segment (Eq. 2.48).
+
+    The test is Hadamard's ratio ``|det A| / prod_k ||row_k(A)||`` (1 for orthogonal
+    rows, 0 for a singular matrix) of ``A = J_i^{-1} D^{-1}``, the columns scaled to unit
+    norm so that the units of translation and rotation (and a segment's slenderness) do
+    not count as singularity; cheap for a batch of 6 x 6 matrices.
+    """
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scaled = inverse / np.linalg.norm(inverse, axis=1, keepdims=True)
+        ratio = np.abs(np.linalg.det(scaled)) / np.prod(np.linalg.norm(scaled, axis=2), axis=1)
+    bad = np.flatnonzero(~np.isfinite(ratio) | (ratio < min_ratio))
     if bad.size:
         i = int(bad[0])
         raise SingularJacobianError(
-            f"the Jacobian of segment {i + 1} (Eq. 2.48) is singular (condition number {cond[i]:.3g}): "
+            f"the Jacobian of segment {i + 1} (Eq. 2.48) is singular (Hadamard ratio {ratio[i]:.3g}): "
             "its legs no longer determine its pose"
         )
 

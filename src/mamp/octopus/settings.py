@@ -61,6 +61,7 @@ class SweepSettings:
 
     tracking: TrackingSettings
     n_segments_list: tuple[int, ...]
+    taper_ratios: tuple[float, ...]  # tip / base radius of the arm (the alpha reading, errata)
     trajectories: tuple[str, ...]
     effective_rmse_percent: float    # RMSE above this % of the initial length is not effective (Sec. 2.2.3: 0.3)
 
@@ -69,6 +70,10 @@ class SweepSettings:
             raise ParameterError("n_segments_list must list at least one N")
         for n in self.n_segments_list:
             require_int_at_least("n_segments_list", n, 1)
+        if not self.taper_ratios:
+            raise ParameterError("taper_ratios must list at least one value")
+        for value in self.taper_ratios:
+            require_alpha(value)
         for name in self.trajectories:
             if name not in REFERENCES:
                 raise ParameterError(f"trajectories must be among {sorted(REFERENCES)}, got {name!r}")
@@ -111,12 +116,14 @@ def tracking_from_params(params: Mapping[str, Any]) -> TrackingSettings:
 
 
 def sweep_from_params(params: Mapping[str, Any]) -> SweepSettings:
-    extra = ("n_segments_list", "trajectories", "effective_rmse_percent")
+    extra = ("n_segments_list", "taper_ratios", "trajectories", "effective_rmse_percent")
     base = {k: v for k, v in params.items() if k not in extra}
     base["n_segments"] = int(params["n_segments_list"][0])
+    base["taper_ratio"] = float(params["taper_ratios"][0])
     return SweepSettings(from_params(TrackingSettings, base), tuple(params["n_segments_list"]),
-                         tuple(params["trajectories"]), float(params["effective_rmse_percent"]))
+                         tuple(float(v) for v in params["taper_ratios"]), tuple(params["trajectories"]),
+                         float(params["effective_rmse_percent"]))
 
 
-def with_segments(settings: TrackingSettings, n: int, trajectory: str) -> TrackingSettings:
-    return dataclasses.replace(settings, n_segments=n, trajectory=trajectory)
+def with_segments(settings: TrackingSettings, n: int, trajectory: str, taper: float) -> TrackingSettings:
+    return dataclasses.replace(settings, n_segments=n, trajectory=trajectory, taper_ratio=taper)

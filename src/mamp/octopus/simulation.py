@@ -35,6 +35,16 @@ from mamp.repro.bench import time_per_call
 from mamp.repro.results import SimulationResult
 
 CURVE_SAMPLES = 20001  # dense samples of the reference curve for the distance of the RMSE
+COLLAPSE_FRACTION = 1e-3  # a segment whose axial extent falls below this fraction of its initial length has collapsed
+
+
+def collapse_margin(p: np.ndarray, initial_axial: np.ndarray) -> float:
+    """Smallest axial extent p_z / initial length minus the collapse fraction (< 0: collapsed).
+
+    At ``p_z = 0`` every leg lies in the base plane and Eq. (2.48) is singular: the
+    platform cannot resist motion along its axis.
+    """
+    return float(np.min(p[:, 2] / initial_axial) - COLLAPSE_FRACTION)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -44,6 +54,7 @@ class Arm:
     n: int
     alpha: float
     volume: float
+    initial_axial: np.ndarray
 
     def unpack(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         p = y[: 3 * self.n].reshape(self.n, 3)
@@ -66,7 +77,7 @@ def initial_state(settings: TrackingSettings) -> tuple[Arm, np.ndarray]:
     n = settings.n_segments
     p = np.column_stack([np.zeros(n), np.zeros(n), lengths])
     q = np.tile([1.0, 0.0, 0.0, 0.0], (n, 1))
-    return Arm(n, alpha, volume), np.concatenate([p.ravel(), q.ravel()])
+    return Arm(n, alpha, volume, lengths), np.concatenate([p.ravel(), q.ravel()])
 
 
 def closed_loop(arm: Arm, target: np.ndarray, gain: float):
@@ -149,16 +160,26 @@ def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
         def inside(_t: float, yy: np.ndarray, point: np.ndarray = point) -> float:
             return float(np.linalg.norm(arm.tip(yy)[:3, 3] - point) - gamma)
 
-        inside.terminal = True
-        inside.direction = -1.0
+        def collapse(_t: float, yy: np.ndarray) -> float:
+            return collapse_margin(arm.unpack(yy)[0], arm.initial_axial)
+
+        inside.terminal = collapse.terminal = True
+        inside.direction = collapse.direction = -1.0
         try:
             sol = solve_ivp(closed_loop(arm, point, gain), (t_now, t_now + settings.max_dwell_factor * predicted), y,
-                            method="DOP853", events=[inside], dense_output=True,
+                            method="DOP853", events=[inside, collapse], dense_output=True,
                             rtol=settings.integrator.rtol, atol=settings.integrator.atol)
         except SingularJacobianError as error:
             singular = f"point {index}: {error}"
             break
-        if sol.status == 1:
+        collapsed = sol.status == 1 and len(sol.t_events[1]) > 0
+        if collapsed:
+            t_end, y_end = float(sol.t_events[1][0]), sol.y_events[1][0]
+            p_end = arm.unpack(y_end)[0]
+            i = int(np.argmin(p_end[:, 2] / arm.initial_axial))
+            singular = (f"point {index}: segment {i + 1} collapsed onto its base at t = {t_end:.4g} s (axial extent "
+                        f"{COLLAPSE_FRACTION:g} of its initial length); its Jacobian (Eq. 2.48) is singular there")
+        elif sol.status == 1:
             t_end, y_end = float(sol.t_events[0][0]), sol.y_events[0][0]
         else:
             failures += 1
@@ -172,9 +193,11 @@ def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
         sample_t.append(t_now + tau)
         sample_y.append(ys)
         sample_index += [index] * len(tau)
-        dwell.append(t_end - t_now)
-        dwell_predicted.append(predicted)
         t_now, y = t_end, y_end
+        if collapsed:
+            break
+        dwell.append(t_end - sample_t[-1][0])
+        dwell_predicted.append(predicted)
         switch_times.append(t_now)
     sample_t.append(np.array([t_now]))
     sample_y.append(y[:, None])
@@ -273,25 +296,29 @@ def run_is_effective(metrics: dict, threshold_percent: float) -> bool:
 
 
 def simulate_sweep(settings: SweepSettings) -> SimulationResult:
-    """Every reference for every N of the list: RMSE and effectiveness against N (Sec. 2.2.3)."""
+    """Every reference for every (N, taper) of the lists: RMSE and effectiveness (Sec. 2.2.3)."""
     rows = []
-    for n in settings.n_segments_list:
-        for name in settings.trajectories:
-            metrics = simulate_tracking(with_segments(settings.tracking, n, name)).metrics
-            rows.append({"N": n, "trajectory": name, "rmse_cm": metrics["rmse_cm"],
-                         "rmse_percent": metrics["rmse_percent_of_length"],
-                         "points_reached": metrics["points_reached"], "switch_failures": metrics["switch_failures"],
-                         "singular": metrics["singular"] != "none", "min_axial_extent_m": metrics["min_axial_extent_m"],
-                         "effective": run_is_effective(metrics, settings.effective_rmse_percent)})
+    for taper in settings.taper_ratios:
+        for n in settings.n_segments_list:
+            for name in settings.trajectories:
+                metrics = simulate_tracking(with_segments(settings.tracking, n, name, taper)).metrics
+                rows.append({"N": n, "taper": taper, "trajectory": name, "rmse_cm": metrics["rmse_cm"],
+                             "rmse_percent": metrics["rmse_percent_of_length"],
+                             "points_reached": metrics["points_reached"],
+                             "switch_failures": metrics["switch_failures"], "singular": metrics["singular"] != "none",
+                             "min_axial_extent_m": metrics["min_axial_extent_m"],
+                             "twist_max_deg": metrics["twist_max_deg"],
+                             "effective": run_is_effective(metrics, settings.effective_rmse_percent)})
     table = pd.DataFrame(rows)
-    per_n = table.groupby("N")["effective"].all()
+    first = table[table["taper"] == settings.taper_ratios[0]]
+    per_n = first.groupby("N")["effective"].all()
     ns = sorted(per_n.index)
     smallest = next((n for n in ns if all(per_n[k] for k in ns if k >= n)), None)
-    metrics = {"smallest_effective_n": smallest, "runs": len(table),
-               "effective_runs": int(table["effective"].sum())}
+    metrics = {"smallest_effective_n": smallest, "runs": len(table), "effective_runs": int(table["effective"].sum())}
     for n in ns:
         metrics[f"effective_at_{n}"] = bool(per_n[n])
-        metrics[f"rmse_mean_cm_at_{n}"] = float(table.loc[table["N"] == n, "rmse_cm"].mean())
+    for (taper, n), group in table.groupby(["taper", "N"]):
+        metrics[f"effective_runs_taper_{taper:g}_n_{n}"] = int(group["effective"].sum())
     arrays = {col: table[col].to_numpy() for col in table.columns if col != "trajectory"}
     arrays["trajectory"] = table["trajectory"].to_numpy().astype(str)
     return SimulationResult(arrays, metrics)

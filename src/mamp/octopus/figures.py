@@ -1,0 +1,219 @@
+"""Figures 2.12-2.15, Table 2.1, the timing figure and the RMSE-against-N table (Sec. 2.2.3).
+
+Each function takes saved results (scenario -> result) and returns the figure and a
+table of exactly what it plots. Lengths in metres, as in the dissertation's figures.
+"""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+
+from mamp.repro.results import SimulationResult
+from mamp.repro.style import PALETTE, STYLE, new_figure
+
+XYZ_COLOURS = (PALETTE[0], PALETTE[1], PALETTE[2])
+
+
+def _snapshots(ax, result: SimulationResult, title: str) -> pd.DataFrame:
+    """3D panel: initial and final configurations, paler intermediate ones, the reference in red dashes."""
+    a = result.arrays
+    origins, times = a["snapshot_origins"], a["t"][a["snapshot_index"]]
+    count = len(origins)
+    rows = []
+    for k, chain in enumerate(origins):
+        first, last = k == 0, k == count - 1
+        if first or last:
+            colour, alpha, width = ("k" if first else PALETTE[0]), 1.0, 2.2
+        else:
+            colour, alpha, width = PALETTE[0], 0.15 + 0.35 * k / count, 1.4
+        label = "initial" if first else ("final" if last else ("intermediate" if k == 1 else None))
+        ax.plot(chain[:, 0], chain[:, 1], chain[:, 2], "-o", color=colour, alpha=alpha, lw=width, ms=2.0, label=label)
+        for j, point in enumerate(chain):
+            rows.append({"t_s": times[k], "joint": j, "x_m": point[0], "y_m": point[1], "z_m": point[2]})
+    ref = a["reference"]
+    ax.plot(ref[:, 0], ref[:, 1], ref[:, 2], "--", color="red", lw=1.4, label="reference")
+    ax.text(*ref[0], "  start", color="red", fontsize=8)
+    ax.text(*ref[-1], "  end", color="red", fontsize=8)
+    ax.scatter([0], [0], [0], color="k", marker="s", s=18)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    _equal_3d(ax, np.vstack([origins.reshape(-1, 3), ref]))
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, loc="upper left")
+    return pd.DataFrame(rows)
+
+
+def _equal_3d(ax, points: np.ndarray) -> None:
+    centre = (points.max(axis=0) + points.min(axis=0)) / 2
+    half = (points.max(axis=0) - points.min(axis=0)).max() / 2
+    ax.set_xlim(centre[0] - half, centre[0] + half)
+    ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.set_zlim(centre[2] - half, centre[2] + half)
+    ax.set_box_aspect((1, 1, 1))
+
+
+def _time_evolution(ax, result: SimulationResult) -> pd.DataFrame:
+    """Desired (the 21 points of P as dots, at the time the tip enters their ball) and tracked x, y, z."""
+    a = result.arrays
+    t, tip = a["t"], a["tip"]
+    points, switch = a["points"], a["switch_times"][1:]
+    reached = min(len(points), len(switch))
+    for c, name in enumerate("xyz"):
+        ax.plot(t, tip[:, c], "--", color=XYZ_COLOURS[c], lw=1.4, label=f"${name}_{{tip}}$")
+        ax.plot(switch[:reached], points[:reached, c], "o", color=XYZ_COLOURS[c], ms=4, label=f"desired ${name}$")
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("position [m]")
+    ax.legend(fontsize=7, ncol=3)
+    return pd.DataFrame({"t_s": t, "x_tip_m": tip[:, 0], "y_tip_m": tip[:, 1], "z_tip_m": tip[:, 2]})
+
+
+def _title(result: SimulationResult) -> str:
+    m = result.metrics
+    return f"{m['trajectory']}: N = {m['n_segments']}, average RMSE = {m['rmse_cm']:.3f} cm"
+
+
+@contextmanager
+def _styled():
+    with plt.rc_context(STYLE):
+        yield
+
+
+def single_trajectory(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
+    """Figs 2.12-2.14: (a) snapshots in 3D, (b) desired and tracked x, y, z over time."""
+    fig = new_figure(figsize=(10.5, 4.6))[0]
+    fig.clf()
+    with _styled():
+        ax = fig.add_subplot(1, 2, 1, projection="3d")
+        bx = fig.add_subplot(1, 2, 2)
+    snaps = _snapshots(ax, result, "(a) " + _title(result))
+    series = _time_evolution(bx, result)
+    bx.set_title("(b) desired and tracked tip position", fontsize=9)
+    snaps["panel"], series["panel"] = "a", "b"
+    return fig, pd.concat([snaps, series], ignore_index=True)
+
+
+def fig_2_12(results) -> tuple[Figure, pd.DataFrame]:
+    return single_trajectory(results["line"])
+
+
+def fig_2_13(results) -> tuple[Figure, pd.DataFrame]:
+    return single_trajectory(results["ellipse"])
+
+
+def fig_2_14(results) -> tuple[Figure, pd.DataFrame]:
+    return single_trajectory(results["sinusoid"])
+
+
+def fig_2_15(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 2.15: (a) snapshots for reaching and fetching, (b), (c) their time evolutions."""
+    fig = new_figure(figsize=(10.5, 8.6))[0]
+    fig.clf()
+    frames = []
+    for col, name in enumerate(("reach", "fetch")):
+        with _styled():
+            ax = fig.add_subplot(2, 2, 1 + col, projection="3d")
+            bx = fig.add_subplot(2, 2, 3 + col)
+        frame = _snapshots(ax, results[name], f"(a) {_title(results[name])}")
+        frame["trajectory"] = name
+        frames.append(frame)
+        frame = _time_evolution(bx, results[name])
+        bx.set_title(f"({'bc'[col]}) {name}: desired and tracked tip position", fontsize=9)
+        frame["trajectory"] = name
+        frames.append(frame)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def fig_2_motions(results) -> tuple[Figure, pd.DataFrame]:
+    """Not in the dissertation: the four octopus motions along each trajectory."""
+    fig, axes = new_figure(ncols=2, nrows=2, figsize=(10, 6.4))
+    rows = []
+    for k, name in enumerate(("line", "ellipse", "sinusoid", "reach", "fetch")):
+        r = results[name]
+        a = r.arrays
+        t = a["t"]
+        colour = PALETTE[k]
+        total = a["total_length"]
+        axes[0, 0].plot(t, total, color=colour, label=name)
+        axes[0, 1].plot(t, a["bending_deg"], color=colour, label=name)
+        twist = np.degrees(np.abs(a["twist"]).max(axis=1))
+        axes[1, 0].plot(t, twist, color=colour, label=name)
+        axes[1, 1].plot(t, a["lengths"][:, -1], color=colour, label=f"{name}, segment N")
+        axes[1, 1].plot(t, a["lengths"][:, 0], color=colour, ls=":", label=f"{name}, segment 1")
+        rows.append(pd.DataFrame({"trajectory": name, "t_s": t, "total_length_m": total, "bending_deg": a["bending_deg"],
+                                  "max_twist_deg": twist, "length_segment_1_m": a["lengths"][:, 0],
+                                  "length_segment_N_m": a["lengths"][:, -1]}))
+    axes[0, 0].axhline(results["line"].metrics["initial_length_m"], color="0.4", ls=":", lw=1)
+    axes[0, 0].set_ylabel("total length [m]")
+    axes[0, 1].set_ylabel("bending: base-to-tip normal angle [deg]")
+    axes[1, 0].set_ylabel("largest segment torsion [deg]")
+    axes[1, 0].set_yscale("log")
+    axes[1, 1].set_ylabel("segment length [m]")
+    axes[1, 1].set_yscale("log")
+    for ax in axes.ravel():
+        ax.set_xlabel("time t [s]")
+    axes[0, 0].legend(fontsize=7)
+    axes[1, 1].legend(fontsize=6, ncol=2)
+    return fig, pd.concat(rows, ignore_index=True)
+
+
+def timing_frame(result: SimulationResult) -> pd.DataFrame:
+    a = result.arrays
+    return pd.DataFrame({
+        "N": a["N"].astype(int), "paper [ms]": a["paper_ms"], "ours, median [ms]": a["fast_median_ms"],
+        "ours, q25 [ms]": a["fast_q25_ms"], "ours, q75 [ms]": a["fast_q75_ms"],
+        "dense pinv baseline, median [ms]": a["dense_median_ms"],
+        "paper / ours": a["paper_ms"] / a["fast_median_ms"], "baseline / ours": a["dense_median_ms"] / a["fast_median_ms"],
+        "samples": a["samples"].astype(int), "calls per sample": a["calls_per_sample"].astype(int),
+    })
+
+
+def table_2_1(results) -> pd.DataFrame:
+    """Table 2.1: controller time per step against N, the paper's, ours and the dense baseline."""
+    return timing_frame(results["timing"])
+
+
+def fig_2_timing(results) -> tuple[Figure, pd.DataFrame]:
+    """Not in the dissertation: time per controller step against N on log axes."""
+    frame = timing_frame(results["timing"])
+    a = results["timing"].arrays
+    fig, ax = new_figure()
+    n = frame["N"].to_numpy()
+    ax.loglog(n, a["fast_median_ms"], "o-", color=PALETTE[0], label="ours: O(N) least-norm solve (median)")
+    ax.fill_between(n, a["fast_q25_ms"], a["fast_q75_ms"], color=PALETTE[0], alpha=0.25)
+    ax.loglog(n, a["dense_median_ms"], "s--", color=PALETTE[3], label="baseline: dense 6 x 6N Jacobian + pinv")
+    ax.fill_between(n, a["dense_q25_ms"], a["dense_q75_ms"], color=PALETTE[3], alpha=0.25)
+    paper = ~np.isnan(a["paper_ms"])
+    ax.loglog(n[paper], a["paper_ms"][paper], "^", color=PALETTE[1], label="paper, Table 2.1 (MATLAB, i7-8750H)")
+    ref = a["fast_median_ms"][-1] * n / n[-1]
+    ax.loglog(n, ref, "k:", lw=0.8, label=r"$\propto N$")
+    ax.set_xlabel("number of segments N")
+    ax.set_ylabel("time per controller step [ms]")
+    ax.legend(fontsize=8)
+    return fig, frame
+
+
+def sweep_frame(result: SimulationResult) -> pd.DataFrame:
+    a = result.arrays
+    return pd.DataFrame({
+        "N": a["N"].astype(int), "taper (tip / base radius)": a["taper"], "trajectory": a["trajectory"], "RMSE [cm]": a["rmse_cm"],
+        "RMSE [% of 5 m]": a["rmse_percent"], "points reached": a["points_reached"].astype(int),
+        "late switches": a["switch_failures"].astype(int), "singular J": a["singular"].astype(bool),
+        "min axial extent [m]": a["min_axial_extent_m"], "max torsion [deg]": a["twist_max_deg"],
+        "effective": a["effective"].astype(bool),
+    })
+
+
+def table_2_rmse_segments(results) -> pd.DataFrame:
+    """RMSE against N for every reference, and whether tracking was effective."""
+    return sweep_frame(results["segment_sweep"])
+
+
+def table_2_taper(results) -> pd.DataFrame:
+    """The five references at N = 20 for several readings of alpha (tip / base radius of the arm)."""
+    return sweep_frame(results["taper_sweep"])
