@@ -37,8 +37,11 @@ def _snapshots(ax, result: SimulationResult, title: str) -> pd.DataFrame:
             rows.append({"t_s": times[k], "joint": j, "x_m": point[0], "y_m": point[1], "z_m": point[2]})
     ref = a["reference"]
     ax.plot(ref[:, 0], ref[:, 1], ref[:, 2], "--", color="red", lw=1.4, label="reference")
-    ax.text(*ref[0], "  start", color="red", fontsize=8)
-    ax.text(*ref[-1], "  end", color="red", fontsize=8)
+    if np.linalg.norm(ref[0] - ref[-1]) < 1e-6 * np.ptp(ref):  # a closed curve (the ellipse)
+        ax.text(*ref[0], "  start = end", color="red", fontsize=8)
+    else:
+        ax.text(*ref[0], "  start", color="red", fontsize=8)
+        ax.text(*ref[-1], "  end", color="red", fontsize=8)
     ax.scatter([0], [0], [0], color="k", marker="s", s=18)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
@@ -75,7 +78,11 @@ def _time_evolution(ax, result: SimulationResult) -> pd.DataFrame:
 
 def _title(result: SimulationResult) -> str:
     m = result.metrics
-    return f"{m['trajectory']}: N = {m['n_segments']}, average RMSE = {m['rmse_cm']:.3f} cm"
+    title = f"{m['trajectory']}: N = {m['n_segments']}, average RMSE = {m['rmse_cm']:.3f} cm"
+    if m["singular"] != "none":
+        segment = m["singular"].split("segment ")[1].split(" ")[0] if "segment " in m["singular"] else "?"
+        title += f"\nSTOPPED after {m['points_reached']} of 21 points: segment {segment} collapsed (Eq. 2.48 singular)"
+    return title
 
 
 @contextmanager
