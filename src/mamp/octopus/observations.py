@@ -27,9 +27,17 @@ def observations(results_dir: Path) -> str:
     sweep = load_result(base / "segment_sweep", trajectory=False).metrics
     lines += [
         "",
-        f"- The least-norm leg rates of Eq. (2.54) twist the segments very little: the largest relative torsion "
-        f"of any segment is {max(r.metrics['twist_max_deg'] for r in runs.values()):.3g} deg. Twisting does not "
-        "help to place the tip, so the minimum-norm solution uses almost none of it.",
+        "- Largest relative torsion of any segment per run: "
+        + ", ".join(f"{name} {r.metrics['twist_max_deg']:.3g} deg" for name, r in runs.items()) + ".",
+        "- Runs that stopped: "
+        + ("; ".join(f"{name}: {r.metrics['singular']}" for name, r in runs.items() if r.metrics["singular"] != "none")
+           or "none")
+        + ". The least-norm leg rates of Eq. (2.54) put axial motion where it costs least leg rate: in the flat base "
+        "segments (1.2 cm tall, 25 cm wide), whose legs are nearly horizontal. Shortening from the vertical start "
+        "therefore flattens segment 1 within a millisecond. With a milder taper (0.7) or none, every reference reaches "
+        "all 21 points (table_2_taper).",
+        "- On the runs that finish, the total length never falls below its initial 5 m: the arm bends or folds rather "
+        "than shortens.",
         f"- Timing: {timing['fast_ms_at_30']:.3f} ms per step at N = 30 against the paper's 192.66 ms "
         f"({timing['speedup_vs_paper_at_30']:.0f} x), {timing['fast_ms_at_1000']:.2f} ms at N = 1000, "
         f"log-log slope {timing['loglog_slope_fast_n_ge_100']:.2f} for N >= 100; the dense baseline takes "
