@@ -32,6 +32,7 @@ def test_every_point_is_reached_and_the_error_decays_at_k(line_run):
     assert m["all_points_reached"] and m["switch_failures"] == 0 and m["singular"] == "none"
     assert m["closed_loop_max_rel_deviation"] < 1e-6     # Eq. (2.60)
     assert m["dwell_max_rel_error"] < 1e-6               # Eq. (2.62)
+    assert m["jv_full_rank"] and m["jv_min_eig_ratio"] > 0
 
 
 def test_tip_enters_each_gamma_ball_recomputed_from_the_trajectory_csv(line_run):

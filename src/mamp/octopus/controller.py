@@ -53,6 +53,13 @@ def _blocks(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float, frame
     return inverse, M
 
 
+def velocity_gram(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float) -> np.ndarray:
+    """``J_v J_v^T = sum_i J_v,i J_v,i^T`` (3 x 3): J_v has full row rank when it is positive definite."""
+    inverse, M = _blocks(p, R, radii, alpha, frames_from_base(p, R))
+    X = np.linalg.solve(inverse.transpose(0, 2, 1), M.transpose(0, 2, 1))
+    return np.einsum("nki,nkj->ij", X, X)
+
+
 def _solve_error(G: np.ndarray, error: np.ndarray) -> np.ndarray:
     eig = np.linalg.eigvalsh(G)
     if not eig[0] > RANK_TOLERANCE * max(eig[-1], np.finfo(float).tiny):

@@ -16,7 +16,7 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 from scipy.spatial import cKDTree
 
-from mamp.octopus.controller import joint_rates, joint_rates_dense
+from mamp.octopus.controller import joint_rates, joint_rates_dense, velocity_gram
 from mamp.octopus.model import (
     SingularJacobianError,
     frames_from_base,
@@ -93,14 +93,8 @@ def closed_loop(arm: Arm, target: np.ndarray, gain: float):
 
 def velocity_gram_min_ratio(arm: Arm, y: np.ndarray) -> float:
     """Smallest / largest eigenvalue of J_v J_v^T: full row rank of J_v when > 0."""
-    from mamp.octopus.controller import _blocks
-    from mamp.octopus.model import frames_from_base as base_frames
-
     p, _, R = arm.unpack(y)
-    frames = base_frames(p, R)
-    inverse, M = _blocks(p, R, arm.radii(p), arm.alpha, frames)
-    X = np.linalg.solve(inverse.transpose(0, 2, 1), M.transpose(0, 2, 1))
-    eig = np.linalg.eigvalsh(np.einsum("nki,nkj->ij", X, X))
+    eig = np.linalg.eigvalsh(velocity_gram(p, R, arm.radii(p), arm.alpha))
     return float(eig[0] / eig[-1])
 
 
