@@ -1234,3 +1234,4 @@
   unit: ""
   kind: not-computational
   note: Physical experiment; the simulated counterpart is fig_3_18_sim / fig_3_19_sim.
+# Sec. 2.2 octopus: parked in paper/pending/octopus_claims.yaml while the study is in progress.

@@ -18,10 +18,18 @@ STUDY_MODULES = {
 }
 
 
+# Studies whose code is here but which are not yet in the pipeline: their claims wait in
+# paper/pending/ (see paper/pending/README.md for why and what is left).
+PENDING_STUDIES = {
+    "octopus": "mamp.octopus",
+}
+
+
 def get_study(study_id: str) -> Study:
-    if study_id not in STUDY_MODULES:
-        raise KeyError(f"unknown study {study_id!r}; known: {sorted(STUDY_MODULES)}")
-    return importlib.import_module(STUDY_MODULES[study_id]).STUDY
+    modules = {**STUDY_MODULES, **PENDING_STUDIES}
+    if study_id not in modules:
+        raise KeyError(f"unknown study {study_id!r}; known: {sorted(modules)}")
+    return importlib.import_module(modules[study_id]).STUDY
 
 
 def all_studies() -> list[Study]:
