@@ -21,7 +21,9 @@
 # number the dissertation reports is checked against a band written before the result was
 # seen (`paper/claims.yaml`). Statuses: **reproduced** (inside the band), **qualitative**
 # (the paper leaves something out, a stated predicate holds instead), **failed** (outside
-# the band), **not-computational** (a physical experiment; listed, never faked).
+# the band), **not-computational** (a physical experiment; listed, never faked). A failed claim
+# whose mechanism the project has shown (a test demonstrates why the dissertation's statement
+# does not hold) is counted as **failed (explained)**: still failed, and required to stay so.
 
 # %%
 import os
@@ -74,8 +76,16 @@ def show_study(study):
         display(Markdown(study.observations(paths.results_dir())))
 
 
-for study in all_studies():
+for study in sorted(all_studies(), key=lambda s: tuple(int(x) for x in s.section.split("."))):
     show_study(study)
+
+from mamp.studies import PENDING_STUDIES
+
+if PENDING_STUDIES:
+    display(Markdown(
+        "## Studies in progress\n\nCode and unit tests present, not yet in the pipeline, claims not yet checked: "
+        + ", ".join(f"`{name}`" for name in PENDING_STUDIES) + " (see `paper/pending/README.md`)."
+    ))
 
 # %% [markdown]
 # ## Errata: ambiguities and the readings chosen
