@@ -10,21 +10,21 @@ from mamp.octopus.model import SingularJacobianError, frames_from_base, initial_
 from mamp.repro.errors import ParameterError
 
 
-def arm(n: int, seed: int, bend: float = 0.3):
+def arm(n: int, seed: int, bend: float = 0.3, reading: str = "per_segment"):
     rng = np.random.default_rng(seed)
-    lengths, _, alpha, volume = initial_arm(n, 0.25, 5.0, 0.095)
+    lengths, _, alpha, volumes = initial_arm(n, 0.25, 5.0, 0.095, reading)
     w = rng.normal(size=(n, 3)) * bend
     R = rotation_exp(w)
     p = lengths[:, None] * (rotation_exp(w / 2) @ np.array([0.0, 0.0, 1.0]))
-    radii = isovolumetric_radius(volume, np.linalg.norm(p, axis=1), alpha)
+    radii = isovolumetric_radius(volumes, np.linalg.norm(p, axis=1), alpha)
     target = frames_from_base(p, R)[-1][:3, 3] + rng.normal(size=3)
     return p, R, radii, alpha, target
 
 
 @settings(max_examples=30, deadline=None)
-@given(n=st.integers(1, 25), seed=st.integers(0, 10_000))
-def test_fast_step_equals_dense_pinv(n, seed):
-    p, R, radii, alpha, target = arm(n, seed)
+@given(n=st.integers(1, 25), seed=st.integers(0, 10_000), reading=st.sampled_from(["per_segment", "arm_taper"]))
+def test_fast_step_equals_dense_pinv(n, seed, reading):
+    p, R, radii, alpha, target = arm(n, seed, reading=reading)
     fast = joint_rates(p, R, radii, alpha, target, 20.0).rates
     dense = joint_rates_dense(p, R, radii, alpha, target, 20.0)
     np.testing.assert_allclose(fast, dense, atol=1e-10 * np.abs(dense).max())

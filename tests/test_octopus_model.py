@@ -30,11 +30,11 @@ from mamp.repro.errors import ParameterError
 
 def bent_arm(n: int, seed: int = 0, bend: float = 0.3):
     rng = np.random.default_rng(seed)
-    lengths, radii, alpha, volume = initial_arm(n, 0.25, 5.0, 0.095)
+    lengths, radii, alpha, volumes = initial_arm(n, 0.25, 5.0, 0.095)
     w = rng.normal(size=(n, 3)) * bend
     R = rotation_exp(w)
     p = lengths[:, None] * (rotation_exp(w / 2) @ np.array([0.0, 0.0, 1.0]))
-    return p, R, isovolumetric_radius(volume, np.linalg.norm(p, axis=1), alpha), alpha
+    return p, R, isovolumetric_radius(volumes, np.linalg.norm(p, axis=1), alpha), alpha
 
 
 @pytest.mark.parametrize("n", [1, 2, 7, 20, 33])
@@ -47,12 +47,32 @@ def test_frames_from_tip_match_the_base_product(n):
     np.testing.assert_allclose(base[0], np.eye(4), atol=1e-12)
 
 
-def test_initial_arm_shares_the_volume_and_sums_to_the_length():
-    lengths, radii, alpha, volume = initial_arm(20, 0.25, 5.0, 0.095)
+def test_literal_initial_arm_has_equal_frustums_with_alpha_per_segment():
+    """Primary reading (errata): every segment r_b,i / r_a,i = 0.095 (Eq. 2.42), 0.25 m tall, r_a,i = 0.25 m,
+    its volume from that geometry by Eq. (2.43)."""
+    lengths, radii, alpha, volumes = initial_arm(20, 0.25, 5.0, 0.095)
+    np.testing.assert_allclose(lengths, 0.25, rtol=1e-15)
+    np.testing.assert_allclose(radii, 0.25, rtol=1e-15)
+    assert alpha == 0.095 and lengths.sum() == pytest.approx(5.0, rel=1e-14)
+    frustum = np.pi / 3 * 0.25 * (0.25**2 + 0.25 * 0.02375 + 0.02375**2)   # cone frustum, r_b = 0.02375 m
+    np.testing.assert_allclose(volumes, frustum, rtol=1e-14)
+    np.testing.assert_allclose(isovolumetric_radius(volumes, lengths, alpha), radii, rtol=1e-14)  # Eq. (2.44)
+
+
+def test_arm_taper_initial_arm_shares_the_volume_and_sums_to_the_length():
+    """Alternative reading: 0.095 is the arm's tip / base radius, alpha = 0.095^(1/N) per segment."""
+    lengths, radii, alpha, volumes = initial_arm(20, 0.25, 5.0, 0.095, "arm_taper")
     assert lengths.sum() == pytest.approx(5.0, rel=1e-14)
-    np.testing.assert_allclose(segment_volume(lengths, radii, alpha), volume, rtol=1e-13)
+    np.testing.assert_allclose(segment_volume(lengths, radii, alpha), volumes, rtol=1e-13)
+    np.testing.assert_allclose(volumes, volumes[0], rtol=1e-13)  # the total volume shared equally
     assert np.all(np.diff(lengths) > 0) and np.all(np.diff(radii) < 0)  # Sec. 2.2.3: longer towards the tip
     assert radii[0] == 0.25 and alpha**20 == pytest.approx(0.095)
+    np.testing.assert_allclose(radii[1:], alpha * radii[:-1], rtol=1e-14)  # radius continuity at the start
+
+
+def test_unknown_alpha_reading_is_rejected():
+    with pytest.raises(ParameterError, match="alpha_reading"):
+        initial_arm(20, 0.25, 5.0, 0.095, "whole_arm")
 
 
 @settings(max_examples=60, deadline=None)

@@ -6,7 +6,14 @@ import numpy as np
 import pytest
 
 from mamp.octopus import STUDY
-from mamp.octopus.model import forward_kinematics, leg_lengths, quaternion_to_matrix, segment_volume
+from mamp.octopus.model import (
+    BASE_PATTERN,
+    END_PATTERN,
+    forward_kinematics,
+    leg_lengths,
+    quaternion_to_matrix,
+    segment_volume,
+)
 from mamp.octopus.settings import TimingSettings, TrackingSettings, sweep_from_params, tracking_from_params
 from mamp.octopus.simulation import simulate_timing, simulate_tracking
 from mamp.octopus.trajectories import reference, target_points
@@ -49,8 +56,47 @@ def test_tip_enters_each_gamma_ball_recomputed_from_the_trajectory_csv(line_run)
 def test_volumes_constant_recomputed_from_lengths_and_radii(line_run):
     a, m = line_run.arrays, line_run.metrics
     volumes = segment_volume(a["lengths"], a["radii"], m["alpha"])   # Eq. (2.43)
-    np.testing.assert_allclose(volumes, m["segment_volume_m3"], rtol=1e-12)
+    np.testing.assert_allclose(volumes, a["initial_volumes"][None, :].repeat(len(a["t"]), 0), rtol=1e-12)
     assert np.ptp(a["lengths"]) > 0.01  # the segments did change length
+
+
+def end_radii_from_legs(p: np.ndarray, R: np.ndarray, base_radius: np.ndarray, legs: np.ndarray
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    """Candidate end-effector radii r_b of each segment (N, 2) from its leg lengths (Eq. 2.40), and which of them
+    fit all six legs: ||d_k + r_b R e_k||^2 = l_k^2 (e_k the unit end joint direction, d_k = p - a_k) is a
+    quadratic in r_b; at a symmetric pose (the vertical start) both roots fit."""
+    e = np.einsum("nij,jk->nik", R, END_PATTERN)                       # (N, 3, 6)
+    d = p[:, :, None] - base_radius[:, None, None] * BASE_PATTERN[None]
+    half_b = np.einsum("nik,nik->nk", e, d)[:, 0]
+    c = np.einsum("nik,nik->nk", d, d)[:, 0] - legs[:, 0] ** 2
+    roots = np.stack([-half_b + np.sqrt(half_b**2 - c), -half_b - np.sqrt(half_b**2 - c)], axis=1)  # (N, 2)
+    residual = np.abs(np.linalg.norm(d[:, None] + roots[:, :, None, None] * e[:, None], axis=2) - legs[:, None])
+    return roots, residual.max(axis=2) < 1e-9
+
+
+def test_literal_reading_keeps_every_segment_alpha_and_volume_along_the_run(line_run):
+    """Primary reading (errata): every segment starts as a 0.25 m frustum from r_a = 0.25 m to 0.02375 m, and along
+    the run r_b,i / r_a,i = 0.095 (Eq. 2.42), recovered from the saved leg lengths and poses, while each segment's
+    own volume stays at its initial value (Eq. 2.43-2.44) although its length changes."""
+    a, m = line_run.arrays, line_run.metrics
+    assert m["alpha_reading"] == "per_segment" and m["alpha"] == 0.095
+    n, L0 = m["n_segments"], m["initial_length_m"]
+    np.testing.assert_allclose(a["lengths"][0], L0 / n, rtol=1e-12)
+    np.testing.assert_allclose(a["radii"][0], 0.25, rtol=1e-12)
+    frustum = np.pi / 3 * (L0 / n) * (0.25**2 + 0.25 * 0.02375 + 0.02375**2)
+    np.testing.assert_allclose(a["initial_volumes"], frustum, rtol=1e-12)
+    unique = 0
+    for k in range(len(a["t"])):
+        state = a["state"][k]
+        p, R = state[: 3 * n].reshape(n, 3), quaternion_to_matrix(state[3 * n:].reshape(n, 4))
+        roots, fits = end_radii_from_legs(p, R, a["radii"][k], a["legs"][k])
+        ratio_fits = fits & (np.abs(roots / a["radii"][k][:, None] - 0.095) < 1e-9)
+        assert np.all(ratio_fits.any(axis=1)), f"sample {k}: r_b / r_a = 0.095 does not fit the legs"
+        unique += int(np.sum(fits.sum(axis=1) == 1))
+    assert unique > 0.5 * n * len(a["t"])  # off the symmetric start the legs pin r_b down
+    volumes = np.pi / 3 * a["lengths"] * a["radii"] ** 2 * (1 + 0.095 + 0.095**2)   # Eq. (2.43) by hand
+    assert np.max(np.abs(volumes / frustum - 1)) < 1e-12
+    assert np.ptp(a["radii"]) > 1e-3 and np.ptp(a["lengths"]) > 1e-2  # radii and lengths did change
 
 
 def test_poses_and_leg_lengths_stay_consistent(line_run):
@@ -82,7 +128,8 @@ def test_references_start_and_end_as_printed():
 
 
 @pytest.mark.parametrize("change, match", [
-    ({"trajectory": "circle"}, "trajectory"), ({"taper_ratio": 0.0}, "alpha"), ({"taper_ratio": 1.2}, "alpha"),
+    ({"trajectory": "circle"}, "trajectory"), ({"alpha": 0.0}, "alpha"), ({"alpha": 1.2}, "alpha"),
+    ({"alpha_reading": "tip_over_base"}, "alpha_reading"),
     ({"n_segments": 0}, "n_segments"), ({"base_radius_m": -0.25}, "base_radius"), ({"gain": 0.0}, "gain"),
     ({"initial_length_m": 0.0}, "initial_length"), ({"gamma_m": -0.05}, "gamma"),
 ])
@@ -98,23 +145,51 @@ def test_unknown_parameter_is_rejected():
 
 def test_sweep_params_carry_both_lists():
     sweep = sweep_from_params(CONFIG["segment_sweep"])
-    assert sweep.n_segments_list == (5, 10, 15, 20, 30) and sweep.taper_ratios == (0.095,)
+    assert sweep.n_segments_list == (5, 10, 15, 20, 30) and sweep.readings == (("per_segment", 0.095),)
+    assert sweep.tracking.alpha_reading == "per_segment"
+    readings = sweep_from_params(CONFIG["alpha_readings"]).readings
+    assert readings[0] == ("per_segment", 0.095) and ("arm_taper", 0.095) in readings
+
+
+def test_sweep_reading_entries_are_checked():
+    bad = {**CONFIG["segment_sweep"], "readings": [{"alpha_reading": "per_segment"}]}
+    with pytest.raises(ParameterError, match="alpha_reading and alpha"):
+        sweep_from_params(bad)
 
 
 def test_timing_run_compares_fast_and_dense_on_the_same_states():
     """The benchmark scenario checks agreement; its timings are recorded, never asserted."""
-    result = simulate_timing(TimingSettings((3, 12), 3, 1, 10, 3, 10.0, 0, 20.0, 0.25, 5.0, 0.095))
+    result = simulate_timing(TimingSettings((3, 12), 3, 1, 10, 3, 10.0, 0, 20.0, 0.25, 5.0, 0.095, "per_segment"))
     assert result.metrics["agreement_max_rel"] < 1e-9
     assert {"fast_ms_at_3", "dense_ms_at_12", "speedup_vs_dense_at_12"} <= set(result.metrics)
 
 
 def test_collapse_is_recorded_not_raised():
-    """With the dissertation's taper, shortening towards the ellipse's start flattens segment 1:
-    the run stops and records it (Eq. 2.48 is singular there) instead of raising LinAlgError."""
-    result = simulate_tracking(short("ellipse", n_segments=20))
+    """Under the alternative whole-arm taper reading (flat base segments), shortening towards the ellipse's start
+    flattens segment 1: the run stops and records it (Eq. 2.48 is singular there) instead of raising LinAlgError."""
+    result = simulate_tracking(short("ellipse", n_segments=20, alpha_reading="arm_taper"))
     assert "collapsed" in result.metrics["singular"] and not result.metrics["all_points_reached"]
 
 
 def test_study_declares_table_2_1_and_the_figures():
     assert {"table_2_1", "table_2_rmse_segments"} <= {t.name for t in STUDY.tables}
     assert {f"fig_2_{k}" for k in (12, 13, 14, 15)} <= {f.name for f in STUDY.figures}
+
+
+def test_tip_path_and_rmse_do_not_depend_on_the_arm():
+    """Eq. (2.56): between switches E(t) = E(t_i) e^(-K tau), so the tip runs straight to each point and the
+    RMSE depends only on the reference, m and gamma, not on N or the reading of alpha (while J_v keeps rank)."""
+    literal = simulate_tracking(short("ellipse"))
+    other = simulate_tracking(short("ellipse", n_segments=5, alpha_reading="arm_taper", alpha=1.0))
+    for run in (literal, other):
+        assert run.metrics["all_points_reached"] and run.metrics["singular"] == "none"
+    np.testing.assert_allclose(literal.arrays["switch_times"], other.arrays["switch_times"], rtol=1e-7)
+    assert literal.metrics["rmse_cm"] == pytest.approx(other.metrics["rmse_cm"], rel=1e-6)
+    a = literal.arrays
+    for k in range(1, len(a["switch_times"]) - 1):  # tip samples of interval k lie on the chord to point k
+        inside = (a["t"] > a["switch_times"][k]) & (a["t"] < a["switch_times"][k + 1])
+        start, point = a["tip"][np.argmin(np.abs(a["t"] - a["switch_times"][k]))], a["points"][k]
+        chord = (point - start) / np.linalg.norm(point - start)
+        rel = a["tip"][inside] - start
+        off = np.linalg.norm(rel - np.outer(rel @ chord, chord), axis=1)
+        assert off.max() < 1e-6

@@ -1,6 +1,7 @@
 # Claims of the octopus study (Sec. 2.2), parked while the study is in progress (issue 3 stays open).
-# Bands were written before the runs (helper commit 5ab52b9 on the octopus branch). Under the current
-# reading of alpha, 16 of these 32 fail (see paper/pending/README.md); they move back into
+# Bands were written before the runs (helper commit 5ab52b9 on the octopus branch). Under the former
+# whole-arm taper reading of alpha 16 of these 32 failed, under the literal per-segment reading (now
+# primary) 7 fail (see paper/pending/README.md); they move back into
 # paper/claims.yaml, unchanged, when the study is registered in src/mamp/studies.py.
 
 - id: octopus.rmse_line

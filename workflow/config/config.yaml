@@ -390,7 +390,9 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       n_segments: 20             # Sec. 2.2.3: 20 segments
       base_radius_m: 0.25        # Sec. 2.2.3: radius of the base of the robot 0.25 m
       initial_length_m: 5.0      # Sec. 2.2.3: initial length 5 m, vertical initial configuration
-      taper_ratio: 0.095         # Sec. 2.2.3: "alpha initially 0.095", read as tip / base radius of the arm (errata)
+      alpha: 0.095               # Sec. 2.2.3: "alpha in Eq. (2.42) ... initially set to 0.095"
+      alpha_reading: per_segment # errata: Eq. 2.42 literally, r_b,i / r_a,i = alpha in every segment, equal segments
+                                 # 0.25 m long, r_a,i = 0.25 m; alternative: arm_taper (tip / base radius of the arm)
       gain: 20.0                 # Sec. 2.2.3: K = 20
       n_points: 21               # Sec. 2.2.3: m = 21 target points including start and end
       gamma_m: 0.05              # Sec. 2.2.3: gamma = 0.05 (read in m, errata)
@@ -415,16 +417,22 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       <<: *octopus_line
       kind: sweep
       n_segments_list: [5, 10, 15, 20, 30]  # chosen grid around the paper's 15
-      taper_ratios: [0.095]      # Sec. 2.2.3 (errata)
+      readings:                  # Sec. 2.2.3, the primary reading (errata)
+        - {alpha_reading: per_segment, alpha: 0.095}
       trajectories: [line, ellipse, sinusoid, reach, fetch]
       effective_rmse_percent: 0.3  # Sec. 2.2.3: RMSE "less than 0.3 %" of the initial length
       samples_per_interval: 4    # chosen: only the metrics are kept
       integrator: {rtol: 1.0e-8, atol: 1.0e-10}
-    taper_sweep:                 # beyond the dissertation: the spread over readings of alpha = 0.095 (errata)
+    alpha_readings:              # beyond the dissertation: the spread over readings of alpha = 0.095 (errata)
       <<: *octopus_line
       kind: sweep
       n_segments_list: [20]      # Sec. 2.2.3
-      taper_ratios: [0.095, 0.358, 0.7, 1.0]  # 0.095 (our reading), 0.95^20 (alpha = 0.95 per segment), 0.7, no taper
+      readings:
+        - {alpha_reading: per_segment, alpha: 0.095}  # primary: Eq. 2.42 per segment
+        - {alpha_reading: arm_taper, alpha: 0.095}    # alternative: tip / base radius of the whole arm
+        - {alpha_reading: arm_taper, alpha: 0.358}    # 0.95^20 (alpha = 0.95 per segment, a one-digit typo)
+        - {alpha_reading: arm_taper, alpha: 0.7}      # chosen: a milder taper
+        - {alpha_reading: arm_taper, alpha: 1.0}      # no taper
       trajectories: [line, ellipse, sinusoid, reach, fetch]
       effective_rmse_percent: 0.3  # Sec. 2.2.3
       samples_per_interval: 4    # chosen: only the metrics are kept
@@ -441,4 +449,5 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       gain: 20.0                 # Sec. 2.2.3: K = 20
       base_radius_m: 0.25        # Sec. 2.2.3
       initial_length_m: 5.0      # Sec. 2.2.3
-      taper_ratio: 0.095         # Sec. 2.2.3 (errata)
+      alpha: 0.095               # Sec. 2.2.3
+      alpha_reading: per_segment # errata (primary reading)

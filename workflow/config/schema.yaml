@@ -480,7 +480,8 @@ $defs:
     n_segments: {type: integer, minimum: 1, description: number of segments N}
     base_radius_m: {$ref: "#/$defs/positive", description: base radius of the arm in m}
     initial_length_m: {$ref: "#/$defs/positive", description: initial length of the arm in m}
-    taper_ratio: {type: number, exclusiveMinimum: 0, maximum: 1, description: tip / base radius (alpha reading)}
+    alpha: {type: number, exclusiveMinimum: 0, maximum: 1, description: alpha of Eq. 2.42 (interpreted by alpha_reading)}
+    alpha_reading: {$ref: "#/$defs/octopus_alpha_reading"}
     gain: {$ref: "#/$defs/positive", description: controller gain K in 1/s (Eq. 2.54)}
     n_points: {type: integer, minimum: 2, description: m points of P (Eq. 2.57)}
     gamma_m: {$ref: "#/$defs/positive", description: gamma-ball radius in m}
@@ -492,26 +493,36 @@ $defs:
   octopus_tracking:
     type: object
     additionalProperties: false
-    required: [kind, trajectory, n_segments, base_radius_m, initial_length_m, taper_ratio, gain, n_points, gamma_m,
+    required: [kind, trajectory, n_segments, base_radius_m, initial_length_m, alpha, alpha_reading, gain, n_points, gamma_m,
                max_dwell_factor, samples_per_interval, snapshot_count, rmse_step_m, integrator]
     properties: *octopus_tracking_fields
   octopus_sweep:
     type: object
     additionalProperties: false
-    required: [kind, trajectory, n_segments, base_radius_m, initial_length_m, taper_ratio, gain, n_points, gamma_m,
+    required: [kind, trajectory, n_segments, base_radius_m, initial_length_m, alpha, alpha_reading, gain, n_points, gamma_m,
                max_dwell_factor, samples_per_interval, snapshot_count, rmse_step_m, integrator, n_segments_list,
-               taper_ratios, trajectories, effective_rmse_percent]
+               readings, trajectories, effective_rmse_percent]
     properties:
       <<: *octopus_tracking_fields
       n_segments_list: {type: array, items: {type: integer, minimum: 1}, minItems: 1}
-      taper_ratios: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1}, minItems: 1}
+      readings:
+        type: array
+        minItems: 1
+        description: (alpha_reading, alpha) pairs; the first is the reading of the claims
+        items:
+          type: object
+          additionalProperties: false
+          required: [alpha_reading, alpha]
+          properties:
+            alpha_reading: {$ref: "#/$defs/octopus_alpha_reading"}
+            alpha: {type: number, exclusiveMinimum: 0, maximum: 1}
       trajectories: {type: array, items: {enum: [line, ellipse, sinusoid, reach, fetch]}, minItems: 1}
       effective_rmse_percent: {$ref: "#/$defs/positive"}
   octopus_timing:
     type: object
     additionalProperties: false
     required: [kind, n_segments_list, repeats, calls_per_sample, large_n, large_repeats, bend_deg, seed, gain,
-               base_radius_m, initial_length_m, taper_ratio]
+               base_radius_m, initial_length_m, alpha, alpha_reading]
     properties:
       kind: {const: timing}
       n_segments_list: {type: array, items: {type: integer, minimum: 1}, minItems: 1}
@@ -524,4 +535,8 @@ $defs:
       gain: {$ref: "#/$defs/positive"}
       base_radius_m: {$ref: "#/$defs/positive"}
       initial_length_m: {$ref: "#/$defs/positive"}
-      taper_ratio: {type: number, exclusiveMinimum: 0, maximum: 1}
+      alpha: {type: number, exclusiveMinimum: 0, maximum: 1}
+      alpha_reading: {$ref: "#/$defs/octopus_alpha_reading"}
+  octopus_alpha_reading:
+    enum: [per_segment, arm_taper]
+    description: "reading of alpha = 0.095 (errata): per_segment, r_b,i / r_a,i of every segment (primary); arm_taper, tip / base radius of the arm"

@@ -43,9 +43,9 @@ rule table_2_rmse_segments:
         table_files("table_2_rmse_segments"),
 
 
-rule table_2_taper:
+rule table_2_alpha_readings:
     input:
-        table_files("table_2_taper"),
+        table_files("table_2_alpha_readings"),
 
 
 rule octopus:

@@ -43,6 +43,9 @@ TRAJECTORIES = ("line", "ellipse", "sinusoid", "reach", "fetch")
 
 SUMMARY = (
     "A 20-segment arm of 6-DoF Gough-Stewart platforms, 5 m long with a 0.25 m base radius, starts vertical and "
+    "tapers inside every segment: each segment has alpha = r_b,i / r_a,i = 0.095 (Eq. 2.42, read per segment; "
+    "errata), starts as a frustum 0.25 m tall from 0.25 m to 0.02375 m radius, and keeps its own volume; consecutive "
+    "segments share the platform's pose, not its radius. It "
     "tracks five references (Eq. 2.63-2.67) with the switching pseudo-inverse tracker (Eq. 2.58), K = 20, "
     "m = 21 points, gamma = 0.05 m. The simulation integrates every segment's pose under the twist that its "
     "Jacobian (Eq. 2.48) makes of the commanded leg rates; the tip and the frames are recomputed from the poses, "
@@ -85,8 +88,10 @@ STUDY = Study(
                   ("timing",), figures.table_2_1),
         TableSpec("table_2_rmse_segments", "Tracking RMSE against the number of segments N (Sec. 2.2.3)",
                   ("segment_sweep",), figures.table_2_rmse_segments),
-        TableSpec("table_2_taper", "Not in the dissertation: the five references at N = 20 for several readings of "
-                  "alpha = 0.095 (the arm's tip / base radius ratio; 0.358 = 0.95^20, 1 = no taper)",
-                  ("taper_sweep",), figures.table_2_taper),
+        TableSpec("table_2_alpha_readings", "Not in the dissertation: the five references at N = 20 under the "
+                  "readings of alpha = 0.095: per segment, r_b,i / r_a,i = 0.095 for every segment (primary, the "
+                  "claims' reading), and the alternative whole-arm taper (tip / base radius of the arm = 0.095, "
+                  "0.358 = 0.95^20, 0.7, 1 = no taper; alpha per segment = taper^(1/N))",
+                  ("alpha_readings",), figures.table_2_alpha_readings),
     ),
 )

@@ -208,7 +208,8 @@ def fig_2_timing(results) -> tuple[Figure, pd.DataFrame]:
 def sweep_frame(result: SimulationResult) -> pd.DataFrame:
     a = result.arrays
     return pd.DataFrame({
-        "N": a["N"].astype(int), "taper (tip / base radius)": a["taper"], "trajectory": a["trajectory"], "RMSE [cm]": a["rmse_cm"],
+        "N": a["N"].astype(int), "alpha reading": a["alpha_reading"], "alpha (config)": a["alpha_value"],
+        "alpha per segment": a["alpha"], "trajectory": a["trajectory"], "RMSE [cm]": a["rmse_cm"],
         "RMSE [% of 5 m]": a["rmse_percent"], "points reached": a["points_reached"].astype(int),
         "late switches": a["switch_failures"].astype(int), "singular J": a["singular"].astype(bool),
         "min axial extent [m]": a["min_axial_extent_m"], "max torsion [deg]": a["twist_max_deg"],
@@ -221,6 +222,6 @@ def table_2_rmse_segments(results) -> pd.DataFrame:
     return sweep_frame(results["segment_sweep"])
 
 
-def table_2_taper(results) -> pd.DataFrame:
-    """The five references at N = 20 for several readings of alpha (tip / base radius of the arm)."""
-    return sweep_frame(results["taper_sweep"])
+def table_2_alpha_readings(results) -> pd.DataFrame:
+    """The five references at N = 20 under the readings of alpha: per segment (primary) and arm tapers."""
+    return sweep_frame(results["alpha_readings"])

@@ -66,25 +66,46 @@ def isovolumetric_radius(volume: np.ndarray | float, length: np.ndarray | float,
     return np.sqrt(3.0 * volume / (np.pi * length * (1.0 + alpha + alpha**2)))
 
 
-def initial_arm(n_segments: int, base_radius: float, total_length: float, taper_ratio: float
-                ) -> tuple[np.ndarray, np.ndarray, float, float]:
-    """The vertical initial arm of Sec. 2.2.3: ``(lengths, radii, alpha, volume)``.
+ALPHA_READINGS = ("per_segment", "arm_taper")
 
-    The arm tapers from ``base_radius`` by ``taper_ratio`` over its N segments, so each
-    segment has ``alpha = taper_ratio ** (1/N)`` (Eq. 2.42) and base radius
-    ``base_radius * alpha ** (i-1)``; the total volume is shared equally (Sec. 2.2.3) and
-    Eq. (2.43) gives each length, so that the lengths sum to ``total_length``.
+
+def require_alpha_reading(reading: str) -> str:
+    """The reading of Sec. 2.2.3's "alpha = 0.095" (errata): one of :data:`ALPHA_READINGS`."""
+    if reading not in ALPHA_READINGS:
+        raise ParameterError(f"alpha_reading must be one of {list(ALPHA_READINGS)}, got {reading!r}")
+    return reading
+
+
+def initial_arm(n_segments: int, base_radius: float, total_length: float, alpha_value: float,
+                reading: str = "per_segment") -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+    """The vertical initial arm of Sec. 2.2.3: ``(lengths, radii, alpha, volumes)``, all per segment.
+
+    ``reading = "per_segment"`` (primary, errata): Eq. (2.42) literally, every segment has
+    ``alpha = r_b,i / r_a,i = alpha_value``; the N segments are equal, ``total_length / N``
+    long with base radius ``base_radius``, and each volume ``s_i`` follows from that
+    geometry by Eq. (2.43). Consecutive segments share the platform's pose, not its radius.
+
+    ``reading = "arm_taper"`` (alternative): ``alpha_value`` is the arm's tip / base radius,
+    each segment has ``alpha = alpha_value ** (1/N)`` and base radius
+    ``base_radius * alpha ** (i-1)``; the total volume is shared equally and Eq. (2.43)
+    gives each length, so that the lengths sum to ``total_length``.
     """
     n = require_int_at_least("n_segments N", n_segments, 1)
     require_positive("base_radius_m", base_radius)
     require_positive("initial_length_m", total_length)
-    require_alpha(taper_ratio)
-    alpha = taper_ratio ** (1.0 / n)
+    require_alpha(alpha_value)
+    require_alpha_reading(reading)
+    if reading == "per_segment":
+        alpha = float(alpha_value)
+        lengths = np.full(n, total_length / n)
+        radii = np.full(n, float(base_radius))
+        return lengths, radii, alpha, segment_volume(lengths, radii, alpha)
+    alpha = alpha_value ** (1.0 / n)
     radii = base_radius * alpha ** np.arange(n)
     weights = 1.0 / radii**2
     lengths = total_length * weights / weights.sum()
     volume = float(segment_volume(lengths[0], radii[0], alpha))
-    return lengths, radii, alpha, volume
+    return lengths, radii, alpha, np.full(n, volume)
 
 
 def joint_positions(radii: np.ndarray, alpha: float) -> tuple[np.ndarray, np.ndarray]:

@@ -4,9 +4,18 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from mamp.repro.results import load_result
 
 TRAJECTORIES = ("line", "ellipse", "sinusoid", "reach", "fetch")
+
+
+def rmse_spread_cm(arrays) -> float:
+    """Largest range of the RMSE over the sweep's runs of one reference that reached every point."""
+    ok = arrays["points_reached"] == arrays["points_reached"].max()
+    spreads = [np.ptp(arrays["rmse_cm"][ok & (arrays["trajectory"] == name)]) for name in set(arrays["trajectory"][ok])]
+    return float(max(spreads)) if spreads else float("nan")
 
 
 def observations(results_dir: Path) -> str:
@@ -25,23 +34,34 @@ def observations(results_dir: Path) -> str:
             f"{a['lengths'][:, 0].min():.3f}-{a['lengths'][:, 0].max():.3f} |")
     timing = load_result(base / "timing", trajectory=False).metrics
     sweep = load_result(base / "segment_sweep", trajectory=False).metrics
+    readings = load_result(base / "alpha_readings", trajectory=False).metrics
+    sweep_arrays = load_result(base / "segment_sweep", trajectory=False).arrays
+    spread = rmse_spread_cm(sweep_arrays)
     lines += [
         "",
         "- Largest relative torsion of any segment per run: "
         + ", ".join(f"{name} {r.metrics['twist_max_deg']:.3g} deg" for name, r in runs.items()) + ".",
         "- Runs that stopped: "
         + ("; ".join(f"{name}: {r.metrics['singular']}" for name, r in runs.items() if r.metrics["singular"] != "none")
-           or "none")
-        + ". The least-norm leg rates of Eq. (2.54) put axial motion where it costs least leg rate: in the flat base "
-        "segments (1.2 cm tall, 25 cm wide), whose legs are nearly horizontal. Shortening from the vertical start "
-        "therefore flattens segment 1 within a millisecond. With a milder taper (0.7) or none, every reference reaches "
-        "all 21 points (table_2_taper).",
-        "- On the runs that finish, the total length never falls below its initial 5 m: the arm bends or folds rather "
-        "than shortens.",
+           or "none") + ".",
+        "- Largest shortening of the total length below its initial 5 m per run: "
+        + ", ".join(f"{name} {100 * r.metrics['shortening_fraction']:.2f} %" for name, r in runs.items())
+        + "; largest elongation: "
+        + ", ".join(f"{name} {100 * r.metrics['elongation_fraction']:.1f} %" for name, r in runs.items())
+        + ". The least-norm rates of Eq. (2.54) reach nearer points by bending and twisting rather than by "
+        "shortening, so the total length hardly falls below 5 m.",
+        "- Readings of alpha (table_2_alpha_readings, N = 20, effective runs of 5): "
+        + ", ".join(f"{key.removeprefix('effective_runs_').removesuffix('_n_20').replace('_', ' ')} {value}"
+                    for key, value in readings.items() if key.startswith("effective_runs_") and key.endswith("_n_20"))
+        + ". Under the whole-arm taper (arm taper 0.095) the flat base segments (1.2 cm tall, 25 cm wide) collapse "
+        "onto their bases on the ellipse and reach runs.",
         f"- Timing: {timing['fast_ms_at_30']:.3f} ms per step at N = 30 against the paper's 192.66 ms "
         f"({timing['speedup_vs_paper_at_30']:.0f} x), {timing['fast_ms_at_1000']:.2f} ms at N = 1000, "
         f"log-log slope {timing['loglog_slope_fast_n_ge_100']:.2f} for N >= 100; the dense baseline takes "
         f"{timing['dense_ms_at_1000']:.1f} ms at N = 1000 ({timing['speedup_vs_dense_at_1000']:.1f} x slower).",
+        f"- The RMSE of each reference is the same for every N of the segment sweep (largest spread {spread:.2g} cm "
+        "over N for one reference) and for every reading of alpha that reaches all points: by Eq. (2.56) the tip "
+        "runs straight to each point of P, so the RMSE is set by the reference, m and gamma alone, not by the arm.",
         f"- Segment sweep: smallest N from which tracking is effective on all five references: "
         f"{sweep['smallest_effective_n']} (table_2_rmse_segments).",
     ]

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from mamp.consensus.settings import Integrator, from_params
-from mamp.octopus.model import require_alpha
+from mamp.octopus.model import require_alpha, require_alpha_reading
 from mamp.octopus.trajectories import REFERENCES
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
 
@@ -28,7 +28,8 @@ class TrackingSettings:
     n_segments: int                  # Sec. 2.2.3: 20 segments
     base_radius_m: float             # Sec. 2.2.3: 0.25 m
     initial_length_m: float          # Sec. 2.2.3: 5 m
-    taper_ratio: float               # Sec. 2.2.3: "alpha initially 0.095", read as tip / base radius (errata)
+    alpha: float                     # Sec. 2.2.3: "alpha initially 0.095" (Eq. 2.42)
+    alpha_reading: str               # "per_segment" (primary: r_b,i / r_a,i of every segment) or "arm_taper" (errata)
     gain: float                      # K [1/s], Sec. 2.2.3: 20
     n_points: int                    # m, Sec. 2.2.3: 21 including start and end
     gamma_m: float                   # gamma [m], Sec. 2.2.3: 0.05
@@ -44,7 +45,8 @@ class TrackingSettings:
         require_int_at_least("n_segments N", self.n_segments, 1)
         require_positive("base_radius_m", self.base_radius_m)
         require_positive("initial_length_m", self.initial_length_m)
-        require_alpha(self.taper_ratio)
+        require_alpha(self.alpha)
+        require_alpha_reading(self.alpha_reading)
         require_positive("gain K", self.gain)
         require_int_at_least("n_points m", self.n_points, 2)
         require_positive("gamma_m", self.gamma_m)
@@ -61,7 +63,7 @@ class SweepSettings:
 
     tracking: TrackingSettings
     n_segments_list: tuple[int, ...]
-    taper_ratios: tuple[float, ...]  # tip / base radius of the arm (the alpha reading, errata)
+    readings: tuple[tuple[str, float], ...]  # (alpha_reading, alpha) pairs; the first is the one of the claims
     trajectories: tuple[str, ...]
     effective_rmse_percent: float    # RMSE above this % of the initial length is not effective (Sec. 2.2.3: 0.3)
 
@@ -70,9 +72,10 @@ class SweepSettings:
             raise ParameterError("n_segments_list must list at least one N")
         for n in self.n_segments_list:
             require_int_at_least("n_segments_list", n, 1)
-        if not self.taper_ratios:
-            raise ParameterError("taper_ratios must list at least one value")
-        for value in self.taper_ratios:
+        if not self.readings:
+            raise ParameterError("readings must list at least one (alpha_reading, alpha) pair")
+        for reading, value in self.readings:
+            require_alpha_reading(reading)
             require_alpha(value)
         for name in self.trajectories:
             if name not in REFERENCES:
@@ -94,7 +97,8 @@ class TimingSettings:
     gain: float
     base_radius_m: float
     initial_length_m: float
-    taper_ratio: float
+    alpha: float                     # Sec. 2.2.3 (Eq. 2.42)
+    alpha_reading: str               # errata
 
     def __post_init__(self) -> None:
         if not self.n_segments_list:
@@ -108,7 +112,8 @@ class TimingSettings:
         require_positive("gain K", self.gain)
         require_positive("base_radius_m", self.base_radius_m)
         require_positive("initial_length_m", self.initial_length_m)
-        require_alpha(self.taper_ratio)
+        require_alpha(self.alpha)
+        require_alpha_reading(self.alpha_reading)
 
 
 def tracking_from_params(params: Mapping[str, Any]) -> TrackingSettings:
@@ -116,14 +121,22 @@ def tracking_from_params(params: Mapping[str, Any]) -> TrackingSettings:
 
 
 def sweep_from_params(params: Mapping[str, Any]) -> SweepSettings:
-    extra = ("n_segments_list", "taper_ratios", "trajectories", "effective_rmse_percent")
+    """A sweep scenario: the tracking fields plus the lists; ``readings`` is a list of
+    ``{alpha_reading, alpha}`` mappings, the first of which also sets the base settings."""
+    extra = ("n_segments_list", "readings", "trajectories", "effective_rmse_percent")
     base = {k: v for k, v in params.items() if k not in extra}
+    readings = []
+    for item in params["readings"]:
+        if set(item) != {"alpha_reading", "alpha"}:
+            raise ParameterError(f"readings entries need exactly alpha_reading and alpha, got {sorted(item)}")
+        readings.append((str(item["alpha_reading"]), float(item["alpha"])))
     base["n_segments"] = int(params["n_segments_list"][0])
-    base["taper_ratio"] = float(params["taper_ratios"][0])
-    return SweepSettings(from_params(TrackingSettings, base), tuple(params["n_segments_list"]),
-                         tuple(float(v) for v in params["taper_ratios"]), tuple(params["trajectories"]),
-                         float(params["effective_rmse_percent"]))
+    if readings:
+        base["alpha_reading"], base["alpha"] = readings[0]
+    return SweepSettings(from_params(TrackingSettings, base), tuple(params["n_segments_list"]), tuple(readings),
+                         tuple(params["trajectories"]), float(params["effective_rmse_percent"]))
 
 
-def with_segments(settings: TrackingSettings, n: int, trajectory: str, taper: float) -> TrackingSettings:
-    return dataclasses.replace(settings, n_segments=n, trajectory=trajectory, taper_ratio=taper)
+def with_segments(settings: TrackingSettings, n: int, trajectory: str, reading: str, alpha: float
+                  ) -> TrackingSettings:
+    return dataclasses.replace(settings, n_segments=n, trajectory=trajectory, alpha_reading=reading, alpha=alpha)

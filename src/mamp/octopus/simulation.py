@@ -49,11 +49,11 @@ def collapse_margin(p: np.ndarray, initial_axial: np.ndarray) -> float:
 
 @dataclasses.dataclass(frozen=True)
 class Arm:
-    """The fixed data of one arm: per-segment volume s_i and radius ratio alpha."""
+    """The fixed data of one arm: per-segment volumes s_i (N,) and the radius ratio alpha (Eq. 2.42)."""
 
     n: int
     alpha: float
-    volume: float
+    volumes: np.ndarray
     initial_axial: np.ndarray
 
     def unpack(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -63,7 +63,7 @@ class Arm:
 
     def radii(self, p: np.ndarray) -> np.ndarray:
         """Eq. (2.44): base radii keeping every segment's volume at s_i."""
-        return isovolumetric_radius(self.volume, np.linalg.norm(p, axis=1), self.alpha)
+        return isovolumetric_radius(self.volumes, np.linalg.norm(p, axis=1), self.alpha)
 
     def tip(self, y: np.ndarray) -> np.ndarray:
         p, _, R = self.unpack(y)
@@ -71,13 +71,13 @@ class Arm:
 
 
 def initial_state(settings: TrackingSettings) -> tuple[Arm, np.ndarray]:
-    """The vertical initial configuration (Sec. 2.2.3) as a state vector."""
-    lengths, _, alpha, volume = initial_arm(settings.n_segments, settings.base_radius_m, settings.initial_length_m,
-                                            settings.taper_ratio)
+    """The vertical initial configuration (Sec. 2.2.3) as a state vector, under the settings' alpha reading."""
+    lengths, _, alpha, volumes = initial_arm(settings.n_segments, settings.base_radius_m, settings.initial_length_m,
+                                             settings.alpha, settings.alpha_reading)
     n = settings.n_segments
     p = np.column_stack([np.zeros(n), np.zeros(n), lengths])
     q = np.tile([1.0, 0.0, 0.0, 0.0], (n, 1))
-    return Arm(n, alpha, volume, lengths), np.concatenate([p.ravel(), q.ravel()])
+    return Arm(n, alpha, volumes, lengths), np.concatenate([p.ravel(), q.ravel()])
 
 
 def closed_loop(arm: Arm, target: np.ndarray, gain: float):
@@ -238,8 +238,10 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
     metrics = {
         "trajectory": settings.trajectory,
         "n_segments": n,
+        "alpha_reading": settings.alpha_reading,
         "alpha": arm.alpha,
-        "segment_volume_m3": arm.volume,
+        "segment_volume_m3": float(arm.volumes[0]),
+        "segment_volume_max_m3": float(arm.volumes.max()),
         "points_reached": int(len(dwell)),
         "all_points_reached": bool(reached),
         "switch_failures": int(failures),
@@ -248,7 +250,8 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
         "closed_loop_max_rel_deviation": loop_dev,
         "dwell_max_rel_error": float(np.max(np.abs(dwell[valid] - dwell_predicted[valid]) / dwell_predicted[valid]))
         if valid.any() else None,
-        "volume_max_rel_deviation": float(np.max(np.abs(volumes / arm.volume - 1.0))),
+        "volume_max_rel_deviation": float(np.max(np.abs(volumes / arm.volumes - 1.0))),
+        "alpha_end_over_base": float(arm.alpha),              # r_b,i / r_a,i, by construction of Eq. (2.41)
         "initial_length_m": initial,
         "rmse_cm": 100 * rmse["rmse_m"],
         "rmse_polyline_cm": 100 * rmse["rmse_polyline_m"],
@@ -269,6 +272,7 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
     arrays = {
         "t": t, "tip": tip, "target_index": target_index, "points": points, "switch_times": switch_times,
         "dwell": dwell, "dwell_predicted": dwell_predicted, "lengths": lengths, "radii": radii, "volumes": volumes,
+        "initial_volumes": arm.volumes,
         "twist": twists, "bending_deg": bending, "total_length": total, "legs": legs,
         "snapshot_index": snapshot_index, "snapshot_origins": origins[snapshot_index],
         "snapshot_radii": radii[snapshot_index], "state": Y.T,
@@ -290,13 +294,16 @@ def run_is_effective(metrics: dict, threshold_percent: float) -> bool:
 
 
 def simulate_sweep(settings: SweepSettings) -> SimulationResult:
-    """Every reference for every (N, taper) of the lists: RMSE and effectiveness (Sec. 2.2.3)."""
+    """Every reference for every (alpha reading, N) of the lists: RMSE and effectiveness (Sec. 2.2.3).
+
+    ``smallest_effective_n`` is computed for the first reading of the list."""
     rows = []
-    for taper in settings.taper_ratios:
+    for reading, value in settings.readings:
         for n in settings.n_segments_list:
             for name in settings.trajectories:
-                metrics = simulate_tracking(with_segments(settings.tracking, n, name, taper)).metrics
-                rows.append({"N": n, "taper": taper, "trajectory": name, "rmse_cm": metrics["rmse_cm"],
+                metrics = simulate_tracking(with_segments(settings.tracking, n, name, reading, value)).metrics
+                rows.append({"N": n, "alpha_reading": reading, "alpha_value": value, "alpha": metrics["alpha"],
+                             "trajectory": name, "rmse_cm": metrics["rmse_cm"],
                              "rmse_percent": metrics["rmse_percent_of_length"],
                              "points_reached": metrics["points_reached"],
                              "switch_failures": metrics["switch_failures"], "singular": metrics["singular"] != "none",
@@ -304,29 +311,33 @@ def simulate_sweep(settings: SweepSettings) -> SimulationResult:
                              "twist_max_deg": metrics["twist_max_deg"],
                              "effective": run_is_effective(metrics, settings.effective_rmse_percent)})
     table = pd.DataFrame(rows)
-    first = table[table["taper"] == settings.taper_ratios[0]]
+    first_reading, first_value = settings.readings[0]
+    first = table[(table["alpha_reading"] == first_reading) & (table["alpha_value"] == first_value)]
     per_n = first.groupby("N")["effective"].all()
     ns = sorted(per_n.index)
     smallest = next((n for n in ns if all(per_n[k] for k in ns if k >= n)), None)
     metrics = {"smallest_effective_n": smallest, "runs": len(table), "effective_runs": int(table["effective"].sum())}
     for n in ns:
         metrics[f"effective_at_{n}"] = bool(per_n[n])
-    for (taper, n), group in table.groupby(["taper", "N"]):
-        metrics[f"effective_runs_taper_{taper:g}_n_{n}"] = int(group["effective"].sum())
-    arrays = {col: table[col].to_numpy() for col in table.columns if col != "trajectory"}
-    arrays["trajectory"] = table["trajectory"].to_numpy().astype(str)
+    for (reading, value, n), group in table.groupby(["alpha_reading", "alpha_value", "N"]):
+        metrics[f"effective_runs_{reading}_{value:g}_n_{n}"] = int(group["effective"].sum())
+    text = ("trajectory", "alpha_reading")
+    arrays = {col: table[col].to_numpy() for col in table.columns if col not in text}
+    for col in text:
+        arrays[col] = table[col].to_numpy().astype(str)
     return SimulationResult(arrays, metrics)
 
 
 def timing_state(n: int, settings: TimingSettings) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, np.ndarray]:
     """A seeded bent arm of N segments and a target near its tip, for timing."""
-    lengths, _, alpha, volume = initial_arm(n, settings.base_radius_m, settings.initial_length_m, settings.taper_ratio)
+    lengths, _, alpha, volumes = initial_arm(n, settings.base_radius_m, settings.initial_length_m, settings.alpha,
+                                             settings.alpha_reading)
     rng = np.random.default_rng(settings.seed + n)
     w = rng.normal(size=(n, 3))
     w *= np.radians(settings.bend_deg) / np.linalg.norm(w, axis=1, keepdims=True)
     R = rotation_exp(w)
     p = lengths[:, None] * (rotation_exp(w / 2) @ np.array([0.0, 0.0, 1.0]))
-    radii = isovolumetric_radius(volume, np.linalg.norm(p, axis=1), alpha)
+    radii = isovolumetric_radius(volumes, np.linalg.norm(p, axis=1), alpha)
     target = frames_from_base(p, R)[-1][:3, 3] + np.array([0.1, -0.1, 0.1])
     return p, R, radii, alpha, target
 
