@@ -1,0 +1,32 @@
+"""The NMPC engine shared by Sec. 3.3, 3.4 and 3.5 (CasADi + IPOPT).
+
+- :mod:`mamp.nmpc.ocp`: the problem from pluggable pieces (dynamics, costs,
+  constraints), every changing number a named parameter; multiple or single shooting.
+- :mod:`mamp.nmpc.solver`: :class:`NmpcController`, built once, warm-started (Algorithm 3),
+  with the reference (Algorithm 1) and a tuned IPOPT configuration and a safe fallback.
+- :mod:`mamp.nmpc.closed_loop`: the loop of Algorithms 1-2 against a separate plant.
+
+A new study plugs in by writing a piece: a class with ``parameters(n_agents, horizon)``
+(name -> shape) and ``expression(ctx)`` (a cost) or ``build(ctx)`` (constraint rows and
+their bounds); see :class:`~mamp.nmpc.ocp.PairwiseDistance`.
+"""
+
+from mamp.nmpc.closed_loop import ClosedLoopLog, pairwise_min_distance, pairwise_min_distance_continuous, run_closed_loop
+from mamp.nmpc.ocp import (
+    EULER_UNICYCLE,
+    Context,
+    Dynamics,
+    OcpSpec,
+    PairwiseDistance,
+    QuadraticCost,
+    TerminalCost,
+    build,
+    euler_unicycle_step,
+    linear_dynamics,
+)
+from mamp.nmpc.solver import NmpcController, SolverConfig, StepSolution, reference_config, tuned_config
+
+__all__ = ["ClosedLoopLog", "Context", "Dynamics", "EULER_UNICYCLE", "NmpcController", "OcpSpec",
+           "PairwiseDistance", "QuadraticCost", "SolverConfig", "StepSolution", "TerminalCost", "build",
+           "euler_unicycle_step", "linear_dynamics", "pairwise_min_distance", "pairwise_min_distance_continuous",
+           "reference_config", "run_closed_loop", "tuned_config"]

@@ -1,0 +1,114 @@
+"""The closed loop of Algorithms 1-3: measure (Algorithm 2), solve, apply U*(0), shift.
+
+The plant is integrated apart from the prediction model (exact unicycle or RK4 from
+:mod:`mamp.robots.unicycle`, against the Euler model of Eq. 3.57 inside the NMPC), so the
+model-plant mismatch is real; the measured state may carry odometry noise. Solver
+failures are recorded per step, never raised.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from mamp.nmpc.solver import NmpcController
+from mamp.repro.errors import ParameterError, require_int_at_least
+from mamp.robots.unicycle import STEPPERS
+
+
+@dataclass(frozen=True)
+class ClosedLoopLog:
+    """What happened: plant states (K+1, m, 3), inputs (K, m, 2) and the solver record per step."""
+
+    t: np.ndarray
+    states: np.ndarray
+    measured: np.ndarray
+    inputs: np.ndarray
+    solve_time_s: np.ndarray
+    iterations: np.ndarray
+    success: np.ndarray
+    fallback: np.ndarray
+    status: np.ndarray
+    predicted_next: np.ndarray     # (K, m, 3) the plan's X(1) at each step (model prediction)
+    stopped_by_test: bool          # the loop ended because the stop test held
+
+    @property
+    def failures(self) -> int:
+        return int(np.sum(~self.success))
+
+
+def run_closed_loop(
+    controller: NmpcController,
+    x0: np.ndarray,
+    parameters: Callable[[int], Mapping[str, np.ndarray]] | Mapping[str, np.ndarray],
+    max_steps: int,
+    plant: str = "exact",
+    stop: Callable[[np.ndarray], bool] | None = None,
+    noise_std: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    seed: int = 0,
+) -> ClosedLoopLog:
+    """Run the loop from the plant state ``x0`` (m, 3) for at most ``max_steps`` steps.
+
+    ``parameters`` gives the NMPC parameters other than ``x0`` (a mapping, or a function
+    of the step index for time-varying ones). ``stop(measured)`` ends the loop before a
+    solve (the while condition of Algorithm 1).
+    """
+    if plant not in STEPPERS:
+        raise ParameterError(f"plant must be one of {sorted(STEPPERS)}, got {plant!r}")
+    require_int_at_least("max_steps", max_steps, 1)
+    step = STEPPERS[plant]
+    dt = controller.spec.dt
+    rng = np.random.default_rng(seed)
+    noise = np.asarray(noise_std, dtype=float)
+    x = np.asarray(x0, dtype=float).copy()
+    controller.reset()
+    states, measured, inputs, times, iters, ok, fb, status, predicted = [x.copy()], [], [], [], [], [], [], [], []
+    stopped = False
+    for k in range(max_steps):
+        y = x + rng.normal(0.0, 1.0, x.shape) * noise if noise.any() else x.copy()   # Algorithm 2
+        measured.append(y)
+        if stop is not None and stop(y):
+            stopped = True
+            break
+        params = parameters(k) if callable(parameters) else parameters
+        sol = controller.solve(y, params)
+        u = sol.u
+        inputs.append(u)
+        times.append(sol.solve_time_s), iters.append(sol.iterations), ok.append(sol.success)
+        fb.append(sol.fallback), status.append(sol.status), predicted.append(sol.X[min(1, len(sol.X) - 1)])
+        x = step(x, u, dt)
+        states.append(x.copy())
+    m = x.shape[0]
+    K = len(inputs)
+    return ClosedLoopLog(
+        t=np.arange(len(states)) * dt, states=np.stack(states), measured=np.stack(measured),
+        inputs=np.stack(inputs) if K else np.zeros((0, m, 2)), solve_time_s=np.array(times, dtype=float),
+        iterations=np.array(iters, dtype=int), success=np.array(ok, dtype=bool), fallback=np.array(fb, dtype=bool),
+        status=np.array(status, dtype=str), predicted_next=np.stack(predicted) if K else np.zeros((0, m, 3)),
+        stopped_by_test=stopped,
+    )
+
+
+def pairwise_min_distance(states: np.ndarray) -> float:
+    """Smallest distance between any two agents over the samples of (T, m, >=2) positions."""
+    p = np.asarray(states)[..., :2]
+    m = p.shape[1]
+    if m < 2:
+        return float("inf")
+    i, j = np.triu_indices(m, 1)
+    return float(np.linalg.norm(p[:, i] - p[:, j], axis=-1).min())
+
+
+def pairwise_min_distance_continuous(states: np.ndarray, inputs: np.ndarray, dt: float, substeps: int = 10) -> float:
+    """The same between samples: each step re-integrated exactly in ``substeps`` pieces."""
+    require_int_at_least("substeps", substeps, 1)
+    exact = STEPPERS["exact"]
+    best = pairwise_min_distance(states)
+    for k in range(inputs.shape[0]):
+        x = states[k]
+        for _ in range(substeps):
+            x = exact(x, inputs[k], dt / substeps)
+            best = min(best, pairwise_min_distance(x[None]))
+    return best

@@ -1,0 +1,361 @@
+"""The optimal control problem of the NMPC, built once from pluggable pieces (CasADi).
+
+The problem of Eq. (3.69): minimize a sum of cost pieces over the horizon subject to the
+prediction model (by default the Euler unicycle of Eq. 3.57-3.58, one per agent), the
+state and input bounds, ``X(0) = X_c(k)`` and any number of constraint pieces (the
+pairwise distances of Eq. 3.68 here; obstacles, barrier conditions or learned barriers
+in Sec. 3.4-3.5). Everything that changes from one step to the next (the measured state,
+goals, reference trajectories, obstacle positions, network weights) is a named CasADi
+parameter that a piece declares, so the NLP is built once per scenario and only its
+parameter vector changes.
+
+Two transcriptions: ``multiple`` shooting (states and inputs are decision variables and
+the model is an equality constraint, as in Eq. 3.69) and ``single`` shooting (inputs only;
+the states are rolled out from ``X(0)``, the formulation of Eq. 3.60).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import casadi as ca
+import numpy as np
+
+from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
+
+SHOOTING = ("multiple", "single")
+
+
+@dataclass(frozen=True)
+class Dynamics:
+    """A discrete model ``x+ = step(x, u, dt)`` of one agent (symbolic CasADi)."""
+
+    nx: int
+    nu: int
+    step: Callable[[ca.SX, ca.SX, float], ca.SX]
+    name: str = ""
+
+
+def euler_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
+    """Forward-Euler unicycle, Eq. (3.57)-(3.58): ``x + f(x, u) Ts`` with f of Eq. (3.56)."""
+    return ca.vertcat(x[0] + u[0] * ca.cos(x[2]) * dt, x[1] + u[0] * ca.sin(x[2]) * dt, x[2] + u[1] * dt)
+
+
+EULER_UNICYCLE = Dynamics(3, 2, euler_unicycle_step, "Euler unicycle, Eq. (3.57)")
+
+
+def linear_dynamics(a: np.ndarray, b: np.ndarray) -> Dynamics:
+    """``x+ = A x + B u`` (for cross-checks against the discrete LQR); ``dt`` is unused."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if a.ndim != 2 or a.shape[0] != a.shape[1] or b.ndim != 2 or b.shape[0] != a.shape[0]:
+        raise ParameterError(f"A must be square and B have as many rows, got A {a.shape}, B {b.shape}")
+    return Dynamics(a.shape[0], b.shape[1], lambda x, u, dt: ca.mtimes(ca.DM(a), x) + ca.mtimes(ca.DM(b), u),
+                    "linear")
+
+
+@dataclass(frozen=True)
+class Context:
+    """What a piece sees: the stacked states ``X`` (nx m, N+1), inputs ``U`` (nu m, N), parameters."""
+
+    X: ca.SX
+    U: ca.SX
+    p: Mapping[str, ca.SX]
+    n_agents: int
+    horizon: int
+    dt: float
+    nx: int
+    nu: int
+
+    def state(self, agent: int, k: int) -> ca.SX:
+        """State of one agent at step k of the horizon (Eq. 3.65 stacks them by agent)."""
+        return self.X[agent * self.nx:(agent + 1) * self.nx, k]
+
+    def position(self, agent: int, k: int) -> ca.SX:
+        return self.X[agent * self.nx:agent * self.nx + 2, k]
+
+
+class Piece(Protocol):
+    """A cost or constraint piece declares the parameters it reads: name -> (rows, cols)."""
+
+    def parameters(self, n_agents: int, horizon: int) -> Mapping[str, tuple[int, int]]: ...
+
+
+class Cost(Piece, Protocol):
+    def expression(self, ctx: Context) -> ca.SX: ...
+
+
+class Constraint(Piece, Protocol):
+    def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]: ...
+
+
+def _weight(name: str, matrix: np.ndarray, size: int, definite: bool) -> np.ndarray:
+    matrix = np.atleast_2d(np.asarray(matrix, dtype=float))
+    if matrix.shape == (1, size):
+        matrix = np.diag(matrix[0])
+    if matrix.shape != (size, size):
+        raise ParameterError(f"{name} must be {size} x {size} (or its diagonal), got shape {matrix.shape}")
+    if not np.allclose(matrix, matrix.T):
+        raise ParameterError(f"{name} must be symmetric")
+    eig = np.linalg.eigvalsh(matrix)
+    if (definite and eig.min() <= 0) or eig.min() < -1e-12:
+        raise ParameterError(f"{name} must be positive {'definite' if definite else 'semi-definite'}, "
+                             f"smallest eigenvalue {eig.min():.3g}")
+    return matrix
+
+
+@dataclass(frozen=True)
+class QuadraticCost:
+    """Stage cost Eq. (3.67): ``sum_k ||X(k) - X_ref||^2_Qm + ||U(k) - U_ref||^2_Rm``, k = 0..N-1.
+
+    ``Q`` (nx x nx) and ``R`` (nu x nu) weight each agent (block-diagonal ``I_m (x) Q``,
+    Eq. 3.78 read per agent). ``reference="goal"`` reads a constant parameter ``x_ref``
+    (nx m, 1) (pose regulation, Eq. 3.66); ``"trajectory"`` reads ``x_ref`` (nx m, N+1)
+    and ``u_ref`` (nu m, N) (trajectory tracking, Eq. 3.59).
+    """
+
+    Q: np.ndarray
+    R: np.ndarray
+    reference: str = "goal"
+
+    def __post_init__(self) -> None:
+        if self.reference not in ("goal", "trajectory"):
+            raise ParameterError(f"reference must be 'goal' or 'trajectory', got {self.reference!r}")
+
+    def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        nx, nu = np.atleast_2d(self.Q).shape[-1], np.atleast_2d(self.R).shape[-1]
+        if self.reference == "goal":
+            return {"x_ref": (nx * n_agents, 1)}
+        return {"x_ref": (nx * n_agents, horizon + 1), "u_ref": (nu * n_agents, horizon)}
+
+    def expression(self, ctx: Context) -> ca.SX:
+        q = np.kron(np.eye(ctx.n_agents), _weight("Q", self.Q, ctx.nx, False))
+        r = np.kron(np.eye(ctx.n_agents), _weight("R", self.R, ctx.nu, True))
+        total = 0
+        for k in range(ctx.horizon):
+            if self.reference == "goal":
+                e, du = ctx.X[:, k] - ctx.p["x_ref"], ctx.U[:, k]
+            else:
+                e, du = ctx.X[:, k] - ctx.p["x_ref"][:, k], ctx.U[:, k] - ctx.p["u_ref"][:, k]
+            total += ca.bilin(ca.DM(q), e, e) + ca.bilin(ca.DM(r), du, du)
+        return total
+
+
+@dataclass(frozen=True)
+class TerminalCost:
+    """``||X(N) - X_ref||^2_P`` with a full (nx m x nx m) matrix P (not used by Sec. 3.3; cross-checks)."""
+
+    P: np.ndarray
+    reference: str = "goal"     # "trajectory": the last column of an (nx m, N+1) x_ref
+
+    def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        return {"x_ref": (np.asarray(self.P).shape[0], 1 if self.reference == "goal" else horizon + 1)}
+
+    def expression(self, ctx: Context) -> ca.SX:
+        p = _weight("P", self.P, ctx.nx * ctx.n_agents, False)
+        ref = ctx.p["x_ref"] if ctx.p["x_ref"].shape[1] == 1 else ctx.p["x_ref"][:, -1]
+        e = ctx.X[:, ctx.horizon] - ref
+        return ca.bilin(ca.DM(p), e, e)
+
+
+@dataclass(frozen=True)
+class PairwiseDistance:
+    """Eq. (3.68): ``||p_i(k) - p_j(k)|| >= d_min`` for every pair i < j and k = 1..N.
+
+    Written squared (smooth); ``d_min`` is the parameter ``d_min`` (1, 1), so it can
+    change without a rebuild.
+    """
+
+    staged = True   # its rows come in N equal blocks, one per step k = 1..N (their duals shift)
+
+    def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        return {"d_min": (1, 1)}
+
+    def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]:
+        rows = []
+        for k in range(1, ctx.horizon + 1):
+            for i in range(ctx.n_agents):
+                for j in range(i + 1, ctx.n_agents):
+                    d = ctx.position(i, k) - ctx.position(j, k)
+                    rows.append(ca.sumsqr(d) - ctx.p["d_min"] ** 2)
+        n = len(rows)
+        return rows, np.zeros(n), np.full(n, np.inf)
+
+
+@dataclass(frozen=True)
+class OcpSpec:
+    """Everything that fixes the NLP's structure (its numbers that change are parameters)."""
+
+    n_agents: int
+    horizon: int                       # N_P = N_C (Sec. 3.3.2)
+    dt: float                          # T_s [s]
+    costs: tuple
+    constraints: tuple = ()
+    dynamics: Dynamics = EULER_UNICYCLE
+    state_lower: tuple[float, ...] | None = None   # per agent, e.g. (-10, -10, -inf)
+    state_upper: tuple[float, ...] | None = None
+    input_lower: tuple[float, ...] | None = None   # per agent, e.g. (-0.22, -2.84)
+    input_upper: tuple[float, ...] | None = None
+    shooting: str = "multiple"
+
+    def __post_init__(self) -> None:
+        require_int_at_least("n_agents", self.n_agents, 1)
+        require_int_at_least("horizon", self.horizon, 1)
+        require_positive("dt", self.dt)
+        if self.shooting not in SHOOTING:
+            raise ParameterError(f"shooting must be one of {SHOOTING}, got {self.shooting!r}")
+        if not self.costs:
+            raise ParameterError("costs must list at least one cost piece")
+        for name, value, size in (("state_lower", self.state_lower, self.dynamics.nx),
+                                  ("state_upper", self.state_upper, self.dynamics.nx),
+                                  ("input_lower", self.input_lower, self.dynamics.nu),
+                                  ("input_upper", self.input_upper, self.dynamics.nu)):
+            if value is not None and len(value) != size:
+                raise ParameterError(f"{name} needs {size} entries (one per state or input), got {len(value)}")
+        for low, high, what in ((self.state_lower, self.state_upper, "state"),
+                                (self.input_lower, self.input_upper, "input")):
+            if low is not None and high is not None and any(lo > hi for lo, hi in zip(low, high)):
+                raise ParameterError(f"{what}_lower must not exceed {what}_upper, got {low} and {high}")
+
+
+def _block_shift(start: int, blocks: int, size: int) -> np.ndarray:
+    """Indices that move ``blocks`` consecutive blocks of ``size`` one block forward (last repeated)."""
+    idx = np.arange(start, start + blocks * size).reshape(blocks, size)
+    return np.vstack([idx[1:], idx[-1:]]).ravel() if blocks > 1 else idx.ravel()
+
+
+def _bounds(value, size: int, fill: float, m: int) -> np.ndarray:
+    base = np.full(size, fill) if value is None else np.asarray(value, dtype=float)
+    return np.tile(base, m)
+
+
+@dataclass
+class Transcription:
+    """The built NLP and how to read it: parameter layout, variable layout, bounds."""
+
+    spec: OcpSpec
+    nlp: dict
+    parameter_slices: dict[str, tuple[slice, tuple[int, int]]]
+    n_parameters: int
+    lbw: np.ndarray
+    ubw: np.ndarray
+    lbg: np.ndarray
+    ubg: np.ndarray
+    unpack: ca.Function          # w, p -> X (nx m, N+1), U (nu m, N)
+    pack_guess: Callable[[np.ndarray, np.ndarray], np.ndarray]
+    n_distance_rows: int = 0
+    w_shift: np.ndarray | None = None     # index map: shifted w = w[w_shift] (one stage forward)
+    g_shift: np.ndarray | None = None     # the same for the constraint rows (and their duals)
+
+    def parameter_vector(self, values: Mapping[str, np.ndarray]) -> np.ndarray:
+        """Flatten named parameter values (column-major, as CasADi) into the NLP's p."""
+        p = np.zeros(self.n_parameters)
+        missing = sorted(set(self.parameter_slices) - set(values))
+        if missing:
+            raise ParameterError(f"missing NMPC parameter(s) {missing}")
+        unknown = sorted(set(values) - set(self.parameter_slices))
+        if unknown:
+            raise ParameterError(f"unknown NMPC parameter(s) {unknown}; known: {sorted(self.parameter_slices)}")
+        for name, (where, shape) in self.parameter_slices.items():
+            value = np.asarray(values[name], dtype=float)
+            if value.ndim == 2 and value.shape == shape:
+                p[where] = value.ravel(order="F")
+            elif value.size == shape[0] * shape[1] and min(shape) == 1:
+                p[where] = value.ravel()
+            else:
+                raise ParameterError(f"NMPC parameter {name!r} needs shape {shape}, got {value.shape}")
+        return p
+
+
+def build(spec: OcpSpec) -> Transcription:
+    """Transcribe Eq. (3.69) (multiple shooting) or Eq. (3.60)-style single shooting, once."""
+    m, n, nx, nu = spec.n_agents, spec.horizon, spec.dynamics.nx, spec.dynamics.nu
+    shapes: dict[str, tuple[int, int]] = {"x0": (nx * m, 1)}
+    for piece in (*spec.costs, *spec.constraints):
+        for name, shape in piece.parameters(m, n).items():
+            if name in shapes and shapes[name] != shape:
+                raise ParameterError(f"pieces disagree on the shape of parameter {name!r}: {shapes[name]} vs {shape}")
+            shapes[name] = shape
+    symbols, slices, offset = {}, {}, 0
+    for name, shape in shapes.items():
+        symbols[name] = ca.SX.sym(name, *shape)
+        size = shape[0] * shape[1]
+        slices[name] = (slice(offset, offset + size), shape)
+        offset += size
+    p = ca.vertcat(*[ca.vec(symbols[name]) for name in shapes])
+    U = ca.SX.sym("U", nu * m, n)
+
+    def step_all(x: ca.SX, u: ca.SX) -> ca.SX:
+        return ca.vertcat(*[spec.dynamics.step(x[i * nx:(i + 1) * nx], u[i * nu:(i + 1) * nu], spec.dt)
+                            for i in range(m)])
+
+    x_lo, x_hi = _bounds(spec.state_lower, nx, -np.inf, m), _bounds(spec.state_upper, nx, np.inf, m)
+    u_lo, u_hi = _bounds(spec.input_lower, nu, -np.inf, m), _bounds(spec.input_upper, nu, np.inf, m)
+    g, lbg, ubg = [], [], []
+    if spec.shooting == "multiple":
+        X = ca.SX.sym("X", nx * m, n + 1)
+        g.append(X[:, 0] - symbols["x0"])                    # X(0) = X_c(k)
+        lbg.append(np.zeros(nx * m)), ubg.append(np.zeros(nx * m))
+        for k in range(n):
+            g.append(X[:, k + 1] - step_all(X[:, k], U[:, k]))   # Eq. (3.64)
+            lbg.append(np.zeros(nx * m)), ubg.append(np.zeros(nx * m))
+        w = ca.vertcat(ca.vec(X), ca.vec(U))
+        lbw = np.concatenate([np.tile(np.full(nx * m, -np.inf), 1), np.tile(x_lo, n), np.tile(u_lo, n)])
+        ubw = np.concatenate([np.full(nx * m, np.inf), np.tile(x_hi, n), np.tile(u_hi, n)])
+        Xexpr = X
+
+        def pack(xg: np.ndarray, ug: np.ndarray) -> np.ndarray:
+            return np.concatenate([np.asarray(xg).ravel(order="F"), np.asarray(ug).ravel(order="F")])
+    else:
+        cols = [symbols["x0"]]
+        for k in range(n):
+            cols.append(step_all(cols[-1], U[:, k]))
+        Xexpr = ca.horzcat(*cols)
+        finite = np.isfinite(x_lo) | np.isfinite(x_hi)
+        if finite.any():
+            idx = np.flatnonzero(finite)
+            for k in range(1, n + 1):
+                g.append(Xexpr[idx.tolist(), k])
+                lbg.append(x_lo[idx]), ubg.append(x_hi[idx])
+        w = ca.vec(U)
+        lbw, ubw = np.tile(u_lo, n), np.tile(u_hi, n)
+
+        def pack(xg: np.ndarray, ug: np.ndarray) -> np.ndarray:
+            return np.asarray(ug).ravel(order="F")
+    ctx = Context(Xexpr, U, symbols, m, n, spec.dt, nx, nu)
+    objective = sum(piece.expression(ctx) for piece in spec.costs)
+    if spec.shooting == "multiple":
+        s = nx * m
+        g_shift = [np.arange(s), _block_shift(s, n, s)]
+        w_shift = np.concatenate([np.arange(s), _block_shift(s, n, s) if n > 1 else np.arange(s, 2 * s),
+                                  _block_shift(s * (n + 1), n, nu * m)])
+        w_shift[:s] = np.arange(s, 2 * s)  # X(0) takes X(1)'s value
+    else:
+        w_shift = _block_shift(0, n, nu * m)
+        if lbg:
+            rows_per = len(lbg[0])
+            g_shift = [_block_shift(0, n, rows_per)]
+        else:
+            g_shift = []
+    offset_g = sum(len(b) for b in lbg)
+    n_distance = 0
+    for piece in spec.constraints:
+        rows, lo, hi = piece.build(ctx)
+        if isinstance(piece, PairwiseDistance):
+            n_distance += len(rows)
+        if rows:
+            g.append(ca.vertcat(*rows))
+            lbg.append(lo), ubg.append(hi)
+            count = len(rows)
+            if getattr(piece, "staged", False) and count % n == 0:
+                g_shift.append(_block_shift(offset_g, n, count // n))
+            else:
+                g_shift.append(np.arange(offset_g, offset_g + count))
+            offset_g += count
+    nlp = {"x": w, "p": p, "f": objective, "g": ca.vertcat(*g) if g else ca.SX(0, 1)}
+    unpack = ca.Function("unpack", [w, p], [Xexpr, U], ["w", "p"], ["X", "U"])
+    return Transcription(spec, nlp, slices, offset, lbw, ubw,
+                         np.concatenate(lbg) if lbg else np.zeros(0), np.concatenate(ubg) if ubg else np.zeros(0),
+                         unpack, pack, n_distance, w_shift,
+                         np.concatenate(g_shift) if g_shift else np.zeros(0, dtype=int))

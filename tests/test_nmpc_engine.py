@@ -1,0 +1,181 @@
+"""The shared NMPC engine (mamp.nmpc): closed-form cross-checks, structure and bad input."""
+
+import casadi as ca
+import numpy as np
+import pytest
+import scipy.linalg
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from mamp.nmpc import (
+    EULER_UNICYCLE,
+    NmpcController,
+    OcpSpec,
+    PairwiseDistance,
+    QuadraticCost,
+    TerminalCost,
+    build,
+    linear_dynamics,
+    pairwise_min_distance,
+    reference_config,
+    run_closed_loop,
+    tuned_config,
+)
+from mamp.repro.errors import ParameterError
+from mamp.robots import unicycle
+
+Q = np.diag([1.0, 5.0, 0.1])   # Eq. (3.79)
+R = np.diag([0.5, 0.05])
+DT = 0.1
+V_REF = 0.2
+
+
+def linearized_unicycle() -> tuple[np.ndarray, np.ndarray]:
+    """Jacobians of the engine's own Euler model (Eq. 3.57) along x = v_r t, y = 0, theta = 0."""
+    x, u = ca.SX.sym("x", 3), ca.SX.sym("u", 2)
+    f = EULER_UNICYCLE.step(x, u, DT)
+    jac = ca.Function("linearize", [x, u], [ca.jacobian(f, x), ca.jacobian(f, u)])
+    a, b = (np.asarray(m) for m in jac([0.0, 0.0, 0.0], [V_REF, 0.0]))
+    return a, b
+
+
+def test_linearization_is_controllable_and_as_expected():
+    a, b = linearized_unicycle()
+    np.testing.assert_allclose(a, [[1, 0, 0], [0, 1, V_REF * DT], [0, 0, 1]], atol=1e-15)
+    np.testing.assert_allclose(b, [[DT, 0], [0, 0], [0, DT]], atol=1e-15)
+    ctrb = np.hstack([b, a @ b, a @ a @ b])
+    assert np.linalg.matrix_rank(ctrb) == 3
+
+
+@pytest.mark.parametrize("horizon", [1, 5, 20])
+@pytest.mark.parametrize("shooting", ["multiple", "single"])
+def test_unconstrained_nmpc_with_dare_terminal_cost_is_the_lqr(horizon, shooting):
+    """With P from the discrete Riccati equation as terminal cost, U*(0) = -K x for every N (Bellman)."""
+    a, b = linearized_unicycle()
+    p = scipy.linalg.solve_discrete_are(a, b, Q, R)
+    k_lqr = np.linalg.solve(R + b.T @ p @ b, b.T @ p @ a)
+    spec = OcpSpec(1, horizon, DT, (QuadraticCost(Q, R), TerminalCost(p)), dynamics=linear_dynamics(a, b),
+                   shooting=shooting)
+    controller = NmpcController(spec, reference_config())
+    rng = np.random.default_rng(3)
+    gains = []
+    for column in np.eye(3):
+        controller.reset()
+        sol = controller.solve(column[None], {"x_ref": np.zeros(3)})
+        assert sol.success
+        gains.append(-sol.u[0])
+    np.testing.assert_allclose(np.array(gains).T, k_lqr, atol=1e-7)
+    x = rng.normal(size=3)
+    controller.reset()
+    np.testing.assert_allclose(controller.solve(x[None], {"x_ref": np.zeros(3)}).u[0], -k_lqr @ x, atol=1e-7)
+
+
+def test_nonlinear_nmpc_matches_lqr_for_small_deviations():
+    """The Euler-unicycle NMPC tracking a straight line gives the LQR input to first order."""
+    a, b = linearized_unicycle()
+    p = scipy.linalg.solve_discrete_are(a, b, Q, R)
+    k_lqr = np.linalg.solve(R + b.T @ p @ b, b.T @ p @ a)
+    n = 15
+    spec = OcpSpec(1, n, DT, (QuadraticCost(Q, R, reference="trajectory"), TerminalCost(p, reference="trajectory")))
+    controller = NmpcController(spec)
+    xr = np.vstack([V_REF * DT * np.arange(n + 1), np.zeros(n + 1), np.zeros(n + 1)])
+    ur = np.vstack([np.full(n, V_REF), np.zeros(n)])
+    errors = []
+    for eps in (1e-2, 1e-3):
+        delta = eps * np.array([0.3, -1.0, 0.5])
+        controller.reset()
+        sol = controller.solve(delta[None], {"x_ref": xr, "u_ref": ur})
+        errors.append(np.linalg.norm(sol.u[0] - ur[:, 0] + k_lqr @ delta))
+    assert errors[1] < 1e-5
+    assert errors[1] < errors[0] / 30   # second order: 10x smaller deviation, ~100x smaller error
+
+
+def swap_spec(horizon=20, shooting="multiple", m=2):
+    return OcpSpec(m, horizon, DT, (QuadraticCost(Q, R),), (PairwiseDistance(),), state_lower=(-10, -10, -np.inf),
+                   state_upper=(10, 10, np.inf), input_lower=(-0.22, -2.84), input_upper=(0.22, 2.84), shooting=shooting)
+
+
+def test_plan_respects_bounds_distance_and_the_euler_model():
+    spec = swap_spec()
+    controller = NmpcController(spec)
+    x0 = np.array([[-0.5, 0.05, 0.0], [0.5, -0.05, np.pi]])
+    goal = np.array([[0.5, 0.05, 0.0], [-0.5, -0.05, np.pi]])
+    sol = controller.solve(x0, {"x_ref": goal.ravel(), "d_min": 0.3})
+    assert sol.success
+    assert np.all(np.abs(sol.U[..., 0]) <= 0.22 + 1e-8) and np.all(np.abs(sol.U[..., 1]) <= 2.84 + 1e-8)
+    assert pairwise_min_distance(sol.X[1:]) >= 0.3 - 1e-6
+    np.testing.assert_allclose(sol.X[0], x0, atol=1e-9)
+    for k in range(spec.horizon):
+        np.testing.assert_allclose(sol.X[k + 1], unicycle.step_euler(sol.X[k], sol.U[k], DT), atol=1e-7)
+
+
+def test_single_and_multiple_shooting_agree_on_the_first_input():
+    x0 = np.array([[-0.5, 0.05, 0.0], [0.5, -0.05, np.pi]])
+    goal = np.array([[0.5, 0.05, 0.0], [-0.5, -0.05, np.pi]])
+    params = {"x_ref": goal.ravel(), "d_min": 0.3}
+    a = NmpcController(swap_spec(10, "multiple")).solve(x0, params)
+    b = NmpcController(swap_spec(10, "single")).solve(x0, params)
+    assert a.success and b.success
+    assert a.objective == pytest.approx(b.objective, rel=1e-5)
+
+
+def test_the_nlp_is_built_once_and_parameters_change_the_answer():
+    controller = NmpcController(swap_spec())
+    solver = controller.solver
+    x0 = np.array([[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]])
+    first = controller.solve(x0, {"x_ref": np.array([1.0, 0, 0, 3.0, 0, 0]), "d_min": 0.3})
+    controller.reset()
+    second = controller.solve(x0, {"x_ref": np.array([-1.0, 0, 0, 3.0, 0, 0]), "d_min": 0.3})
+    assert controller.solver is solver
+    assert first.u[0, 0] > 0.1 and second.u[0, 0] < -0.1
+
+
+def test_dual_shift_maps_have_the_right_size():
+    t = build(swap_spec(8))
+    assert t.w_shift.shape == t.lbw.shape and t.g_shift.shape == t.lbg.shape
+    assert t.n_distance_rows == 8
+
+
+def test_a_failed_solve_falls_back_and_is_counted():
+    """An infeasible d_min (larger than the robots' initial distance) fails every solve without raising."""
+    controller = NmpcController(swap_spec(5))
+    x0 = np.array([[0.0, 0.0, 0.0], [0.3, 0.0, 0.0]])
+    log = run_closed_loop(controller, x0, {"x_ref": x0.ravel(), "d_min": 1.0}, 3)
+    assert log.failures == 3 and log.fallback.all()
+    np.testing.assert_allclose(log.inputs, 0.0)   # no plan ever: the safe stop
+
+
+def test_tuned_solver_warm_starts_the_duals():
+    config = tuned_config(0.1)
+    assert config.warm_dual and config.max_cpu_time_s == pytest.approx(0.05)
+    assert config.options()["ipopt"]["warm_start_init_point"] == "yes"
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(-3.0, 3.0))
+def test_single_robot_plan_is_admissible_for_any_goal(gx, gy, heading):
+    """For any goal the plan starts at the measured state and respects the input bounds (Def. 3.3.1)."""
+    spec = OcpSpec(1, 15, DT, (QuadraticCost(Q, R),), input_lower=(-0.22, -2.84), input_upper=(0.22, 2.84))
+    sol = NmpcController(spec).solve(np.zeros((1, 3)), {"x_ref": np.array([gx, gy, heading])})
+    assert sol.success
+    np.testing.assert_allclose(sol.X[0], 0.0, atol=1e-9)
+    assert np.all(np.abs(sol.U[..., 0]) <= 0.22 + 1e-8) and np.all(np.abs(sol.U[..., 1]) <= 2.84 + 1e-8)
+    # the optimal cost is no larger than that of standing still
+    goal = np.array([gx, gy, heading])
+    assert sol.objective <= spec.horizon * goal @ Q @ goal + 1e-8
+
+
+def test_bad_input_is_named():
+    with pytest.raises(ParameterError, match="shooting"):
+        swap_spec(shooting="double")
+    with pytest.raises(ParameterError, match="horizon"):
+        OcpSpec(1, 0, DT, (QuadraticCost(Q, R),))
+    with pytest.raises(ParameterError, match="input_lower"):
+        OcpSpec(1, 5, DT, (QuadraticCost(Q, R),), input_lower=(-1.0,))
+    with pytest.raises(ParameterError, match="R must be positive definite"):
+        NmpcController(OcpSpec(1, 5, DT, (QuadraticCost(Q, np.diag([0.0, 1.0])),)))
+    controller = NmpcController(swap_spec(5))
+    with pytest.raises(ParameterError, match="missing NMPC parameter"):
+        controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(6)})
+    with pytest.raises(ParameterError, match="needs shape"):
+        controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(5), "d_min": 0.3})
