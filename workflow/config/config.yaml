@@ -222,3 +222,145 @@ uav:                             # Sec. 3.6, UAVs tracking a ground robot, robus
       min_failure_gap_s: 8.0     # chosen: failures at least 8 s apart
       start_box_m: 3.0           # ground positions uniform in [-3, 3]^2 m (chosen)
       min_start_distance_m: 0.8  # chosen
+nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization of m unicycles
+  scenarios:
+    m1: &pose                    # m = 1 (videos only): a single-robot pose change (chosen layout)
+      kind: pose
+      starts: [[0.0, 0.0, 0.0]]  # chosen
+      goals: [[1.0, 0.5, 1.5708]]  # chosen: sideways goal, heading turned by 90 deg
+      ts_s: 0.1                  # chosen (Table 3.1 gives 0.1 for Scenarios 1-2)
+      horizon: 30                # chosen, inside the recommended 25-110 (Sec. 3.3.5)
+      q_diag: [1.0, 5.0, 0.1]    # Eq. 3.79
+      r_diag: [0.5, 0.05]        # Eq. 3.79
+      v_max_mps: 0.22            # Sec. 3.3.3 (Burger specification)
+      w_max_radps: 2.84          # Sec. 3.3.3
+      xy_bound_m: 10.0           # the author's scripts: x, y in +-10
+      d_min_m: 0.3               # the author's simulation script (4 robots)
+      max_duration_s: 20.0       # chosen time cap
+      stop_state_norm: 0.05      # delta of Algorithm 1 (scripts: 0.05 for 4 robots)
+      goal_position_tolerance_m: 0.1   # chosen: "reached" = within 10 cm of the goal position
+      plant: exact               # exact unicycle integration (the NMPC predicts with Euler, Eq. 3.57)
+      odometry_noise_std: [0.0, 0.0, 0.0]
+      seed: 0
+      solver: reference          # Algorithm 1 options, primal warm start (Algorithm 3)
+      shooting: multiple         # Sec. 3.3.3: multiple shooting (Eq. 3.69)
+    m2:                          # m = 2: two robots swap along lines 0.2 m apart (< d_min) (chosen)
+      <<: *pose
+      starts: [[-1.0, -0.1, 0.0], [1.0, 0.1, 3.14159]]
+      goals: [[1.0, -0.1, 0.0], [-1.0, 0.1, 3.14159]]
+      max_duration_s: 25.0
+    m3:                          # m = 3: three robots crossing (chosen)
+      <<: *pose
+      starts: [[-1.0, 0.0, 0.0], [0.2, -1.0, 1.5708], [1.0, -0.8, 2.4669]]
+      goals: [[1.0, 0.0, 0.0], [0.2, 1.0, 1.5708], [-1.0, 0.8, 2.4669]]
+      max_duration_s: 25.0
+    sc1_sim: &sc1                # Scenario 1, simulation (Fig. 3.24, Table 3.1)
+      <<: *pose
+      starts: [[-1.0, 1.0, -0.785], [1.0, 1.0, -2.356], [-1.0, -1.0, 0.785], [1.0, -1.0, 2.356]]  # opposite vertices, facing the centre
+      goals: [[1.0, -1.0, -0.785], [-1.0, -1.0, -2.356], [1.0, 1.0, 0.785], [-1.0, 1.0, 2.356]]  # Fig. 3.24
+      ts_s: 0.1                  # Table 3.1 (and the script)
+      horizon: 50                # Table 3.1 (and the script)
+      d_min_m: 0.3               # the author's simulation script
+      max_duration_s: 30.0       # chosen time cap (the stop test is never met, see claims)
+      stop_state_norm: 0.05      # the script
+    sc2_sim: &sc2                # Scenario 2, simulation (Fig. 3.26, Table 3.1)
+      <<: *pose
+      starts: [[-1.0, 0.5, 0.0], [0.0, -0.5, -1.5708], [0.5, 0.0, 3.14159], [1.0, 0.5, 0.785], [-0.5, 0.0, -0.785]]  # chosen V (apex at (0, -0.5)); headings = goal headings
+      goals: [[1.0, 0.5, 0.0], [0.0, 0.75, -1.57], [-0.5, -0.5, 3.14], [-0.5, -0.75, 0.785], [0.75, -0.75, -0.785]]  # Fig. 3.26
+      ts_s: 0.1                  # Table 3.1
+      horizon: 35                # Table 3.1
+      d_min_m: 0.2               # chosen: goals 3 and 4 are 0.25 m apart, so the script's 0.3 is infeasible
+      max_duration_s: 30.0
+      stop_state_norm: 0.1       # the scripts (5 and 6 robots)
+    sc3_sim: &sc3                # Scenario 3, simulation (Fig. 3.28, Table 3.1)
+      <<: *pose
+      starts: [[0.866, 0.5, -2.618], [0.0, 1.0, -1.57], [-0.866, 0.5, -0.523], [-0.866, -0.5, 0.523], [0.0, -1.0, 1.57], [0.866, -0.5, 2.618]]  # opposite vertices, facing the centre
+      goals: [[-0.866, -0.5, -2.618], [0.0, -1.0, -1.57], [0.866, -0.5, -0.523], [0.866, 0.5, 0.523], [0.0, 1.0, 1.57], [-0.866, 0.5, 2.618]]  # Fig. 3.28
+      ts_s: 0.35                 # Table 3.1 (the hexagon script: 0.3)
+      horizon: 35                # Table 3.1
+      d_min_m: 0.3               # the simulation script's value (chosen for 6 robots)
+      max_duration_s: 35.0
+      stop_state_norm: 0.1       # the scripts
+    sc1_exp:                     # Scenario 1, experiment conditions (Fig. 3.25, Table 3.1), simulated
+      <<: *sc1
+      starts: [[-0.71, 0.71, -0.785], [0.71, 0.71, -2.356], [-0.71, -0.71, 0.785], [0.71, -0.71, 2.356]]
+      goals: [[0.71, -0.71, -0.785], [-0.71, -0.71, -2.356], [0.71, 0.71, 0.785], [-0.71, 0.71, 2.356]]  # Fig. 3.25 read as the simulation's layout (errata)
+      horizon: 45                # Table 3.1 (and the hardware script)
+      d_min_m: 0.4               # the hardware script
+      odometry_noise_std: [0.005, 0.005, 0.01]  # chosen: odometry noise of the hardware runs
+    sc2_exp:                     # Scenario 2, experiment conditions (Fig. 3.27, Table 3.1), simulated
+      <<: *sc2
+      starts: [[-0.2, 0.8, 0.0], [-0.5, 0.4, 0.0], [-0.8, 0.0, 0.0], [-0.5, -0.4, 0.0], [-0.2, -0.8, 0.0]]  # chosen V, mirrored: paths cross
+      goals: [[0.56, -0.71, 0.0], [0.84, -0.36, 0.0], [1.18, 0.0, 0.0], [0.84, 0.36, 0.0], [0.56, 0.71, 0.0]]  # Fig. 3.27
+      horizon: 40                # Table 3.1
+      d_min_m: 0.4               # the hardware script
+      odometry_noise_std: [0.005, 0.005, 0.01]
+    sc3_exp:                     # Scenario 3, experiment conditions (Fig. 3.29, Table 3.1), simulated
+      <<: *sc3
+      starts: [[0.7, 0.4, -2.618], [0.0, 0.8, -1.57], [-0.7, 0.4, -0.523], [-0.7, -0.4, 0.523], [0.0, -0.8, 1.57], [0.7, -0.4, 2.618]]
+      goals: [[-0.7, -0.4, -2.618], [0.0, -0.8, -1.57], [0.7, -0.4, -0.523], [0.7, 0.4, 0.523], [0.0, 0.8, 1.57], [-0.7, 0.4, 2.618]]  # Fig. 3.29
+      ts_s: 0.3                  # Table 3.1
+      horizon: 35                # Table 3.1
+      v_max_mps: 0.15            # Sec. 3.3.4 (experiment, Scenario 3)
+      w_max_radps: 1.5           # Sec. 3.3.4
+      d_min_m: 0.4               # the hardware script
+      max_duration_s: 40.0
+      odometry_noise_std: [0.005, 0.005, 0.01]
+    deadlock1: &dl1              # Fig. 3.42 type 1: two robots head-on (chosen layout, 2-cm offset)
+      <<: *pose
+      starts: [[-1.0, 0.02, 0.0], [1.0, -0.02, 3.14159]]
+      goals: [[1.0, 0.02, 0.0], [-1.0, -0.02, 3.14159]]
+      max_duration_s: 25.0
+    deadlock1_short:             # the same with a too short horizon
+      <<: *dl1
+      horizon: 3                 # chosen: far below the recommended 25
+    deadlock2: &dl2              # Fig. 3.42 type 2: three robots converge symmetrically on the centre
+      <<: *pose
+      starts: [[0.0, 1.0, -1.5708], [-0.866, -0.5, 0.5236], [0.886, -0.5, 2.618]]   # 2-cm offset on robot 3
+      goals: [[0.0, -1.0, -1.5708], [0.866, 0.5, 0.5236], [-0.886, 0.5, 2.618]]
+      max_duration_s: 25.0
+    deadlock2_short:
+      <<: *dl2
+      horizon: 3
+    deadlock3: &dl3              # Fig. 3.42 type 3: robot 1's goal lies behind robot 2, parked at its goal
+      <<: *pose
+      starts: [[-1.0, 0.02, 0.0], [0.0, 0.0, 1.5708]]
+      goals: [[1.0, 0.02, 0.0], [0.0, 0.0, 1.5708]]
+      max_duration_s: 25.0
+    deadlock3_short:
+      <<: *dl3
+      horizon: 3
+    shooting:                    # multiple versus single shooting on the first closed-loop steps
+      kind: shooting
+      steps: 8                   # chosen: single shooting is slow; 8 steps keep the pipeline short
+      cases:
+        m2:
+          <<: *pose
+          starts: [[-1.0, -0.1, 0.0], [1.0, 0.1, 3.14159]]
+          goals: [[1.0, -0.1, 0.0], [-1.0, 0.1, 3.14159]]
+        sc1_sim:
+          <<: *sc1
+    timing:                      # reference versus tuned configuration (tables/nmpc_timing.csv)
+      kind: timing
+      repeats: 1                 # chosen: each run already has 100-300 solves; the machine is shared
+      cpu_fraction: 0.5          # tuned: max_cpu_time = Ts / 2 (the real-time target)
+      mu_init: 1.0e-4            # tuned: IPOPT mu_init (chosen; IPOPT default 0.1)
+      cases:
+        sc1_sim:
+          <<: *sc1
+        sc2_sim:
+          <<: *sc2
+        sc3_sim:
+          <<: *sc3
+    scale:                       # beyond the dissertation: random swaps, m = 2 ... 12
+      kind: scale
+      base:
+        <<: *pose
+        ts_s: 0.2                # chosen: coarser steps keep the large cases affordable
+        horizon: 25              # chosen: a 5-s horizon
+        solver: tuned
+        max_duration_s: 30.0     # replaced by the sweep's cap below
+      robot_counts: [2, 4, 6, 8, 10, 12]
+      seeds: [1]                 # chosen: one random swap per m (CPU budget)
+      radius_m: 1.5              # chosen: starts on a circle of radius 1.5 m
+      max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s

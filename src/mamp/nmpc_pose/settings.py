@@ -1,0 +1,181 @@
+"""Frozen settings of the Sec. 3.3 scenarios, built from ``workflow/config/config.yaml``.
+
+Poses are ``[x, y, theta]`` in m, m, rad; each config value names where it comes from
+(Figs 3.24-3.29, Table 3.1, Eq. 3.79, the author's published scripts, or "chosen").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
+from mamp.repro.params import from_params
+
+SOLVERS = ("reference", "tuned")
+PLANTS = ("exact", "rk4")
+
+
+def _poses(name: str, value: Any) -> tuple[tuple[float, float, float], ...]:
+    array = np.asarray(value, dtype=float)
+    if array.ndim != 2 or array.shape[1] != 3 or array.shape[0] < 1:
+        raise ParameterError(f"{name} must be a list of [x, y, theta] poses, got shape {array.shape}")
+    return tuple(tuple(float(v) for v in row) for row in array)
+
+
+def _positive_diag(name: str, value: Any, size: int, strict: bool) -> tuple[float, ...]:
+    values = tuple(float(v) for v in value)
+    if len(values) != size:
+        raise ParameterError(f"{name} needs {size} entries, got {len(values)}")
+    if any(v < 0 for v in values) or (strict and any(v <= 0 for v in values)):
+        raise ParameterError(f"{name} must be {'positive' if strict else 'non-negative'}, got {list(values)}")
+    return values
+
+
+@dataclass(frozen=True)
+class PoseSettings:
+    """One pose-stabilization run of Eq. (3.69) (m robots, fixed goals)."""
+
+    starts: tuple                    # initial poses X(0), one [x, y, theta] per robot
+    goals: tuple                     # goal poses X_ref (Eq. 3.66)
+    ts_s: float                      # sampling time T_s (Table 3.1)
+    horizon: int                     # prediction horizon N_P = N_C (Table 3.1)
+    q_diag: tuple                    # Q of Eq. (3.79)
+    r_diag: tuple                    # R of Eq. (3.79)
+    v_max_mps: float                 # |v| bound (Sec. 3.3.3: 0.22 m/s)
+    w_max_radps: float               # |w| bound (Sec. 3.3.3: 2.84 rad/s)
+    xy_bound_m: float                # |x|, |y| bound (the scripts: 10 m)
+    d_min_m: float                   # d_min of Eq. (3.68)
+    max_duration_s: float            # time cap of the run (chosen)
+    stop_state_norm: float           # delta of Algorithm 1 (the scripts: 0.05 or 0.1)
+    goal_position_tolerance_m: float # a robot has reached its goal within this distance (chosen)
+    plant: str                       # "exact" or "rk4" (the plant is not the Euler model)
+    odometry_noise_std: tuple        # std of the measured x [m], y [m], theta [rad] (0 = none)
+    seed: int
+    solver: str                      # "reference" (Algorithm 1) or "tuned"
+    shooting: str = "multiple"
+
+    def __post_init__(self) -> None:
+        starts, goals = _poses("starts", self.starts), _poses("goals", self.goals)
+        if len(starts) != len(goals):
+            raise ParameterError(f"starts and goals need one pose per robot, got {len(starts)} and {len(goals)}")
+        object.__setattr__(self, "starts", starts)
+        object.__setattr__(self, "goals", goals)
+        require_positive("ts_s", self.ts_s)
+        require_int_at_least("horizon", self.horizon, 1)
+        object.__setattr__(self, "q_diag", _positive_diag("q_diag", self.q_diag, 3, False))
+        object.__setattr__(self, "r_diag", _positive_diag("r_diag", self.r_diag, 2, True))
+        for name in ("v_max_mps", "w_max_radps", "xy_bound_m", "d_min_m", "max_duration_s", "stop_state_norm",
+                     "goal_position_tolerance_m"):
+            require_positive(name, getattr(self, name))
+        if self.plant not in PLANTS:
+            raise ParameterError(f"plant must be one of {PLANTS}, got {self.plant!r}")
+        if self.solver not in SOLVERS:
+            raise ParameterError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
+        noise = _positive_diag("odometry_noise_std", self.odometry_noise_std, 3, False)
+        object.__setattr__(self, "odometry_noise_std", noise)
+        for name, poses in (("starts", starts), ("goals", goals)):
+            p = np.array(poses)[:, :2]
+            if np.any(np.abs(p) > self.xy_bound_m):
+                raise ParameterError(f"{name} lie outside the bound |x|, |y| <= xy_bound_m = {self.xy_bound_m}")
+            if len(p) > 1:
+                i, j = np.triu_indices(len(p), 1)
+                closest = float(np.linalg.norm(p[i] - p[j], axis=1).min())
+                if closest < self.d_min_m:
+                    raise ParameterError(f"two {name} are {closest:.3g} m apart, less than d_min_m = {self.d_min_m} "
+                                         "(Sec. 3.3.3 assumes at least d_min)")
+
+    @property
+    def n_robots(self) -> int:
+        return len(self.starts)
+
+    @property
+    def max_steps(self) -> int:
+        return int(round(self.max_duration_s / self.ts_s))
+
+
+@dataclass(frozen=True)
+class ShootingSettings:
+    """Multiple versus single shooting on the first steps of given pose runs."""
+
+    cases: Mapping[str, PoseSettings]
+    steps: int
+
+    def __post_init__(self) -> None:
+        require_int_at_least("steps", self.steps, 3)
+        if not self.cases:
+            raise ParameterError("cases must list at least one pose scenario")
+
+
+@dataclass(frozen=True)
+class TimingSettings:
+    """Reference versus tuned configuration on the same closed loops."""
+
+    cases: Mapping[str, PoseSettings]
+    repeats: int
+    cpu_fraction: float              # tuned: max_cpu_time = cpu_fraction * Ts
+    mu_init: float                   # tuned: IPOPT mu_init
+
+    def __post_init__(self) -> None:
+        require_int_at_least("repeats", self.repeats, 1)
+        require_positive("cpu_fraction", self.cpu_fraction)
+        require_positive("mu_init", self.mu_init)
+
+
+@dataclass(frozen=True)
+class ScaleSettings:
+    """Random swaps: starts on a circle, goals antipodal, m robots; solve time against m."""
+
+    base: PoseSettings               # Ts, Np, weights, bounds, tolerances (its starts/goals are ignored)
+    robot_counts: tuple
+    seeds: tuple
+    radius_m: float
+    max_duration_s: float
+
+    def __post_init__(self) -> None:
+        if not self.robot_counts:
+            raise ParameterError("robot_counts must list at least one robot count")
+        for m in self.robot_counts:
+            require_int_at_least("robot_counts", m, 2)
+        if not self.seeds:
+            raise ParameterError("seeds must list at least one seed")
+        require_positive("radius_m", self.radius_m)
+        require_positive("max_duration_s", self.max_duration_s)
+
+
+def pose_from_params(params: Mapping[str, Any]) -> PoseSettings:
+    return from_params(PoseSettings, params)
+
+
+def _cases(params: Mapping[str, Any], key: str) -> dict[str, PoseSettings]:
+    if key not in params:
+        raise ConfigError(f"missing parameter(s) [{key!r}]")
+    return {name: pose_from_params(value) for name, value in params[key].items()}
+
+
+def shooting_from_params(params: Mapping[str, Any]) -> ShootingSettings:
+    extra = sorted(set(params) - {"kind", "cases", "steps"})
+    if extra:
+        raise ConfigError(f"unknown parameter(s) {extra} for ShootingSettings")
+    return ShootingSettings(_cases(params, "cases"), params.get("steps", 0))
+
+
+def timing_from_params(params: Mapping[str, Any]) -> TimingSettings:
+    known = {"kind", "cases", "repeats", "cpu_fraction", "mu_init"}
+    if set(params) - known or known - set(params) - {"kind"}:
+        raise ConfigError(f"TimingSettings needs exactly {sorted(known - {'kind'})}, got {sorted(params)}")
+    return TimingSettings(_cases(params, "cases"), params["repeats"], params["cpu_fraction"], params["mu_init"])
+
+
+def scale_from_params(params: Mapping[str, Any]) -> ScaleSettings:
+    params = dict(params)
+    params.pop("kind", None)
+    base = params.pop("base", None)
+    if base is None:
+        raise ConfigError("missing parameter(s) ['base'] for ScaleSettings")
+    return from_params(ScaleSettings, {**params, "base": pose_from_params(base),
+                                       "robot_counts": tuple(params.get("robot_counts", ())),
+                                       "seeds": tuple(params.get("seeds", ()))})

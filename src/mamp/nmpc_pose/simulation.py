@@ -1,0 +1,237 @@
+"""Simulations of Sec. 3.3: pose stabilization of m unicycles by the centralized NMPC of Eq. (3.69).
+
+Each run builds the NLP once (:mod:`mamp.nmpc`), then runs Algorithms 1-3 against an
+exact (or RK4) unicycle plant. Every safety number is recomputed from the plant states.
+No file I/O.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pandas as pd
+
+from mamp.nmpc import (
+    ClosedLoopLog,
+    NmpcController,
+    OcpSpec,
+    PairwiseDistance,
+    QuadraticCost,
+    pairwise_min_distance,
+    pairwise_min_distance_continuous,
+    reference_config,
+    run_closed_loop,
+    tuned_config,
+)
+from mamp.nmpc_pose.settings import PoseSettings, ScaleSettings, ShootingSettings, TimingSettings
+from mamp.repro.results import SimulationResult
+from mamp.robots.unicycle import wrap_angle
+
+
+def ocp_spec(s: PoseSettings, shooting: str | None = None) -> OcpSpec:
+    """Eq. (3.69) for the settings: Q, R of Eq. (3.79) per robot, Eq. (3.68) when m > 1."""
+    constraints = (PairwiseDistance(),) if s.n_robots > 1 else ()
+    return OcpSpec(
+        n_agents=s.n_robots, horizon=s.horizon, dt=s.ts_s,
+        costs=(QuadraticCost(np.diag(s.q_diag), np.diag(s.r_diag)),), constraints=constraints,
+        state_lower=(-s.xy_bound_m, -s.xy_bound_m, -np.inf), state_upper=(s.xy_bound_m, s.xy_bound_m, np.inf),
+        input_lower=(-s.v_max_mps, -s.w_max_radps), input_upper=(s.v_max_mps, s.w_max_radps),
+        shooting=shooting or s.shooting,
+    )
+
+
+def controller_for(s: PoseSettings, solver: str | None = None, shooting: str | None = None,
+                   cpu_fraction: float = 0.5, mu_init: float = 1e-4) -> NmpcController:
+    name = solver or s.solver
+    config = reference_config() if name == "reference" else tuned_config(s.ts_s, cpu_fraction, mu_init)
+    return NmpcController(ocp_spec(s, shooting), config)
+
+
+def nmpc_parameters(s: PoseSettings) -> dict[str, np.ndarray]:
+    params = {"x_ref": np.array(s.goals).ravel()}
+    if s.n_robots > 1:
+        params["d_min"] = np.array([s.d_min_m])
+    return params
+
+
+def state_error_norm(states: np.ndarray, goals: np.ndarray) -> np.ndarray:
+    """``||X - X_ref||`` of Algorithm 1 over time (headings compared as given, unwrapped)."""
+    return np.linalg.norm((states - goals).reshape(len(states), -1), axis=1)
+
+
+def run_pose(s: PoseSettings, solver: str | None = None, shooting: str | None = None, max_steps: int | None = None,
+             cpu_fraction: float = 0.5, mu_init: float = 1e-4) -> ClosedLoopLog:
+    """Algorithms 1-3 for one scenario; the loop ends by the stop test delta or at the time cap."""
+    controller = controller_for(s, solver, shooting, cpu_fraction, mu_init)
+    goals = np.array(s.goals)
+
+    def stop(measured: np.ndarray) -> bool:
+        return bool(state_error_norm(measured[None], goals)[0] < s.stop_state_norm)
+
+    return run_closed_loop(controller, np.array(s.starts), nmpc_parameters(s), max_steps or s.max_steps,
+                           plant=s.plant, stop=stop, noise_std=s.odometry_noise_std, seed=s.seed)
+
+
+def time_to_goal(t: np.ndarray, position_error: np.ndarray, tolerance: float) -> float:
+    """First time after which every robot stays within ``tolerance`` of its goal (NaN if never)."""
+    inside = (position_error <= tolerance).all(axis=1)
+    if not inside[-1]:
+        return float("nan")
+    outside = np.flatnonzero(~inside)
+    return float(t[outside[-1] + 1]) if outside.size else float(t[0])
+
+
+def solve_time_metrics(log: ClosedLoopLog, ts: float, prefix: str = "") -> dict[str, float]:
+    times = log.solve_time_s
+    after = times[1:] if times.size > 1 else times
+    return {
+        f"{prefix}solve_time_first_s": float(times[0]) if times.size else float("nan"),
+        f"{prefix}solve_time_median_s": float(np.median(after)),
+        f"{prefix}solve_time_p95_s": float(np.percentile(after, 95)),
+        f"{prefix}solve_time_max_s": float(after.max()),
+        f"{prefix}realtime_ratio_max": float(after.max() / ts),
+        f"{prefix}iterations_median": float(np.median(log.iterations)),
+        f"{prefix}iterations_max": int(log.iterations.max()),
+        f"{prefix}failures": log.failures,
+        f"{prefix}fallback_steps": int(log.fallback.sum()),
+        f"{prefix}failure_statuses": ", ".join(sorted(set(log.status[~log.success].tolist()))),
+        f"{prefix}steps": int(times.size),
+    }
+
+
+def trajectory_table(log: ClosedLoopLog) -> pd.DataFrame:
+    t, states = log.t, log.states
+    m = states.shape[1]
+    return pd.DataFrame({
+        "t": np.repeat(t, m), "agent": np.tile([f"robot_{i + 1}" for i in range(m)], len(t)),
+        "x": states[:, :, 0].ravel(), "y": states[:, :, 1].ravel(), "theta": states[:, :, 2].ravel(),
+    })
+
+
+def pose_metrics(s: PoseSettings, log: ClosedLoopLog) -> tuple[dict, dict]:
+    goals = np.array(s.goals)
+    position_error = np.linalg.norm(log.states[:, :, :2] - goals[:, :2], axis=2)
+    heading_error = np.abs(wrap_angle(log.states[:, :, 2] - goals[:, 2]))
+    full = state_error_norm(log.states, goals)
+    tol = s.goal_position_tolerance_m
+    u = log.inputs
+    excess = max(0.0, float(np.abs(u[..., 0]).max() - s.v_max_mps), float(np.abs(u[..., 1]).max() - s.w_max_radps))
+    reached = bool(position_error[-1].max() <= tol)
+    metrics = {
+        "n_robots": s.n_robots, "ts_s": s.ts_s, "horizon": s.horizon, "d_min_m": s.d_min_m,
+        "v_max_mps": s.v_max_mps, "w_max_radps": s.w_max_radps,
+        "duration_s": float(log.t[-1]), "stop_test_met": log.stopped_by_test, "stop_state_norm": s.stop_state_norm,
+        "final_state_error_norm": float(full[-1]), "min_state_error_norm": float(full.min()),
+        "goal_position_tolerance_m": tol, "all_reached": reached, "deadlock": not reached,
+        "max_final_position_error_m": float(position_error[-1].max()),
+        "max_final_heading_error_rad": float(heading_error[-1].max()),
+        "time_to_goal_s": time_to_goal(log.t, position_error, tol),
+        "min_pairwise_distance_m": pairwise_min_distance(log.states),
+        "min_pairwise_distance_continuous_m": pairwise_min_distance_continuous(log.states, log.inputs, s.ts_s),
+        "max_abs_v_mps": float(np.abs(u[..., 0]).max()), "max_abs_w_radps": float(np.abs(u[..., 1]).max()),
+        "input_bound_excess": excess,
+        "state_bound_ok": bool(np.abs(log.states[:, :, :2]).max() <= s.xy_bound_m + 1e-6),
+        "model_mismatch_max_m": float(np.linalg.norm(log.predicted_next[:, :, :2] - log.states[1:, :, :2], axis=2).max())
+        if s.odometry_noise_std == (0.0, 0.0, 0.0) else float("nan"),
+        **solve_time_metrics(log, s.ts_s),
+    }
+    arrays = {
+        "t": log.t, "states": log.states, "inputs": log.inputs, "goals": goals, "starts": np.array(s.starts),
+        "solve_time_s": log.solve_time_s, "iterations": log.iterations, "success": log.success,
+        "position_error": position_error, "state_error_norm": full, "status": log.status,
+    }
+    return metrics, arrays
+
+
+def simulate_pose(s: PoseSettings) -> SimulationResult:
+    """One scenario of Figs 3.24-3.41 / Fig. 3.42 / Table 3.1."""
+    log = run_pose(s)
+    metrics, arrays = pose_metrics(s, log)
+    return SimulationResult(arrays, metrics, trajectory_table(log))
+
+
+def simulate_shooting(settings: ShootingSettings) -> SimulationResult:
+    """Multiple (Eq. 3.69) versus single shooting (Eq. 3.60-style) on the same first closed-loop steps."""
+    metrics, rows = {}, []
+    for name, s in settings.cases.items():
+        medians = {}
+        for shooting in ("multiple", "single"):
+            log = run_pose(s, solver="reference", shooting=shooting, max_steps=settings.steps)
+            times = log.solve_time_s
+            medians[shooting] = float(np.median(times))
+            rows.append({"case": name, "shooting": shooting, "n_robots": s.n_robots, "horizon": s.horizon,
+                         "steps": int(times.size), "median_s": medians[shooting], "max_s": float(times.max()),
+                         "first_s": float(times[0]), "iterations_median": float(np.median(log.iterations)),
+                         "failures": log.failures})
+            metrics[f"{name}_{shooting}_median_s"] = medians[shooting]
+            metrics[f"{name}_{shooting}_failures"] = log.failures
+        metrics[f"{name}_median_ratio"] = medians["single"] / medians["multiple"]
+    table = pd.DataFrame(rows)
+    return SimulationResult({c: table[c].to_numpy() for c in table.columns}, metrics)
+
+
+def simulate_timing(settings: TimingSettings) -> SimulationResult:
+    """Reference (Algorithm 1, primal warm start) versus tuned (dual warm start, mu_init, CPU cap) configurations."""
+    metrics, rows, per_step = {}, [], {}
+    for name, s in settings.cases.items():
+        medians = {}
+        for solver in ("reference", "tuned"):
+            runs = [run_pose(s, solver=solver, cpu_fraction=settings.cpu_fraction, mu_init=settings.mu_init)
+                    for _ in range(settings.repeats)]
+            steps = min(len(r.solve_time_s) for r in runs)
+            times = np.median(np.stack([r.solve_time_s[:steps] for r in runs]), axis=0)  # per step, over repeats
+            after = times[1:]
+            failures = int(sum(r.failures for r in runs))
+            medians[solver] = float(np.median(after))
+            row = {"scenario": name, "configuration": solver, "m": s.n_robots, "Ts [s]": s.ts_s, "Np": s.horizon,
+                   "steps": steps, "repeats": settings.repeats, "first [ms]": 1e3 * times[0],
+                   "median [ms]": 1e3 * medians[solver], "p95 [ms]": 1e3 * float(np.percentile(after, 95)),
+                   "max [ms]": 1e3 * float(after.max()), "iterations (median)": float(np.median(runs[0].iterations)),
+                   "failures": failures, "max / Ts": float(after.max() / s.ts_s)}
+            rows.append(row)
+            per_step[f"{name}_{solver}_solve_time_s"] = times
+            metrics[f"{name}_{solver}_median_s"] = medians[solver]
+            metrics[f"{name}_{solver}_max_over_ts"] = row["max / Ts"]
+            metrics[f"{name}_{solver}_failures"] = failures
+            metrics[f"{name}_{solver}_all_reached"] = bool(pose_metrics(s, runs[0])[0]["all_reached"])
+        metrics[f"{name}_median_speedup"] = medians["reference"] / medians["tuned"]
+    table = pd.DataFrame(rows)
+    arrays = {f"table_{i}": table[c].to_numpy() for i, c in enumerate(table.columns)}
+    arrays["table_columns"] = np.array(table.columns, dtype=str)
+    return SimulationResult({**arrays, **per_step}, metrics)
+
+
+def random_swap(m: int, radius: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Starts evenly on a circle (random rotation and jitter), goals antipodal, headings towards the goal."""
+    rng = np.random.default_rng(seed)
+    angles = rng.uniform(0, 2 * np.pi) + 2 * np.pi * np.arange(m) / m + rng.uniform(-0.2, 0.2, m) * np.pi / m
+    starts = np.column_stack([radius * np.cos(angles), radius * np.sin(angles), wrap_angle(angles + np.pi)])
+    goals = np.column_stack([-starts[:, 0], -starts[:, 1], starts[:, 2]])
+    return starts, goals
+
+
+def simulate_scale(settings: ScaleSettings) -> SimulationResult:
+    """The engine on random swaps with m robots: per-step solve time and success against m."""
+    rows = []
+    for m in settings.robot_counts:
+        for seed in settings.seeds:
+            starts, goals = random_swap(m, settings.radius_m, seed)
+            s = dataclasses.replace(settings.base, starts=tuple(map(tuple, starts)), goals=tuple(map(tuple, goals)),
+                                    max_duration_s=settings.max_duration_s, seed=seed)
+            log = run_pose(s)
+            metrics, _ = pose_metrics(s, log)
+            ok = (metrics["all_reached"] and metrics["failures"] == 0
+                  and metrics["min_pairwise_distance_m"] >= s.d_min_m - 0.01)
+            rows.append({"m": m, "seed": seed, "median_s": metrics["solve_time_median_s"],
+                         "p95_s": metrics["solve_time_p95_s"], "max_s": metrics["solve_time_max_s"],
+                         "first_s": metrics["solve_time_first_s"], "failures": metrics["failures"],
+                         "all_reached": metrics["all_reached"], "min_distance_m": metrics["min_pairwise_distance_m"],
+                         "time_to_goal_s": metrics["time_to_goal_s"], "success": ok,
+                         "variables": (5 * s.horizon + 3) * m, "distance_rows": s.horizon * m * (m - 1) // 2})
+    table = pd.DataFrame(rows)
+    by_m = table.groupby("m")["median_s"].median()
+    metrics = {"cases": len(table), "success_fraction": float(table["success"].mean()),
+               "median_ratio_largest_smallest": float(by_m.iloc[-1] / by_m.iloc[0]),
+               "largest_m": int(by_m.index[-1]), "ts_s": settings.base.ts_s}
+    return SimulationResult({c: table[c].to_numpy() for c in table.columns}, metrics)
