@@ -14,6 +14,7 @@ STUDY_MODULES = {
     "consensus": "mamp.consensus",
     "omni": "mamp.omni",
     "uav": "mamp.uav",
+    "nmpc_pose": "mamp.nmpc_pose",
 }
 
 

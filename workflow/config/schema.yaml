@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus, omni, uav]
+required: [consensus, omni, uav, nmpc_pose]
 properties:
   consensus:
     description: Sec. 2.1, consensus control of a planar soft robot.
@@ -70,6 +70,31 @@ properties:
               then: {$ref: "#/$defs/uav_tracking"}
             - if: {properties: {kind: {const: failure_sweep}}}
               then: {$ref: "#/$defs/uav_failure_sweep"}
+
+
+  nmpc_pose:
+    description: Sec. 3.3, centralized NMPC pose stabilization of m unicycles.
+    type: object
+    additionalProperties: false
+    required: [scenarios]
+    properties:
+      scenarios:
+        type: object
+        description: Scenario name -> parameters; the kind selects the simulation.
+        additionalProperties:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [pose, shooting, timing, scale]}
+          allOf:
+            - if: {properties: {kind: {const: pose}}}
+              then: {$ref: "#/$defs/nmpc_pose_pose"}
+            - if: {properties: {kind: {const: shooting}}}
+              then: {$ref: "#/$defs/nmpc_pose_shooting"}
+            - if: {properties: {kind: {const: timing}}}
+              then: {$ref: "#/$defs/nmpc_pose_timing"}
+            - if: {properties: {kind: {const: scale}}}
+              then: {$ref: "#/$defs/nmpc_pose_scale"}
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -354,3 +379,67 @@ $defs:
       min_failure_gap_s: {$ref: "#/$defs/positive"}
       start_box_m: {$ref: "#/$defs/positive"}
       min_start_distance_m: {$ref: "#/$defs/positive"}
+  nmpc_pose_poses:
+    type: array
+    minItems: 1
+    items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+    description: one [x (m), y (m), theta (rad)] per robot
+  nmpc_pose_pose:
+    type: object
+    additionalProperties: false
+    required: [kind, starts, goals, ts_s, horizon, q_diag, r_diag, v_max_mps, w_max_radps, xy_bound_m, d_min_m,
+               max_duration_s, stop_state_norm, goal_position_tolerance_m, plant, odometry_noise_std, seed, solver,
+               shooting]
+    properties:
+      kind: {const: pose}
+      starts: {$ref: "#/$defs/nmpc_pose_poses"}
+      goals: {$ref: "#/$defs/nmpc_pose_poses"}
+      ts_s: {$ref: "#/$defs/positive", description: sampling time Ts (Table 3.1)}
+      horizon: {type: integer, minimum: 1, description: prediction horizon Np (Table 3.1)}
+      q_diag: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3, description: Q of Eq. 3.79}
+      r_diag: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2, description: R of Eq. 3.79}
+      v_max_mps: {$ref: "#/$defs/positive"}
+      w_max_radps: {$ref: "#/$defs/positive"}
+      xy_bound_m: {$ref: "#/$defs/positive"}
+      d_min_m: {$ref: "#/$defs/positive", description: d_min of Eq. 3.68}
+      max_duration_s: {$ref: "#/$defs/positive"}
+      stop_state_norm: {$ref: "#/$defs/positive", description: delta of Algorithm 1}
+      goal_position_tolerance_m: {$ref: "#/$defs/positive"}
+      plant: {enum: [exact, rk4]}
+      odometry_noise_std: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3}
+      seed: {type: integer}
+      solver: {enum: [reference, tuned]}
+      shooting: {enum: [multiple, single]}
+  nmpc_pose_cases:
+    type: object
+    minProperties: 1
+    additionalProperties: {$ref: "#/$defs/nmpc_pose_pose"}
+  nmpc_pose_shooting:
+    type: object
+    additionalProperties: false
+    required: [kind, steps, cases]
+    properties:
+      kind: {const: shooting}
+      steps: {type: integer, minimum: 3}
+      cases: {$ref: "#/$defs/nmpc_pose_cases"}
+  nmpc_pose_timing:
+    type: object
+    additionalProperties: false
+    required: [kind, repeats, cpu_fraction, mu_init, cases]
+    properties:
+      kind: {const: timing}
+      repeats: {type: integer, minimum: 1}
+      cpu_fraction: {$ref: "#/$defs/positive"}
+      mu_init: {$ref: "#/$defs/positive"}
+      cases: {$ref: "#/$defs/nmpc_pose_cases"}
+  nmpc_pose_scale:
+    type: object
+    additionalProperties: false
+    required: [kind, base, robot_counts, seeds, radius_m, max_duration_s]
+    properties:
+      kind: {const: scale}
+      base: {$ref: "#/$defs/nmpc_pose_pose"}
+      robot_counts: {type: array, minItems: 1, items: {type: integer, minimum: 2}}
+      seeds: {type: array, minItems: 1, items: {type: integer}}
+      radius_m: {$ref: "#/$defs/positive"}
+      max_duration_s: {$ref: "#/$defs/positive"}

@@ -1,0 +1,246 @@
+"""Figures and tables of Sec. 3.3 from saved results (no solver runs here)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle
+
+from mamp.repro import paths
+from mamp.repro.results import SimulationResult, load_result
+from mamp.repro.style import PALETTE, new_figure
+
+SNAPSHOT_FRACTIONS = (0.0, 0.15, 0.3, 0.5, 1.0)
+
+
+def _colour(i: int) -> str:
+    return PALETTE[i % len(PALETTE)]
+
+
+def snapshots(result: SimulationResult, title: str) -> tuple[Figure, pd.DataFrame]:
+    """Figs 3.24-3.29: trajectories dashed, robots at several times, goal positions (circles) and headings (arrows)."""
+    a, m = result.arrays, result.metrics
+    states, goals, t = a["states"], a["goals"], a["t"]
+    d_min = m["d_min_m"]
+    fig, ax = new_figure(figsize=(6.2, 5.6))
+    idx = sorted({int(round(f * (len(t) - 1))) for f in SNAPSHOT_FRACTIONS})
+    for i in range(states.shape[1]):
+        c = _colour(i)
+        ax.plot(states[:, i, 0], states[:, i, 1], "--", color=c, lw=1.2, label=f"R#{i + 1}")
+        ax.plot(*goals[i, :2], "o", mfc="none", mec=c, ms=12, mew=1.5)
+        ax.annotate("", goals[i, :2] + 0.25 * np.array([np.cos(goals[i, 2]), np.sin(goals[i, 2])]), goals[i, :2],
+                    arrowprops={"arrowstyle": "->", "color": c, "lw": 1.5})
+        for n, k in enumerate(idx):
+            x, y, th = states[k, i]
+            alpha = 0.25 + 0.75 * n / max(len(idx) - 1, 1)
+            ax.add_patch(Circle((x, y), d_min / 2, fill=False, ec=c, alpha=alpha, lw=0.8))
+            ax.plot([x, x + 0.12 * np.cos(th)], [y, y + 0.12 * np.sin(th)], color=c, alpha=alpha, lw=1.2)
+            if i == 0:
+                ax.annotate(f"{t[k]:.1f} s", (x, y), fontsize=6, color="0.35", xytext=(2, -8), textcoords="offset points")
+    ax.plot([], [], "o", mfc="none", mec="k", label="goal position (arrow: heading)")
+    ax.plot([], [], color="0.4", lw=0.8, label=r"robot at snapshot times (circle: $d_{min}/2$)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"{title}: Ts = {m['ts_s']:g} s, Np = {m['horizon']}, d_min = {d_min:g} m", fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    data = trajectory_frame(result)
+    return fig, data
+
+
+def trajectory_frame(result: SimulationResult) -> pd.DataFrame:
+    states, t = result.arrays["states"], result.arrays["t"]
+    m = states.shape[1]
+    return pd.DataFrame({"t_s": np.repeat(t, m), "robot": np.tile(np.arange(1, m + 1), len(t)),
+                         "x_m": states[:, :, 0].ravel(), "y_m": states[:, :, 1].ravel(),
+                         "theta_rad": states[:, :, 2].ravel()})
+
+
+def velocities(result: SimulationResult, which: int, title: str) -> tuple[Figure, pd.DataFrame]:
+    """Figs 3.30-3.41: the optimal (applied) linear (which = 0) or angular (1) velocities over time."""
+    u, t, m = result.arrays["inputs"], result.arrays["t"][:-1], result.metrics
+    bound = m["v_max_mps"] if which == 0 else m["w_max_radps"]
+    fig, ax = new_figure()
+    for i in range(u.shape[1]):
+        ax.step(t, u[:, i, which], where="post", color=_colour(i), lw=1.1, label=f"R#{i + 1}")
+    for sign in (-1, 1):
+        ax.axhline(sign * bound, color="k", ls=":", lw=0.8, label="bound" if sign > 0 else None)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("linear velocity v [m/s]" if which == 0 else "angular velocity w [rad/s]")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, ncol=2, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    name = "v_mps" if which == 0 else "w_radps"
+    data = pd.DataFrame({"t_s": np.repeat(t, u.shape[1]), "robot": np.tile(np.arange(1, u.shape[1] + 1), len(t)),
+                         name: u[:, :, which].ravel()})
+    return fig, data
+
+
+def _snap(scenario: str, title: str):
+    return lambda results: snapshots(results[scenario], title)
+
+
+def _vel(scenario: str, which: int, title: str):
+    return lambda results: velocities(results[scenario], which, title)
+
+
+DEADLOCKS = ("deadlock1", "deadlock2", "deadlock3")
+
+
+def fig_3_42(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 3.42 as scenarios: each deadlock type with an adequate (solid) and a too short (dashed) horizon."""
+    fig, axes = new_figure(ncols=3, figsize=(11.5, 4.2))
+    frames = []
+    for ax, name in zip(axes, DEADLOCKS):
+        for variant, ls in ((name, "-"), (f"{name}_short", "--")):
+            r = results[variant]
+            s, g = r.arrays["states"], r.arrays["goals"]
+            for i in range(s.shape[1]):
+                ax.plot(s[:, i, 0], s[:, i, 1], ls, color=_colour(i), lw=1.2)
+                ax.plot(*s[-1, i, :2], "s" if ls == "--" else "o", color=_colour(i), ms=5)
+                ax.plot(*g[i, :2], "o", mfc="none", mec=_colour(i), ms=11)
+            frames.append(trajectory_frame(r).assign(scenario=variant))
+        long, short = results[name].metrics, results[f"{name}_short"].metrics
+        ax.set_title(f"type {name[-1]}: Np = {long['horizon']} "
+                     f"{'reached' if long['all_reached'] else 'stalled'}; Np = {short['horizon']} "
+                     f"{'reached' if short['all_reached'] else 'stalled'}", fontsize=8)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+    axes[0].plot([], [], "k-", label="adequate horizon")
+    axes[0].plot([], [], "k--", label="too short horizon")
+    axes[0].plot([], [], "o", mfc="none", mec="k", label="goal")
+    axes[0].legend(fontsize=7, loc="lower left")
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+PLATEAU = ("sc1_sim", "sc2_sim", "sc3_sim")
+
+
+def fig_3_plateau(results) -> tuple[Figure, pd.DataFrame]:
+    """The full-state error ||X - X_ref|| of Algorithm 1 over time, with the scripts' stop tests delta."""
+    fig, ax = new_figure()
+    frames = []
+    for k, name in enumerate(PLATEAU):
+        r = results[name]
+        t, e = r.arrays["t"], r.arrays["state_error_norm"]
+        ax.semilogy(t, e, color=_colour(k), label=name)
+        ax.axhline(r.metrics["stop_state_norm"], color=_colour(k), ls=":", lw=1)
+        frames.append(pd.DataFrame({"scenario": name, "t_s": t, "state_error_norm": e}))
+    ax.plot([], [], "k:", lw=1, label=r"stop test $\delta$ (scripts)")
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel(r"$\|X - X_{ref}\|$ [-]")
+    ax.legend(fontsize=8)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+SMALL = ("m1", "m2", "m3")
+
+
+def fig_3_small(results) -> tuple[Figure, pd.DataFrame]:
+    """The m = 1, 2, 3 runs (shown only in videos): trajectories and goals."""
+    fig, axes = new_figure(ncols=3, figsize=(11.5, 4.0))
+    frames = []
+    for ax, name in zip(axes, SMALL):
+        r = results[name]
+        s, g = r.arrays["states"], r.arrays["goals"]
+        for i in range(s.shape[1]):
+            ax.plot(s[:, i, 0], s[:, i, 1], "--", color=_colour(i), lw=1.2, label=f"R#{i + 1}")
+            ax.plot(*s[-1, i, :2], "o", color=_colour(i), ms=4)
+            ax.plot(*g[i, :2], "o", mfc="none", mec=_colour(i), ms=11)
+            ax.annotate("", g[i, :2] + 0.25 * np.array([np.cos(g[i, 2]), np.sin(g[i, 2])]), g[i, :2],
+                        arrowprops={"arrowstyle": "->", "color": _colour(i)})
+        ax.set_title(f"m = {s.shape[1]}: max final position error {r.metrics['max_final_position_error_m']:.3f} m",
+                     fontsize=8)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.legend(fontsize=7)
+        frames.append(trajectory_frame(r).assign(scenario=name))
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def _timing_table(result: SimulationResult) -> pd.DataFrame:
+    a = result.arrays
+    columns = [str(c) for c in a["table_columns"]]
+    return pd.DataFrame({c: a[f"table_{i}"] for i, c in enumerate(columns)})
+
+
+def fig_3_timing(results) -> tuple[Figure, pd.DataFrame]:
+    """Per-step solve time of the reference and the tuned configuration, with Ts / 2."""
+    r = results["timing"]
+    table = _timing_table(r)
+    names = list(dict.fromkeys(table["scenario"]))
+    fig, axes = new_figure(ncols=len(names), figsize=(4.0 * len(names), 3.8))
+    axes = np.atleast_1d(axes)
+    frames = []
+    for ax, name in zip(axes, names):
+        ts = float(table.loc[table["scenario"] == name, "Ts [s]"].iloc[0])
+        for k, solver in enumerate(("reference", "tuned")):
+            times = r.arrays[f"{name}_{solver}_solve_time_s"] * 1e3
+            ax.semilogy(np.arange(len(times)), times, ".", ms=3, color=_colour(k), label=solver)
+            frames.append(pd.DataFrame({"scenario": name, "configuration": solver, "step": np.arange(len(times)),
+                                        "solve_time_ms": times}))
+        ax.axhline(ts / 2 * 1e3, color="k", ls="--", lw=1, label="Ts / 2")
+        ax.set_xlabel("step k")
+        ax.set_ylabel("solve time [ms]")
+        ax.set_title(name, fontsize=9)
+        ax.legend(fontsize=7)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def fig_3_scale(results) -> tuple[Figure, pd.DataFrame]:
+    """Solve time against the number of robots on random swaps (median, p95, max per step)."""
+    a = results["scale"].arrays
+    table = pd.DataFrame({k: a[k] for k in ("m", "seed", "median_s", "p95_s", "max_s", "success")})
+    fig, ax = new_figure()
+    for key, style, label in (("median_s", "o-", "median"), ("p95_s", "s--", "p95"), ("max_s", "^:", "max")):
+        ax.semilogy(table["m"], table[key] * 1e3, style, label=f"{label} per step")
+    failed = table[~table["success"].astype(bool)]
+    ax.plot(failed["m"], failed["median_s"] * 1e3, "x", color="r", ms=10, mew=2, label="case not successful")
+    ax.axhline(results["scale"].metrics["ts_s"] / 2 * 1e3, color="k", ls="--", lw=1, label="Ts / 2")
+    ax.set_xlabel("number of robots m")
+    ax.set_ylabel("solve time [ms]")
+    ax.legend(fontsize=8)
+    return fig, table
+
+
+TABLE_3_1 = ("sc1_sim", "sc2_sim", "sc3_sim", "sc1_exp", "sc2_exp", "sc3_exp")
+
+
+def table_3_1(results) -> pd.DataFrame:
+    """Table 3.1 with the parameters as used and the measured outcomes."""
+    rows = []
+    for name in TABLE_3_1:
+        m = results[name].metrics
+        rows.append({
+            "scenario": name, "m": m["n_robots"], "Ts [s]": m["ts_s"], "Np": m["horizon"], "d_min [m]": m["d_min_m"],
+            "v_max [m/s]": m["v_max_mps"], "w_max [rad/s]": m["w_max_radps"], "all reached": m["all_reached"],
+            "time to goal [s]": m["time_to_goal_s"], "max final pos. error [m]": m["max_final_position_error_m"],
+            "final ||X - X_ref||": m["final_state_error_norm"], "stop test met": m["stop_test_met"],
+            "min distance [m]": m["min_pairwise_distance_m"], "solve median [ms]": 1e3 * m["solve_time_median_s"],
+            "solve p95 [ms]": 1e3 * m["solve_time_p95_s"], "solve max [ms]": 1e3 * m["solve_time_max_s"],
+            "first solve [ms]": 1e3 * m["solve_time_first_s"], "failures": m["failures"], "steps": m["steps"],
+        })
+    return pd.DataFrame(rows)
+
+
+def table_3_shooting(results) -> pd.DataFrame:
+    a = results["shooting"].arrays
+    frame = pd.DataFrame({k: a[k] for k in a})
+    for key in ("median_s", "max_s", "first_s"):
+        frame[key.replace("_s", " [ms]")] = frame.pop(key) * 1e3
+    return frame
+
+
+def table_3_scale(results) -> pd.DataFrame:
+    a = results["scale"].arrays
+    frame = pd.DataFrame({k: a[k] for k in a})
+    for key in ("median_s", "p95_s", "max_s", "first_s"):
+        frame[key.replace("_s", " [ms]")] = frame.pop(key) * 1e3
+    return frame
+
+
+def nmpc_timing_table() -> pd.DataFrame:
+    """``tables/nmpc_timing.csv``: the timing scenario's table (from results/nmpc_pose/timing)."""
+    return _timing_table(load_result(paths.scenario_dir("nmpc_pose", "timing"), trajectory=False))

@@ -1,0 +1,36 @@
+"""What the Sec. 3.3 runs show beyond the claims, for the report (Markdown from saved results)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from mamp.repro.results import load_metrics
+
+POSE = ("m1", "m2", "m3", "sc1_sim", "sc2_sim", "sc3_sim", "sc1_exp", "sc2_exp", "sc3_exp")
+
+
+def observations(results_dir: Path) -> str:
+    base = results_dir / "nmpc_pose"
+    lines = ["**Observations beyond the claims.**", ""]
+    for name in POSE:
+        m = load_metrics(base / name)
+        failed = f", failed steps {m['failures']} ({m['failure_statuses']})" if m["failures"] else ""
+        lines.append(
+            f"- {name}: {'all reached' if m['all_reached'] else 'NOT all reached'} (max final position error "
+            f"{m['max_final_position_error_m']:.3f} m, final ||X - X_ref|| = {m['final_state_error_norm']:.3f}, "
+            f"stop test {'met' if m['stop_test_met'] else 'not met'}); min distance "
+            f"{m['min_pairwise_distance_m']:.3f} m (between samples {m['min_pairwise_distance_continuous_m']:.3f} m) "
+            f"for d_min = {m['d_min_m']:g} m; solve median {1e3 * m['solve_time_median_s']:.1f} ms, max "
+            f"{1e3 * m['solve_time_max_s']:.1f} ms (Ts = {m['ts_s']:g} s){failed}.")
+    t = load_metrics(base / "timing")
+    for name in ("sc1_sim", "sc2_sim", "sc3_sim"):
+        lines.append(
+            f"- timing {name}: median reference {1e3 * t[f'{name}_reference_median_s']:.1f} ms, tuned "
+            f"{1e3 * t[f'{name}_tuned_median_s']:.1f} ms (x{t[f'{name}_median_speedup']:.2f}); max / Ts "
+            f"{t[f'{name}_reference_max_over_ts']:.2f} and {t[f'{name}_tuned_max_over_ts']:.2f}; failures "
+            f"{t[f'{name}_reference_failures']} and {t[f'{name}_tuned_failures']}.")
+    s = load_metrics(base / "scale")
+    lines.append(f"- scale: {s['cases']} random swaps up to m = {s['largest_m']}, success fraction "
+                 f"{s['success_fraction']:.2f}, median solve time ratio largest / smallest m "
+                 f"{s['median_ratio_largest_smallest']:.1f}.")
+    return "\n".join(lines) + "\n"
