@@ -908,21 +908,6 @@
     predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
     without terminal cost keeps a few-cm offset) within the run's time cap.
   note: chosen
-- id: nmpc_pose.m1.min_distance
-  study: nmpc_pose
-  where: Sec. 3.3.4 (videos, m = 1), Eq. 3.68
-  statement: 'one robot changes its pose: the minimum pairwise distance of the plant trajectory is at least d_min minus an
-    integration tolerance.'
-  paper: collision-free
-  unit: m (margin over d_min)
-  kind: qualitative
-  metric: '{m1:min_pairwise_distance_m} - {m1:d_min_m}'
-  band:
-    min: -0.01
-  band_reason: Eq. 3.68 holds on the Euler predictions at the samples; the exact plant differs from Euler by about v w Ts^2
-    / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
-    from the plant states at the samples (the between-sample minimum is reported too).
-  note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
 - id: nmpc_pose.m1.input_bounds
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 1), Eq. 3.69

@@ -94,17 +94,21 @@ class NmpcController:
 
     def reset(self) -> None:
         """Forget the warm start (a new run)."""
-        self._plan: tuple[np.ndarray, np.ndarray] | None = None   # (X (nx m, N+1), U (nu m, N))
+        self._plan: tuple[np.ndarray, np.ndarray] | None = None   # last successful (X (nx m, N+1), U (nu m, N))
+        self._guess: tuple[np.ndarray, np.ndarray] | None = None  # last iterate (successful or not)
         self._lam: tuple[np.ndarray, np.ndarray] | None = None
         self._since_plan = 0
 
     def _initial_guess(self, x0: np.ndarray) -> np.ndarray:
         n = self.spec.horizon
-        if self._plan is None:
+        if self._guess is None:
             xg = np.tile(x0[:, None], (1, n + 1))
             ug = np.zeros((self.spec.dynamics.nu * self.spec.n_agents, n))
         else:
-            xp, up = self._plan           # Algorithm 3: shift the horizon by one step
+            # Algorithm 3: shift the last iterate by one step. After a failed or timed-out solve
+            # its iterate (not the stale plan) is the better start: a stale plan drifts further
+            # from the measured state every step and can make every later solve time out.
+            xp, up = self._guess
             xg = np.hstack([xp[:, 1:], xp[:, -1:]])
             xg[:, 0] = x0
             ug = np.hstack([up[:, 1:], up[:, -1:]])
@@ -129,9 +133,12 @@ class NmpcController:
         status = str(stats.get("return_status", "unknown"))
         iterations = int(stats.get("iter_count", -1))
         X, U = (np.asarray(v) for v in t.unpack(out["x"], p))
-        if success and np.all(np.isfinite(U)):
-            self._plan = (X, U)
+        finite = bool(np.all(np.isfinite(X)) and np.all(np.isfinite(U)))
+        if finite:
+            self._guess = (X, U)
             self._lam = (np.asarray(out["lam_x"]).ravel(), np.asarray(out["lam_g"]).ravel())
+        if success and finite:
+            self._plan = (X, U)
             self._since_plan = 0
             u, fallback = U[:, 0], False
         else:
