@@ -155,3 +155,70 @@
       The Gazebo simulations (quadrotor dynamics, firmware-like control) cannot be reproduced here.
   reading: >-
       Scenarios gazebo_1 and gazebo_2 are the same double-integrator simulation with the Gazebo scenarios' UAV counts (3; 4), failure time (30 s) and duration (100 s). The Gazebo runs themselves and the Crazyflie experiments are not-computational claims.
+- study: nmpc_pose
+  where: Eq. 3.78
+  issue: >-
+      Q_m = Q (x) I_m with X stacked robot by robot (Eq. 3.65) would weight robot 1's x, y, theta all by q11 and
+      give robot 2 the weights (q11, q22, q22); the Kronecker factors are in the wrong order for that stacking.
+  reading: >-
+      Each robot is weighted by Q and R of Eq. 3.79: Q_m = I_m (x) Q, R_m = I_m (x) R (what the text means by
+      "defined for the scenario with m = 1 robot").
+- study: nmpc_pose
+  where: Eq. 3.68, Sec. 3.3.3 (d_min)
+  issue: >-
+      d_min is "twice the diameter of the smallest circle centred at the robot's origin that encloses it"; for the
+      Burger (about 0.105 m radius) that is about 0.42 m, and the published scripts use 0.3 (simulation) and 0.4
+      (hardware). With 0.3, Scenario 2's goals 3 and 4 (0.25 m apart) cannot both be reached.
+  reading: >-
+      d_min = 0.3 m (simulation runs, m = 1-3 and deadlocks), 0.4 m (experiment-condition runs), 0.2 m for Scenario 2
+      in simulation (chosen, below the 0.25-m goal spacing). Eq. 3.68 is imposed squared, ||p_i - p_j||^2 >= d_min^2,
+      at k = 1..Np (the strict > cannot be imposed by an interior-point solver).
+- study: nmpc_pose
+  where: Fig. 3.25 caption
+  issue: >-
+      The experiment's goals are garbled: x_g4 = [0.71 -0.71 2.356] repeats x_g1's position, and x_g2, x_g3 have headings
+      that do not face the centre from the opposite vertex as Scenario 1 prescribes.
+  reading: >-
+      The simulation's layout scaled to a square of +-0.71 m: x_g1 = [0.71 -0.71 -0.785], x_g2 = [-0.71 -0.71 -2.356],
+      x_g3 = [0.71 0.71 0.785], x_g4 = [-0.71 0.71 2.356]; starts at the opposite vertices with the same headings.
+- study: nmpc_pose
+  where: Sec. 3.3.4 (Scenario 2), Figs 3.26-3.27
+  issue: >-
+      The V formation the robots start from is not given, and the simulation goals of Fig. 3.26 are not symmetric about
+      the y-axis as the text says (the experiment's goals of Fig. 3.27 are symmetric about the x-axis).
+  reading: >-
+      Our V starts (workflow/config/config.yaml), with headings equal to the goal headings and an assignment whose
+      paths cross; the goals as printed.
+- study: nmpc_pose
+  where: Table 3.1, Scenario 3
+  issue: >-
+      Table 3.1 gives Ts = 0.35 s for the simulation of Scenario 3; the author's hexagon scripts use 0.3 s.
+  reading: >-
+      Ts = 0.35 s as in Table 3.1 (simulation) and 0.3 s (experiment column).
+- study: nmpc_pose
+  where: Algorithm 1 (stop test), Sec. 3.3.2
+  issue: >-
+      The loop runs while ||X - X_ref|| > delta; without a terminal cost the closed loop keeps a few-cm offset per robot
+      (noise free, Scenario 1 plateaus near 0.1 > delta = 0.05 of the script), so the loop would never end. delta is not
+      given in the text.
+  reading: >-
+      delta = 0.05 (4 robots and m = 1-3) or 0.1 (5 and 6 robots) as in the scripts ends a run when met; otherwise the
+      run ends at a time cap (chosen per scenario). "Reached" means every robot within 0.1 m of its goal position at
+      the end (chosen), and the time to goal is when that starts to hold for good.
+- study: nmpc_pose
+  where: Algorithm 3
+  issue: >-
+      "U(0) <- U*(0)" does not say how the rest of the horizon is initialized.
+  reading: >-
+      The whole previous solution (states and inputs) shifted by one step, the last entry repeated, X(0) replaced by the
+      measurement (the usual CasADi multiple-shooting warm start). The reference configuration warm-starts only this
+      primal guess; the tuned one also the shifted duals.
+- study: nmpc_pose
+  where: Sec. 3.3.4 (m = 1, 2, 3), Fig. 3.42
+  issue: >-
+      The m = 1-3 scenarios are only in videos, and Fig. 3.42's deadlock types are drawings without coordinates.
+  reading: >-
+      Our layouts (config): one robot to (1, 0.5, pi/2); a two-robot swap on lines 0.2 m apart; a three-robot crossing;
+      type 1 head-on, type 2 three robots converging on the centre, type 3 a goal behind a parked robot, each with a
+      2-cm offset that breaks the exact mirror symmetry (in exact symmetry the iterates of a local solver stay
+      symmetric and a head-on pair cannot pass).
