@@ -23,7 +23,7 @@ def snapshots(result: SimulationResult, title: str) -> tuple[Figure, pd.DataFram
     a, m = result.arrays, result.metrics
     states, goals, t = a["states"], a["goals"], a["t"]
     d_min = m["d_min_m"]
-    fig, ax = new_figure(figsize=(6.2, 5.6))
+    fig, ax = new_figure(figsize=(6.0, 6.6))
     idx = sorted({int(round(f * (len(t) - 1))) for f in SNAPSHOT_FRACTIONS})
     for i in range(states.shape[1]):
         c = _colour(i)
@@ -40,11 +40,11 @@ def snapshots(result: SimulationResult, title: str) -> tuple[Figure, pd.DataFram
                 ax.annotate(f"{t[k]:.1f} s", (x, y), fontsize=6, color="0.35", xytext=(2, -8), textcoords="offset points")
     ax.plot([], [], "o", mfc="none", mec="k", label="goal position (arrow: heading)")
     ax.plot([], [], color="0.4", lw=0.8, label=r"robot at snapshot times (circle: $d_{min}/2$)")
-    ax.set_aspect("equal")
+    ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(f"{title}: Ts = {m['ts_s']:g} s, Np = {m['horizon']}, d_min = {d_min:g} m", fontsize=9)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.set_title(f"{title}\nTs = {m['ts_s']:g} s, Np = {m['horizon']}, d_min = {d_min:g} m", fontsize=9)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=4)
     data = trajectory_frame(result)
     return fig, data
 
@@ -89,7 +89,7 @@ DEADLOCKS = ("deadlock1", "deadlock2", "deadlock3")
 
 def fig_3_42(results) -> tuple[Figure, pd.DataFrame]:
     """Fig. 3.42 as scenarios: each deadlock type with an adequate (solid) and a too short (dashed) horizon."""
-    fig, axes = new_figure(ncols=3, figsize=(11.5, 4.2))
+    fig, axes = new_figure(ncols=3, figsize=(11.5, 4.6))
     frames = []
     for ax, name in zip(axes, DEADLOCKS):
         for variant, ls in ((name, "-"), (f"{name}_short", "--")):
@@ -104,13 +104,14 @@ def fig_3_42(results) -> tuple[Figure, pd.DataFrame]:
         ax.set_title(f"type {name[-1]}: Np = {long['horizon']} "
                      f"{'reached' if long['all_reached'] else 'stalled'}; Np = {short['horizon']} "
                      f"{'reached' if short['all_reached'] else 'stalled'}", fontsize=8)
-        ax.set_aspect("equal")
+        ax.set_aspect("equal", adjustable="datalim")
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
-    axes[0].plot([], [], "k-", label="adequate horizon")
-    axes[0].plot([], [], "k--", label="too short horizon")
+    axes[0].plot([], [], "k-", label="adequate horizon (end: dot)")
+    axes[0].plot([], [], "k--", label="too short horizon (end: square)")
     axes[0].plot([], [], "o", mfc="none", mec="k", label="goal")
-    axes[0].legend(fontsize=7, loc="lower left")
+    fig.legend(*axes[0].get_legend_handles_labels(), fontsize=8, loc="lower center", ncol=3,
+               bbox_to_anchor=(0.5, -0.07))
     return fig, pd.concat(frames, ignore_index=True)
 
 
@@ -125,7 +126,7 @@ def fig_3_plateau(results) -> tuple[Figure, pd.DataFrame]:
         r = results[name]
         t, e = r.arrays["t"], r.arrays["state_error_norm"]
         ax.semilogy(t, e, color=_colour(k), label=name)
-        ax.axhline(r.metrics["stop_state_norm"], color=_colour(k), ls=":", lw=1)
+        ax.axhline(r.metrics["stop_state_norm"], color=_colour(k), ls=":", lw=1 + k)
         frames.append(pd.DataFrame({"scenario": name, "t_s": t, "state_error_norm": e}))
     ax.plot([], [], "k:", lw=1, label=r"stop test $\delta$ (scripts)")
     ax.set_xlabel("time t [s]")
@@ -152,7 +153,7 @@ def fig_3_small(results) -> tuple[Figure, pd.DataFrame]:
                         arrowprops={"arrowstyle": "->", "color": _colour(i)})
         ax.set_title(f"m = {s.shape[1]}: max final position error {r.metrics['max_final_position_error_m']:.3f} m",
                      fontsize=8)
-        ax.set_aspect("equal")
+        ax.set_aspect("equal", adjustable="datalim")
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
         ax.legend(fontsize=7)
