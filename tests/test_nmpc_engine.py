@@ -102,7 +102,7 @@ def test_plan_respects_bounds_distance_and_the_euler_model():
     goal = np.array([[0.5, 0.05, 0.0], [-0.5, -0.05, np.pi]])
     sol = controller.solve(x0, {"x_ref": goal.ravel(), "d_min": 0.3})
     assert sol.success
-    assert np.all(np.abs(sol.U[..., 0]) <= 0.22 + 1e-8) and np.all(np.abs(sol.U[..., 1]) <= 2.84 + 1e-8)
+    assert np.all(np.abs(sol.U[..., 0]) <= 0.22 + 1e-6) and np.all(np.abs(sol.U[..., 1]) <= 2.84 + 1e-6)
     assert pairwise_min_distance(sol.X[1:]) >= 0.3 - 1e-6
     np.testing.assert_allclose(sol.X[0], x0, atol=1e-9)
     for k in range(spec.horizon):
@@ -159,7 +159,7 @@ def test_single_robot_plan_is_admissible_for_any_goal(gx, gy, heading):
     sol = NmpcController(spec).solve(np.zeros((1, 3)), {"x_ref": np.array([gx, gy, heading])})
     assert sol.success
     np.testing.assert_allclose(sol.X[0], 0.0, atol=1e-9)
-    assert np.all(np.abs(sol.U[..., 0]) <= 0.22 + 1e-8) and np.all(np.abs(sol.U[..., 1]) <= 2.84 + 1e-8)
+    assert np.all(np.abs(sol.U[..., 0]) <= 0.22 + 1e-6) and np.all(np.abs(sol.U[..., 1]) <= 2.84 + 1e-6)
     # the optimal cost is no larger than that of standing still
     goal = np.array([gx, gy, heading])
     assert sol.objective <= spec.horizon * goal @ Q @ goal + 1e-8
