@@ -202,6 +202,7 @@ def fig_3_scale(results) -> tuple[Figure, pd.DataFrame]:
     ax.axhline(results["scale"].metrics["ts_s"] / 2 * 1e3, color="k", ls="--", lw=1, label="Ts / 2")
     ax.set_xlabel("number of robots m")
     ax.set_ylabel("solve time [ms]")
+    ax.set_title("tuned configuration, CPU cap Ts / 2: timed-out steps sit at the cap", fontsize=9)
     ax.legend(fontsize=8)
     return fig, table
 

@@ -29,6 +29,12 @@ def observations(results_dir: Path) -> str:
             f"{1e3 * t[f'{name}_tuned_median_s']:.1f} ms (x{t[f'{name}_median_speedup']:.2f}); max / Ts "
             f"{t[f'{name}_reference_max_over_ts']:.2f} and {t[f'{name}_tuned_max_over_ts']:.2f}; failures "
             f"{t[f'{name}_reference_failures']} and {t[f'{name}_tuned_failures']}.")
+    sh = load_metrics(base / "shooting")
+    lines.append(f"- shooting: median single / multiple = {sh['m2_median_ratio']:.1f} (m = 2) and "
+                 f"{sh['sc1_sim_median_ratio']:.1f} (Scenario 1) on the same first steps.")
+    lines.append("- Failed steps with status Infeasible_Problem_Detected occur when the plant (or the noisy measurement) "
+                 "is already closer than d_min: Eq. 3.68 at k = 1 then cannot be met with bounded inputs. A softened "
+                 "constraint would remove them; the hard constraint of Eq. 3.69 is kept.")
     s = load_metrics(base / "scale")
     lines.append(f"- scale: {s['cases']} random swaps up to m = {s['largest_m']}, success fraction "
                  f"{s['success_fraction']:.2f}, median solve time ratio largest / smallest m "
