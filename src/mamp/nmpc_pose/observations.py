@@ -9,6 +9,10 @@ from mamp.repro.results import load_metrics
 POSE = ("m1", "m2", "m3", "sc1_sim", "sc2_sim", "sc3_sim", "sc1_exp", "sc2_exp", "sc3_exp")
 
 
+def _m(value) -> str:
+    return "n/a (one robot)" if value is None else f"{value:.3f} m"
+
+
 def observations(results_dir: Path) -> str:
     base = results_dir / "nmpc_pose"
     lines = ["**Observations beyond the claims.**", ""]
@@ -19,7 +23,7 @@ def observations(results_dir: Path) -> str:
             f"- {name}: {'all reached' if m['all_reached'] else 'NOT all reached'} (max final position error "
             f"{m['max_final_position_error_m']:.3f} m, final ||X - X_ref|| = {m['final_state_error_norm']:.3f}, "
             f"stop test {'met' if m['stop_test_met'] else 'not met'}); min distance "
-            f"{m['min_pairwise_distance_m']:.3f} m (between samples {m['min_pairwise_distance_continuous_m']:.3f} m) "
+            f"{_m(m['min_pairwise_distance_m'])} (between samples {_m(m['min_pairwise_distance_continuous_m'])}) "
             f"for d_min = {m['d_min_m']:g} m; solve median {1e3 * m['solve_time_median_s']:.1f} ms, max "
             f"{1e3 * m['solve_time_max_s']:.1f} ms (Ts = {m['ts_s']:g} s){failed}.")
     t = load_metrics(base / "timing")
