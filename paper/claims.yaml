@@ -1235,3 +1235,5 @@
   kind: not-computational
   note: Physical experiment; the simulated counterpart is fig_3_18_sim / fig_3_19_sim.
 # Sec. 2.2 octopus: parked in paper/pending/octopus_claims.yaml while the study is in progress.
+
+# ---------------------------------------------------------------- Sec. 3.3 nmpc_pose

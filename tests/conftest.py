@@ -33,3 +33,18 @@ def pipeline(root: Path) -> Path:
     if completed.returncode != 0:
         pytest.fail("snakemake all failed:\n" + completed.stdout[-3000:] + completed.stderr[-3000:])
     return root
+
+
+def pytest_collection_modifyitems(config, items):
+    """Tests of a pending study that need pipeline results are skipped, with the reason shown.
+
+    A pending study (mamp.studies.PENDING_STUDIES) is not in `snakemake all`, so its results
+    do not exist; its other tests run as usual.
+    """
+    from mamp.studies import PENDING_STUDIES
+
+    for item in items:
+        study = next((s for s in PENDING_STUDIES if item.fspath.basename.startswith(f"test_{s}")), None)
+        if study and "pipeline" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.skip(
+                reason=f"pending study {study} is not in the pipeline yet (paper/pending/README.md)"))

@@ -22,6 +22,7 @@ STUDY_MODULES = {
 # paper/pending/ (see paper/pending/README.md for why and what is left).
 PENDING_STUDIES = {
     "octopus": "mamp.octopus",
+    "nmpc_pose": "mamp.nmpc_pose",
 }
 
 

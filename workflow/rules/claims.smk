@@ -46,6 +46,7 @@ rule report:
         "paper/report.py",
         "paper/errata.yaml",
         "src/mamp/repro/report.py",
+        [str(p) for study in all_studies() for p in (SRC / study.id).glob("observations.py")],
     output:
         "paper/report.html",
     log:

@@ -9,13 +9,17 @@ from mamp.studies import STUDY_MODULES, all_studies, find_benchmark, find_figure
 PY = sys.executable
 SRC = Path("src/mamp")
 RESULT_FILES = ("data.npz", "metrics.json", "trajectory.csv", "provenance.json")
-SIMULATION_SUPPORT = [str(SRC / "repro" / f) for f in ("results.py", "provenance.py", "config.py", "errors.py")]
+SIMULATION_SUPPORT = [str(SRC / "repro" / f) for f in ("results.py", "provenance.py", "config.py", "errors.py",
+                                                         "params.py")]
+SHARED_PACKAGES = ("robots", "nmpc")  # models and engines several studies use
+REPORT_ONLY = ("figures.py", "observations.py")  # their changes redraw, they do not resimulate
 
 
 def study_sources(study):
-    """Source files whose change must rerun a study's simulations (not its plotting code)."""
-    files = sorted(str(p) for p in (SRC / study).rglob("*.py") if p.name != "figures.py")
-    return files + SIMULATION_SUPPORT
+    """Source files whose change must rerun a study's simulations (not its plotting or report code)."""
+    files = sorted(str(p) for p in (SRC / study).rglob("*.py") if p.name not in REPORT_ONLY)
+    shared = sorted(str(p) for package in SHARED_PACKAGES for p in (SRC / package).rglob("*.py"))
+    return files + shared + SIMULATION_SUPPORT
 
 
 def result_files(study, scenario):
