@@ -14,19 +14,7 @@ from typing import Any
 import numpy as np
 
 from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
-from mamp.repro.params import from_params
-
-
-@dataclass(frozen=True)
-class Integrator:
-    """Tolerances of the ODE solver (DOP853)."""
-
-    rtol: float
-    atol: float
-
-    def __post_init__(self) -> None:
-        require_positive("integrator.rtol", self.rtol)
-        require_positive("integrator.atol", self.atol)
+from mamp.repro.params import Integrator, from_params
 
 
 def _integrator(value: Any) -> Integrator:

@@ -8,31 +8,16 @@ silent (the reading is in paper/errata.yaml). Bad values raise
 
 from __future__ import annotations
 
-import dataclasses
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, TypeVar
+from typing import Any
 
-from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
+from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
+from mamp.repro.params import Integrator, from_params
 
-T = TypeVar("T")
 
 FIELDS = ("navigation", "attractive_repulsive")
 READINGS = ("polar", "gradient")
-
-
-def from_params(cls: type[T], params: Mapping[str, Any]) -> T:
-    """Build a settings dataclass from a parameter mapping, rejecting unknown and missing keys."""
-    names = {f.name for f in dataclasses.fields(cls)}
-    given = {k: v for k, v in params.items() if k != "kind"}
-    unknown = sorted(set(given) - names)
-    if unknown:
-        raise ConfigError(f"unknown parameter(s) {unknown} for {cls.__name__}; known: {sorted(names)}")
-    missing = sorted(names - set(given))
-    if missing:
-        raise ConfigError(f"missing parameter(s) {missing} for {cls.__name__}")
-    return cls(**given)
 
 
 def check_gains(k_v: float, k_w: float, name: str = "") -> None:
@@ -48,18 +33,6 @@ def check_gains(k_v: float, k_w: float, name: str = "") -> None:
             f"gains k_v = {k_v}, k_w = {k_w}{where} violate the ordering of Theorem 3.2.4 / Corollary 3.2.5: "
             "need k_w < k_v < 0 (negative gains) or 0 < k_v < k_w (positive gains)"
         )
-
-
-@dataclass(frozen=True)
-class Integrator:
-    """Tolerances of the ODE solver (DOP853)."""
-
-    rtol: float
-    atol: float
-
-    def __post_init__(self) -> None:
-        require_positive("integrator.rtol", self.rtol)
-        require_positive("integrator.atol", self.atol)
 
 
 @dataclass(frozen=True)

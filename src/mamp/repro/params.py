@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import dataclasses
+from dataclasses import dataclass
 from collections.abc import Mapping
 from typing import Any, TypeVar
 
-from mamp.repro.errors import ConfigError
+from mamp.repro.errors import ConfigError, require_positive
 
 T = TypeVar("T")
 
@@ -25,3 +26,15 @@ def from_params(cls: type[T], params: Mapping[str, Any]) -> T:
     if missing:
         raise ConfigError(f"missing parameter(s) {missing} for {cls.__name__}")
     return cls(**given)
+
+
+@dataclass(frozen=True)
+class Integrator:
+    """Tolerances of an adaptive ODE solver (``scipy.integrate.solve_ivp``)."""
+
+    rtol: float
+    atol: float
+
+    def __post_init__(self) -> None:
+        require_positive("integrator.rtol", self.rtol)
+        require_positive("integrator.atol", self.atol)

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
+from mamp.repro.params import Integrator
 
 LAWS = ("dissertation", "script")
 
@@ -104,16 +105,6 @@ class Failure:
 
     uav: int
     time_s: float
-
-
-@dataclass(frozen=True)
-class Integrator:
-    rtol: float
-    atol: float
-
-    def __post_init__(self) -> None:
-        require_positive("integrator.rtol", self.rtol)
-        require_positive("integrator.atol", self.atol)
 
 
 @dataclass(frozen=True)
