@@ -37,26 +37,22 @@ def all_studies() -> list[Study]:
     return [get_study(study_id) for study_id in STUDY_MODULES]
 
 
-def find_figure(name: str) -> tuple[Study, FigureSpec]:
-    """The study that owns figure ``name`` and its spec."""
+def _find(kind: str, name: str):
+    """The study that declares ``name`` among its ``kind`` (figures, tables, benchmarks) and the spec."""
     for study in all_studies():
-        for spec in study.figures:
+        for spec in getattr(study, kind):
             if spec.name == name:
                 return study, spec
-    raise KeyError(f"no study draws figure {name!r}")
+    raise KeyError(f"no study declares {kind[:-1]} {name!r}")
+
+
+def find_figure(name: str) -> tuple[Study, FigureSpec]:
+    return _find("figures", name)
 
 
 def find_table(name: str) -> tuple[Study, TableSpec]:
-    for study in all_studies():
-        for spec in study.tables:
-            if spec.name == name:
-                return study, spec
-    raise KeyError(f"no study builds table {name!r}")
+    return _find("tables", name)
 
 
 def find_benchmark(name: str) -> tuple[Study, BenchmarkSpec]:
-    for study in all_studies():
-        for spec in study.benchmarks:
-            if spec.name == name:
-                return study, spec
-    raise KeyError(f"no study runs benchmark {name!r}")
+    return _find("benchmarks", name)

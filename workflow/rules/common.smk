@@ -4,7 +4,7 @@
 import json
 from pathlib import Path
 
-from mamp.studies import STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table
+from mamp.studies import STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table, get_study
 
 PY = sys.executable
 SRC = Path("src/mamp")
@@ -37,6 +37,13 @@ def table_files(name):
 def drawing_inputs(study, scenarios):
     data = [f"results/{study}/{s}/{f}" for s in scenarios for f in ("data.npz", "metrics.json")]
     return data + [str(SRC / study / "figures.py"), str(SRC / "repro" / "style.py")]
+
+
+def study_outputs(study_id):
+    """Every figure, table and benchmark file of one study (its named target `rule <study_id>`)."""
+    study = get_study(study_id)
+    return ([f for spec in study.figures for f in figure_files(spec.name)]
+            + [f for spec in study.tables + study.benchmarks for f in table_files(spec.name)])
 
 
 ALL_FIGURES = [f for study in all_studies() for spec in study.figures for f in figure_files(spec.name)]

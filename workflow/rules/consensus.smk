@@ -60,6 +60,4 @@ rule bench_2_controller:
 
 rule consensus:
     input:
-        [f for spec in find_figure("fig_2_4")[0].figures for f in figure_files(spec.name)],
-        [f for spec in find_figure("fig_2_4")[0].tables for f in table_files(spec.name)],
-        [f for spec in find_figure("fig_2_4")[0].benchmarks for f in table_files(spec.name)],
+        study_outputs("consensus"),

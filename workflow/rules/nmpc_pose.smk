@@ -151,6 +151,4 @@ rule nmpc_timing:
 
 rule nmpc_pose:
     input:
-        [f for spec in find_figure("fig_3_24")[0].figures for f in figure_files(spec.name)],
-        [f for spec in find_figure("fig_3_24")[0].tables for f in table_files(spec.name)],
-        [f for spec in find_figure("fig_3_24")[0].benchmarks for f in table_files(spec.name)],
+        study_outputs("nmpc_pose"),

@@ -50,5 +50,4 @@ rule table_2_alpha_readings:
 
 rule octopus:
     input:
-        [f for spec in find_figure("fig_2_12")[0].figures for f in figure_files(spec.name)],
-        [f for spec in find_figure("fig_2_12")[0].tables for f in table_files(spec.name)],
+        study_outputs("octopus"),

@@ -39,5 +39,4 @@ rule table_3_readings:
 
 rule omni:
     input:
-        [f for spec in find_figure("fig_3_3")[0].figures for f in figure_files(spec.name)],
-        [f for spec in find_figure("fig_3_3")[0].tables for f in table_files(spec.name)],
+        study_outputs("omni"),

@@ -50,9 +50,7 @@ rule table_3_avoidance:
 
 rule quaternion:
     input:
-        [f for spec in find_figure("fig_3_13")[0].figures for f in figure_files(spec.name)],
-        [f for spec in find_figure("fig_3_13")[0].tables for f in table_files(spec.name)],
-        [f for spec in find_figure("fig_3_13")[0].benchmarks for f in table_files(spec.name)],
+        study_outputs("quaternion"),
 
 
 rule bench_3_quaternion_controller:

@@ -40,7 +40,6 @@ rule table_3_failure_sweep:
 
 rule uav:
     input:
-        [f for spec in find_figure("fig_3_56")[0].figures for f in figure_files(spec.name)],
-        [f for spec in find_figure("fig_3_56")[0].tables for f in table_files(spec.name)],
+        study_outputs("uav"),
         # the alternative run of the published script is not in a figure; build it with the study
         result_files("uav", "script_circle"),

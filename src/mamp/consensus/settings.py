@@ -111,7 +111,7 @@ class TrackingSettings:
     integrator: Integrator
 
     def __post_init__(self) -> None:
-        n = require_int_at_least("n_segments", self.n_segments, 1)
+        require_int_at_least("n_segments", self.n_segments, 1)
         require_positive("gain K", self.gain)
         require_positive("gamma_m", self.gamma_m)
         require_positive("total_length_m", self.total_length_m)
@@ -128,7 +128,6 @@ class TrackingSettings:
         object.__setattr__(self, "letters", letters)
         object.__setattr__(self, "link_length_limits_m", _limits(self.link_length_limits_m))
         object.__setattr__(self, "integrator", _integrator(self.integrator))
-        del n
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,6 @@ nothing and the error is only that of the input interpolation.
 from __future__ import annotations
 
 import itertools
-from dataclasses import replace
 
 import numpy as np
 import pandas as pd

@@ -256,7 +256,7 @@ def status_counts(table: pd.DataFrame) -> pd.DataFrame:
     """Claims by study and status (the report's scorecard); failures split into explained or not."""
     labels = table["status"].where(
         ~((table["status"] == "failed") & (table["known_failure"].fillna("").astype(str) != "")), "failed (explained)")
-    columns = ["reproduced", "qualitative", "failed", "failed (explained)", "not-computational"]
+    columns = [*STATUSES[:3], "failed (explained)", *STATUSES[3:]]
     counts = pd.crosstab(table["study"], labels).reindex(columns=columns, fill_value=0)
     counts.loc["all"] = counts.sum()
     return counts
