@@ -12,6 +12,7 @@ from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 
 STUDY_MODULES = {
     "consensus": "mamp.consensus",
+    "octopus": "mamp.octopus",
     "omni": "mamp.omni",
     "uav": "mamp.uav",
     "quaternion": "mamp.quaternion",
@@ -21,7 +22,6 @@ STUDY_MODULES = {
 # Studies whose code is here but which are not yet in the pipeline: their claims wait in
 # paper/pending/ (see paper/pending/README.md for why and what is left).
 PENDING_STUDIES = {
-    "octopus": "mamp.octopus",
     "nmpc_pose": "mamp.nmpc_pose",
 }
 

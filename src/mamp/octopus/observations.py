@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from mamp.octopus.simulation import chord_rmse_percent
 from mamp.repro.results import load_result
 
 TRAJECTORIES = ("line", "ellipse", "sinusoid", "reach", "fetch")
@@ -62,6 +63,11 @@ def observations(results_dir: Path) -> str:
         f"- The RMSE of each reference is the same for every N of the segment sweep (largest spread {spread:.2g} cm "
         "over N for one reference) and for every reading of alpha that reaches all points: by Eq. (2.56) the tip "
         "runs straight to each point of P, so the RMSE is set by the reference, m and gamma alone, not by the arm.",
+        "- The chord path of Eq. (2.60) alone (no arm; switching_chord_path) gives the RMSE in % of 5 m for "
+        "gamma = 0.05 m / 0.01 m with m = 21: "
+        + ", ".join(f"{name} {chord_rmse_percent(name, 21, 0.05):.3f} / {chord_rmse_percent(name, 21, 0.01):.3f}"
+                    for name in TRAJECTORIES)
+        + ". The switching radius and the number of points, not the arm, decide whether the text's 0.3 % holds.",
         f"- Segment sweep: smallest N from which tracking is effective on all five references: "
         f"{sweep['smallest_effective_n']} (table_2_rmse_segments).",
     ]

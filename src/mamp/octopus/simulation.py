@@ -32,6 +32,7 @@ from mamp.octopus.model import (
 from mamp.octopus.settings import SweepSettings, TimingSettings, TrackingSettings, with_segments
 from mamp.octopus.trajectories import reference, target_points
 from mamp.repro.bench import time_per_call
+from mamp.repro.errors import require_positive
 from mamp.repro.results import SimulationResult
 
 CURVE_SAMPLES = 20001  # dense samples of the reference curve for the distance of the RMSE
@@ -128,6 +129,34 @@ def tracking_rmse(tip_path: np.ndarray, name: str, points: np.ndarray, step: flo
     d_poly = distance_to_polyline(samples, points)
     return {"rmse_m": float(np.sqrt(np.mean(d_curve**2))), "rmse_polyline_m": float(np.sqrt(np.mean(d_poly**2))),
             "max_deviation_m": float(d_curve.max())}
+
+
+def switching_chord_path(start: np.ndarray, points: np.ndarray, gamma: float) -> np.ndarray:
+    """The tip path that Eq. (2.60) prescribes for the switching tracker of Eq. (2.58), from geometry alone.
+
+    Between switches ``E(t) = E(t_i) e^(-K (t - t_i))``: the tip runs along the straight chord
+    to point i and switches where it enters the ball B(p_i, gamma); a point whose ball already
+    holds the tip is skipped. Returns the vertices [start, entry into B(p_1), ..., entry into B(p_m)];
+    no arm, gain or alpha enters.
+    """
+    require_positive("gamma", gamma)
+    vertices = [np.asarray(start, dtype=float)]
+    for point in np.asarray(points, dtype=float):
+        offset = vertices[-1] - point
+        distance = float(np.linalg.norm(offset))
+        if distance > gamma:
+            vertices.append(point + gamma * offset / distance)
+    return np.array(vertices)
+
+
+def chord_rmse_percent(name: str, m: int, gamma: float, initial_length: float = 5.0, step: float = 0.005) -> float:
+    """RMSE of :func:`switching_chord_path` from the vertical start, in % of the initial length.
+
+    Measured like :func:`tracking_rmse` on a run: from the entry into the first ball on, distance to the curve.
+    """
+    points = target_points(name, m)
+    path = switching_chord_path(np.array([0.0, 0.0, initial_length]), points, gamma)
+    return 100 * tracking_rmse(path[1:], name, points, step)["rmse_m"] / initial_length
 
 
 def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
