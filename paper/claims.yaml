@@ -1257,6 +1257,9 @@
     predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
     without terminal cost keeps a few-cm offset) within the run's time cap.
   note: chosen
+  known_failure:
+    reason: "With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does, so the optimal first input is ~0. The run ends with robot 1 0.229 m off along x, where IPOPT finds no manoeuvre cheaper than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected."
+    evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
 - id: nmpc_pose.m1.input_bounds
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 1), Eq. 3.69
@@ -1327,6 +1330,9 @@
     predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
     without terminal cost keeps a few-cm offset) within the run's time cap.
   note: chosen
+  known_failure:
+    reason: "With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does, so the optimal first input is ~0. The run ends with robot 2 0.253 m off along x, where IPOPT finds no manoeuvre cheaper than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected."
+    evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
 - id: nmpc_pose.m3.min_distance
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 3), Eq. 3.68
@@ -1413,6 +1419,9 @@
     predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
     without terminal cost keeps a few-cm offset) within the run's time cap.
   note: 'goals of Fig. 3.26; the V start is chosen; d_min = 0.2 (chosen: goals 3 and 4 are only 0.25 m apart)'
+  known_failure:
+    reason: "With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does, so the optimal first input is ~0. The run ends with robot 2 0.131 m off along x, where IPOPT finds no manoeuvre cheaper than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected."
+    evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
 - id: nmpc_pose.sc2_sim.min_distance
   study: nmpc_pose
   where: Fig. 3.26, Table 3.1, Eq. 3.68
@@ -1472,6 +1481,9 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+  known_failure:
+    reason: "Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but sc3_sim runs at Ts = 0.35 s (Table 3.1), where one exact step at the input bounds lands 3.7 cm from the Euler point per robot, up to 7 cm for a pair the plan places exactly at d_min. The run's first violation (-1.2 cm) follows a successful step; the largest (-4.5 cm) follows a fallback step (see sim_no_solver_failures)."
+    evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_misses_the_exact_plant_by_more_than_the_band_at_ts_0_35
 - id: nmpc_pose.sc3_sim.input_bounds
   study: nmpc_pose
   where: Fig. 3.28, Table 3.1, Eq. 3.69
@@ -1501,6 +1513,9 @@
     without terminal cost keeps a few-cm offset) within the run's time cap.
   note: square at +-0.71 m (Fig. 3.25, garbled goals read as the simulation's layout), Ts = 0.1, Np = 45, d_min = 0.4 (hardware
     script), odometry noise
+  known_failure:
+    reason: "With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1 and 2 on the bottom edge, each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan; from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena is large enough (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect. The noise-free run stalls the same way."
+    evidence: tests/test_nmpc_pose_theory.py::test_experiment_deadlock_is_a_local_minimum_with_a_cheaper_way_out
 - id: nmpc_pose.sc1_exp.min_distance
   study: nmpc_pose
   where: Fig. 3.25, Table 3.1, Eq. 3.68
@@ -1516,6 +1531,9 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+  known_failure:
+    reason: "The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise of the experiment runs (5 mm per coordinate) the plant is 1-2 cm inside d_min on steps whose plan holds the pair at exactly d_min (no fallback involved). The band's reason covers the Euler mismatch only (6 mm per pair at Ts = 0.1 s); the noise-free run stays within it (-1.7 mm)."
+    evidence: tests/test_nmpc_pose_theory.py::test_odometry_noise_moves_the_plant_inside_d_min
 - id: nmpc_pose.sc1_exp.input_bounds
   study: nmpc_pose
   where: Fig. 3.25, Table 3.1, Eq. 3.69
@@ -1559,6 +1577,9 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+  known_failure:
+    reason: "The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise (5 mm per coordinate) the plant is 1.7 cm inside the plan's distance on a regular step, beyond the band's 6 mm of Euler mismatch per pair. The noise-free run breaks the band too (-1.8 cm), on fallback steps after false infeasibility reports (the mechanism of sim_no_solver_failures)."
+    evidence: tests/test_nmpc_pose_theory.py::test_odometry_noise_moves_the_plant_inside_d_min
 - id: nmpc_pose.sc2_exp.input_bounds
   study: nmpc_pose
   where: Fig. 3.27, Table 3.1, Eq. 3.69
@@ -1587,6 +1608,9 @@
     predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
     without terminal cost keeps a few-cm offset) within the run's time cap.
   note: goals of Fig. 3.29; Ts = 0.3, Np = 35, v in +-0.15, w in +-1.5, d_min = 0.4, odometry noise
+  known_failure:
+    reason: "With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1, 3 on y = -0.4 and 4, 6 on y = +0.4, each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan; from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena is large enough (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect. Which run stalls depends on the noise realisation: the noise-free run reaches."
+    evidence: tests/test_nmpc_pose_theory.py::test_experiment_deadlock_is_a_local_minimum_with_a_cheaper_way_out
 - id: nmpc_pose.sc3_exp.min_distance
   study: nmpc_pose
   where: Fig. 3.29, Table 3.1, Eq. 3.68
@@ -1602,6 +1626,9 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+  known_failure:
+    reason: "At Ts = 0.3 s with |v| <= 0.15 m/s, |w| <= 1.5 rad/s the exact plant can end 2 cm closer than the Euler prediction for a converging pair, twice the band, before any noise; the odometry noise (5 mm per coordinate) and fallback steps after false infeasibility reports add to it (noise-free: -4.3 cm)."
+    evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_alone_can_break_the_band_in_experiment_scenario_3
 - id: nmpc_pose.sc3_exp.input_bounds
   study: nmpc_pose
   where: Fig. 3.29, Table 3.1, Eq. 3.69
@@ -1627,6 +1654,9 @@
     max: 0
   band_reason: The dissertation reports no failure; any failed step (counted, with the fallback applied) fails the predicate.
   note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
+  known_failure:
+    reason: "All 4 failures are in sc3_sim (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has put a pair 0.5-4 cm inside d_min. The problem is feasible at each of them (one step along the measured headings can open every pair beyond d_min, by 6.5 cm at step 8, and staying still then keeps all later rows); at step 8 IPOPT started from rest solves it. The report is a local infeasibility of IPOPT from the shifted warm start (Algorithm 3): the k = 1 distance rows move only along the measured headings and are non-convex in v."
+    evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
 - id: nmpc_pose.sc1_plateau
   study: nmpc_pose
   where: Sec. 3.3.2 (stop test), Algorithm 1
@@ -1726,6 +1756,9 @@
   band_reason: 'Sec. 3.3.5: if N_P is too small robots ''can become stuck in immobile deadlock configurations''. Predicate:
     with Np = 3 not every robot is within 0.1 m of its goal at the time cap.'
   note: Same layout and time cap as the resolved run; only Np differs.
+  known_failure:
+    reason: "Sec. 3.3.5 says robots 'can become' stuck. In this layout the 2-cm offset gives the contact normal a y component, so robot 2 (parked facing +y) opens the gap by backing along its own heading while robot 1 advances: a descent direction needing no turn, which a 3-step horizon sees, so robot 2 gives way and both reach. Without the offset the same contact is a stall of the Np = 3 plan (the mechanism the claim expected)."
+    evidence: tests/test_nmpc_pose_theory.py::test_parked_robot_gives_way_along_its_heading_only_with_the_offset
 - id: nmpc_pose.shooting_m2
   study: nmpc_pose
   where: Sec. 3.3.3 (multiple shooting), Sec. 3.3.6

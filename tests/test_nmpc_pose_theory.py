@@ -69,6 +69,7 @@ def correcting_guesses(s, x0: np.ndarray, seed: int = 0) -> list[np.ndarray]:
     ("m1", 0, 0.229),        # the offsets the runs end with (paper/claims.yaml reasons)
     ("m3", 1, 0.253),
     ("sc2_sim", 1, 0.131),
+    ("m1", 0, 0.35),         # and a larger one: the set of such equilibria is wide
 ])
 def test_lateral_offset_at_the_goal_heading_is_an_equilibrium(scenario, robot, offset):
     """With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79), a robot at its
@@ -119,9 +120,9 @@ def converging_pair_step(s, gap: float) -> tuple[float, float]:
 
 def test_euler_prediction_misses_the_exact_plant_by_more_than_the_band_at_ts_0_35():
     """Eq. 3.68 is imposed on Euler predictions. At sc3_sim's Ts = 0.35 s and the input bounds, one step
-    of the exact unicycle lands (v / w) |2 sin(w Ts / 2) - ...| ~ 3.7 cm from the Euler point per robot
-    (v w Ts^2 / 2 = 3.8 cm to first order), so a pair the NMPC places exactly at d_min can end 7 cm
-    inside it, seven times the band's 1 cm; at Ts = 0.1 s (the band's 3 mm estimate) it stays inside."""
+    of the exact unicycle lands ~3.7 cm from the Euler point per robot (v w Ts^2 / 2 = 3.8 cm to first
+    order), so a pair the NMPC places exactly at d_min can end 7 cm inside it, seven times the band's
+    1 cm; at Ts = 0.1 s (the case of the band's 3-mm estimate) it stays within the band."""
     s = settings_for("sc3_sim")
     a, u = np.array([0.0, 0.0, 0.0]), np.array([s.v_max_mps, s.w_max_radps])
     per_robot = np.linalg.norm(step_exact(a, u, s.ts_s)[:2] - step_euler(a, u, s.ts_s)[:2])
@@ -132,6 +133,16 @@ def test_euler_prediction_misses_the_exact_plant_by_more_than_the_band_at_ts_0_3
     fine = settings_for("sc1_sim")                          # Ts = 0.1 s: the band's case
     predicted, actual = converging_pair_step(fine, fine.d_min_m)
     assert actual > fine.d_min_m - 0.01
+
+
+def test_euler_prediction_alone_can_break_the_band_in_experiment_scenario_3():
+    """sc3_exp (Ts = 0.3 s, |v| <= 0.15 m/s, |w| <= 1.5 rad/s): the same converging pair ends 2 cm inside
+    d_min, twice the band, before any odometry noise; Scenarios 1-2 of the experiment (Ts = 0.1 s) do not."""
+    s = settings_for("sc3_exp")
+    assert converging_pair_step(s, s.d_min_m)[1] < s.d_min_m - 0.015
+    for name in ("sc1_exp", "sc2_exp"):
+        other = settings_for(name)
+        assert converging_pair_step(other, other.d_min_m)[1] > other.d_min_m - 0.01
 
 
 # ---------------------------------------------------------------- min distance: experiment conditions (noise)
