@@ -36,9 +36,17 @@ def observations(results_dir: Path) -> str:
     sh = load_metrics(base / "shooting")
     lines.append(f"- shooting: median single / multiple = {sh['m2_median_ratio']:.1f} (m = 2) and "
                  f"{sh['sc1_sim_median_ratio']:.1f} (Scenario 1) on the same first steps.")
-    lines.append("- Failed steps with status Infeasible_Problem_Detected occur when the plant (or the noisy measurement) "
-                 "is already closer than d_min: Eq. 3.68 at k = 1 then cannot be met with bounded inputs. A softened "
-                 "constraint would remove them; the hard constraint of Eq. 3.69 is kept.")
+    lines.append("- Failed steps with status Infeasible_Problem_Detected follow a step on which the plant (or the noisy "
+                 "measurement) has come closer than d_min. The problem is then usually still feasible (at sc3_sim's "
+                 "first failure one step can open every pair beyond d_min again, and IPOPT started from rest solves "
+                 "it): IPOPT reports a local infeasibility from the shifted warm start, because the k = 1 distance "
+                 "rows move only along the measured headings. The fallback (the stale plan) can then push the pair "
+                 "further inside d_min. The hard constraint of Eq. 3.69 is kept.")
+    lines.append("- Offsets left at the end (m = 1, m = 3, Scenario 2): a robot at heading +-pi/2 displaced along x is at "
+                 "an equilibrium of the NMPC without terminal cost (turning to correct costs more over the horizon). "
+                 "The experiment-condition Scenarios 1 and 3 (d_min = 0.4 m) can end in head-on pairs 0.4 m apart: a "
+                 "local minimum of the NLP kept by the warm start, with a cheaper way out that IPOPT finds from a "
+                 "straight-line guess (tests/test_nmpc_pose_theory.py).")
     s = load_metrics(base / "scale")
     lines.append(f"- scale: {s['cases']} random swaps up to m = {s['largest_m']}, success fraction "
                  f"{s['success_fraction']:.2f}, median solve time ratio largest / smallest m "
