@@ -10,20 +10,19 @@ import importlib
 
 from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 
-STUDY_MODULES = {
+STUDY_MODULES = {  # in the dissertation's order
     "consensus": "mamp.consensus",
     "octopus": "mamp.octopus",
     "omni": "mamp.omni",
-    "uav": "mamp.uav",
     "quaternion": "mamp.quaternion",
+    "nmpc_pose": "mamp.nmpc_pose",
+    "uav": "mamp.uav",
 }
 
 
 # Studies whose code is here but which are not yet in the pipeline: their claims wait in
 # paper/pending/ (see paper/pending/README.md for why and what is left).
-PENDING_STUDIES = {
-    "nmpc_pose": "mamp.nmpc_pose",
-}
+PENDING_STUDIES: dict[str, str] = {}
 
 
 def get_study(study_id: str) -> Study:
