@@ -15,6 +15,7 @@ STUDY_MODULES = {
     "omni": "mamp.omni",
     "uav": "mamp.uav",
     "quaternion": "mamp.quaternion",
+    "nmpc_pose": "mamp.nmpc_pose",
 }
 
 
@@ -22,7 +23,6 @@ STUDY_MODULES = {
 # paper/pending/ (see paper/pending/README.md for why and what is left).
 PENDING_STUDIES = {
     "octopus": "mamp.octopus",
-    "nmpc_pose": "mamp.nmpc_pose",
 }
 
 
