@@ -571,9 +571,9 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
           <<: *sc1
     timing:                      # reference versus tuned configuration (tables/nmpc_timing.csv)
       kind: timing
-      repeats: 1                 # chosen: each run already has 100-300 solves; the machine is shared
+      repeats: 3                 # chosen: reference and tuned alternate 3 times; per-step median (shared machine)
       cpu_fraction: 0.5          # tuned: max_cpu_time = Ts / 2 (the real-time target)
-      mu_init: 1.0e-4            # tuned: IPOPT mu_init (chosen; IPOPT default 0.1)
+      mu_init: 1.0e-4            # tuned: IPOPT mu_init (chosen; IPOPT default 0.1), then mu_strategy adaptive
       cases:
         sc1_sim:
           <<: *sc1
@@ -593,3 +593,4 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       seeds: [1]                 # chosen: one random swap per m (CPU budget)
       radius_m: 1.5              # chosen: starts on a circle of radius 1.5 m
       max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s
+      cpu_fraction: 1.0          # chosen: tuned CPU cap = Ts (a step must at least finish within its sample)

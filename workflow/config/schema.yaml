@@ -620,9 +620,10 @@ $defs:
   nmpc_pose_scale:
     type: object
     additionalProperties: false
-    required: [kind, base, robot_counts, seeds, radius_m, max_duration_s]
+    required: [kind, base, robot_counts, seeds, radius_m, max_duration_s, cpu_fraction]
     properties:
       kind: {const: scale}
+      cpu_fraction: {$ref: "#/$defs/positive"}
       base: {$ref: "#/$defs/nmpc_pose_pose"}
       robot_counts: {type: array, minItems: 1, items: {type: integer, minimum: 2}}
       seeds: {type: array, minItems: 1, items: {type: integer}}

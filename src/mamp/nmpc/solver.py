@@ -3,16 +3,24 @@
 Algorithm 1 (IPOPT with acceptable_tol = 1e-8, acceptable_obj_change_tol = 1e-6,
 max_iter = 2000) and Algorithm 3 (the previous optimal solution, shifted by one step,
 is the next initial guess) are the *reference* configuration. A *tuned* configuration
-also warm-starts the duals (``warm_start_init_point``), starts the barrier parameter
-lower and caps the CPU time below Ts. A failed or timed-out solve never raises: it is
-counted, and the next input of the previous plan is applied (or zero, a safe stop,
-when no plan is left).
+also warm-starts the duals (``warm_start_init_point``: the constraint multipliers and the
+bound multipliers, shifted by one stage like the primal guess), starts the barrier
+parameter low and lets IPOPT adapt it (``mu_strategy adaptive``), moves warm-started
+values and bound multipliers only 1e-6 off their bounds, and caps the CPU time below Ts.
+Its convergence test is the reference's (IPOPT's default tol = 1e-8 and Algorithm 1's
+acceptable settings): it is faster, not less accurate. The shifted guess closes the
+horizon with one step of the prediction model from the last predicted state (the
+reference repeats the last state, as Algorithm 3), so the guess satisfies the model. A failed or timed-out solve never raises: it is
+counted, and the next input of the previous plan is applied (or zero, a safe stop, when
+no plan is left); the next solve starts from the last iterate, with its duals only if
+that iterate came from a regular or a timed-out interior-point run (a restoration failure
+leaves unusable multipliers, so then the duals start cold).
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -34,6 +42,7 @@ class SolverConfig:
     warm_dual: bool = False
     max_cpu_time_s: float | None = None
     solver: str = "ipopt"
+    model_tail: bool = False      # close the shifted guess with a model step (else repeat the last state)
 
     def __post_init__(self) -> None:
         if self.solver != "ipopt":
@@ -55,11 +64,25 @@ def reference_config() -> SolverConfig:
     return SolverConfig()
 
 
+TUNED_IPOPT = {
+    "mu_strategy": "adaptive",           # barrier parameter from IPOPT's quality-function oracle (default: monotone)
+    "warm_start_bound_push": 1e-6,       # warm-started primal values kept this far inside their bounds
+    "warm_start_mult_bound_push": 1e-6,  # warm-started bound multipliers kept at least this positive
+}
+
+
 def tuned_config(dt: float, cpu_fraction: float = 0.5, mu_init: float = 1e-4) -> SolverConfig:
-    """Warm primal and (shifted) dual start, a lower initial barrier, CPU time capped at a fraction of Ts."""
-    ipopt = {**REFERENCE_IPOPT, "mu_init": mu_init, "warm_start_bound_push": 1e-6,
-             "warm_start_mult_bound_push": 1e-6}
-    return SolverConfig("tuned", ipopt, warm_dual=True, max_cpu_time_s=cpu_fraction * dt)
+    """Warm primal and (shifted) dual start, a low adaptive barrier, CPU time capped at a fraction of Ts.
+
+    The termination test is the reference's (``REFERENCE_IPOPT`` and IPOPT's default tol).
+    """
+    ipopt = {**REFERENCE_IPOPT, "mu_init": mu_init, **TUNED_IPOPT}
+    return SolverConfig("tuned", ipopt, warm_dual=True, max_cpu_time_s=cpu_fraction * dt, model_tail=True)
+
+
+# statuses after which the last iterate's multipliers are a sound warm start (an interior-point iterate)
+_DUALS_USABLE = ("Solve_Succeeded", "Solved_To_Acceptable_Level", "Maximum_CpuTime_Exceeded",
+                 "Maximum_Iterations_Exceeded", "Maximum_WallTime_Exceeded")
 
 
 @dataclass(frozen=True)
@@ -75,6 +98,7 @@ class StepSolution:
     solve_time_s: float           # wall time of the solver call
     fallback: bool                # True when the input did not come from this step's solve
     objective: float
+    cpu_time_s: float = float("nan")   # CPU time of this process during the solver call
 
 
 class NmpcController:
@@ -90,7 +114,52 @@ class NmpcController:
         # no CPU cap and no dual warm start there
         cold = SolverConfig("cold", dict(REFERENCE_IPOPT), warm_dual=False)
         self.cold_solver = ca.nlpsol("nmpc_cold", self.config.solver, t.nlp, cold.options())
+        # after a restoration failure the multipliers are unusable: the same options, duals cold
+        if self.config.warm_dual:
+            ipopt = {k: v for k, v in self.config.ipopt.items() if not k.startswith("warm_start")}
+            recovery = SolverConfig("recovery", ipopt, warm_dual=False, max_cpu_time_s=self.config.max_cpu_time_s)
+            self.recovery_solver = ca.nlpsol("nmpc_recovery", self.config.solver, t.nlp, recovery.options())
+        else:
+            self.recovery_solver = self.solver
+        self._initial_dual = self._initial_dual_function() if self.config.warm_dual else None
+        x, u = ca.SX.sym("x", spec.dynamics.nx * spec.n_agents), ca.SX.sym("u", spec.dynamics.nu * spec.n_agents)
+        nx, nu = spec.dynamics.nx, spec.dynamics.nu
+        self._model = ca.Function("model", [x, u], [ca.vertcat(*[
+            spec.dynamics.step(x[i * nx:(i + 1) * nx], u[i * nu:(i + 1) * nu], spec.dt)
+            for i in range(spec.n_agents)])])
         self.reset()
+
+    def _initial_dual_function(self) -> Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray] | None:
+        """Multiple shooting: model-row multipliers that make the shifted Lagrangian stationary in every X(k).
+
+        The shifted duals leave two gaps: the row ``X(0) = X_c(k)`` has no previous counterpart,
+        and the last stage is a copy. Every state X(k), k >= 1, appears with the identity in its
+        model row k - 1 (``X(k) - F(X(k-1), U(k-1))``) and X(0) in the initial row, so a backward
+        sweep (the discrete costate recursion) sets those multipliers such that the gradient of
+        the Lagrangian in every X(k) vanishes, given the shifted bound, inequality and later model
+        multipliers: ``lam_{k-1} <- lam_{k-1} - r_k``, ``r_{k-1} <- r_{k-1} - J_{k-1,k-1}' r_k``.
+        """
+        if self.spec.shooting != "multiple":
+            return None
+        t = self.transcription
+        s, n = self.spec.dynamics.nx * self.spec.n_agents, self.spec.horizon
+        w, p = t.nlp["x"], t.nlp["p"]
+        grad_f = ca.Function("grad_f", [w, p], [ca.gradient(t.nlp["f"], w)])
+        jac_g = ca.Function("jac_g", [w, p], [ca.jacobian(t.nlp["g"], w)])
+
+        def sweep(w0: np.ndarray, p0: np.ndarray, lam_g: np.ndarray, lam_x: np.ndarray) -> np.ndarray:
+            jac = jac_g(w0, p0).sparse().tocsr()
+            lam_g = lam_g.copy()
+            r = np.asarray(grad_f(w0, p0)).ravel() + jac.T @ lam_g + lam_x
+            for k in range(n, 0, -1):
+                rows = slice(s * k, s * (k + 1))          # model row k - 1 (after the s initial rows)
+                delta = r[s * k:s * (k + 1)].copy()
+                lam_g[rows] -= delta
+                r -= jac[rows].T @ delta
+            lam_g[:s] -= r[:s]
+            return lam_g
+
+        return sweep
 
     def reset(self) -> None:
         """Forget the warm start (a new run)."""
@@ -98,6 +167,7 @@ class NmpcController:
         self._guess: tuple[np.ndarray, np.ndarray] | None = None  # last iterate (successful or not)
         self._lam: tuple[np.ndarray, np.ndarray] | None = None
         self._since_plan = 0
+        self._duals_ok = True
 
     def _initial_guess(self, x0: np.ndarray) -> np.ndarray:
         n = self.spec.horizon
@@ -108,10 +178,13 @@ class NmpcController:
             # Algorithm 3: shift the last iterate by one step. After a failed or timed-out solve
             # its iterate (not the stale plan) is the better start: a stale plan drifts further
             # from the measured state every step and can make every later solve time out.
+            # The horizon is closed with the last input repeated (and, tuned, one model step).
             xp, up = self._guess
-            xg = np.hstack([xp[:, 1:], xp[:, -1:]])
-            xg[:, 0] = x0
             ug = np.hstack([up[:, 1:], up[:, -1:]])
+            tail = (np.asarray(self._model(xp[:, -1], ug[:, -1])).reshape(-1, 1) if self.config.model_tail
+                    else xp[:, -1:])
+            xg = np.hstack([xp[:, 1:], tail])
+            xg[:, 0] = x0
         return self.transcription.pack_guess(xg, ug)
 
     def solve(self, x0: np.ndarray, parameters: Mapping[str, np.ndarray]) -> StepSolution:
@@ -121,13 +194,20 @@ class NmpcController:
         t = self.transcription
         p = t.parameter_vector({"x0": x0, **parameters})
         args = {"x0": self._initial_guess(x0), "p": p, "lbx": t.lbw, "ubx": t.ubw, "lbg": t.lbg, "ubg": t.ubg}
-        if self.config.warm_dual and self._lam is not None:
+        if self._plan is None:
+            solver = self.cold_solver
+        elif self.config.warm_dual and self._lam is not None and self._duals_ok:
+            solver = self.solver
             lam_x, lam_g = self._lam      # shifted by one stage, like the primal guess
-            args["lam_x0"], args["lam_g0"] = lam_x[t.w_shift], lam_g[t.g_shift]
-        solver = self.solver if self._plan is not None else self.cold_solver
-        start = time.perf_counter()
+            lam_x, lam_g = lam_x[t.w_shift], lam_g[t.g_shift]
+            if self._initial_dual is not None:
+                lam_g = self._initial_dual(args["x0"], p, lam_g, lam_x)
+            args["lam_x0"], args["lam_g0"] = lam_x, lam_g
+        else:
+            solver = self.recovery_solver if self.config.warm_dual else self.solver
+        start, cpu_start = time.perf_counter(), time.process_time()
         out = solver(**args)
-        elapsed = time.perf_counter() - start
+        elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         stats = solver.stats()
         success = bool(stats.get("success", False))
         status = str(stats.get("return_status", "unknown"))
@@ -137,6 +217,7 @@ class NmpcController:
         if finite:
             self._guess = (X, U)
             self._lam = (np.asarray(out["lam_x"]).ravel(), np.asarray(out["lam_g"]).ravel())
+            self._duals_ok = status in _DUALS_USABLE and bool(np.all(np.isfinite(self._lam[0])))
         if success and finite:
             self._plan = (X, U)
             self._since_plan = 0
@@ -148,7 +229,7 @@ class NmpcController:
         shape_x = X.reshape(m, nx, n + 1).transpose(2, 0, 1)
         shape_u = U.reshape(m, nu, n).transpose(2, 0, 1)
         return StepSolution(u.reshape(m, nu), shape_x, shape_u, success, status, iterations, elapsed, fallback,
-                            float(out["f"]))
+                            float(out["f"]), cpu)
 
     def _fallback(self) -> np.ndarray:
         """The next input of the last successful plan, or zero (stop) once it is used up."""

@@ -134,8 +134,10 @@ class ScaleSettings:
     seeds: tuple
     radius_m: float
     max_duration_s: float
+    cpu_fraction: float = 1.0        # tuned: max_cpu_time = cpu_fraction * Ts
 
     def __post_init__(self) -> None:
+        require_positive("cpu_fraction", self.cpu_fraction)
         if not self.robot_counts:
             raise ParameterError("robot_counts must list at least one robot count")
         for m in self.robot_counts:

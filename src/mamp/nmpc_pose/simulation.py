@@ -171,34 +171,77 @@ def simulate_shooting(settings: ShootingSettings) -> SimulationResult:
     return SimulationResult({c: table[c].to_numpy() for c in table.columns}, metrics)
 
 
+def closed_loop_cost(s: PoseSettings, log: ClosedLoopLog) -> float:
+    """The stage cost of Eq. (3.67) summed along the plant trajectory (how good the closed loop is)."""
+    e = log.states[:-1] - np.array(s.goals)
+    u = log.inputs
+    return float(np.sum(e ** 2 * np.array(s.q_diag)) + np.sum(u ** 2 * np.array(s.r_diag)))
+
+
 def simulate_timing(settings: TimingSettings) -> SimulationResult:
-    """Reference (Algorithm 1, primal warm start) versus tuned (dual warm start, mu_init, CPU cap) configurations."""
+    """Reference (Algorithm 1, primal warm start) versus tuned (dual warm start, adaptive mu, CPU cap) configurations.
+
+    The two configurations run alternately in the same process, ``repeats`` times each; the
+    per-step time is the median over the repeats (a shared machine preempts single solves, a
+    step's own cost is the same in every repeat). Wall and CPU time are both kept; the claims
+    read wall time. The quality check compares the closed loops: the largest position
+    difference of the tuned plant trajectory from the reference one and both closed-loop costs.
+    """
     metrics, rows, per_step = {}, [], {}
+    solvers = ("reference", "tuned")
     for name, s in settings.cases.items():
+        runs: dict[str, list[ClosedLoopLog]] = {solver: [] for solver in solvers}
+        for _ in range(settings.repeats):
+            for solver in solvers:
+                runs[solver].append(run_pose(s, solver=solver, cpu_fraction=settings.cpu_fraction,
+                                             mu_init=settings.mu_init))
         medians = {}
-        for solver in ("reference", "tuned"):
-            runs = [run_pose(s, solver=solver, cpu_fraction=settings.cpu_fraction, mu_init=settings.mu_init)
-                    for _ in range(settings.repeats)]
-            steps = min(len(r.solve_time_s) for r in runs)
-            times = np.median(np.stack([r.solve_time_s[:steps] for r in runs]), axis=0)  # per step, over repeats
-            after = times[1:]
-            failures = int(sum(r.failures for r in runs))
+        for solver in solvers:
+            logs = runs[solver]
+            steps = min(len(r.solve_time_s) for r in logs)
+            times = np.median(np.stack([r.solve_time_s[:steps] for r in logs]), axis=0)  # per step, over repeats
+            cpu = np.median(np.stack([r.cpu_time_s[:steps] for r in logs]), axis=0)
+            iterations = logs[0].iterations
+            after, cpu_after = times[1:], cpu[1:]
+            failures = int(sum(r.failures for r in logs))
             medians[solver] = float(np.median(after))
+            statuses = sorted({str(x) for r in logs for x in r.status[~r.success]})
             row = {"scenario": name, "configuration": solver, "m": s.n_robots, "Ts [s]": s.ts_s, "Np": s.horizon,
                    "steps": steps, "repeats": settings.repeats, "first [ms]": 1e3 * times[0],
                    "median [ms]": 1e3 * medians[solver], "p95 [ms]": 1e3 * float(np.percentile(after, 95)),
-                   "max [ms]": 1e3 * float(after.max()), "iterations (median)": float(np.median(runs[0].iterations)),
-                   "failures": failures, "max / Ts": float(after.max() / s.ts_s)}
+                   "max [ms]": 1e3 * float(after.max()), "CPU median [ms]": 1e3 * float(np.median(cpu_after)),
+                   "CPU max [ms]": 1e3 * float(cpu_after.max()),
+                   "iterations (median)": float(np.median(iterations[1:])),
+                   "iterations (max)": int(iterations[1:].max()),
+                   "CPU per iteration [ms]": 1e3 * float(cpu_after.sum() / max(int(iterations[1:steps].sum()), 1)),
+                   "failures": failures, "failure statuses": ", ".join(statuses),
+                   "max / Ts": float(after.max() / s.ts_s), "CPU max / Ts": float(cpu_after.max() / s.ts_s),
+                   "closed-loop cost": closed_loop_cost(s, logs[0])}
             rows.append(row)
             per_step[f"{name}_{solver}_solve_time_s"] = times
+            per_step[f"{name}_{solver}_cpu_time_s"] = cpu
+            per_step[f"{name}_{solver}_iterations"] = iterations
             metrics[f"{name}_{solver}_median_s"] = medians[solver]
             metrics[f"{name}_{solver}_max_over_ts"] = row["max / Ts"]
+            metrics[f"{name}_{solver}_cpu_max_over_ts"] = row["CPU max / Ts"]
             metrics[f"{name}_{solver}_failures"] = failures
-            metrics[f"{name}_{solver}_all_reached"] = bool(pose_metrics(s, runs[0])[0]["all_reached"])
+            metrics[f"{name}_{solver}_iterations_max"] = row["iterations (max)"]
+            metrics[f"{name}_{solver}_closed_loop_cost"] = row["closed-loop cost"]
+            metrics[f"{name}_{solver}_all_reached"] = bool(pose_metrics(s, logs[0])[0]["all_reached"])
+        ref, tuned = runs["reference"][0].states, runs["tuned"][0].states
+        n = min(len(ref), len(tuned))
+        deviation = float(np.linalg.norm(ref[:n, :, :2] - tuned[:n, :, :2], axis=2).max())
+        metrics[f"{name}_max_position_deviation_m"] = deviation
+        rows[-1]["max position deviation from reference [m]"] = deviation
+        rows[-2]["max position deviation from reference [m]"] = 0.0
         metrics[f"{name}_median_speedup"] = medians["reference"] / medians["tuned"]
+        metrics[f"{name}_cpu_median_speedup"] = (float(np.median(per_step[f"{name}_reference_cpu_time_s"][1:]))
+                                                 / float(np.median(per_step[f"{name}_tuned_cpu_time_s"][1:])))
     table = pd.DataFrame(rows)
     arrays = {f"table_{i}": table[c].to_numpy() for i, c in enumerate(table.columns)}
     arrays["table_columns"] = np.array(table.columns, dtype=str)
+    metrics["cpu_fraction"] = settings.cpu_fraction
+    metrics["repeats"] = settings.repeats
     return SimulationResult({**arrays, **per_step}, metrics)
 
 
@@ -219,7 +262,7 @@ def simulate_scale(settings: ScaleSettings) -> SimulationResult:
             starts, goals = random_swap(m, settings.radius_m, seed)
             s = dataclasses.replace(settings.base, starts=tuple(map(tuple, starts)), goals=tuple(map(tuple, goals)),
                                     max_duration_s=settings.max_duration_s, seed=seed)
-            log = run_pose(s)
+            log = run_pose(s, cpu_fraction=settings.cpu_fraction)
             metrics, _ = pose_metrics(s, log)
             ok = (metrics["all_reached"] and metrics["failures"] == 0
                   and metrics["min_pairwise_distance_m"] >= s.d_min_m - 0.01)
@@ -228,10 +271,16 @@ def simulate_scale(settings: ScaleSettings) -> SimulationResult:
                          "first_s": metrics["solve_time_first_s"], "failures": metrics["failures"],
                          "all_reached": metrics["all_reached"], "min_distance_m": metrics["min_pairwise_distance_m"],
                          "time_to_goal_s": metrics["time_to_goal_s"], "success": ok,
+                         "timeouts": int(np.sum(log.status == "Maximum_CpuTime_Exceeded")),
+                         "infeasible": int(np.sum(log.status == "Infeasible_Problem_Detected")),
+                         "iterations_median": float(np.median(log.iterations[1:])),
+                         "max_final_position_error_m": metrics["max_final_position_error_m"],
+                         "steps_over_half_ts": int(np.sum(log.solve_time_s[1:] > s.ts_s / 2)),
                          "variables": (5 * s.horizon + 3) * m, "distance_rows": s.horizon * m * (m - 1) // 2})
     table = pd.DataFrame(rows)
     by_m = table.groupby("m")["median_s"].median()
     metrics = {"cases": len(table), "success_fraction": float(table["success"].mean()),
                "median_ratio_largest_smallest": float(by_m.iloc[-1] / by_m.iloc[0]),
-               "largest_m": int(by_m.index[-1]), "ts_s": settings.base.ts_s}
+               "largest_m": int(by_m.index[-1]), "ts_s": settings.base.ts_s,
+               "cpu_cap_s": settings.cpu_fraction * settings.base.ts_s}
     return SimulationResult({c: table[c].to_numpy() for c in table.columns}, metrics)
