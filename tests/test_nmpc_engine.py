@@ -151,6 +151,87 @@ def test_tuned_solver_warm_starts_the_duals():
     assert config.options()["ipopt"]["warm_start_init_point"] == "yes"
 
 
+def test_tuned_solver_keeps_the_reference_termination_test():
+    """Faster, not looser: the tuned options contain Algorithm 1's and change no tolerance."""
+    tuned, reference = tuned_config(0.1).options()["ipopt"], reference_config().options()["ipopt"]
+    assert all(tuned[key] == value for key, value in reference.items())
+    assert not any("tol" in key and key not in reference for key in tuned)
+    assert "acceptable_iter" not in tuned
+
+
+SWAP_X0 = np.array([[-0.6, 0.05, 0.0], [0.6, -0.05, np.pi]])
+SWAP_PARAMS = {"x_ref": np.array([0.6, 0.05, 0.0, -0.6, -0.05, np.pi]), "d_min": 0.3}
+
+
+def lagrangian_gradient(controller: NmpcController) -> ca.Function:
+    t = controller.transcription
+    w, p = t.nlp["x"], t.nlp["p"]
+    lam_g, lam_x = ca.SX.sym("lam_g", t.lbg.size), ca.SX.sym("lam_x", t.lbw.size)
+    grad = ca.gradient(t.nlp["f"] + ca.dot(lam_g, t.nlp["g"]) + ca.dot(lam_x, w), w)
+    return ca.Function("grad_lagrangian", [w, p, lam_g, lam_x], [grad])
+
+
+def test_shifted_duals_make_the_lagrangian_stationary_in_every_state():
+    """The costate sweep: after one step, the shifted multipliers satisfy the state rows of the KKT system."""
+    controller = NmpcController(swap_spec(15), tuned_config(DT))
+    first = controller.solve(SWAP_X0, SWAP_PARAMS)
+    assert first.success
+    t, grad = controller.transcription, lagrangian_gradient(controller)
+    x1 = unicycle.step_exact(SWAP_X0, first.u, DT).ravel()
+    p = t.parameter_vector({"x0": x1, **SWAP_PARAMS})
+    w = controller._initial_guess(x1)
+    lam_x, lam_g = (v[idx] for v, idx in zip(controller._lam, (t.w_shift, t.g_shift)))
+    swept = np.asarray(controller._initial_dual(w, p, lam_g, lam_x)).ravel()
+    n_states = 6 * (15 + 1)
+    plain = np.abs(np.asarray(grad(w, p, lam_g, lam_x)).ravel()[:n_states]).max()
+    fixed = np.abs(np.asarray(grad(w, p, swept, lam_x)).ravel()[:n_states]).max()
+    assert fixed < 1e-9 < 1e-3 < plain
+    np.testing.assert_array_equal(swept[t.lbg.size - t.n_distance_rows:], lam_g[t.lbg.size - t.n_distance_rows:])
+
+
+def test_tuned_guess_closes_the_horizon_with_the_model():
+    controller = NmpcController(swap_spec(10), tuned_config(DT))
+    sol = controller.solve(SWAP_X0, SWAP_PARAMS)
+    x1 = sol.X[1]
+    guess = controller._initial_guess(x1.ravel())
+    n = 10
+    xg = guess[:6 * (n + 1)].reshape(n + 1, 6)
+    ug = guess[6 * (n + 1):].reshape(n, 4)
+    np.testing.assert_allclose(xg[-1].reshape(2, 3), unicycle.step_euler(xg[-2].reshape(2, 3), ug[-1].reshape(2, 2),
+                                                                         DT), atol=1e-12)
+
+
+def test_tuned_and_reference_reach_the_same_optimum_with_fewer_iterations():
+    """Same closed-loop steps: the same optimal objective per step, fewer IPOPT iterations in total (no timing)."""
+    logs, objectives = {}, {}
+    for name, config in (("reference", reference_config()), ("tuned", tuned_config(DT, cpu_fraction=100.0))):
+        controller = NmpcController(swap_spec(20), config)
+        objectives[name], iterations = [], []
+        x = SWAP_X0.copy()
+        for _ in range(25):
+            sol = controller.solve(x, SWAP_PARAMS)
+            assert sol.success
+            objectives[name].append(sol.objective)
+            iterations.append(sol.iterations)
+            x = unicycle.step_exact(x, sol.u, DT)
+        logs[name] = np.array(iterations)
+    np.testing.assert_allclose(objectives["tuned"], objectives["reference"], rtol=1e-6)
+    assert logs["tuned"][1:].sum() < 0.7 * logs["reference"][1:].sum()
+
+
+def test_after_a_restoration_failure_the_duals_start_cold():
+    """An infeasible step (d_min above the robots' distance) leaves unusable multipliers: the next solve
+    starts them cold and succeeds again."""
+    controller = NmpcController(swap_spec(10), tuned_config(DT, cpu_fraction=100.0))
+    x0 = np.array([[-0.2, 0.0, 0.0], [0.2, 0.0, np.pi]])
+    params = {"x_ref": x0.ravel(), "d_min": 0.3}
+    assert controller.solve(x0, params).success
+    failed = controller.solve(x0, {**params, "d_min": 1.0})
+    assert not failed.success and failed.fallback
+    assert not controller._duals_ok
+    assert controller.solve(x0, params).success and controller._duals_ok
+
+
 @settings(max_examples=10, deadline=None)
 @given(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(-3.0, 3.0))
 def test_single_robot_plan_is_admissible_for_any_goal(gx, gy, heading):

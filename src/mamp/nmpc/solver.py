@@ -20,7 +20,7 @@ leaves unusable multipliers, so then the duals start cold).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -95,7 +95,7 @@ class StepSolution:
     success: bool
     status: str
     iterations: int
-    solve_time_s: float           # wall time of the solver call
+    solve_time_s: float           # wall time of the step: warm start (shifted primal and duals) and solver call
     fallback: bool                # True when the input did not come from this step's solve
     objective: float
     cpu_time_s: float = float("nan")   # CPU time of this process during the solver call
@@ -129,7 +129,7 @@ class NmpcController:
             for i in range(spec.n_agents)])])
         self.reset()
 
-    def _initial_dual_function(self) -> Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray] | None:
+    def _initial_dual_function(self) -> ca.Function | None:
         """Multiple shooting: model-row multipliers that make the shifted Lagrangian stationary in every X(k).
 
         The shifted duals leave two gaps: the row ``X(0) = X_c(k)`` has no previous counterpart,
@@ -137,29 +137,25 @@ class NmpcController:
         model row k - 1 (``X(k) - F(X(k-1), U(k-1))``) and X(0) in the initial row, so a backward
         sweep (the discrete costate recursion) sets those multipliers such that the gradient of
         the Lagrangian in every X(k) vanishes, given the shifted bound, inequality and later model
-        multipliers: ``lam_{k-1} <- lam_{k-1} - r_k``, ``r_{k-1} <- r_{k-1} - J_{k-1,k-1}' r_k``.
+        multipliers: ``lam_{k-1} <- lam_{k-1} - r_k(lam_k new)``, k = N .. 1, then the initial row.
+        Built once as one CasADi function of (w, p, lam_g, lam_x).
         """
         if self.spec.shooting != "multiple":
             return None
         t = self.transcription
         s, n = self.spec.dynamics.nx * self.spec.n_agents, self.spec.horizon
         w, p = t.nlp["x"], t.nlp["p"]
-        grad_f = ca.Function("grad_f", [w, p], [ca.gradient(t.nlp["f"], w)])
-        jac_g = ca.Function("jac_g", [w, p], [ca.jacobian(t.nlp["g"], w)])
-
-        def sweep(w0: np.ndarray, p0: np.ndarray, lam_g: np.ndarray, lam_x: np.ndarray) -> np.ndarray:
-            jac = jac_g(w0, p0).sparse().tocsr()
-            lam_g = lam_g.copy()
-            r = np.asarray(grad_f(w0, p0)).ravel() + jac.T @ lam_g + lam_x
-            for k in range(n, 0, -1):
-                rows = slice(s * k, s * (k + 1))          # model row k - 1 (after the s initial rows)
-                delta = r[s * k:s * (k + 1)].copy()
-                lam_g[rows] -= delta
-                r -= jac[rows].T @ delta
-            lam_g[:s] -= r[:s]
-            return lam_g
-
-        return sweep
+        lam_g, lam_x = ca.SX.sym("lam_g", t.lbg.size), ca.SX.sym("lam_x", t.lbw.size)
+        residual = ca.gradient(t.nlp["f"] + ca.dot(lam_g, t.nlp["g"]) + ca.dot(lam_x, w), w)
+        rows = [lam_g[s * j:s * (j + 1)] for j in range(n + 1)]     # initial row, then model rows 0 .. N-1
+        new = list(rows)
+        for k in range(n, -1, -1):                                    # row k - 1 (k = 0: the initial row) ...
+            r_k = residual[s * k:s * (k + 1)]                         # ... makes the gradient in X(k) vanish
+            if k < n:
+                r_k = ca.substitute(r_k, rows[k + 1], new[k + 1])
+            new[k] = rows[k] - r_k
+        out = ca.vertcat(*new, lam_g[s * (n + 1):])
+        return ca.Function("shifted_duals", [w, p, lam_g, lam_x], [out])
 
     def reset(self) -> None:
         """Forget the warm start (a new run)."""
@@ -191,6 +187,7 @@ class NmpcController:
         """One step: X(0) = x0 (m, nx) measured, the other parameters by name."""
         m, nx, nu, n = self.spec.n_agents, self.spec.dynamics.nx, self.spec.dynamics.nu, self.spec.horizon
         x0 = np.asarray(x0, dtype=float).reshape(m * nx)
+        start, cpu_start = time.perf_counter(), time.process_time()   # the warm start is part of the solve
         t = self.transcription
         p = t.parameter_vector({"x0": x0, **parameters})
         args = {"x0": self._initial_guess(x0), "p": p, "lbx": t.lbw, "ubx": t.ubw, "lbg": t.lbg, "ubg": t.ubg}
@@ -201,11 +198,10 @@ class NmpcController:
             lam_x, lam_g = self._lam      # shifted by one stage, like the primal guess
             lam_x, lam_g = lam_x[t.w_shift], lam_g[t.g_shift]
             if self._initial_dual is not None:
-                lam_g = self._initial_dual(args["x0"], p, lam_g, lam_x)
+                lam_g = np.asarray(self._initial_dual(args["x0"], p, lam_g, lam_x)).ravel()
             args["lam_x0"], args["lam_g0"] = lam_x, lam_g
         else:
             solver = self.recovery_solver if self.config.warm_dual else self.solver
-        start, cpu_start = time.perf_counter(), time.process_time()
         out = solver(**args)
         elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         stats = solver.stats()
