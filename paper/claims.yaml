@@ -1765,6 +1765,9 @@
   band_reason: 'The issue''s target, written before measuring: below Ts / 2 on every step after the (offline) first one. The
     CPU cap (Ts / 2) makes a timed-out step count as a failure (next claim), so both must hold.'
   note: Shared 2-core machine; timings measured in the same process for both configurations.
+  known_failure:
+    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs 25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration) that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
+    evidence: tests/test_nmpc_engine.py::test_scenario_1_crossing_needs_more_iterations_than_half_a_sample_holds
 - id: nmpc_pose.tuned_no_failures_sc1_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
@@ -1777,6 +1780,9 @@
     max: 0
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
+  known_failure:
+    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs 25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration) that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
+    evidence: tests/test_nmpc_engine.py::test_scenario_1_crossing_needs_more_iterations_than_half_a_sample_holds
 - id: nmpc_pose.speedup_sc1_sim
   study: nmpc_pose
   where: 'issue target (anchors: about 10 ms reference, 5 ms warm duals)'
@@ -1866,6 +1872,9 @@
   band_reason: 'The issue''s target, written before measuring (anchor: 10 ms reference versus about 5 ms with warm duals on
     Scenario 1).'
   note: Same closed loop (same scenario, same steps cap) for both configurations.
+  known_failure:
+    reason: 'At Ts = 0.35 s the robots move up to 7.7 cm per step, so consecutive problems differ much: the warm-started tuned solver still needs a median 9 IPOPT iterations against the reference''s 15 (more than half), and each of its iterations solves the same KKT system plus the adaptive-mu oracle (3.3 against 2.5 ms CPU per iteration, tables/nmpc_timing.csv), so the median time drops by about 1.2x, not 2x.'
+    evidence: tests/test_nmpc_engine.py::test_scenario_3_warm_start_saves_less_than_half_the_iterations
 - id: nmpc_pose.scale_success
   study: nmpc_pose
   where: 'Sec. 3.3.5 (limitations: scalability)'

@@ -260,3 +260,37 @@ def test_bad_input_is_named():
         controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(6)})
     with pytest.raises(ParameterError, match="needs shape"):
         controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(5), "d_min": 0.3})
+
+
+# --- Mechanisms behind the timing claims of Sec. 3.3 (iteration counts, deterministic; nothing is timed) ---
+
+def _scenario(name: str):
+    from mamp.nmpc_pose.settings import timing_from_params
+    from mamp.repro.config import load_config
+
+    return timing_from_params(load_config()["nmpc_pose"]["scenarios"]["timing"]).cases[name]
+
+
+def _iterations(name: str, solver: str, max_steps: int | None = None) -> np.ndarray:
+    from mamp.nmpc_pose.simulation import run_pose
+
+    log = run_pose(_scenario(name), solver=solver, max_steps=max_steps, cpu_fraction=1e3)   # no effective cap
+    return log.iterations
+
+
+def test_scenario_1_crossing_needs_more_iterations_than_half_a_sample_holds():
+    """Where the four robots negotiate the centre (t = 4-6.5 s) the uncapped tuned solver needs >= 25 IPOPT
+    iterations at some step (33 at k = 58); at the CPU cost per tuned iteration measured in the benchmark
+    (tables/nmpc_timing.csv: about 2 ms, 1.9-2.3 ms), 25 iterations take longer than the cap Ts / 2 = 50 ms,
+    so that step times out (realtime_sc1_sim, tuned_no_failures_sc1_sim)."""
+    iterations = _iterations("sc1_sim", "tuned", max_steps=66)
+    assert iterations[1:35].max() <= 12            # the warm start works on the approach ...
+    assert iterations[40:66].max() >= 25           # ... but not where the solution changes its topology
+
+
+def test_scenario_3_warm_start_saves_less_than_half_the_iterations():
+    """At Ts = 0.35 s the robots move up to 7.7 cm per step: consecutive problems differ so much that the
+    tuned solver's median iteration count stays above half the reference's. Each iteration solves the same
+    KKT system (plus the adaptive-mu oracle), so the median time cannot halve (speedup_sc3_sim)."""
+    reference, tuned = _iterations("sc3_sim", "reference"), _iterations("sc3_sim", "tuned")
+    assert np.median(tuned[1:]) > 0.5 * np.median(reference[1:])

@@ -199,10 +199,15 @@ def fig_3_scale(results) -> tuple[Figure, pd.DataFrame]:
         ax.semilogy(table["m"], table[key] * 1e3, style, label=f"{label} per step")
     failed = table[~table["success"].astype(bool)]
     ax.plot(failed["m"], failed["median_s"] * 1e3, "x", color="r", ms=10, mew=2, label="case not successful")
-    ax.axhline(results["scale"].metrics["ts_s"] / 2 * 1e3, color="k", ls="--", lw=1, label="Ts / 2")
+    metrics = results["scale"].metrics
+    ax.axhline(metrics["ts_s"] / 2 * 1e3, color="k", ls="--", lw=1, label="Ts / 2")
+    cap = metrics.get("cpu_cap_s", metrics["ts_s"] / 2)
+    if not np.isclose(cap, metrics["ts_s"] / 2):
+        ax.axhline(cap * 1e3, color="k", ls=":", lw=1, label=f"CPU cap {cap:g} s")
     ax.set_xlabel("number of robots m")
     ax.set_ylabel("solve time [ms]")
-    ax.set_title("tuned configuration, CPU cap Ts / 2: timed-out steps sit at the cap", fontsize=9)
+    ax.set_title(f"tuned configuration, Ts = {metrics['ts_s']:g} s, CPU cap {cap:g} s: timed-out steps sit at the cap",
+                 fontsize=9)
     ax.legend(fontsize=8)
     return fig, table
 

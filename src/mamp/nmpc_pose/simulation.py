@@ -206,6 +206,9 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
             failures = int(sum(r.failures for r in logs))
             medians[solver] = float(np.median(after))
             statuses = sorted({str(x) for r in logs for x in r.status[~r.success]})
+            failed_steps = "; ".join(f"repeat {i + 1}: " + ", ".join(f"k={k} ({r.iterations[k]} it, {r.status[k]})"
+                                                                   for k in np.flatnonzero(~r.success))
+                                     for i, r in enumerate(logs) if r.failures)
             row = {"scenario": name, "configuration": solver, "m": s.n_robots, "Ts [s]": s.ts_s, "Np": s.horizon,
                    "steps": steps, "repeats": settings.repeats, "first [ms]": 1e3 * times[0],
                    "median [ms]": 1e3 * medians[solver], "p95 [ms]": 1e3 * float(np.percentile(after, 95)),
@@ -225,6 +228,7 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
             metrics[f"{name}_{solver}_max_over_ts"] = row["max / Ts"]
             metrics[f"{name}_{solver}_cpu_max_over_ts"] = row["CPU max / Ts"]
             metrics[f"{name}_{solver}_failures"] = failures
+            metrics[f"{name}_{solver}_failed_steps"] = failed_steps
             metrics[f"{name}_{solver}_iterations_max"] = row["iterations (max)"]
             metrics[f"{name}_{solver}_closed_loop_cost"] = row["closed-loop cost"]
             metrics[f"{name}_{solver}_all_reached"] = bool(pose_metrics(s, logs[0])[0]["all_reached"])
