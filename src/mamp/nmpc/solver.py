@@ -8,11 +8,12 @@ bound multipliers, shifted by one stage like the primal guess), starts the barri
 parameter low and lets IPOPT adapt it (``mu_strategy adaptive``), moves warm-started
 values and bound multipliers only 1e-6 off their bounds, and caps the CPU time below Ts.
 Its convergence test is the reference's (IPOPT's default tol = 1e-8 and Algorithm 1's
-acceptable settings): it is faster, not less accurate. The shifted guess closes the
+acceptable settings): it is faster, not less accurate. Its shifted guess closes the
 horizon with one step of the prediction model from the last predicted state (the
-reference repeats the last state, as Algorithm 3), so the guess satisfies the model. A failed or timed-out solve never raises: it is
-counted, and the next input of the previous plan is applied (or zero, a safe stop, when
-no plan is left); the next solve starts from the last iterate, with its duals only if
+reference repeats the last state, as Algorithm 3), and the multipliers of the model rows
+are recomputed by a backward costate sweep so that the shifted Lagrangian is stationary
+in every state. A failed or timed-out solve never raises: it is counted, and the next
+input of the previous plan is applied (or zero, a safe stop, when no plan is left); the next solve starts from the last iterate, with its duals only if
 that iterate came from a regular or a timed-out interior-point run (a restoration failure
 leaves unusable multipliers, so then the duals start cold).
 """
@@ -98,7 +99,7 @@ class StepSolution:
     solve_time_s: float           # wall time of the step: warm start (shifted primal and duals) and solver call
     fallback: bool                # True when the input did not come from this step's solve
     objective: float
-    cpu_time_s: float = float("nan")   # CPU time of this process during the solver call
+    cpu_time_s: float = float("nan")   # CPU time of this process for the same (warm start and solver call)
 
 
 class NmpcController:

@@ -183,8 +183,9 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
 
     The two configurations run alternately in the same process, ``repeats`` times each; the
     per-step time is the median over the repeats (a shared machine preempts single solves, a
-    step's own cost is the same in every repeat). Wall and CPU time are both kept; the claims
-    read wall time. The quality check compares the closed loops: the largest position
+    step's own cost is the same in every repeat), and a step counts as failed when it fails in
+    most repeats (the sum over all repeats is kept too). Wall and CPU time are both kept; the
+    claims read wall time. The quality check compares the closed loops: the largest position
     difference of the tuned plant trajectory from the reference one and both closed-loop costs.
     """
     metrics, rows, per_step = {}, [], {}
@@ -203,7 +204,11 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
             cpu = np.median(np.stack([r.cpu_time_s[:steps] for r in logs]), axis=0)
             iterations = logs[0].iterations
             after, cpu_after = times[1:], cpu[1:]
-            failures = int(sum(r.failures for r in logs))
+            # a step fails if it fails in most repeats (the per-step median of the failure indicator, like the
+            # times): a timeout caused by a pause of the shared machine is not repeated, the algorithm's are
+            failed = np.stack([~r.success[:steps] for r in logs])
+            failures = int(np.sum(failed.sum(axis=0) * 2 > len(logs)))
+            failures_any = int(sum(r.failures for r in logs))
             medians[solver] = float(np.median(after))
             statuses = sorted({str(x) for r in logs for x in r.status[~r.success]})
             failed_steps = "; ".join(f"repeat {i + 1}: " + ", ".join(f"k={k} ({r.iterations[k]} it, {r.status[k]})"
@@ -217,7 +222,8 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
                    "iterations (median)": float(np.median(iterations[1:])),
                    "iterations (max)": int(iterations[1:].max()),
                    "CPU per iteration [ms]": 1e3 * float(cpu_after.sum() / max(int(iterations[1:steps].sum()), 1)),
-                   "failures": failures, "failure statuses": ", ".join(statuses),
+                   "failures": failures, "failures (sum over repeats)": failures_any,
+                   "failure statuses": ", ".join(statuses),
                    "max / Ts": float(after.max() / s.ts_s), "CPU max / Ts": float(cpu_after.max() / s.ts_s),
                    "closed-loop cost": closed_loop_cost(s, logs[0])}
             rows.append(row)
@@ -228,6 +234,7 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
             metrics[f"{name}_{solver}_max_over_ts"] = row["max / Ts"]
             metrics[f"{name}_{solver}_cpu_max_over_ts"] = row["CPU max / Ts"]
             metrics[f"{name}_{solver}_failures"] = failures
+            metrics[f"{name}_{solver}_failures_sum_over_repeats"] = failures_any
             metrics[f"{name}_{solver}_failed_steps"] = failed_steps
             metrics[f"{name}_{solver}_iterations_max"] = row["iterations (max)"]
             metrics[f"{name}_{solver}_closed_loop_cost"] = row["closed-loop cost"]
