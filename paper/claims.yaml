@@ -1600,6 +1600,7 @@
   paper: 192.66
   unit: "ms, median"
   kind: "qualitative"
+  machine_dependent: true
   metric: "timing:fast_ms_at_30"
   band: {max: 1.0}
   band_reason: "Absolute times depend on the machine and language, so the paper's value cannot be reproduced; the predicate is the project's speed target, written before measuring."
@@ -1612,6 +1613,7 @@
   paper: "grows with N"
   unit: "log-log slope of median time against N"
   kind: "qualitative"
+  machine_dependent: true
   metric: "timing:loglog_slope_fast_n_ge_100"
   band: {max: 1.2}
   band_reason: "The structured solve is O(N) (plus a log N scan); 1.2 leaves room for timing noise and cache effects, not for O(N^2)."
@@ -1636,6 +1638,7 @@
   paper: "n/a"
   unit: "dense time / our time"
   kind: "qualitative"
+  machine_dependent: true
   metric: "timing:speedup_vs_dense_at_1000"
   band: {min: 1.0}
   band_reason: "Not in the dissertation; the predicate is that the structured solve beats the baseline in the same process."
@@ -2171,6 +2174,7 @@
   paper: multiple shooting is faster
   unit: median solve-time ratio single / multiple
   kind: qualitative
+  machine_dependent: true
   metric: shooting:m2_median_ratio
   band:
     min: 1.0
@@ -2184,6 +2188,7 @@
   paper: multiple shooting is faster
   unit: median solve-time ratio single / multiple
   kind: qualitative
+  machine_dependent: true
   metric: shooting:sc1_sim_median_ratio
   band:
     min: 1.0
@@ -2197,6 +2202,7 @@
   paper: real time
   unit: max solve time after the first / Ts
   kind: qualitative
+  machine_dependent: true
   metric: timing:sc1_sim_tuned_max_over_ts
   band:
     max: 0.5
@@ -2213,6 +2219,7 @@
   paper: implied
   unit: failed steps
   kind: qualitative
+  machine_dependent: true
   metric: timing:sc1_sim_tuned_failures
   band:
     max: 0
@@ -2228,6 +2235,7 @@
   paper: '>= 2x'
   unit: median ratio reference / tuned
   kind: qualitative
+  machine_dependent: true
   metric: timing:sc1_sim_median_speedup
   band:
     min: 2.0
@@ -2241,6 +2249,7 @@
   paper: real time
   unit: max solve time after the first / Ts
   kind: qualitative
+  machine_dependent: true
   metric: timing:sc2_sim_tuned_max_over_ts
   band:
     max: 0.5
@@ -2254,6 +2263,7 @@
   paper: implied
   unit: failed steps
   kind: qualitative
+  machine_dependent: true
   metric: timing:sc2_sim_tuned_failures
   band:
     max: 0
@@ -2266,6 +2276,7 @@
   paper: '>= 2x'
   unit: median ratio reference / tuned
   kind: qualitative
+  machine_dependent: true
   metric: timing:sc2_sim_median_speedup
   band:
     min: 2.0
@@ -2279,6 +2290,7 @@
   paper: real time
   unit: max solve time after the first / Ts
   kind: qualitative
+  machine_dependent: true
   metric: timing:sc3_sim_tuned_max_over_ts
   band:
     max: 0.5
@@ -2292,11 +2304,15 @@
   paper: implied
   unit: failed steps
   kind: qualitative
+  machine_dependent: true
   metric: timing:sc3_sim_tuned_failures
   band:
     max: 0
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
+  known_failure:
+    reason: "At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one step can open every pair beyond d_min and IPOPT from rest solves it), as in the reference run; under the Ts/2 CPU cap the hard steps that follow also time out. A retry from rest (SolverConfig.retry_from_rest) solves such a step but, tried in the tuned configuration, its second solve hit the cap and raised the failures (19 against 12 summed over 3 repeats), so it is not used."
+    evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
 - id: nmpc_pose.speedup_sc3_sim
   study: nmpc_pose
   where: 'issue target (anchors: about 10 ms reference, 5 ms warm duals)'
@@ -2304,6 +2320,7 @@
   paper: '>= 2x'
   unit: median ratio reference / tuned
   kind: qualitative
+  machine_dependent: true
   metric: timing:sc3_sim_median_speedup
   band:
     min: 2.0
@@ -2321,12 +2338,16 @@
   paper: limited by computation
   unit: fraction of successful cases
   kind: qualitative
+  machine_dependent: true
   metric: scale:success_fraction
   band:
     min: 1.0
   band_reason: 'Not in the dissertation; predicate fixed before running: every case (each m, each seed) ends with all robots
     within 0.1 m of their goals, no failed solve and no distance violation beyond 1 cm.'
   note: 'Random swaps: starts on a circle, goals antipodal with a random rotation (seeded).'
+  known_failure:
+    reason: "Three mechanisms shown elsewhere: warm-start infeasibility reports on feasible steps (m = 4, 8; as in sc3_sim), the lateral offset equilibrium without terminal cost (m = 8 ends 0.107 m from a goal), and steps that need 13-18 IPOPT iterations at about 10 ms each for m = 10, 12, which exceed the cap of Ts = 0.2 s on most steps."
+    evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
 - id: nmpc_pose.scale_cost_grows
   study: nmpc_pose
   where: 'Sec. 3.3.5 (limitations: scalability)'
@@ -2334,6 +2355,7 @@
   paper: grows with m
   unit: median solve time ratio m = 12 / m = 2
   kind: qualitative
+  machine_dependent: true
   metric: scale:median_ratio_largest_smallest
   band:
     min: 2.0

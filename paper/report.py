@@ -52,8 +52,15 @@ display(Markdown(
 # %%
 display(HTML(R.scorecard_html(claims)))
 failed = claims[claims["status"] == "failed"]
-explained = failed[failed["known_failure"] != ""]
-unexplained = failed[failed["known_failure"] == ""]
+timed = failed[failed["machine_dependent"].astype(str).str.lower() == "true"]
+failed_rest = failed[~failed["id"].isin(timed["id"])]
+explained = failed_rest[failed_rest["known_failure"] != ""]
+unexplained = failed_rest[failed_rest["known_failure"] == ""]
+if len(timed):
+    display(Markdown(
+        "**Failed measured-time claims** (machine-dependent: a solve time against Ts, a speed-up or a success "
+        "under a CPU cap, measured on this machine; reported, never gating, see `tables/nmpc_timing`): "
+        + ", ".join(f"`{i}`" for i in timed["id"])))
 if len(unexplained):
     display(Markdown("**Failed claims (unexplained):** " + ", ".join(f"`{i}`" for i in unexplained["id"])))
 if len(explained):

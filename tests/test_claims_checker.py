@@ -117,3 +117,27 @@ def test_known_failures_stay_failed_and_are_separated():
 def test_known_failure_needs_reason_and_evidence():
     with pytest.raises(ClaimError, match="known_failure"):
         claim(known_failure={"reason": "because"})
+
+
+def test_machine_dependent_failures_are_reported_not_gating():
+    """A measured time outside its band keeps status failed and its own scorecard column, but does not stop
+    the check; a known failure on a measured time is not strict (a faster machine may pass it)."""
+    from mamp.repro.claims import machine_dependent_failures, stale_known_failures, unexplained_failures
+
+    timed = claim(id="x.t", machine_dependent=True)
+    timed_known = claim(id="x.tk", machine_dependent=True,
+                        known_failure={"reason": "needs 30 iterations per step", "evidence": "t.py::test_x"})
+    plain = claim(id="x.p")
+    table = claims_table([timed, timed_known, plain], lookup_from({"run": {"value": 5.0}}))
+    assert list(table["status"]) == ["failed"] * 3
+    assert list(unexplained_failures(table)["id"]) == ["x.p"]
+    assert list(machine_dependent_failures(table)["id"]) == ["x.t", "x.tk"]
+    counts = status_counts(table)
+    assert counts.loc["all", "failed (machine-dependent)"] == 2 and counts.loc["all", "failed"] == 1
+    passing = claims_table([timed_known], lookup_from({"run": {"value": 1.0}}))
+    assert passing["status"].iloc[0] == "reproduced" and stale_known_failures(passing).empty
+
+
+def test_machine_dependent_must_be_a_boolean():
+    with pytest.raises(ClaimError, match="machine_dependent"):
+        claim(machine_dependent="yes")

@@ -270,3 +270,27 @@ def test_parked_robot_gives_way_along_its_heading_only_with_the_offset(offset):
     else:
         assert abs(v2) < 1e-4 and abs(sol.u[0, 0]) < 1e-4
         assert sol.objective == pytest.approx(stay, rel=1e-6)
+
+
+def test_retry_from_rest_turns_the_false_alarm_into_a_solved_step():
+    """The tuned configuration's remedy for the false alarm above: the same step, solved once more from rest
+    with cold duals (``retry_from_rest``), succeeds and keeps every pair d_min apart at k = 1; the
+    reference configuration (Algorithm 3, no retry) still reports the infeasibility."""
+    import dataclasses
+
+    from mamp.nmpc.solver import NmpcController, reference_config
+    from mamp.nmpc_pose.simulation import ocp_spec
+
+    s = settings_for("sc3_sim")
+    params = nmpc_parameters(s)
+    reference = controller_for(s)
+    log = run_closed_loop(reference, np.array(s.starts), params, 8, plant=s.plant)
+    x = log.states[-1]
+    assert reference.solve(x, params).status == "Infeasible_Problem_Detected"
+    retrying = NmpcController(ocp_spec(s), dataclasses.replace(reference_config(), retry_from_rest=True))
+    run_closed_loop(retrying, np.array(s.starts), params, 8, plant=s.plant)   # the same warm start history
+    sol = retrying.solve(x, params)
+    assert sol.retried and sol.success and not sol.fallback
+    i, j = np.triu_indices(s.n_robots, 1)
+    p1 = sol.X[1][:, :2]
+    assert np.linalg.norm(p1[i] - p1[j], axis=1).min() >= s.d_min_m - 1e-6

@@ -27,6 +27,11 @@ TABLES = [spec.name for study in all_studies() for spec in study.tables]
 def test_claim_holds_on_fresh_results(pipeline, claim):
     """Every claim holds, except known failures, which must keep failing (strict expected failure)."""
     row = evaluate(claim, results_lookup(pipeline / "results"))
+    if claim.machine_dependent:   # a measured time: DESIGN.md has no timed tests, so it is reported, not asserted
+        assert row["status"] in ("reproduced", "qualitative", "failed") and row["reproduced"] != "", claim.id
+        if row["status"] == "failed":
+            pytest.xfail(f"machine-dependent {claim.id}: measured {row['reproduced']} outside {row['band']}")
+        return
     if claim.known_failure:
         assert row["status"] == "failed", f"{claim.id} is marked as a known failure but now passes: remove the mark"
     else:

@@ -137,7 +137,12 @@ def cmd_claims(args: argparse.Namespace) -> int:
 def cmd_check(args: argparse.Namespace) -> int:
     import pandas as pd
 
-    from mamp.repro.claims import failed_claims, stale_known_failures, unexplained_failures
+    from mamp.repro.claims import (
+        failed_claims,
+        machine_dependent_failures,
+        stale_known_failures,
+        unexplained_failures,
+    )
 
     table_path = args.table or paths.table_file("claims", "csv")
     if not table_path.is_file():
@@ -147,11 +152,15 @@ def cmd_check(args: argparse.Namespace) -> int:
     if "known_failure" not in table.columns:
         table["known_failure"] = ""
     print(f"{len(table)} claims: " + ", ".join(f"{n} {s}" for s, n in table["status"].value_counts().items()))
+    timed = machine_dependent_failures(table)
     known = failed_claims(table)
-    known = known[known["known_failure"] != ""]
+    known = known[(known["known_failure"] != "") & ~known["id"].isin(timed["id"])]
     for _, row in known.iterrows():
         print(f"  failed (explained): {row['id']}: reproduced {row['reproduced']} outside {row['band']}; "
               f"{row['known_failure']}")
+    for _, row in timed.iterrows():
+        print(f"  failed (machine-dependent, not gating): {row['id']}: measured {row['reproduced']} outside "
+              f"{row['band']}" + (f"; {row['known_failure']}" if row["known_failure"] else ""))
     unexplained, stale = unexplained_failures(table), stale_known_failures(table)
     for _, row in unexplained.iterrows():
         print(f"FAILED: {row['id']}: reproduced {row['reproduced']} outside {row['band']} ({row['note']})", file=sys.stderr)

@@ -12,7 +12,10 @@ acceptable settings): it is faster, not less accurate. Its shifted guess closes 
 horizon with one step of the prediction model from the last predicted state (the
 reference repeats the last state, as Algorithm 3), and the multipliers of the model rows
 are recomputed by a backward costate sweep so that the shifted Lagrangian is stationary
-in every state. A failed or timed-out solve never raises: it is counted, and the next
+in every state. Optionally (``retry_from_rest``, off in both configurations: tried in the
+tuned one, the second solve hit the CPU cap and raised the failures), a step whose
+warm-started solve reports a local infeasibility is solved once more from rest (measured
+poses, zero inputs, cold duals, the same cap), the step's time covering both. A failed or timed-out solve never raises: it is counted, and the next
 input of the previous plan is applied (or zero, a safe stop, when no plan is left); the next solve starts from the last iterate, with its duals only if
 that iterate came from a regular or a timed-out interior-point run (a restoration failure
 leaves unusable multipliers, so then the duals start cold).
@@ -44,6 +47,7 @@ class SolverConfig:
     max_cpu_time_s: float | None = None
     solver: str = "ipopt"
     model_tail: bool = False      # close the shifted guess with a model step (else repeat the last state)
+    retry_from_rest: bool = False  # after a local-infeasibility report, solve once more from rest, duals cold
 
     def __post_init__(self) -> None:
         if self.solver != "ipopt":
@@ -81,6 +85,9 @@ def tuned_config(dt: float, cpu_fraction: float = 0.5, mu_init: float = 1e-4) ->
     return SolverConfig("tuned", ipopt, warm_dual=True, max_cpu_time_s=cpu_fraction * dt, model_tail=True)
 
 
+# IPOPT's reports of a *local* infeasibility: from another start the same NLP may well be feasible
+LOCAL_INFEASIBILITY = ("Infeasible_Problem_Detected", "Restoration_Failed")
+
 # statuses after which the last iterate's multipliers are a sound warm start (an interior-point iterate)
 _DUALS_USABLE = ("Solve_Succeeded", "Solved_To_Acceptable_Level", "Maximum_CpuTime_Exceeded",
                  "Maximum_Iterations_Exceeded", "Maximum_WallTime_Exceeded")
@@ -100,6 +107,7 @@ class StepSolution:
     fallback: bool                # True when the input did not come from this step's solve
     objective: float
     cpu_time_s: float = float("nan")   # CPU time of this process for the same (warm start and solver call)
+    retried: bool = False               # the step was solved again from rest after a local infeasibility
 
 
 class NmpcController:
@@ -204,11 +212,22 @@ class NmpcController:
         else:
             solver = self.recovery_solver if self.config.warm_dual else self.solver
         out = solver(**args)
-        elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         stats = solver.stats()
         success = bool(stats.get("success", False))
         status = str(stats.get("return_status", "unknown"))
         iterations = int(stats.get("iter_count", -1))
+        retried = False
+        if not success and self.config.retry_from_rest and self._plan is not None and status in LOCAL_INFEASIBILITY:
+            # the shifted guess led IPOPT into a local infeasibility: start once more from rest
+            # (every robot at its measured pose, zero inputs), duals cold, within the same step
+            rest = self.transcription.pack_guess(np.tile(x0[:, None], (1, n + 1)), np.zeros((nu * m, n)))
+            out = self.recovery_solver(**{**{k: v for k, v in args.items() if not k.startswith("lam")}, "x0": rest})
+            stats = self.recovery_solver.stats()
+            success = bool(stats.get("success", False))
+            status = str(stats.get("return_status", "unknown"))
+            iterations += int(stats.get("iter_count", 0))
+            retried = True
+        elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         X, U = (np.asarray(v) for v in t.unpack(out["x"], p))
         finite = bool(np.all(np.isfinite(X)) and np.all(np.isfinite(U)))
         if finite:
@@ -226,7 +245,7 @@ class NmpcController:
         shape_x = X.reshape(m, nx, n + 1).transpose(2, 0, 1)
         shape_u = U.reshape(m, nu, n).transpose(2, 0, 1)
         return StepSolution(u.reshape(m, nu), shape_x, shape_u, success, status, iterations, elapsed, fallback,
-                            float(out["f"]), cpu)
+                            float(out["f"]), cpu, retried)
 
     def _fallback(self) -> np.ndarray:
         """The next input of the last successful plan, or zero (stop) once it is used up."""

@@ -48,7 +48,9 @@ SUMMARY = (
     "such simulations with the experiments' Ts, Np, d_min, bounds and odometry noise. Scenarios 1-3 use the goal "
     "poses of Figs 3.24-3.29; the m = 1, 2, 3 runs (videos only) and the deadlock layouts of Fig. 3.42 are our "
     "designs. Safety numbers are recomputed from the plant states. `tables/nmpc_timing.csv` compares the "
-    "reference configuration with a tuned one (shifted primal and dual warm start, mu_init, CPU cap Ts/2)."
+    "reference configuration with a tuned one, three interleaved repeats in one process: shifted primal and "
+    "dual warm start with the model-row multipliers recomputed by a backward costate sweep, IPOPT's adaptive "
+    "barrier from mu_init = 1e-4 with the reference's tolerances and a CPU cap of Ts/2."
 )
 
 SIM = "Gazebo Simulation"

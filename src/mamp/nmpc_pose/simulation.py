@@ -95,6 +95,7 @@ def solve_time_metrics(log: ClosedLoopLog, ts: float, prefix: str = "") -> dict[
         f"{prefix}iterations_max": int(log.iterations.max()),
         f"{prefix}failures": log.failures,
         f"{prefix}fallback_steps": int(log.fallback.sum()),
+        f"{prefix}retried_steps": int(log.retried.sum()) if log.retried is not None else 0,
         f"{prefix}failure_statuses": ", ".join(sorted(set(log.status[~log.success].tolist()))),
         f"{prefix}steps": int(times.size),
     }
@@ -204,11 +205,11 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
             cpu = np.median(np.stack([r.cpu_time_s[:steps] for r in logs]), axis=0)
             iterations = logs[0].iterations
             after, cpu_after = times[1:], cpu[1:]
-            # a step fails if it fails in most repeats (the per-step median of the failure indicator, like the
-            # times): a timeout caused by a pause of the shared machine is not repeated, the algorithm's are
+            # every failed or timed-out step of every repeat counts (the claims' predicate: a step that hits
+            # the CPU cap is a failure); the steps that fail in most repeats are listed apart
             failed = np.stack([~r.success[:steps] for r in logs])
-            failures = int(np.sum(failed.sum(axis=0) * 2 > len(logs)))
-            failures_any = int(sum(r.failures for r in logs))
+            failures_majority = int(np.sum(failed.sum(axis=0) * 2 > len(logs)))
+            failures = int(sum(r.failures for r in logs))
             medians[solver] = float(np.median(after))
             statuses = sorted({str(x) for r in logs for x in r.status[~r.success]})
             failed_steps = "; ".join(f"repeat {i + 1}: " + ", ".join(f"k={k} ({r.iterations[k]} it, {r.status[k]})"
@@ -222,7 +223,8 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
                    "iterations (median)": float(np.median(iterations[1:])),
                    "iterations (max)": int(iterations[1:].max()),
                    "CPU per iteration [ms]": 1e3 * float(cpu_after.sum() / max(int(iterations[1:steps].sum()), 1)),
-                   "failures": failures, "failures (sum over repeats)": failures_any,
+                   "failures (sum over repeats)": failures, "steps failing in most repeats": failures_majority,
+                   "retried from rest": int(sum(int(r.retried.sum()) for r in logs)),
                    "failure statuses": ", ".join(statuses),
                    "max / Ts": float(after.max() / s.ts_s), "CPU max / Ts": float(cpu_after.max() / s.ts_s),
                    "closed-loop cost": closed_loop_cost(s, logs[0])}
@@ -234,7 +236,7 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
             metrics[f"{name}_{solver}_max_over_ts"] = row["max / Ts"]
             metrics[f"{name}_{solver}_cpu_max_over_ts"] = row["CPU max / Ts"]
             metrics[f"{name}_{solver}_failures"] = failures
-            metrics[f"{name}_{solver}_failures_sum_over_repeats"] = failures_any
+            metrics[f"{name}_{solver}_steps_failing_in_most_repeats"] = failures_majority
             metrics[f"{name}_{solver}_failed_steps"] = failed_steps
             metrics[f"{name}_{solver}_iterations_max"] = row["iterations (max)"]
             metrics[f"{name}_{solver}_closed_loop_cost"] = row["closed-loop cost"]

@@ -16,6 +16,12 @@ dissertation's statement does not hold (``evidence`` names the test that demonst
 the mechanism). Its status stays ``failed`` in every table and in the report; the check
 then treats it like a strict expected failure: it must keep failing (a known failure
 that starts to pass is an error), and only unexplained failures stop the pipeline.
+
+A claim with ``machine_dependent: true`` is a measured *time* (a solve time against Ts, a
+speed-up, a success under a CPU cap). Its status is computed and shown like any other,
+but, as DESIGN.md has performance measured by benchmarks and never by timed tests, its
+failure is reported ("failed (machine-dependent)") without stopping the check or the
+tests, and a known failure on it is not strict.
 """
 
 from __future__ import annotations
@@ -39,7 +45,7 @@ from mamp.repro.results import load_metrics
 KINDS = ("quantitative", "qualitative", "not-computational")
 STATUSES = ("reproduced", "qualitative", "failed", "not-computational")
 COLUMNS = ("id", "study", "where", "statement", "paper", "reproduced", "unit", "band", "status", "note",
-           "metric", "band_reason", "known_failure", "evidence")
+           "metric", "band_reason", "known_failure", "evidence", "machine_dependent")
 REQUIRED = ("id", "study", "where", "statement", "paper", "unit", "kind", "note")
 REFERENCE = re.compile(r"\{([A-Za-z0-9_.\-]+):([A-Za-z0-9_.\-]+)\}")
 
@@ -103,6 +109,7 @@ class Claim:
     band_reason: str = ""
     known_failure: str = ""   # why the dissertation's statement fails, when the project has shown it
     evidence: str = ""        # the test that demonstrates that mechanism
+    machine_dependent: bool = False  # a measured time: reported, never gating (DESIGN.md: no timed tests)
 
     def references(self) -> list[tuple[str, str]]:
         """The ``(scenario, key)`` pairs the metric expression reads."""
@@ -120,12 +127,15 @@ def claim_from_entry(entry: Mapping[str, Any]) -> Claim:
     claim_id = entry.get("id", "<no id>")
     if missing:
         raise ClaimError(f"claim {claim_id}: missing fields {missing}")
-    unknown = set(entry) - set(REQUIRED) - {"metric", "band", "band_reason", "known_failure"}
+    unknown = set(entry) - set(REQUIRED) - {"metric", "band", "band_reason", "known_failure", "machine_dependent"}
     if unknown:
         raise ClaimError(f"claim {claim_id}: unknown fields {sorted(unknown)}")
     known = entry.get("known_failure") or {}
     if known and (set(known) != {"reason", "evidence"} or not all(known.values())):
         raise ClaimError(f"claim {claim_id}: known_failure needs exactly a reason and an evidence (a test), got {known}")
+    machine = entry.get("machine_dependent", False)
+    if not isinstance(machine, bool):
+        raise ClaimError(f"claim {claim_id}: machine_dependent must be true or false, got {machine!r}")
     kind = entry["kind"]
     if kind not in KINDS:
         raise ClaimError(f"claim {claim_id}: kind must be one of {KINDS}, got {kind!r}")
@@ -139,7 +149,7 @@ def claim_from_entry(entry: Mapping[str, Any]) -> Claim:
     band = parse_band(entry["band"], entry["paper"], claim_id)
     return Claim(**{k: entry[k] for k in REQUIRED}, metric=entry["metric"], band=band,
                  band_reason=entry["band_reason"], known_failure=known.get("reason", ""),
-                 evidence=known.get("evidence", ""))
+                 evidence=known.get("evidence", ""), machine_dependent=machine)
 
 
 def load_claims(path: Path | None = None) -> list[Claim]:
@@ -216,6 +226,7 @@ def evaluate(claim: Claim, lookup: MetricLookup) -> dict[str, Any]:
         "paper": claim.paper, "unit": claim.unit, "note": claim.note, "metric": claim.metric or "",
         "band": claim.band.text() if claim.band else "", "band_reason": claim.band_reason,
         "known_failure": claim.known_failure, "evidence": claim.evidence,
+        "machine_dependent": claim.machine_dependent,
     }
     if claim.kind == "not-computational":
         return {**row, "reproduced": "", "status": "not-computational"}
@@ -252,26 +263,41 @@ def format_value(value: Any) -> str:
     return "" if value is None else str(value)
 
 
+def _explained(table: pd.DataFrame) -> pd.Series:
+    return table["known_failure"].fillna("").astype(str) != ""
+
+
+def _machine_dependent(table: pd.DataFrame) -> pd.Series:
+    if "machine_dependent" not in table:
+        return pd.Series(False, index=table.index)
+    return table["machine_dependent"].map(lambda v: v is True or str(v).lower() == "true")
+
+
 def status_counts(table: pd.DataFrame) -> pd.DataFrame:
-    """Claims by study and status (the report's scorecard); failures split into explained or not."""
-    labels = table["status"].where(
-        ~((table["status"] == "failed") & (table["known_failure"].fillna("").astype(str) != "")), "failed (explained)")
-    columns = [*STATUSES[:3], "failed (explained)", *STATUSES[3:]]
+    """Claims by study and status (the report's scorecard); failures split into explained,
+    machine-dependent (a measured time) or neither."""
+    failed = table["status"] == "failed"
+    labels = table["status"].where(~(failed & _explained(table)), "failed (explained)")
+    labels = labels.where(~(failed & _machine_dependent(table)), "failed (machine-dependent)")
+    columns = [*STATUSES[:3], "failed (explained)", "failed (machine-dependent)", *STATUSES[3:]]
     counts = pd.crosstab(table["study"], labels).reindex(columns=columns, fill_value=0)
     counts.loc["all"] = counts.sum()
     return counts
 
 
 def unexplained_failures(table: pd.DataFrame) -> pd.DataFrame:
-    """Failed claims without a shown reason: these stop the check and the tests."""
-    known = table["known_failure"].fillna("").astype(str) != ""
-    return table[(table["status"] == "failed") & ~known]
+    """Failed claims without a shown reason that are not measured times: these stop the check and the tests."""
+    return table[(table["status"] == "failed") & ~_explained(table) & ~_machine_dependent(table)]
+
+
+def machine_dependent_failures(table: pd.DataFrame) -> pd.DataFrame:
+    """Failed measured-time claims: reported, never gating."""
+    return table[(table["status"] == "failed") & _machine_dependent(table)]
 
 
 def stale_known_failures(table: pd.DataFrame) -> pd.DataFrame:
-    """Claims marked as known failures that no longer fail: the mark must go."""
-    known = table["known_failure"].fillna("").astype(str) != ""
-    return table[known & (table["status"] != "failed")]
+    """Claims marked as known failures that no longer fail: the mark must go (not for measured times)."""
+    return table[_explained(table) & (table["status"] != "failed") & ~_machine_dependent(table)]
 
 
 def failed_claims(table: pd.DataFrame) -> pd.DataFrame:
