@@ -2311,7 +2311,7 @@
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
   known_failure:
-    reason: "At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one step can open every pair beyond d_min and IPOPT from rest solves it), as in the reference run; under the Ts/2 CPU cap the hard steps that follow also time out. A retry from rest (SolverConfig.retry_from_rest) solves such a step but, tried in the tuned configuration, its second solve hit the cap and raised the failures (19 against 12 summed over 3 repeats), so it is not used."
+    reason: "At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one step can open every pair beyond d_min and IPOPT from rest solves it), as in the reference run; under the Ts/2 CPU cap the hard steps that follow also time out. The reference run has the same reports (12 failed steps summed over 3 repeats, 4 steps in most repeats); the tuned run 15 (5). A retry from rest (SolverConfig.retry_from_rest) solves such a step, but tried in the tuned configuration its second solve hit the cap and raised the tuned failures to 19, so it is off."
     evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
 - id: nmpc_pose.speedup_sc3_sim
   study: nmpc_pose

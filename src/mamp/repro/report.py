@@ -20,7 +20,8 @@ from mamp.repro.config import load_yaml
 from mamp.repro.study import Study
 
 STATUS_COLOURS = {"reproduced": "#d9f2d9", "qualitative": "#fff3c4", "failed": "#f8d0d0",
-                  "failed (explained)": "#f3c6e0", "not-computational": "#e4e4e4"}
+                  "failed (explained)": "#f3c6e0", "failed (machine-dependent)": "#dcd0f0",
+                  "not-computational": "#e4e4e4"}
 
 
 def claims_frame(root: Path | None = None) -> pd.DataFrame:
