@@ -1905,6 +1905,23 @@
   band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
     far below 1e-6.
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+- id: nmpc_pose.sc3_sim_exact_prediction.min_distance
+  study: nmpc_pose
+  where: Eq. 3.57 and 3.68 (alternative reading, beyond the dissertation)
+  statement: 'With the plant's exact step as the prediction model instead of Euler (Eq. 3.57), Scenario 3 at Ts = 0.35 s keeps
+    every pair at least d_min minus 1 cm apart: the violation of the Euler run comes from the model mismatch.'
+  paper: n/a (tests the explanation of nmpc_pose.sc3_sim.min_distance)
+  unit: m (min pairwise distance - d_min)
+  kind: qualitative
+  metric: '{sc3_sim_exact_prediction:min_pairwise_distance_m} - {sc3_sim_exact_prediction:d_min_m}'
+  band:
+    min: -0.01
+  band_reason: 'Written before the run. With prediction = plant at the samples, a solved step puts the sampled plant positions
+    where the plan put them, so only solver tolerance and fallback steps can break d_min; the 1-cm tolerance is the one of the
+    Euler claim, so the two runs are judged alike. Fails if fallback steps or local infeasibility reports remain.'
+  note: Same settings as sc3_sim (Table 3.1, Ts = 0.35 s, Np = 35, d_min = 0.3 m, reference solver); only the prediction model
+    differs (exact_unicycle_step, zero-order hold).
+
 - id: nmpc_pose.sc1_exp.reached
   study: nmpc_pose
   where: Fig. 3.25, Table 3.1

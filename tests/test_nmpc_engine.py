@@ -294,3 +294,24 @@ def test_scenario_3_warm_start_saves_less_than_half_the_iterations():
     KKT system (plus the adaptive-mu oracle), so the median time cannot halve (speedup_sc3_sim)."""
     reference, tuned = _iterations("sc3_sim", "reference"), _iterations("sc3_sim", "tuned")
     assert np.median(tuned[1:]) > 0.5 * np.median(reference[1:])
+
+
+def test_exact_prediction_model_is_the_plant_step_and_euler_is_not():
+    """EXACT_UNICYCLE integrates Eq. (3.56) over Ts with the inputs held, as the plant does; Euler (Eq. 3.57)
+    differs by about v w Ts^2 / 2 in position."""
+    import casadi as ca
+
+    from mamp.nmpc.ocp import euler_unicycle_step, exact_unicycle_step
+    from mamp.robots.unicycle import step_exact
+
+    x, u = ca.SX.sym("x", 3), ca.SX.sym("u", 2)
+    dt = 0.35
+    exact = ca.Function("exact", [x, u], [exact_unicycle_step(x, u, dt)])
+    euler = ca.Function("euler", [x, u], [euler_unicycle_step(x, u, dt)])
+    rng = np.random.default_rng(4)
+    for w in (0.0, 1e-9, -2.84, 1.3):
+        x0, u0 = rng.uniform(-2.0, 2.0, 3), np.array([0.22, w])
+        np.testing.assert_allclose(np.asarray(exact(x0, u0)).ravel(), step_exact(x0, u0, dt), atol=1e-12)
+    x0, u0 = np.zeros(3), np.array([0.22, 2.84])
+    gap = np.linalg.norm(np.asarray(exact(x0, u0)).ravel()[:2] - np.asarray(euler(x0, u0)).ravel()[:2])
+    assert gap == pytest.approx(0.22 * 2.84 * dt**2 / 2, rel=0.1)

@@ -510,6 +510,9 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       d_min_m: 0.3               # the simulation script's value (chosen for 6 robots)
       max_duration_s: 35.0
       stop_state_norm: 0.1       # the scripts
+    sc3_sim_exact_prediction:    # beyond the dissertation: sc3_sim with the plant's exact step as the prediction model
+      <<: *sc3
+      prediction: exact          # alternative to Eq. 3.57 (errata), to test the Euler-mismatch explanation
     sc1_exp:                     # Scenario 1, experiment conditions (Fig. 3.25, Table 3.1), simulated
       <<: *sc1
       starts: [[-0.71, 0.71, -0.785], [0.71, 0.71, -2.356], [-0.71, -0.71, 0.785], [0.71, -0.71, 2.356]]

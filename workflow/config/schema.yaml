@@ -595,6 +595,7 @@ $defs:
       seed: {type: integer}
       solver: {enum: [reference, tuned]}
       shooting: {enum: [multiple, single]}
+      prediction: {enum: [euler, exact], description: "prediction model: Euler (Eq. 3.57) or the exact step (alternative)"}
   nmpc_pose_cases:
     type: object
     minProperties: 1

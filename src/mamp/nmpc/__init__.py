@@ -14,6 +14,8 @@ their bounds); see :class:`~mamp.nmpc.ocp.PairwiseDistance`.
 from mamp.nmpc.closed_loop import ClosedLoopLog, pairwise_min_distance, pairwise_min_distance_continuous, run_closed_loop
 from mamp.nmpc.ocp import (
     EULER_UNICYCLE,
+    EXACT_UNICYCLE,
+    PREDICTION_MODELS,
     Context,
     Dynamics,
     OcpSpec,
@@ -22,11 +24,13 @@ from mamp.nmpc.ocp import (
     TerminalCost,
     build,
     euler_unicycle_step,
+    exact_unicycle_step,
     linear_dynamics,
 )
 from mamp.nmpc.solver import NmpcController, SolverConfig, StepSolution, reference_config, tuned_config
 
-__all__ = ["ClosedLoopLog", "Context", "Dynamics", "EULER_UNICYCLE", "NmpcController", "OcpSpec",
+__all__ = ["ClosedLoopLog", "Context", "Dynamics", "EULER_UNICYCLE", "EXACT_UNICYCLE", "NmpcController", "OcpSpec",
+           "PREDICTION_MODELS", "exact_unicycle_step",
            "PairwiseDistance", "QuadraticCost", "SolverConfig", "StepSolution", "TerminalCost", "build",
            "euler_unicycle_step", "linear_dynamics", "pairwise_min_distance", "pairwise_min_distance_continuous",
            "reference_config", "run_closed_loop", "tuned_config"]

@@ -46,6 +46,23 @@ def euler_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
 EULER_UNICYCLE = Dynamics(3, 2, euler_unicycle_step, "Euler unicycle, Eq. (3.57)")
 
 
+def exact_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
+    """Eq. (3.56) integrated exactly over one Ts with the inputs held (zero-order hold).
+
+    With h = w Ts / 2 the chord is ``v Ts sinc(h)`` along the mid-step heading ``theta + h``
+    (``sinc(h) = sin(h) / h``, its Taylor series near 0): the plant of the closed loop, used as
+    an alternative prediction model to Eq. (3.57).
+    """
+    half = u[1] * dt / 2
+    sinc = ca.if_else(ca.fabs(half) < 1e-4, 1 - half**2 / 6, ca.sin(half) / half)
+    chord = u[0] * dt * sinc
+    return ca.vertcat(x[0] + chord * ca.cos(x[2] + half), x[1] + chord * ca.sin(x[2] + half), x[2] + u[1] * dt)
+
+
+EXACT_UNICYCLE = Dynamics(3, 2, exact_unicycle_step, "exact unicycle over Ts (Eq. 3.56, zero-order hold)")
+PREDICTION_MODELS = {"euler": EULER_UNICYCLE, "exact": EXACT_UNICYCLE}
+
+
 def linear_dynamics(a: np.ndarray, b: np.ndarray) -> Dynamics:
     """``x+ = A x + B u`` (for cross-checks against the discrete LQR); ``dt`` is unused."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)

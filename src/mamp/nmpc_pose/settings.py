@@ -17,6 +17,7 @@ from mamp.repro.params import from_params
 
 SOLVERS = ("reference", "tuned")
 PLANTS = ("exact", "rk4")
+PREDICTIONS = ("euler", "exact")
 
 
 def _poses(name: str, value: Any) -> tuple[tuple[float, float, float], ...]:
@@ -57,6 +58,7 @@ class PoseSettings:
     seed: int
     solver: str                      # "reference" (Algorithm 1) or "tuned"
     shooting: str = "multiple"
+    prediction: str = "euler"        # Eq. (3.57); "exact": the plant's own step (an alternative reading)
 
     def __post_init__(self) -> None:
         starts, goals = _poses("starts", self.starts), _poses("goals", self.goals)
@@ -75,6 +77,8 @@ class PoseSettings:
             raise ParameterError(f"plant must be one of {PLANTS}, got {self.plant!r}")
         if self.solver not in SOLVERS:
             raise ParameterError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
+        if self.prediction not in PREDICTIONS:
+            raise ParameterError(f"prediction must be one of {PREDICTIONS}, got {self.prediction!r}")
         noise = _positive_diag("odometry_noise_std", self.odometry_noise_std, 3, False)
         object.__setattr__(self, "odometry_noise_std", noise)
         for name, poses in (("starts", starts), ("goals", goals)):

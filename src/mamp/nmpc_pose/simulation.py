@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from mamp.nmpc import (
+    PREDICTION_MODELS,
     ClosedLoopLog,
     NmpcController,
     OcpSpec,
@@ -37,7 +38,7 @@ def ocp_spec(s: PoseSettings, shooting: str | None = None) -> OcpSpec:
         costs=(QuadraticCost(np.diag(s.q_diag), np.diag(s.r_diag)),), constraints=constraints,
         state_lower=(-s.xy_bound_m, -s.xy_bound_m, -np.inf), state_upper=(s.xy_bound_m, s.xy_bound_m, np.inf),
         input_lower=(-s.v_max_mps, -s.w_max_radps), input_upper=(s.v_max_mps, s.w_max_radps),
-        shooting=shooting or s.shooting,
+        shooting=shooting or s.shooting, dynamics=PREDICTION_MODELS[s.prediction],
     )
 
 
