@@ -1908,7 +1908,7 @@
 - id: nmpc_pose.sc3_sim_exact_prediction.min_distance
   study: nmpc_pose
   where: Eq. 3.57 and 3.68 (alternative reading, beyond the dissertation)
-  statement: 'With the plant's exact step as the prediction model instead of Euler (Eq. 3.57), Scenario 3 at Ts = 0.35 s keeps
+  statement: 'With the plant''s exact step as the prediction model instead of Euler (Eq. 3.57), Scenario 3 at Ts = 0.35 s keeps
     every pair at least d_min minus 1 cm apart: the violation of the Euler run comes from the model mismatch.'
   paper: n/a (tests the explanation of nmpc_pose.sc3_sim.min_distance)
   unit: m (min pairwise distance - d_min)
