@@ -1890,7 +1890,7 @@
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   known_failure:
-    reason: "Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but sc3_sim runs at Ts = 0.35 s (Table 3.1), where one exact step at the input bounds lands 3.7 cm from the Euler point per robot, up to 7 cm for a pair the plan places exactly at d_min. The run's first violation (-1.2 cm) follows a successful step; the largest (-4.5 cm) follows a fallback step (see sim_no_solver_failures)."
+    reason: "Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but sc3_sim runs at Ts = 0.35 s (Table 3.1), where one exact step at the input bounds lands 3.7 cm from the Euler point per robot, up to 7 cm for a pair the plan places exactly at d_min. The run's first violation (-1.2 cm) follows a successful step; the largest (-4.5 cm) follows a fallback step (see sim_no_solver_failures). The same run with the plant's exact step as the prediction model (scenario sc3_sim_exact_prediction) keeps every pair d_min apart to 2e-8 m."
     evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_misses_the_exact_plant_by_more_than_the_band_at_ts_0_35
 - id: nmpc_pose.sc3_sim.input_bounds
   study: nmpc_pose
@@ -2080,7 +2080,7 @@
   band_reason: The dissertation reports no failure; any failed step (counted, with the fallback applied) fails the predicate.
   note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
   known_failure:
-    reason: "All 4 failures are in sc3_sim (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has put a pair 0.5-4 cm inside d_min. The problem is feasible at each of them (one step along the measured headings can open every pair beyond d_min, by 6.5 cm at step 8, and staying still then keeps all later rows); at step 8 IPOPT started from rest solves it. The report is a local infeasibility of IPOPT from the shifted warm start (Algorithm 3): the k = 1 distance rows move only along the measured headings and are non-convex in v."
+    reason: "All 4 failures are in sc3_sim (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has put a pair 0.5-4 cm inside d_min. The problem is feasible at each of them (one step along the measured headings can open every pair beyond d_min, by 6.5 cm at step 8, and staying still then keeps all later rows); at step 8 IPOPT started from rest solves it. The report is a local infeasibility of IPOPT from the shifted warm start (Algorithm 3): the k = 1 distance rows move only along the measured headings and are non-convex in v. With the exact step as the prediction model (sc3_sim_exact_prediction) the run has no failed step."
     evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
 - id: nmpc_pose.sc1_plateau
   study: nmpc_pose

@@ -300,3 +300,11 @@
       type 1 head-on, type 2 three robots converging on the centre, type 3 a goal behind a parked robot, each with a
       2-cm offset that breaks the exact mirror symmetry (in exact symmetry the iterates of a local solver stay
       symmetric and a head-on pair cannot pass).
+- study: nmpc_pose
+  where: Eq. 3.57, Table 3.1 (Scenario 3, Ts = 0.35 s)
+  issue: >-
+      The Euler prediction of Eq. 3.57 is coarse at Ts = 0.35 s: one step at the input bounds lands 3.7 cm from the
+      exact unicycle, so the distance constraints of Eq. 3.68, imposed on predictions, do not hold on the plant.
+  reading: >-
+      Primary: Eq. 3.57 as written (sc3_sim). Alternative, run beside it: the plant's exact step (zero-order hold) as the
+      prediction model (sc3_sim_exact_prediction); it keeps d_min and removes the warm-start infeasibility reports.

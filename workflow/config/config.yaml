@@ -473,6 +473,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       seed: 0
       solver: reference          # Algorithm 1 options, primal warm start (Algorithm 3)
       shooting: multiple         # Sec. 3.3.3: multiple shooting (Eq. 3.69)
+      prediction: euler          # Eq. 3.57: the Euler model predicts (the plant is exact)
     m2:                          # m = 2: two robots swap along lines 0.2 m apart (< d_min) (chosen)
       <<: *pose
       starts: [[-1.0, -0.1, 0.0], [1.0, 0.1, 3.14159]]

@@ -574,7 +574,7 @@ $defs:
     additionalProperties: false
     required: [kind, starts, goals, ts_s, horizon, q_diag, r_diag, v_max_mps, w_max_radps, xy_bound_m, d_min_m,
                max_duration_s, stop_state_norm, goal_position_tolerance_m, plant, odometry_noise_std, seed, solver,
-               shooting]
+               shooting, prediction]
     properties:
       kind: {const: pose}
       starts: {$ref: "#/$defs/nmpc_pose_poses"}
