@@ -33,6 +33,7 @@ from IPython.display import HTML, Markdown, display
 
 from mamp.repro import paths
 from mamp.repro import report as R
+from mamp.repro.claims import failed_claims, machine_dependent_failures, unexplained_failures
 from mamp.repro.provenance import git_revision, package_versions
 from mamp.studies import all_studies
 
@@ -51,11 +52,10 @@ display(Markdown(
 
 # %%
 display(HTML(R.scorecard_html(claims)))
-failed = claims[claims["status"] == "failed"]
-timed = failed[failed["machine_dependent"].astype(str).str.lower() == "true"]
-failed_rest = failed[~failed["id"].isin(timed["id"])]
-explained = failed_rest[failed_rest["known_failure"] != ""]
-unexplained = failed_rest[failed_rest["known_failure"] == ""]
+failed = failed_claims(claims)
+timed = machine_dependent_failures(claims)
+unexplained = unexplained_failures(claims)
+explained = failed[(failed["known_failure"] != "") & ~failed["id"].isin(timed["id"])]
 if len(timed):
     display(Markdown(
         "**Failed measured-time claims** (machine-dependent: a solve time against Ts, a speed-up or a success "

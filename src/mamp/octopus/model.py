@@ -44,25 +44,27 @@ def require_alpha(alpha: float) -> float:
     return value
 
 
+def _positive_array(name: str, value: np.ndarray | float) -> np.ndarray:
+    """``value`` as a float array, every entry positive, else a ParameterError naming ``name``."""
+    array = np.asarray(value, float)
+    if np.any(array <= 0):
+        raise ParameterError(f"{name} must be positive, got min {array.min()!r}")
+    return array
+
+
 def segment_volume(length: np.ndarray | float, base_radius: np.ndarray | float, alpha: float) -> np.ndarray:
     """Eq. (2.43): frustum volume s_i = pi/3 ||p_i|| r_a^2 (1 + alpha + alpha^2)."""
     require_alpha(alpha)
-    length, base_radius = np.asarray(length, float), np.asarray(base_radius, float)
-    if np.any(length <= 0):
-        raise ParameterError(f"segment length ||p_i|| must be positive, got min {length.min()!r}")
-    if np.any(base_radius <= 0):
-        raise ParameterError(f"segment base radius r_a must be positive, got min {base_radius.min()!r}")
+    length = _positive_array("segment length ||p_i||", length)
+    base_radius = _positive_array("segment base radius r_a", base_radius)
     return np.pi / 3.0 * length * base_radius**2 * (1.0 + alpha + alpha**2)
 
 
 def isovolumetric_radius(volume: np.ndarray | float, length: np.ndarray | float, alpha: float) -> np.ndarray:
     """Eq. (2.44): the base radius that keeps the segment volume s_i at length ||p_i||."""
     require_alpha(alpha)
-    volume, length = np.asarray(volume, float), np.asarray(length, float)
-    if np.any(volume <= 0):
-        raise ParameterError(f"segment volume s_i must be positive, got min {volume.min()!r}")
-    if np.any(length <= 0):
-        raise ParameterError(f"segment length ||p_i|| must be positive, got min {length.min()!r}")
+    volume = _positive_array("segment volume s_i", volume)
+    length = _positive_array("segment length ||p_i||", length)
     return np.sqrt(3.0 * volume / (np.pi * length * (1.0 + alpha + alpha**2)))
 
 
