@@ -391,8 +391,9 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       base_radius_m: 0.25        # Sec. 2.2.3: radius of the base of the robot 0.25 m
       initial_length_m: 5.0      # Sec. 2.2.3: initial length 5 m, vertical initial configuration
       alpha: 0.095               # Sec. 2.2.3: "alpha in Eq. (2.42) ... initially set to 0.095"
-      alpha_reading: per_segment # errata: Eq. 2.42 literally, r_b,i / r_a,i = alpha in every segment, equal segments
-                                 # 0.25 m long, r_a,i = 0.25 m; alternative: arm_taper (tip / base radius of the arm)
+      alpha_reading: arm_taper   # errata (primary, from the text alone): 0.095 = tip / base radius of the arm, the
+                                 # segments share their platforms (Eq. 2.41), equal volumes, lengths by Eq. 2.43
+                                 # increase from base to tip (Sec. 2.2.3); alternatives in alpha_readings
       gain: 20.0                 # Sec. 2.2.3: K = 20
       n_points: 21               # Sec. 2.2.3: m = 21 target points including start and end
       gamma_m: 0.05              # Sec. 2.2.3: gamma = 0.05 (read in m, errata)
@@ -418,7 +419,7 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       kind: sweep
       n_segments_list: [5, 10, 15, 20, 30]  # chosen grid around the paper's 15
       readings:                  # Sec. 2.2.3, the primary reading (errata)
-        - {alpha_reading: per_segment, alpha: 0.095}
+        - {alpha_reading: arm_taper, alpha: 0.095}
       trajectories: [line, ellipse, sinusoid, reach, fetch]
       effective_rmse_percent: 0.3  # Sec. 2.2.3: RMSE "less than 0.3 %" of the initial length
       samples_per_interval: 4    # chosen: only the metrics are kept
@@ -428,8 +429,8 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       kind: sweep
       n_segments_list: [20]      # Sec. 2.2.3
       readings:
-        - {alpha_reading: per_segment, alpha: 0.095}  # primary: Eq. 2.42 per segment
-        - {alpha_reading: arm_taper, alpha: 0.095}    # alternative: tip / base radius of the whole arm
+        - {alpha_reading: arm_taper, alpha: 0.095}    # primary: tip / base radius of the whole arm (errata)
+        - {alpha_reading: per_segment, alpha: 0.095}  # alternative: Eq. 2.42 per segment, equal segments
         - {alpha_reading: arm_taper, alpha: 0.358}    # 0.95^20 (alpha = 0.95 per segment, a one-digit typo)
         - {alpha_reading: arm_taper, alpha: 0.7}      # chosen: a milder taper
         - {alpha_reading: arm_taper, alpha: 1.0}      # no taper
@@ -450,7 +451,7 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       base_radius_m: 0.25        # Sec. 2.2.3
       initial_length_m: 5.0      # Sec. 2.2.3
       alpha: 0.095               # Sec. 2.2.3
-      alpha_reading: per_segment # errata (primary reading)
+      alpha_reading: arm_taper   # errata (primary reading)
 nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization of m unicycles
   scenarios:
     m1: &pose                    # m = 1 (videos only): a single-robot pose change (chosen layout)

@@ -42,16 +42,20 @@ def run_timing(params: Mapping[str, Any]) -> SimulationResult:
 TRAJECTORIES = ("line", "ellipse", "sinusoid", "reach", "fetch")
 
 SUMMARY = (
-    "A 20-segment arm of 6-DoF Gough-Stewart platforms, 5 m long with a 0.25 m base radius, starts vertical and "
-    "tapers inside every segment: each segment has alpha = r_b,i / r_a,i = 0.095 (Eq. 2.42, read per segment; "
-    "errata), starts as a frustum 0.25 m tall from 0.25 m to 0.02375 m radius, and keeps its own volume; consecutive "
-    "segments share the platform's pose, not its radius. It "
+    "A 20-segment arm of 6-DoF Gough-Stewart platforms, 5 m long with a 0.25 m base radius, starts vertical. "
+    "Primary reading of alpha = 0.095 (errata, chosen from the text alone): the tip / base radius of the whole arm; "
+    "the segments share their platforms (Eq. 2.41), so each has alpha = 0.095^(1/20) = 0.889, the volume is shared "
+    "equally and Eq. 2.43 gives lengths that increase from 1.2 cm at the base to 1.06 m at the tip, as the text "
+    "says; every segment keeps its own volume by Eq. 2.44 along the run. The other readings (alpha = 0.095 in every "
+    "segment with equal segments; 0.95 per segment) are in table_2_alpha_readings and beside the claims. The arm "
     "tracks five references (Eq. 2.63-2.67) with the switching pseudo-inverse tracker (Eq. 2.58), K = 20, "
     "m = 21 points, gamma = 0.05 m. The simulation integrates every segment's pose under the twist that its "
     "Jacobian (Eq. 2.48) makes of the commanded leg rates; the tip and the frames are recomputed from the poses, "
     "the radii follow the isovolumetric rule (Eq. 2.44) and the leg lengths come from inverse kinematics "
-    "(Eq. 2.40), so E' = -K E (Eq. 2.56) is checked, not assumed. Table 2.1's timing is measured for an O(N) "
-    "least-norm controller step and for a dense 6 x 6N pinv baseline, N = 10 to 1000."
+    "(Eq. 2.40), so E' = -K E (Eq. 2.56) is checked, not assumed. The saved leg lengths are those of Eq. 2.40; "
+    "the commanded rates are not their time derivative, since Eq. 2.48 holds the radii fixed (errata). Table 2.1's "
+    "timing is measured for the text's method (dense 6 x 6N J_robot and pinv) and for an O(N) least-norm step, "
+    "N = 10 to 1000; only the growth shape is compared with the paper's MATLAB times."
 )
 
 STUDY = Study(
@@ -77,7 +81,8 @@ STUDY = Study(
                    "0.057 cm, Respectively. (b), (c) Time Evolution of the Desired and Tracked Positions of the "
                    "Robot's Tip.", ("reach", "fetch"), figures.fig_2_15),
         FigureSpec("fig_2_motions", "Not in the dissertation: the four octopus motions along each trajectory (total "
-                   "length, base-to-tip bending, largest segment torsion, first and last segment lengths).",
+                   "length, base-to-tip bending, largest segment torsion, first and last segment lengths ||p_i||; "
+                   "segment lengths, not leg lengths or leg rates).",
                    TRAJECTORIES, figures.fig_2_motions),
         FigureSpec("fig_2_timing", "Not in the dissertation: time per controller step against N (log axes), ours, "
                    "the dense pinv baseline and Table 2.1.", ("timing",), figures.fig_2_timing),
@@ -89,9 +94,9 @@ STUDY = Study(
         TableSpec("table_2_rmse_segments", "Tracking RMSE against the number of segments N (Sec. 2.2.3)",
                   ("segment_sweep",), figures.table_2_rmse_segments),
         TableSpec("table_2_alpha_readings", "Not in the dissertation: the five references at N = 20 under the "
-                  "readings of alpha = 0.095: per segment, r_b,i / r_a,i = 0.095 for every segment (primary, the "
-                  "claims' reading), and the alternative whole-arm taper (tip / base radius of the arm = 0.095, "
-                  "0.358 = 0.95^20, 0.7, 1 = no taper; alpha per segment = taper^(1/N))",
+                  "readings of alpha = 0.095: the whole-arm taper (tip / base radius of the arm = 0.095, primary, "
+                  "the claims' reading; alpha per segment = taper^(1/N)), per segment (r_b,i / r_a,i = 0.095 for "
+                  "every segment, equal segments), and the tapers 0.358 = 0.95^20, 0.7 and 1 = no taper",
                   ("alpha_readings",), figures.table_2_alpha_readings),
     ),
 )

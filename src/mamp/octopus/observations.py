@@ -54,8 +54,8 @@ def observations(results_dir: Path) -> str:
         "- Readings of alpha (table_2_alpha_readings, N = 20, effective runs of 5): "
         + ", ".join(f"{key.removeprefix('effective_runs_').removesuffix('_n_20').replace('_', ' ')} {value}"
                     for key, value in readings.items() if key.startswith("effective_runs_") and key.endswith("_n_20"))
-        + ". Under the whole-arm taper (arm taper 0.095) the flat base segments (1.2 cm tall, 25 cm wide) collapse "
-        "onto their bases on the ellipse and reach runs.",
+        + ". The primary reading is the whole-arm taper 0.095 (errata), whose base segments start 1.2 cm tall and "
+        "25 cm wide.",
         f"- Timing: {timing['fast_ms_at_30']:.3f} ms per step at N = 30 against the paper's 192.66 ms "
         f"({timing['speedup_vs_paper_at_30']:.0f} x), {timing['fast_ms_at_1000']:.2f} ms at N = 1000, "
         f"log-log slope {timing['loglog_slope_fast_n_ge_100']:.2f} for N >= 100; the dense baseline takes "
@@ -68,7 +68,11 @@ def observations(results_dir: Path) -> str:
         + ", ".join(f"{name} {chord_rmse_percent(name, 21, 0.05):.3f} / {chord_rmse_percent(name, 21, 0.01):.3f}"
                     for name in TRAJECTORIES)
         + ". The switching radius and the number of points, not the arm, decide whether the text's 0.3 % holds.",
-        f"- Segment sweep: smallest N from which tracking is effective on all five references: "
-        f"{sweep['smallest_effective_n']} (table_2_rmse_segments).",
+        f"- Segment sweep: largest N of the grid at which tracking is not effective on all five references: "
+        f"{sweep['largest_ineffective_n']} (0: none; table_2_rmse_segments).",
+        "- Commanded leg rates (Eq. 2.54, fixed radii of Eq. 2.48) against the time derivative of the Eq. 2.40 leg "
+        "lengths with the radii of Eq. 2.44, largest relative difference per run: "
+        + ", ".join(f"{name} {r.metrics['leg_rate_mismatch_max_rel']:.3g}" for name, r in runs.items())
+        + " (errata; the tip and every tip claim are unaffected, no figure shows leg rates).",
     ]
     return "\n".join(lines) + "\n"

@@ -99,6 +99,40 @@ def velocity_gram_min_ratio(arm: Arm, y: np.ndarray) -> float:
     return float(eig[0] / eig[-1])
 
 
+def leg_rates_commanded_and_geometric(arm: Arm, y: np.ndarray, target: np.ndarray, gain: float,
+                                      relative_step: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
+    """The leg rates Eq. (2.54) commands, and the time derivative of Eq. (2.40)'s leg lengths along the motion.
+
+    Eq. (2.48) treats the joint radii as fixed, while Eq. (2.44) changes each segment's radius with its length,
+    so the two differ (errata). The derivative is a central difference of Eq. (2.40) along the integrated state
+    rate, with the radii recomputed by Eq. (2.44) on both sides; the tip velocity is unaffected.
+    """
+    p, _, R = arm.unpack(y)
+    commanded = joint_rates(p, R, arm.radii(p), arm.alpha, target, gain).rates
+    ydot = closed_loop(arm, target, gain)(0.0, y)
+    h = relative_step / max(float(np.max(np.abs(ydot))), 1e-300)
+    legs = []
+    for sign in (1.0, -1.0):
+        pp, _, RR = arm.unpack(y + sign * h * ydot)
+        legs.append(leg_lengths(pp, RR, arm.radii(pp), arm.alpha))
+    return commanded, (legs[0] - legs[1]) / (2 * h)
+
+
+def leg_rate_mismatch(arm: Arm, y: np.ndarray, target: np.ndarray, gain: float) -> float:
+    """||d/dt Eq. (2.40) legs - commanded Eq. (2.54) rates|| / ||commanded|| over all 6N legs (errata)."""
+    commanded, geometric = leg_rates_commanded_and_geometric(arm, y, target, gain)
+    return float(np.linalg.norm(geometric - commanded) / np.linalg.norm(commanded))
+
+
+def consecutive_length_ratio_min(lengths: np.ndarray) -> float:
+    """Smallest ||p_(i+1)|| / ||p_i|| over the segments (and samples): > 1 when the lengths increase from
+    base to tip (Sec. 2.2.3); 1 for equal segments; nan for a single segment."""
+    lengths = np.atleast_2d(lengths)
+    if lengths.shape[1] < 2:
+        return float("nan")
+    return float(np.min(lengths[:, 1:] / lengths[:, :-1]))
+
+
 def arclength_resample(points: np.ndarray, step: float) -> np.ndarray:
     """Points along a polyline at equal arc-length steps (the end point included)."""
     seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
@@ -261,8 +295,15 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
     valid = dwell_predicted > 0
     snapshot_times = np.linspace(0.0, t[-1], settings.snapshot_count)
     snapshot_index = np.array([int(np.argmin(np.abs(t - s))) for s in snapshot_times])
-    gram = [velocity_gram_min_ratio(arm, Y[:, k]) for k in np.unique(np.linspace(0, count - 1, 40).astype(int))] \
-        if not singular else [0.0]
+    probe = np.unique(np.linspace(0, count - 1, 40).astype(int))
+    gram = [velocity_gram_min_ratio(arm, Y[:, k]) for k in probe] if not singular else [0.0]
+    moving = [k for k in probe if np.linalg.norm(tip[k] - points[target_index[k]]) > settings.gamma_m]
+    mismatch = []
+    for k in moving:
+        try:
+            mismatch.append(leg_rate_mismatch(arm, Y[:, k], points[target_index[k]], settings.gain))
+        except SingularJacobianError:  # the sample where a segment collapsed
+            continue
     initial = settings.initial_length_m
     metrics = {
         "trajectory": settings.trajectory,
@@ -286,6 +327,7 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
         "rmse_polyline_cm": 100 * rmse["rmse_polyline_m"],
         "max_deviation_cm": 100 * rmse["max_deviation_m"],
         "rmse_percent_of_length": 100 * rmse["rmse_m"] / initial,
+        "rmse_per_mean_segment_length": rmse["rmse_m"] / (initial / n),  # the captions' numbers if 5 m were N units
         "elongation_fraction": float(total.max() / initial - 1.0),
         "shortening_fraction": float(1.0 - total.min() / initial),
         "segment_elongation_max": float(np.max(lengths / lengths[0] - 1.0)),
@@ -293,6 +335,9 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
         "bending_max_deg": float(bending.max()),
         "twist_max_deg": float(np.degrees(np.abs(twists).max())),
         "total_twist_max_deg": float(np.degrees(np.abs(twists.sum(axis=1)).max())),
+        "length_ratio_min_initial": consecutive_length_ratio_min(lengths[0]),
+        "length_ratio_min": consecutive_length_ratio_min(lengths),
+        "leg_rate_mismatch_max_rel": float(max(mismatch)) if mismatch else float("nan"),
         "min_axial_extent_m": float(axial.min()),
         "min_leg_length_m": float(legs.min()),
         "jv_min_eig_ratio": float(min(gram)),
@@ -322,34 +367,58 @@ def run_is_effective(metrics: dict, threshold_percent: float) -> bool:
                 and metrics["min_axial_extent_m"] > 0 and metrics["rmse_percent_of_length"] <= threshold_percent)
 
 
+READING_KEYS = ("rmse_cm", "rmse_percent_of_length", "rmse_per_mean_segment_length", "points_reached",
+                "twist_max_deg", "bending_max_deg", "elongation_fraction", "shortening_fraction",
+                "segment_shortening_max", "length_ratio_min_initial", "length_ratio_min", "leg_rate_mismatch_max_rel")
+
+
+def _plain(value):
+    """numpy scalars as plain Python numbers (for metrics.json)."""
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def largest_ineffective_n(effective: dict[int, bool]) -> int:
+    """The largest N of the grid at which tracking is not effective on every reference (0 when every N is).
+
+    Sec. 2.2.3's threshold holds on the grid (5, 10, 15, 20, 30) when this is 10: N = 10 fails, 15 and above work.
+    """
+    bad = [n for n, ok in effective.items() if not ok]
+    return int(max(bad)) if bad else 0
+
+
 def simulate_sweep(settings: SweepSettings) -> SimulationResult:
     """Every reference for every (alpha reading, N) of the lists: RMSE and effectiveness (Sec. 2.2.3).
 
-    ``smallest_effective_n`` is computed for the first reading of the list."""
+    ``largest_ineffective_n`` is computed for the first reading of the list."""
     rows = []
     for reading, value in settings.readings:
         for n in settings.n_segments_list:
             for name in settings.trajectories:
                 metrics = simulate_tracking(with_segments(settings.tracking, n, name, reading, value)).metrics
-                rows.append({"N": n, "alpha_reading": reading, "alpha_value": value, "alpha": metrics["alpha"],
-                             "trajectory": name, "rmse_cm": metrics["rmse_cm"],
-                             "rmse_percent": metrics["rmse_percent_of_length"],
-                             "points_reached": metrics["points_reached"],
-                             "switch_failures": metrics["switch_failures"], "singular": metrics["singular"] != "none",
-                             "min_axial_extent_m": metrics["min_axial_extent_m"],
-                             "twist_max_deg": metrics["twist_max_deg"],
-                             "effective": run_is_effective(metrics, settings.effective_rmse_percent)})
+                row = {"N": n, "alpha_reading": reading, "alpha_value": value, "alpha": metrics["alpha"],
+                       "trajectory": name, "rmse_cm": metrics["rmse_cm"],
+                       "rmse_percent": metrics["rmse_percent_of_length"],
+                       "points_reached": metrics["points_reached"],
+                       "switch_failures": metrics["switch_failures"], "singular": metrics["singular"] != "none",
+                       "min_axial_extent_m": metrics["min_axial_extent_m"],
+                       "effective": run_is_effective(metrics, settings.effective_rmse_percent)}
+                row.update({key: metrics[key] for key in READING_KEYS if key not in row})
+                rows.append(row)
     table = pd.DataFrame(rows)
     first_reading, first_value = settings.readings[0]
     first = table[(table["alpha_reading"] == first_reading) & (table["alpha_value"] == first_value)]
     per_n = first.groupby("N")["effective"].all()
     ns = sorted(per_n.index)
-    smallest = next((n for n in ns if all(per_n[k] for k in ns if k >= n)), None)
-    metrics = {"smallest_effective_n": smallest, "runs": len(table), "effective_runs": int(table["effective"].sum())}
+    metrics = {"largest_ineffective_n": largest_ineffective_n(per_n.to_dict()), "runs": len(table),
+               "effective_runs": int(table["effective"].sum())}
     for n in ns:
         metrics[f"effective_at_{n}"] = bool(per_n[n])
     for (reading, value, n), group in table.groupby(["alpha_reading", "alpha_value", "N"]):
         metrics[f"effective_runs_{reading}_{value:g}_n_{n}"] = int(group["effective"].sum())
+    for record in rows:   # every run's metrics, for the alternative readings beside the claims
+        label = f"{record['alpha_reading']}_{record['alpha_value']:g}_n{record['N']}_{record['trajectory']}"
+        for key in READING_KEYS:
+            metrics[f"{key}_{label}"] = _plain(record[key])
     text = ("trajectory", "alpha_reading")
     arrays = {col: table[col].to_numpy() for col in table.columns if col not in text}
     for col in text:
@@ -372,6 +441,20 @@ def timing_state(n: int, settings: TimingSettings) -> tuple[np.ndarray, np.ndarr
 
 
 PAPER_TABLE_2_1_MS = {10: 32.14, 15: 77.48, 20: 91.17, 25: 135.84, 30: 192.66}
+
+
+def loglog_slope(n: np.ndarray, times: np.ndarray) -> float:
+    """Least-squares exponent b of times ~ a N^b."""
+    return float(np.polyfit(np.log(n), np.log(times), 1)[0])
+
+
+def shape_scaled(ours: np.ndarray, paper: np.ndarray) -> np.ndarray:
+    """Our times times the one factor that matches the paper's geometric mean: the growth shape on the paper's scale.
+
+    Absolute times depend on the machine and the language; only their growth with N is compared (Table 2.1).
+    """
+    ours, paper = np.asarray(ours, float), np.asarray(paper, float)
+    return ours * np.exp(np.mean(np.log(paper) - np.log(ours)))
 
 
 def simulate_timing(settings: TimingSettings) -> SimulationResult:
@@ -400,6 +483,15 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
         if len(large) >= 2 else None
     metrics = {"loglog_slope_fast_n_ge_100": slope, "loglog_slope_dense_n_ge_100": dense_slope,
                "agreement_max_rel": float(table["agreement_max_rel"].max()), "n_max": int(table["N"].max())}
+    paper_rows = table[table["N"].isin(list(PAPER_TABLE_2_1_MS))]
+    if len(paper_rows) >= 2:
+        paper = paper_rows["N"].map(PAPER_TABLE_2_1_MS).to_numpy(float)
+        for name in ("fast", "dense"):
+            ours = paper_rows[f"{name}_median_ms"].to_numpy(float)
+            metrics[f"loglog_slope_{name}_table_2_1"] = loglog_slope(paper_rows["N"].to_numpy(float), ours)
+            for n, value in zip(paper_rows["N"], shape_scaled(ours, paper)):
+                metrics[f"{name}_shape_ms_at_{int(n)}"] = float(value)
+        metrics["loglog_slope_paper_table_2_1"] = loglog_slope(paper_rows["N"].to_numpy(float), paper)
     for row in rows:
         n = row["N"]
         metrics[f"fast_ms_at_{n}"] = float(row["fast_median_ms"])
