@@ -1253,6 +1253,12 @@
     caption_unit_0.25_m: line:rmse_per_mean_segment_length
     per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_line
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_line
+  known_failure:
+    reason: 'Eq. 2.60 drives the tip along the straight chord to each of the m = 21 points and switches where it enters the gamma = 0.05 m ball, so the tip path, and with it the RMSE, is fixed by the reference, m and gamma alone (any arm that reaches the points runs the same path). That chord path is 0.683 cm from the line in RMS, 21 times the caption''s 0.032 cm: with gamma = 5 cm a sub-millimetre RMSE is not attainable. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the caption''s number is 0.8 cm, the chord path''s order (alternative caption_unit_0.25_m).'
+    evidence: tests/test_octopus_theory.py::test_saved_runs_rmse_recomputed_from_the_tip_path
+    expected:
+      min: 0.649
+      max: 0.717
 
 - id: octopus.rmse_ellipse_cm
   study: octopus
@@ -1271,6 +1277,12 @@
     caption_unit_0.25_m: ellipse:rmse_per_mean_segment_length
     per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_ellipse
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 98.0
+      max: 102.0
 
 - id: octopus.rmse_sinusoid_cm
   study: octopus
@@ -1289,6 +1301,12 @@
     caption_unit_0.25_m: sinusoid:rmse_per_mean_segment_length
     per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_sinusoid
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_sinusoid
+  known_failure:
+    reason: 'Eq. 2.60 drives the tip along the straight chord to each of the m = 21 points and switches where it enters the gamma = 0.05 m ball, so the tip path, and with it the RMSE, is fixed by the reference, m and gamma alone (any arm that reaches the points runs the same path). That chord path is 1.582 cm from the sinusoid in RMS, 32 times the caption''s 0.049 cm: with gamma = 5 cm a sub-millimetre RMSE is not attainable. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the caption''s number is 1.23 cm, the chord path''s order (alternative caption_unit_0.25_m).'
+    evidence: tests/test_octopus_theory.py::test_saved_runs_rmse_recomputed_from_the_tip_path
+    expected:
+      min: 1.503
+      max: 1.661
 
 - id: octopus.rmse_reach_cm
   study: octopus
@@ -1307,6 +1325,12 @@
     caption_unit_0.25_m: reach:rmse_per_mean_segment_length
     per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_reach
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 71.2
+      max: 75.2
 
 - id: octopus.rmse_fetch_cm
   study: octopus
@@ -1325,6 +1349,12 @@
     caption_unit_0.25_m: fetch:rmse_per_mean_segment_length
     per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_fetch
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_fetch
+  known_failure:
+    reason: 'Eq. 2.60 drives the tip along the straight chord to each of the m = 21 points and switches where it enters the gamma = 0.05 m ball, so the tip path, and with it the RMSE, is fixed by the reference, m and gamma alone (any arm that reaches the points runs the same path). That chord path is 1.472 cm from the fetch in RMS, 26 times the caption''s 0.057 cm: with gamma = 5 cm a sub-millimetre RMSE is not attainable. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the caption''s number is 1.43 cm, the chord path''s order (alternative caption_unit_0.25_m).'
+    evidence: tests/test_octopus_theory.py::test_saved_runs_rmse_recomputed_from_the_tip_path
+    expected:
+      min: 1.398
+      max: 1.546
 
 - id: octopus.rmse_line
   study: octopus
@@ -1357,6 +1387,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_ellipse
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 19.6
+      max: 20.4
 
 - id: octopus.rmse_sinusoid
   study: octopus
@@ -1373,6 +1409,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_sinusoid
     alpha_0.95_per_segment: alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_sinusoid
+  known_failure:
+    reason: Eq. 2.60 drives the tip along the straight chord to each of the m = 21 points and switches where it enters the gamma = 0.05 m ball, so the tip path, and with it the RMSE, is fixed by the reference, m and gamma alone (every reading of alpha that reaches the points gives the same value). From the vertical start that chord path deviates from the sinusoid by 0.316 % of the length in RMS (geometry alone), above the text's 0.3 %.
+    evidence: tests/test_octopus_theory.py::test_chord_path_of_eq_2_60_puts_ellipse_and_sinusoid_above_the_text_bound
+    expected:
+      min: 0.3
+      max: 0.333
 
 - id: octopus.rmse_reach
   study: octopus
@@ -1389,6 +1431,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_reach
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 14.24
+      max: 15.04
 
 - id: octopus.rmse_fetch
   study: octopus
@@ -1421,6 +1469,12 @@
   alternatives:
     per_segment_alpha_0.095: max({alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_line}, {alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_ellipse}, {alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_sinusoid}, {alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_reach}, {alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_fetch})
     alpha_0.95_per_segment: max({alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_line}, {alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_ellipse}, {alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_sinusoid}, {alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_reach}, {alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_fetch})
+  known_failure:
+    reason: 'The largest of the five is the ellipse run''s, which stops at the start: Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives). Without the collapse the largest would be the ellipse''s chord path, 0.400 % (per-segment alternative), still above 0.285 % + 25 %.'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 19.6
+      max: 20.4
 
 - id: octopus.segment_lengths_increase
   study: octopus
@@ -1453,6 +1507,12 @@
   alternatives:
     per_segment_alpha_0.095: min({alpha_readings:length_ratio_min_per_segment_0.095_n20_line}, {alpha_readings:length_ratio_min_per_segment_0.095_n20_ellipse}, {alpha_readings:length_ratio_min_per_segment_0.095_n20_sinusoid}, {alpha_readings:length_ratio_min_per_segment_0.095_n20_reach}, {alpha_readings:length_ratio_min_per_segment_0.095_n20_fetch})
     alpha_0.95_per_segment: min({alpha_readings:length_ratio_min_arm_taper_0.358_n20_line}, {alpha_readings:length_ratio_min_arm_taper_0.358_n20_ellipse}, {alpha_readings:length_ratio_min_arm_taper_0.358_n20_sinusoid}, {alpha_readings:length_ratio_min_arm_taper_0.358_n20_reach}, {alpha_readings:length_ratio_min_arm_taper_0.358_n20_fetch})
+  known_failure:
+    reason: 'The least-norm rates of Eq. 2.54 lengthen the flattest segments fastest (a flat segment''s axial motion costs a leg rate of only about h / l per unit), so the short base segments grow most in relative terms (the first by 11-27 times on the line, sinusoid and fetch runs) and catch up with their neighbours: the lengths equalize, and the smallest ratio of consecutive lengths comes to within 1 % of 1 instead of staying at the initial 1.265.'
+    evidence: tests/test_octopus_theory.py::test_the_flat_base_segments_elongate_most_and_the_length_order_is_lost
+    expected:
+      min: 0.99
+      max: 1.001
 
 - id: octopus.volume_constant
   study: octopus
@@ -1485,13 +1545,13 @@
   where: Eq. 2.62
   statement: The tip enters each gamma-ball after the dwell time T_i = -(1/K) log(gamma / ||E_ti||).
   paper: exact
-  unit: largest over the five runs of the max relative error
+  unit: largest over the line, sinusoid and fetch runs of the max relative error
   kind: quantitative
-  metric: max({line:dwell_max_rel_error}, {ellipse:dwell_max_rel_error}, {sinusoid:dwell_max_rel_error}, {reach:dwell_max_rel_error}, {fetch:dwell_max_rel_error})
+  metric: max({line:dwell_max_rel_error}, {sinusoid:dwell_max_rel_error}, {fetch:dwell_max_rel_error})
   band:
     max: 1.0e-06
   band_reason: Exact by Eq. 2.61; the switching event is located by the solver to far better than 1e-6.
-  note: Switching by event detection on ||E|| = gamma.
+  note: 'Switching by event detection on ||E|| = gamma. Over the runs that complete a switching interval: the ellipse and reach runs stop in their first interval (collapse, see their points claims), where no dwell time exists (their metric is null).'
 
 - id: octopus.line_all_points_reached
   study: octopus
@@ -1524,6 +1584,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:points_reached_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:points_reached_arm_taper_0.358_n20_ellipse
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 0
+      max: 0
 
 - id: octopus.sinusoid_all_points_reached
   study: octopus
@@ -1556,6 +1622,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:points_reached_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:points_reached_arm_taper_0.358_n20_reach
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 0
+      max: 0
 
 - id: octopus.fetch_all_points_reached
   study: octopus
@@ -1637,6 +1709,12 @@
     largest_shortening_of_one_segment: ellipse:segment_shortening_max
     per_segment_alpha_0.095: alpha_readings:shortening_fraction_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:shortening_fraction_arm_taper_0.358_n20_ellipse
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives). The total length falls by segment 1''s 1.2 cm and part of segment 2''s 1.5 cm: 0.24-0.54 % of 5 m.'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 0.0024
+      max: 0.0054
 
 - id: octopus.ellipse_twisting
   study: octopus
@@ -1653,6 +1731,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:twist_max_deg_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:twist_max_deg_arm_taper_0.358_n20_ellipse
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 0.0
+      max: 0.001
 
 - id: octopus.ellipse_bending
   study: octopus
@@ -1669,6 +1753,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:bending_max_deg_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:bending_max_deg_arm_taper_0.358_n20_ellipse
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 0.0
+      max: 1.0
 
 - id: octopus.sinusoid_bending
   study: octopus
@@ -1718,6 +1808,12 @@
     largest_shortening_of_one_segment: sinusoid:segment_shortening_max
     per_segment_alpha_0.095: alpha_readings:shortening_fraction_per_segment_0.095_n20_sinusoid
     alpha_0.95_per_segment: alpha_readings:shortening_fraction_arm_taper_0.358_n20_sinusoid
+  known_failure:
+    reason: 'On the saved run no segment''s length ||p_i|| ever falls below its initial value and the total length never falls below 5 m (its largest fall from a running maximum stays under 1 % of 5 m): the least-norm rates of Eq. 2.54 lengthen the arm and bring the tip toward the base by bending, so neither reading of shortening (the total length, or one segment below its initial length) holds, and the metric stays 0.'
+    evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
+    expected:
+      min: 0.0
+      max: 0.001
 
 - id: octopus.sinusoid_twisting
   study: octopus
@@ -1750,6 +1846,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:bending_max_deg_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:bending_max_deg_arm_taper_0.358_n20_reach
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 0.0
+      max: 1.0
 
 - id: octopus.reach_elongation
   study: octopus
@@ -1766,6 +1868,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:elongation_fraction_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:elongation_fraction_arm_taper_0.358_n20_reach
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 0.0
+      max: 0.001
 
 - id: octopus.reach_shortening
   study: octopus
@@ -1783,6 +1891,12 @@
     largest_shortening_of_one_segment: reach:segment_shortening_max
     per_segment_alpha_0.095: alpha_readings:shortening_fraction_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:shortening_fraction_arm_taper_0.358_n20_reach
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives). The total length falls by segment 1''s 1.2 cm and part of segment 2''s 1.5 cm: 0.24-0.54 % of 5 m.'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 0.0024
+      max: 0.0054
 
 - id: octopus.reach_twisting
   study: octopus
@@ -1799,6 +1913,12 @@
   alternatives:
     per_segment_alpha_0.095: alpha_readings:twist_max_deg_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:twist_max_deg_arm_taper_0.358_n20_reach
+  known_failure:
+    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
+    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    expected:
+      min: 0.0
+      max: 0.001
 
 - id: octopus.fetch_bending
   study: octopus
@@ -1848,6 +1968,12 @@
     largest_shortening_of_one_segment: fetch:segment_shortening_max
     per_segment_alpha_0.095: alpha_readings:shortening_fraction_per_segment_0.095_n20_fetch
     alpha_0.95_per_segment: alpha_readings:shortening_fraction_arm_taper_0.358_n20_fetch
+  known_failure:
+    reason: 'On the saved run no segment''s length ||p_i|| ever falls below its initial value and the total length never falls below 5 m (its largest fall from a running maximum stays under 1 % of 5 m): the least-norm rates of Eq. 2.54 lengthen the arm and bring the tip toward the base by bending, so neither reading of shortening (the total length, or one segment below its initial length) holds, and the metric stays 0.'
+    evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
+    expected:
+      min: 0.0
+      max: 0.001
 
 - id: octopus.fetch_twisting
   study: octopus
@@ -1878,6 +2004,12 @@
     max: 14
   band_reason: The text does not define effective. A run is effective when all 21 points are reached in time, J_v keeps full rank, no segment folds over its base (local p_z > 0) and the RMSE is within 0.3 % of the length (the text's bound); on the grid N = 5, 10, 15, 20, 30 the statement holds when N = 10 fails and N = 15 and above succeed, i.e. the largest ineffective N is 10. The same predicate as before issue 16 (smallest effective N in [11, 15]), now a number in every case.
   note: 'Primary reading of alpha: whole-arm taper 0.095 (errata); per-segment alpha = 0.095^(1/N).'
+  known_failure:
+    reason: At every N of the grid (5 to 30) the whole-arm taper leaves a flat base segment that collapses onto its base within milliseconds on the ellipse and the reach, whose first points lie below the start, so no N tracks all five references and the largest ineffective N is the grid's largest, 30. (Even without the collapse, the chord path of Eq. 2.60 keeps the ellipse at 0.400 % and the sinusoid at 0.316 % at every N, above the 0.3 % of the effectiveness test, so the sweep cannot show the text's threshold of 15 under Eq. 2.58.)
+    evidence: tests/test_octopus_theory.py::test_flat_base_segment_collapses_long_before_the_first_ball_when_the_first_point_lies_below
+    expected:
+      min: 30
+      max: 30
 
 - id: octopus.table_2_1_n10
   study: octopus

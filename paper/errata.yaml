@@ -230,7 +230,7 @@
 - study: octopus
   where: Eq. 2.44, 2.48, 2.54
   issue: >-
-      Eq. 2.48 builds each segment Jacobian with the joint positions a_k,i, b_k,i held fixed, while Eq. 2.44 changes each segment's radii with its length, so the leg rates that Eq. 2.54 commands are not the time derivative of the leg lengths of Eq. 2.40 along the motion they produce (issue 16 measured 3.9 % in the per-segment reading and about 200 times in the arm-taper reading, where the base segments are flat).
+      Eq. 2.48 builds each segment Jacobian with the joint positions a_k,i, b_k,i held fixed, while Eq. 2.44 changes each segment's radii with its length, so the leg rates that Eq. 2.54 commands are not the time derivative of the leg lengths of Eq. 2.40 along the motion they produce (issue 16 reports 3.9 % in the per-segment reading and about 200 times in the arm-taper reading, where the base segments are flat; our runs give a largest relative difference of 0.46 per-segment, where a pure elongation eps changes the radius by -eps/2, and 30-145 under the whole-arm taper on the runs that reach every point).
   reading: >-
       The state is each segment's pose, moved by the twist xi_i = J_i Q_dot_i of the commanded rates; the tip, the frames and E' = -K E (Eq. 2.56) are exact under this reading, so every tip claim is unaffected. The saved leg lengths ("legs") are Eq. 2.40 of the integrated poses with the Eq. 2.44 radii, and the commanded rates are the rates of Eq. 2.54 with the fixed radii of Eq. 2.48; no figure or claim plots leg rates. The mismatch ||d/dt legs - Q_dot|| / ||Q_dot|| is measured on every run (metric leg_rate_mismatch_max_rel) and reported in the observations.
 - study: octopus

@@ -15,7 +15,14 @@ from mamp.octopus.model import (
     segment_volume,
 )
 from mamp.octopus.settings import TimingSettings, TrackingSettings, sweep_from_params, tracking_from_params
-from mamp.octopus.simulation import simulate_timing, simulate_tracking
+from mamp.octopus.simulation import (
+    initial_state,
+    largest_ineffective_n,
+    leg_rate_mismatch,
+    leg_rates_commanded_and_geometric,
+    simulate_timing,
+    simulate_tracking,
+)
 from mamp.octopus.trajectories import reference, target_points
 from mamp.repro.config import load_config
 from mamp.repro.errors import ConfigError, ParameterError
@@ -74,12 +81,34 @@ def end_radii_from_legs(p: np.ndarray, R: np.ndarray, base_radius: np.ndarray, l
     return roots, residual.max(axis=2) < 1e-9
 
 
-def test_literal_reading_keeps_every_segment_alpha_and_volume_along_the_run(line_run):
-    """Primary reading (errata): every segment starts as a 0.25 m frustum from r_a = 0.25 m to 0.02375 m, and along
-    the run r_b,i / r_a,i = 0.095 (Eq. 2.42), recovered from the saved leg lengths and poses, while each segment's
-    own volume stays at its initial value (Eq. 2.43-2.44) although its length changes."""
+def test_primary_reading_is_the_whole_arm_taper_with_lengths_increasing_from_base_to_tip():
+    """Primary reading (errata, issue 16): 0.095 is the tip / base radius of the arm; the segments share their
+    platforms at the start (r_a,i+1 = r_b,i = alpha r_a,i, Eq. 2.41), hold equal volumes (Eq. 2.43) and so have
+    lengths that increase from base to tip (Sec. 2.2.3), summing to 5 m; recomputed by hand from the saved run."""
+    settings = tracking_from_params(CONFIG["line"])
+    assert (settings.alpha_reading, settings.alpha, settings.n_segments) == ("arm_taper", 0.095, 20)
+    run = simulate_tracking(dataclasses.replace(settings, n_points=2, samples_per_interval=2))
+    a, m = run.arrays, run.metrics
+    alpha = 0.095 ** (1 / 20)
+    assert m["alpha"] == pytest.approx(alpha, rel=1e-12)
+    radii, lengths = a["radii"][0], a["lengths"][0]
+    np.testing.assert_allclose(radii, 0.25 * alpha ** np.arange(20), rtol=1e-10)   # shared platforms at the start
+    assert radii[-1] * alpha == pytest.approx(0.25 * 0.095, rel=1e-10)             # tip / base radius = 0.095
+    volumes = np.pi / 3 * lengths * radii**2 * (1 + alpha + alpha**2)              # Eq. (2.43) by hand
+    np.testing.assert_allclose(volumes, volumes[0], rtol=1e-10)
+    assert lengths.sum() == pytest.approx(5.0, rel=1e-12)
+    assert np.all(np.diff(lengths) > 0) and lengths[-1] / lengths[0] > 50
+    assert m["length_ratio_min_initial"] == pytest.approx(alpha**-2, rel=1e-9)
+
+
+def test_per_segment_reading_keeps_every_segment_alpha_and_volume_along_the_run():
+    """Alternative reading (errata): every segment starts as a 0.25 m frustum from r_a = 0.25 m to 0.02375 m, and
+    along the run r_b,i / r_a,i = 0.095 (Eq. 2.42), recovered from the saved leg lengths and poses, while each
+    segment's own volume stays at its initial value (Eq. 2.43-2.44) although its length changes."""
+    line_run = simulate_tracking(short("line", alpha_reading="per_segment"))
     a, m = line_run.arrays, line_run.metrics
     assert m["alpha_reading"] == "per_segment" and m["alpha"] == 0.095
+    assert m["length_ratio_min_initial"] == pytest.approx(1.0, abs=1e-12)
     n, L0 = m["n_segments"], m["initial_length_m"]
     np.testing.assert_allclose(a["lengths"][0], L0 / n, rtol=1e-12)
     np.testing.assert_allclose(a["radii"][0], 0.25, rtol=1e-12)
@@ -145,10 +174,32 @@ def test_unknown_parameter_is_rejected():
 
 def test_sweep_params_carry_both_lists():
     sweep = sweep_from_params(CONFIG["segment_sweep"])
-    assert sweep.n_segments_list == (5, 10, 15, 20, 30) and sweep.readings == (("per_segment", 0.095),)
-    assert sweep.tracking.alpha_reading == "per_segment"
+    assert sweep.n_segments_list == (5, 10, 15, 20, 30) and sweep.readings == (("arm_taper", 0.095),)
+    assert sweep.tracking.alpha_reading == "arm_taper"
     readings = sweep_from_params(CONFIG["alpha_readings"]).readings
-    assert readings[0] == ("per_segment", 0.095) and ("arm_taper", 0.095) in readings
+    assert readings[0] == ("arm_taper", 0.095) and ("per_segment", 0.095) in readings
+
+
+def test_largest_ineffective_n_is_a_number_in_every_case():
+    assert largest_ineffective_n({5: False, 10: False, 15: True, 20: True}) == 10
+    assert largest_ineffective_n({5: True, 10: True}) == 0
+    assert largest_ineffective_n({5: False, 30: False}) == 30
+
+
+def test_leg_rate_mismatch_vanishes_when_the_radii_are_held_fixed():
+    """The finite difference of Eq. (2.40) along the motion equals the commanded rates of Eq. (2.54) when the radii
+    are frozen (Eq. 2.48's assumption), and differs when they follow Eq. (2.44) (errata)."""
+    settings = short("reach", alpha_reading="per_segment")
+    arm, y = initial_state(settings)
+    p, _, R = arm.unpack(y)
+    bent = y.copy()
+    bent[3 * arm.n:] = np.tile([np.cos(0.05), np.sin(0.05), 0.0, 0.0], arm.n)  # every segment tilted 0.1 rad
+    target = arm.tip(bent)[:3, 3] + np.array([0.3, -0.2, -0.4])
+    frozen = dataclasses.replace(arm)
+    object.__setattr__(frozen, "radii", lambda pp, r=arm.radii(arm.unpack(bent)[0]): r)
+    commanded, geometric = leg_rates_commanded_and_geometric(frozen, bent, target, settings.gain)
+    np.testing.assert_allclose(geometric, commanded, rtol=1e-5, atol=1e-8 * np.abs(commanded).max())
+    assert leg_rate_mismatch(arm, bent, target, settings.gain) > 1e-3
 
 
 def test_sweep_reading_entries_are_checked():
@@ -159,9 +210,12 @@ def test_sweep_reading_entries_are_checked():
 
 def test_timing_run_compares_fast_and_dense_on_the_same_states():
     """The benchmark scenario checks agreement; its timings are recorded, never asserted."""
-    result = simulate_timing(TimingSettings((3, 12), 3, 1, 10, 3, 10.0, 0, 20.0, 0.25, 5.0, 0.095, "per_segment"))
+    result = simulate_timing(TimingSettings((3, 10, 15), 3, 1, 10, 3, 10.0, 0, 20.0, 0.25, 5.0, 0.095, "arm_taper"))
     assert result.metrics["agreement_max_rel"] < 1e-9
-    assert {"fast_ms_at_3", "dense_ms_at_12", "speedup_vs_dense_at_12"} <= set(result.metrics)
+    assert {"fast_ms_at_3", "dense_ms_at_15", "speedup_vs_dense_at_15"} <= set(result.metrics)
+    shape = [result.metrics[f"dense_shape_ms_at_{n}"] for n in (10, 15)]   # scaled to the paper's geometric mean
+    assert np.sqrt(shape[0] * shape[1]) == pytest.approx(np.sqrt(32.14 * 77.48), rel=1e-9)
+    assert shape[1] / shape[0] == pytest.approx(result.metrics["dense_ms_at_15"] / result.metrics["dense_ms_at_10"])
 
 
 def test_collapse_is_recorded_not_raised():
@@ -179,7 +233,7 @@ def test_study_declares_table_2_1_and_the_figures():
 def test_tip_path_and_rmse_do_not_depend_on_the_arm():
     """Eq. (2.56): between switches E(t) = E(t_i) e^(-K tau), so the tip runs straight to each point and the
     RMSE depends only on the reference, m and gamma, not on N or the reading of alpha (while J_v keeps rank)."""
-    literal = simulate_tracking(short("ellipse"))
+    literal = simulate_tracking(short("ellipse", alpha_reading="per_segment"))
     other = simulate_tracking(short("ellipse", n_segments=5, alpha_reading="arm_taper", alpha=1.0))
     for run in (literal, other):
         assert run.metrics["all_points_reached"] and run.metrics["singular"] == "none"

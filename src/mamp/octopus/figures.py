@@ -146,7 +146,8 @@ def fig_2_motions(results) -> tuple[Figure, pd.DataFrame]:
         t = a["t"]
         colour = PALETTE[k]
         total = a["total_length"]
-        axes[0, 0].plot(t, total, color=colour, label=name)
+        label = name if r.metrics["singular"] == "none" else f"{name} (stopped at t = {1e3 * t[-1]:.2g} ms)"
+        axes[0, 0].plot(t, total, color=colour, label=label)
         axes[0, 1].plot(t, a["bending_deg"], color=colour, label=name)
         twist = np.degrees(np.abs(a["twist"]).max(axis=1))
         axes[1, 0].plot(t, twist, color=colour, label=name)
