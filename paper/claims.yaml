@@ -899,10 +899,10 @@
   statement: With k_w < k_v < 0, beta evolves monotonically along every trajectory of (3.32)-(3.33) (m = -1, 0, 1).
   paper: monotone
   unit: fraction of trajectories
-  kind: quantitative
+  kind: identity
   metric: portrait_negative:beta_monotone_fraction
   band: {min: 1.0}
-  band_reason: Exact by Eq. 3.36 (tan(beta/2) is a pure exponential); every trajectory must be monotone.
+  band_reason: "True by construction: the portrait integrates the scalar autonomous Eq. 3.33, and every solution of a scalar autonomous ODE with a Lipschitz right side is monotone whatever the gains, so this checks the integrator, not the theorem. The theorem's statement is checked on the unicycle runs (quaternion.unicycle_beta_monotone_negative)."
   note: 72 trajectories, rho0 in 0.5-2 m, beta0 / pi in (-3, 3) away from the equilibria; gains -0.1, -0.5 (those of Fig. 3.14, Fig. 3.13 gives none).
 
 - id: quaternion.portrait_negative_converges
@@ -923,10 +923,10 @@
   statement: With 0 < k_v < k_w, beta evolves monotonically along every trajectory (m = -1, 0, 1).
   paper: monotone
   unit: fraction of trajectories
-  kind: quantitative
+  kind: identity
   metric: portrait_positive:beta_monotone_fraction
   band: {min: 1.0}
-  band_reason: Exact by Eq. 3.36 with beta shifted by pi.
+  band_reason: "True by construction: a solution of the scalar autonomous Eq. 3.33 is monotone whatever the gains (a sanity check of the integrator). The corollary's statement is checked on the unicycle runs (quaternion.unicycle_beta_monotone_positive)."
   note: Gains 0.1, 0.5 (those of Fig. 3.14's cases 7-12).
 
 - id: quaternion.portrait_positive_converges
@@ -951,7 +951,43 @@
   metric: portrait_negative:linearization_as_stated
   band: {equals: true}
   band_reason: A sign pattern of exactly computed eigenvalues (central differences of a linear-in-rho system).
-  note: n = -3..3; the converse for positive gains is portrait_positive:linearization_as_stated (shown in the report).
+  note: n = -3..3; the converse for positive gains is quaternion.linearization_positive.
+
+- id: quaternion.linearization_positive
+  study: quaternion
+  where: Sec. 3.2.1, below Eq. 3.33
+  statement: A converse statement about even and odd n holds true if 0 < k_v < k_w (linearized, the odd equilibria are stable and the even ones unstable).
+  paper: odd stable, even unstable
+  unit: boolean
+  kind: quantitative
+  metric: portrait_positive:linearization_as_stated
+  band: {equals: true}
+  band_reason: A sign pattern of exactly computed eigenvalues (central differences of a linear-in-rho system); written before the run that first checks it as a claim.
+  note: n = -3..3, k_v = 0.1, k_w = 0.5 (the gains of portrait_positive).
+
+- id: quaternion.unicycle_beta_monotone_negative
+  study: quaternion
+  where: Theorem 3.2.4, Fig. 3.14 cases 1-6
+  statement: With k_w < k_v < 0, beta = theta - alpha evolves monotonically along the unicycle's closed loop (Eq. 3.23 under Eq. 3.29-3.30).
+  paper: monotone
+  unit: fraction of runs (cases 1-6)
+  kind: quantitative
+  metric: fig_3_14:beta_monotone_fraction_negative
+  band: {min: 1.0}
+  band_reason: "Eq. 3.33 follows from the closed loop (3.31), so beta of the full plant must be monotone in every run (written before the run). beta is recomputed from x, y, theta while rho >= 1 um, where the state's noise (atol 1e-13 m / rho, rtol 1e-11) is below 1e-7 rad, so a step against the direction of more than 1e-6 rad (beta_monotone_tolerance_rad) is a real violation."
+  note: The reduced system is an outcome here, not the model (the portrait's monotone claims are identities). Cases 4 and 6 start on equilibria, where beta must stay within 1e-6 rad at every step.
+
+- id: quaternion.unicycle_beta_monotone_positive
+  study: quaternion
+  where: Corollary 3.2.5, Fig. 3.14 cases 7-12
+  statement: With 0 < k_v < k_w, beta = theta - alpha evolves monotonically along the unicycle's closed loop.
+  paper: monotone
+  unit: fraction of runs (cases 7-12)
+  kind: quantitative
+  metric: fig_3_14:beta_monotone_fraction_positive
+  band: {min: 1.0}
+  band_reason: "As for negative gains (written before the run): every run monotone, backward steps above 1e-6 rad while rho >= 1 um count as violations."
+  note: Cases 7 and 10 start on equilibria (beta0 = pi, -pi).
 
 - id: quaternion.beta_closed_form
   study: quaternion
@@ -974,14 +1010,14 @@
   kind: qualitative
   metric: fig_3_14:converged_fraction
   band: {min: 1.0}
-  band_reason: The initial configurations are not given (chosen); the predicate is that every run ends within 1 mm of the origin after 200 s.
+  band_reason: "The initial configurations are not given (chosen); the predicate is that every run ends within 1 mm of the origin after 200 s. Basis of the 1 mm: it is over three orders below rho0 (2.5-4.3 m) and, by Eq. 3.42 with its constant, orders above rho(200 s) of any case (rho0 exp(-|k_v| 200 s) = 2e-9 rho0 times a factor bounded by the start's beta0), so it separates convergence from stalling without deciding the outcome."
   note: Full unicycle (Eq. 3.23) under Eq. 3.29-3.30 computed from x, y, q_z, q_w. Cases 4, 6 have beta0 = 0, 2 pi; cases 7, 10 have beta0 = pi, -pi.
 
 - id: quaternion.remark_special_converge
   study: quaternion
   where: Remark 3.2.6, Fig. 3.14 cases 4, 6, 7, 10
   statement: With the gain sign the remark prescribes, the special initial angles beta0 = 2 m pi (negative gains) and (2m+1) pi (positive gains) converge.
-  paper: 4 of 4
+  paper: "cases 4, 6, 7, 10: 4 of 4"
   unit: runs
   kind: quantitative
   metric: fig_3_14:special_converged_count
@@ -1009,9 +1045,11 @@
   unit: max relative error
   kind: quantitative
   metric: fig_3_14:rho_closed_form_max_rel_error
+  alternatives:
+    printed_eq_3_42: fig_3_14:rho_printed_form_max_rel_error
   band: {max: 1.0e-6}
   band_reason: Exact for the closed loop (3.31); integration at rtol 1e-11 leaves ~1e-9. Compared while the closed form is >= 1e-6 m.
-  note: Eq. 3.42 as printed lacks its integration constant (rho(0) != rho0, errata); the form with the constant, rho0 [zeta/(1+zeta)^2 / (zeta0/(1+zeta0)^2)]^(k_v/2k_beta), is compared. The printed form's error at t = 0 is reported in the observations.
+  note: "Primary reading: Eq. 3.42 with its integration constant, rho0 [zeta/(1+zeta)^2 / (zeta0/(1+zeta0)^2)]^(k_v/2k_beta), because the text defines rho0 as the value of rho at t = 0 (below Eq. 3.39), which the printed form violates (errata). Alternative printed_eq_3_42: the form as printed, largest relative error over the non-special runs (reported, never used to pass)."
 
 - id: quaternion.rho_closed_form_divergent
   study: quaternion
@@ -1033,12 +1071,15 @@
   unit: runs whose clearance reached 0
   kind: qualitative
   metric: fig_3_15_nav:collisions
+  alternatives:
+    gradient: fig_3_15_nav_gradient:collisions
   band: {equals: 0}
   band_reason: Layout and initial configurations are not given (chosen before any run by a rule independent of the obstacles); the predicate is the theorem's claim of no collision.
   note: Literal ("polar") reading of Eq. 3.44, k_v = -0.5, k_w = 2 k_v. Clearance recomputed from the trajectory in the tests.
   known_failure:
-    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too."
-    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. So 4 of the 7 runs collide."
+    evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
+    expected: {min: 4, max: 4}
 
 - id: quaternion.fig_3_15_nav_converge
   study: quaternion
@@ -1048,12 +1089,15 @@
   unit: fraction of runs with rho < 1 mm
   kind: qualitative
   metric: fig_3_15_nav:converged_fraction
+  alternatives:
+    gradient: fig_3_15_nav_gradient:converged_fraction
   band: {min: 1.0}
   band_reason: Initial configurations chosen; predicate from the theorem ("almost any initial position").
   note: A run ends at a collision, at rho = 1 mm, or after 2000 s.
   known_failure:
-    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too; the converge claim fails because colliding runs end at contact."
-    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. A colliding run ends at contact and the other 3 reach the origin, so 3 of the 7 runs (0.43) converge."
+    evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
+    expected: {min: 0.428, max: 0.429}
 
 - id: quaternion.fig_3_15_art_no_collision
   study: quaternion
@@ -1063,12 +1107,15 @@
   unit: runs whose clearance reached 0
   kind: qualitative
   metric: fig_3_15_art:collisions
+  alternatives:
+    gradient: fig_3_15_art_gradient:collisions
   band: {equals: 0}
   band_reason: Layout and starts chosen before any run; predicate from the theorem.
   note: Literal ("polar") reading of Eq. 3.44, k_w = 2 k_v.
   known_failure:
-    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too."
-    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. So 4 of the 7 runs collide."
+    evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
+    expected: {min: 4, max: 4}
 
 - id: quaternion.fig_3_15_art_converge
   study: quaternion
@@ -1078,12 +1125,15 @@
   unit: fraction of runs with rho < 1 mm
   kind: qualitative
   metric: fig_3_15_art:converged_fraction
+  alternatives:
+    gradient: fig_3_15_art_gradient:converged_fraction
   band: {min: 1.0}
   band_reason: Starts chosen; predicate from the theorem.
   note: A run ends at a collision, at rho = 1 mm, or after 200 s.
   known_failure:
-    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too; the converge claim fails because colliding runs end at contact."
-    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. A colliding run ends at contact and the other 3 reach the origin, so 3 of the 7 runs (0.43) converge."
+    evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
+    expected: {min: 0.428, max: 0.429}
 
 - id: quaternion.lemma_3_2_8_invariant_nav
   study: quaternion
@@ -1163,10 +1213,10 @@
   statement: With k_v = -0.5, k_w = -1.5 (backward) and k_v = 0.5, k_w = 1.5 (forward) the robot is stabilized to the target in both scenarios.
   paper: 4 of 4
   unit: fraction of runs with rho(T) < 1 mm
-  kind: qualitative
+  kind: target
   metric: fig_3_16_sim:converged_fraction
   band: {min: 1.0}
-  band_reason: The experiments' initial configurations are not given (chosen); predicate from the text.
+  band_reason: "A project target, not a dissertation result: the dissertation reports these runs as experiments (quaternion.experiments_position); the simulation and its initial configurations are the project's. Predicate from the text; 1 mm is over three orders below rho0 (1.8 m) and far above rho0 exp(-0.5 x 40 s) = 2e-9 rho0."
   note: A simulation standing in for the experiments; the experiments themselves are claim quaternion.experiments_position.
 
 - id: quaternion.fig_3_16_sim_no_cusps
@@ -1175,53 +1225,89 @@
   statement: The trajectories have no cusps (the speed v never changes sign).
   paper: no cusps
   unit: sign changes of v over all runs
-  kind: qualitative
+  kind: identity
   metric: fig_3_16_sim:v_sign_changes
   band: {equals: 0}
-  band_reason: A cusp of a unicycle path needs v to change sign; predicate stands in for the visual statement.
-  note: v = k_v rho keeps the sign of k_v while rho > 0.
+  band_reason: "True by construction: v = k_v rho (Eq. 3.29) with rho = ||x|| >= 0, and rho(t) > 0 at every finite time (Eq. 3.42 is a product of positive factors), so v keeps the sign of k_v in every run whatever the start; the count cannot be nonzero unless the law is mis-implemented. A sanity check, not a reproduction of the experiments' 'no cusps' (quaternion.experiments_position)."
+  note: A cusp of a unicycle path needs v to change sign; the metric counts sign changes of k_v rho recomputed from the state.
 
-- id: quaternion.fig_3_18_sim_no_collision
+- id: quaternion.fig_3_18_sim_nav_no_collision
   study: quaternion
-  where: Sec. 3.2.2, Fig. 3.18 (simulated counterpart)
-  statement: With 6 obstacles inside a 2.5 m boundary, the robot converges without collision for both fields.
+  where: Sec. 3.2.2, Fig. 3.18a (simulated counterpart)
+  statement: With the navigation function and 6 obstacles inside the 2.5 m boundary, the robot reaches the target without collision.
   paper: 0 collisions
-  unit: collisions over both fields
-  kind: qualitative
-  metric: "{fig_3_18_sim_nav:collisions} + {fig_3_18_sim_art:collisions}"
+  unit: runs whose clearance reached 1 mm
+  kind: target
+  metric: fig_3_18_sim_nav:collisions
   band: {equals: 0}
-  band_reason: Layout and starts chosen (not given); predicate from the text.
-  note: Two starts per field, k_v = -0.5, k_w = 2 k_v.
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Predicate from the text (no run touches an obstacle or the boundary)."
+  note: "Two starts, k_v = -0.5, k_w = 2 k_v. Both starts' obstacle-free circles (the path of Eq. 3.44, see the Fig. 3.15 claims) keep 0.18-0.21 m from every obstacle, so the field plays no part in this avoidance."
 
-- id: quaternion.fig_3_18_sim_converge
+- id: quaternion.fig_3_18_sim_nav_converge
   study: quaternion
-  where: Sec. 3.2.2, Fig. 3.18 (simulated counterpart)
-  statement: The robot converges to the target for both fields.
+  where: Sec. 3.2.2, Fig. 3.18a (simulated counterpart)
+  statement: With the navigation function, the robot converges to the target from every start.
   paper: all
-  unit: converged runs over both fields (of 4)
-  kind: qualitative
-  metric: "{fig_3_18_sim_nav:converged_count} + {fig_3_18_sim_art:converged_count}"
-  band: {equals: 4}
-  band_reason: Starts chosen; predicate from the text.
+  unit: fraction of runs with rho < 1 mm before the end
+  kind: target
+  metric: fig_3_18_sim_nav:converged_fraction
+  band: {min: 1.0}
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Predicate from the text; one claim per field so that a failing field cannot hide behind the other."
   note: Converged means rho < 1 mm before the end of the run.
 
-- id: quaternion.fig_3_19_sim_phi_to_zero
+- id: quaternion.fig_3_19_sim_nav_phi_to_zero
   study: quaternion
-  where: Sec. 3.2.2, Fig. 3.19 (simulated counterpart)
-  statement: phi and ||grad phi|| converge to zero as the robot approaches the target.
+  where: Sec. 3.2.2, Fig. 3.19 (simulated counterpart, navigation function)
+  statement: phi converges to zero as the robot approaches the target (navigation function).
   paper: to zero
-  unit: largest phi(T) / phi(0) over both fields
-  kind: qualitative
-  metric: "{fig_3_18_sim_nav:phi_final_rel_max} + {fig_3_18_sim_art:phi_final_rel_max}"
+  unit: largest phi(T) / phi(0) over the runs
+  kind: target
+  metric: fig_3_18_sim_nav:phi_final_rel_max
   band: {max: 1.0e-4}
-  band_reason: Near the goal phi ~ c rho^2, and rho falls from ~2 m to 1 mm, so phi / phi(0) ~ 1e-6 or less; 1e-4 allows for the shape of phi.
-  note: Sum of the two fields' ratios; ||grad phi|| is in the metrics and Fig. 3.19 (sim).
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Near the goal phi ~ c rho^2, and rho falls from ~2 m to 1 mm, so phi / phi(0) ~ 1e-6 or less; 1e-4 allows for the shape of phi."
+  note: "||grad phi|| is in the metrics (mu_final_rel_max) and in Fig. 3.19 (sim); it has no claim (no predicate was written for it before its values were seen)."
+
+- id: quaternion.fig_3_18_sim_art_no_collision
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.18b (simulated counterpart)
+  statement: With the attractive-repulsive field and 6 obstacles, the robot reaches the target without collision.
+  paper: 0 collisions
+  unit: runs whose clearance reached 1 mm
+  kind: target
+  metric: fig_3_18_sim_art:collisions
+  band: {equals: 0}
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Predicate from the text (no run touches an obstacle)."
+  note: "Two starts, k_v = -0.5, k_w = 2 k_v. Both starts' obstacle-free circles (the path of Eq. 3.44, see the Fig. 3.15 claims) keep 0.18-0.21 m from every obstacle, so the field plays no part in this avoidance."
+
+- id: quaternion.fig_3_18_sim_art_converge
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.18b (simulated counterpart)
+  statement: With the attractive-repulsive field, the robot converges to the target from every start.
+  paper: all
+  unit: fraction of runs with rho < 1 mm before the end
+  kind: target
+  metric: fig_3_18_sim_art:converged_fraction
+  band: {min: 1.0}
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Predicate from the text; one claim per field so that a failing field cannot hide behind the other."
+  note: Converged means rho < 1 mm before the end of the run.
+
+- id: quaternion.fig_3_19_sim_art_phi_to_zero
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.19 (simulated counterpart, attractive-repulsive field)
+  statement: phi converges to zero as the robot approaches the target (attractive-repulsive field).
+  paper: to zero
+  unit: largest phi(T) / phi(0) over the runs
+  kind: target
+  metric: fig_3_18_sim_art:phi_final_rel_max
+  band: {max: 1.0e-4}
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Near the goal phi ~ c rho^2, and rho falls from ~2 m to 1 mm, so phi / phi(0) ~ 1e-6 or less; 1e-4 allows for the shape of phi."
+  note: "||grad phi|| is in the metrics (mu_final_rel_max) and in Fig. 3.19 (sim); it has no claim (no predicate was written for it before its values were seen)."
 
 - id: quaternion.experiments_position
   study: quaternion
   where: Sec. 3.2.2, Figs 3.16-3.17
-  statement: On a TurtleBot3 Burger the position controller stabilizes the robot smoothly in four experiments (two per gain sign).
-  paper: experiment
+  statement: On a TurtleBot3 Burger the position controller stabilizes the robot smoothly, without oscillations or cusps, in four experiments (two per gain sign).
+  paper: 4 experiments
   unit: ""
   kind: not-computational
   note: Physical experiment; the simulated counterpart is fig_3_16_sim / fig_3_17_sim.
@@ -1230,7 +1316,7 @@
   study: quaternion
   where: Sec. 3.2.2, Figs 3.18-3.19
   statement: On a TurtleBot3 Burger the obstacle-avoidance controller reaches the target among 6 obstacles with both fields, phi and ||grad phi|| going to zero.
-  paper: experiment
+  paper: "2 experiments (6 obstacles, 2.5 m boundary)"
   unit: ""
   kind: not-computational
   note: Physical experiment; the simulated counterpart is fig_3_18_sim / fig_3_19_sim.

@@ -160,7 +160,7 @@
   issue: >-
       The closed form rho(t) = rho0 (zeta / (1 + zeta)^2)^(k_v / 2 k_beta) omits the integration constant of Eq. 3.39-3.41: at t = 0 it gives rho0 (zeta0 / (1 + zeta0)^2)^(k_v / 2 k_beta), not rho0 (zeta0/(1+zeta0)^2 <= 1/4), and it is 0 or undefined for eta0 = 0 or infinity.
   reading: >-
-      rho(t) = rho0 [ (zeta/(1+zeta)^2) / (zeta0/(1+zeta0)^2) ]^(k_v / 2 k_beta) = rho0 exp(k_v t) (cos^2(beta0/2) + sin^2(beta0/2) exp(2 k_beta t))^(-k_v / k_beta), finite for every beta0. This form is compared with the simulations; the printed form's error at t = 0 is reported.
+      rho(t) = rho0 [ (zeta/(1+zeta)^2) / (zeta0/(1+zeta0)^2) ]^(k_v / 2 k_beta) = rho0 exp(k_v t) (cos^2(beta0/2) + sin^2(beta0/2) exp(2 k_beta t))^(-k_v / k_beta), finite for every beta0. Primary because the text defines rho0 as the value of rho at t = 0 (below Eq. 3.39), which the printed form violates; it is compared with the simulations (quaternion.rho_closed_form). The printed form is that claim's alternative reading printed_eq_3_42 (its largest relative error over the non-special Fig. 3.14 runs, reported beside the claim, never used to pass); its error at t = 0 is in the observations.
 - study: quaternion
   where: Theorem 3.2.7 vs Figs 3.14-3.19
   issue: >-
@@ -172,7 +172,7 @@
   issue: >-
       Eq. 3.44 multiplies both v and omega of Eq. 3.28 by mu / rho. With alpha the polar angle of the position (as in Eq. 3.27 and the proof), d rho / d beta does not depend on mu, so the potential field only changes the speed along the obstacle-free path (a circle through the origin for k_w = 2 k_v, by Lemma 3.2.8) and cannot steer around an obstacle. The text's claim that any gradient-based holonomic law is adapted suggests alpha might be meant as the direction of grad phi.
   reading: >-
-      Primary ("polar"): Eq. 3.44 as printed, alpha = atan2(y, x), which the proof uses. Alternative ("gradient"): alpha = direction of grad phi, everything else as printed (both equal Eq. 3.28 for phi = ||x||^2 / 2). Both are run (fig_3_15, fig_3_15_gradient, table_3_avoidance, 30 random starts per field and reading).
+      Primary ("polar"): Eq. 3.44 as printed, alpha = atan2(y, x), which the proof uses. Alternative ("gradient"): alpha = direction of grad phi, everything else as printed (both equal Eq. 3.28 for phi = ||x||^2 / 2). Both are run (fig_3_15, fig_3_15_gradient, table_3_avoidance, 30 random starts per field and reading); the gradient reading is the alternative of the four Fig. 3.15 claims (reported beside them, never used to pass). The primary reading fails those claims: its path is the obstacle-free circle through the origin tangent to the initial heading, and the 4 of the 7 starts whose circle crosses an obstacle collide with either field (predicted from the start poses alone in tests/test_quaternion_theory.py). The simulated Fig. 3.18 starts were chosen with circles that clear every obstacle by 0.18 m, so those runs avoid collisions without help from the field.
 - study: quaternion
   where: Eq. 3.54
   issue: >-

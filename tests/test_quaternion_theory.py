@@ -96,7 +96,7 @@ def test_path_of_eq_3_44_does_not_depend_on_the_field():
     art = FieldSettings("attractive_repulsive", FIELD.obstacles, None, 6.0, 1.0, 0.02, 0.5)
     paths = [simulate_avoidance(avoidance(field=f)) for f in (FIELD, art)]
     free = simulate_position(PositionSettings(
-        (Case("a", -2.0, 2.5, 40.0, -0.5, -1.0),), 200.0, 4001, 1e-3, 10.0, INTEGRATOR))
+        (Case("a", -2.0, 2.5, 40.0, -0.5, -1.0),), 200.0, 4001, 1e-3, 10.0, 1e-6, INTEGRATOR))
     reference = free.arrays["state"][:, :2]
     for result in paths:
         pts = result.arrays["state"][result.arrays["run"] == 0][:, :2]
@@ -115,7 +115,7 @@ def test_gain_relation_violated_changes_the_invariant_exponent():
 def test_remark_3_2_6_special_angles_diverge_with_the_other_sign_and_converge_with_the_right_one():
     cases = (Case("on line, positive", 3.0, 0.0, 0.0, 0.1, 0.5), Case("on line, negative", 3.0, 0.0, 0.0, -0.1, -0.5),
              Case("reversed, negative", -3.0, 0.0, 0.0, -0.1, -0.5), Case("reversed, positive", -3.0, 0.0, 0.0, 0.1, 0.5))
-    result = simulate_position(PositionSettings(cases, 60.0, 601, 1e-3, 10.0, INTEGRATOR))
+    result = simulate_position(PositionSettings(cases, 60.0, 601, 1e-3, 10.0, 1e-6, INTEGRATOR))
     np.testing.assert_array_equal(result.arrays["diverged"], [True, False, True, False])
     finals = [np.hypot(*result.arrays["state"][result.arrays["run"] == k][-1, :2]) for k in range(4)]
     np.testing.assert_allclose(finals, [3 * np.exp(6), 3 * np.exp(-6), 3 * np.exp(6), 3 * np.exp(-6)], rtol=1e-8)

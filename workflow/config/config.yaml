@@ -259,6 +259,7 @@ quaternion:                      # Sec. 3.2, quaternion-based stabilization of a
       samples: 2001
       rho_tolerance_m: 1.0e-3    # chosen: converged when rho(T) < 1 mm
       divergence_factor: 10.0    # chosen: diverged when rho(T) > 10 rho(0) and rho never decreased
+      beta_monotone_tolerance_rad: 1.0e-6  # chosen: beta (from x, y, theta, while rho >= 1 um) may step back at most this (state noise ~1e-7 rad there)
       integrator: *tight_q
     remark_other_sign:           # Remark 3.2.6: cases 4, 6, 7, 10 with the other gain sign
       <<: *position

@@ -452,7 +452,8 @@ $defs:
   q_position:
     type: object
     additionalProperties: false
-    required: [kind, cases, duration_s, samples, rho_tolerance_m, divergence_factor, integrator]
+    required: [kind, cases, duration_s, samples, rho_tolerance_m, divergence_factor, beta_monotone_tolerance_rad,
+               integrator]
     properties:
       kind: {const: position}
       cases: {type: array, items: {$ref: "#/$defs/q_case"}, minItems: 1}
@@ -460,6 +461,7 @@ $defs:
       samples: {type: integer, minimum: 2}
       rho_tolerance_m: {$ref: "#/$defs/positive"}
       divergence_factor: {$ref: "#/$defs/positive"}
+      beta_monotone_tolerance_rad: {$ref: "#/$defs/positive"}
       integrator: {$ref: "#/$defs/integrator"}
   q_field:
     type: object

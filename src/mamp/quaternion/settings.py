@@ -72,6 +72,7 @@ class PositionSettings:
     samples: int
     rho_tolerance_m: float          # a run converges when rho(T) falls below this
     divergence_factor: float        # a run diverges when rho(T) / rho(0) exceeds this
+    beta_monotone_tolerance_rad: float  # largest step of beta against its overall direction still counted monotone
     integrator: Integrator
 
     def __post_init__(self) -> None:
@@ -80,6 +81,7 @@ class PositionSettings:
         require_int_at_least("samples", self.samples, 2)
         require_positive("rho_tolerance_m", self.rho_tolerance_m)
         require_positive("divergence_factor", self.divergence_factor)
+        require_positive("beta_monotone_tolerance_rad", self.beta_monotone_tolerance_rad)
         object.__setattr__(self, "integrator", _integrator(self.integrator))
 
 

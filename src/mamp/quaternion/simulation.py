@@ -92,6 +92,27 @@ def initial_beta(x: float, y: float, theta: float) -> float:
     return theta - np.arctan2(y, x)
 
 
+RHO_FLOOR_M = 1e-6  # below this the polar angle of the state is dominated by the integrator's atol (1e-13 m)
+
+
+def beta_is_monotone(rho: np.ndarray, sin_b: np.ndarray, cos_b: np.ndarray, tolerance: float) -> bool:
+    """Whether ``beta = theta - alpha`` (recomputed from the state) moves one way only (Theorem 3.2.4).
+
+    ``beta`` is unwrapped from ``atan2(sin beta, cos beta)`` on the samples with ``rho >=``
+    :data:`RHO_FLOOR_M`; a step against the overall direction larger than ``tolerance`` makes it
+    non-monotone, and a ``beta`` with no net change must stay within ``tolerance`` at every step.
+    """
+    keep = rho >= RHO_FLOOR_M
+    beta = np.unwrap(np.arctan2(sin_b[keep], cos_b[keep]))
+    if beta.size < 2:
+        return True
+    steps = np.diff(beta)
+    direction = np.sign(beta[-1] - beta[0]) if abs(beta[-1] - beta[0]) > tolerance else 0.0
+    if direction == 0.0:
+        return bool(np.all(np.abs(steps) <= tolerance))
+    return bool(np.all(steps * direction >= -tolerance))
+
+
 def sign_changes(values: np.ndarray, floor: float = 0.0) -> int:
     """How often ``values`` changes sign, ignoring entries with ``|value| <= floor``."""
     signs = np.sign(values[np.abs(values) > floor])
@@ -116,20 +137,22 @@ def stack_runs(runs: list[tuple[str, np.ndarray, np.ndarray]]) -> dict[str, np.n
 def simulate_position(settings: PositionSettings) -> SimulationResult:
     """Eq. (3.29)-(3.30) on the unicycle from every configured case (Figs 3.14, 3.16-3.17)."""
     runs, rows = [], []
-    closed_errors, printed_t0 = [], []
+    closed_errors, printed_t0, printed_errors = [], [], []
     for case in settings.cases:
         theta0 = np.deg2rad(case.theta_deg)
         state0 = np.array([case.x_m, case.y_m, theta0])
         t, s, _ = integrate(position_rhs(case.k_v, case.k_w), state0, settings.duration_s, settings.samples,
                             settings.integrator)
-        rho, sin_b, _ = polar(s)
+        rho, sin_b, cos_b = polar(s)
         beta0 = initial_beta(case.x_m, case.y_m, theta0)
         rho0 = rho[0]
         predicted = theory.rho_solution(rho0, beta0, case.k_v, case.k_w, t)
-        compared = predicted >= 1e-6
+        compared = predicted >= RHO_FLOOR_M
         closed_errors.append(float(np.max(np.abs(rho[compared] - predicted[compared]) / predicted[compared])))
         printed_t0.append(float(abs(theory.rho_printed(rho0, beta0, case.k_v, case.k_w, 0.0) - rho0) / rho0)
                           if abs(np.sin(beta0)) > 1e-9 else float("nan"))
+        printed_errors.append(float(np.max(np.abs(rho[compared] - theory.rho_printed(
+            rho0, beta0, case.k_v, case.k_w, t[compared])) / rho[compared])) if abs(np.sin(beta0)) > 1e-9 else float("nan"))
         v = case.k_v * rho
         special = abs(np.sin(beta0)) < 1e-9
         rows.append({
@@ -138,6 +161,7 @@ def simulate_position(settings: PositionSettings) -> SimulationResult:
             "converged": bool(rho[-1] < settings.rho_tolerance_m),
             "diverged": bool(rho[-1] > settings.divergence_factor * rho0 and np.all(np.diff(rho) >= -1e-12 * rho[1:])),
             "v_sign_changes": sign_changes(v), "sin_beta_sign_changes": sign_changes(sin_b, 1e-9),
+            "beta_monotone": beta_is_monotone(rho, sin_b, cos_b, settings.beta_monotone_tolerance_rad),
             "rho_closed_form_max_rel_error": closed_errors[-1],
         })
         runs.append((f"case_{case.label}", t, s))
@@ -150,6 +174,10 @@ def simulate_position(settings: PositionSettings) -> SimulationResult:
         "rho_closed_form_max_rel_error": table["rho_closed_form_max_rel_error"].to_numpy(),
     })
     special = table[table["special"]]
+
+    def monotone_fraction(selected: pd.Series) -> float | None:
+        return float(table.loc[selected, "beta_monotone"].mean()) if selected.any() else None
+
     metrics = {
         "runs": len(rows),
         "converged_count": int(table["converged"].sum()),
@@ -162,6 +190,10 @@ def simulate_position(settings: PositionSettings) -> SimulationResult:
         "rho_tolerance_m": settings.rho_tolerance_m,
         "rho_closed_form_max_rel_error": float(max(closed_errors)),
         "rho_printed_form_max_rel_error_t0": float(np.nanmax(printed_t0)) if np.any(np.isfinite(printed_t0)) else None,
+        "rho_printed_form_max_rel_error": (float(np.nanmax(printed_errors)) if np.any(np.isfinite(printed_errors))
+                                           else None),
+        "beta_monotone_fraction_negative": monotone_fraction(table["k_v"] < 0),
+        "beta_monotone_fraction_positive": monotone_fraction(table["k_v"] > 0),
         "v_sign_changes": int(table["v_sign_changes"].sum()),
         "duration_s": settings.duration_s,
     }
