@@ -1,13 +1,31 @@
-"""The claim checker itself: bands, statuses, expressions, malformed claims."""
+"""The claim checker itself: bands, kinds, statuses, pinned known failures, expressions, malformed claims."""
 
 import math
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
-from mamp.repro.claims import Band, claim_from_entry, evaluate, load_claims, parse_band, status_counts, claims_table
+from mamp.repro.claims import (
+    Band,
+    band_commits,
+    claim_from_entry,
+    claims_table,
+    errors,
+    evaluate,
+    gating_problems,
+    kind_counts,
+    load_claims,
+    machine_dependent_failures,
+    parse_band,
+    stale_known_failures,
+    status_counts,
+    unexplained_failures,
+)
 from mamp.repro.errors import ClaimError, ResultsError
 
 BASE = {"id": "x.y", "study": "x", "where": "Eq. 1", "statement": "s", "paper": 1.0, "unit": "m", "note": ""}
+KNOWN = {"reason": "the paper's law cannot avoid obstacles", "evidence": "t.py::test_x", "expected": {"min": 4, "max": 6}}
 
 
 def lookup_from(metrics):
@@ -25,46 +43,96 @@ def claim(**fields):
                              "band_reason": "r", **fields})
 
 
+def status(c, value):
+    return evaluate(c, lookup_from({"run": {"value": value}}))["status"]
+
+
 def test_abs_and_rel_bands_are_around_the_paper_value():
     assert parse_band({"abs": 0.1}, 1.0, "c") == Band(0.9, 1.1)
     assert parse_band({"rel": 0.5}, -2.0, "c") == Band(-3.0, -1.0)
     assert parse_band({"min": 0.0}, "text", "c") == Band(0.0, None)
+    assert parse_band({"equals": 0}, "text", "c") == Band(0.0, 0.0)
 
 
-def test_band_membership_rejects_nan_none_and_booleans():
+@pytest.mark.parametrize(("spec", "pattern"), [
+    ({"min": None, "max": None}, "neither a min nor a max"),
+    ({"min": 2.0, "max": 1.0}, "inverted"),
+    ({"min": "0.5"}, "finite number"),
+    ({"max": math.inf}, "finite number"),
+    ({"abs": -0.1}, ">= 0"),
+    ({"equals": "yes"}, "finite number"),
+    ({}, "band must be"),
+    ([0, 1], "mapping"),
+])
+def test_empty_inverted_and_non_numeric_bands_are_rejected(spec, pattern):
+    with pytest.raises(ClaimError, match=pattern):
+        parse_band(spec, 1.0, "c")
+
+
+@given(st.floats(-1e6, 1e6), st.floats(-1e6, 1e6), st.floats(-1e7, 1e7))
+def test_an_interval_band_contains_exactly_the_numbers_between_its_ends(a, b, x):
+    low, high = sorted((a, b))
+    band = parse_band({"min": low, "max": high}, None, "c")
+    assert band.contains(x) == (low <= x <= high)
+    if low < high:
+        with pytest.raises(ClaimError, match="inverted"):
+            parse_band({"min": high, "max": low}, None, "c")
+
+
+def test_band_membership_compares_numbers_only():
     band = Band(0.0, 1.0)
     assert band.contains(0.5) and band.contains(1.0)
     assert not band.contains(1.0001)
-    assert not band.contains(math.nan)
-    assert not band.contains(None)
-    assert not band.contains(True)
+    for value in (math.nan, None, True, "0.5", "inf"):
+        assert not band.contains(value), value
     assert Band(equals=True).contains(True) and not Band(equals=True).contains(1)
+    assert not Band(None, 2.0).contains("inf") and not Band(None, None).contains("-1")
 
 
-@pytest.mark.parametrize(("value", "kind", "status"), [
-    (1.05, "quantitative", "reproduced"),
-    (1.2, "quantitative", "failed"),
-    (1.05, "qualitative", "qualitative"),
-    (0.5, "qualitative", "failed"),
+@pytest.mark.parametrize(("kind", "inside", "outside"), [
+    ("quantitative", "reproduced", "failed"),
+    ("qualitative", "qualitative", "failed"),
+    ("identity", "holds", "failed"),
+    ("target", "met", "failed"),
 ])
-def test_statuses(value, kind, status):
-    row = evaluate(claim(kind=kind), lookup_from({"run": {"value": value}}))
-    assert row["status"] == status
-    assert row["band"] == "[0.9, 1.1]"
+def test_each_kind_has_its_passing_status(kind, inside, outside):
+    c = claim(kind=kind)
+    assert status(c, 1.05) == inside and status(c, 1.2) == outside
+    row = evaluate(c, lookup_from({"run": {"value": 1.05}}))
+    assert row["band"] == "[0.9, 1.1]" and row["kind"] == kind
 
 
-def test_missing_metric_fails_with_a_reason():
-    row = evaluate(claim(), lookup_from({}))
-    assert row["status"] == "failed" and "missing" in row["note"]
-    row = evaluate(claim(), lookup_from({"run": {}}))
-    assert row["status"] == "failed"
+@pytest.mark.parametrize("metrics", [{}, {"run": {}}, {"run": {"value": math.nan}}, {"run": {"value": None}},
+                                     {"run": {"value": "1.0"}}, {"run": {"value": math.inf}}, {"run": {"value": True}}])
+@pytest.mark.parametrize("extra", [{}, {"machine_dependent": True}, {"known_failure": KNOWN}])
+def test_missing_nan_or_non_numeric_metric_is_an_error_for_every_claim(metrics, extra):
+    """Never an expected failure, never excused as a measured time."""
+    table = claims_table([claim(**extra)], lookup_from(metrics))
+    assert list(table["status"]) == ["error"] and table["error"].iloc[0]
+    assert list(errors(table)["id"]) == ["x.y"]
+    assert any(line.startswith("ERROR: x.y") for line in gating_problems(table))
 
 
-def test_expression_of_two_metrics():
+def test_a_boolean_band_needs_a_boolean_metric():
+    c = claim(band={"equals": True}, paper="holds")
+    assert status(c, True) == "reproduced" and status(c, False) == "failed" and status(c, 1) == "error"
+
+
+def test_expression_of_two_metrics_and_worst_term_functions():
     c = claim(metric="{a:t} / {b:t}", band={"min": 1.0})
     assert evaluate(c, lookup_from({"a": {"t": 20.0}, "b": {"t": 1.0}}))["reproduced"] == 20.0
     assert evaluate(c, lookup_from({"a": {"t": 0.5}, "b": {"t": 1.0}}))["status"] == "failed"
     assert c.references() == [("a", "t"), ("b", "t")]
+    worst = claim(metric="max({a:e}, {b:e}, abs({c:e}))", band={"max": 0.1})
+    metrics = {"a": {"e": 0.01}, "b": {"e": 0.02}, "c": {"e": -0.5}}
+    assert evaluate(worst, lookup_from(metrics))["reproduced"] == 0.5
+    metrics["c"]["e"] = math.nan  # a NaN term must not vanish inside max()
+    assert evaluate(worst, lookup_from(metrics))["status"] == "error"
+
+
+def test_expressions_reject_other_functions():
+    c = claim(metric="sorted({a:e})", band={"max": 0.1})
+    assert evaluate(c, lookup_from({"a": {"e": 0.0}}))["status"] == "error"
 
 
 def test_not_computational_claims_have_no_metric():
@@ -80,53 +148,56 @@ def test_not_computational_claims_have_no_metric():
     ({"band": {"width": 3}}, "band must be"),
     ({"band_reason": ""}, "needs a band_reason"),
     ({"colour": "red"}, "unknown fields"),
+    ({"known_failure": {"reason": "because"}}, "known_failure"),
+    ({"known_failure": {**KNOWN, "expected": {"min": 0.95, "max": 1.05}}}, "inside the band"),
+    ({"known_failure": {**KNOWN, "expected": {"min": 5, "max": 4}}}, "inverted"),
+    ({"alternatives": ["run:other"]}, "alternatives"),
+    ({"machine_dependent": "yes"}, "machine_dependent"),
 ])
 def test_malformed_claims_are_rejected(change, pattern):
     with pytest.raises(ClaimError, match=pattern):
         claim(**change)
 
 
-def test_scorecard_counts_by_study_and_status():
-    table = claims_table([claim(), claim(id="x.z", kind="qualitative")], lookup_from({"run": {"value": 1.0}}))
+def test_scorecard_counts_dissertation_claims_only():
+    claims = [claim(), claim(id="x.z", kind="qualitative"), claim(id="x.i", kind="identity"),
+              claim(id="x.t", kind="target")]
+    table = claims_table(claims, lookup_from({"run": {"value": 1.0}}))
     counts = status_counts(table)
     assert counts.loc["x", "reproduced"] == 1 and counts.loc["x", "qualitative"] == 1
     assert counts.loc["all"].sum() == 2
+    assert kind_counts(table, "identity").loc["x", "holds"] == 1
+    assert kind_counts(table, "target").loc["all", "met"] == 1
 
 
-def test_shipped_claims_parse_and_every_computational_claim_has_a_band_reason():
-    claims = load_claims()
-    assert claims
-    for c in claims:
-        if c.kind != "not-computational":
-            assert c.band is not None and len(c.band_reason) > 20, c.id
-
-
-def test_known_failures_stay_failed_and_are_separated():
-    from mamp.repro.claims import stale_known_failures, unexplained_failures
-
-    known = claim(id="x.k", known_failure={"reason": "the paper's law cannot avoid obstacles", "evidence": "t.py::test_x"})
-    plain = claim(id="x.p")
+def test_known_failure_is_explained_only_inside_its_expected_range():
+    known, plain = claim(id="x.k", known_failure=KNOWN), claim(id="x.p")
     table = claims_table([known, plain], lookup_from({"run": {"value": 5.0}}))
     assert list(table["status"]) == ["failed", "failed"]
+    assert list(table["explained"]) == [True, False]
     assert list(unexplained_failures(table)["id"]) == ["x.p"]
-    assert "failed (explained)" in status_counts(table).columns
+    assert status_counts(table).loc["x", "failed (explained)"] == 1
+    drifted = claims_table([known], lookup_from({"run": {"value": 9.0}}))
+    assert drifted["status"].iloc[0] == "failed" and not drifted["explained"].iloc[0]
+    assert list(unexplained_failures(drifted)["id"]) == ["x.k"]
+    assert any("outside the expected [4, 6]" in line for line in gating_problems(drifted))
     passing = claims_table([known], lookup_from({"run": {"value": 1.0}}))
     assert list(stale_known_failures(passing)["id"]) == ["x.k"]
+    assert any(line.startswith("STALE") for line in gating_problems(passing))
 
 
-def test_known_failure_needs_reason_and_evidence():
-    with pytest.raises(ClaimError, match="known_failure"):
-        claim(known_failure={"reason": "because"})
+def test_a_known_failure_without_an_expected_range_is_never_explained():
+    unpinned = claim(id="x.u", known_failure={k: KNOWN[k] for k in ("reason", "evidence")})
+    table = claims_table([unpinned], lookup_from({"run": {"value": 5.0}}))
+    assert list(unexplained_failures(table)["id"]) == ["x.u"]
+    assert any("no expected range" in line for line in gating_problems(table))
 
 
 def test_machine_dependent_failures_are_reported_not_gating():
     """A measured time outside its band keeps status failed and its own scorecard column, but does not stop
     the check; a known failure on a measured time is not strict (a faster machine may pass it)."""
-    from mamp.repro.claims import machine_dependent_failures, stale_known_failures, unexplained_failures
-
     timed = claim(id="x.t", machine_dependent=True)
-    timed_known = claim(id="x.tk", machine_dependent=True,
-                        known_failure={"reason": "needs 30 iterations per step", "evidence": "t.py::test_x"})
+    timed_known = claim(id="x.tk", machine_dependent=True, known_failure=KNOWN)
     plain = claim(id="x.p")
     table = claims_table([timed, timed_known, plain], lookup_from({"run": {"value": 5.0}}))
     assert list(table["status"]) == ["failed"] * 3
@@ -138,6 +209,27 @@ def test_machine_dependent_failures_are_reported_not_gating():
     assert passing["status"].iloc[0] == "reproduced" and stale_known_failures(passing).empty
 
 
-def test_machine_dependent_must_be_a_boolean():
-    with pytest.raises(ClaimError, match="machine_dependent"):
-        claim(machine_dependent="yes")
+def test_alternatives_are_shown_but_never_pass_a_claim():
+    c = claim(alternatives={"gradient": "other:value", "literal": "third:value"})
+    metrics = {"run": {"value": 2.0}, "other": {"value": 1.0}, "third": {"value": 0.5}}
+    row = evaluate(c, lookup_from(metrics))
+    assert row["status"] == "failed"
+    assert "min 0.5 (literal)" in row["alternatives"] and "nearest the paper: gradient = 1" in row["alternatives"]
+    assert c.references() == [("run", "value"), ("other", "value"), ("third", "value")]
+
+
+def test_shipped_claims_parse_and_every_computational_claim_has_a_band_reason():
+    claims = load_claims()
+    assert claims
+    for c in claims:
+        if c.kind != "not-computational":
+            assert c.band is not None and len(c.band_reason) > 20, c.id
+
+
+def test_band_commits_name_a_commit_for_every_band_in_a_git_checkout(root):
+    commits = band_commits()
+    if not (root / ".git").exists():
+        pytest.skip("not a git checkout: band commits cannot be read")
+    computational = [c.id for c in load_claims() if c.kind != "not-computational"]
+    assert set(computational) <= set(commits)
+    assert all(len(h) == 10 or h == "uncommitted" for h, _ in commits.values())

@@ -125,49 +125,54 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 def cmd_claims(args: argparse.Namespace) -> int:
-    from mamp.repro.claims import claims_table, load_claims, results_lookup, status_counts, write_claims_table
+    from mamp.repro.claims import (
+        claims_table,
+        kind_counts,
+        load_claims,
+        results_lookup,
+        status_counts,
+        write_claims_table,
+    )
 
     table = claims_table(load_claims(), results_lookup(args.results))
     for path in write_claims_table(table, args.root):
         print(path)
-    print(status_counts(table).to_string())
+    print("Dissertation claims:\n" + status_counts(table).to_string())
+    for kind in ("identity", "target"):
+        print(f"{kind.capitalize()} claims:\n" + kind_counts(table, kind).to_string())
     return 0
 
 
 def cmd_check(args: argparse.Namespace) -> int:
     import pandas as pd
 
-    from mamp.repro.claims import (
-        failed_claims,
-        machine_dependent_failures,
-        stale_known_failures,
-        unexplained_failures,
-    )
+    from mamp.repro.claims import failed_claims, gating_problems, machine_dependent_failures
 
     table_path = args.table or paths.table_file("claims", "csv")
     if not table_path.is_file():
         print(f"{table_path} is missing: run 'snakemake claims' first", file=sys.stderr)
         return 2
     table = pd.read_csv(table_path, keep_default_na=False)
-    if "known_failure" not in table.columns:
-        table["known_failure"] = ""
-    print(f"{len(table)} claims: " + ", ".join(f"{n} {s}" for s, n in table["status"].value_counts().items()))
+    if "explained" not in table.columns:
+        print(f"{table_path} predates the current checker: run 'snakemake claims' again", file=sys.stderr)
+        return 2
+    counts = table.groupby("kind", sort=False)["status"].value_counts()
+    print(f"{len(table)} claims: " + "; ".join(
+        f"{kind}: " + ", ".join(f"{n} {status}" for status, n in counts[kind].items())
+        for kind in dict.fromkeys(table["kind"])))
     timed = machine_dependent_failures(table)
     known = failed_claims(table)
-    known = known[(known["known_failure"] != "") & ~known["id"].isin(timed["id"])]
+    known = known[(known["explained"].astype(str) == "True") & ~known["id"].isin(timed["id"])]
     for _, row in known.iterrows():
-        print(f"  failed (explained): {row['id']}: reproduced {row['reproduced']} outside {row['band']}; "
-              f"{row['known_failure']}")
+        print(f"  failed (explained): {row['id']}: reproduced {row['reproduced']} outside {row['band']}, "
+              f"inside the expected {row['expected']}; {row['known_failure']}")
     for _, row in timed.iterrows():
         print(f"  failed (machine-dependent, not gating): {row['id']}: measured {row['reproduced']} outside "
               f"{row['band']}" + (f"; {row['known_failure']}" if row["known_failure"] else ""))
-    unexplained, stale = unexplained_failures(table), stale_known_failures(table)
-    for _, row in unexplained.iterrows():
-        print(f"FAILED: {row['id']}: reproduced {row['reproduced']} outside {row['band']} ({row['note']})", file=sys.stderr)
-    for _, row in stale.iterrows():
-        print(f"STALE known failure: {row['id']} now has status {row['status']}: remove its known_failure mark",
-              file=sys.stderr)
-    return 1 if len(unexplained) or len(stale) else 0
+    problems = gating_problems(table)
+    for line in problems:
+        print(line, file=sys.stderr)
+    return 1 if problems else 0
 
 
 def cmd_report(args: argparse.Namespace) -> int:

@@ -2,36 +2,50 @@
 
 ``paper/claims.yaml`` lists the claims. Each computational claim names a metric, either
 ``<scenario>:<key>`` of its study's ``metrics.json`` or an arithmetic expression of such
-references in braces (``{slow:t} / {fast:t}``), and a band written before the result
-was seen. Statuses (DESIGN.md):
+references in braces (``{slow:t} / {fast:t}``, ``max({a:e}, {b:e})``), and a band written
+before the result was seen.
 
-- ``reproduced``: a quantitative claim whose metric lies in its band;
-- ``qualitative``: the paper leaves something out, so a stated predicate (the band)
-  is checked instead, and holds;
-- ``failed``: outside the band, or the metric is missing;
+Kinds, and the status a claim inside its band gets:
+
+- ``quantitative``: a value the dissertation states -> ``reproduced``;
+- ``qualitative``: a statement of the dissertation, checked as a predicate that can fail
+  (the paper leaves out what would pin a number) -> ``qualitative``;
+- ``identity``: a quantity our implementation makes true by construction (a sanity check)
+  -> ``holds``; shown in its own table, never counted as a reproduction;
+- ``target``: a project target (performance, beyond the dissertation, an author's script)
+  -> ``met``; its own table, not the dissertation's scorecard;
 - ``not-computational``: a physical experiment with no data; listed, never faked.
 
-A claim may carry ``known_failure: {reason, evidence}``: the project has shown *why* the
-dissertation's statement does not hold (``evidence`` names the test that demonstrates
-the mechanism). Its status stays ``failed`` in every table and in the report; the check
-then treats it like a strict expected failure: it must keep failing (a known failure
-that starts to pass is an error), and only unexplained failures stop the pipeline.
+Outside its band a claim is ``failed``. A metric that is missing, not a number (or not a
+boolean for an ``equals: true/false`` band) or not finite gives ``error``: an error of the
+pipeline, never an expected failure, and it stops the check whatever the claim's kind.
 
-A claim with ``machine_dependent: true`` is a measured *time* (a solve time against Ts, a
-speed-up, a success under a CPU cap). Its status is computed and shown like any other,
-but, as DESIGN.md has performance measured by benchmarks and never by timed tests, its
-failure is reported ("failed (machine-dependent)") without stopping the check or the
-tests, and a known failure on it is not strict.
+A claim may carry ``known_failure: {reason, evidence, expected}``: the project has shown
+*why* the statement does not hold (``evidence`` names the test that demonstrates the
+mechanism) and ``expected`` pins the range the failing metric must lie in, written from
+that reason. Its status stays ``failed`` everywhere; the check counts it as explained only
+while the metric is inside ``expected`` (outside it, the failure is no longer the one
+explained), and a known failure that starts to pass is stale: both stop the check.
+
+A claim with ``machine_dependent: true`` is a measured *time*. Its status is computed and
+shown like any other, but performance is measured by benchmarks, never by timed tests, so
+its failure is reported without stopping the check, and a known failure on it is not strict.
+
+``alternatives: {reading: metric}`` lists other readings of an ambiguous quantity; their
+spread (min, max, the reading nearest the paper value) is shown beside the claim and never
+used to pass: the ``metric`` is the one pre-registered primary reading.
 """
 
 from __future__ import annotations
 
 import ast
 import math
+import numbers
 import operator
 import re
+import subprocess
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -42,31 +56,45 @@ from mamp.repro.config import load_yaml
 from mamp.repro.errors import ClaimError, ResultsError
 from mamp.repro.results import load_metrics
 
-KINDS = ("quantitative", "qualitative", "not-computational")
-STATUSES = ("reproduced", "qualitative", "failed", "not-computational")
-COLUMNS = ("id", "study", "where", "statement", "paper", "reproduced", "unit", "band", "status", "note",
-           "metric", "band_reason", "known_failure", "evidence", "machine_dependent")
+KINDS = ("quantitative", "qualitative", "identity", "target", "not-computational")
+DISSERTATION_KINDS = ("quantitative", "qualitative", "not-computational")  # what the scorecard counts
+PASSING = {"quantitative": "reproduced", "qualitative": "qualitative", "identity": "holds", "target": "met"}
+STATUSES = ("reproduced", "qualitative", "failed", "not-computational")  # the scorecard's statuses
+ALL_STATUSES = (*STATUSES, "holds", "met", "error")
+COLUMNS = ("id", "study", "kind", "where", "statement", "paper", "reproduced", "unit", "band", "status", "note",
+           "metric", "band_reason", "known_failure", "evidence", "expected", "explained", "machine_dependent",
+           "alternatives", "error")
 REQUIRED = ("id", "study", "where", "statement", "paper", "unit", "kind", "note")
+OPTIONAL = ("metric", "band", "band_reason", "known_failure", "machine_dependent", "alternatives")
 REFERENCE = re.compile(r"\{([A-Za-z0-9_.\-]+):([A-Za-z0-9_.\-]+)\}")
+
+
+def is_number(value: Any) -> bool:
+    """A real number (Python or numpy), not a boolean and not a string."""
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
 @dataclass(frozen=True)
 class Band:
-    """A closed interval ``[low, high]`` (either end may be open-ended), or a required boolean."""
+    """A closed interval ``[low, high]`` (one end may be open), or a required boolean."""
 
     low: float | None = None
     high: float | None = None
     equals: bool | None = None
 
     def contains(self, value: Any) -> bool:
+        """Numbers against an interval, booleans against ``equals``; anything else is outside."""
         if self.equals is not None:
             return isinstance(value, bool) and value is self.equals
-        if isinstance(value, bool) or value is None:
+        if not is_number(value) or math.isnan(value):
             return False
-        number = float(value)
-        if math.isnan(number):
-            return False
-        return (self.low is None or number >= self.low) and (self.high is None or number <= self.high)
+        return (self.low is None or value >= self.low) and (self.high is None or value <= self.high)
+
+    def accepts(self, value: Any) -> bool:
+        """Whether ``value`` is of the type this band compares (a finite number, or a boolean)."""
+        if self.equals is not None:
+            return isinstance(value, bool)
+        return is_number(value) and math.isfinite(value)
 
     def text(self) -> str:
         if self.equals is not None:
@@ -76,20 +104,42 @@ class Band:
         return f"[{low}, {high}]"
 
 
+def _band_number(value: Any, name: str, claim_id: str) -> float:
+    if not is_number(value) or not math.isfinite(value):
+        raise ClaimError(f"claim {claim_id}: band {name} must be a finite number, got {value!r}")
+    return float(value)
+
+
 def parse_band(spec: Mapping[str, Any], paper: Any, claim_id: str) -> Band:
-    """Band from ``{abs: d}`` or ``{rel: r}`` around the paper value, ``{min, max}``, or ``{equals}``."""
+    """Band from ``{abs: d}`` or ``{rel: r}`` around the paper value, ``{min, max}``, or ``{equals}``.
+
+    Rejected: an empty interval (neither end given), an inverted one (min > max), a
+    negative width, and ends that are not finite numbers.
+    """
+    if not isinstance(spec, Mapping):
+        raise ClaimError(f"claim {claim_id}: band must be a mapping, got {spec!r}")
     keys = set(spec)
     if keys == {"equals"}:
         if isinstance(spec["equals"], bool):
             return Band(equals=spec["equals"])
-        value = float(spec["equals"])
+        value = _band_number(spec["equals"], "equals", claim_id)
         return Band(value, value)
-    if keys <= {"min", "max"} and keys:
-        return Band(spec.get("min"), spec.get("max"))
+    if keys and keys <= {"min", "max"}:
+        low = None if spec.get("min") is None else _band_number(spec["min"], "min", claim_id)
+        high = None if spec.get("max") is None else _band_number(spec["max"], "max", claim_id)
+        if low is None and high is None:
+            raise ClaimError(f"claim {claim_id}: band {dict(spec)} has neither a min nor a max (it cannot fail)")
+        if low is not None and high is not None and low > high:
+            raise ClaimError(f"claim {claim_id}: band {dict(spec)} is inverted (min > max)")
+        return Band(low, high)
     if keys in ({"abs"}, {"rel"}):
-        if not isinstance(paper, (int, float)) or isinstance(paper, bool):
+        if not is_number(paper):
             raise ClaimError(f"claim {claim_id}: an abs/rel band needs a numeric paper value, got {paper!r}")
-        width = spec["abs"] if "abs" in spec else abs(paper) * spec["rel"]
+        (name,) = keys
+        width = _band_number(spec[name], name, claim_id)
+        if width < 0:
+            raise ClaimError(f"claim {claim_id}: band {name} must be >= 0, got {width}")
+        width = width if name == "abs" else abs(paper) * width
         return Band(paper - width, paper + width)
     raise ClaimError(f"claim {claim_id}: band must be {{abs}}, {{rel}}, {{min, max}} or {{equals}}, got {dict(spec)}")
 
@@ -109,17 +159,46 @@ class Claim:
     band_reason: str = ""
     known_failure: str = ""   # why the dissertation's statement fails, when the project has shown it
     evidence: str = ""        # the test that demonstrates that mechanism
+    expected: Band | None = None  # where the failing metric must lie for the failure to be the one explained
     machine_dependent: bool = False  # a measured time: reported, never gating (DESIGN.md: no timed tests)
+    alternatives: dict[str, str] = field(default_factory=dict)  # other readings: shown, never used to pass
 
     def references(self) -> list[tuple[str, str]]:
-        """The ``(scenario, key)`` pairs the metric expression reads."""
-        if self.metric is None:
-            return []
-        found = REFERENCE.findall(self.metric)
-        if found:
-            return found
-        scenario, _, key = self.metric.partition(":")
-        return [(scenario, key)]
+        """The ``(scenario, key)`` pairs the metric expression and the alternatives read."""
+        found: list[tuple[str, str]] = []
+        for expression in ([self.metric] if self.metric else []) + list(self.alternatives.values()):
+            found += expression_references(expression)
+        return found
+
+
+def expression_references(expression: str) -> list[tuple[str, str]]:
+    found = REFERENCE.findall(expression)
+    if found:
+        return found
+    scenario, _, key = expression.partition(":")
+    return [(scenario, key)]
+
+
+def _known_failure(entry: Mapping[str, Any], claim_id: str) -> tuple[str, str, Band | None]:
+    known = entry.get("known_failure") or {}
+    if not known:
+        return "", "", None
+    if not isinstance(known, Mapping) or not {"reason", "evidence"} <= set(known) <= {"reason", "evidence", "expected"} \
+            or not known["reason"] or not known["evidence"]:
+        raise ClaimError(f"claim {claim_id}: known_failure needs a reason, an evidence (a test) and the expected "
+                         f"range of the failing metric, got {known}")
+    if "expected" not in known:  # unpinned: loads, but is never an explained failure (and a registry test fails)
+        return str(known["reason"]), str(known["evidence"]), None
+    expected = parse_band(known["expected"], entry.get("paper"), f"{claim_id} (known_failure.expected)")
+    return str(known["reason"]), str(known["evidence"]), expected
+
+
+def _inside(expected: Band, band: Band) -> bool:
+    """Whether every value ``expected`` admits lies inside ``band`` (then no failure can be expected)."""
+    if expected.equals is not None or band.equals is not None:
+        return expected.equals is not None and expected.equals is band.equals
+    return expected.low is not None and expected.high is not None and band.contains(expected.low) \
+        and band.contains(expected.high)
 
 
 def claim_from_entry(entry: Mapping[str, Any]) -> Claim:
@@ -127,12 +206,9 @@ def claim_from_entry(entry: Mapping[str, Any]) -> Claim:
     claim_id = entry.get("id", "<no id>")
     if missing:
         raise ClaimError(f"claim {claim_id}: missing fields {missing}")
-    unknown = set(entry) - set(REQUIRED) - {"metric", "band", "band_reason", "known_failure", "machine_dependent"}
+    unknown = set(entry) - set(REQUIRED) - set(OPTIONAL)
     if unknown:
         raise ClaimError(f"claim {claim_id}: unknown fields {sorted(unknown)}")
-    known = entry.get("known_failure") or {}
-    if known and (set(known) != {"reason", "evidence"} or not all(known.values())):
-        raise ClaimError(f"claim {claim_id}: known_failure needs exactly a reason and an evidence (a test), got {known}")
     machine = entry.get("machine_dependent", False)
     if not isinstance(machine, bool):
         raise ClaimError(f"claim {claim_id}: machine_dependent must be true or false, got {machine!r}")
@@ -140,16 +216,24 @@ def claim_from_entry(entry: Mapping[str, Any]) -> Claim:
     if kind not in KINDS:
         raise ClaimError(f"claim {claim_id}: kind must be one of {KINDS}, got {kind!r}")
     if kind == "not-computational":
-        if "metric" in entry or "band" in entry:
-            raise ClaimError(f"claim {claim_id}: a not-computational claim has no metric or band")
+        extra = sorted(set(entry) & set(OPTIONAL))
+        if extra:
+            raise ClaimError(f"claim {claim_id}: a not-computational claim has no metric or band (got {extra})")
         return Claim(**{k: entry[k] for k in REQUIRED})
     for key in ("metric", "band", "band_reason"):
         if not entry.get(key):
             raise ClaimError(f"claim {claim_id}: a {kind} claim needs a {key}")
+    alternatives = entry.get("alternatives") or {}
+    if not isinstance(alternatives, Mapping) or not all(isinstance(v, str) and v for v in alternatives.values()):
+        raise ClaimError(f"claim {claim_id}: alternatives must map reading names to metrics, got {alternatives!r}")
     band = parse_band(entry["band"], entry["paper"], claim_id)
+    reason, evidence, expected = _known_failure(entry, claim_id)
+    if expected is not None and _inside(expected, band):
+        raise ClaimError(f"claim {claim_id}: known_failure.expected {expected.text()} lies inside the band "
+                             f"{band.text()}: a failure cannot be there")
     return Claim(**{k: entry[k] for k in REQUIRED}, metric=entry["metric"], band=band,
-                 band_reason=entry["band_reason"], known_failure=known.get("reason", ""),
-                 evidence=known.get("evidence", ""), machine_dependent=machine)
+                 band_reason=entry["band_reason"], known_failure=reason, evidence=evidence, expected=expected,
+                 machine_dependent=machine, alternatives=dict(alternatives))
 
 
 def load_claims(path: Path | None = None) -> list[Claim]:
@@ -166,12 +250,13 @@ _OPERATORS: dict[type, Callable[..., float]] = {
     ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
     ast.USub: operator.neg, ast.UAdd: operator.pos,
 }
+_FUNCTIONS: dict[str, Callable[..., float]] = {"max": max, "min": min, "abs": abs}
 
 
 def _arithmetic(node: ast.AST, names: Mapping[str, Any]) -> Any:
     if isinstance(node, ast.Expression):
         return _arithmetic(node.body, names)
-    if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)):
+    if isinstance(node, ast.Constant) and is_number(node.value):
         return node.value
     if isinstance(node, ast.Name) and node.id in names:
         return names[node.id]
@@ -179,28 +264,37 @@ def _arithmetic(node: ast.AST, names: Mapping[str, Any]) -> Any:
         return _OPERATORS[type(node.op)](_arithmetic(node.left, names), _arithmetic(node.right, names))
     if isinstance(node, ast.UnaryOp) and type(node.op) in _OPERATORS:
         return _OPERATORS[type(node.op)](_arithmetic(node.operand, names))
+    if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in _FUNCTIONS
+            and node.args and not node.keywords and (node.func.id != "abs" or len(node.args) == 1)):
+        args = [_arithmetic(a, names) for a in node.args]
+        if any(isinstance(a, float) and math.isnan(a) for a in args):
+            return math.nan  # max/min would otherwise drop a NaN term depending on its position
+        return _FUNCTIONS[node.func.id](*args)
     raise ClaimError(f"unsupported element in a metric expression: {ast.dump(node)}")
 
 
 MetricLookup = Callable[[str, str, str], Any]
 
 
-def metric_value(claim: Claim, lookup: MetricLookup) -> Any:
-    """The claim's reproduced value; raises ResultsError/KeyError when a metric is missing."""
-    assert claim.metric is not None
-    refs = claim.references()
-    if not REFERENCE.search(claim.metric):
-        scenario, key = refs[0]
-        return lookup(claim.study, scenario, key)
+def expression_value(expression: str, study: str, lookup: MetricLookup, claim_id: str) -> Any:
+    """The value of one metric expression; raises ResultsError/KeyError when a metric is missing."""
+    if not REFERENCE.search(expression):
+        scenario, key = expression_references(expression)[0]
+        return lookup(study, scenario, key)
     names = {}
-    expression = claim.metric
-    for k, (scenario, key) in enumerate(refs):
-        value = lookup(claim.study, scenario, key)
-        if value is None or isinstance(value, bool):
-            raise ClaimError(f"claim {claim.id}: {scenario}:{key} = {value!r} cannot enter arithmetic")
+    for k, (scenario, key) in enumerate(REFERENCE.findall(expression)):
+        value = lookup(study, scenario, key)
+        if not is_number(value):
+            raise ClaimError(f"claim {claim_id}: {scenario}:{key} = {value!r} cannot enter arithmetic")
         names[f"_m{k}"] = value
         expression = expression.replace(f"{{{scenario}:{key}}}", f"_m{k}", 1)
     return _arithmetic(ast.parse(expression, mode="eval"), names)
+
+
+def metric_value(claim: Claim, lookup: MetricLookup) -> Any:
+    """The claim's reproduced value (its primary reading)."""
+    assert claim.metric is not None
+    return expression_value(claim.metric, claim.study, lookup, claim.id)
 
 
 def results_lookup(results_root: Path | None = None) -> MetricLookup:
@@ -219,25 +313,51 @@ def results_lookup(results_root: Path | None = None) -> MetricLookup:
     return lookup
 
 
+def alternatives_text(claim: Claim, lookup: MetricLookup) -> str:
+    """The spread of the other readings: min, max and the reading nearest the paper value."""
+    if not claim.alternatives:
+        return ""
+    values: dict[str, float] = {}
+    for name, expression in claim.alternatives.items():
+        try:
+            value = expression_value(expression, claim.study, lookup, claim.id)
+        except (ResultsError, KeyError, ClaimError, ZeroDivisionError, TypeError):
+            return f"{len(claim.alternatives)} readings; {name} is missing"
+        if not is_number(value) or not math.isfinite(value):
+            return f"{len(claim.alternatives)} readings; {name} = {value!r} is not a finite number"
+        values[name] = float(value)
+    low, high = min(values, key=values.get), max(values, key=values.get)
+    text = (f"{len(values)} other readings: min {values[low]:.4g} ({low}), max {values[high]:.4g} ({high})")
+    if is_number(claim.paper):
+        near = min(values, key=lambda name: abs(values[name] - claim.paper))
+        text += f"; nearest the paper: {near} = {values[near]:.4g}"
+    return text
+
+
 def evaluate(claim: Claim, lookup: MetricLookup) -> dict[str, Any]:
     """One row of the claims table."""
     row = {
-        "id": claim.id, "study": claim.study, "where": claim.where, "statement": claim.statement,
-        "paper": claim.paper, "unit": claim.unit, "note": claim.note, "metric": claim.metric or "",
-        "band": claim.band.text() if claim.band else "", "band_reason": claim.band_reason,
-        "known_failure": claim.known_failure, "evidence": claim.evidence,
-        "machine_dependent": claim.machine_dependent,
+        "id": claim.id, "study": claim.study, "kind": claim.kind, "where": claim.where,
+        "statement": claim.statement, "paper": claim.paper, "unit": claim.unit, "note": claim.note,
+        "metric": claim.metric or "", "band": claim.band.text() if claim.band else "",
+        "band_reason": claim.band_reason, "known_failure": claim.known_failure, "evidence": claim.evidence,
+        "expected": claim.expected.text() if claim.expected else "", "explained": False,
+        "machine_dependent": claim.machine_dependent, "alternatives": "", "error": "",
     }
     if claim.kind == "not-computational":
         return {**row, "reproduced": "", "status": "not-computational"}
     assert claim.band is not None
+    row["alternatives"] = alternatives_text(claim, lookup)
     try:
         value = metric_value(claim, lookup)
-    except (ResultsError, KeyError, ClaimError, ZeroDivisionError) as error:
-        return {**row, "reproduced": "", "status": "failed", "note": f"{claim.note} [missing: {error}]"}
-    inside = claim.band.contains(value)
-    status = ("reproduced" if claim.kind == "quantitative" else "qualitative") if inside else "failed"
-    return {**row, "reproduced": value, "status": status}
+    except (ResultsError, KeyError, ClaimError, ZeroDivisionError, TypeError) as error:
+        return {**row, "reproduced": "", "status": "error", "error": f"metric missing: {error}"}
+    if not claim.band.accepts(value):
+        wanted = "a boolean" if claim.band.equals is not None else "a finite number"
+        return {**row, "reproduced": value, "status": "error", "error": f"metric is {value!r}, not {wanted}"}
+    status = PASSING[claim.kind] if claim.band.contains(value) else "failed"
+    explained = status == "failed" and claim.expected is not None and claim.expected.contains(value)
+    return {**row, "reproduced": value, "status": status, "explained": explained}
 
 
 def claims_table(claims: list[Claim], lookup: MetricLookup) -> pd.DataFrame:
@@ -247,11 +367,12 @@ def claims_table(claims: list[Claim], lookup: MetricLookup) -> pd.DataFrame:
 def write_claims_table(table: pd.DataFrame, root: Path | None = None) -> tuple[Path, Path]:
     csv_path = paths.table_file("claims", "csv", root)
     md_path = paths.table_file("claims", "md", root)
-    shown = table[["id", "study", "where", "paper", "reproduced", "unit", "band", "status"]].copy()
+    shown = table[["id", "study", "kind", "where", "paper", "reproduced", "unit", "band", "status"]].copy()
     shown["reproduced"] = shown["reproduced"].map(format_value)
     csv_path.parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(csv_path, index=False)
-    md_path.write_text("**Claims of the dissertation**\n\n" + shown.to_markdown(index=False) + "\n")
+    md_path.write_text("**Claims of the dissertation, identities and targets**\n\n"
+                       + shown.to_markdown(index=False) + "\n")
     return csv_path, md_path
 
 
@@ -263,43 +384,139 @@ def format_value(value: Any) -> str:
     return "" if value is None else str(value)
 
 
-def _explained(table: pd.DataFrame) -> pd.Series:
+def _flag(table: pd.DataFrame, column: str) -> pd.Series:
+    """A boolean column of a table that may have been read back from CSV (strings)."""
+    if column not in table:
+        return pd.Series(False, index=table.index)
+    return table[column].map(lambda v: v is True or str(v).lower() == "true")
+
+
+def _known(table: pd.DataFrame) -> pd.Series:
     return table["known_failure"].fillna("").astype(str) != ""
 
 
-def _machine_dependent(table: pd.DataFrame) -> pd.Series:
-    if "machine_dependent" not in table:
-        return pd.Series(False, index=table.index)
-    return table["machine_dependent"].map(lambda v: v is True or str(v).lower() == "true")
+def _kind(table: pd.DataFrame) -> pd.Series:
+    return table["kind"] if "kind" in table else pd.Series("quantitative", index=table.index)
+
+
+def dissertation_claims(table: pd.DataFrame) -> pd.DataFrame:
+    """Rows that are the dissertation's own values and statements (what the scorecard counts)."""
+    return table[_kind(table).isin(DISSERTATION_KINDS)]
+
+
+def claims_of_kind(table: pd.DataFrame, kind: str) -> pd.DataFrame:
+    return table[_kind(table) == kind]
+
+
+def scorecard_label(table: pd.DataFrame) -> pd.Series:
+    """Status, with failures split into explained (pinned), machine-dependent, or neither."""
+    failed = table["status"] == "failed"
+    labels = table["status"].where(~(failed & _flag(table, "explained")), "failed (explained)")
+    return labels.where(~(failed & _flag(table, "machine_dependent")), "failed (machine-dependent)")
 
 
 def status_counts(table: pd.DataFrame) -> pd.DataFrame:
-    """Claims by study and status (the report's scorecard); failures split into explained,
-    machine-dependent (a measured time) or neither."""
-    failed = table["status"] == "failed"
-    labels = table["status"].where(~(failed & _explained(table)), "failed (explained)")
-    labels = labels.where(~(failed & _machine_dependent(table)), "failed (machine-dependent)")
-    columns = [*STATUSES[:3], "failed (explained)", "failed (machine-dependent)", *STATUSES[3:]]
-    counts = pd.crosstab(table["study"], labels).reindex(columns=columns, fill_value=0)
+    """Dissertation claims by study and status (the report's scorecard); identities and targets are not counted."""
+    claims = dissertation_claims(table)
+    columns = [*STATUSES[:3], "failed (explained)", "failed (machine-dependent)", STATUSES[3], "error"]
+    counts = pd.crosstab(claims["study"], scorecard_label(claims)).reindex(columns=columns, fill_value=0)
+    if not counts["error"].any():
+        counts = counts.drop(columns="error")
     counts.loc["all"] = counts.sum()
     return counts
 
 
+def kind_counts(table: pd.DataFrame, kind: str) -> pd.DataFrame:
+    """Identities or targets by study and status."""
+    rows = claims_of_kind(table, kind)
+    columns = [PASSING[kind], "failed", "failed (explained)", "failed (machine-dependent)", "error"]
+    counts = pd.crosstab(rows["study"], scorecard_label(rows)).reindex(columns=columns, fill_value=0)
+    counts.loc["all"] = counts.sum()
+    return counts
+
+
+def errors(table: pd.DataFrame) -> pd.DataFrame:
+    """Claims whose metric is missing, not finite or of the wrong type: always stop the check."""
+    return table[table["status"] == "error"]
+
+
 def unexplained_failures(table: pd.DataFrame) -> pd.DataFrame:
-    """Failed claims without a shown reason that are not measured times: these stop the check and the tests."""
-    return table[(table["status"] == "failed") & ~_explained(table) & ~_machine_dependent(table)]
+    """Failed claims that are not measured times and whose failure is not the pinned one: these stop the check.
+
+    A known failure whose metric has left its ``expected`` range is unexplained: the failure is no
+    longer the one the reason and the evidence test describe.
+    """
+    failed = table["status"] == "failed"
+    return table[failed & ~_flag(table, "explained") & ~_flag(table, "machine_dependent")]
+
+
+def drifted_known_failures(table: pd.DataFrame) -> pd.DataFrame:
+    """Known failures that fail outside their expected range, or state none (a subset of the unexplained ones)."""
+    return table[(table["status"] == "failed") & _known(table) & ~_flag(table, "explained")]
 
 
 def machine_dependent_failures(table: pd.DataFrame) -> pd.DataFrame:
     """Failed measured-time claims: reported, never gating."""
-    return table[(table["status"] == "failed") & _machine_dependent(table)]
+    return table[(table["status"] == "failed") & _flag(table, "machine_dependent")]
 
 
 def stale_known_failures(table: pd.DataFrame) -> pd.DataFrame:
     """Claims marked as known failures that no longer fail: the mark must go (not for measured times)."""
-    return table[_explained(table) & (table["status"] != "failed") & ~_machine_dependent(table)]
+    passing = table["status"].isin(list(PASSING.values()))
+    return table[_known(table) & passing & ~_flag(table, "machine_dependent")]
 
 
 def failed_claims(table: pd.DataFrame) -> pd.DataFrame:
     """Every failed claim, explained or not."""
     return table[table["status"] == "failed"]
+
+
+def gating_problems(table: pd.DataFrame) -> list[str]:
+    """One line per reason the check fails: errors, unexplained failures, drifted and stale known failures."""
+    lines = [f"ERROR: {r['id']}: {r['error']}" for _, r in errors(table).iterrows()]
+    drifted = set(drifted_known_failures(table)["id"])
+    for _, r in unexplained_failures(table).iterrows():
+        if r["id"] in drifted:
+            where = f"outside the expected {r['expected']}" if r["expected"] else "with no expected range"
+            lines.append(f"UNPINNED known failure: {r['id']}: reproduced {r['reproduced']} outside its band "
+                         f"{r['band']} and {where}: not the failure explained")
+        else:
+            lines.append(f"FAILED: {r['id']}: reproduced {r['reproduced']} outside {r['band']} ({r['note']})")
+    lines += [f"STALE known failure: {r['id']} now has status {r['status']}: remove its known_failure mark"
+              for _, r in stale_known_failures(table).iterrows()]
+    return lines
+
+
+BAND_LINE = re.compile(r"^\s+band:")
+ID_LINE = re.compile(r"^- id:\s*['\"]?([^'\"\s]+)")
+
+
+def band_commits(path: Path | None = None) -> dict[str, tuple[str, str]]:
+    """For each claim id, the commit (short hash, date) that last wrote its ``band:`` line.
+
+    From ``git blame`` of the work tree's ``paper/claims.yaml``: a band changed after the
+    last commit shows as ``uncommitted``. Empty outside a git checkout.
+    """
+    path = path or paths.claims_file()
+    try:
+        out = subprocess.run(["git", "blame", "--line-porcelain", "--", path.name], cwd=path.parent,
+                             capture_output=True, text=True, check=True, timeout=60).stdout
+    except (OSError, subprocess.SubprocessError):
+        return {}
+    commits: dict[str, tuple[str, str]] = {}
+    current_id, commit, date = None, "", ""
+    for line in out.splitlines():
+        if re.match(r"^[0-9a-f]{40} ", line):
+            commit = line[:40]
+        elif line.startswith("committer-time "):
+            from datetime import datetime, timezone
+            date = datetime.fromtimestamp(int(line.split()[1]), tz=timezone.utc).strftime("%Y-%m-%d")
+        elif line.startswith("\t"):
+            text = line[1:]
+            found = ID_LINE.match(text)
+            if found:
+                current_id = found[1]
+            elif current_id and BAND_LINE.match(text):
+                committed = commit.strip("0") != ""
+                commits[current_id] = (commit[:10], date) if committed else ("uncommitted", "")
+    return commits
