@@ -19,11 +19,22 @@
 #
 # Every figure and table below was regenerated from source by `snakemake all`; every
 # number the dissertation reports is checked against a band written before the result was
-# seen (`paper/claims.yaml`). Statuses: **reproduced** (inside the band), **qualitative**
-# (the paper leaves something out, a stated predicate holds instead), **failed** (outside
-# the band), **not-computational** (a physical experiment; listed, never faked). A failed claim
-# whose mechanism the project has shown (a test demonstrates why the dissertation's statement
-# does not hold) is counted as **failed (explained)**: still failed, and required to stay so.
+# seen (`paper/claims.yaml`; each claim shows the commit that wrote its band). Kinds and
+# statuses:
+#
+# - a **dissertation value** is **reproduced** (inside the band) or **failed**;
+# - a **dissertation statement** checked as a predicate that can fail is **qualitative** or **failed**;
+# - **not-computational**: a physical experiment; listed, never faked;
+# - an **identity** of the implementation (true by construction) **holds** or fails: a sanity check,
+#   shown in its own table and never counted as a reproduction;
+# - a **project target** (performance, beyond the dissertation, an author's script) is **met** or fails:
+#   its own table, not the scorecard.
+#
+# A failed claim whose mechanism the project has shown (a test demonstrates why the statement does not
+# hold, and the metric lies in the range that explanation predicts) is **failed (explained)**: still
+# failed, and required to stay so. A missing or non-finite metric is an **error** of the pipeline.
+# An ambiguous quantity has one primary reading, chosen from the text before its results were seen; the
+# other readings' spread is shown beside it and never used to pass.
 
 # %%
 import os
@@ -33,7 +44,13 @@ from IPython.display import HTML, Markdown, display
 
 from mamp.repro import paths
 from mamp.repro import report as R
-from mamp.repro.claims import failed_claims, machine_dependent_failures, unexplained_failures
+from mamp.repro.claims import (
+    dissertation_claims,
+    errors,
+    failed_claims,
+    machine_dependent_failures,
+    unexplained_failures,
+)
 from mamp.repro.provenance import git_revision, package_versions
 from mamp.studies import all_studies
 
@@ -48,14 +65,18 @@ display(Markdown(
 
 # %% [markdown]
 # ## Scorecard
-# Claims by study and status.
+# The dissertation's values and statements, by study and status. Identities and project targets are
+# counted in their own tables below it.
 
 # %%
 display(HTML(R.scorecard_html(claims)))
-failed = failed_claims(claims)
-timed = machine_dependent_failures(claims)
+failed = failed_claims(dissertation_claims(claims))
+timed = machine_dependent_failures(failed)
 unexplained = unexplained_failures(claims)
-explained = failed[(failed["known_failure"] != "") & ~failed["id"].isin(timed["id"])]
+explained = failed[failed["explained"].astype(str) == "True"]
+explained = explained[~explained["id"].isin(timed["id"])]
+if len(errors(claims)):
+    display(Markdown("**Errors (metric missing or not finite):** " + ", ".join(f"`{i}`" for i in errors(claims)["id"])))
 if len(timed):
     display(Markdown(
         "**Failed measured-time claims** (machine-dependent: a solve time against Ts, a speed-up or a success "
@@ -68,7 +89,23 @@ if len(explained):
         "**Failed claims the project explains** (the dissertation's statement does not hold; the reason and the "
         "test that shows it are in the claims tables below): " + ", ".join(f"`{i}`" for i in explained["id"])))
 if not len(failed):
-    display(Markdown("No claim failed."))
+    display(Markdown("No claim of the dissertation failed."))
+
+# %% [markdown]
+# ### Identities of the implementation
+# Quantities our code makes true by construction (a radius computed from a volume, a closed form the
+# integrator follows): a failure would be a bug. Sanity checks, never counted as reproductions.
+
+# %%
+display(HTML(R.kind_counts_html(claims, "identity")))
+
+# %% [markdown]
+# ### Project targets
+# Performance and beyond-the-dissertation targets (real-time margins, the author's published scripts,
+# sweeps the dissertation does not report). Measured times among them are machine-dependent.
+
+# %%
+display(HTML(R.kind_counts_html(claims, "target")))
 
 # %%
 def show_study(study):
@@ -78,7 +115,7 @@ def show_study(study):
         display(Markdown(f"**{spec.name}**: {spec.title}"))
         display(HTML(R.table_html(spec.name)))
     display(Markdown("### Claims"))
-    display(HTML(R.claims_html(claims, study.id)))
+    display(HTML(R.study_claims_html(claims, study.id)))
     if study.observations is not None:
         display(Markdown(study.observations(paths.results_dir())))
 

@@ -15,21 +15,20 @@ from pathlib import Path
 import pandas as pd
 
 from mamp.repro import paths
-from mamp.repro.claims import format_value, status_counts
+from mamp.repro.claims import band_commits, claims_of_kind, dissertation_claims, format_value, kind_counts, status_counts
 from mamp.repro.config import load_yaml
 from mamp.repro.study import Study
 
 STATUS_COLOURS = {"reproduced": "#d9f2d9", "qualitative": "#fff3c4", "failed": "#f8d0d0",
                   "failed (explained)": "#f3c6e0", "failed (machine-dependent)": "#dcd0f0",
-                  "not-computational": "#e4e4e4"}
+                  "not-computational": "#e4e4e4", "holds": "#d9ecf2", "met": "#d9ecf2", "error": "#ff9c9c"}
 
 
 def claims_frame(root: Path | None = None) -> pd.DataFrame:
     return pd.read_csv(paths.table_file("claims", "csv", root), keep_default_na=False)
 
 
-def scorecard_html(table: pd.DataFrame) -> str:
-    counts = status_counts(table)
+def counts_html(counts: pd.DataFrame) -> str:
     header = "".join(f"<th>{s}</th>" for s in counts.columns)
     rows = "".join(
         f"<tr><td><b>{study}</b></td>" + "".join(
@@ -40,28 +39,68 @@ def scorecard_html(table: pd.DataFrame) -> str:
     return f"<table class='score'><tr><th>study</th>{header}</tr>{rows}</table>"
 
 
-def claims_html(table: pd.DataFrame, study: str) -> str:
+def scorecard_html(table: pd.DataFrame) -> str:
+    """Dissertation values and statements only, by study and status."""
+    return counts_html(status_counts(table))
+
+
+def kind_counts_html(table: pd.DataFrame, kind: str) -> str:
+    """Identities (sanity checks) or project targets, by study and status."""
+    return counts_html(kind_counts(table, kind))
+
+
+def _status_cell(row: pd.Series) -> str:
+    label = row["status"]
+    if label == "failed" and str(row.get("explained", "")) == "True":
+        label = "failed (explained)"
+    elif label == "failed" and str(row.get("machine_dependent", "")) == "True":
+        label = "failed (machine-dependent)"
+    notes = []
+    if str(row.get("known_failure", "")):
+        notes.append(f"<b>explained:</b> {html.escape(str(row['known_failure']))} (evidence: "
+                     f"<code>{html.escape(str(row['evidence']))}</code>; expected {html.escape(str(row['expected']))})")
+    if str(row.get("error", "")):
+        notes.append(f"<b>error:</b> {html.escape(str(row['error']))}")
+    extra = "".join(f"<br><small>{n}</small>" for n in notes)
+    return f"<td style='background:{STATUS_COLOURS.get(label, 'white')}'><b>{label}</b>{extra}</td>"
+
+
+def claims_html(table: pd.DataFrame, study: str, commits: dict[str, tuple[str, str]] | None = None) -> str:
+    """One study's claims: statement, paper value, reproduced value (primary reading), the other readings'
+    spread, band with its reason and the commit that wrote it, status."""
+    commits = band_commits() if commits is None else commits
     rows = []
     for _, row in table[table["study"] == study].iterrows():
-        known = ""
-        if str(row.get("known_failure", "")):
-            known = (f"<br><small><b>explained:</b> {html.escape(str(row['known_failure']))} "
-                     f"(evidence: <code>{html.escape(str(row['evidence']))}</code>)</small>")
         reproduced = row["reproduced"]
         try:
             reproduced = format_value(float(reproduced))
         except (TypeError, ValueError):
             pass
+        alternatives = str(row.get("alternatives", ""))
+        spread = f"<br><small><i>other readings:</i> {html.escape(alternatives)}</small>" if alternatives else ""
+        commit, date = commits.get(row["id"], ("", ""))
+        written = f"<br><small>band written in <code>{commit}</code> {date}</small>" if commit else ""
         rows.append(
-            f"<tr style='background:{STATUS_COLOURS.get(row['status'], 'white')}'>"
-            f"<td><code>{html.escape(row['id'])}</code><br><small>{html.escape(row['where'])}</small></td>"
+            f"<tr><td><code>{html.escape(row['id'])}</code><br><small>{html.escape(row['where'])}</small></td>"
             f"<td>{html.escape(row['statement'])}</td><td>{html.escape(str(row['paper']))}</td>"
-            f"<td>{html.escape(str(reproduced))}</td><td>{html.escape(str(row['unit']))}</td>"
-            f"<td>{html.escape(row['band'])}<br><small>{html.escape(row['band_reason'])}</small></td>"
-            f"<td><b>{row['status']}</b>{known}</td><td><small>{html.escape(row['note'])}</small></td></tr>"
+            f"<td>{html.escape(str(reproduced))}{spread}</td><td>{html.escape(str(row['unit']))}</td>"
+            f"<td>{html.escape(row['band'])}<br><small>{html.escape(row['band_reason'])}</small>{written}</td>"
+            f"{_status_cell(row)}<td><small>{html.escape(row['note'])}</small></td></tr>"
         )
+    if not rows:
+        return "<p>None.</p>"
     head = "".join(f"<th>{h}</th>" for h in ("claim", "statement", "paper", "reproduced", "unit", "band", "status", "note"))
     return f"<table class='claims'><tr>{head}</tr>{''.join(rows)}</table>"
+
+
+def study_claims_html(table: pd.DataFrame, study: str) -> str:
+    """A study's dissertation claims, then its identities and its targets, each in its own table."""
+    commits = band_commits()
+    parts = [("Claims of the dissertation", dissertation_claims(table)),
+             ("Identities of the implementation (sanity checks, not reproductions)", claims_of_kind(table, "identity")),
+             ("Project targets (beyond the dissertation; not in the scorecard)", claims_of_kind(table, "target"))]
+    return "".join(f"<h4>{title}</h4>" + claims_html(rows, study, commits)
+                   for title, rows in parts if (rows["study"] == study).any() or title.startswith("Claims"))
 
 
 def figure_html(name: str, caption: str, note: str = "", root: Path | None = None) -> str:
