@@ -67,10 +67,12 @@ def _time_evolution(ax, result: SimulationResult) -> pd.DataFrame:
     t, tip = a["t"], a["tip"]
     points, switch = a["points"], a["switch_times"][1:]
     reached = min(len(points), len(switch))
+    scale, unit = (1e3, "ms") if t[-1] < 0.01 else (1.0, "s")   # a run that stopped at once: milliseconds
     for c, name in enumerate("xyz"):
-        ax.plot(t, tip[:, c], "--", color=XYZ_COLOURS[c], lw=1.4, label=f"${name}_{{tip}}$")
-        ax.plot(switch[:reached], points[:reached, c], "o", color=XYZ_COLOURS[c], ms=4, label=f"desired ${name}$")
-    ax.set_xlabel("time t [s]")
+        ax.plot(scale * t, tip[:, c], "--", color=XYZ_COLOURS[c], lw=1.4, label=f"${name}_{{tip}}$")
+        ax.plot(scale * switch[:reached], points[:reached, c], "o", color=XYZ_COLOURS[c], ms=4,
+                label=f"desired ${name}$")
+    ax.set_xlabel(f"time t [{unit}]")
     ax.set_ylabel("position [m]")
     ax.legend(fontsize=7, ncol=3)
     return pd.DataFrame({"t_s": t, "x_tip_m": tip[:, 0], "y_tip_m": tip[:, 1], "z_tip_m": tip[:, 2]})

@@ -50,7 +50,8 @@ def observations(results_dir: Path) -> str:
         + "; largest elongation: "
         + ", ".join(f"{name} {100 * r.metrics['elongation_fraction']:.1f} %" for name, r in runs.items())
         + ". The least-norm rates of Eq. (2.54) reach nearer points by bending and twisting rather than by "
-        "shortening, so the total length hardly falls below 5 m.",
+        "shortening, so the total length hardly falls below 5 m (where it does, on a run that stopped, it is the "
+        "collapse of the flat base segment).",
         "- Readings of alpha (table_2_alpha_readings, N = 20, effective runs of 5): "
         + ", ".join(f"{key.removeprefix('effective_runs_').removesuffix('_n_20').replace('_', ' ')} {value}"
                     for key, value in readings.items() if key.startswith("effective_runs_") and key.endswith("_n_20"))
