@@ -30,7 +30,7 @@ from mamp.repro.errors import ParameterError
 
 def bent_arm(n: int, seed: int = 0, bend: float = 0.3):
     rng = np.random.default_rng(seed)
-    lengths, radii, alpha, volumes = initial_arm(n, 0.25, 5.0, 0.095)
+    lengths, radii, alpha, volumes = initial_arm(n, 0.25, 5.0, 0.095, "per_segment")
     w = rng.normal(size=(n, 3)) * bend
     R = rotation_exp(w)
     p = lengths[:, None] * (rotation_exp(w / 2) @ np.array([0.0, 0.0, 1.0]))
@@ -48,9 +48,9 @@ def test_frames_from_tip_match_the_base_product(n):
 
 
 def test_literal_initial_arm_has_equal_frustums_with_alpha_per_segment():
-    """Primary reading (errata): every segment r_b,i / r_a,i = 0.095 (Eq. 2.42), 0.25 m tall, r_a,i = 0.25 m,
-    its volume from that geometry by Eq. (2.43)."""
-    lengths, radii, alpha, volumes = initial_arm(20, 0.25, 5.0, 0.095)
+    """Per-segment reading (the alternative, errata): every segment r_b,i / r_a,i = 0.095 (Eq. 2.42), 0.25 m tall,
+    r_a,i = 0.25 m, its volume from that geometry by Eq. (2.43)."""
+    lengths, radii, alpha, volumes = initial_arm(20, 0.25, 5.0, 0.095, "per_segment")
     np.testing.assert_allclose(lengths, 0.25, rtol=1e-15)
     np.testing.assert_allclose(radii, 0.25, rtol=1e-15)
     assert alpha == 0.095 and lengths.sum() == pytest.approx(5.0, rel=1e-14)
@@ -60,7 +60,7 @@ def test_literal_initial_arm_has_equal_frustums_with_alpha_per_segment():
 
 
 def test_arm_taper_initial_arm_shares_the_volume_and_sums_to_the_length():
-    """Alternative reading: 0.095 is the arm's tip / base radius, alpha = 0.095^(1/N) per segment."""
+    """Primary reading (errata): 0.095 is the arm's tip / base radius, alpha = 0.095^(1/N) per segment."""
     lengths, radii, alpha, volumes = initial_arm(20, 0.25, 5.0, 0.095, "arm_taper")
     assert lengths.sum() == pytest.approx(5.0, rel=1e-14)
     np.testing.assert_allclose(segment_volume(lengths, radii, alpha), volumes, rtol=1e-13)
@@ -145,11 +145,11 @@ def test_non_positive_volume_or_length_is_rejected(kwargs, match):
 
 def test_bad_arm_parameters_are_rejected():
     with pytest.raises(ParameterError, match="n_segments"):
-        initial_arm(0, 0.25, 5.0, 0.095)
+        initial_arm(0, 0.25, 5.0, 0.095, "arm_taper")
     with pytest.raises(ParameterError, match="base_radius"):
-        initial_arm(20, -0.25, 5.0, 0.095)
+        initial_arm(20, -0.25, 5.0, 0.095, "arm_taper")
     with pytest.raises(ParameterError, match="initial_length"):
-        initial_arm(20, 0.25, 0.0, 0.095)
+        initial_arm(20, 0.25, 0.0, 0.095, "arm_taper")
     with pytest.raises(ParameterError, match="radius"):
         segment_volume(1.0, 0.0, 0.5)
 

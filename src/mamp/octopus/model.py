@@ -79,18 +79,19 @@ def require_alpha_reading(reading: str) -> str:
 
 
 def initial_arm(n_segments: int, base_radius: float, total_length: float, alpha_value: float,
-                reading: str = "per_segment") -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+                reading: str) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
     """The vertical initial arm of Sec. 2.2.3: ``(lengths, radii, alpha, volumes)``, all per segment.
 
-    ``reading = "per_segment"`` (primary, errata): Eq. (2.42) literally, every segment has
+    ``reading = "arm_taper"`` (primary, errata): ``alpha_value`` is the arm's tip / base radius,
+    each segment has ``alpha = alpha_value ** (1/N)`` and base radius
+    ``base_radius * alpha ** (i-1)`` (the platforms are shared, Eq. 2.41); the total volume is
+    shared equally and Eq. (2.43) gives each length, so that the lengths sum to
+    ``total_length`` and increase from base to tip (Sec. 2.2.3).
+
+    ``reading = "per_segment"`` (alternative): Eq. (2.42) with every segment's own
     ``alpha = r_b,i / r_a,i = alpha_value``; the N segments are equal, ``total_length / N``
     long with base radius ``base_radius``, and each volume ``s_i`` follows from that
     geometry by Eq. (2.43). Consecutive segments share the platform's pose, not its radius.
-
-    ``reading = "arm_taper"`` (alternative): ``alpha_value`` is the arm's tip / base radius,
-    each segment has ``alpha = alpha_value ** (1/N)`` and base radius
-    ``base_radius * alpha ** (i-1)``; the total volume is shared equally and Eq. (2.43)
-    gives each length, so that the lengths sum to ``total_length``.
     """
     n = require_int_at_least("n_segments N", n_segments, 1)
     require_positive("base_radius_m", base_radius)

@@ -29,7 +29,7 @@ class TrackingSettings:
     base_radius_m: float             # Sec. 2.2.3: 0.25 m
     initial_length_m: float          # Sec. 2.2.3: 5 m
     alpha: float                     # Sec. 2.2.3: "alpha initially 0.095" (Eq. 2.42)
-    alpha_reading: str               # "per_segment" (primary: r_b,i / r_a,i of every segment) or "arm_taper" (errata)
+    alpha_reading: str               # "arm_taper" (primary: tip / base radius of the arm) or "per_segment" (errata)
     gain: float                      # K [1/s], Sec. 2.2.3: 20
     n_points: int                    # m, Sec. 2.2.3: 21 including start and end
     gamma_m: float                   # gamma [m], Sec. 2.2.3: 0.05
