@@ -1646,56 +1646,67 @@
 
 # ---------------------------------------------------------------- Sec. 3.3 nmpc_pose
 
-# Claims of the nmpc_pose study (Sec. 3.3), parked while the study is in progress (issue 6 stays open).
-# Bands were written before the runs (helper branch nmpc_pose). 22 of these 50 fail in the current runs
-# (see paper/pending/README.md); they move back into paper/claims.yaml, unchanged, when the study is
-# registered in src/mamp/studies.py.
+# Claims of the nmpc_pose study (Sec. 3.3). Bands were written before the runs; the claims added for
+# issue 16 (Sec. 3.3.5 tuning: Ts and N_P cost, the ends of the recommended N_P range) were committed with
+# their bands before their first run. kinds: identity = true by construction (sanity check), target =
+# a project or issue target (not the dissertation's scorecard).
 
 - id: nmpc_pose.m1.reached
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 1)
   statement: 'one robot changes its pose: every robot reaches its goal position within the stated tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: m1:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: m1:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: chosen
   known_failure:
-    reason: "With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does, so the optimal first input is ~0. The run ends with robot 1 0.229 m off along x, where IPOPT finds no manoeuvre cheaper than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected."
+    reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
+      robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
+      needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does,
+      so the optimal first input is ~0. The run ends with robot 1 0.229 m off along x, where IPOPT finds no manoeuvre cheaper
+      than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected.'
     evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
+    expected: {min: 0.1, max: 0.35}
+
 - id: nmpc_pose.m1.input_bounds
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 1), Eq. 3.69
   statement: 'one robot changes its pose: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: m1:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.m2.reached
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 2)
   statement: 'two robots swap along nearly the same line: every robot reaches its goal position within the stated tolerance
     (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: m2:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: m2:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: chosen
+
 - id: nmpc_pose.m2.min_distance
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 2), Eq. 3.68
@@ -1711,36 +1722,46 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.m2.input_bounds
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 2), Eq. 3.69
   statement: 'two robots swap along nearly the same line: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: m2:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.m3.reached
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 3)
   statement: 'three robots cross paths: every robot reaches its goal position within the stated tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: m3:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: m3:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: chosen
   known_failure:
-    reason: "With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does, so the optimal first input is ~0. The run ends with robot 2 0.253 m off along x, where IPOPT finds no manoeuvre cheaper than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected."
+    reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
+      robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
+      needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does,
+      so the optimal first input is ~0. The run ends with robot 2 0.253 m off along x, where IPOPT finds no manoeuvre cheaper
+      than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected.'
     evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
+    expected: {min: 0.1, max: 0.35}
+
 - id: nmpc_pose.m3.min_distance
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 3), Eq. 3.68
@@ -1756,34 +1777,39 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.m3.input_bounds
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 3), Eq. 3.69
   statement: 'three robots cross paths: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: m3:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc1_sim.reached
   study: nmpc_pose
   where: Fig. 3.24, Table 3.1
   statement: 'Scenario 1 (4-robot square swap), simulation parameters: every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc1_sim:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc1_sim:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: goals of Fig. 3.24; d_min = 0.3, square at +-1 m, Ts = 0.1, Np = 50 (the author's 4-robot script and Table 3.1)
+
 - id: nmpc_pose.sc1_sim.min_distance
   study: nmpc_pose
   where: Fig. 3.24, Table 3.1, Eq. 3.68
@@ -1799,37 +1825,47 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.sc1_sim.input_bounds
   study: nmpc_pose
   where: Fig. 3.24, Table 3.1, Eq. 3.69
   statement: 'Scenario 1 (4-robot square swap), simulation parameters: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc1_sim:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc2_sim.reached
   study: nmpc_pose
   where: Fig. 3.26, Table 3.1
   statement: 'Scenario 2 (5 robots, V to the goal formation), simulation parameters: every robot reaches its goal position
     within the stated tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc2_sim:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc2_sim:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: 'goals of Fig. 3.26; the V start is chosen; d_min = 0.2 (chosen: goals 3 and 4 are only 0.25 m apart)'
   known_failure:
-    reason: "With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does, so the optimal first input is ~0. The run ends with robot 2 0.131 m off along x, where IPOPT finds no manoeuvre cheaper than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected."
+    reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
+      robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
+      needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does,
+      so the optimal first input is ~0. The run ends with robot 2 0.131 m off along x, where IPOPT finds no manoeuvre cheaper
+      than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected.'
     evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
+    expected: {min: 0.1, max: 0.35}
+
 - id: nmpc_pose.sc2_sim.min_distance
   study: nmpc_pose
   where: Fig. 3.26, Table 3.1, Eq. 3.68
@@ -1845,6 +1881,7 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.sc2_sim.input_bounds
   study: nmpc_pose
   where: Fig. 3.26, Table 3.1, Eq. 3.69
@@ -1852,28 +1889,32 @@
     bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc2_sim:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc3_sim.reached
   study: nmpc_pose
   where: Fig. 3.28, Table 3.1
   statement: 'Scenario 3 (6-robot hexagon swap), simulation parameters: every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc3_sim:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc3_sim:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: 'goals of Fig. 3.28; Ts = 0.35 from Table 3.1 (the script: 0.3), Np = 35, d_min = 0.3'
+
 - id: nmpc_pose.sc3_sim.min_distance
   study: nmpc_pose
   where: Fig. 3.28, Table 3.1, Eq. 3.68
@@ -1890,21 +1931,30 @@
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   known_failure:
-    reason: "Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but sc3_sim runs at Ts = 0.35 s (Table 3.1), where one exact step at the input bounds lands 3.7 cm from the Euler point per robot, up to 7 cm for a pair the plan places exactly at d_min. The run's first violation (-1.2 cm) follows a successful step; the largest (-4.5 cm) follows a fallback step (see sim_no_solver_failures). The same run with the plant's exact step as the prediction model (scenario sc3_sim_exact_prediction) keeps every pair d_min apart to 2e-8 m."
+    reason: Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but
+      sc3_sim runs at Ts = 0.35 s (Table 3.1), where one exact step at the input bounds lands 3.7 cm from the Euler point
+      per robot, up to 7 cm for a pair the plan places exactly at d_min. The run's first violation (-1.2 cm) follows a successful
+      step; the largest (-4.5 cm) follows a fallback step (see nmpc_pose.sc3_sim.no_solver_failures). The same run with the
+      plant's exact step as the prediction model (scenario sc3_sim_exact_prediction) keeps every pair d_min apart to 2e-8
+      m.
     evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_misses_the_exact_plant_by_more_than_the_band_at_ts_0_35
+    expected: {min: -0.08, max: -0.01}
+
 - id: nmpc_pose.sc3_sim.input_bounds
   study: nmpc_pose
   where: Fig. 3.28, Table 3.1, Eq. 3.69
   statement: 'Scenario 3 (6-robot hexagon swap), simulation parameters: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc3_sim:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc3_sim_exact_prediction.min_distance
   study: nmpc_pose
   where: Eq. 3.57 and 3.68 (alternative reading, beyond the dissertation)
@@ -1912,7 +1962,7 @@
     every pair at least d_min minus 1 cm apart: the violation of the Euler run comes from the model mismatch.'
   paper: n/a (tests the explanation of nmpc_pose.sc3_sim.min_distance)
   unit: m (min pairwise distance - d_min)
-  kind: qualitative
+  kind: target
   metric: '{sc3_sim_exact_prediction:min_pairwise_distance_m} - {sc3_sim_exact_prediction:d_min_m}'
   band:
     min: -0.01
@@ -1928,19 +1978,26 @@
   statement: 'Scenario 1 with the experiment''s parameters (simulated): every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc1_exp:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc1_exp:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: square at +-0.71 m (Fig. 3.25, garbled goals read as the simulation's layout), Ts = 0.1, Np = 45, d_min = 0.4 (hardware
     script), odometry noise
   known_failure:
-    reason: "With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1 and 2 on the bottom edge, each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan; from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena is large enough (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect. The noise-free run stalls the same way."
+    reason: With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1 and 2 on the bottom edge, each 0.9 m short
+      of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan;
+      from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena is large enough
+      (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect. The noise-free
+      run stalls the same way.
     evidence: tests/test_nmpc_pose_theory.py::test_experiment_deadlock_is_a_local_minimum_with_a_cheaper_way_out
+    expected: {min: 0.7, max: 1.1}
+
 - id: nmpc_pose.sc1_exp.min_distance
   study: nmpc_pose
   where: Fig. 3.25, Table 3.1, Eq. 3.68
@@ -1957,36 +2014,45 @@
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   known_failure:
-    reason: "The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise of the experiment runs (5 mm per coordinate) the plant is 1-2 cm inside d_min on steps whose plan holds the pair at exactly d_min (no fallback involved). The band's reason covers the Euler mismatch only (6 mm per pair at Ts = 0.1 s); the noise-free run stays within it (-1.7 mm)."
+    reason: The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise of the experiment
+      runs (5 mm per coordinate) the plant is 1-2 cm inside d_min on steps whose plan holds the pair at exactly d_min (no
+      fallback involved). The band's reason covers the Euler mismatch only (6 mm per pair at Ts = 0.1 s); the noise-free run
+      stays within it (-1.7 mm).
     evidence: tests/test_nmpc_pose_theory.py::test_odometry_noise_moves_the_plant_inside_d_min
+    expected: {min: -0.03, max: -0.01}
+
 - id: nmpc_pose.sc1_exp.input_bounds
   study: nmpc_pose
   where: Fig. 3.25, Table 3.1, Eq. 3.69
   statement: 'Scenario 1 with the experiment''s parameters (simulated): the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc1_exp:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc2_exp.reached
   study: nmpc_pose
   where: Fig. 3.27, Table 3.1
   statement: 'Scenario 2 with the experiment''s parameters (simulated): every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc2_exp:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc2_exp:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: goals of Fig. 3.27; chosen V start; Ts = 0.1, Np = 40, d_min = 0.4, odometry noise
+
 - id: nmpc_pose.sc2_exp.min_distance
   study: nmpc_pose
   where: Fig. 3.27, Table 3.1, Eq. 3.68
@@ -2003,39 +2069,53 @@
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   known_failure:
-    reason: "The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise (5 mm per coordinate) the plant is 1.7 cm inside the plan's distance on a regular step, beyond the band's 6 mm of Euler mismatch per pair. The noise-free run breaks the band too (-1.8 cm), on fallback steps after false infeasibility reports (the mechanism of sim_no_solver_failures)."
+    reason: The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise (5 mm per coordinate)
+      the plant is 1.7 cm inside the plan's distance on a regular step, beyond the band's 6 mm of Euler mismatch per pair.
+      The noise-free run breaks the band too (-1.8 cm), on fallback steps after false infeasibility reports (the mechanism
+      of nmpc_pose.sc3_sim.no_solver_failures).
     evidence: tests/test_nmpc_pose_theory.py::test_odometry_noise_moves_the_plant_inside_d_min
+    expected: {min: -0.04, max: -0.01}
+
 - id: nmpc_pose.sc2_exp.input_bounds
   study: nmpc_pose
   where: Fig. 3.27, Table 3.1, Eq. 3.69
   statement: 'Scenario 2 with the experiment''s parameters (simulated): the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc2_exp:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc3_exp.reached
   study: nmpc_pose
   where: Fig. 3.29, Table 3.1
   statement: 'Scenario 3 with the experiment''s parameters (simulated): every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc3_exp:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc3_exp:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: goals of Fig. 3.29; Ts = 0.3, Np = 35, v in +-0.15, w in +-1.5, d_min = 0.4, odometry noise
   known_failure:
-    reason: "With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1, 3 on y = -0.4 and 4, 6 on y = +0.4, each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan; from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena is large enough (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect. Which run stalls depends on the noise realisation: the noise-free run reaches."
+    reason: 'With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1, 3 on y = -0.4 and 4, 6 on y = +0.4,
+      each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns
+      the stalled plan; from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena
+      is large enough (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect.
+      Which run stalls depends on the noise realisation: the noise-free run reaches.'
     evidence: tests/test_nmpc_pose_theory.py::test_experiment_deadlock_is_a_local_minimum_with_a_cheaper_way_out
+    expected: {min: 0.7, max: 1.1}
+
 - id: nmpc_pose.sc3_exp.min_distance
   study: nmpc_pose
   where: Fig. 3.29, Table 3.1, Eq. 3.68
@@ -2052,138 +2132,348 @@
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   known_failure:
-    reason: "At Ts = 0.3 s with |v| <= 0.15 m/s, |w| <= 1.5 rad/s the exact plant can end 2 cm closer than the Euler prediction for a converging pair, twice the band, before any noise; the odometry noise (5 mm per coordinate) and fallback steps after false infeasibility reports add to it (noise-free: -4.3 cm)."
+    reason: 'At Ts = 0.3 s with |v| <= 0.15 m/s, |w| <= 1.5 rad/s the exact plant can end 2 cm closer than the Euler prediction
+      for a converging pair, twice the band, before any noise; the odometry noise (5 mm per coordinate) and fallback steps
+      after false infeasibility reports add to it (noise-free: -4.3 cm).'
     evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_alone_can_break_the_band_in_experiment_scenario_3
+    expected: {min: -0.07, max: -0.01}
+
 - id: nmpc_pose.sc3_exp.input_bounds
   study: nmpc_pose
   where: Fig. 3.29, Table 3.1, Eq. 3.69
   statement: 'Scenario 3 with the experiment''s parameters (simulated): the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc3_exp:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
-- id: nmpc_pose.sim_no_solver_failures
+
+- id: nmpc_pose.sc1_sim.no_solver_failures
   study: nmpc_pose
-  where: Sec. 3.3.4, Algorithm 1
-  statement: IPOPT solves every step of the three simulation scenarios (no failure, no fallback).
+  where: Sec. 3.3.4, Algorithm 1, Table 3.1 (Scenario 1, simulation)
+  statement: IPOPT solves every step of the Scenario 1 simulation run (no failure, no fallback).
   paper: implied
   unit: failed steps
   kind: qualitative
-  metric: '{sc1_sim:failures} + {sc2_sim:failures} + {sc3_sim:failures}'
-  band:
-    max: 0
+  metric: sc1_sim:failures
+  band: {max: 0}
   band_reason: The dissertation reports no failure; any failed step (counted, with the fallback applied) fails the predicate.
+    One claim per scenario (was one sum over the three).
+  note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
+
+- id: nmpc_pose.sc2_sim.no_solver_failures
+  study: nmpc_pose
+  where: Sec. 3.3.4, Algorithm 1, Table 3.1 (Scenario 2, simulation)
+  statement: IPOPT solves every step of the Scenario 2 simulation run (no failure, no fallback).
+  paper: implied
+  unit: failed steps
+  kind: qualitative
+  metric: sc2_sim:failures
+  band: {max: 0}
+  band_reason: The dissertation reports no failure; any failed step (counted, with the fallback applied) fails the predicate.
+    One claim per scenario (was one sum over the three).
+  note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
+
+- id: nmpc_pose.sc3_sim.no_solver_failures
+  study: nmpc_pose
+  where: Sec. 3.3.4, Algorithm 1, Table 3.1 (Scenario 3, simulation)
+  statement: IPOPT solves every step of the Scenario 3 simulation run (no failure, no fallback).
+  paper: implied
+  unit: failed steps
+  kind: qualitative
+  metric: sc3_sim:failures
+  band: {max: 0}
+  band_reason: The dissertation reports no failure; any failed step (counted, with the fallback applied) fails the predicate.
+    One claim per scenario (was one sum over the three).
   note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
   known_failure:
-    reason: "All 4 failures are in sc3_sim (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has put a pair 0.5-4 cm inside d_min. The problem is feasible at each of them (one step along the measured headings can open every pair beyond d_min, by 6.5 cm at step 8, and staying still then keeps all later rows); at step 8 IPOPT started from rest solves it. The report is a local infeasibility of IPOPT from the shifted warm start (Algorithm 3): the k = 1 distance rows move only along the measured headings and are non-convex in v. With the exact step as the prediction model (sc3_sim_exact_prediction) the run has no failed step."
+    reason: 'The 4 failures (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has
+      put a pair 0.5-4 cm inside d_min. The problem is feasible at each of them (one step along the measured headings can
+      open every pair beyond d_min, by 6.5 cm at step 8, and staying still then keeps all later rows); at step 8 IPOPT started
+      from rest solves it. The report is a local infeasibility of IPOPT from the shifted warm start (Algorithm 3): the k =
+      1 distance rows move only along the measured headings and are non-convex in v. With the exact step as the prediction
+      model (sc3_sim_exact_prediction) the run has no failed step.'
     evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
+    expected: {min: 1, max: 8}
+
 - id: nmpc_pose.sc1_plateau
   study: nmpc_pose
-  where: Sec. 3.3.2 (stop test), Algorithm 1
-  statement: Noise free, Scenario 1's full-state error plateaus above the script's stop test of 0.05 (NMPC without terminal
-    cost keeps an offset), so the while loop of Algorithm 1 would not end.
-  paper: stop test ||X - X_ref|| < delta = 0.05
-  unit: full-state error norm at the end
+  where: Sec. 3.3.2 (stop test), Algorithm 1, Theorem 3.3.7
+  statement: 'Noise free, Scenario 1''s closed loop ends Algorithm 1''s while loop: the full-state error ||X - X_ref|| falls
+    below the stop test''s delta (asymptotic stability without terminal cost or constraint, Theorem 3.3.7).'
+  paper: '||X - X_ref|| < delta: the loop ends'
+  unit: full-state error norm, smallest over the run
   kind: qualitative
-  metric: sc1_sim:final_state_error_norm
-  band:
-    min: 0.05
-    max: 0.2
-  band_reason: 'Measured before filing (issue): a plateau near 0.098. Predicate: the final error lies above delta = 0.05 (the
-    stop test is not met) and below 0.2 (the robots are at their goals up to the known offset).'
-  note: The run stops at its time cap instead; the position tolerance decides 'reached'.
+  metric: sc1_sim:min_state_error_norm
+  band: {max: 0.05}
+  band_reason: 'Written from the text before this run (the old band [0.05, 0.2] was set after measuring): Algorithm 1 repeats
+    while ||X - X_ref|| > delta, and Theorem 3.3.7''s asymptotic stability makes the error tend to 0, so it falls below any
+    delta > 0; delta is not in the text, the author''s 4-robot script''s 0.05 is used (errata). The run stops at the first
+    sample below delta, so the loop ends exactly when the smallest error over the run is at most 0.05.'
+  note: The run stops at the stop test or at its time cap (30 s); the position tolerance decides 'reached'.
+  known_failure:
+    reason: 'Without a terminal cost the closed loop settles at a fixed point of the NMPC short of the goal poses: at the
+      pose where the run ends the optimal first input is ~0 for every robot (the mechanism of the lateral-offset equilibria,
+      here with offsets inside the 0.1-m tolerance, as nmpc_pose.sc1_sim.reached holds), so the state no longer changes and
+      the error stays above delta; with four robots each within 0.1 m and their headings near the goals, the norm lies between
+      delta and sqrt(4) x 0.1 = 0.2.'
+    evidence: tests/test_nmpc_pose_theory.py::test_scenario_1_ends_at_a_fixed_point_of_the_nmpc_above_delta
+    expected: {min: 0.05, max: 0.2}
+
+- id: nmpc_pose.ts_smaller_raises_cost_0p05
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning T_s)
+  statement: 'Reducing Ts raises the computational cost: Scenario 1 (simulation parameters, N_P = 50) at Ts = 0.05 s costs
+    more CPU time per simulated second than at Ts = 0.1 s.'
+  paper: reducing T_s increases the computational cost
+  unit: CPU-time ratio Ts = 0.05 s / Ts = 0.1 s
+  kind: qualitative
+  machine_dependent: true
+  metric: '{sc1_ts005:cpu_time_per_simulated_s} / {sc1_sim:cpu_time_per_simulated_s}'
+  alternatives:
+    CPU per solve (median), fixed N_P: '{sc1_ts005:cpu_time_median_s} / {sc1_sim:cpu_time_median_s}'
+    CPU per simulated second, fixed look-ahead N_P Ts: '{sc1_ts005_np100:cpu_time_per_simulated_s} / {sc1_sim:cpu_time_per_simulated_s}'
+    CPU per solve (median), fixed look-ahead N_P Ts: '{sc1_ts005_np100:cpu_time_median_s} / {sc1_sim:cpu_time_median_s}'
+    IPOPT iterations per simulated second, fixed N_P: '{sc1_ts005:iterations_per_simulated_s} / {sc1_sim:iterations_per_simulated_s}'
+  band: {min: 1.0}
+  band_reason: 'Sec. 3.3.5 states an increase, so the predicate is a ratio above 1 (no other threshold). Computational cost:
+    the CPU time of the solves after the first, summed, per simulated second of the run (the load of a controller that solves
+    Eq. 3.69 once per Ts, the rate Ts sets), process CPU time, not wall time, on a shared machine; a measured time, so machine-dependent.'
+  note: 'Primary reading (errata): same N_P, cost per simulated second (Ts sets the rate of the solves). Alternatives beside
+    it: per solve; at the same look-ahead N_P Ts = 5 s (N_P = 100); IPOPT iterations.'
+
+- id: nmpc_pose.ts_smaller_raises_cost_0p1
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning T_s)
+  statement: 'Reducing Ts raises the computational cost: Scenario 1 (simulation parameters, N_P = 50) at Ts = 0.1 s costs
+    more CPU time per simulated second than at Ts = 0.2 s.'
+  paper: reducing T_s increases the computational cost
+  unit: CPU-time ratio Ts = 0.1 s / Ts = 0.2 s
+  kind: qualitative
+  machine_dependent: true
+  metric: '{sc1_sim:cpu_time_per_simulated_s} / {sc1_ts02:cpu_time_per_simulated_s}'
+  alternatives:
+    CPU per solve (median), fixed N_P: '{sc1_sim:cpu_time_median_s} / {sc1_ts02:cpu_time_median_s}'
+    CPU per simulated second, fixed look-ahead N_P Ts: '{sc1_sim:cpu_time_per_simulated_s} / {sc1_ts02_np25:cpu_time_per_simulated_s}'
+    CPU per solve (median), fixed look-ahead N_P Ts: '{sc1_sim:cpu_time_median_s} / {sc1_ts02_np25:cpu_time_median_s}'
+    IPOPT iterations per simulated second, fixed N_P: '{sc1_sim:iterations_per_simulated_s} / {sc1_ts02:iterations_per_simulated_s}'
+  band: {min: 1.0}
+  band_reason: 'Sec. 3.3.5 states an increase, so the predicate is a ratio above 1 (no other threshold). Computational cost:
+    the CPU time of the solves after the first, summed, per simulated second of the run (the load of a controller that solves
+    Eq. 3.69 once per Ts, the rate Ts sets), process CPU time, not wall time, on a shared machine; a measured time, so machine-dependent.'
+  note: 'Primary reading (errata): same N_P, cost per simulated second. Alternatives: per solve; at the same look-ahead N_P
+    Ts = 5 s (N_P = 25 at Ts = 0.2 s); IPOPT iterations.'
+
+- id: nmpc_pose.np_larger_raises_cost_50
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P)
+  statement: 'Increasing N_P raises the computational cost: Scenario 1 (simulation parameters, Ts = 0.1 s) with N_P = 50 costs
+    more CPU time per simulated second than with N_P = 25.'
+  paper: increasing N_P raises the computational cost
+  unit: CPU-time ratio N_P = 50 / N_P = 25
+  kind: qualitative
+  machine_dependent: true
+  metric: '{sc1_sim:cpu_time_per_simulated_s} / {sc1_np25:cpu_time_per_simulated_s}'
+  alternatives:
+    CPU per solve (median): '{sc1_sim:cpu_time_median_s} / {sc1_np25:cpu_time_median_s}'
+  band: {min: 1.0}
+  band_reason: 'Sec. 3.3.5 states an increase, so the predicate is a ratio above 1 (no other threshold). Computational cost:
+    the CPU time of the solves after the first, summed, per simulated second of the run (the load of a controller that solves
+    Eq. 3.69 once per Ts, the rate Ts sets), process CPU time, not wall time, on a shared machine; a measured time, so machine-dependent.'
+  note: Same Ts, so the same number of solves per simulated second; only the NLP's size differs.
+
+- id: nmpc_pose.np_larger_raises_cost_110
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P)
+  statement: 'Increasing N_P raises the computational cost: Scenario 1 (simulation parameters, Ts = 0.1 s) with N_P = 110
+    costs more CPU time per simulated second than with N_P = 50.'
+  paper: increasing N_P raises the computational cost
+  unit: CPU-time ratio N_P = 110 / N_P = 50
+  kind: qualitative
+  machine_dependent: true
+  metric: '{sc1_np110:cpu_time_per_simulated_s} / {sc1_sim:cpu_time_per_simulated_s}'
+  alternatives:
+    CPU per solve (median): '{sc1_np110:cpu_time_median_s} / {sc1_sim:cpu_time_median_s}'
+  band: {min: 1.0}
+  band_reason: 'Sec. 3.3.5 states an increase, so the predicate is a ratio above 1 (no other threshold). Computational cost:
+    the CPU time of the solves after the first, summed, per simulated second of the run (the load of a controller that solves
+    Eq. 3.69 once per Ts, the rate Ts sets), process CPU time, not wall time, on a shared machine; a measured time, so machine-dependent.'
+  note: Same Ts, so the same number of solves per simulated second; only the NLP's size differs.
+
+- id: nmpc_pose.sc1_np25.reached
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P), Fig. 3.24
+  statement: 'With N_P = 25 (an end of the recommended 25-110) Scenario 1 (simulation parameters): every robot reaches its
+    goal position within the stated tolerance (no deadlock).'
+  paper: recommended N_P between 25 and 110
+  unit: m (largest final distance of a robot from its goal position)
+  kind: qualitative
+  metric: sc1_np25:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'Sec. 3.3.5 recommends N_P between 25 and 110 ''based on our empirical observations'': the method works at
+    both ends of the range. Checked at each end on Scenario 1 (simulation parameters, Ts = 0.1 s) with the scenario runs''
+    predicates, written before these runs. The dissertation shows the runs only as snapshots/videos; start poses or constants
+    are partly chosen, so the predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position
+    within the run''s time cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing
+    radius (about 0.105 m; Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal
+    point. The NMPC without terminal cost keeps an offset of a few cm.'
+  note: 'sc1_sim with horizon 25 (Table 3.1: 50); everything else as sc1_sim.'
+
+- id: nmpc_pose.sc1_np25.min_distance
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P), Eq. 3.68
+  statement: 'With N_P = 25 (an end of the recommended 25-110) Scenario 1 (simulation parameters): the minimum pairwise distance
+    of the plant trajectory is at least d_min minus an integration tolerance.'
+  paper: recommended N_P between 25 and 110
+  unit: m (margin over d_min)
+  kind: qualitative
+  metric: '{sc1_np25:min_pairwise_distance_m} - {sc1_np25:d_min_m}'
+  band: {min: -0.01}
+  band_reason: 'Sec. 3.3.5 recommends N_P between 25 and 110 ''based on our empirical observations'': the method works at
+    both ends of the range. Checked at each end on Scenario 1 (simulation parameters, Ts = 0.1 s) with the scenario runs''
+    predicates, written before these runs. Eq. 3.68 holds on the Euler predictions at the samples; the exact plant differs
+    from Euler by about v w Ts^2 / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the
+    stated tolerance. Recomputed from the plant states at the samples (the between-sample minimum is reported too).'
+  note: 'sc1_sim with horizon 25; plant: exact unicycle, prediction: Euler (Eq. 3.57).'
+
+- id: nmpc_pose.sc1_np110.reached
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P), Fig. 3.24
+  statement: 'With N_P = 110 (an end of the recommended 25-110) Scenario 1 (simulation parameters): every robot reaches its
+    goal position within the stated tolerance (no deadlock).'
+  paper: recommended N_P between 25 and 110
+  unit: m (largest final distance of a robot from its goal position)
+  kind: qualitative
+  metric: sc1_np110:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'Sec. 3.3.5 recommends N_P between 25 and 110 ''based on our empirical observations'': the method works at
+    both ends of the range. Checked at each end on Scenario 1 (simulation parameters, Ts = 0.1 s) with the scenario runs''
+    predicates, written before these runs. The dissertation shows the runs only as snapshots/videos; start poses or constants
+    are partly chosen, so the predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position
+    within the run''s time cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing
+    radius (about 0.105 m; Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal
+    point. The NMPC without terminal cost keeps an offset of a few cm.'
+  note: 'sc1_sim with horizon 110 (Table 3.1: 50); everything else as sc1_sim.'
+
+- id: nmpc_pose.sc1_np110.min_distance
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P), Eq. 3.68
+  statement: 'With N_P = 110 (an end of the recommended 25-110) Scenario 1 (simulation parameters): the minimum pairwise distance
+    of the plant trajectory is at least d_min minus an integration tolerance.'
+  paper: recommended N_P between 25 and 110
+  unit: m (margin over d_min)
+  kind: qualitative
+  metric: '{sc1_np110:min_pairwise_distance_m} - {sc1_np110:d_min_m}'
+  band: {min: -0.01}
+  band_reason: 'Sec. 3.3.5 recommends N_P between 25 and 110 ''based on our empirical observations'': the method works at
+    both ends of the range. Checked at each end on Scenario 1 (simulation parameters, Ts = 0.1 s) with the scenario runs''
+    predicates, written before these runs. Eq. 3.68 holds on the Euler predictions at the samples; the exact plant differs
+    from Euler by about v w Ts^2 / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the
+    stated tolerance. Recomputed from the plant states at the samples (the between-sample minimum is reported too).'
+  note: 'sc1_sim with horizon 110; plant: exact unicycle, prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.deadlock1_resolved
   study: nmpc_pose
   where: Sec. 3.3.5, Fig. 3.42 (type 1)
   statement: 'Deadlock type 1 (two robots head-on): the centralized NMPC with an adequate horizon brings every robot to its
     goal.'
   paper: resolved
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock1:all_reached
-  band:
-    equals: true
+  metric: deadlock1:max_final_position_error_m
+  band: {max: 0.1}
   band_reason: 'The deadlock layouts are our design of Fig. 3.42 (not given numerically); predicate: every robot within 0.1
-    m of its goal within the time cap.'
+    m of its goal within the time cap (the largest final distance is at most 0.1 m; 0.1 m: the Burger''s enclosing radius,
+    as for the scenario runs).'
   note: Np = 30, Ts = 0.1 (chosen, inside the recommended 25-110); a 2-cm lateral offset breaks the exact mirror symmetry
     (chosen).
+
 - id: nmpc_pose.deadlock1_short_horizon_fails
   study: nmpc_pose
   where: Sec. 3.3.5 (tuning N_P), Fig. 3.42 (type 1)
   statement: 'Deadlock type 1: with a horizon that is too short the robots stall before their goals.'
   paper: too small N_P -> deadlock
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock1_short:all_reached
-  band:
-    equals: false
+  metric: deadlock1_short:max_final_position_error_m
+  band: {min: 0.1}
   band_reason: 'Sec. 3.3.5: if N_P is too small robots ''can become stuck in immobile deadlock configurations''. Predicate:
-    with Np = 3 not every robot is within 0.1 m of its goal at the time cap.'
+    with Np = 3 (far below the recommended 25) not every robot is within 0.1 m of its goal at the time cap (the largest final
+    distance is at least 0.1 m).'
   note: Same layout and time cap as the resolved run; only Np differs.
+
 - id: nmpc_pose.deadlock2_resolved
   study: nmpc_pose
   where: Sec. 3.3.5, Fig. 3.42 (type 2)
   statement: 'Deadlock type 2 (three robots converging symmetrically on the centre): the centralized NMPC with an adequate
     horizon brings every robot to its goal.'
   paper: resolved
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock2:all_reached
-  band:
-    equals: true
+  metric: deadlock2:max_final_position_error_m
+  band: {max: 0.1}
   band_reason: 'The deadlock layouts are our design of Fig. 3.42 (not given numerically); predicate: every robot within 0.1
-    m of its goal within the time cap.'
+    m of its goal within the time cap (the largest final distance is at most 0.1 m; 0.1 m: the Burger''s enclosing radius,
+    as for the scenario runs).'
   note: Np = 30, Ts = 0.1 (chosen, inside the recommended 25-110); a 2-cm lateral offset breaks the exact mirror symmetry
     (chosen).
+
 - id: nmpc_pose.deadlock2_short_horizon_fails
   study: nmpc_pose
   where: Sec. 3.3.5 (tuning N_P), Fig. 3.42 (type 2)
   statement: 'Deadlock type 2: with a horizon that is too short the robots stall before their goals.'
   paper: too small N_P -> deadlock
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock2_short:all_reached
-  band:
-    equals: false
+  metric: deadlock2_short:max_final_position_error_m
+  band: {min: 0.1}
   band_reason: 'Sec. 3.3.5: if N_P is too small robots ''can become stuck in immobile deadlock configurations''. Predicate:
-    with Np = 3 not every robot is within 0.1 m of its goal at the time cap.'
+    with Np = 3 (far below the recommended 25) not every robot is within 0.1 m of its goal at the time cap (the largest final
+    distance is at least 0.1 m).'
   note: Same layout and time cap as the resolved run; only Np differs.
+
 - id: nmpc_pose.deadlock3_resolved
   study: nmpc_pose
   where: Sec. 3.3.5, Fig. 3.42 (type 3)
   statement: 'Deadlock type 3 (a robot whose goal lies behind a robot parked at its own goal): the centralized NMPC with an
     adequate horizon brings every robot to its goal.'
   paper: resolved
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock3:all_reached
-  band:
-    equals: true
+  metric: deadlock3:max_final_position_error_m
+  band: {max: 0.1}
   band_reason: 'The deadlock layouts are our design of Fig. 3.42 (not given numerically); predicate: every robot within 0.1
-    m of its goal within the time cap.'
+    m of its goal within the time cap (the largest final distance is at most 0.1 m; 0.1 m: the Burger''s enclosing radius,
+    as for the scenario runs).'
   note: Np = 30, Ts = 0.1 (chosen, inside the recommended 25-110); a 2-cm lateral offset breaks the exact mirror symmetry
     (chosen).
+
 - id: nmpc_pose.deadlock3_short_horizon_fails
   study: nmpc_pose
   where: Sec. 3.3.5 (tuning N_P), Fig. 3.42 (type 3)
   statement: 'Deadlock type 3: with a horizon that is too short the robots stall before their goals.'
   paper: too small N_P -> deadlock
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock3_short:all_reached
-  band:
-    equals: false
+  metric: deadlock3_short:max_final_position_error_m
+  band: {min: 0.1}
   band_reason: 'Sec. 3.3.5: if N_P is too small robots ''can become stuck in immobile deadlock configurations''. Predicate:
-    with Np = 3 not every robot is within 0.1 m of its goal at the time cap.'
+    with Np = 3 (far below the recommended 25) not every robot is within 0.1 m of its goal at the time cap (the largest final
+    distance is at least 0.1 m).'
   note: Same layout and time cap as the resolved run; only Np differs.
   known_failure:
-    reason: "Sec. 3.3.5 says robots 'can become' stuck. In this layout the 2-cm offset gives the contact normal a y component, so robot 2 (parked facing +y) opens the gap by backing along its own heading while robot 1 advances: a descent direction needing no turn, which a 3-step horizon sees, so robot 2 gives way and both reach. Without the offset the same contact is a stall of the Np = 3 plan (the mechanism the claim expected)."
+    reason: 'Sec. 3.3.5 says robots ''can become'' stuck. In this layout the 2-cm offset gives the contact normal a y component,
+      so robot 2 (parked facing +y) opens the gap by backing along its own heading while robot 1 advances: a descent direction
+      needing no turn, which a 3-step horizon sees, so robot 2 gives way and both reach. Without the offset the same contact
+      is a stall of the Np = 3 plan (the mechanism the claim expected).'
     evidence: tests/test_nmpc_pose_theory.py::test_parked_robot_gives_way_along_its_heading_only_with_the_offset
+    expected: {min: 0.0, max: 0.1}
+
 - id: nmpc_pose.shooting_m2
   study: nmpc_pose
   where: Sec. 3.3.3 (multiple shooting), Sec. 3.3.6
@@ -2198,6 +2488,7 @@
   band_reason: 'The dissertation gives no numbers; predicate: single shooting''s median per-step solve time exceeds multiple
     shooting''s on the same closed-loop steps.'
   note: Both transcriptions from the same pieces, reference IPOPT options, SX expressions; the first steps of the run.
+
 - id: nmpc_pose.shooting_sc1_sim
   study: nmpc_pose
   where: Sec. 3.3.3 (multiple shooting), Sec. 3.3.6
@@ -2212,13 +2503,14 @@
   band_reason: 'The dissertation gives no numbers; predicate: single shooting''s median per-step solve time exceeds multiple
     shooting''s on the same closed-loop steps.'
   note: Both transcriptions from the same pieces, reference IPOPT options, SX expressions; the first steps of the run.
+
 - id: nmpc_pose.realtime_sc1_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc1_sim: every step after the first solves in under Ts / 2.'
   paper: real time
   unit: max solve time after the first / Ts
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc1_sim_tuned_max_over_ts
   band:
@@ -2227,15 +2519,21 @@
     CPU cap (Ts / 2) makes a timed-out step count as a failure (next claim), so both must hold.'
   note: Shared 2-core machine; timings measured in the same process for both configurations.
   known_failure:
-    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs 25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration) that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
+    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
+      next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs
+      25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration)
+      that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the
+      cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
     evidence: tests/test_nmpc_engine.py::test_scenario_1_crossing_needs_more_iterations_than_half_a_sample_holds
+    expected: {min: 0.5, max: 1.0}
+
 - id: nmpc_pose.tuned_no_failures_sc1_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc1_sim: no step fails or times out.'
   paper: implied
   unit: failed steps
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc1_sim_tuned_failures
   band:
@@ -2243,15 +2541,21 @@
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
   known_failure:
-    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs 25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration) that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
+    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
+      next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs
+      25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration)
+      that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the
+      cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
     evidence: tests/test_nmpc_engine.py::test_scenario_1_crossing_needs_more_iterations_than_half_a_sample_holds
+    expected: {min: 1, max: 66}
+
 - id: nmpc_pose.speedup_sc1_sim
   study: nmpc_pose
   where: 'issue target (anchors: about 10 ms reference, 5 ms warm duals)'
   statement: 'Tuned configuration, sc1_sim: median solve time at least 2x faster than the reference configuration.'
   paper: '>= 2x'
   unit: median ratio reference / tuned
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc1_sim_median_speedup
   band:
@@ -2259,13 +2563,14 @@
   band_reason: 'The issue''s target, written before measuring (anchor: 10 ms reference versus about 5 ms with warm duals on
     Scenario 1).'
   note: Same closed loop (same scenario, same steps cap) for both configurations.
+
 - id: nmpc_pose.realtime_sc2_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc2_sim: every step after the first solves in under Ts / 2.'
   paper: real time
   unit: max solve time after the first / Ts
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc2_sim_tuned_max_over_ts
   band:
@@ -2273,26 +2578,28 @@
   band_reason: 'The issue''s target, written before measuring: below Ts / 2 on every step after the (offline) first one. The
     CPU cap (Ts / 2) makes a timed-out step count as a failure (next claim), so both must hold.'
   note: Shared 2-core machine; timings measured in the same process for both configurations.
+
 - id: nmpc_pose.tuned_no_failures_sc2_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc2_sim: no step fails or times out.'
   paper: implied
   unit: failed steps
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc2_sim_tuned_failures
   band:
     max: 0
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
+
 - id: nmpc_pose.speedup_sc2_sim
   study: nmpc_pose
   where: 'issue target (anchors: about 10 ms reference, 5 ms warm duals)'
   statement: 'Tuned configuration, sc2_sim: median solve time at least 2x faster than the reference configuration.'
   paper: '>= 2x'
   unit: median ratio reference / tuned
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc2_sim_median_speedup
   band:
@@ -2300,13 +2607,14 @@
   band_reason: 'The issue''s target, written before measuring (anchor: 10 ms reference versus about 5 ms with warm duals on
     Scenario 1).'
   note: Same closed loop (same scenario, same steps cap) for both configurations.
+
 - id: nmpc_pose.realtime_sc3_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc3_sim: every step after the first solves in under Ts / 2.'
   paper: real time
   unit: max solve time after the first / Ts
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc3_sim_tuned_max_over_ts
   band:
@@ -2314,13 +2622,14 @@
   band_reason: 'The issue''s target, written before measuring: below Ts / 2 on every step after the (offline) first one. The
     CPU cap (Ts / 2) makes a timed-out step count as a failure (next claim), so both must hold.'
   note: Shared 2-core machine; timings measured in the same process for both configurations.
+
 - id: nmpc_pose.tuned_no_failures_sc3_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc3_sim: no step fails or times out.'
   paper: implied
   unit: failed steps
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc3_sim_tuned_failures
   band:
@@ -2328,15 +2637,21 @@
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
   known_failure:
-    reason: "At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one step can open every pair beyond d_min and IPOPT from rest solves it), as in the reference run; under the Ts/2 CPU cap the hard steps that follow also time out. The reference run has the same reports (12 failed steps summed over 3 repeats, 4 steps in most repeats); the tuned run 15 (5). A retry from rest (SolverConfig.retry_from_rest) solves such a step, but tried in the tuned configuration its second solve hit the cap and raised the tuned failures to 19, so it is off."
+    reason: At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one
+      step can open every pair beyond d_min and IPOPT from rest solves it), as in the reference run; under the Ts/2 CPU cap
+      the hard steps that follow also time out. The reference run has the same reports (12 failed steps summed over 3 repeats,
+      4 steps in most repeats); the tuned run 15 (5). A retry from rest (SolverConfig.retry_from_rest) solves such a step,
+      but tried in the tuned configuration its second solve hit the cap and raised the tuned failures to 19, so it is off.
     evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
+    expected: {min: 6, max: 30}
+
 - id: nmpc_pose.speedup_sc3_sim
   study: nmpc_pose
   where: 'issue target (anchors: about 10 ms reference, 5 ms warm duals)'
   statement: 'Tuned configuration, sc3_sim: median solve time at least 2x faster than the reference configuration.'
   paper: '>= 2x'
   unit: median ratio reference / tuned
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc3_sim_median_speedup
   band:
@@ -2345,8 +2660,13 @@
     Scenario 1).'
   note: Same closed loop (same scenario, same steps cap) for both configurations.
   known_failure:
-    reason: 'At Ts = 0.35 s the robots move up to 7.7 cm per step, so consecutive problems differ much: the warm-started tuned solver still needs a median 9 IPOPT iterations against the reference''s 15 (more than half), and each of its iterations solves the same KKT system plus the adaptive-mu oracle (3.3 against 2.5 ms CPU per iteration, tables/nmpc_timing.csv), so the median time drops by about 1.2x, not 2x.'
+    reason: 'At Ts = 0.35 s the robots move up to 7.7 cm per step, so consecutive problems differ much: the warm-started tuned
+      solver still needs a median 9 IPOPT iterations against the reference''s 15 (more than half), and each of its iterations
+      solves the same KKT system plus the adaptive-mu oracle (3.3 against 2.5 ms CPU per iteration, tables/nmpc_timing.csv),
+      so the median time drops by about 1.2x, not 2x.'
     evidence: tests/test_nmpc_engine.py::test_scenario_3_warm_start_saves_less_than_half_the_iterations
+    expected: {min: 0.8, max: 2.0}
+
 - id: nmpc_pose.scale_success
   study: nmpc_pose
   where: 'Sec. 3.3.5 (limitations: scalability)'
@@ -2354,7 +2674,7 @@
     step.'
   paper: limited by computation
   unit: fraction of successful cases
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: scale:success_fraction
   band:
@@ -2363,8 +2683,12 @@
     within 0.1 m of their goals, no failed solve and no distance violation beyond 1 cm.'
   note: 'Random swaps: starts on a circle, goals antipodal with a random rotation (seeded).'
   known_failure:
-    reason: "Three mechanisms shown elsewhere: warm-start infeasibility reports on feasible steps (m = 4, 8; as in sc3_sim), the lateral offset equilibrium without terminal cost (m = 8 ends 0.107 m from a goal), and steps that need 13-18 IPOPT iterations at about 10 ms each for m = 10, 12, which exceed the cap of Ts = 0.2 s on most steps."
+    reason: 'Three mechanisms shown elsewhere: warm-start infeasibility reports on feasible steps (m = 4, 8; as in sc3_sim),
+      the lateral offset equilibrium without terminal cost (m = 8 ends 0.107 m from a goal), and steps that need 13-18 IPOPT
+      iterations at about 10 ms each for m = 10, 12, which exceed the cap of Ts = 0.2 s on most steps.'
     evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
+    expected: {min: 0.0, max: 0.34}
+
 - id: nmpc_pose.scale_cost_grows
   study: nmpc_pose
   where: 'Sec. 3.3.5 (limitations: scalability)'
@@ -2379,6 +2703,7 @@
   band_reason: 'Pairwise constraints grow as m^2 and the KKT system at least as m; predicate: the median at m = 12 is at least
     twice that at m = 2.'
   note: Tuned configuration.
+
 - id: nmpc_pose.experiments
   study: nmpc_pose
   where: Figs 3.25, 3.27, 3.29, 3.31, 3.33, 3.35, 3.37, 3.39, 3.41
@@ -2389,6 +2714,7 @@
   kind: not-computational
   note: Not run here; the experiment-condition and simulation scenarios are kinematic simulations with the dissertation's
     parameters (exact unicycle plant).
+
 - id: nmpc_pose.gazebo
   study: nmpc_pose
   where: Figs 3.24, 3.26, 3.28
@@ -2398,6 +2724,7 @@
   kind: not-computational
   note: Not run here; the experiment-condition and simulation scenarios are kinematic simulations with the dissertation's
     parameters (exact unicycle plant).
+
 - id: nmpc_pose.stability_theorem
   study: nmpc_pose
   where: Theorem 3.3.7, Eq. 3.74-3.75

@@ -308,3 +308,16 @@
   reading: >-
       Primary: Eq. 3.57 as written (sc3_sim). Alternative, run beside it: the plant's exact step (zero-order hold) as the
       prediction model (sc3_sim_exact_prediction); it keeps d_min and removes the warm-start infeasibility reports.
+- study: nmpc_pose
+  where: Sec. 3.3.5 (tuning T_s and N_P)
+  issue: >-
+      "Reducing Ts increases the computational cost to solve the optimization problem" does not say cost of what: of
+      one solve, or of solving at the rate Ts sets; nor whether N_P stays fixed (the same NLP, a shorter look-ahead) or
+      the look-ahead N_P Ts does (a larger NLP). "Increasing N_P raises the computational cost ..., similar to the
+      effect of decreasing Ts" names the two effects as distinct, so Ts does not act through N_P.
+  reading: >-
+      Primary (chosen before the runs, from the text: Ts "determines ... the rate at which the optimization problem is
+      solved", and N_P is a separate parameter): same N_P, CPU time of the solves after the first per simulated second
+      (Scenario 1, simulation parameters, Ts = 0.05, 0.1, 0.2 s, N_P = 50). Reported beside it, never used to pass: the
+      median CPU time per solve, the same at the fixed look-ahead N_P Ts = 5 s (N_P = 100 at 0.05 s, 25 at 0.2 s), and
+      IPOPT iterations per simulated second (machine-independent). N_P's effect: Ts = 0.1 s, N_P = 25, 50, 110.

@@ -514,6 +514,26 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
     sc3_sim_exact_prediction:    # beyond the dissertation: sc3_sim with the plant's exact step as the prediction model
       <<: *sc3
       prediction: exact          # alternative to Eq. 3.57 (errata), to test the Euler-mismatch explanation
+    sc1_ts005:                   # Sec. 3.3.5 (tuning Ts): Scenario 1 (simulation) with Ts halved, N_P = 50 as Table 3.1
+      <<: *sc1
+      ts_s: 0.05                 # chosen: half of Table 3.1's 0.1 s
+    sc1_ts02:                    # Sec. 3.3.5 (tuning Ts): Ts doubled, N_P = 50
+      <<: *sc1
+      ts_s: 0.2                  # chosen: twice Table 3.1's 0.1 s
+    sc1_ts005_np100:             # the Ts sweep at sc1_sim's look-ahead N_P Ts = 5 s (an alternative reading, errata)
+      <<: *sc1
+      ts_s: 0.05                 # chosen
+      horizon: 100               # chosen: N_P Ts = 5 s
+    sc1_ts02_np25:
+      <<: *sc1
+      ts_s: 0.2                  # chosen
+      horizon: 25                # chosen: N_P Ts = 5 s
+    sc1_np25:                    # Sec. 3.3.5 (tuning N_P): the lower end of the recommended 25-110, Ts = 0.1 s
+      <<: *sc1
+      horizon: 25                # Sec. 3.3.5: "set N_P between 25 and 110 time steps"
+    sc1_np110:                   # Sec. 3.3.5 (tuning N_P): the upper end of the recommended 25-110
+      <<: *sc1
+      horizon: 110               # Sec. 3.3.5
     sc1_exp:                     # Scenario 1, experiment conditions (Fig. 3.25, Table 3.1), simulated
       <<: *sc1
       starts: [[-0.71, 0.71, -0.785], [0.71, 0.71, -2.356], [-0.71, -0.71, 0.785], [0.71, -0.71, 2.356]]

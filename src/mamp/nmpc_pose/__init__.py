@@ -133,6 +133,9 @@ STUDY = Study(
                   "measured outcomes", figures.TABLE_3_1, figures.table_3_1),
         TableSpec("table_3_shooting", "Multiple versus single shooting on the same closed-loop steps",
                   ("shooting",), figures.table_3_shooting),
+        TableSpec("table_3_tuning", "Sec. 3.3.5, tuning Ts and N_P on Scenario 1 (simulation parameters): CPU time "
+                  "per simulated second and per solve, IPOPT iterations, outcome", figures.TUNING,
+                  figures.table_3_tuning),
         TableSpec("table_3_scale", "Random swaps: solve time and success against m", ("scale",),
                   figures.table_3_scale),
     ),

@@ -232,6 +232,25 @@ def table_3_1(results) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+TUNING = ("sc1_ts005", "sc1_sim", "sc1_ts02", "sc1_ts005_np100", "sc1_ts02_np25", "sc1_np25", "sc1_np110")
+
+
+def table_3_tuning(results) -> pd.DataFrame:
+    """Sec. 3.3.5 (tuning Ts and N_P) on Scenario 1: computational cost and outcome of each run."""
+    rows = []
+    for name in TUNING:
+        m = results[name].metrics
+        rows.append({
+            "scenario": name, "Ts [s]": m["ts_s"], "Np": m["horizon"], "look-ahead Np Ts [s]": m["ts_s"] * m["horizon"],
+            "steps": m["steps"], "CPU per simulated s [s/s]": m["cpu_time_per_simulated_s"],
+            "CPU median per solve [ms]": 1e3 * m["cpu_time_median_s"],
+            "IPOPT iterations per simulated s": m["iterations_per_simulated_s"],
+            "all reached": m["all_reached"], "max final pos. error [m]": m["max_final_position_error_m"],
+            "min distance - d_min [m]": m["min_pairwise_distance_m"] - m["d_min_m"], "failures": m["failures"],
+        })
+    return pd.DataFrame(rows)
+
+
 def table_3_shooting(results) -> pd.DataFrame:
     a = results["shooting"].arrays
     frame = pd.DataFrame({k: a[k] for k in a})

@@ -83,6 +83,27 @@ def time_to_goal(t: np.ndarray, position_error: np.ndarray, tolerance: float) ->
     return float(t[outside[-1] + 1]) if outside.size else float(t[0])
 
 
+def computational_cost(log: ClosedLoopLog) -> dict[str, float]:
+    """The closed loop's computational cost (Sec. 3.3.5, tuning of Ts and N_P), steps after the first.
+
+    The first solve is the offline cold start (the real-time claims leave it out too). Per simulated
+    second: the CPU time of every solve after the first, summed, over the simulated duration (the load a
+    controller solving Eq. 3.69 once per Ts puts on the computer), and the IPOPT iterations likewise (the
+    machine-independent count). Per solve: the median CPU time.
+    """
+    cpu = log.cpu_time_s if log.cpu_time_s is not None else np.full(log.solve_time_s.shape, np.nan)
+    after, iterations = (cpu[1:], log.iterations[1:]) if cpu.size > 1 else (cpu, log.iterations)
+    # each step after the first covers one Ts of simulated time: t[1] .. t[K]
+    duration = float(log.t[-1] - log.t[1]) if cpu.size > 1 else float(log.t[-1])   # the steps counted
+    return {
+        "cpu_time_total_s": float(after.sum()),
+        "cpu_time_median_s": float(np.median(after)),
+        "cpu_time_per_simulated_s": float(after.sum()) / duration,
+        "iterations_total": int(iterations.sum()),
+        "iterations_per_simulated_s": float(iterations.sum()) / duration,
+    }
+
+
 def solve_time_metrics(log: ClosedLoopLog, ts: float, prefix: str = "") -> dict[str, float]:
     times = log.solve_time_s
     after = times[1:] if times.size > 1 else times
@@ -137,6 +158,7 @@ def pose_metrics(s: PoseSettings, log: ClosedLoopLog) -> tuple[dict, dict]:
         "model_mismatch_max_m": float(np.linalg.norm(log.predicted_next[:, :, :2] - log.states[1:, :, :2], axis=2).max())
         if s.odometry_noise_std == (0.0, 0.0, 0.0) else float("nan"),
         **solve_time_metrics(log, s.ts_s),
+        **computational_cost(log),
     }
     arrays = {
         "t": log.t, "states": log.states, "inputs": log.inputs, "goals": goals, "starts": np.array(s.starts),
