@@ -2706,10 +2706,10 @@
 
 - id: nmpc_pose.experiments
   study: nmpc_pose
-  where: Figs 3.25, 3.27, 3.29, 3.31, 3.33, 3.35, 3.37, 3.39, 3.41
+  where: Sec. 3.3 (introduction), Sec. 3.3.4, Figs 3.25, 3.27, 3.29, 3.31, 3.33, 3.35, 3.37, 3.39, 3.41
   statement: 'The physical experiments with Turtlebot3 Burger robots (Scenarios 1-3 and m = 1-3): all robots reach their goals
     without collisions or deadlock.'
-  paper: reported
+  paper: 'reported: all robots reach their goals in the 6 scenarios (m = 1-6)'
   unit: ''
   kind: not-computational
   note: Not run here; the experiment-condition and simulation scenarios are kinematic simulations with the dissertation's
@@ -2717,9 +2717,10 @@
 
 - id: nmpc_pose.gazebo
   study: nmpc_pose
-  where: Figs 3.24, 3.26, 3.28
-  statement: The Gazebo simulations of Scenarios 1-3 (robot simulator with dynamics and ROS in the loop).
-  paper: reported
+  where: Sec. 3.3 (introduction), Sec. 3.3.4, Figs 3.24, 3.26, 3.28
+  statement: 'The Gazebo simulations of the six scenarios (Scenarios 1-3 in Figs 3.24, 3.26, 3.28; m = 1-3 in the videos),
+    robot simulator with dynamics and ROS in the loop: all robots reach their goals without collisions or deadlock.'
+  paper: 'reported: all robots reach their goals in the 6 scenarios (m = 1-6)'
   unit: ''
   kind: not-computational
   note: Not run here; the experiment-condition and simulation scenarios are kinematic simulations with the dissertation's

@@ -1,6 +1,7 @@
 """Sec. 3.3 study: settings, safety recomputed from trajectories, helpers and bad input."""
 
 import dataclasses
+import statistics
 
 import numpy as np
 import pandas as pd
@@ -127,3 +128,32 @@ def test_saved_min_distance_matches_trajectory_csv(pipeline, name):
     i, j = np.triu_indices(x.shape[1], 1)
     d = np.hypot(x[:, i] - x[:, j], y[:, i] - y[:, j]).min()
     assert d == pytest.approx(metrics["min_pairwise_distance_m"], abs=1e-8)
+
+
+def test_computational_cost_sums_the_cpu_time_of_the_steps_after_the_first(swap_run):
+    """Recomputed from the saved per-step CPU times of the run (not from the helper): per simulated second over
+    the steps after the first (each covers one Ts), and the IPOPT iterations likewise."""
+    from mamp.nmpc_pose.simulation import computational_cost, run_pose
+
+    s, _ = swap_run
+    log = run_pose(s)
+    cpu, iterations = log.cpu_time_s, log.iterations
+    assert cpu.size > 10 and np.all(cpu > 0)                       # the run solved steps and timed them
+    cost = computational_cost(log)
+    seconds = (cpu.size - 1) * s.ts_s
+    assert cost["cpu_time_per_simulated_s"] == pytest.approx(sum(cpu.tolist()[1:]) / seconds, rel=1e-9)
+    assert cost["iterations_per_simulated_s"] == pytest.approx(sum(iterations.tolist()[1:]) / seconds, rel=1e-9)
+    assert cost["cpu_time_median_s"] == pytest.approx(statistics.median(cpu.tolist()[1:]), rel=1e-12)
+
+
+def test_tuning_scenarios_differ_from_scenario_1_only_in_ts_and_horizon():
+    """The Sec. 3.3.5 sweep: the same layout, weights, bounds and time cap as sc1_sim; only Ts or N_P differ."""
+    base = SCENARIOS["sc1_sim"]
+    expected = {"sc1_ts005": (0.05, 50), "sc1_ts02": (0.2, 50), "sc1_ts005_np100": (0.05, 100),
+                "sc1_ts02_np25": (0.2, 25), "sc1_np25": (0.1, 25), "sc1_np110": (0.1, 110)}
+    for name, (ts, horizon) in expected.items():
+        p = SCENARIOS[name]
+        assert (p["ts_s"], p["horizon"]) == (ts, horizon)
+        assert {k: v for k, v in p.items() if k not in ("ts_s", "horizon")} == \
+            {k: v for k, v in base.items() if k not in ("ts_s", "horizon")}
+    assert (base["ts_s"], base["horizon"]) == (0.1, 50)            # Table 3.1

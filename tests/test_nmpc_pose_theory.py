@@ -294,3 +294,33 @@ def test_retry_from_rest_turns_the_false_alarm_into_a_solved_step():
     i, j = np.triu_indices(s.n_robots, 1)
     p1 = sol.X[1][:, :2]
     assert np.linalg.norm(p1[i] - p1[j], axis=1).min() >= s.d_min_m - 1e-6
+
+
+# ---------------------------------------------------------------- stop test: sc1_sim (sc1_plateau)
+
+def test_scenario_1_ends_at_a_fixed_point_of_the_nmpc_above_delta():
+    """Noise free, Scenario 1 (the run of the pipeline: same settings, deterministic reference solver) never meets
+    Algorithm 1's stop test delta = 0.05: the full-state error, recomputed from the plant states, stays above delta
+    although the run moved from ~5.7 to below 0.2. Where the run ends the closed loop is at a fixed point of the
+    NMPC: solved afresh from rest at that pose, the optimal first input is ~0 for every robot, and the plan's own
+    error at the end of the horizon is still above delta (the NMPC does not plan to meet the stop test)."""
+    from mamp.nmpc_pose.simulation import run_pose
+
+    s = settings_for("sc1_sim")
+    log = run_pose(s)
+    goals = np.array(s.goals)
+    error = np.sqrt(((log.states - goals) ** 2).sum(axis=(1, 2)))
+    assert error[0] > 5.0 and error[-1] < 0.2                       # the run moved, to near the goals
+    assert not log.stopped_by_test and error.min() > s.stop_state_norm
+    last = log.states[-int(round(5.0 / s.ts_s)):]                    # the last 5 s: settled
+    assert np.abs(last - last[-1]).max() < 2e-3
+    x = log.states[-1]
+    controller = controller_for(s)
+    n, m = s.horizon, s.n_robots
+    _, status, X, U = solve_from(controller, x, nmpc_parameters(s), np.tile(x.reshape(-1, 1), (1, n + 1)),
+                                 np.zeros((2 * m, n)))
+    assert status == "Solve_Succeeded"
+    assert np.abs(U[:, 0]).max() < 1e-3                              # the optimal first input is ~0
+    end = X[:, -1].reshape(m, 3)
+    assert np.sqrt(((end - goals) ** 2).sum()) > s.stop_state_norm   # not even the plan meets delta
+    assert np.linalg.norm(x[:, :2] - goals[:, :2], axis=1).max() <= s.goal_position_tolerance_m
