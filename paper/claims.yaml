@@ -2221,7 +2221,8 @@
       pose where the run ends the optimal first input is ~0 for every robot (the mechanism of the lateral-offset equilibria,
       here with offsets inside the 0.1-m tolerance, as nmpc_pose.sc1_sim.reached holds), so the state no longer changes and
       the error stays above delta; with four robots each within 0.1 m and their headings near the goals, the norm lies between
-      delta and sqrt(4) x 0.1 = 0.2.'
+      delta and sqrt(4) x 0.1 = 0.2. The fixed point depends on the horizon: with N_P = 110 (sc1_np110) the same scenario
+      meets the stop test at t = 16 s.'
     evidence: tests/test_nmpc_pose_theory.py::test_scenario_1_ends_at_a_fixed_point_of_the_nmpc_above_delta
     expected: {min: 0.05, max: 0.2}
 
@@ -2323,6 +2324,15 @@
     radius (about 0.105 m; Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal
     point. The NMPC without terminal cost keeps an offset of a few cm.'
   note: 'sc1_sim with horizon 25 (Table 3.1: 50); everything else as sc1_sim.'
+  known_failure:
+    reason: 'Without a terminal cost a 25-step horizon leaves each robot at a fixed point of the NMPC off its goal: at its goal
+      heading, where the Q-weighted position error (Q = diag(1, 5, 0.1), Eq. 3.79) has no component along the heading, so
+      driving cannot lower the cost and the rest of the error needs a turn that costs more over 25 steps than the offset.
+      The run ends with all four robots at rest 0.116 m from their goals (0.095 m sideways, 0.063 m short), just beyond the
+      0.1-m tolerance; over N_P = 110 the same pose is left (a cheaper manoeuvre exists), and sc1_sim (N_P = 50) ends
+      0.052 m off.'
+    evidence: tests/test_nmpc_pose_theory.py::test_scenario_1_with_np_25_ends_at_a_fixed_point_off_the_goals_that_a_longer_horizon_leaves
+    expected: {min: 0.1, max: 0.15}
 
 - id: nmpc_pose.sc1_np25.min_distance
   study: nmpc_pose

@@ -324,3 +324,43 @@ def test_scenario_1_ends_at_a_fixed_point_of_the_nmpc_above_delta():
     end = X[:, -1].reshape(m, 3)
     assert np.sqrt(((end - goals) ** 2).sum()) > s.stop_state_norm   # not even the plan meets delta
     assert np.linalg.norm(x[:, :2] - goals[:, :2], axis=1).max() <= s.goal_position_tolerance_m
+
+
+# ---------------------------------------------------------------- reached: sc1_np25 (N_P = 25)
+
+def test_scenario_1_with_np_25_ends_at_a_fixed_point_off_the_goals_that_a_longer_horizon_leaves():
+    """Scenario 1 with N_P = 25 (the lower end of Sec. 3.3.5's range), run afresh: every robot ends more than the
+    0.1-m tolerance from its goal, at its goal heading, at rest (the last 5 s move it by < 1e-6 m). There the
+    Q-weighted position error has no component along the robot's heading (driving along it cannot lower the
+    cost to first order), and the remaining error needs a turn: for robot 1 alone at that pose, no correcting
+    manoeuvre IPOPT finds is cheaper over 25 steps than staying, and the optimal first input is ~0. Over the
+    horizon of N_P = 110 (the upper end) the same pose is left: a manoeuvre cheaper than staying exists."""
+    from mamp.nmpc_pose.simulation import run_pose
+
+    s = settings_for("sc1_np25")
+    log = run_pose(s)
+    goals = np.array(s.goals)
+    x = log.states[-1]
+    offsets = np.hypot(*(x[:, :2] - goals[:, :2]).T)
+    assert np.all(offsets > s.goal_position_tolerance_m)
+    assert np.abs(x[:, 2] - goals[:, 2]).max() < 1e-6
+    assert np.abs(log.states[-int(round(5.0 / s.ts_s)):] - x).max() < 1e-6
+    q = np.array(s.q_diag[:2])
+    for r in range(s.n_robots):
+        heading = np.array([np.cos(x[r, 2]), np.sin(x[r, 2])])
+        weighted = q * (x[r, :2] - goals[r, :2])
+        assert abs(heading @ weighted) < 1e-3 * np.linalg.norm(weighted)
+    robot, goal = x[0], goals[0]
+    e = robot - goal
+    for horizon, stays in ((25, True), (110, False)):
+        single = settings_for("sc1_np25", starts=[robot.tolist()], goals=[goal.tolist()], horizon=horizon)
+        controller = controller_for(single, solver="reference")
+        stay = horizon * float(e @ np.diag(single.q_diag) @ e)
+        results = [solve_from(controller, robot, nmpc_parameters(single), euler_rollout(robot, u, single.ts_s), u)
+                   for u in correcting_guesses(single, robot)]
+        best = min(results, key=lambda res: res[0])
+        if stays:
+            assert best[0] >= stay * (1 - 1e-4)
+            assert np.abs(best[3][:, 0]).max() < 1e-3
+        else:
+            assert best[0] < stay * (1 - 1e-3)      # strictly cheaper, well beyond the solver's tolerance
