@@ -25,15 +25,18 @@ TABLES = [spec.name for study in all_studies() for spec in study.tables]
 @pytest.mark.pipeline
 @pytest.mark.parametrize("claim", CLAIMS, ids=[c.id for c in CLAIMS])
 def test_claim_holds_on_fresh_results(pipeline, claim):
-    """Every claim holds, except known failures, which must keep failing (strict expected failure)."""
+    """Every claim holds, except known failures, which must keep failing inside their expected range (strict
+    expected failure); a missing or non-finite metric is an error for every claim."""
     row = evaluate(claim, results_lookup(pipeline / "results"))
+    assert row["status"] != "error", f"{claim.id}: {row['error']}"
     if claim.machine_dependent:   # a measured time: DESIGN.md has no timed tests, so it is reported, not asserted
-        assert row["status"] in ("reproduced", "qualitative", "failed") and row["reproduced"] != "", claim.id
         if row["status"] == "failed":
             pytest.xfail(f"machine-dependent {claim.id}: measured {row['reproduced']} outside {row['band']}")
         return
     if claim.known_failure:
         assert row["status"] == "failed", f"{claim.id} is marked as a known failure but now passes: remove the mark"
+        assert row["explained"], (f"{claim.id}: fails with {row['reproduced']}, outside the expected "
+                                  f"{row['expected'] or '(none given)'}: not the failure its reason explains")
     else:
         assert row["status"] != "failed", f"{claim.id}: reproduced {row['reproduced']} outside {row['band']} ({row['note']})"
 

@@ -494,12 +494,13 @@ ID_LINE = re.compile(r"^- id:\s*['\"]?([^'\"\s]+)")
 def band_commits(path: Path | None = None) -> dict[str, tuple[str, str]]:
     """For each claim id, the commit (short hash, date) that last wrote its ``band:`` line.
 
-    From ``git blame`` of the work tree's ``paper/claims.yaml``: a band changed after the
-    last commit shows as ``uncommitted``. Empty outside a git checkout.
+    From ``git blame -C -C`` of the work tree's ``paper/claims.yaml`` (lines moved from another file
+    keep their first commit); a band changed after the last commit shows as ``uncommitted``. Empty
+    outside a git checkout.
     """
     path = path or paths.claims_file()
     try:
-        out = subprocess.run(["git", "blame", "--line-porcelain", "--", path.name], cwd=path.parent,
+        out = subprocess.run(["git", "blame", "--line-porcelain", "-C", "-C", "--", path.name], cwd=path.parent,
                              capture_output=True, text=True, check=True, timeout=60).stdout
     except (OSError, subprocess.SubprocessError):
         return {}
