@@ -54,6 +54,30 @@
   band_reason: The paper gives no times; the predicate is that the ratio exceeds 1 (Eq. 2.37 predicts 0.764 / 0.0382 = 20 from the same start).
   note: Same initial configuration and target for both gains (chosen; not given).
 
+- id: consensus.consensus_rate_slow
+  study: consensus
+  where: Sec. 2.1.4, Fig. 2.4
+  statement: "With K = 0.0382 < lambda2, K governs the asymptotic convergence rate of the consensus dynamics: the disagreement of the segment vectors decays at 0.0382 /s."
+  paper: 0.0382
+  unit: "1/s"
+  kind: quantitative
+  metric: regulation_slow:dispersion_fitted_rate
+  band: {rel: 0.01}
+  band_reason: "Written before the run. By Eq. 2.28 the disagreement is a sum of exp(-K t) and exp(-lambda_j t) terms; with K = lambda2 / 10 the next mode (0.382 /s) is gone long before the fit window (disagreement between 1e-8 and 1e-4 of its initial value), so only the log-linear fit's integration noise remains; 1 % is generous for that and still excludes lambda2 or any other rate."
+  note: Fitted slope of log sqrt(sum_i ||Gp_i - mean||^2) on the Fig. 2.4 run.
+
+- id: consensus.consensus_rate_fast
+  study: consensus
+  where: Sec. 2.1.4, Fig. 2.5
+  statement: "With K = 0.764 > lambda2, lambda2 = 0.382 governs the asymptotic convergence rate of the consensus dynamics."
+  paper: 0.382
+  unit: "1/s"
+  kind: quantitative
+  metric: regulation_fast:dispersion_fitted_rate
+  band: {rel: 0.01}
+  band_reason: "Written before the run. The paper rounds lambda2 = 0.381966 to 0.382 (0.01 %); in the fit window (1e-4 to 1e-8 of the initial disagreement, t > 24 s) the next mode, exp(-K t) with K - lambda2 = 0.382 /s, weighs 1e-4 times its coefficient ratio or less, which biases the slope by well under 1 %."
+  note: Fitted slope of log sqrt(sum_i ||Gp_i - mean||^2) on the Fig. 2.5 run.
+
 - id: consensus.closed_form_slow
   study: consensus
   where: Eq. 2.27-2.28
@@ -128,15 +152,15 @@
 
 - id: consensus.no_overshoot_below_lambda2
   study: consensus
-  where: Sec. 2.1.4, Fig. 2.4
-  statement: With K = 0.0382 < lambda2 the link lengths converge without overshoot.
+  where: Sec. 2.1.4, Figs 2.4-2.5 (K versus lambda2)
+  statement: "For K < lambda2 the link lengths converge to their common value without overshoot (the text's contrast between K = 0.0382 < lambda2, where the links undergo similar changes, and K = 0.764 > lambda2, with overshoots), checked over K / lambda2 in [0.05, 0.95] and six starts."
   paper: 0
-  unit: links overshooting
+  unit: runs with K < lambda2 in which a link overshoots
   kind: qualitative
-  metric: regulation_slow:overshoot_count
+  metric: overshoot_sweep:overshooting_runs_below_lambda2
   band: {equals: 0}
-  band_reason: The initial configuration is not given, so the lengths cannot be compared; the predicate is the text's statement that no link overshoots.
-  note: A link overshoots when its length leaves the range between its initial and final value by more than 5 % of the final length. Initial configuration (a 90-degree arc of 1-cm links) and target chosen.
+  band_reason: "The statement is about the regime K < lambda2, not one gain or one start, so it is checked on every run of the sweep with K < lambda2 (5-segment robot, the Fig. 2.4 start and five seeded starts). Overshoot has its control meaning, the only basis the text gives: a link's length passes its final value p_d / N (on the side away from its start) by more than a numerical tolerance, 1e-6 of the final length (integration error is below 1e-9)."
+  note: tables/table_2_overshoot_region gives every run of the sweep (K / lambda2 from 0.05 to 5) and the region where the statement holds. Before issue 16 this was checked at K = 0.0382 from one start with a 5 % excursion threshold that had no stated basis.
 
 - id: consensus.two_overshoots_above_lambda2
   study: consensus
@@ -147,20 +171,52 @@
   kind: qualitative
   metric: regulation_fast:overshoot_count
   band: {equals: 2}
-  band_reason: The count depends on the unknown initial configuration; the predicate is the text's count of two.
-  note: Same definition of overshoot, configuration and target as for K = 0.0382.
+  band_reason: "The count depends on the unknown initial configuration; the predicate is the text's count of two. Overshoot in its control meaning (the text gives no other basis): the length passes its final value, on the side away from its start, by more than the numerical tolerance 1e-6 of the final length; \"large\" has no stated threshold, so every overshoot above the tolerance counts."
+  alternatives:
+    excursion_over_5_percent: regulation_fast:excursion_count
+  note: "Same configuration and target as for K = 0.0382. The alternative is the former reading (the length leaves the range between its initial and final value by more than 5 % of the final length), reported, never used to pass."
+
+- id: consensus.fifth_link_large_elongation
+  study: consensus
+  where: Sec. 2.1.4, Fig. 2.8
+  statement: With K = 0.764 the fifth link undergoes a large elongation, which could exceed its prismatic joint limit in practice.
+  paper: link 5
+  unit: link with the largest elongation
+  kind: qualitative
+  metric: regulation_fast:largest_elongation_link
+  band: {equals: 5}
+  band_reason: "Written before the run. The text singles out the fifth link as the one that elongates; the predicate is that link 5 has the largest elongation of the five links, elongation being max over t of (length - initial length) / initial length, and that it is positive (the metric is 0 when no link grows beyond its initial length by more than 1e-6)."
+  note: Initial configuration and target are chosen (errata); the elongation of every link is in the metrics (elongation_link_i).
 
 - id: consensus.asu_rmse
   study: consensus
   where: Sec. 2.1.4, Fig. 2.9
-  statement: The 15-link robot tracks "ASU" with an average RMSE of 0.024 cm, 0.16 % of its 15-cm length.
+  statement: The 15-link robot tracks "ASU" with an average RMSE of 0.024 cm.
+  paper: 0.024
+  unit: cm
+  kind: quantitative
+  metric: asu:rmse_mean_cm
+  band: {min: 0.012, max: 0.048}
+  band_reason: "Written before the run. The letter shapes, their size, the point spacing and the RMSE definition are not given, so the paper's two digits cannot be pinned; a reproduction within a factor of two (0.012-0.048 cm) shows the same tracking accuracy, one outside it a different one. Our letters and the 2-mm spacing were fixed before any run."
+  alternatives:
+    time_uniform_samples: asu:rmse_time_mean_cm
+    distance_to_polyline: asu:rmse_polyline_mean_cm
+    spacing_1mm: asu_spacing:rmse_cm_at_0.1cm
+    spacing_5mm: asu_spacing:rmse_cm_at_0.5cm
+    spacing_10mm: asu_spacing:rmse_cm_at_1cm
+  note: "RMSE per letter of the tip path (arc-length samples) against the exact letter outline, averaged over A, S and U; transits between letters excluded. Before issue 16 this claim checked the bound RMSE <= 0.16 % of the length instead of the number. The alternatives are other readings of the RMSE and other spacings, reported beside the claim, never used to pass."
+
+- id: consensus.asu_rmse_percent
+  study: consensus
+  where: Sec. 2.1 (introduction), Sec. 2.1.4
+  statement: The average RMSE of the "ASU" tracking is 0.16 % of the robot's initial length (15 cm).
   paper: 0.16
   unit: "% of initial length"
-  kind: qualitative
+  kind: quantitative
   metric: asu:rmse_mean_percent_of_length
-  band: {max: 0.16}
-  band_reason: The letter shapes, their size, the point spacing and the RMSE definition are not given, so 0.024 cm cannot be pinned; the predicate is the paper's point, an average RMSE no larger than 0.16 % of the length, on our documented letters at a 2-mm spacing fixed before the run.
-  note: RMSE per letter of the tip path (arc-length samples) against the exact letter outline, averaged over A, S and U; transits between letters excluded. The table of RMSE versus spacing shows how it depends on the spacing.
+  band: {min: 0.08, max: 0.32}
+  band_reason: "Written before the run. The same measurement as consensus.asu_rmse divided by the 15-cm initial length (0.024 / 15 = 0.16 %), so the same factor-of-two band for the same reasons (letters, spacing and RMSE definition not given)."
+  note: The text states "0.16 %" as the value of the error ("only 0.16 %"), not as a bound, so no separate bound claim.
 
 - id: consensus.asu_all_points_reached
   study: consensus
@@ -168,11 +224,11 @@
   statement: The switching controller brings the tip into the gamma-ball of every point of P in finite time.
   paper: 0
   unit: points missed
-  kind: quantitative
+  kind: qualitative
   metric: asu:switch_failures
   band: {equals: 0}
   band_reason: Corollary 2.1.4 guarantees it; a switch counts as missed if it takes longer than 3 x Eq. 2.37's dwell time.
-  note: Every one of the points of the designed "ASU" path.
+  note: Every one of the points of the designed "ASU" path. The 0 is the corollary's statement checked as a predicate, not a number stated by the text (kind qualitative since issue 16).
 
 - id: consensus.asu_dwell_times
   study: consensus
@@ -190,13 +246,13 @@
   study: consensus
   where: Eq. 2.8, 2.35
   statement: Between two points the tip moves in a straight line from within gamma of the first to the second, so it never leaves a gamma-tube around the polyline through P.
-  paper: 1.0e-4
+  paper: within gamma = 1e-4 m
   unit: m
-  kind: quantitative
+  kind: qualitative
   metric: asu:max_deviation_polyline_m
   band: {max: 1.0001e-4}
   band_reason: The tip obeys E' = -K E (Eq. 2.34), a straight line to the target; gamma = 1e-4 m bounds the offset at each switch, plus 0.01 % for integration and resampling.
-  note: Distance of arc-length samples of the tip path to the polyline through the points of each letter.
+  note: Distance of arc-length samples of the tip path to the polyline through the points of each letter. gamma is a parameter of the text, not a stated result, so the claim is Eq. 2.35's straight-line motion checked as a predicate (kind qualitative since issue 16).
 
 - id: consensus.rmse_grows_with_spacing
   study: consensus
@@ -204,11 +260,11 @@
   statement: The ASU RMSE grows with the spacing of the points of P.
   paper: not reported
   unit: predicate
-  kind: qualitative
+  kind: target
   metric: asu_spacing:rmse_increases_with_spacing
   band: {equals: true}
   band_reason: The tip cuts the chords between points, so a coarser spacing must deviate more from the curved strokes.
-  note: Spacings 1, 2, 5 and 10 mm; tables/table_2_rmse_spacing gives the values.
+  note: Spacings 1, 2, 5 and 10 mm; tables/table_2_rmse_spacing gives the values. Not a statement of the dissertation (a project target since issue 16).
 
 - id: consensus.tip_rate_is_K
   study: consensus
@@ -240,11 +296,11 @@
   statement: Every run of the sweep reaches the fit window (enough samples to fit both rates).
   paper: 0
   unit: runs without a fit
-  kind: quantitative
+  kind: identity
   metric: rate_sweep:unfitted_runs
   band: {equals: 0}
   band_reason: A run without a fit would silently drop out of the two rate claims above.
-  note: At least 10 samples inside the fit window for both signals.
+  note: At least 10 samples inside the fit window for both signals. A sanity check of our sweep (its horizon is chosen to reach the window), not a statement of the dissertation (an identity since issue 16).
 
 # ---------------------------------------------------------------- Sec. 3.1 omni
 - id: omni.circle_classical_pose
@@ -506,18 +562,31 @@
   band_reason: The paper only claims r_ij > 0; the safety distance 0.1 m (about a Crazyflie 2.1's 92 mm motor-to-motor size) is chosen. Recomputed from the sampled trajectories of all UAVs (flying and failed) in 3D.
   note: Also checked from trajectory.csv in the tests.
 
+
+- id: uav.matlab_1.encloses_target
+  study: uav
+  where: Sec. 3.6.3, Fig. 3.56
+  statement: 'MATLAB scenario 1: the UAVs converge to a fixed formation that tracks the WMR, enclosing its position in the x-y plane.'
+  paper: encloses the target
+  unit: m (smallest signed distance of the target inside the formation's convex hull)
+  kind: qualitative
+  metric: matlab_1:target_enclosure_margin_m
+  band:
+    min: 0.0
+  band_reason: 'Written before the run. The text gives no number; the predicate is that the target''s x-y position lies inside the convex hull of the flying UAVs'' x-y positions (signed distance to the hull boundary, positive inside) at every sample from the initial convergence (the centroid stays within the 2-cm tolerance) to the end of the run.'
+  note: A degenerate (collinear) formation has no interior and counts as not enclosing (the margin is then minus the target's distance to the hull).
 - id: uav.matlab_1.lyapunov_nonincreasing
   study: uav
   where: Eq. 3.122-3.123, Fig. 3.56
   statement: 'MATLAB scenario 1 (3 UAVs, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: matlab_1:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1).
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16).
 
 - id: uav.matlab_2.velocity_converges
   study: uav
@@ -577,12 +646,12 @@
   statement: 'MATLAB scenario 2 (5 UAVs, one fails at 20 s, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: matlab_2:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1).
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16).
 
 - id: uav.gazebo_1.velocity_converges
   study: uav
@@ -642,12 +711,12 @@
   statement: 'Gazebo-like scenario 1 (3 UAVs, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: gazebo_1:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
 
 - id: uav.gazebo_2.velocity_converges
   study: uav
@@ -707,38 +776,38 @@
   statement: 'Gazebo-like scenario 2 (4 UAVs, one fails at 30 s, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: gazebo_2:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
 
 - id: uav.lyapunov_balance
   study: uav
   where: Eq. 3.123, Appendix
-  statement: H(t) + int_t0^t sum_i e_i' Lambda K1 e_i' dt = H(t0) on every failure-free interval (H' equals Eq. 3.123, not just <= 0), summed over the four scenarios.
+  statement: H(t) + int_t0^t sum_i e_i' Lambda K1 e_i' dt = H(t0) on every failure-free interval (H' equals Eq. 3.123, not just <= 0), in each of the four scenarios (the worst one is checked).
   paper: 0
-  unit: sum of max relative deviations
-  kind: quantitative
-  metric: '{matlab_1:H_balance_max_rel} + {matlab_2:H_balance_max_rel} + {gazebo_1:H_balance_max_rel} + {gazebo_2:H_balance_max_rel}'
+  unit: max relative deviation (worst scenario)
+  kind: qualitative
+  metric: 'max({matlab_1:H_balance_max_rel}, {matlab_2:H_balance_max_rel}, {gazebo_1:H_balance_max_rel}, {gazebo_2:H_balance_max_rel})'
   band:
-    max: 4.0e-08
+    max: 1.0e-08
   band_reason: 'The dissipation integral is integrated with the state (rtol 1e-11); the identity is exact, so only integration error remains: 1e-8 per scenario, about 1000 times the tolerance.'
-  note: A tight check that the simulated dynamics are those of Eq. 3.121 with H of Eq. 3.122.
+  note: A tight check that the simulated dynamics are those of Eq. 3.121 with H of Eq. 3.122. Until issue 16 the four deviations were summed against 4e-8; the worst one is now held to the per-scenario 1e-8 the band_reason always gave.
 
 - id: uav.centroid_closed_form
   study: uav
   where: Eq. 3.128
-  statement: The forces of the potential cancel in the sum (sum_i h_i = 0), so the centroid error obeys m c'' + k1 lam c' + k1 c = 0 exactly; summed over the four scenarios.
+  statement: The forces of the potential cancel in the sum (sum_i h_i = 0), so the centroid error obeys m c'' + k1 lam c' + k1 c = 0 exactly; in each of the four scenarios (the worst one is checked).
   paper: 0
-  unit: m (sum of max deviations)
-  kind: quantitative
-  metric: '{matlab_1:centroid_closed_form_max_dev_m} + {matlab_2:centroid_closed_form_max_dev_m} + {gazebo_1:centroid_closed_form_max_dev_m} + {gazebo_2:centroid_closed_form_max_dev_m}'
+  unit: m (max deviation, worst scenario)
+  kind: identity
+  metric: 'max({matlab_1:centroid_closed_form_max_dev_m}, {matlab_2:centroid_closed_form_max_dev_m}, {gazebo_1:centroid_closed_form_max_dev_m}, {gazebo_2:centroid_closed_form_max_dev_m})'
   band:
-    max: 4.0e-07
+    max: 1.0e-07
   band_reason: Exact by Eq. 3.128 (pairwise forces are antisymmetric); the simulated centroid is compared with the matrix-exponential solution from the start of each interval; 1e-7 m per scenario allows integration error only.
-  note: The reason the centroid reconverges after a failure at a rate set by k1, lam and m alone.
+  note: The reason the centroid reconverges after a failure at a rate set by k1, lam and m alone. An identity of our implementation (since issue 16), not a reproduction - our h_i is a sum of antisymmetric pair terms, so sum_i h_i = 0 for every configuration by construction, and every UAV gets the same linear PD and feedforward terms, so the centroid ODE is exact whatever the run does. Until issue 16 the four deviations were summed against 4e-7; the worst one is now held to the per-scenario 1e-7 the band_reason gave.
 
 - id: uav.matlab_2.reconverges
   study: uav
@@ -772,12 +841,12 @@
   statement: The reconvergence time after the failure equals the one predicted by the centroid's closed-form linear dynamics.
   paper: 0
   unit: s (simulated - predicted)
-  kind: quantitative
+  kind: identity
   metric: '{matlab_2:reconvergence_time_s} - {matlab_2:reconvergence_time_predicted_s}'
   band:
     abs: 0.04
   band_reason: Both are read on the same 0.02-s sample grid; the band is two samples.
-  note: 'Beyond the dissertation: reconvergence is set by the centroid ODE, not by the formation.'
+  note: 'Beyond the dissertation: reconvergence is set by the centroid ODE, not by the formation. An identity (since issue 16) - it follows from uav.centroid_closed_form, which holds by construction.'
 
 - id: uav.script_circle.converges
   study: uav
@@ -785,12 +854,12 @@
   statement: With the published script's law and values (k1 = 1, k2 = 1, k3 = 0.02, a = 1, m = 0.05) and its circle (v = 0.1 m/s, r = 0.25 m), the velocity errors converge to zero.
   paper: -> 0
   unit: m/s (max over the last 5 s)
-  kind: qualitative
+  kind: target
   metric: script_circle:velocity_error_final_mps
   band:
     max: 0.001
   band_reason: 'Predicate as for the dissertation''s law: below 1 mm/s over the last 5 s.'
-  note: The script's law is Eq. 3.116 with lam = k2/k1 and K2 = k3 (same family); 3 UAVs and their start are chosen.
+  note: The script's law is Eq. 3.116 with lam = k2/k1 and K2 = k3 (same family); 3 UAVs and their start are chosen. A project target (since issue 16), the author's script, not the dissertation's text.
 
 - id: uav.script_circle.min_distance
   study: uav
@@ -798,12 +867,12 @@
   statement: With the script's values the UAVs stay above the safety distance 0.1 m.
   paper: '> 0'
   unit: m
-  kind: qualitative
+  kind: target
   metric: script_circle:min_distance_m
   band:
     min: 0.1
   band_reason: Chosen safety distance 0.1 m, as for the other runs; the weak potential (k3 = 0.02) gives a tighter formation.
-  note: Recomputed from the sampled trajectories.
+  note: Recomputed from the sampled trajectories. A project target (since issue 16), the author's script, not the dissertation's text.
 
 - id: uav.script_circle.lyapunov_nonincreasing
   study: uav
@@ -811,12 +880,12 @@
   statement: With the script's values the mass-weighted H is non-increasing.
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: target
   metric: script_circle:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact for the continuous-time loop; allowed discretization error 1e-8 H(t0) with rtol 1e-11 (samples every 0.05 s).
-  note: Eq. 3.122 as printed (no mass) is also evaluated and reported in the observations.
+  note: Eq. 3.122 as printed (no mass) is also evaluated and reported in the observations. A project target (since issue 16), the author's script, not the dissertation's text.
 
 - id: uav.sweep.all_reconverge
   study: uav
@@ -824,12 +893,12 @@
   statement: In every run of the sweep (N = 4, 5, 6; 1 to N-2 failures at random times, 3 seeds) the centroid reconverges to within 2 cm after every failure before the next one.
   paper: 'true'
   unit: ''
-  kind: qualitative
+  kind: target
   metric: failure_sweep:all_reconverged
   band:
     equals: true
   band_reason: Predicate chosen before the runs; failures are at least 8 s apart and the last at most 20 s before the end.
-  note: The dissertation claims robustness to 'one or more' failures (Sec. 3.6.4) without numbers.
+  note: The dissertation claims robustness to 'one or more' failures (Sec. 3.6.4) without numbers. A project target (since issue 16), beyond the dissertation.
 
 - id: uav.sweep.min_distance
   study: uav
@@ -837,12 +906,12 @@
   statement: In every run of the sweep the minimum pairwise distance stays above the safety distance 0.1 m.
   paper: '> 0'
   unit: m
-  kind: qualitative
+  kind: target
   metric: failure_sweep:min_distance_m
   band:
     min: 0.1
   band_reason: Chosen safety distance; random ground starts at least 0.8 m apart.
-  note: All UAV pairs, flying and failed, in 3D.
+  note: All UAV pairs, flying and failed, in 3D. A project target (since issue 16), beyond the dissertation.
 
 - id: uav.sweep.lyapunov_nonincreasing
   study: uav
@@ -850,12 +919,12 @@
   statement: In every run of the sweep H is non-increasing on every failure-free interval.
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: target
   metric: failure_sweep:H_max_increase_rel
   band:
     max: 1.0e-06
   band_reason: The sweep integrates at rtol 1e-9 (to keep the pipeline short); allowed discretization error 1e-6 H(t0), 1000 times the tolerance.
-  note: 27 runs.
+  note: 27 runs. A project target (since issue 16), beyond the dissertation.
 
 - id: uav.experiment_one_uav
   study: uav
