@@ -161,6 +161,10 @@
   band: {equals: 0}
   band_reason: "The statement is about the regime K < lambda2, not one gain or one start, so it is checked on every run of the sweep with K < lambda2 (5-segment robot, the Fig. 2.4 start and five seeded starts). Overshoot has its control meaning, the only basis the text gives: a link's length passes its final value p_d / N (on the side away from its start) by more than a numerical tolerance, 1e-6 of the final length (integration error is below 1e-9)."
   note: tables/table_2_overshoot_region gives every run of the sweep (K / lambda2 from 0.05 to 5) and the region where the statement holds. Before issue 16 this was checked at K = 0.0382 from one start with a 5 % excursion threshold that had no stated basis.
+  known_failure:
+    reason: 'The tip moves on the straight line of Eq. 2.35 from its start to p_d whatever K. For K much smaller than lambda2 the consensus keeps every chord near tip / N, so every length follows ||tip|| / N and passes below ||p_d|| / N whenever that straight path passes closer to the base than p_d: four of the six starts (the Fig. 2.4 start among them, by 2.2 % on every link) overshoot at every K < lambda2. The other two overshoot as K nears lambda2, where the forced modes of Eq. 2.28, weighted K / (lambda_j - K), grow on the leader link. So at least the 44 runs of the four dipping starts (4 x 11 gains below lambda2) overshoot, at most all 66.'
+    evidence: tests/test_consensus_overshoot.py::test_straight_tip_path_makes_the_links_pass_their_final_value_for_k_below_lambda2
+    expected: {min: 44, max: 66}
 
 - id: consensus.two_overshoots_above_lambda2
   study: consensus
@@ -175,6 +179,10 @@
   alternatives:
     excursion_over_5_percent: regulation_fast:excursion_count
   note: "Same configuration and target as for K = 0.0382. The alternative is the former reading (the length leaves the range between its initial and final value by more than 5 % of the final length), reported, never used to pass."
+  known_failure:
+    reason: 'Every link passes its final value: links 4 and 5, next to the leader (the only segment that sees E, Eq. 2.5), by far more than the 2.2 % dip of the straight tip path (Eq. 2.35), links 1 to 3, which follow the mean chord tip / N, by less than that dip but above the numerical tolerance. The text''s "two" are the two large ones; with no stated threshold for "large", the small ones count too, so three to five links overshoot.'
+    evidence: tests/test_consensus_overshoot.py::test_fast_run_passes_final_value_on_every_link_by_eq_2_28
+    expected: {min: 3, max: 5}
 
 - id: consensus.fifth_link_large_elongation
   study: consensus
@@ -187,6 +195,10 @@
   band: {equals: 5}
   band_reason: "Written before the run. The text singles out the fifth link as the one that elongates; the predicate is that link 5 has the largest elongation of the five links, elongation being max over t of (length - initial length) / initial length, and that it is positive (the metric is 0 when no link grows beyond its initial length by more than 1e-6)."
   note: Initial configuration and target are chosen (errata); the elongation of every link is in the metrics (elongation_link_i).
+  known_failure:
+    reason: 'Only segment N sees the error (Eq. 2.5), so for K > lambda2 the last link changes length first along P_N . (p_d - tip_0). From our chosen start the target lies behind the last link (that product is negative) and every link starts longer than p_d / N (1 cm against 0.82 cm), so no link ever grows beyond its initial length: link 5 contracts most instead. The same start with a target ahead of the last link makes link 5 elongate most, as the text says; the dissertation''s start is not given.'
+    evidence: tests/test_consensus_overshoot.py::test_last_link_contracts_when_the_target_lies_behind_it_and_elongates_when_ahead
+    expected: {equals: 0}
 
 - id: consensus.asu_rmse
   study: consensus
@@ -205,6 +217,10 @@
     spacing_5mm: asu_spacing:rmse_cm_at_0.5cm
     spacing_10mm: asu_spacing:rmse_cm_at_1cm
   note: "RMSE per letter of the tip path (arc-length samples) against the exact letter outline, averaged over A, S and U; transits between letters excluded. Before issue 16 this claim checked the bound RMSE <= 0.16 % of the length instead of the number. The alternatives are other readings of the RMSE and other spacings, reported beside the claim, never used to pass."
+  known_failure:
+    reason: 'At the pre-registered 2-mm spacing the tip cuts the chords between the points of P (straight lines between gamma-balls, Eq. 2.35), so its RMSE against our letters is the chords'' sag on the 1-cm arcs of S and U (s^2 / 8R = 0.005 cm at most, about 0.002 cm averaged over the three letters by geometry alone) plus at most gamma = 0.01 cm of offset: 0.001-0.012 cm, below the factor-two band around 0.024 cm. The same geometry puts 0.024 cm between spacings of 5 and 10 mm for our letters; the dissertation gives neither its spacing nor its letters.'
+    evidence: tests/test_consensus_asu.py::test_chord_sag_puts_the_2mm_rmse_far_below_the_paper_and_the_spacing_decides
+    expected: {min: 0.001, max: 0.012}
 
 - id: consensus.asu_rmse_percent
   study: consensus
@@ -217,6 +233,10 @@
   band: {min: 0.08, max: 0.32}
   band_reason: "Written before the run. The same measurement as consensus.asu_rmse divided by the 15-cm initial length (0.024 / 15 = 0.16 %), so the same factor-of-two band for the same reasons (letters, spacing and RMSE definition not given)."
   note: The text states "0.16 %" as the value of the error ("only 0.16 %"), not as a bound, so no separate bound claim.
+  known_failure:
+    reason: 'The same measurement as consensus.asu_rmse over the 15-cm length: the chord sag of the 2-mm spacing plus at most gamma gives 0.001-0.012 cm, that is 0.0067-0.08 % of 15 cm, below the factor-two band around 0.16 %.'
+    evidence: tests/test_consensus_asu.py::test_chord_sag_puts_the_2mm_rmse_far_below_the_paper_and_the_spacing_decides
+    expected: {min: 0.0067, max: 0.08}
 
 - id: consensus.asu_all_points_reached
   study: consensus
@@ -930,7 +950,7 @@
   study: uav
   where: Fig. 3.61
   statement: One Crazyflie tracks the Turtlebot3's circular trajectory while keeping a specific distance (20 s).
-  paper: reported
+  paper: reported (20 s)
   unit: ''
   kind: not-computational
   note: Physical experiment; no data. Listed, not reproduced.
@@ -939,7 +959,7 @@
   study: uav
   where: Fig. 3.62
   statement: Three Crazyflies track the moving Turtlebot3 without colliding; their centre tracks the target (30 s).
-  paper: reported
+  paper: reported (30 s)
   unit: ''
   kind: not-computational
   note: Physical experiment; no data. Listed, not reproduced.
@@ -948,7 +968,7 @@
   study: uav
   where: Fig. 3.63
   statement: Four Crazyflies; one lands at t = 15 s; the distance between the centre of the remaining three and the target jumps and then returns to about its earlier value (40 s).
-  paper: reported
+  paper: reported (40 s; failure at t = 15 s, after 30 s in the set-up text)
   unit: ''
   kind: not-computational
   note: Physical experiment; no data. Listed, not reproduced.

@@ -40,13 +40,19 @@
   issue: >-
       The letter shapes, their size and place, the spacing of the points of P and the definition of the "average RMSE" are not given.
   reading: >-
-      Block letters of height 4 cm from straight strokes and circular arcs (module mamp.consensus.letters), points at most 2 mm apart with every corner a point, transits between letters excluded; RMSE per letter of the tip path sampled uniformly in arc length, distance to the exact outline, averaged over the three letters. Time-uniform sampling and distance to the discretized polyline are reported too, and the RMSE is tabulated against the spacing.
+      Block letters of height 4 cm from straight strokes and circular arcs (module mamp.consensus.letters), points at most 2 mm apart with every corner a point, transits between letters excluded; RMSE per letter of the tip path sampled uniformly in arc length, distance to the exact outline, averaged over the three letters. Time-uniform sampling and distance to the discretized polyline are reported too, and the RMSE is tabulated against the spacing. Since issue 16 the stated 0.024 cm (and 0.16 %) is checked as a number (a factor-of-two band written before the run), not as the bound "at most 0.16 %"; the other readings and spacings are reported beside it.
 - study: consensus
   where: Sec. 2.1.4, Fig. 2.5
   issue: >-
-      "Large overshoots" is not defined.
+      "Large overshoots" is not defined, and no threshold for "large" is given.
   reading: >-
-      A link overshoots when its length leaves the interval between its initial and its final value by more than 5 % of the final value.
+      Overshoot in its control meaning: a link overshoots when its length passes its final value p_d / N (on the side away from its start) by more than a numerical tolerance, 1e-6 of the final length; every such link counts, as the text gives no basis for "large". Until issue 16 a link overshot when it left the interval between its initial and final value by more than 5 % of the final value (a threshold with no stated basis that decided the outcome); that count is reported as an alternative reading.
+- study: consensus
+  where: Sec. 2.1.4, Figs 2.4-2.5 (K versus lambda2)
+  issue: >-
+      The text contrasts K = 0.0382 < lambda2 (the links "undergo similar changes") with K = 0.764 > lambda2 (lengths "still changing significantly, two with large overshoots") from one unstated start, and turns it into a guideline (K not much larger than lambda2). Read as "no overshoot for K < lambda2", the statement does not hold in general.
+  reading: >-
+      Checked over K / lambda2 from 0.05 to 5 and six starts (scenario overshoot_sweep, tables/table_2_overshoot_region). The tip moves on the straight line of Eq. 2.35 whatever K; for K much smaller than lambda2 every chord stays near tip / N, so every length follows ||tip|| / N and passes below ||p_d|| / N when that straight path passes closer to the base than p_d (our Fig. 2.4 start, 2.2 % on every link: similar changes, as the text says, but an overshoot). As K nears lambda2 the forced modes of Eq. 2.28, weighted K / (lambda_j - K), make the leader link overshoot from every start. The claim consensus.no_overshoot_below_lambda2 fails, explained.
 - study: omni
   where: Eq. 3.16
   issue: >-
@@ -155,6 +161,12 @@
       The Gazebo simulations (quadrotor dynamics, firmware-like control) cannot be reproduced here.
   reading: >-
       Scenarios gazebo_1 and gazebo_2 are the same double-integrator simulation with the Gazebo scenarios' UAV counts (3; 4), failure time (30 s) and duration (100 s). The Gazebo runs themselves and the Crazyflie experiments are not-computational claims.
+- study: uav
+  where: Sec. 3.6.3 (experiments), Figs 3.61-3.63
+  issue: >-
+      The experimental set-up says Scenario 1 has three UAVs and that in Scenario 2 a UAV lands "after 30 s", while Fig. 3.61 shows one UAV (20 s), Fig. 3.62 three (30 s), and the results text and Fig. 3.63 have the UAV land at t = 15 s of a 40-s trial.
+  reading: >-
+      Physical experiments, not reproduced: listed as not-computational claims (uav.experiment_*) with every stated number, both failure times recorded.
 - study: quaternion
   where: Eq. 3.42
   issue: >-

@@ -18,7 +18,9 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       link_length_limits_m: [0.002, 0.03]  # chosen: prismatic limits 0.2-3 cm (not given)
       samples: 4001              # output samples, uniform in time
       snapshot_times_s: [0.0, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 400.0]  # grey configurations (Fig. 2.7)
-      overshoot_threshold: 0.05  # chosen: an excursion of 5 % of the final length is an overshoot
+      overshoot_tolerance: 1.0e-6  # chosen (numerical tolerance): a length passing its final value by more than 1e-6 of it overshoots (Sec. 2.1.4 "overshoot", control meaning)
+      excursion_threshold: 0.05  # the former reading (excursion outside [initial, final] > 5 %, no stated basis): reported as an alternative only
+      rate_fit_window: [1.0e-8, 1.0e-4]  # fit the disagreement's log-slope where signal / initial value is in here (as rate_sweep)
       integrator: &tight {rtol: 1.0e-11, atol: 1.0e-14}
     regulation_fast:             # Figs 2.5, 2.6, 2.8
       <<: *regulation
@@ -50,6 +52,24 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       <<: *asu
       kind: spacing_study
       spacings_m: [0.001, 0.002, 0.005, 0.01]
+    overshoot_sweep:             # Sec. 2.1.4: overshoot for K < lambda2 versus K > lambda2, over K / lambda2 and starts
+      kind: overshoot_sweep
+      n_segments: 5              # Sec. 2.1.4: 5-segment robot
+      gain_ratios: [0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.05, 1.2, 1.5, 2.0, 3.0, 5.0]  # K / lambda2 (chosen grid; 0.1 and 2.0 are the gains of Figs 2.4 and 2.5)
+      initial_lengths_m: [0.01, 0.01, 0.01, 0.01, 0.01]       # start 0: the Fig. 2.4 start (as regulation_slow)
+      initial_directions_deg: [10.0, 30.0, 50.0, 70.0, 90.0]
+      target_m: [0.04, 0.01]     # start 0's target (as regulation_slow)
+      random_starts: 5           # chosen: five seeded starts besides start 0
+      seed: 11
+      segment_length_m: 0.01     # seeded starts: links of 1 cm ...
+      length_variation: 0.3      # ... +- 30 %
+      bend_max_deg: 30.0         # bends between links uniform in +- 30 deg
+      target_fraction: [0.4, 0.9]  # target distance / initial total length, uniform; direction uniform
+      link_length_limits_m: [0.002, 0.03]  # as for regulation (reachability of the seeded targets)
+      horizon_decades: 10.0      # each run lasts until min(K, lambda2) has decayed by 10 decades
+      samples: 2000
+      overshoot_tolerance: 1.0e-6  # as for regulation
+      integrator: {rtol: 1.0e-10, atol: 1.0e-14}
     rate_sweep:                  # the K-versus-lambda2 runs (Eq. 2.24-2.33)
       kind: rate_sweep
       n_segments: [3, 5, 10, 20]

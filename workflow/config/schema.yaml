@@ -17,7 +17,7 @@ properties:
           type: object
           required: [kind]
           properties:
-            kind: {enum: [regulation, tracking, spacing_study, rate_sweep]}
+            kind: {enum: [regulation, tracking, spacing_study, rate_sweep, overshoot_sweep]}
           allOf:
             - if: {properties: {kind: {const: regulation}}}
               then: {$ref: "#/$defs/regulation"}
@@ -27,6 +27,8 @@ properties:
               then: {$ref: "#/$defs/spacing_study"}
             - if: {properties: {kind: {const: rate_sweep}}}
               then: {$ref: "#/$defs/rate_sweep"}
+            - if: {properties: {kind: {const: overshoot_sweep}}}
+              then: {$ref: "#/$defs/overshoot_sweep"}
   omni:
     description: Sec. 3.1, H-infinity versus classical tracking of an omnidirectional robot.
     type: object
@@ -159,7 +161,8 @@ $defs:
     type: object
     additionalProperties: false
     required: [kind, n_segments, gain, gamma_m, duration_s, initial_lengths_m, initial_directions_deg,
-               target_m, link_length_limits_m, samples, snapshot_times_s, overshoot_threshold, integrator]
+               target_m, link_length_limits_m, samples, snapshot_times_s, overshoot_tolerance,
+               excursion_threshold, rate_fit_window, integrator]
     properties:
       kind: {const: regulation}
       n_segments: {type: integer, minimum: 1, description: number of segments N}
@@ -172,7 +175,9 @@ $defs:
       link_length_limits_m: {$ref: "#/$defs/limits"}
       samples: {type: integer, minimum: 2}
       snapshot_times_s: {type: array, items: {type: number, minimum: 0}}
-      overshoot_threshold: {$ref: "#/$defs/positive"}
+      overshoot_tolerance: {$ref: "#/$defs/positive", description: passage beyond the final length / final length that counts as overshoot}
+      excursion_threshold: {$ref: "#/$defs/positive", description: former excursion reading, reported only}
+      rate_fit_window: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
       integrator: {$ref: "#/$defs/integrator"}
   letters:
     type: object
@@ -216,6 +221,30 @@ $defs:
     properties:
       <<: *tracking_fields
       spacings_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+  overshoot_sweep:
+    type: object
+    additionalProperties: false
+    required: [kind, n_segments, gain_ratios, initial_lengths_m, initial_directions_deg, target_m, random_starts,
+               seed, segment_length_m, length_variation, bend_max_deg, target_fraction, link_length_limits_m,
+               horizon_decades, samples, overshoot_tolerance, integrator]
+    properties:
+      kind: {const: overshoot_sweep}
+      n_segments: {type: integer, minimum: 2}
+      gain_ratios: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: K / lambda2 of the runs}
+      initial_lengths_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+      initial_directions_deg: {type: array, items: {type: number}, minItems: 1}
+      target_m: {$ref: "#/$defs/point"}
+      random_starts: {type: integer, minimum: 0}
+      seed: {type: integer}
+      segment_length_m: {$ref: "#/$defs/positive"}
+      length_variation: {type: number, minimum: 0, exclusiveMaximum: 1}
+      bend_max_deg: {type: number, minimum: 0}
+      target_fraction: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
+      link_length_limits_m: {$ref: "#/$defs/limits"}
+      horizon_decades: {$ref: "#/$defs/positive"}
+      samples: {type: integer, minimum: 20}
+      overshoot_tolerance: {$ref: "#/$defs/positive"}
+      integrator: {$ref: "#/$defs/integrator"}
   rate_sweep:
     type: object
     additionalProperties: false

@@ -48,6 +48,11 @@ rule table_2_rates:
         table_files("table_2_rates"),
 
 
+rule table_2_overshoot_region:
+    input:
+        table_files("table_2_overshoot_region"),
+
+
 rule table_2_rmse_spacing:
     input:
         table_files("table_2_rmse_spacing"),

@@ -17,6 +17,7 @@ from mamp.consensus import figures
 from mamp.consensus.observations import observations
 from mamp.consensus.controller import robot_rates, segment_rate
 from mamp.consensus.settings import (
+    OvershootSweepSettings,
     RateSweepSettings,
     RegulationSettings,
     from_params,
@@ -24,6 +25,7 @@ from mamp.consensus.settings import (
     tracking_from_params,
 )
 from mamp.consensus.simulation import (
+    simulate_overshoot_sweep,
     simulate_rate_sweep,
     simulate_regulation,
     simulate_spacing_study,
@@ -33,7 +35,7 @@ from mamp.repro.results import SimulationResult
 from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 
 __all__ = ["STUDY", "robot_rates", "segment_rate", "simulate_regulation", "simulate_tracking",
-           "simulate_rate_sweep", "simulate_spacing_study"]
+           "simulate_rate_sweep", "simulate_spacing_study", "simulate_overshoot_sweep"]
 
 
 def run_regulation(params: Mapping[str, Any]) -> SimulationResult:
@@ -50,6 +52,10 @@ def run_spacing_study(params: Mapping[str, Any]) -> SimulationResult:
 
 def run_rate_sweep(params: Mapping[str, Any]) -> SimulationResult:
     return simulate_rate_sweep(from_params(RateSweepSettings, params))
+
+
+def run_overshoot_sweep(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_overshoot_sweep(from_params(OvershootSweepSettings, params))
 
 
 REGULATION = ("regulation_slow", "regulation_fast")
@@ -73,6 +79,7 @@ STUDY = Study(
         "tracking": run_tracking,
         "spacing_study": run_spacing_study,
         "rate_sweep": run_rate_sweep,
+        "overshoot_sweep": run_overshoot_sweep,
     },
     figures=(
         FigureSpec("fig_2_4", "Length of Prismatic Joints Over Time for a Simulated 5-Link Serial Robot, "
@@ -109,6 +116,9 @@ STUDY = Study(
     tables=(
         TableSpec("table_2_rates", "Decay rates over K / lambda2 and N (Eq. 2.26, 2.28)", ("rate_sweep",),
                   figures.table_2_rates),
+        TableSpec("table_2_overshoot_region", "Overshoot of the link lengths over K / lambda2 and six starts "
+                  "(5 segments): where 'no overshoot for K < lambda2' holds", ("overshoot_sweep",),
+                  figures.table_2_overshoot_region),
         TableSpec("table_2_rmse_spacing", "ASU RMSE versus point spacing", ("asu_spacing",),
                   figures.table_2_rmse_spacing),
     ),

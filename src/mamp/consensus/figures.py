@@ -201,3 +201,27 @@ def table_2_rmse_spacing(results) -> pd.DataFrame:
         "RMSE [cm]": a["rmse_mean_cm"], "RMSE, time samples [cm]": a["rmse_time_mean_cm"],
         "RMSE vs polyline [cm]": a["rmse_polyline_mean_cm"], "RMSE [% of 15 cm]": a["rmse_mean_cm"] / 15 * 100,
     })
+
+
+def table_2_overshoot_region(results) -> pd.DataFrame:
+    """One row per K / lambda2: per start, the overshooting links and the largest overshoot (% of the final length)."""
+    r = results["overshoot_sweep"]
+    a = r.arrays
+    starts = np.unique(a["start"])
+    rows = []
+    for ratio in np.unique(a["gain_ratio"]):
+        row: dict[str, object] = {"K/lambda2": ratio, "K [1/s]": ratio * r.metrics["lambda2"]}
+        at = a["gain_ratio"] == ratio
+        for s in starts:
+            k = np.nonzero(at & (a["start"] == s))[0][0]
+            count = int(a["overshooting_links"][k])
+            row[f"start {s}"] = (f"{count} (link {a['overshoot_max_link'][k]}: {100 * a['overshoot_max_rel'][k]:.2g} %)"
+                                 if count else "0")
+        row["runs overshooting"] = int(np.sum(a["overshooting_links"][at] > 0))
+        rows.append(row)
+    summary = {"K/lambda2": "no overshoot up to", "K [1/s]": ""}
+    for s, value in zip(starts, a["holds_up_to_ratio"]):
+        summary[f"start {s}"] = f"{value:g}"
+    summary["runs overshooting"] = ""
+    rows.append(summary)
+    return pd.DataFrame(rows)

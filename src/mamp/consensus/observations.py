@@ -11,24 +11,26 @@ def observations(results_dir: Path) -> str:
     slow = load_result(results_dir / "consensus" / "regulation_slow", trajectory=False)
     fast = load_result(results_dir / "consensus" / "regulation_fast", trajectory=False)
     asu = load_result(results_dir / "consensus" / "asu", trajectory=False).metrics
-    threshold = slow.metrics.get("overshoot_threshold", 0.05)
+    sweep = load_result(results_dir / "consensus" / "overshoot_sweep", trajectory=False).metrics
     n = fast.arrays["lengths"].shape[1]
-    overshooting = [i for i in range(1, n + 1) if fast.metrics[f"overshoot_link_{i}"] > threshold]
+    overshooting = [i for i in range(1, n + 1) if fast.metrics[f"overshoot_link_{i}"] > fast.metrics["overshoot_tolerance"]]
     fifth = fast.arrays["lengths"][:, -1]
     motion = "contracts" if fifth.min() < fifth[0] - 1e-9 and fifth.max() <= fifth[0] + 1e-9 else "elongates"
-    listed = ", ".join(f"{i} ({100 * fast.metrics[f'overshoot_link_{i}']:.0f} %)" for i in overshooting) or "none"
+    listed = ", ".join(f"{i} ({100 * fast.metrics[f'overshoot_link_{i}']:.1f} %)" for i in overshooting) or "none"
     return f"""
 **Observations beyond the claims.**
 
-- K = 0.0382: the links first shorten towards their common length and dip by up to
-  {100 * slow.metrics['overshoot_max_rel']:.1f} % of the final length outside the range between
-  their initial and final values before settling, under the {100 * threshold:.0f} % that counts as an
-  overshoot.
-- K = 0.764: the links that leave that range by more than {100 * threshold:.0f} % of the final length
-  are {listed}. With our target the last link first *{motion}* (from {100 * fifth[0]:.2f} cm, within
-  [{100 * fifth.min():.2f}, {100 * fifth.max():.2f}] cm); the dissertation's fifth link elongates. Its
-  direction of motion depends on where the target lies relative to the initial tip, which the
-  dissertation does not give.
+- Overshoot means a link's length passes its final value p_d / N (by more than
+  {fast.metrics['overshoot_tolerance']:g} of it). K = 0.0382: the largest overshoot is
+  {100 * slow.metrics['overshoot_max_rel']:.2g} % ({slow.metrics['overshoot_count']} links); the former
+  reading (excursion outside [initial, final]) gives {100 * slow.metrics['excursion_max_rel']:.1f} %.
+- K = 0.764: the links that overshoot are {listed}. With our target the last link first *{motion}*
+  (from {100 * fifth[0]:.2f} cm, within [{100 * fifth.min():.2f}, {100 * fifth.max():.2f}] cm).
+- Over the sweep (K / lambda2 from 0.05 to 5, {sweep['starts']} starts), {sweep['overshooting_runs_below_lambda2']}
+  of {sweep['runs_below_lambda2']} runs with K < lambda2 overshoot (largest
+  {100 * sweep['overshoot_max_below_lambda2']:.2g} %), and {sweep['overshooting_runs_above_lambda2']} of
+  {sweep['runs_above_lambda2']} with K > lambda2; no start overshoots up to K / lambda2 =
+  {sweep['no_overshoot_up_to_ratio']:g} (tables/table_2_overshoot_region).
 - ASU: {asu['n_points']} points, {asu['total_time_s']:.0f} s, average RMSE {asu['rmse_mean_cm']:.4f} cm
   ({asu['rmse_mean_percent_of_length']:.3f} % of 15 cm) against the paper's 0.024 cm (0.16 %). The
   spacing table shows that our letters reach the paper's value at a spacing between 5 and 10 mm.

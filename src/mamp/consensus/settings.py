@@ -44,6 +44,13 @@ def _limits(value: Any) -> tuple[float, float]:
     return low, high
 
 
+def _window(name: str, value: Any) -> tuple[float, float]:
+    low, high = (float(v) for v in value)
+    if not 0 < low < high <= 1:
+        raise ParameterError(f"{name} must satisfy 0 < low < high <= 1, got {[low, high]}")
+    return low, high
+
+
 @dataclass(frozen=True)
 class RegulationSettings:
     """Position regulation of Figs 2.4-2.8 (Eq. 2.3)."""
@@ -58,7 +65,9 @@ class RegulationSettings:
     link_length_limits_m: tuple[float, float]  # prismatic limits (chosen)
     samples: int                     # output samples (uniform in time)
     snapshot_times_s: tuple[float, ...]  # grey configurations of Figs 2.7-2.8
-    overshoot_threshold: float       # excursion / final length that counts as overshoot
+    overshoot_tolerance: float       # passage beyond the final length / final length that counts as overshoot
+    excursion_threshold: float       # former reading (excursion outside [initial, final]), reported only
+    rate_fit_window: tuple[float, float]  # fit the disagreement's log-slope where signal / initial is in here
     integrator: Integrator
 
     def __post_init__(self) -> None:
@@ -67,7 +76,9 @@ class RegulationSettings:
         require_positive("gamma_m", self.gamma_m)
         require_positive("duration_s", self.duration_s)
         require_int_at_least("samples", self.samples, 2)
-        require_positive("overshoot_threshold", self.overshoot_threshold)
+        require_positive("overshoot_tolerance", self.overshoot_tolerance)
+        require_positive("excursion_threshold", self.excursion_threshold)
+        object.__setattr__(self, "rate_fit_window", _window("rate_fit_window", self.rate_fit_window))
         if len(self.initial_lengths_m) != n or len(self.initial_directions_deg) != n:
             raise ParameterError(
                 f"initial_lengths_m and initial_directions_deg need n_segments = {n} entries, got "
@@ -181,6 +192,60 @@ class RateSweepSettings:
 
     def gain_ratios(self) -> np.ndarray:
         return np.geomspace(self.gain_ratio_min, self.gain_ratio_max, self.gain_ratio_count)
+
+
+@dataclass(frozen=True)
+class OvershootSweepSettings:
+    """Overshoot of the link lengths over K / lambda_2 and several starts (Sec. 2.1.4, Figs 2.4-2.5).
+
+    Start 0 is the configured (Fig. 2.4) start and target; ``random_starts`` more are seeded:
+    link lengths ``segment_length_m (1 +- length_variation)``, bends between links uniform in
+    ``+- bend_max_deg``, and a target at ``target_fraction`` (uniform in the range) of the initial
+    total length in a uniform direction.
+    """
+
+    n_segments: int                  # Sec. 2.1.4: 5
+    gain_ratios: tuple[float, ...]   # K / lambda_2 of the runs
+    initial_lengths_m: tuple[float, ...]       # start 0 (as the Fig. 2.4 run)
+    initial_directions_deg: tuple[float, ...]
+    target_m: tuple[float, float]
+    random_starts: int               # seeded starts besides start 0
+    seed: int
+    segment_length_m: float          # mean initial link length of the seeded starts
+    length_variation: float          # relative spread of their link lengths
+    bend_max_deg: float              # their bends between links lie in +- this
+    target_fraction: tuple[float, float]   # ||p_d|| / initial total length, uniform in this range
+    link_length_limits_m: tuple[float, float]
+    horizon_decades: float           # run until min(K, lambda_2) has decayed this many decades
+    samples: int                     # output samples per run (uniform in time)
+    overshoot_tolerance: float       # as in RegulationSettings
+    integrator: Integrator
+
+    def __post_init__(self) -> None:
+        n = require_int_at_least("n_segments", self.n_segments, 2)
+        if not self.gain_ratios:
+            raise ParameterError("gain_ratios must list at least one K / lambda_2")
+        for value in self.gain_ratios:
+            require_positive("gain_ratios", value)
+        if len(self.initial_lengths_m) != n or len(self.initial_directions_deg) != n:
+            raise ParameterError(
+                f"initial_lengths_m and initial_directions_deg need n_segments = {n} entries, got "
+                f"{len(self.initial_lengths_m)} and {len(self.initial_directions_deg)}"
+            )
+        require_int_at_least("random_starts", self.random_starts, 0)
+        require_positive("segment_length_m", self.segment_length_m)
+        if not 0 <= self.length_variation < 1:
+            raise ParameterError(f"length_variation must lie in [0, 1), got {self.length_variation}")
+        low, high = (float(v) for v in self.target_fraction)
+        if not 0 < low <= high:
+            raise ParameterError(f"target_fraction must satisfy 0 < low <= high, got {[low, high]}")
+        object.__setattr__(self, "target_fraction", (low, high))
+        require_positive("horizon_decades", self.horizon_decades)
+        require_int_at_least("samples", self.samples, 20)
+        require_positive("overshoot_tolerance", self.overshoot_tolerance)
+        object.__setattr__(self, "link_length_limits_m", _limits(self.link_length_limits_m))
+        object.__setattr__(self, "integrator", _integrator(self.integrator))
+        check_reachable("target_m", np.asarray(self.target_m, dtype=float), n, self.link_length_limits_m)
 
 
 def tracking_from_params(params: Mapping[str, Any]) -> TrackingSettings:

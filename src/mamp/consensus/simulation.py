@@ -27,6 +27,7 @@ from mamp.consensus.model import (
     joint_positions,
 )
 from mamp.consensus.settings import (
+    OvershootSweepSettings,
     RateSweepSettings,
     RegulationSettings,
     SpacingStudySettings,
@@ -70,16 +71,39 @@ def trajectory_table(t: np.ndarray, y: np.ndarray) -> pd.DataFrame:
 
 
 def overshoots(lengths: np.ndarray, final_length: float) -> np.ndarray:
+    """Each link's overshoot: how far its length passes its final value, relative to the final.
+
+    Overshoot in its control meaning (Sec. 2.1.4 gives no other basis): a link that starts
+    above its final length ``||p_d|| / N`` (Eq. 2.33) overshoots when it drops below it, one
+    that starts below when it rises above it; a link that converges from its own side
+    (even after first moving away) has 0. ``lengths`` is (T, N), its first row the start.
+    """
+    side = np.sign(lengths[0] - final_length)
+    beyond = side * (final_length - lengths)
+    return beyond.clip(min=0.0).max(axis=0) / final_length
+
+
+def excursions(lengths: np.ndarray, final_length: float) -> np.ndarray:
     """Each link's largest excursion outside [initial, final] length, relative to the final.
 
-    A link that converges monotonically has 0; one that grows past both its initial and
-    its final value and comes back, or crosses its final value, has a positive value.
+    The reading used before issue 16 (with a 5 % threshold); reported as an alternative only.
     """
     start = lengths[0]
     low = np.minimum(start, final_length)
     high = np.maximum(start, final_length)
     excursion = np.maximum(lengths - high, low - lengths).clip(min=0.0)
     return excursion.max(axis=0) / final_length
+
+
+def elongations(lengths: np.ndarray) -> np.ndarray:
+    """Each link's largest growth beyond its initial length, relative to the initial (0 if it never grows)."""
+    return ((lengths - lengths[0]).clip(min=0.0).max(axis=0)) / lengths[0]
+
+
+def largest_elongation_link(lengths: np.ndarray, tolerance: float) -> int:
+    """1-based index of the link that elongates most; 0 when none grows by more than ``tolerance``."""
+    growth = elongations(lengths)
+    return int(np.argmax(growth)) + 1 if growth.max() > tolerance else 0
 
 
 def simulate_regulation(settings: RegulationSettings) -> SimulationResult:
@@ -112,7 +136,11 @@ def simulate_regulation(settings: RegulationSettings) -> SimulationResult:
     predicted_chords = theory.consensus_solution(chords[0], target3, lap, gain, times)
     lengths = np.linalg.norm(chords, axis=2)
     final_length = float(np.linalg.norm(target)) / n
-    excursions = overshoots(lengths, final_length)
+    overshoot = overshoots(lengths, final_length)
+    excursion = excursions(lengths, final_length)
+    elongation = elongations(lengths)
+    disagreement = theory.dispersion(chords)
+    dispersion_rate, dispersion_used = theory.fitted_decay_rate(times, disagreement, settings.rate_fit_window)
     limit = theory.consensus_limit(target3, n)
     before_gamma = predicted_error >= gamma
     entry_times = solution.t_events[0]
@@ -137,19 +165,27 @@ def simulate_regulation(settings: RegulationSettings) -> SimulationResult:
         "gamma_entry_time_s": entry_time,
         "gamma_entry_time_predicted_s": predicted_entry,
         "gamma_entry_time_rel_error": abs(entry_time - predicted_entry) / predicted_entry,
-        "overshoot_threshold": settings.overshoot_threshold,
-        "overshoot_count": int(np.sum(excursions > settings.overshoot_threshold)),
-        "overshoot_max_rel": float(excursions.max()),
+        "dispersion_fitted_rate": dispersion_rate,
+        "dispersion_fit_samples": dispersion_used,
+        "overshoot_tolerance": settings.overshoot_tolerance,
+        "overshoot_count": int(np.sum(overshoot > settings.overshoot_tolerance)),
+        "overshoot_max_rel": float(overshoot.max()),
+        "excursion_threshold": settings.excursion_threshold,
+        "excursion_count": int(np.sum(excursion > settings.excursion_threshold)),
+        "excursion_max_rel": float(excursion.max()),
+        "largest_elongation_link": largest_elongation_link(lengths, settings.overshoot_tolerance),
         "max_link_length_m": float(lengths.max()),
         "final_link_length_m": final_length,
     }
-    for i, value in enumerate(excursions, start=1):
-        metrics[f"overshoot_link_{i}"] = float(value)
+    for i in range(n):
+        metrics[f"overshoot_link_{i + 1}"] = float(overshoot[i])
+        metrics[f"excursion_link_{i + 1}"] = float(excursion[i])
+        metrics[f"elongation_link_{i + 1}"] = float(elongation[i])
     arrays = {
         "t": times, "chords": chords, "tip": tip, "tip_error": error,
         "tip_error_predicted": predicted_error, "chords_predicted": predicted_chords,
         "lengths": lengths, "joints": joints, "target": target3, "snapshot_index": np.array(snapshot_index),
-        "thetas": solution.y[3 * n :].T,
+        "thetas": solution.y[3 * n :].T, "disagreement": disagreement,
     }
     return SimulationResult(arrays, metrics, trajectory_table(times, solution.y))
 
@@ -417,5 +453,88 @@ def simulate_rate_sweep(settings: RateSweepSettings) -> SimulationResult:
         "gain_ratio_max": float(table[:, 1].max()),
         "n_segments_min": int(table[:, 0].min()),
         "n_segments_max": int(table[:, 0].max()),
+    }
+    return SimulationResult(arrays, metrics)
+
+
+def overshoot_sweep_starts(settings: OvershootSweepSettings) -> list[tuple[ChainState, np.ndarray]]:
+    """Start 0 (the configured Fig. 2.4 start and target) and the seeded starts, each with its target."""
+    n = settings.n_segments
+    starts = [(
+        chain_from_lengths_and_directions(np.array(settings.initial_lengths_m), np.deg2rad(settings.initial_directions_deg)),
+        np.asarray(settings.target_m, dtype=float),
+    )]
+    rng = np.random.default_rng(settings.seed)
+    while len(starts) < settings.random_starts + 1:
+        lengths = settings.segment_length_m * (1 + settings.length_variation * rng.uniform(-1, 1, n))
+        directions = np.cumsum(np.deg2rad(settings.bend_max_deg) * rng.uniform(-1, 1, n))
+        state = chain_from_lengths_and_directions(lengths, directions)
+        distance = rng.uniform(*settings.target_fraction) * float(lengths.sum())
+        angle = rng.uniform(-np.pi, np.pi)
+        target = distance * np.array([np.cos(angle), np.sin(angle)])
+        low, high = settings.link_length_limits_m
+        if n * low <= distance <= n * high:
+            starts.append((state, target))
+    return starts
+
+
+def simulate_overshoot_sweep(settings: OvershootSweepSettings) -> SimulationResult:
+    """Regulation by Eq. (2.3) over K / lambda_2 and several starts: which runs overshoot (Sec. 2.1.4).
+
+    Every run lasts until the slowest mode, ``min(K, lambda_2)`` (Eq. 2.28), has decayed by
+    ``horizon_decades`` decades, so a link still beyond its final value at the end is counted.
+    """
+    n = settings.n_segments
+    lambda2 = algebraic_connectivity(n)
+    lap = laplacian(chain_neighbours(n))
+    rows, per_link, chords0_all, targets = [], [], [], []
+    for start, (state0, target) in enumerate(overshoot_sweep_starts(settings)):
+        final_length = float(np.linalg.norm(target)) / n
+        for ratio in settings.gain_ratios:
+            gain = float(ratio * lambda2)
+            horizon = settings.horizon_decades * np.log(10) / theory.asymptotic_dispersion_rate(gain, lambda2)
+            times = np.linspace(0.0, horizon, settings.samples)
+            solution = solve_ivp(
+                closed_loop(lap, target, gain), (0.0, horizon), state0.to_vector(), method="DOP853",
+                t_eval=times, rtol=settings.integrator.rtol, atol=settings.integrator.atol,
+            )
+            if not solution.success:
+                raise RuntimeError(f"integration failed for start {start}, K/lambda2={ratio:.3g}: {solution.message}")
+            lengths = np.linalg.norm(chord_history(solution.y), axis=2)
+            overshoot = overshoots(lengths, final_length)
+            flagged = overshoot > settings.overshoot_tolerance
+            rows.append((start, ratio, gain, int(flagged.sum()), float(overshoot.max()), int(np.argmax(overshoot)) + 1,
+                         float(np.max(np.abs(lengths[-1] - final_length)) / final_length)))
+            per_link.append(overshoot)
+            chords0_all.append(global_chords(state0))
+            targets.append(np.array([*target, 0.0]))
+    table = np.array(rows, dtype=float)
+    start_index, ratios, counts, largest = table[:, 0].astype(int), table[:, 1], table[:, 3], table[:, 4]
+    below = ratios < 1.0
+    holds_up_to = []
+    for s in np.unique(start_index):
+        mine = start_index == s
+        bad = ratios[mine & (counts > 0)]
+        clean = ratios[mine & (counts == 0) & (ratios < (bad.min() if bad.size else np.inf))]
+        holds_up_to.append(float(clean.max()) if clean.size else 0.0)
+    arrays = {
+        "start": start_index, "gain_ratio": ratios, "gain": table[:, 2], "overshooting_links": counts.astype(int),
+        "overshoot_max_rel": largest, "overshoot_max_link": table[:, 5].astype(int),
+        "final_length_rel_error": table[:, 6], "overshoot_per_link": np.array(per_link),
+        "initial_chords": np.array(chords0_all), "target": np.array(targets),
+        "holds_up_to_ratio": np.array(holds_up_to),
+    }
+    metrics = {
+        "runs": len(rows),
+        "starts": int(start_index.max()) + 1,
+        "lambda2": lambda2,
+        "overshoot_tolerance": settings.overshoot_tolerance,
+        "runs_below_lambda2": int(below.sum()),
+        "overshooting_runs_below_lambda2": int(np.sum(below & (counts > 0))),
+        "overshoot_max_below_lambda2": float(largest[below].max()) if below.any() else 0.0,
+        "runs_above_lambda2": int((~below).sum()),
+        "overshooting_runs_above_lambda2": int(np.sum(~below & (counts > 0))),
+        "no_overshoot_up_to_ratio": float(min(holds_up_to)),
+        "final_length_max_rel_error": float(table[:, 6].max()),
     }
     return SimulationResult(arrays, metrics)

@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
+from scipy.spatial import ConvexHull, QhullError
 
 from mamp.repro.results import SimulationResult
 from mamp.uav.model import GroundTarget, control, distance_lower_bound, lyapunov, pair_vectors
@@ -73,6 +74,32 @@ def centroid_closed_form(c0: np.ndarray, c0_dot: np.ndarray, tau: np.ndarray, se
     g = settings.gains
     a = np.array([[0.0, 1.0], [-g.k1 / g.m, -g.k1 * g.lam / g.m]])
     return np.stack([(expm(a * s) @ np.stack([c0, c0_dot]))[0] for s in tau])
+
+
+def enclosure_margin(points: np.ndarray, target: np.ndarray) -> float:
+    """Signed distance of ``target`` (2,) to the boundary of the convex hull of ``points`` (k, 2); > 0 inside.
+
+    For Sec. 3.6.3's "a fixed formation ... enclosing its position in the x-y plane". A hull
+    without interior (fewer than 3 points, or collinear) encloses nothing: the margin is then
+    minus the distance from the target to that hull (a segment or a point). Outside a proper
+    hull the value is minus the largest violation of an edge line (the sign is what matters).
+    """
+    points = np.asarray(points, dtype=float)
+    target = np.asarray(target, dtype=float)
+    if len(points) >= 3:
+        try:
+            hull = ConvexHull(points)
+        except QhullError:
+            hull = None
+        if hull is not None:
+            # hull.equations rows are [unit outward normal, offset]: normal . x + offset <= 0 inside
+            return float(-np.max(hull.equations[:, :2] @ target + hull.equations[:, 2]))
+    centre = points.mean(axis=0)
+    spread = points - centre
+    direction = np.linalg.svd(spread)[2][0] if np.any(spread) else np.zeros(2)
+    s = spread @ direction
+    along = np.clip((target - centre) @ direction, s.min(), s.max())
+    return -float(np.linalg.norm(target - (centre + along * direction)))
 
 
 def _breakpoints(settings: TrackingSettings, target: GroundTarget) -> list[float]:
@@ -217,6 +244,12 @@ def _result(settings: TrackingSettings, target: GroundTarget, grid: np.ndarray, 
         reconv.append(_reconvergence(grid[window], centroid_err[window], settings.reconvergence_tolerance_m))
         reconv_pred.append(_reconvergence(chk["t"], chk["centroid_pred"], settings.reconvergence_tolerance_m))
     first = checks[0]
+    first_end = (failure_times[0] if failure_times.size else settings.duration_s) + EPS
+    initial_convergence = _reconvergence(grid[tracking & (grid <= first_end)],
+                                         centroid_err[tracking & (grid <= first_end)],
+                                         settings.reconvergence_tolerance_m)
+    converged = grid >= settings.takeoff_s + initial_convergence - EPS
+    margins = np.array([enclosure_margin(pos[k, active[k], :2], tpos[k, :2]) for k in np.nonzero(converged)[0]])
     metrics = {
         "n_uavs": n, "n_failures": len(settings.failures), "n_flying_at_end": int(active[-1].sum()),
         "law": settings.law, "m": g.m, "k1": g.k1, "lam": g.lam, "k2": g.k2, "a": g.a,
@@ -239,10 +272,8 @@ def _result(settings: TrackingSettings, target: GroundTarget, grid: np.ndarray, 
         "H_printed_max_increase_rel": float(max(c["printed_increase_rel"] for c in checks)),
         "H_at_takeoff_end": first["H0"],
         "centroid_closed_form_max_dev_m": float(max(c["centroid_dev"] for c in checks)),
-        "initial_convergence_time_s": _reconvergence(
-            grid[tracking & (grid <= (failure_times[0] if failure_times.size else settings.duration_s) + EPS)],
-            centroid_err[tracking & (grid <= (failure_times[0] if failure_times.size else settings.duration_s) + EPS)],
-            settings.reconvergence_tolerance_m),
+        "initial_convergence_time_s": initial_convergence,
+        "target_enclosure_margin_m": float(margins.min()) if margins.size else float("nan"),
         "reconvergence_tolerance_m": settings.reconvergence_tolerance_m,
         "function_evaluations": nfev,
     }
