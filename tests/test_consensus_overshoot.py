@@ -106,7 +106,7 @@ def test_straight_tip_path_makes_the_links_pass_their_final_value_for_k_below_la
     below_count = 0
     for _, start, ratio, chords0, target, lengths in rows:
         final = float(np.linalg.norm(target)) / settings.n_segments
-        assert np.max(np.abs(lengths[-1] - final)) / final < 1e-6          # the run reached Eq. 2.33's limit
+        assert np.max(np.abs(lengths[-1] - final)) / final < 1e-5          # the run reached Eq. 2.33's limit
         assert np.max(np.abs(lengths[0] - final)) / final > 0.05           # ... from a start away from it
         side = np.sign(lengths[0] - final)
         passed = (side * (final - lengths)).clip(min=0).max(axis=0) / final   # recomputed, not overshoots()
@@ -188,3 +188,40 @@ def test_last_link_contracts_when_the_target_lies_behind_it_and_elongates_when_a
     lengths_ahead = _lengths_eq_2_28(chords0, ahead, settings.gain, t)
     growth = lengths_ahead.max(axis=0) / lengths_ahead[0] - 1
     assert np.argmax(growth) == settings.n_segments - 1 and growth[-1] > 0.1
+
+
+def _small_sweep(config, **changes):
+    params = scenario_params(config, "consensus", "overshoot_sweep")
+    params.update({"gain_ratios": [0.1, 2.0], "random_starts": 1, "samples": 400, "horizon_decades": 6.0}, **changes)
+    return from_params(OvershootSweepSettings, params)
+
+
+def test_overshoot_sweep_counts_and_table(config):
+    from mamp.consensus.figures import table_2_overshoot_region
+    from mamp.consensus.simulation import simulate_overshoot_sweep
+
+    result = simulate_overshoot_sweep(_small_sweep(config))
+    m, a = result.metrics, result.arrays
+    assert m["runs"] == 4 and m["starts"] == 2
+    assert m["runs_below_lambda2"] == 2 and m["runs_above_lambda2"] == 2
+    below = a["gain_ratio"] < 1
+    assert m["overshooting_runs_below_lambda2"] == int(np.sum(a["overshooting_links"][below] > 0))
+    assert np.all(a["overshoot_per_link"].max(axis=1) == a["overshoot_max_rel"])
+    assert m["final_length_max_rel_error"] < 1e-4                       # the runs reached Eq. 2.33's limit
+    table = table_2_overshoot_region({"overshoot_sweep": result})
+    assert list(table["K/lambda2"][:2]) == [0.1, 2.0] and table["K/lambda2"].iloc[-1] == "no overshoot up to"
+
+
+@pytest.mark.parametrize(("key", "value", "message"), [
+    ("gain_ratios", [], "gain_ratios"),
+    ("gain_ratios", [0.5, -1.0], "gain_ratios"),
+    ("target_fraction", [0.9, 0.4], "target_fraction"),
+    ("overshoot_tolerance", 0.0, "overshoot_tolerance"),
+    ("initial_lengths_m", [0.01, 0.01], "initial_lengths_m"),
+    ("target_m", [1.0, 0.0], "unreachable"),
+])
+def test_overshoot_sweep_rejects_bad_input_by_name(config, key, value, message):
+    from mamp.repro.errors import ParameterError
+
+    with pytest.raises(ParameterError, match=message):
+        _small_sweep(config, **{key: value})

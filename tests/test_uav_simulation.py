@@ -167,3 +167,47 @@ def test_small_failure_sweep(config):
     for times in result.arrays["failure_times_s"]:
         t = np.array(times.split(), dtype=float)
         assert np.all((t >= 15.0) & (t <= 40.0)) and np.all(np.diff(t) >= params["min_failure_gap_s"])
+
+
+def test_enclosure_margin_of_the_convex_hull():
+    from mamp.uav.simulation import enclosure_margin
+
+    triangle = np.array([[0.0, 0.0], [2.0, 0.0], [0.0, 2.0]])
+    assert enclosure_margin(triangle, np.array([0.5, 0.5])) == pytest.approx(0.5)
+    assert enclosure_margin(triangle, np.array([3.0, 3.0])) < 0
+    assert enclosure_margin(triangle, np.array([1.0, 0.0])) == pytest.approx(0.0, abs=1e-12)
+    collinear = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+    assert enclosure_margin(collinear, np.array([1.0, 0.5])) == pytest.approx(-0.5)
+    assert enclosure_margin(collinear[:2], np.array([3.0, 0.0])) == pytest.approx(-2.0)
+
+
+def _inside_some_triangle(points: np.ndarray, target: np.ndarray) -> bool:
+    """Carathéodory: a point of the plane is in the convex hull of points iff it is in a triangle of three of them."""
+    from itertools import combinations
+
+    for i, j, k in combinations(range(len(points)), 3):
+        a, b, c = points[i], points[j], points[k]
+        m = np.column_stack([b - a, c - a])
+        if abs(np.linalg.det(m)) < 1e-12:
+            continue
+        u, v = np.linalg.solve(m, target - a)
+        if u > 0 and v > 0 and u + v < 1:
+            return True
+    return False
+
+
+def test_target_inside_the_converged_formation_recomputed_from_the_csv(failure_run):
+    """Sec. 3.6.3: the converged formation encloses the target (barycentric test of our own, from the csv)."""
+    _, result, table = failure_run
+    t_conv = result.metrics["takeoff_s"] + result.metrics["initial_convergence_time_s"]
+    active = result.arrays["active"]
+    grid = result.arrays["t"]
+    checked = 0
+    for k in np.nonzero((grid >= t_conv) & (grid < 20.0))[0][::25]:
+        at = table[np.isclose(table["t"], grid[k])]
+        uavs = at[at["agent"].str.startswith("uav")][["x", "y"]].to_numpy()[active[k]]
+        target = at[at["agent"] == "target"][["x", "y"]].to_numpy()[0]
+        assert _inside_some_triangle(uavs, target), grid[k]
+        checked += 1
+    assert checked > 5
+    assert result.metrics["target_enclosure_margin_m"] > 0

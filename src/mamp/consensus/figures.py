@@ -221,7 +221,7 @@ def table_2_overshoot_region(results) -> pd.DataFrame:
         rows.append(row)
     summary = {"K/lambda2": "no overshoot up to", "K [1/s]": ""}
     for s, value in zip(starts, a["holds_up_to_ratio"]):
-        summary[f"start {s}"] = f"{value:g}"
+        summary[f"start {s}"] = f"{value:g}" if value > 0 else "none (overshoots at every K)"
     summary["runs overshooting"] = ""
     rows.append(summary)
     return pd.DataFrame(rows)

@@ -11,12 +11,14 @@ def observations(results_dir: Path) -> str:
     slow = load_result(results_dir / "consensus" / "regulation_slow", trajectory=False)
     fast = load_result(results_dir / "consensus" / "regulation_fast", trajectory=False)
     asu = load_result(results_dir / "consensus" / "asu", trajectory=False).metrics
-    sweep = load_result(results_dir / "consensus" / "overshoot_sweep", trajectory=False).metrics
+    sweep_result = load_result(results_dir / "consensus" / "overshoot_sweep", trajectory=False)
+    sweep = sweep_result.metrics
+    clean = [f"{s} (up to K / lambda2 = {v:g})" for s, v in enumerate(sweep_result.arrays["holds_up_to_ratio"]) if v > 0]
     n = fast.arrays["lengths"].shape[1]
     overshooting = [i for i in range(1, n + 1) if fast.metrics[f"overshoot_link_{i}"] > fast.metrics["overshoot_tolerance"]]
     fifth = fast.arrays["lengths"][:, -1]
     motion = "contracts" if fifth.min() < fifth[0] - 1e-9 and fifth.max() <= fifth[0] + 1e-9 else "elongates"
-    listed = ", ".join(f"{i} ({100 * fast.metrics[f'overshoot_link_{i}']:.1f} %)" for i in overshooting) or "none"
+    listed = ", ".join(f"{i} ({100 * fast.metrics[f'overshoot_link_{i}']:.2g} %)" for i in overshooting) or "none"
     return f"""
 **Observations beyond the claims.**
 
@@ -29,8 +31,8 @@ def observations(results_dir: Path) -> str:
 - Over the sweep (K / lambda2 from 0.05 to 5, {sweep['starts']} starts), {sweep['overshooting_runs_below_lambda2']}
   of {sweep['runs_below_lambda2']} runs with K < lambda2 overshoot (largest
   {100 * sweep['overshoot_max_below_lambda2']:.2g} %), and {sweep['overshooting_runs_above_lambda2']} of
-  {sweep['runs_above_lambda2']} with K > lambda2; no start overshoots up to K / lambda2 =
-  {sweep['no_overshoot_up_to_ratio']:g} (tables/table_2_overshoot_region).
+  {sweep['runs_above_lambda2']} with K > lambda2. Starts without overshoot at small K:
+  {", ".join(clean) or "none"}; the others overshoot at every K (tables/table_2_overshoot_region).
 - ASU: {asu['n_points']} points, {asu['total_time_s']:.0f} s, average RMSE {asu['rmse_mean_cm']:.4f} cm
   ({asu['rmse_mean_percent_of_length']:.3f} % of 15 cm) against the paper's 0.024 cm (0.16 %). The
   spacing table shows that our letters reach the paper's value at a spacing between 5 and 10 mm.
