@@ -69,7 +69,7 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       horizon_decades: 8.0       # each run lasts until min(K, lambda2) has decayed by 8 decades (any later passing is below the 1e-6 tolerance)
       samples: 2000
       overshoot_tolerance: 1.0e-6  # as for regulation
-      integrator: {rtol: 1.0e-9, atol: 1.0e-14}   # integration error far below the 1e-6 overshoot tolerance
+      integrator: {rtol: 1.0e-10, atol: 1.0e-14}  # integration error far below the 1e-6 overshoot tolerance
     rate_sweep:                  # the K-versus-lambda2 runs (Eq. 2.24-2.33)
       kind: rate_sweep
       n_segments: [3, 5, 10, 20]
