@@ -45,13 +45,44 @@ def test_unknown_scenario_lists_the_known_ones(capsys):
     assert "regulation_slow" in capsys.readouterr().err
 
 
-def test_check_exits_nonzero_on_a_failed_claim(tmp_path):
+def _claims_csv(path, values, **fields):
+    from mamp.repro.claims import claim_from_entry, claims_table
+
+    entries = [{"id": f"x.{k}", "study": "x", "where": "Eq. 1", "statement": "s", "paper": 1.0, "unit": "m",
+                "note": "", "kind": "quantitative", "metric": f"run{k}:value", "band": {"abs": 1.0},
+                "band_reason": "r", **fields} for k in range(len(values))]
+    metrics = {f"run{k}": {"value": v} for k, v in enumerate(values)}
+    table = claims_table([claim_from_entry(e) for e in entries], lambda study, scenario, key: metrics[scenario][key])
+    table.to_csv(path, index=False)
+
+
+def test_check_exits_nonzero_on_a_failed_claim_or_an_error(tmp_path, capsys):
     table = tmp_path / "claims.csv"
-    pd.DataFrame([{"id": "a", "status": "reproduced", "reproduced": 1, "band": "[0, 2]", "note": ""},
-                  {"id": "b", "status": "failed", "reproduced": 3, "band": "[0, 2]", "note": ""}]).to_csv(table, index=False)
+    _claims_csv(table, [1.0, 3.0])
     assert main(["check", "--table", str(table)]) == 1
-    pd.DataFrame([{"id": "a", "status": "reproduced", "reproduced": 1, "band": "[0, 2]", "note": ""}]).to_csv(table, index=False)
+    assert "FAILED: x.1" in capsys.readouterr().err
+    _claims_csv(table, [1.0])
     assert main(["check", "--table", str(table)]) == 0
+    _claims_csv(table, [float("nan")], machine_dependent=True)
+    assert main(["check", "--table", str(table)]) == 1
+    assert "ERROR: x.0" in capsys.readouterr().err
+
+
+def test_check_accepts_a_pinned_known_failure_only(tmp_path, capsys):
+    table = tmp_path / "claims.csv"
+    known = {"reason": "r", "evidence": "t.py::test_x", "expected": {"min": 4.0, "max": 6.0}}
+    _claims_csv(table, [5.0], known_failure=known)
+    assert main(["check", "--table", str(table)]) == 0
+    _claims_csv(table, [9.0], known_failure=known)
+    assert main(["check", "--table", str(table)]) == 1
+    assert "outside the expected [4, 6]" in capsys.readouterr().err
+
+
+def test_check_refuses_a_table_from_an_older_checker(tmp_path, capsys):
+    table = tmp_path / "claims.csv"
+    pd.DataFrame([{"id": "a", "status": "reproduced", "reproduced": 1, "band": "[0, 2]", "note": ""}]).to_csv(table, index=False)
+    assert main(["check", "--table", str(table)]) == 2
+    assert "predates the current checker" in capsys.readouterr().err
 
 
 def test_module_entry_point_runs():
