@@ -70,13 +70,22 @@
 - study: omni
   where: Sec. 3.1.3, Figs 3.4 and 3.6
   issue: >-
-      Whether the plotted errors use the true or the measured (noisy) state, which window "one complete cycle after the
-      transient" is, and the initial state are not given.
+      Whether the plotted errors use the true or the measured (noisy) state, which window "one complete cycle of the
+      robot around the reference trajectory after the robot's initial transient behavior" is, and the initial state
+      are not given. Eq. 3.6 defines e = r - y_p (the noise-free output) and Eq. 3.11 calls x the "measured" pose.
   reading: >-
-      Primary reading (fixed before any run): start at rest at the origin, true-state errors, maxima over the second
-      cycle [2 pi, 4 pi] s. The grid of 32 readings (mass 1 or 2.5 kg, printed or mass feedforward, start at the origin
-      or on the reference, true or measured errors, second or last cycle) is run and tabulated; each paper number is
-      checked against the nearest reading, and the best single reading is reported.
+      Primary reading: start at rest at the origin, true-state errors (Eq. 3.6, the performance output the LMI
+      bounds), m = 1 kg, printed feedforward, and the window given by a stated criterion: the run is cut into whole
+      reference cycles [k T, (k+1) T] (T = 2 pi s, counted from t = 0); the window is the first cycle k >= 1 at which
+      the per-cycle maxima of both error norms have stopped decreasing by more than 5 % per cycle (M_k >= 0.95
+      M_(k-1)), applied the same way to every run on its own errors (mamp.omni.windows; config settle_fraction). A run
+      with no such cycle has no window (its maxima are missing, an error). Until issue 16 the primary window was the
+      second cycle [2 pi, 4 pi] s; it starts inside the classical run's transient (the circle's maximum 1.71 m falls
+      at t = 6.29 s, the first sample of the window), so the transient, not the controller, set the comparison. The
+      criterion was fixed before any claim was evaluated under it; the claims are the primary reading's values and
+      fall where they fall. The grid of 48 readings (mass 1 or 2.5 kg, printed or mass feedforward, start at the origin
+      or on the reference, true or measured errors, settled, second or last cycle) is run and tabulated and given
+      beside each claim as alternatives (min, max, nearest), never used to pass.
 - study: omni
   where: Eq. 3.19
   issue: >-

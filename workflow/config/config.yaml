@@ -96,7 +96,12 @@ omni:                            # Sec. 3.1, H-infinity vs classical tracking, o
         feedforward: printed     # u_ff = x_r'' as printed in Eq. 3.9 / 3.14
         initial_state: origin    # at rest at the origin, so the robot "approaches" the trajectory
       error_signal: "true"       # plotted errors of the true state
-      window: second_cycle       # "one complete cycle after the initial transient": [2 pi, 4 pi] s
+      window: settled            # "one complete cycle ... after the robot's initial transient behavior" (Sec. 3.1.3):
+                                 # the first whole reference cycle [k T, (k+1) T] (T = 2 pi s, from t = 0) at which the
+                                 # per-cycle maxima of both error norms stop decreasing by more than settle_fraction
+                                 # per cycle (mamp.omni.windows; errata), the same criterion for every run
+      settle_fraction: 0.05      # chosen (the issue's example): a per-cycle drop of 5 % or less is no longer transient;
+                                 # fixed before any run was looked at under this criterion
       duration_s: 50.0           # Sec. 3.1.3: 50 s
       dt_s: 0.005
     bowtie:                      # Figs 3.5, 3.6
@@ -112,8 +117,9 @@ omni:                            # Sec. 3.1, H-infinity vs classical tracking, o
       feedforwards: [printed, mass]
       initial_states: [origin, reference]
       error_signals: ["true", measured]
-      windows: [second_cycle, last_cycle]
-      primary: {mass_kg: 1.0, feedforward: printed, initial_state: origin, error_signal: "true", window: second_cycle}
+      windows: [settled, second_cycle, last_cycle]
+      primary: {mass_kg: 1.0, feedforward: printed, initial_state: origin, error_signal: "true", window: settled}
+      settle_fraction: 0.05      # as in the tracking scenarios
       paper_maxima:              # Sec. 3.1.3, the maxima over one cycle (m, m/s)
         circle_classical_pose: 0.62
         circle_classical_twist: 0.27

@@ -289,20 +289,22 @@ $defs:
     reference: {enum: [circle, bowtie]}
     reading: {$ref: "#/$defs/omni_reading"}
     error_signal: {enum: ["true", measured]}
-    window: {enum: [second_cycle, last_cycle]}
+    window: {enum: [settled, second_cycle, last_cycle]}
+    settle_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
     duration_s: {$ref: "#/$defs/positive"}
     dt_s: {$ref: "#/$defs/positive"}
   omni_tracking:
     allOf: [{$ref: "#/$defs/omni_common_fields"}]
     type: object
     additionalProperties: false
-    required: [kind, robot, gains, design, reference, reading, error_signal, window, duration_s, dt_s]
+    required: [kind, robot, gains, design, reference, reading, error_signal, window, settle_fraction, duration_s, dt_s]
     properties: *omni_tracking_fields
   omni_wheels:
     allOf: [{$ref: "#/$defs/omni_common_fields"}]
     type: object
     additionalProperties: false
-    required: [kind, robot, gains, design, reference, reading, error_signal, window, duration_s, dt_s, rtol, atol]
+    required: [kind, robot, gains, design, reference, reading, error_signal, window, settle_fraction, duration_s, dt_s,
+               rtol, atol]
     properties:
       <<: *omni_tracking_fields
       rtol: {$ref: "#/$defs/positive"}
@@ -322,7 +324,7 @@ $defs:
     type: object
     additionalProperties: false
     required: [kind, robot, gains, design, masses_kg, feedforwards, initial_states, error_signals, windows, primary,
-               paper_maxima, duration_s, dt_s]
+               paper_maxima, settle_fraction, duration_s, dt_s]
     properties:
       kind: {const: readings}
       robot: {}
@@ -332,7 +334,8 @@ $defs:
       feedforwards: {type: array, items: {enum: [printed, mass]}, minItems: 1}
       initial_states: {type: array, items: {enum: [origin, reference]}, minItems: 1}
       error_signals: {type: array, items: {enum: ["true", measured]}, minItems: 1}
-      windows: {type: array, items: {enum: [second_cycle, last_cycle]}, minItems: 1}
+      windows: {type: array, items: {enum: [settled, second_cycle, last_cycle]}, minItems: 1}
+      settle_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       primary:
         type: object
         additionalProperties: false
@@ -342,7 +345,7 @@ $defs:
           feedforward: {enum: [printed, mass]}
           initial_state: {enum: [origin, reference]}
           error_signal: {enum: ["true", measured]}
-          window: {enum: [second_cycle, last_cycle]}
+          window: {enum: [settled, second_cycle, last_cycle]}
       paper_maxima: {type: object, additionalProperties: {$ref: "#/$defs/positive"}}
       duration_s: {$ref: "#/$defs/positive"}
       dt_s: {$ref: "#/$defs/positive"}

@@ -50,7 +50,8 @@ STUDY = Study(
         "Eq. (3.19), with the classical controller and the H-infinity gain of Eq. (3.20), and with our own gain from "
         "the bounded real lemma. The mass, the initial state, the cycle of the maxima and whether the errors are true "
         "or measured are not given: the figures use the primary reading (m = 1 kg, printed feedforward, start at rest "
-        "at the origin, true-state errors, maxima over the second cycle) and the readings table runs all 32 readings."
+        "at the origin, true-state errors, maxima over the first whole cycle after the per-cycle maxima stop decreasing by "
+        "more than 5 %) and the readings table runs all 48 readings."
     ),
     observations=observations,
     kinds={"tracking": run_tracking, "lmi": run_lmi, "readings": run_readings, "wheel_level": run_wheels},
@@ -61,14 +62,16 @@ STUDY = Study(
         FigureSpec("fig_3_4", "Norm of the Pose and Twist Errors Over 50 s of the Simulations in which the Robot Tracks "
                    "the Circular Reference Trajectory Using (a) The Classical Full-State Feedback Controller, (b) The "
                    "Full-State Feedback H-infinity-Optimal Controller.", ("circle",), figures.fig_3_4,
-                   note=THIRD_PANEL + " Shaded: the cycle of the maxima (dashed)."),
+                   note=THIRD_PANEL + " Shaded: each run's cycle of the maxima (dashed), the first whole "
+                   "cycle after the per-cycle maxima stop decreasing by more than 5 %."),
         FigureSpec("fig_3_5", "Trajectory of a Simulated Three-Wheeled Omnidirectional Robot that Tracks the Bowtie "
                    "Reference Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The Full-State "
                    "Feedback H-infinity-Optimal Controller.", ("bowtie",), figures.fig_3_5, note=THIRD_PANEL),
         FigureSpec("fig_3_6", "Norm of the Pose and Twist Errors Over 50 s of the Simulations in which the Robot Tracks "
                    "the Bowtie Reference Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The "
                    "Full-State Feedback H-infinity-Optimal Controller.", ("bowtie",), figures.fig_3_6,
-                   note=THIRD_PANEL + " Shaded: the cycle of the maxima (dashed)."),
+                   note=THIRD_PANEL + " Shaded: each run's cycle of the maxima (dashed), the first whole "
+                   "cycle after the per-cycle maxima stop decreasing by more than 5 %."),
         FigureSpec("fig_3_readings", "Not in the dissertation: the eight maxima of Sec. 3.1.3 in every reading of the "
                    "grid (grey), the primary reading (blue) and the paper's values (red).", ("readings",),
                    figures.fig_3_readings),

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from mamp.omni.simulation import CONTROLLERS, window_mask
+from mamp.omni.simulation import CONTROLLERS
 from mamp.repro.style import PALETTE, new_figure
 
 TITLES = {"classical": "(a) classical (Eq. 3.9)", "hinf_eq_3_20": "(b) H-infinity, Eq. 3.20 gain",
@@ -33,10 +33,9 @@ def trajectories(result) -> tuple:
 
 
 def error_norms(result) -> tuple:
-    """Figs 3.4 / 3.6: ||e|| and ||e'|| over 50 s, dashed at their maxima over the chosen cycle."""
+    """Figs 3.4 / 3.6: ||e|| and ||e'|| over 50 s, dashed at their maxima over each run's window (shaded)."""
     a, m = result.arrays, result.metrics
-    signal, window = m["error_signal"], m["window"]
-    mask = window_mask(a["t"], window, 2 * np.pi)
+    signal = m["error_signal"]
     fig, axes = new_figure(ncols=3, figsize=(12, 3.8), sharey=True)
     top = 1.15 * max([1.0] + [m[f"{name}_{q}_max"] for name in CONTROLLERS for q in ("pose", "twist")])
     frames = []
@@ -46,7 +45,7 @@ def error_norms(result) -> tuple:
         ax.plot(a["t"], twist, color=PALETTE[0], lw=1.0, label=r"$\|\dot e(t)\|_2$ [m/s]")
         ax.axhline(m[f"{name}_pose_max"], color="k", ls="--", lw=0.9, label=f"max {m[f'{name}_pose_max']:.2f} m")
         ax.axhline(m[f"{name}_twist_max"], color=PALETTE[0], ls="--", lw=0.9, label=f"max {m[f'{name}_twist_max']:.2f} m/s")
-        ax.axvspan(a["t"][mask][0], a["t"][mask][-1], color="0.9", zorder=0)
+        ax.axvspan(m[f"{name}_window_start_s"], m[f"{name}_window_end_s"], color="0.9", zorder=0)
         ax.set_xlabel("time t [s]")
         ax.set_title(TITLES[name], fontsize=10)
         ax.set_ylim(0, top)

@@ -32,7 +32,9 @@ def observations(results_dir: Path) -> str:
 {nearest}
   - Best single reading for all eight numbers: {readings['best_single_reading']}, worst relative error
     {100 * readings['best_single_reading_worst_rel_error']:.0f} %.
-- Primary reading, maxima over [2 pi, 4 pi] s: circle classical {circle['classical_pose_max']:.3f} m /
+- Primary reading, maxima over each run's settled cycle (circle classical from
+  {circle['classical_window_start_s']:.2f} s, Eq. 3.20 from {circle['hinf_eq_3_20_window_start_s']:.2f} s; bowtie
+  classical from {bowtie['classical_window_start_s']:.2f} s, Eq. 3.20 from {bowtie['hinf_eq_3_20_window_start_s']:.2f} s): circle classical {circle['classical_pose_max']:.3f} m /
   {circle['classical_twist_max']:.3f} m/s, Eq. 3.20 {circle['hinf_eq_3_20_pose_max']:.3f} m /
   {circle['hinf_eq_3_20_twist_max']:.3f} m/s, our gain {circle['hinf_own_pose_max']:.3f} m / {circle['hinf_own_twist_max']:.3f} m/s;
   bowtie classical {bowtie['classical_pose_max']:.3f} m / {bowtie['classical_twist_max']:.3f} m/s, Eq. 3.20

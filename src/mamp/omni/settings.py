@@ -15,7 +15,9 @@ REFERENCES = ("circle", "bowtie")
 INITIAL_STATES = ("origin", "reference")   # at rest at the origin, or on the reference with its twist
 FEEDFORWARDS = ("printed", "mass")          # u_ff = x_r'' as printed in Eq. 3.9/3.14, or M x_r''
 ERROR_SIGNALS = ("true", "measured")        # plotted errors from the true or the noisy state
-WINDOWS = ("second_cycle", "last_cycle")    # [T, 2T] after a first-cycle transient, or the last cycle
+WINDOWS = ("settled", "second_cycle", "last_cycle")
+# settled: the first whole cycle after the per-cycle maxima stop decreasing by more than
+# settle_fraction (mamp.omni.windows); second_cycle: [T, 2T]; last_cycle: the last T of the run
 
 
 def positive_definite(name: str, matrix: np.ndarray) -> np.ndarray:
@@ -31,6 +33,12 @@ def positive_definite(name: str, matrix: np.ndarray) -> np.ndarray:
 def _choice(name: str, value: str, allowed: tuple[str, ...]) -> str:
     if value not in allowed:
         raise ParameterError(f"{name} must be one of {list(allowed)}, got {value!r}")
+    return value
+
+
+def _fraction(name: str, value: float) -> float:
+    if not 0 < value < 1:
+        raise ParameterError(f"{name} must lie strictly between 0 and 1, got {value}")
     return value
 
 
@@ -108,6 +116,7 @@ class TrackingSettings:
     reading: Reading
     error_signal: str
     window: str
+    settle_fraction: float  # the end-of-transient criterion of the settled window (chosen, errata)
     duration_s: float       # Sec. 3.1.3: 50 s
     dt_s: float
 
@@ -115,6 +124,7 @@ class TrackingSettings:
         _choice("reference", self.reference, REFERENCES)
         _choice("error_signal", self.error_signal, ERROR_SIGNALS)
         _choice("window", self.window, WINDOWS)
+        _fraction("settle_fraction", self.settle_fraction)
         require_positive("duration_s", self.duration_s)
         require_positive("dt_s", self.dt_s)
         if self.duration_s < 4 * np.pi:
@@ -142,10 +152,12 @@ class ReadingsSettings:
     windows: tuple[str, ...]
     primary: Mapping[str, Any]
     paper_maxima: Mapping[str, float]   # Sec. 3.1.3, e.g. circle_classical_pose: 0.62
+    settle_fraction: float
     duration_s: float
     dt_s: float
 
     def __post_init__(self) -> None:
+        _fraction("settle_fraction", self.settle_fraction)
         for value in self.masses_kg:
             require_positive("mass", value)
         for value in self.feedforwards:

@@ -17,7 +17,7 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
-from mamp.omni import lmi
+from mamp.omni import lmi, windows
 from mamp.omni.controllers import control, feedforward_matrix
 from mamp.omni.model import (
     Reference,
@@ -30,7 +30,7 @@ from mamp.omni.model import (
     weighted_error_realization,
     wheel_jacobian,
 )
-from mamp.omni.settings import LMISettings, Reading, ReadingsSettings, TrackingSettings, WheelSettings
+from mamp.omni.settings import WINDOWS, LMISettings, Reading, ReadingsSettings, TrackingSettings, WheelSettings
 from mamp.repro.results import SimulationResult
 
 CONTROLLERS = ("classical", "hinf_eq_3_20", "hinf_own")
@@ -85,11 +85,39 @@ def error_norms(run: dict[str, np.ndarray], signal: str) -> tuple[np.ndarray, np
     return np.linalg.norm(error[:, :3], axis=1), np.linalg.norm(error[:, 3:], axis=1)
 
 
-def window_mask(t: np.ndarray, window: str, period: float) -> np.ndarray:
-    """The cycle over which the maxima are taken."""
+def window_mask(t: np.ndarray, window: str, period: float, signals: tuple[np.ndarray, ...],
+                settle_fraction: float) -> np.ndarray:
+    """The cycle over which the maxima are taken (Sec. 3.1.3, "one complete cycle ... after the
+    initial transient").
+
+    ``settled``: the first whole cycle after the per-cycle maxima of ``signals`` (the pose and
+    twist error norms of this run) stop decreasing by more than ``settle_fraction``
+    (:func:`mamp.omni.windows.settled_cycle`); ``second_cycle``: ``[T, 2T]``; ``last_cycle``:
+    the last ``T`` of the run.
+    """
+    if window == "settled":
+        return windows.cycle_mask(t, windows.settled_cycle(t, signals, period, settle_fraction), period)
     if window == "second_cycle":
         return (t >= period) & (t <= 2 * period)
-    return t >= t[-1] - period
+    if window == "last_cycle":
+        return t >= t[-1] - period
+    raise ValueError(f"unknown window {window!r}")
+
+
+def window_maxima(t: np.ndarray, pose: np.ndarray, twist: np.ndarray, window: str, period: float,
+                  settle_fraction: float) -> dict[str, float]:
+    """Maxima of both norms over the window, where the pose maximum falls, and the window's ends.
+
+    NaN everywhere when the run has no settled cycle (the metric is then missing, never
+    replaced by another cycle).
+    """
+    try:
+        mask = window_mask(t, window, period, (pose, twist), settle_fraction)
+    except ValueError:
+        return dict.fromkeys(("pose_max", "twist_max", "pose_argmax_s", "window_start_s", "window_end_s"), float("nan"))
+    return {"pose_max": float(pose[mask].max()), "twist_max": float(twist[mask].max()),
+            "pose_argmax_s": float(t[mask][np.argmax(pose[mask])]),
+            "window_start_s": float(t[mask][0]), "window_end_s": float(t[mask][-1])}
 
 
 def own_gain(settings_design, robot) -> lmi.HinfDesign:
@@ -124,13 +152,19 @@ def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
             pose, twist = error_norms(run, signal)
             arrays[f"{name}_pose_error_{signal}"] = pose
             arrays[f"{name}_twist_error_{signal}"] = twist
-            for window in ("second_cycle", "last_cycle"):
-                mask = window_mask(run["t"], window, reference.period_s)
-                metrics[f"{name}_pose_max_{signal}_{window}"] = float(pose[mask].max())
-                metrics[f"{name}_twist_max_{signal}_{window}"] = float(twist[mask].max())
+            for window in WINDOWS:
+                found = window_maxima(run["t"], pose, twist, window, reference.period_s, settings.settle_fraction)
+                for quantity, value in found.items():
+                    metrics[f"{name}_{quantity}_{signal}_{window}"] = value
+            for quantity, values in (("pose", pose), ("twist", twist)):
+                for k, value in enumerate(windows.cycle_maxima(run["t"], values, reference.period_s)):
+                    metrics[f"{name}_{quantity}_cycle_{k}_max_{signal}"] = float(value)
         key = f"{settings.error_signal}_{settings.window}"
         metrics[f"{name}_pose_max"] = metrics[f"{name}_pose_max_{key}"]
         metrics[f"{name}_twist_max"] = metrics[f"{name}_twist_max_{key}"]
+        metrics[f"{name}_pose_argmax_s"] = metrics[f"{name}_pose_argmax_s_{key}"]
+        metrics[f"{name}_window_start_s"] = metrics[f"{name}_window_start_s_{key}"]
+        metrics[f"{name}_window_end_s"] = metrics[f"{name}_window_end_s_{key}"]
         rows.append(pd.DataFrame({"t": run["t"], "agent": name, "x": run["x"][:, 0], "y": run["x"][:, 1],
                                   "theta": run["x"][:, 2]}))
     metrics["window"] = settings.window
@@ -210,43 +244,54 @@ def simulate_readings(settings: ReadingsSettings) -> SimulationResult:
                 for signal in settings.error_signals:
                     pose, twist = error_norms(run, signal)
                     for window in settings.windows:
-                        mask = window_mask(run["t"], window, reference.period_s)
+                        found = window_maxima(run["t"], pose, twist, window, reference.period_s,
+                                              settings.settle_fraction)
                         rows.append({"mass_kg": mass, "feedforward": ff, "initial_state": init, "error_signal": signal,
                                      "window": window, "reference": ref_name, "controller": controller,
-                                     "pose_max": float(pose[mask].max()), "twist_max": float(twist[mask].max())})
+                                     "pose_max": found["pose_max"], "twist_max": found["twist_max"]})
     table = pd.DataFrame(rows)
     keys = ["mass_kg", "feedforward", "initial_state", "error_signal", "window"]
-    wide = table.pivot_table(index=keys, columns=["reference", "controller"], values=["pose_max", "twist_max"])
+    wide = table.pivot(index=keys, columns=["reference", "controller"], values=["pose_max", "twist_max"])
     wide.columns = [f"{ref}_{ctrl}_{'pose' if q == 'pose_max' else 'twist'}" for q, ref, ctrl in wide.columns]
     wide = wide.reset_index()
-    metrics: dict[str, float | str | bool] = {"readings": len(wide)}
+    metrics: dict[str, float | str | bool | None] = {"readings": len(wide)}
     primary = np.ones(len(wide), dtype=bool)
     for key, value in settings.primary.items():
         primary &= wide[key].to_numpy() == value
     if primary.sum() != 1:
         raise ValueError(f"the primary reading {dict(settings.primary)} matches {primary.sum()} rows of the grid")
     label = wide[keys].astype(str).agg("/".join, axis=1).to_numpy()
+    slugs = [reading_slug(*row) for row in wide[keys].itertuples(index=False)]
+    metrics["unsettled_runs"] = int(wide[list(settings.paper_maxima)].isna().to_numpy().sum())
     worst = np.zeros(len(wide))
     for name, paper in settings.paper_maxima.items():
-        values = wide[name].to_numpy()
-        nearest = int(np.argmin(np.abs(values - paper)))
+        values = wide[name].to_numpy(dtype=float)
+        nearest = int(np.nanargmin(np.abs(values - paper)))
         metrics[f"{name}_primary"] = float(values[primary][0])
         metrics[f"{name}_nearest"] = float(values[nearest])
         metrics[f"{name}_nearest_reading"] = label[nearest]
-        metrics[f"{name}_min"] = float(values.min())
-        metrics[f"{name}_max"] = float(values.max())
+        metrics[f"{name}_min"] = float(np.nanmin(values))
+        metrics[f"{name}_max"] = float(np.nanmax(values))
+        for slug, value in zip(slugs, values):
+            metrics[f"{name}__{slug}"] = float(value)
         worst = np.maximum(worst, np.abs(values - paper) / paper)
-    best = int(np.argmin(worst))
+    best = int(np.nanargmin(worst))
     metrics["best_single_reading"] = label[best]
     metrics["best_single_reading_worst_rel_error"] = float(worst[best])
     advantage = np.minimum(wide["circle_classical_pose"] - wide["circle_hinf_eq_3_20_pose"],
-                           wide["bowtie_classical_pose"] - wide["bowtie_hinf_eq_3_20_pose"])
-    metrics["hinf_pose_advantage_min"] = float(advantage.min())
-    metrics["hinf_lowers_max_pose_in_every_reading"] = bool(advantage.min() > 0)
+                           wide["bowtie_classical_pose"] - wide["bowtie_hinf_eq_3_20_pose"]).to_numpy(dtype=float)
+    complete = bool(np.all(np.isfinite(advantage)))
+    metrics["hinf_pose_advantage_min"] = float(advantage.min()) if complete else None
+    metrics["hinf_lowers_max_pose_in_every_reading"] = bool(advantage.min() > 0) if complete else None
     metrics["primary_reading"] = label[primary][0]
     wide["worst rel. error vs paper"] = worst
     arrays = {column: wide[column].to_numpy() for column in wide.columns}
     return SimulationResult(arrays, metrics)
+
+
+def reading_slug(mass_kg: float, feedforward: str, initial_state: str, error_signal: str, window: str) -> str:
+    """A metric-key name of one reading, e.g. ``m1_printed_origin_true_settled``."""
+    return f"m{mass_kg:g}_{feedforward}_{initial_state}_{error_signal}_{window}"
 
 
 def simulate_wheels(settings: WheelSettings) -> SimulationResult:
@@ -295,12 +340,13 @@ def simulate_wheels(settings: WheelSettings) -> SimulationResult:
         direct = simulate_loop(gain, s.reading, s.robot.wheel_distance_m, reference, s.duration_s, s.dt_s)
         pose_w, twist_w = error_norms(wheel_run, "true")
         pose_d, twist_d = error_norms(direct, "true")
-        mask = window_mask(t, s.window, reference.period_s)
+        found_w = window_maxima(t, pose_w, twist_w, s.window, reference.period_s, s.settle_fraction)
+        found_d = window_maxima(t, pose_d, twist_d, s.window, reference.period_s, s.settle_fraction)
         arrays[f"{name}_pose_error_wheels"] = pose_w
         arrays[f"{name}_pose_error_direct"] = pose_d
         arrays[f"{name}_odometry_drift"] = np.linalg.norm(sol.y[6:9].T - sol.y[:3].T, axis=1)
-        metrics[f"{name}_pose_max_wheels"] = float(pose_w[mask].max())
-        metrics[f"{name}_pose_max_direct"] = float(pose_d[mask].max())
+        metrics[f"{name}_pose_max_wheels"] = found_w["pose_max"]
+        metrics[f"{name}_pose_max_direct"] = found_d["pose_max"]
         metrics[f"{name}_max_abs_difference"] = float(max(np.abs(pose_w - pose_d).max(), np.abs(twist_w - twist_d).max()))
         metrics[f"{name}_odometry_drift_max"] = float(arrays[f"{name}_odometry_drift"].max())
     arrays["t"] = t
