@@ -250,182 +250,686 @@
 - id: omni.circle_classical_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.4a
-  statement: "Simulation, circle reference, classical: the maximum pose error norm over one cycle after the transient is 0.62 m."
+  statement: "Simulation, circle reference, classical: the maximum pose error norm over one complete cycle after the initial transient is 0.62 m."
   paper: 0.62
   unit: m
-  kind: qualitative
-  metric: readings:circle_classical_pose_nearest
-  band: {abs: 0.067}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:classical_pose_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_classical_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_classical_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_classical_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_classical_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_classical_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_classical_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_classical_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_classical_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_classical_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_classical_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_classical_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_classical_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_classical_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_classical_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_classical_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_classical_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_classical_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_classical_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_classical_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_classical_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_classical_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_classical_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_classical_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_classical_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_classical_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_classical_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_classical_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_classical_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_classical_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_classical_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_classical_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_classical_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_classical_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_classical_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_classical_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:circle_classical_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:circle_classical_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_classical_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:circle_classical_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:circle_classical_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_classical_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_classical_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_classical_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_classical_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_classical_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_classical_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_classical_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.circle_classical_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.4a
-  statement: "Simulation, circle reference, classical: the maximum twist error norm over one cycle after the transient is 0.27 m/s."
+  statement: "Simulation, circle reference, classical: the maximum twist error norm over one complete cycle after the initial transient is 0.27 m/s."
   paper: 0.27
   unit: m/s
-  kind: qualitative
-  metric: readings:circle_classical_twist_nearest
-  band: {abs: 0.032}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:classical_twist_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_classical_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_classical_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_classical_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_classical_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_classical_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_classical_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_classical_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_classical_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_classical_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_classical_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_classical_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_classical_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_classical_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_classical_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_classical_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_classical_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_classical_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_classical_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_classical_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_classical_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_classical_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_classical_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_classical_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_classical_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_classical_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_classical_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_classical_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_classical_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_classical_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_classical_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_classical_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_classical_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_classical_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_classical_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_classical_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:circle_classical_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:circle_classical_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_classical_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:circle_classical_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:circle_classical_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_classical_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_classical_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_classical_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_classical_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_classical_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_classical_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_classical_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.circle_hinf_eq_3_20_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.4b
-  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum pose error norm over one cycle after the transient is 0.1 m."
+  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum pose error norm over one complete cycle after the initial transient is 0.1 m."
   paper: 0.1
   unit: m
-  kind: qualitative
-  metric: readings:circle_hinf_eq_3_20_pose_nearest
-  band: {abs: 0.06}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:hinf_eq_3_20_pose_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.circle_hinf_eq_3_20_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.4b
-  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum twist error norm over one cycle after the transient is 0.2 m/s."
+  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum twist error norm over one complete cycle after the initial transient is 0.2 m/s."
   paper: 0.2
   unit: m/s
-  kind: qualitative
-  metric: readings:circle_hinf_eq_3_20_twist_nearest
-  band: {abs: 0.07}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:hinf_eq_3_20_twist_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_classical_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.6a
-  statement: "Simulation, bowtie reference, classical: the maximum pose error norm over one cycle after the transient is 0.3 m."
+  statement: "Simulation, bowtie reference, classical: the maximum pose error norm over one complete cycle after the initial transient is 0.3 m."
   paper: 0.3
   unit: m
-  kind: qualitative
-  metric: readings:bowtie_classical_pose_nearest
-  band: {abs: 0.08}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:classical_pose_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_classical_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_classical_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_classical_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_classical_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_classical_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_classical_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_classical_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_classical_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_classical_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_classical_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_classical_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_classical_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_classical_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_classical_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_classical_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_classical_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_classical_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_classical_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_classical_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_classical_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_classical_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_classical_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_classical_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_classical_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_classical_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_classical_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_classical_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_classical_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_classical_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_classical_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_classical_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_classical_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.6a
-  statement: "Simulation, bowtie reference, classical: the maximum twist error norm over one cycle after the transient is 0.18 m/s."
+  statement: "Simulation, bowtie reference, classical: the maximum twist error norm over one complete cycle after the initial transient is 0.18 m/s."
   paper: 0.18
   unit: m/s
-  kind: qualitative
-  metric: readings:bowtie_classical_twist_nearest
-  band: {abs: 0.023}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:classical_twist_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_classical_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_classical_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_classical_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_classical_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_classical_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_classical_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_classical_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_classical_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_classical_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_classical_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_classical_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_classical_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_classical_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_classical_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_classical_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_classical_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_classical_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_classical_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_classical_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_classical_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_classical_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_classical_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_classical_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_classical_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_classical_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_classical_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_classical_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_classical_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_classical_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_classical_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_classical_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_hinf_eq_3_20_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.6b
-  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum pose error norm over one cycle after the transient is 0.1 m."
+  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum pose error norm over one complete cycle after the initial transient is 0.1 m."
   paper: 0.1
   unit: m
-  kind: qualitative
-  metric: readings:bowtie_hinf_eq_3_20_pose_nearest
-  band: {abs: 0.06}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:hinf_eq_3_20_pose_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_hinf_eq_3_20_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.6b
-  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum twist error norm over one cycle after the transient is 0.22 m/s."
+  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum twist error norm over one complete cycle after the initial transient is 0.22 m/s."
   paper: 0.22
   unit: m/s
-  kind: qualitative
-  metric: readings:bowtie_hinf_eq_3_20_twist_nearest
-  band: {abs: 0.027}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:hinf_eq_3_20_twist_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.hinf_lowers_max_pose_error
   study: omni
   where: Sec. 3.1.3, Figs 3.4 and 3.6
-  statement: With the gain of Eq. 3.20 the H-infinity controller lowers the maximum pose error below the classical controller's on both references.
-  paper: lower on both
+  statement: "With the gain of Eq. 3.20 the H-infinity controller lowers the maximum pose error below the classical controller's on both references."
+  paper: "lower on both"
   unit: predicate
   kind: qualitative
   metric: readings:hinf_lowers_max_pose_in_every_reading
   band: {equals: true}
-  band_reason: The paper's central simulation claim, required to hold in every reading of the grid, not just in one.
-  note: Minimum over readings and both references of (classical - H-infinity) maximum pose error, which must be positive.
+  band_reason: "The paper's central simulation claim, required to hold in every reading of the grid (the primary among them), not just in one."
+  note: "Minimum over all 48 readings and both references of (classical - H-infinity) maximum pose error, which must be positive."
+
+- id: omni.circle_hinf_lowers_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.4
+  statement: "On the circle the H-infinity controller (Eq. 3.20) reduces the maximum twist error of the classical controller."
+  paper: "reduces (0.27 -> 0.2 m/s)"
+  unit: m/s (classical - H-infinity)
+  kind: qualitative
+  metric: "{circle:classical_twist_max} - {circle:hinf_eq_3_20_twist_max}"
+  band: {min: 1.0e-9}
+  band_reason: "The direction the text states (\"reduces\"); checked in the primary reading; any positive difference holds it."
+  note: "The numbers themselves are the claims omni.circle_classical_twist and omni.circle_hinf_eq_3_20_twist."
+
+- id: omni.bowtie_hinf_raises_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.6
+  statement: "On the bowtie the H-infinity controller (Eq. 3.20) slightly raises the maximum twist error of the classical controller."
+  paper: "slightly raises (0.18 -> 0.22 m/s)"
+  unit: m/s (H-infinity - classical)
+  kind: qualitative
+  metric: "{bowtie:hinf_eq_3_20_twist_max} - {bowtie:classical_twist_max}"
+  band: {min: 1.0e-9}
+  band_reason: "The direction the text states (\"slightly raises\"); checked in the primary reading; any positive difference holds it."
+  note: "The numbers themselves are the claims omni.bowtie_classical_twist and omni.bowtie_hinf_eq_3_20_twist."
+
+- id: omni.eq_3_20_k_xx
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 1, column 1 (x pose gain) is 5.01."
+  paper: 5.01
+  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  kind: quantitative
+  metric: lmi:literal_min_k_xx
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_xx
+    weighted_min_gamma: lmi:weighted_min_k_xx
+    weighted_backed_off: lmi:weighted_backed_k_xx
+
+- id: omni.eq_3_20_k_yy
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 2, column 2 (y pose gain) is 5.01."
+  paper: 5.01
+  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  kind: quantitative
+  metric: lmi:literal_min_k_yy
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_yy
+    weighted_min_gamma: lmi:weighted_min_k_yy
+    weighted_backed_off: lmi:weighted_backed_k_yy
+
+- id: omni.eq_3_20_k_xxd
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 1, column 4 (x twist gain) is 12.33."
+  paper: 12.33
+  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  kind: quantitative
+  metric: lmi:literal_min_k_xxd
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_xxd
+    weighted_min_gamma: lmi:weighted_min_k_xxd
+    weighted_backed_off: lmi:weighted_backed_k_xxd
+
+- id: omni.eq_3_20_k_yyd
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 2, column 5 (y twist gain) is 12.33."
+  paper: 12.33
+  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  kind: quantitative
+  metric: lmi:literal_min_k_yyd
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_yyd
+    weighted_min_gamma: lmi:weighted_min_k_yyd
+    weighted_backed_off: lmi:weighted_backed_k_yyd
+
+- id: omni.eq_3_20_k_pp
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 3, column 3 (heading pose gain) is 35.31."
+  paper: 35.31
+  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  kind: quantitative
+  metric: lmi:literal_min_k_pp
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_pp
+    weighted_min_gamma: lmi:weighted_min_k_pp
+    weighted_backed_off: lmi:weighted_backed_k_pp
+
+- id: omni.eq_3_20_k_ppd
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 3, column 6 (heading twist gain) is 39.54."
+  paper: 39.54
+  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  kind: quantitative
+  metric: lmi:literal_min_k_ppd
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_ppd
+    weighted_min_gamma: lmi:weighted_min_k_ppd
+    weighted_backed_off: lmi:weighted_backed_k_ppd
 
 - id: omni.eq_3_20_stabilizes
   study: omni
   where: Eq. 3.20, Eq. 3.15
-  statement: The printed gain of Eq. 3.20 gives a Hurwitz closed loop A + B2 K.
-  paper: stabilizing
+  statement: "The printed gain of Eq. 3.20 gives a Hurwitz closed loop A + B2 K."
+  paper: "stabilizing"
   unit: max Re(eig) [1/s]
-  kind: qualitative
+  kind: identity
   metric: lmi:eq_3_20_max_real_eigenvalue
   band: {max: -1.0e-6}
-  band_reason: An H-infinity-optimal gain must stabilize; the mass and inertia are not given (m = 1 kg, d = 0.1 m chosen), so stability, not a number, is the predicate.
-  note: Whether Eq. 3.20 is consistent with any LMI formulation is reported in the LMI table (its closed-loop norm in each formulation's channels).
+  band_reason: "Any positive pose and twist gains stabilize a double integrator (per channel s^2 + (k_d/m) s + k_p/m), so this holds by construction for any m and d; a sanity check of the model and the gain as configured."
+  note: "Whether Eq. 3.20 is consistent with any LMI formulation: the claims omni.eq_3_20_k_* and the LMI table."
 
 - id: omni.literal_lmi_gamma_is_one
   study: omni
   where: Eq. 3.16 with Eq. 3.7-3.8
-  statement: Taken literally (the reference passes straight to the error through D11 = [I 0 0; 0 0 0]), the bounded real lemma has the optimal gamma = 1.
-  paper: not reported
+  statement: "Taken literally (the reference passes straight to the error through D11 = [I 0 0; 0 0 0]), the bounded real lemma has the optimal gamma = 1."
+  paper: "not reported"
   unit: gamma
-  kind: quantitative
+  kind: target
   metric: lmi:literal_gamma
   band: {min: 1.0, max: 1.001}
   band_reason: "||T|| >= sigma_max(D11) = 1 for every gain, and the infimum 1 is approached as the gains grow; the LMI margin (1e-7) and floor on P (1e-7) keep the solver's gamma a hair above 1."
-  note: The printed LMI is garbled (its right side reads D11^T); we solve the standard bounded-real-lemma LMI.
+  note: "Not in the dissertation: a property of its LMI taken literally. The printed LMI is garbled (its right side reads D11^T); we solve the standard bounded-real-lemma LMI."
 
 - id: omni.literal_lmi_gains_unbounded
   study: omni
-  where: Eq. 3.16
-  statement: The literal min-gamma problem drives P to its floor and the gain to very large values (the optimum is not attained).
-  paper: not reported
-  unit: "||K||"
-  kind: qualitative
-  metric: lmi:literal_gain_norm
-  band: {min: 1000.0}
-  band_reason: Measured before filing at 1e5-1e6; the predicate is only that the gain runs away (more than 1e3), which Eq. 3.20's gain (norm 53) does not.
-  note: Backing off to 1.05 gamma* and minimizing a bound on the gain gives finite gains (LMI table).
+  where: Eq. 3.16 with Eq. 3.7-3.8
+  statement: "The literal min-gamma problem has no minimizer: a gain certified at level gamma needs sigma_min(K_p) >= gamma / (gamma^2 - 1), which grows without bound as gamma -> 1, and the solver's design obeys that bound."
+  paper: "not reported"
+  unit: sigma_min(K_p) (gamma^2 - 1) / gamma
+  kind: target
+  metric: lmi:literal_dc_bound_ratio
+  band: {min: 0.99}
+  band_reason: "At s = 0 the loop must cancel the disturbance (u = -d) with pose error e = K_p^-1 d, so T(0) = [[I, [K_p^-1; 0], 0], [0, -I, 0]] and ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p); a valid certificate ||T|| < gamma therefore gives a ratio >= 1 exactly. The 1 % allows for the solver's accuracy on gamma - 1 (the LMI margin 1e-7 makes the certificate strict)."
+  note: "Replaces the earlier predicate ||K|| > 1e3, whose threshold was set after measuring. Eq. 3.20's own pose gain 5.01 gives ||T|| >= 1.105 in these channels by the same bound."
 
 - id: omni.lmi_certificates_hold
   study: omni
   where: Eq. 3.15-3.16
-  statement: For every formulation solved, the closed-loop H-infinity norm computed independently (frequency sweep) does not exceed the LMI's gamma, and every design is Hurwitz.
-  paper: not reported
+  statement: "For every formulation solved, the closed-loop H-infinity norm computed independently (frequency sweep) does not exceed the LMI's gamma, and every design is Hurwitz."
+  paper: "not reported"
   unit: predicate
-  kind: quantitative
+  kind: target
   metric: lmi:lmi_bound_holds
   band: {equals: true}
-  band_reason: The bounded real lemma certifies ||T|| < gamma; a violation would mean a wrong LMI or an inaccurate solver answer.
-  note: Solver hygiene (Clarabel, margins, status and P > 0 checked).
+  band_reason: "The bounded real lemma certifies ||T|| < gamma; a violation would mean a wrong LMI or an inaccurate solver answer."
+  note: "Solver hygiene (Clarabel, margins, status and P > 0 checked)."
 
 - id: omni.norm_by_two_methods
   study: omni
   where: Eq. 3.15
-  statement: The closed-loop H-infinity norms of the finite designs agree between a frequency sweep and Hamiltonian bisection.
-  paper: not reported
+  statement: "The closed-loop H-infinity norms of the finite designs agree between a frequency sweep and Hamiltonian bisection."
+  paper: "not reported"
   unit: max relative difference
-  kind: quantitative
+  kind: target
   metric: lmi:sweep_vs_hamiltonian_max_rel
   band: {max: 1.0e-6}
-  band_reason: Both methods are exact up to the sweep's refinement (xatol 1e-10 in log-frequency) and the bisection tolerance (1e-9).
-  note: The literal min-gamma design is too ill-conditioned for the Hamiltonian test and is excluded.
+  band_reason: "Both methods are exact up to the sweep's refinement (xatol 1e-10 in log-frequency) and the bisection tolerance (1e-9)."
+  note: "The literal min-gamma design is too ill-conditioned for the Hamiltonian test and is excluded."
 
 - id: omni.wheel_pipeline_matches
   study: omni
   where: Eq. 3.21-3.22, Sec. 3.1.4
-  statement: Passing the controller's wrench through wheel torques (Eq. 3.22) and measuring the pose by wheel odometry (Eq. 3.21) reproduces the direct simulation.
-  paper: not reported
+  statement: "Passing the controller's wrench through wheel torques (Eq. 3.22) and measuring the pose by wheel odometry (Eq. 3.21) reproduces the direct simulation."
+  paper: "not reported"
   unit: max abs difference of the error norms [m, m/s]
-  kind: quantitative
+  kind: target
   metric: wheels:max_abs_difference
   band: {max: 1.0e-3}
   band_reason: "With consistent maps the round trip is exact; what remains is the implicit integrator's tolerance (Radau, rtol 1e-8) and the direct run's linear input interpolation over 5 ms, about dt^2/8 max|w''| ||G|| = 3e-6 x 4 x 13 = 2e-4."
-  note: Eq. 3.21 is read with -r/3 as its third first-row entry so that Eq. 3.22 is its transpose (errata).
+  note: "Eq. 3.21 is read with -r/3 as its third first-row entry so that Eq. 3.22 is its transpose (errata)."
 
 - id: omni.experiment_circle
   study: omni

@@ -210,6 +210,11 @@ def design_rows(settings: LMISettings) -> tuple[list[dict], dict[str, float]]:
         "eq_3_20_over_literal_gamma": rows[4]["norm (sweep)"] / literal.gamma,
         "eq_3_20_norm_weighted": rows[5]["norm (sweep)"],
     }
+    designs = {"literal_min": literal, "literal_backed": backed, "weighted_min": weighted_opt, "weighted_backed": weighted}
+    for key, design in designs.items():
+        metrics.update({f"{key}_{name}": value for name, value in gain_entries(-design.gain).items()})
+    metrics["literal_dc_bound_ratio"] = dc_bound_ratio(-literal.gain, literal.gamma)
+    metrics["literal_pose_gain_min_singular_value"] = float(np.linalg.svd(-literal.gain[:, :3], compute_uv=False).min())
     finite = [backed, weighted]
     metrics["lmi_bound_holds"] = bool(all(x.norm_sweep <= x.gamma * (1 + 1e-6) for x in finite + [literal, weighted_opt]))
     metrics["sweep_vs_hamiltonian_max_rel"] = float(max(abs(x.norm_sweep - x.norm_hamiltonian) / x.norm_hamiltonian
@@ -217,6 +222,27 @@ def design_rows(settings: LMISettings) -> tuple[list[dict], dict[str, float]]:
     metrics["backed_gamma_tightness"] = float(max(abs(x.gamma - x.norm_sweep) / x.gamma for x in finite))
     metrics["designs_stable"] = bool(all(x.max_real_eigenvalue < 0 for x in finite + [literal, weighted_opt]))
     return rows, metrics
+
+
+GAIN_ENTRIES = {"k_xx": (0, 0), "k_xxd": (0, 3), "k_yy": (1, 1), "k_yyd": (1, 4), "k_pp": (2, 2), "k_ppd": (2, 5)}
+
+
+def gain_entries(k_hinf: np.ndarray) -> dict[str, float]:
+    """The entries of ``K_Hinf`` (u = -K_Hinf [e; e'], Eq. 3.14) that Eq. 3.20 prints as nonzero."""
+    return {name: float(k_hinf[i, j]) for name, (i, j) in GAIN_ENTRIES.items()}
+
+
+def dc_bound_ratio(k_hinf: np.ndarray, gamma: float) -> float:
+    """``sigma_min(K_p) (gamma^2 - 1) / gamma`` for the literal channels of Eq. 3.7-3.8.
+
+    At s = 0 the loop must cancel the disturbance (u = -d) with a pose error
+    ``e = K_p^-1 d``, so ``T(0) = [[I_6, [K_p^-1; 0], 0], [0, -I_3, 0]]`` and, with
+    ``a = 1 / sigma_min(K_p)``, ``||T||_inf >= sigma_max(T(0)) = a/2 + sqrt(1 + a^2/4)``.
+    A gain certified at level ``gamma`` therefore has ``sigma_min(K_p) >= gamma / (gamma^2 - 1)``,
+    which grows without bound as gamma -> 1: the ratio is >= 1 for every valid certificate.
+    """
+    sigma = float(np.linalg.svd(np.asarray(k_hinf)[:, :3], compute_uv=False).min())
+    return sigma * (gamma * gamma - 1.0) / gamma
 
 
 def simulate_lmi(settings: LMISettings) -> SimulationResult:
