@@ -76,10 +76,16 @@
   reading: >-
       Primary reading: start at rest at the origin, true-state errors (Eq. 3.6, the performance output the LMI
       bounds), m = 1 kg, printed feedforward, and the window given by a stated criterion: the run is cut into whole
-      reference cycles [k T, (k+1) T] (T = 2 pi s, counted from t = 0); the window is the first cycle k >= 1 at which
-      the per-cycle maxima of both error norms have stopped decreasing by more than 5 % per cycle (M_k >= 0.95
-      M_(k-1)), applied the same way to every run on its own errors (mamp.omni.windows; config settle_fraction). A run
-      with no such cycle has no window (its maxima are missing, an error). Until issue 16 the primary window was the
+      reference cycles [k T, (k+1) T] (T = 2 pi s, counted from t = 0); each error norm's transient ends at its first
+      cycle k >= 1 whose maximum has stopped decreasing by more than 5 % (M_k >= 0.95 M_(k-1)), and the window is the
+      first whole cycle in which both norms are past their transient (k = max(k_pose, k_twist)), applied the same way
+      to every run on its own errors (mamp.omni.windows; config settle_fraction). A run in which a norm never stops
+      decreasing has no window (its maxima are missing, an error). A first version of the criterion (commit 93c228e)
+      required both norms to pass at the same k; as the steady state is not cycle-periodic (the disturbance of Eq.
+      3.19 has periods 2T and 4T) it left the classical circle run of the primary reading without a window (pose past
+      its transient at k = 5, twist at k = 6, the pose maximum 15 % lower in cycle 6 than in cycle 5) and 16 of the 48
+      readings without one; it was revised for that reason, before any claim was evaluated, with the first run's
+      per-cycle maxima and Eq. 3.20 window maxima already seen. Until issue 16 the primary window was the
       second cycle [2 pi, 4 pi] s; it starts inside the classical run's transient (the circle's maximum 1.71 m falls
       at t = 6.29 s, the first sample of the window), so the transient, not the controller, set the comparison. The
       criterion was fixed before any claim was evaluated under it; the claims are the primary reading's values and

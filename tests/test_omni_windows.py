@@ -46,6 +46,13 @@ def test_both_norms_must_have_settled():
     assert settled_cycle(t, [pose, twist], T, 0.05) == 4
 
 
+def test_each_norm_ends_its_transient_once():
+    """Steady-state movement after a norm's transient (the slow disturbance) does not restart it."""
+    pose = periodic_with_decay([3.0, 1.0, 0.6, 0.62, 0.5, 0.45, 0.4, 0.4])   # past its transient at k = 3
+    twist = periodic_with_decay([2.0, 1.0, 0.5, 0.3, 0.2, 0.2, 0.18, 0.18])  # past its transient at k = 5
+    assert settled_cycle(t, [pose, twist], T, 0.05) == 5
+
+
 def test_a_start_without_transient_settles_at_the_first_comparison():
     flat = periodic_with_decay([0.5] * 8)
     assert settled_cycle(t, [flat], T, 0.05) == 1
@@ -55,6 +62,8 @@ def test_a_run_that_keeps_decaying_has_no_window():
     decaying = periodic_with_decay([0.8 ** k for k in range(8)])     # -20 % every cycle
     with pytest.raises(ValueError, match="no whole cycle"):
         settled_cycle(t, [decaying], T, 0.05)
+    with pytest.raises(ValueError, match="no whole cycle"):
+        settled_cycle(t, [periodic_with_decay([0.5] * 8), decaying], T, 0.05)
     found = window_maxima(t, decaying, decaying, "settled", T, 0.05)
     assert all(np.isnan(v) for v in found.values())
 

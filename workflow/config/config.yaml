@@ -97,9 +97,9 @@ omni:                            # Sec. 3.1, H-infinity vs classical tracking, o
         initial_state: origin    # at rest at the origin, so the robot "approaches" the trajectory
       error_signal: "true"       # plotted errors of the true state
       window: settled            # "one complete cycle ... after the robot's initial transient behavior" (Sec. 3.1.3):
-                                 # the first whole reference cycle [k T, (k+1) T] (T = 2 pi s, from t = 0) at which the
-                                 # per-cycle maxima of both error norms stop decreasing by more than settle_fraction
-                                 # per cycle (mamp.omni.windows; errata), the same criterion for every run
+                                 # whole reference cycles [k T, (k+1) T] (T = 2 pi s, from t = 0); each error norm's
+                                 # transient ends at its first cycle whose maximum drops by no more than settle_fraction;
+                                 # the window is the first cycle past both (mamp.omni.windows; errata), for every run
       settle_fraction: 0.05      # chosen (the issue's example): a per-cycle drop of 5 % or less is no longer transient;
                                  # fixed before any run was looked at under this criterion
       duration_s: 50.0           # Sec. 3.1.3: 50 s

@@ -8,13 +8,22 @@ transient; we state one (errata), fixed before any run was looked at under it:
 - the run is cut into whole reference cycles ``C_k = [k T, (k+1) T]`` (``T = 2 pi`` s for
   both references, Eq. 3.17-3.18), counted from t = 0;
 - ``M_k(s)`` is the maximum of the error norm ``s`` over ``C_k``;
-- the transient is over at the first ``k >= 1`` at which, for *both* plotted norms (pose
-  and twist), ``M_k >= (1 - f) M_{k-1}``: the per-cycle maximum has stopped decreasing by
-  more than the fraction ``f`` per cycle; the window is that cycle ``C_k``.
+- the transient of a norm ``s`` is over at its first cycle ``k_s >= 1`` with
+  ``M_k(s) >= (1 - f) M_{k-1}(s)``: its per-cycle maximum has stopped decreasing by more
+  than the fraction ``f`` per cycle;
+- the window is the cycle ``C_k`` with ``k = max(k_pose, k_twist)``: the first whole cycle
+  in which both plotted norms are past their transient.
 
 The same criterion is applied to every run (each controller, each reading) on its own
-error norms. A run in which no cycle satisfies it has no window (an error, never a
-fallback to some other cycle).
+error norms. A run in which a norm never stops decreasing has no window (an error, never
+a fallback to some other cycle).
+
+A first version (commit 93c228e) required both norms to pass the test at the *same* k. The
+steady state is not cycle-periodic (the disturbance of Eq. 3.19 has periods 2T and 4T),
+so after both transients the per-cycle maxima still move by more than 5 % from one cycle to
+the next, and that version left the classical circle run without a window (pose past its
+transient at k = 5, twist at k = 6, pose maximum 15 % lower in cycle 6 than in 5). Each
+norm's transient ends once; later steady-state movement is not transient (errata).
 """
 
 from __future__ import annotations
@@ -43,21 +52,27 @@ def cycle_maxima(t: np.ndarray, signal: np.ndarray, period: float) -> np.ndarray
     return out
 
 
-def settled_cycle(t: np.ndarray, signals: Sequence[np.ndarray], period: float, fraction: float) -> int:
-    """The first cycle ``k >= 1`` at which every signal has ``M_k >= (1 - fraction) M_{k-1}``.
+def end_of_transient(maxima: np.ndarray, fraction: float) -> int:
+    """The first ``k >= 1`` with ``maxima[k] >= (1 - fraction) maxima[k-1]``; ValueError if none."""
+    if not 0 < fraction < 1:
+        raise ParameterError(f"settle fraction must lie in (0, 1), got {fraction}")
+    for k in range(1, len(maxima)):
+        if maxima[k] >= (1 - fraction) * maxima[k - 1]:
+            return k
+    raise ValueError(f"the per-cycle maxima {np.round(maxima, 4).tolist()} never stop decreasing by more than"
+                     f" {fraction:.0%} per cycle: no whole cycle of the run ends the transient")
 
-    Raises ``ValueError`` when no whole cycle of the run satisfies the criterion.
+
+def settled_cycle(t: np.ndarray, signals: Sequence[np.ndarray], period: float, fraction: float) -> int:
+    """``max_s k_s``: the first whole cycle in which every signal is past its own transient.
+
+    Raises ``ValueError`` when some signal's per-cycle maxima never stop decreasing.
     """
     if not 0 < fraction < 1:
         raise ParameterError(f"settle fraction must lie in (0, 1), got {fraction}")
     if not signals:
         raise ParameterError("settled_cycle needs at least one signal")
-    maxima = np.array([cycle_maxima(t, s, period) for s in signals])   # (signals, cycles)
-    for k in range(1, maxima.shape[1]):
-        if np.all(maxima[:, k] >= (1 - fraction) * maxima[:, k - 1]):
-            return k
-    raise ValueError(f"no whole cycle of the run ends the transient (per-cycle maxima {maxima.round(4).tolist()},"
-                     f" fraction {fraction})")
+    return max(end_of_transient(cycle_maxima(t, s, period), fraction) for s in signals)
 
 
 def cycle_mask(t: np.ndarray, k: int, period: float) -> np.ndarray:
