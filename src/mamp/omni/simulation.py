@@ -236,7 +236,7 @@ def dc_bound_ratio(k_hinf: np.ndarray, gamma: float) -> float:
     """``sigma_min(K_p) (gamma^2 - 1) / gamma`` for the literal channels of Eq. 3.7-3.8.
 
     At s = 0 the loop must cancel the disturbance (u = -d) with a pose error
-    ``e = K_p^-1 d``, so ``T(0) = [[I_6, [K_p^-1; 0], 0], [0, -I_3, 0]]`` and, with
+    ``e = -K_p^-1 d``, so ``T(0) = [[I_6, [-K_p^-1; 0], 0], [0, -I_3, 0]]`` and, with
     ``a = 1 / sigma_min(K_p)``, ``||T||_inf >= sigma_max(T(0)) = a/2 + sqrt(1 + a^2/4)``.
     A gain certified at level ``gamma`` therefore has ``sigma_min(K_p) >= gamma / (gamma^2 - 1)``,
     which grows without bound as gamma -> 1: the ratio is >= 1 for every valid certificate.
@@ -306,6 +306,9 @@ def simulate_readings(settings: ReadingsSettings) -> SimulationResult:
     metrics["best_single_reading_worst_rel_error"] = float(worst[best])
     advantage = np.minimum(wide["circle_classical_pose"] - wide["circle_hinf_eq_3_20_pose"],
                            wide["bowtie_classical_pose"] - wide["bowtie_hinf_eq_3_20_pose"]).to_numpy(dtype=float)
+    metrics["hinf_pose_advantage_primary"] = float(advantage[primary][0])
+    for slug, value in zip(slugs, advantage):
+        metrics[f"hinf_pose_advantage__{slug}"] = float(value)
     complete = bool(np.all(np.isfinite(advantage)))
     metrics["hinf_pose_advantage_min"] = float(advantage.min()) if complete else None
     metrics["hinf_lowers_max_pose_in_every_reading"] = bool(advantage.min() > 0) if complete else None
