@@ -907,6 +907,22 @@
     weighted_min_gamma: lmi:weighted_min_k_ppd
     weighted_backed_off: lmi:weighted_backed_k_ppd
 
+- id: omni.eq_3_20_zero_entries
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "The H-infinity-optimal gain of Eq. 3.20 is decoupled: its 12 other entries (x-y, x-heading and y-heading couplings) are 0."
+  paper: 0
+  unit: largest |entry| of the 12 printed as 0
+  kind: quantitative
+  metric: lmi:literal_min_k_zero_entries_max_abs
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints 0 among entries given to two decimals: an entry below 0.005 in magnitude prints as 0; no uncertainty is stated."
+  note: "Primary LMI reading as for omni.eq_3_20_k_xx. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_zero_entries_max_abs
+    weighted_min_gamma: lmi:weighted_min_k_zero_entries_max_abs
+    weighted_backed_off: lmi:weighted_backed_k_zero_entries_max_abs
+
 - id: omni.eq_3_20_stabilizes
   study: omni
   where: Eq. 3.20, Eq. 3.15

@@ -229,7 +229,12 @@ GAIN_ENTRIES = {"k_xx": (0, 0), "k_xxd": (0, 3), "k_yy": (1, 1), "k_yyd": (1, 4)
 
 def gain_entries(k_hinf: np.ndarray) -> dict[str, float]:
     """The entries of ``K_Hinf`` (u = -K_Hinf [e; e'], Eq. 3.14) that Eq. 3.20 prints as nonzero."""
-    return {name: float(k_hinf[i, j]) for name, (i, j) in GAIN_ENTRIES.items()}
+    entries = {name: float(k_hinf[i, j]) for name, (i, j) in GAIN_ENTRIES.items()}
+    printed_zero = np.ones(k_hinf.shape, dtype=bool)
+    for i, j in GAIN_ENTRIES.values():
+        printed_zero[i, j] = False
+    entries["k_zero_entries_max_abs"] = float(np.abs(k_hinf[printed_zero]).max())  # the 12 entries Eq. 3.20 prints as 0
+    return entries
 
 
 def dc_bound_ratio(k_hinf: np.ndarray, gamma: float) -> float:
