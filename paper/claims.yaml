@@ -257,7 +257,11 @@
   metric: circle:classical_pose_max
   band: {abs: 0.005}
   band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
+  known_failure:
+    reason: "The paper's 0.62 m is the maximum of cycle 3 (0.619 m in our run), still inside the classical transient: the slow classical loop (poles -0.125 +- 0.70j) drops the per-cycle maximum by 36 % to the next cycle. Past the transient (the settled window, cycle 6, from 37.7 s) the error is the steady state of the sinusoids of Eq. 3.19 (the reference drops out for M = I) plus what is left of the transient: closed form (phasors plus exp(A_cl t), no simulation) steady-state maximum 0.361 m, transient at most 0.030 m there, so 0.33-0.39 m."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.33, max: 0.40}
   alternatives:
     m1_printed_origin_true_second_cycle: readings:circle_classical_pose__m1_printed_origin_true_second_cycle
     m1_printed_origin_true_last_cycle: readings:circle_classical_pose__m1_printed_origin_true_last_cycle
@@ -294,10 +298,8 @@
     m2.5_printed_reference_measured_settled: readings:circle_classical_pose__m2.5_printed_reference_measured_settled
     m2.5_printed_reference_measured_second_cycle: readings:circle_classical_pose__m2.5_printed_reference_measured_second_cycle
     m2.5_printed_reference_measured_last_cycle: readings:circle_classical_pose__m2.5_printed_reference_measured_last_cycle
-    m2.5_mass_origin_true_settled: readings:circle_classical_pose__m2.5_mass_origin_true_settled
     m2.5_mass_origin_true_second_cycle: readings:circle_classical_pose__m2.5_mass_origin_true_second_cycle
     m2.5_mass_origin_true_last_cycle: readings:circle_classical_pose__m2.5_mass_origin_true_last_cycle
-    m2.5_mass_origin_measured_settled: readings:circle_classical_pose__m2.5_mass_origin_measured_settled
     m2.5_mass_origin_measured_second_cycle: readings:circle_classical_pose__m2.5_mass_origin_measured_second_cycle
     m2.5_mass_origin_measured_last_cycle: readings:circle_classical_pose__m2.5_mass_origin_measured_last_cycle
     m2.5_mass_reference_true_settled: readings:circle_classical_pose__m2.5_mass_reference_true_settled
@@ -317,7 +319,11 @@
   metric: circle:classical_twist_max
   band: {abs: 0.005}
   band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
+  known_failure:
+    reason: "Past the transient (settled window from 37.7 s) the classical twist error is the steady state of the sinusoids of Eq. 3.19 (the reference drops out for M = I) plus what is left of the transient: closed form (phasors plus exp(A_cl t), no simulation) steady-state maximum 0.142 m/s, transient at most 0.022 m/s there, so 0.12-0.16 m/s; no post-transient cycle reaches the paper's 0.27 m/s (cycle 2, in the transient, has 0.57 m/s, cycle 3 0.21 m/s)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.11, max: 0.17}
   alternatives:
     m1_printed_origin_true_second_cycle: readings:circle_classical_twist__m1_printed_origin_true_second_cycle
     m1_printed_origin_true_last_cycle: readings:circle_classical_twist__m1_printed_origin_true_last_cycle
@@ -354,10 +360,8 @@
     m2.5_printed_reference_measured_settled: readings:circle_classical_twist__m2.5_printed_reference_measured_settled
     m2.5_printed_reference_measured_second_cycle: readings:circle_classical_twist__m2.5_printed_reference_measured_second_cycle
     m2.5_printed_reference_measured_last_cycle: readings:circle_classical_twist__m2.5_printed_reference_measured_last_cycle
-    m2.5_mass_origin_true_settled: readings:circle_classical_twist__m2.5_mass_origin_true_settled
     m2.5_mass_origin_true_second_cycle: readings:circle_classical_twist__m2.5_mass_origin_true_second_cycle
     m2.5_mass_origin_true_last_cycle: readings:circle_classical_twist__m2.5_mass_origin_true_last_cycle
-    m2.5_mass_origin_measured_settled: readings:circle_classical_twist__m2.5_mass_origin_measured_settled
     m2.5_mass_origin_measured_second_cycle: readings:circle_classical_twist__m2.5_mass_origin_measured_second_cycle
     m2.5_mass_origin_measured_last_cycle: readings:circle_classical_twist__m2.5_mass_origin_measured_last_cycle
     m2.5_mass_reference_true_settled: readings:circle_classical_twist__m2.5_mass_reference_true_settled
@@ -378,6 +382,10 @@
   band: {abs: 0.05}
   band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
   note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.154-0.157 m in the settled window (from 18.85 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.154, max: 0.158}
   alternatives:
     m1_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_true_second_cycle
     m1_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_true_last_cycle
@@ -438,6 +446,10 @@
   band: {abs: 0.05}
   band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
   note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.391-0.392 m/s in the settled window (from 18.85 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.39, max: 0.393}
   alternatives:
     m1_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_true_second_cycle
     m1_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_true_last_cycle
@@ -618,6 +630,10 @@
   band: {abs: 0.05}
   band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
   note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.171-0.177 m in the settled window (from 12.57 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.17, max: 0.178}
   alternatives:
     m1_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_true_second_cycle
     m1_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_true_last_cycle
@@ -678,6 +694,10 @@
   band: {abs: 0.005}
   band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
   note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.389-0.392 m/s in the settled window (from 12.57 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.388, max: 0.392}
   alternatives:
     m1_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_true_second_cycle
     m1_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_true_last_cycle
@@ -737,7 +757,7 @@
   metric: readings:hinf_pose_advantage_primary
   band: {min: 1.0e-9}
   band_reason: The paper's central simulation claim; any positive advantage on both references holds it.
-  note: "Primary reading, min over the two references of (classical - H-infinity) maximum pose error. Until issue 16 this claim required every reading of the grid; with the settled window two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s), so the every-reading form is undefined; the other readings are the alternatives (shown, never used to pass)."
+  note: "Primary reading, min over the two references of (classical - H-infinity) maximum pose error. Until issue 16 this claim required every reading of the grid; with the settled window two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s), so the every-reading form is undefined; the other readings with a window are the alternatives (shown, never used to pass)."
   alternatives:
     m1_printed_origin_true_second_cycle: readings:hinf_pose_advantage__m1_printed_origin_true_second_cycle
     m1_printed_origin_true_last_cycle: readings:hinf_pose_advantage__m1_printed_origin_true_last_cycle
@@ -774,10 +794,8 @@
     m2.5_printed_reference_measured_settled: readings:hinf_pose_advantage__m2.5_printed_reference_measured_settled
     m2.5_printed_reference_measured_second_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_measured_second_cycle
     m2.5_printed_reference_measured_last_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_measured_last_cycle
-    m2.5_mass_origin_true_settled: readings:hinf_pose_advantage__m2.5_mass_origin_true_settled
     m2.5_mass_origin_true_second_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_true_second_cycle
     m2.5_mass_origin_true_last_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_true_last_cycle
-    m2.5_mass_origin_measured_settled: readings:hinf_pose_advantage__m2.5_mass_origin_measured_settled
     m2.5_mass_origin_measured_second_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_measured_second_cycle
     m2.5_mass_origin_measured_last_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_measured_last_cycle
     m2.5_mass_reference_true_settled: readings:hinf_pose_advantage__m2.5_mass_reference_true_settled
@@ -798,6 +816,11 @@
   band: {min: 1.0e-9}
   band_reason: "The direction the text states (\"reduces\"); checked in the primary reading; any positive difference holds it."
   note: "The numbers themselves are the claims omni.circle_classical_twist and omni.circle_hinf_eq_3_20_twist."
+  known_failure:
+    reason: "The Eq. 3.20 loop passes the twist and pose noise of Eq. 3.19 to the true twist (|T(jw)| about 1 at 2-4 rad/s), the slow classical loop filters it: closed form (phasors plus the decaying transient, no simulation) 0.12-0.16 m/s classical against 0.391-0.392 m/s H-infinity in their settled windows, a difference of -0.27 to -0.23 m/s. The paper's reduction would need measured-state errors (alternatives of the two maxima claims)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: -0.28, max: -0.22}
+
 
 - id: omni.bowtie_hinf_raises_twist
   study: omni
@@ -822,6 +845,10 @@
   band: {abs: 0.005}
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the x pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_xx
     weighted_min_gamma: lmi:weighted_min_k_xx
@@ -838,6 +865,10 @@
   band: {abs: 0.005}
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the y pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_yy
     weighted_min_gamma: lmi:weighted_min_k_yy
@@ -854,6 +885,10 @@
   band: {abs: 0.005}
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the x twist gain is at least sqrt(500 x 1 kg / 0.002) = 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_xxd
     weighted_min_gamma: lmi:weighted_min_k_xxd
@@ -870,6 +905,10 @@
   band: {abs: 0.005}
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the y twist gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_yyd
     weighted_min_gamma: lmi:weighted_min_k_yyd
@@ -886,6 +925,10 @@
   band: {abs: 0.005}
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the heading pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_pp
     weighted_min_gamma: lmi:weighted_min_k_pp
@@ -902,6 +945,10 @@
   band: {abs: 0.005}
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the heading twist gain is at least sqrt(500 x 0.005 kg m^2 / 0.002) = 35 (a weak bound at gamma = 1.001; at the solver's gamma - 1 of order 1e-7 it is of order 1e5); the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 35}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_ppd
     weighted_min_gamma: lmi:weighted_min_k_ppd

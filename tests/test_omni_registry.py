@@ -69,3 +69,134 @@ def test_eq_3_20_cannot_be_the_literal_optimum():
     needed = optimum.gamma / (optimum.gamma**2 - 1)
     assert needed > 500
     assert np.linalg.svd(-optimum.gain[:, :3], compute_uv=False).min() >= 0.99 * needed
+
+
+# ---------------------------------------------------------------- the Sec. 3.1.3 maxima by a closed form
+# With M = I and the printed feedforward, E = X - X_r obeys E' = (A - B_p G) E + B_p (-G n + d) (Eq. 3.6, 3.9, 3.14,
+# 3.19): the reference drops out. Its exact solution is the periodic steady state of the sinusoids of Eq. 3.19
+# (phasors) plus the decaying transient exp(A_cl t) (E(0) - E_ss(0)); by the triangle inequality the maximum over any
+# window lies within the transient's largest norm there of the steady state's maximum. This route shares nothing with
+# the simulation (no discretization, no first-order hold).
+
+NOISE = ((0, 0.15, 2.0), (1, 0.1, 3.0), (3, 0.25, 4.0), (4, 0.25, 2.0))   # (component of n, amplitude, rad/s), Eq. 3.19
+DISTURBANCE = ((0, 0.05, 0.5), (1, 0.15, 0.25))                          # (component of d, amplitude, rad/s)
+START = {"circle": np.array([3.0, 2.0, 0.0, 0.0, 1.0, 0.0]),              # X_r(0) of Eq. 3.17 (pose, twist)
+         "bowtie": np.array([0.5, 0.0, 0.0, 0.0, 0.5, 0.0])}              # X_r(0) of Eq. 3.18
+CLASSICAL = np.hstack([0.5 * np.eye(3), 0.25 * np.eye(3)])                 # [Lambda, K], Sec. 3.1.3
+
+
+def closed_form_error(gain: np.ndarray, reference: str, t: np.ndarray, parts: tuple[str, ...] = ("noise", "disturbance")):
+    """(steady state, transient) of E(t) for a start at rest at the origin (m = 1 kg, d = 0.1 m)."""
+    from scipy.linalg import expm
+
+    a = np.zeros((6, 6))
+    a[:3, 3:] = np.eye(3)
+    bp = np.vstack([np.zeros((3, 3)), np.diag([1.0, 1.0, 1.0 / (0.5 * 0.01)])])
+    a_cl = a - bp @ gain
+    inputs = []
+    if "noise" in parts:
+        inputs += [(-bp @ gain[:, i] * amp, w) for i, amp, w in NOISE]
+    if "disturbance" in parts:
+        inputs += [(bp[:, j] * amp, w) for j, amp, w in DISTURBANCE]
+    steady = np.zeros((t.size, 6))
+    at_zero = np.zeros(6)
+    for b, w in inputs:                      # b sin(w t) -> Im(H(jw) b e^{jwt})
+        h = np.linalg.solve(1j * w * np.eye(6) - a_cl, b)
+        steady += np.imag(np.outer(np.exp(1j * w * t), h))
+        at_zero += np.imag(h)
+    offset = -START[reference] - at_zero     # E(0) = -X_r(0): at rest at the origin
+    transient = np.array([expm(a_cl * s) @ offset for s in t])
+    return steady, transient
+
+
+def windowed_prediction(gain, reference: str, fraction: float = 0.05):
+    """The window of the settled criterion on the exact error, and (max, lower, upper) for both norms in it."""
+    from mamp.omni.windows import cycle_mask, settled_cycle
+
+    t = np.arange(0.0, 50.0 + 0.0025, 0.005)
+    steady, transient = closed_form_error(gain, reference, t)
+    total = steady + transient
+    norms = {"pose": np.linalg.norm(total[:, :3], axis=1), "twist": np.linalg.norm(total[:, 3:], axis=1)}
+    k = settled_cycle(t, (norms["pose"], norms["twist"]), 2 * np.pi, fraction)
+    mask = cycle_mask(t, k, 2 * np.pi)
+    out = {"start": t[mask][0]}
+    for name, cols in (("pose", slice(0, 3)), ("twist", slice(3, 6))):
+        ss = np.linalg.norm(steady[mask, cols], axis=1).max()
+        rem = np.linalg.norm(transient[mask, cols], axis=1).max()
+        out[name] = (norms[name][mask].max(), ss - rem, ss + rem, ss, rem)
+    return out
+
+
+@pytest.fixture(scope="module")
+def primary_runs():
+    """The primary-reading runs of Figs 3.3-3.6, from the configuration the pipeline uses."""
+    from mamp.omni.settings import tracking_from_params
+    from mamp.omni.simulation import simulate_tracking
+    from mamp.repro.config import load_config, scenario_params
+
+    config = load_config()
+    return {ref: simulate_tracking(tracking_from_params(scenario_params(config, "omni", ref)))
+            for ref in ("circle", "bowtie")}
+
+
+@pytest.mark.parametrize(("reference", "controller", "gain"), [
+    ("circle", "classical", CLASSICAL), ("circle", "hinf_eq_3_20", EQ_3_20),
+    ("bowtie", "classical", CLASSICAL), ("bowtie", "hinf_eq_3_20", EQ_3_20)])
+def test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient(primary_runs, reference,
+                                                                                  controller, gain):
+    run = primary_runs[reference].metrics
+    predicted = windowed_prediction(gain, reference)
+    assert run[f"{controller}_pose_cycle_0_max_true"] > 0.5                 # the run moved: it started off the path
+    assert run[f"{controller}_window_start_s"] == pytest.approx(predicted["start"], abs=0.006)
+    for quantity in ("pose", "twist"):
+        exact, low, high, _, _ = predicted[quantity]
+        assert run[f"{controller}_{quantity}_max"] == pytest.approx(exact, rel=1e-4)
+        assert low <= run[f"{controller}_{quantity}_max"] <= high
+    if controller == "hinf_eq_3_20":
+        # the mechanism: the measurement noise alone, passed by the fast loop, nearly makes the maxima
+        t = np.arange(predicted["start"], predicted["start"] + 2 * np.pi, 0.005)
+        noise_only, _ = closed_form_error(gain, reference, t, ("noise",))
+        assert np.linalg.norm(noise_only[:, 3:], axis=1).max() >= 0.95 * run[f"{controller}_twist_max"]
+        assert np.linalg.norm(noise_only[:, :3], axis=1).max() >= 0.9 * run[f"{controller}_pose_max"]
+
+
+def test_the_eq_3_20_loop_passes_the_measurement_noise_to_the_true_state():
+    """|T(jw)| ~ 1 at the noise frequencies: the true errors are the noise's size, on either reference."""
+    t = np.arange(30.0, 30.0 + 8 * np.pi, 0.005)
+    noise_only, _ = closed_form_error(EQ_3_20, "circle", t, ("noise",))
+    twist, pose = np.linalg.norm(noise_only[:, 3:], axis=1).max(), np.linalg.norm(noise_only[:, :3], axis=1).max()
+    assert twist > 0.3 and pose > 0.13            # the paper's 0.2 / 0.22 m/s and 0.1 m are below the noise floor
+    classical_noise, _ = closed_form_error(CLASSICAL, "circle", t, ("noise",))
+    assert np.linalg.norm(classical_noise[:, 3:], axis=1).max() < 0.5 * twist   # the slow classical loop filters it
+
+
+def test_literal_optimum_needs_large_pose_and_twist_gains():
+    """Why no LMI reading of the literal channels gives Eq. 3.20 (the omni.eq_3_20_k_* known failures).
+
+    Pose gains: the DC bound, sigma_min(K_p) >= gamma / (gamma^2 - 1). Twist gains: at w0 = sqrt(k_p / m_i) the
+    entry u_i <- d_i of T is (k_p + j k_d w0) / (j k_d w0), of modulus sqrt(1 + k_p m_i / k_d^2) <= ||T|| <= gamma,
+    so k_d >= sqrt(k_p m_i / (gamma^2 - 1)). With gamma <= 1.001 both give >= 500 in x and y and >= 35 for the
+    heading twist gain (m_phi = I = m d^2 / 2 = 0.005 kg m^2).
+    """
+    sys = tracking_realization(mass_matrix(1.0, 0.1))
+    masses = (1.0, 1.0, 0.005)
+    for k in (EQ_3_20, np.hstack([np.diag([40.0, 3.0, 7.0]), np.diag([2.0, 9.0, 0.5])])):
+        a_cl, b, c, d = lmi.closed_loop(sys, -k)
+        for i, m_i in enumerate(masses):
+            w0 = np.sqrt(k[i, i] / m_i)
+            t_jw = c @ np.linalg.solve(1j * w0 * np.eye(6) - a_cl, b) + d
+            entry = abs(t_jw[6 + i, 6 + i])                      # z2_i = u_i <- d_i
+            assert entry == pytest.approx(np.sqrt(1 + k[i, i] * m_i / k[i, 3 + i] ** 2), rel=1e-9)
+            assert np.linalg.svd(t_jw, compute_uv=False)[0] >= entry * (1 - 1e-12)
+    optimum = lmi.minimum_gamma(sys)
+    k = -optimum.gain
+    g2 = optimum.gamma**2 - 1
+    assert optimum.gamma <= 1.001
+    offdiagonal = k.copy()
+    for i in range(3):
+        offdiagonal[i, i] = offdiagonal[i, 3 + i] = 0.0
+    assert np.abs(offdiagonal).max() < 1e-6 * np.abs(k).max()   # decoupled: the diagonal carries sigma_min(K_p)
+    for i, m_i in enumerate(masses):
+        assert k[i, i] >= 0.99 * optimum.gamma / g2 >= 500
+        assert k[i, 3 + i] >= 0.99 * np.sqrt(k[i, i] * m_i / g2)
+        assert k[i, 3 + i] >= 0.99 * np.sqrt(m_i * optimum.gamma) / g2 >= (500 if i < 2 else 35)
