@@ -152,6 +152,10 @@ def test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transie
         exact, low, high, _, _ = predicted[quantity]
         assert run[f"{controller}_{quantity}_max"] == pytest.approx(exact, rel=1e-4)
         assert low <= run[f"{controller}_{quantity}_max"] <= high
+    if (reference, controller) == ("circle", "classical"):
+        # the paper's 0.62 m is where cycle 3 peaks, and cycle 3 is still transient (the next one is 36 % lower)
+        assert run["classical_pose_cycle_3_max_true"] == pytest.approx(0.62, abs=0.005)
+        assert run["classical_pose_cycle_4_max_true"] < 0.7 * run["classical_pose_cycle_3_max_true"]
     if controller == "hinf_eq_3_20":
         # the mechanism: the measurement noise alone, passed by the fast loop, nearly makes the maxima
         t = np.arange(predicted["start"], predicted["start"] + 2 * np.pi, 0.005)
