@@ -52,7 +52,7 @@
   issue: >-
       The printed LMI is garbled (its right side reads D11^T), and taken literally with the realization of Eq. 3.7-3.8
       (D11 = [I 0 0; 0 0 0]: the reference passes straight to the error) its optimum gamma = 1 is not attained: P runs to
-      its floor and the gain to about 1e7.
+      its floor and the gain to about 1e7 (||K|| = 4.5e7 with the margins 1e-7).
   reading: >-
       The standard bounded-real-lemma LMI for u = K X. Reported: the literal min-gamma design (degenerate), the literal
       problem backed off to 1.05 gamma* with the smallest gain bound, and a weighted error-coordinate formulation
@@ -92,6 +92,32 @@
       fall where they fall. The grid of 48 readings (mass 1 or 2.5 kg, printed or mass feedforward, start at the origin
       or on the reference, true or measured errors, settled, second or last cycle) is run and tabulated and given
       beside each claim as alternatives (min, max, nearest), never used to pass.
+- study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  issue: >-
+      The text says Eq. 3.20 is the optimal gain of the LMI of Eq. 3.16 (YALMIP with SeDuMi); m, I and the weights
+      are not given. Taken as stated (min gamma in the channels of Eq. 3.7-3.8) the problem has no minimizer: D11
+      passes r to e, so ||T|| >= 1 for every gain, and at s = 0 ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1 /
+      sigma_min(K_p), so any gain certified at gamma needs sigma_min(K_p) >= gamma / (gamma^2 - 1) (and twist gains
+      k_d >= sqrt(k_p m_i / (gamma^2 - 1)) from the entry u <- d at sqrt(k_p / m_i)).
+  reading: >-
+      The primary LMI reading is Eq. 3.16 as stated (literal min gamma, m = 1 kg, d = 0.1 m); its entries are checked
+      against the six nonzero entries of Eq. 3.20 (bands from the rounding) and fail, explained by the bounds above
+      (gains of order 1e6-1e7). No other formulation of the LMI table gives Eq. 3.20 either (alternatives: nearest
+      11.7-11.8 for 5.01, 20.4 for 12.33, 60.6 for 35.31, 26.9 for 39.54). Its zero entries are reproduced (the
+      designs are decoupled). Eq. 3.20 has ||T|| = 1.105 in the literal channels, exactly its DC bound.
+- study: omni
+  where: Sec. 3.1.3, Figs 3.4 and 3.6 (H-infinity maxima)
+  issue: >-
+      With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops
+      out, and past the transient the true errors are the steady state of the noise and disturbance of Eq. 3.19. The
+      Eq. 3.20 loop has |T(jw)| about 1 at the noise's 2-4 rad/s, so the true state follows the measurement noise:
+      true pose error about 0.16-0.17 m and twist error about 0.39 m/s on either reference (the paper: 0.1 m and
+      0.2 / 0.22 m/s), and the H-infinity twist error is larger, not smaller, than the classical one on the circle.
+  reading: >-
+      The primary reading (true-state errors, fixed before any run) is kept and these claims fail, explained by a closed
+      form (phasors plus the decaying transient, tests/test_omni_registry.py). The measured-error readings give 0.12-0.21
+      m/s for the H-infinity twist (alternatives), which suggests the paper plotted measured errors.
 - study: omni
   where: Eq. 3.19
   issue: >-

@@ -73,7 +73,8 @@ STUDY = Study(
                    note=THIRD_PANEL + " Shaded: each run's cycle of the maxima (dashed), the first whole "
                    "cycle after the per-cycle maxima stop decreasing by more than 5 %."),
         FigureSpec("fig_3_readings", "Not in the dissertation: the eight maxima of Sec. 3.1.3 in every reading of the "
-                   "grid (grey), the primary reading (blue) and the paper's values (red).", ("readings",),
+                   "grid (grey; a reading whose run has no settled window is missing), the primary reading (blue) and the "
+                   "paper's values (red).", ("readings",),
                    figures.fig_3_readings),
     ),
     tables=(

@@ -40,6 +40,10 @@ def observations(results_dir: Path) -> str:
   bowtie classical {bowtie['classical_pose_max']:.3f} m / {bowtie['classical_twist_max']:.3f} m/s, Eq. 3.20
   {bowtie['hinf_eq_3_20_pose_max']:.3f} m / {bowtie['hinf_eq_3_20_twist_max']:.3f} m/s, our gain
   {bowtie['hinf_own_pose_max']:.3f} m / {bowtie['hinf_own_twist_max']:.3f} m/s.
+- With M = I and the printed feedforward the reference drops out of the error dynamics: past the transient both
+  references give the same steady state (the Eq. 3.20 twist maxima {circle['hinf_eq_3_20_twist_max']:.3f} and
+  {bowtie['hinf_eq_3_20_twist_max']:.3f} m/s). The Eq. 3.20 loop passes the measurement noise of Eq. 3.19 to the true
+  state, the slow classical loop (poles -0.125 +- 0.70j) filters it but keeps its transient to about 35 s on the circle.
 - Wheel-level pipeline: largest difference from the direct simulation {wheels['max_abs_difference']:.2g};
   odometry drift {wheels['classical_odometry_drift_max']:.2g} m.
 """
