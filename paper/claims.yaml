@@ -839,7 +839,7 @@
   where: Sec. 3.1.3, Eq. 3.20
   statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 1, column 1 (x pose gain) is 5.01."
   paper: 5.01
-  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  unit: N/m
   kind: quantitative
   metric: lmi:literal_min_k_xx
   band: {abs: 0.005}
@@ -859,7 +859,7 @@
   where: Sec. 3.1.3, Eq. 3.20
   statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 2, column 2 (y pose gain) is 5.01."
   paper: 5.01
-  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  unit: N/m
   kind: quantitative
   metric: lmi:literal_min_k_yy
   band: {abs: 0.005}
@@ -879,7 +879,7 @@
   where: Sec. 3.1.3, Eq. 3.20
   statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 1, column 4 (x twist gain) is 12.33."
   paper: 12.33
-  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  unit: N s/m
   kind: quantitative
   metric: lmi:literal_min_k_xxd
   band: {abs: 0.005}
@@ -899,7 +899,7 @@
   where: Sec. 3.1.3, Eq. 3.20
   statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 2, column 5 (y twist gain) is 12.33."
   paper: 12.33
-  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  unit: N s/m
   kind: quantitative
   metric: lmi:literal_min_k_yyd
   band: {abs: 0.005}
@@ -919,7 +919,7 @@
   where: Sec. 3.1.3, Eq. 3.20
   statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 3, column 3 (heading pose gain) is 35.31."
   paper: 35.31
-  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  unit: N m/rad
   kind: quantitative
   metric: lmi:literal_min_k_pp
   band: {abs: 0.005}
@@ -939,7 +939,7 @@
   where: Sec. 3.1.3, Eq. 3.20
   statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 3, column 6 (heading twist gain) is 39.54."
   paper: 39.54
-  unit: (N/m, N s/m, N m/rad or N m s/rad)
+  unit: N m s/rad
   kind: quantitative
   metric: lmi:literal_min_k_ppd
   band: {abs: 0.005}
