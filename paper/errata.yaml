@@ -58,7 +58,7 @@
   issue: >-
       The printed LMI is garbled (its right side reads D11^T), and taken literally with the realization of Eq. 3.7-3.8
       (D11 = [I 0 0; 0 0 0]: the reference passes straight to the error) its optimum gamma = 1 is not attained: P runs to
-      its floor and the gain to about 1e7.
+      its floor and the gain to about 1e7 (||K|| = 4.5e7 with the margins 1e-7).
   reading: >-
       The standard bounded-real-lemma LMI for u = K X. Reported: the literal min-gamma design (degenerate), the literal
       problem backed off to 1.05 gamma* with the smallest gain bound, and a weighted error-coordinate formulation
@@ -76,13 +76,54 @@
 - study: omni
   where: Sec. 3.1.3, Figs 3.4 and 3.6
   issue: >-
-      Whether the plotted errors use the true or the measured (noisy) state, which window "one complete cycle after the
-      transient" is, and the initial state are not given.
+      Whether the plotted errors use the true or the measured (noisy) state, which window "one complete cycle of the
+      robot around the reference trajectory after the robot's initial transient behavior" is, and the initial state
+      are not given. Eq. 3.6 defines e = r - y_p (the noise-free output) and Eq. 3.11 calls x the "measured" pose.
   reading: >-
-      Primary reading (fixed before any run): start at rest at the origin, true-state errors, maxima over the second
-      cycle [2 pi, 4 pi] s. The grid of 32 readings (mass 1 or 2.5 kg, printed or mass feedforward, start at the origin
-      or on the reference, true or measured errors, second or last cycle) is run and tabulated; each paper number is
-      checked against the nearest reading, and the best single reading is reported.
+      Primary reading: start at rest at the origin, true-state errors (Eq. 3.6, the performance output the LMI
+      bounds), m = 1 kg, printed feedforward, and the window given by a stated criterion: the run is cut into whole
+      reference cycles [k T, (k+1) T] (T = 2 pi s, counted from t = 0); each error norm's transient ends at its first
+      cycle k >= 1 whose maximum has stopped decreasing by more than 5 % (M_k >= 0.95 M_(k-1)), and the window is the
+      first whole cycle in which both norms are past their transient (k = max(k_pose, k_twist)), applied the same way
+      to every run on its own errors (mamp.omni.windows; config settle_fraction). A run in which a norm never stops
+      decreasing has no window (its maxima are missing, an error). A first version of the criterion (commit 93c228e)
+      required both norms to pass at the same k; as the steady state is not cycle-periodic (the disturbance of Eq.
+      3.19 has periods 2T and 4T) it left the classical circle run of the primary reading without a window (pose past
+      its transient at k = 5, twist at k = 6, the pose maximum 15 % lower in cycle 6 than in cycle 5) and 16 of the 48
+      readings without one; it was revised for that reason, before any claim was evaluated, with the first run's
+      per-cycle maxima and Eq. 3.20 window maxima already seen. Until issue 16 the primary window was the
+      second cycle [2 pi, 4 pi] s; it starts inside the classical run's transient (the circle's maximum 1.71 m falls
+      at t = 6.29 s, the first sample of the window), so the transient, not the controller, set the comparison. The
+      criterion was fixed before any claim was evaluated under it; the claims are the primary reading's values and
+      fall where they fall. The grid of 48 readings (mass 1 or 2.5 kg, printed or mass feedforward, start at the origin
+      or on the reference, true or measured errors, settled, second or last cycle) is run and tabulated and given
+      beside each claim as alternatives (min, max, nearest), never used to pass.
+- study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  issue: >-
+      The text says Eq. 3.20 is the optimal gain of the LMI of Eq. 3.16 (YALMIP with SeDuMi); m, I and the weights
+      are not given. Taken as stated (min gamma in the channels of Eq. 3.7-3.8) the problem has no minimizer: D11
+      passes r to e, so ||T|| >= 1 for every gain, and at s = 0 ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1 /
+      sigma_min(K_p), so any gain certified at gamma needs sigma_min(K_p) >= gamma / (gamma^2 - 1) (and twist gains
+      k_d >= sqrt(k_p m_i / (gamma^2 - 1)) from the entry u <- d at sqrt(k_p / m_i)).
+  reading: >-
+      The primary LMI reading is Eq. 3.16 as stated (literal min gamma, m = 1 kg, d = 0.1 m); its entries are checked
+      against the six nonzero entries of Eq. 3.20 (bands from the rounding) and fail, explained by the bounds above
+      (gains of order 1e6-1e7). No other formulation of the LMI table gives Eq. 3.20 either (alternatives: nearest
+      11.7-11.8 for 5.01, 20.4 for 12.33, 60.6 for 35.31, 26.9 for 39.54). Its zero entries are reproduced (the
+      designs are decoupled). Eq. 3.20 has ||T|| = 1.105 in the literal channels, exactly its DC bound.
+- study: omni
+  where: Sec. 3.1.3, Figs 3.4 and 3.6 (H-infinity maxima)
+  issue: >-
+      With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops
+      out, and past the transient the true errors are the steady state of the noise and disturbance of Eq. 3.19. The
+      Eq. 3.20 loop has |T(jw)| about 1 at the noise's 2-4 rad/s, so the true state follows the measurement noise:
+      true pose error about 0.16-0.17 m and twist error about 0.39 m/s on either reference (the paper: 0.1 m and
+      0.2 / 0.22 m/s), and the H-infinity twist error is larger, not smaller, than the classical one on the circle.
+  reading: >-
+      The primary reading (true-state errors, fixed before any run) is kept and these claims fail, explained by a closed
+      form (phasors plus the decaying transient, tests/test_omni_registry.py). The measured-error readings give 0.12-0.21
+      m/s for the H-infinity twist (alternatives), which suggests the paper plotted measured errors.
 - study: omni
   where: Eq. 3.19
   issue: >-
