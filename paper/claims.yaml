@@ -54,6 +54,30 @@
   band_reason: The paper gives no times; the predicate is that the ratio exceeds 1 (Eq. 2.37 predicts 0.764 / 0.0382 = 20 from the same start).
   note: Same initial configuration and target for both gains (chosen; not given).
 
+- id: consensus.consensus_rate_slow
+  study: consensus
+  where: Sec. 2.1.4, Fig. 2.4
+  statement: "With K = 0.0382 < lambda2, K governs the asymptotic convergence rate of the consensus dynamics: the disagreement of the segment vectors decays at 0.0382 /s."
+  paper: 0.0382
+  unit: "1/s"
+  kind: quantitative
+  metric: regulation_slow:dispersion_fitted_rate
+  band: {rel: 0.01}
+  band_reason: "Written before the run. By Eq. 2.28 the disagreement is a sum of exp(-K t) and exp(-lambda_j t) terms; with K = lambda2 / 10 the next mode (0.382 /s) is gone long before the fit window (disagreement between 1e-8 and 1e-4 of its initial value), so only the log-linear fit's integration noise remains; 1 % is generous for that and still excludes lambda2 or any other rate."
+  note: Fitted slope of log sqrt(sum_i ||Gp_i - mean||^2) on the Fig. 2.4 run.
+
+- id: consensus.consensus_rate_fast
+  study: consensus
+  where: Sec. 2.1.4, Fig. 2.5
+  statement: "With K = 0.764 > lambda2, lambda2 = 0.382 governs the asymptotic convergence rate of the consensus dynamics."
+  paper: 0.382
+  unit: "1/s"
+  kind: quantitative
+  metric: regulation_fast:dispersion_fitted_rate
+  band: {rel: 0.01}
+  band_reason: "Written before the run. The paper rounds lambda2 = 0.381966 to 0.382 (0.01 %); in the fit window (1e-4 to 1e-8 of the initial disagreement, t > 24 s) the next mode, exp(-K t) with K - lambda2 = 0.382 /s, weighs 1e-4 times its coefficient ratio or less, which biases the slope by well under 1 %."
+  note: Fitted slope of log sqrt(sum_i ||Gp_i - mean||^2) on the Fig. 2.5 run.
+
 - id: consensus.closed_form_slow
   study: consensus
   where: Eq. 2.27-2.28
@@ -128,15 +152,19 @@
 
 - id: consensus.no_overshoot_below_lambda2
   study: consensus
-  where: Sec. 2.1.4, Fig. 2.4
-  statement: With K = 0.0382 < lambda2 the link lengths converge without overshoot.
+  where: Sec. 2.1.4, Figs 2.4-2.5 (K versus lambda2)
+  statement: "For K < lambda2 the link lengths converge to their common value without overshoot (the text's contrast between K = 0.0382 < lambda2, where the links undergo similar changes, and K = 0.764 > lambda2, with overshoots), checked over K / lambda2 in [0.05, 0.95] and six starts."
   paper: 0
-  unit: links overshooting
+  unit: runs with K < lambda2 in which a link overshoots
   kind: qualitative
-  metric: regulation_slow:overshoot_count
+  metric: overshoot_sweep:overshooting_runs_below_lambda2
   band: {equals: 0}
-  band_reason: The initial configuration is not given, so the lengths cannot be compared; the predicate is the text's statement that no link overshoots.
-  note: A link overshoots when its length leaves the range between its initial and final value by more than 5 % of the final length. Initial configuration (a 90-degree arc of 1-cm links) and target chosen.
+  band_reason: "The statement is about the regime K < lambda2, not one gain or one start, so it is checked on every run of the sweep with K < lambda2 (5-segment robot, the Fig. 2.4 start and five seeded starts). Overshoot has its control meaning, the only basis the text gives: a link's length passes its final value p_d / N (on the side away from its start) by more than a numerical tolerance, 1e-6 of the final length (integration error is below 1e-9)."
+  note: tables/table_2_overshoot_region gives every run of the sweep (K / lambda2 from 0.05 to 5) and the region where the statement holds. Before issue 16 this was checked at K = 0.0382 from one start with a 5 % excursion threshold that had no stated basis.
+  known_failure:
+    reason: 'The tip moves on the straight line of Eq. 2.35 from its start to p_d whatever K. For K much smaller than lambda2 the consensus keeps every chord near tip / N, so every length follows ||tip|| / N and passes below ||p_d|| / N whenever that straight path passes closer to the base than p_d: four of the six starts (the Fig. 2.4 start among them, by 2.2 % on every link) overshoot at every K < lambda2. The other two overshoot as K nears lambda2, where the forced modes of Eq. 2.28, weighted K / (lambda_j - K), grow on the leader link. So at least the 44 runs of the four dipping starts (4 x 11 gains below lambda2) overshoot, at most all 66.'
+    evidence: tests/test_consensus_overshoot.py::test_straight_tip_path_makes_the_links_pass_their_final_value_for_k_below_lambda2
+    expected: {min: 44, max: 66}
 
 - id: consensus.two_overshoots_above_lambda2
   study: consensus
@@ -147,20 +175,68 @@
   kind: qualitative
   metric: regulation_fast:overshoot_count
   band: {equals: 2}
-  band_reason: The count depends on the unknown initial configuration; the predicate is the text's count of two.
-  note: Same definition of overshoot, configuration and target as for K = 0.0382.
+  band_reason: "The count depends on the unknown initial configuration; the predicate is the text's count of two. Overshoot in its control meaning (the text gives no other basis): the length passes its final value, on the side away from its start, by more than the numerical tolerance 1e-6 of the final length; \"large\" has no stated threshold, so every overshoot above the tolerance counts."
+  alternatives:
+    excursion_over_5_percent: regulation_fast:excursion_count
+  note: "Same configuration and target as for K = 0.0382. The alternative is the former reading (the length leaves the range between its initial and final value by more than 5 % of the final length), reported, never used to pass."
+  known_failure:
+    reason: 'Every link passes its final value: links 4 and 5, next to the leader (the only segment that sees E, Eq. 2.5), by far more than the 2.2 % dip of the straight tip path (Eq. 2.35), links 1 to 3, which follow the mean chord tip / N, by less than that dip but above the numerical tolerance. The text''s "two" are the two large ones; with no stated threshold for "large", the small ones count too, so three to five links overshoot.'
+    evidence: tests/test_consensus_overshoot.py::test_fast_run_passes_final_value_on_every_link_by_eq_2_28
+    expected: {min: 3, max: 5}
+
+- id: consensus.fifth_link_large_elongation
+  study: consensus
+  where: Sec. 2.1.4, Fig. 2.8
+  statement: With K = 0.764 the fifth link undergoes a large elongation, which could exceed its prismatic joint limit in practice.
+  paper: link 5
+  unit: link with the largest elongation
+  kind: qualitative
+  metric: regulation_fast:largest_elongation_link
+  band: {equals: 5}
+  band_reason: "Written before the run. The text singles out the fifth link as the one that elongates; the predicate is that link 5 has the largest elongation of the five links, elongation being max over t of (length - initial length) / initial length, and that it is positive (the metric is 0 when no link grows beyond its initial length by more than 1e-6)."
+  note: Initial configuration and target are chosen (errata); the elongation of every link is in the metrics (elongation_link_i).
+  known_failure:
+    reason: 'Only segment N sees the error (Eq. 2.5), so for K > lambda2 the last link changes length first along P_N . (p_d - tip_0). From our chosen start the target lies behind the last link (that product is negative) and every link starts longer than p_d / N (1 cm against 0.82 cm), so no link ever grows beyond its initial length: link 5 contracts most instead. The same start with a target ahead of the last link makes link 5 elongate most, as the text says; the dissertation''s start is not given.'
+    evidence: tests/test_consensus_overshoot.py::test_last_link_contracts_when_the_target_lies_behind_it_and_elongates_when_ahead
+    expected: {equals: 0}
 
 - id: consensus.asu_rmse
   study: consensus
   where: Sec. 2.1.4, Fig. 2.9
-  statement: The 15-link robot tracks "ASU" with an average RMSE of 0.024 cm, 0.16 % of its 15-cm length.
+  statement: The 15-link robot tracks "ASU" with an average RMSE of 0.024 cm.
+  paper: 0.024
+  unit: cm
+  kind: quantitative
+  metric: asu:rmse_mean_cm
+  band: {min: 0.012, max: 0.048}
+  band_reason: "Written before the run. The letter shapes, their size, the point spacing and the RMSE definition are not given, so the paper's two digits cannot be pinned; a reproduction within a factor of two (0.012-0.048 cm) shows the same tracking accuracy, one outside it a different one. Our letters and the 2-mm spacing were fixed before any run."
+  alternatives:
+    time_uniform_samples: asu:rmse_time_mean_cm
+    distance_to_polyline: asu:rmse_polyline_mean_cm
+    spacing_1mm: asu_spacing:rmse_cm_at_0.1cm
+    spacing_5mm: asu_spacing:rmse_cm_at_0.5cm
+    spacing_10mm: asu_spacing:rmse_cm_at_1cm
+  note: "RMSE per letter of the tip path (arc-length samples) against the exact letter outline, averaged over A, S and U; transits between letters excluded. Before issue 16 this claim checked the bound RMSE <= 0.16 % of the length instead of the number. The alternatives are other readings of the RMSE and other spacings, reported beside the claim, never used to pass."
+  known_failure:
+    reason: 'At the pre-registered 2-mm spacing the tip cuts the chords between the points of P (straight lines between gamma-balls, Eq. 2.35), so its RMSE against our letters is the chords'' sag on the 1-cm arcs of S and U (s^2 / 8R = 0.005 cm at most, about 0.002 cm averaged over the three letters by geometry alone) plus at most gamma = 0.01 cm of offset: 0.001-0.012 cm, below the factor-two band around 0.024 cm. The same geometry puts 0.024 cm between spacings of 5 and 10 mm for our letters; the dissertation gives neither its spacing nor its letters.'
+    evidence: tests/test_consensus_asu.py::test_chord_sag_puts_the_2mm_rmse_far_below_the_paper_and_the_spacing_decides
+    expected: {min: 0.001, max: 0.012}
+
+- id: consensus.asu_rmse_percent
+  study: consensus
+  where: Sec. 2.1 (introduction), Sec. 2.1.4
+  statement: The average RMSE of the "ASU" tracking is 0.16 % of the robot's initial length (15 cm).
   paper: 0.16
   unit: "% of initial length"
-  kind: qualitative
+  kind: quantitative
   metric: asu:rmse_mean_percent_of_length
-  band: {max: 0.16}
-  band_reason: The letter shapes, their size, the point spacing and the RMSE definition are not given, so 0.024 cm cannot be pinned; the predicate is the paper's point, an average RMSE no larger than 0.16 % of the length, on our documented letters at a 2-mm spacing fixed before the run.
-  note: RMSE per letter of the tip path (arc-length samples) against the exact letter outline, averaged over A, S and U; transits between letters excluded. The table of RMSE versus spacing shows how it depends on the spacing.
+  band: {min: 0.08, max: 0.32}
+  band_reason: "Written before the run. The same measurement as consensus.asu_rmse divided by the 15-cm initial length (0.024 / 15 = 0.16 %), so the same factor-of-two band for the same reasons (letters, spacing and RMSE definition not given)."
+  note: The text states "0.16 %" as the value of the error ("only 0.16 %"), not as a bound, so no separate bound claim.
+  known_failure:
+    reason: 'The same measurement as consensus.asu_rmse over the 15-cm length: the chord sag of the 2-mm spacing plus at most gamma gives 0.001-0.012 cm, that is 0.0067-0.08 % of 15 cm, below the factor-two band around 0.16 %.'
+    evidence: tests/test_consensus_asu.py::test_chord_sag_puts_the_2mm_rmse_far_below_the_paper_and_the_spacing_decides
+    expected: {min: 0.0067, max: 0.08}
 
 - id: consensus.asu_all_points_reached
   study: consensus
@@ -168,11 +244,11 @@
   statement: The switching controller brings the tip into the gamma-ball of every point of P in finite time.
   paper: 0
   unit: points missed
-  kind: quantitative
+  kind: qualitative
   metric: asu:switch_failures
   band: {equals: 0}
   band_reason: Corollary 2.1.4 guarantees it; a switch counts as missed if it takes longer than 3 x Eq. 2.37's dwell time.
-  note: Every one of the points of the designed "ASU" path.
+  note: Every one of the points of the designed "ASU" path. The 0 is the corollary's statement checked as a predicate, not a number stated by the text (kind qualitative since issue 16).
 
 - id: consensus.asu_dwell_times
   study: consensus
@@ -190,13 +266,13 @@
   study: consensus
   where: Eq. 2.8, 2.35
   statement: Between two points the tip moves in a straight line from within gamma of the first to the second, so it never leaves a gamma-tube around the polyline through P.
-  paper: 1.0e-4
+  paper: within gamma = 1e-4 m
   unit: m
-  kind: quantitative
+  kind: qualitative
   metric: asu:max_deviation_polyline_m
   band: {max: 1.0001e-4}
   band_reason: The tip obeys E' = -K E (Eq. 2.34), a straight line to the target; gamma = 1e-4 m bounds the offset at each switch, plus 0.01 % for integration and resampling.
-  note: Distance of arc-length samples of the tip path to the polyline through the points of each letter.
+  note: Distance of arc-length samples of the tip path to the polyline through the points of each letter. gamma is a parameter of the text, not a stated result, so the claim is Eq. 2.35's straight-line motion checked as a predicate (kind qualitative since issue 16).
 
 - id: consensus.rmse_grows_with_spacing
   study: consensus
@@ -204,11 +280,11 @@
   statement: The ASU RMSE grows with the spacing of the points of P.
   paper: not reported
   unit: predicate
-  kind: qualitative
+  kind: target
   metric: asu_spacing:rmse_increases_with_spacing
   band: {equals: true}
   band_reason: The tip cuts the chords between points, so a coarser spacing must deviate more from the curved strokes.
-  note: Spacings 1, 2, 5 and 10 mm; tables/table_2_rmse_spacing gives the values.
+  note: Spacings 1, 2, 5 and 10 mm; tables/table_2_rmse_spacing gives the values. Not a statement of the dissertation (a project target since issue 16).
 
 - id: consensus.tip_rate_is_K
   study: consensus
@@ -240,192 +316,807 @@
   statement: Every run of the sweep reaches the fit window (enough samples to fit both rates).
   paper: 0
   unit: runs without a fit
-  kind: quantitative
+  kind: identity
   metric: rate_sweep:unfitted_runs
   band: {equals: 0}
   band_reason: A run without a fit would silently drop out of the two rate claims above.
-  note: At least 10 samples inside the fit window for both signals.
+  note: At least 10 samples inside the fit window for both signals. A sanity check of our sweep (its horizon is chosen to reach the window), not a statement of the dissertation (an identity since issue 16).
 
 # ---------------------------------------------------------------- Sec. 3.1 omni
 - id: omni.circle_classical_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.4a
-  statement: "Simulation, circle reference, classical: the maximum pose error norm over one cycle after the transient is 0.62 m."
+  statement: "Simulation, circle reference, classical: the maximum pose error norm over one complete cycle after the initial transient is 0.62 m."
   paper: 0.62
   unit: m
-  kind: qualitative
-  metric: readings:circle_classical_pose_nearest
-  band: {abs: 0.067}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:classical_pose_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
+  known_failure:
+    reason: "The paper's 0.62 m is the maximum of cycle 3 (0.619 m in our run), still inside the classical transient: the slow classical loop (poles -0.125 +- 0.70j) drops the per-cycle maximum by 36 % to the next cycle. Past the transient (the settled window, cycle 6, from 37.7 s) the error is the steady state of the sinusoids of Eq. 3.19 (the reference drops out for M = I) plus what is left of the transient: closed form (phasors plus exp(A_cl t), no simulation) steady-state maximum 0.361 m, transient at most 0.030 m there, so 0.33-0.39 m."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.33, max: 0.40}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_classical_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_classical_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_classical_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_classical_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_classical_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_classical_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_classical_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_classical_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_classical_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_classical_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_classical_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_classical_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_classical_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_classical_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_classical_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_classical_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_classical_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_classical_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_classical_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_classical_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_classical_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_classical_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_classical_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_classical_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_classical_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_classical_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_classical_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_classical_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_classical_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_classical_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_classical_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_classical_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_classical_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_classical_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_classical_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_second_cycle: readings:circle_classical_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_classical_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_second_cycle: readings:circle_classical_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_classical_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_classical_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_classical_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_classical_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_classical_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_classical_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_classical_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.circle_classical_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.4a
-  statement: "Simulation, circle reference, classical: the maximum twist error norm over one cycle after the transient is 0.27 m/s."
+  statement: "Simulation, circle reference, classical: the maximum twist error norm over one complete cycle after the initial transient is 0.27 m/s."
   paper: 0.27
   unit: m/s
-  kind: qualitative
-  metric: readings:circle_classical_twist_nearest
-  band: {abs: 0.032}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:classical_twist_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
+  known_failure:
+    reason: "Past the transient (settled window from 37.7 s) the classical twist error is the steady state of the sinusoids of Eq. 3.19 (the reference drops out for M = I) plus what is left of the transient: closed form (phasors plus exp(A_cl t), no simulation) steady-state maximum 0.142 m/s, transient at most 0.022 m/s there, so 0.12-0.16 m/s; no post-transient cycle reaches the paper's 0.27 m/s (cycle 2, in the transient, has 0.57 m/s, cycle 3 0.21 m/s)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.11, max: 0.17}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_classical_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_classical_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_classical_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_classical_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_classical_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_classical_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_classical_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_classical_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_classical_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_classical_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_classical_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_classical_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_classical_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_classical_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_classical_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_classical_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_classical_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_classical_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_classical_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_classical_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_classical_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_classical_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_classical_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_classical_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_classical_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_classical_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_classical_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_classical_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_classical_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_classical_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_classical_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_classical_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_classical_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_classical_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_classical_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_second_cycle: readings:circle_classical_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_classical_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_second_cycle: readings:circle_classical_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_classical_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_classical_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_classical_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_classical_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_classical_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_classical_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_classical_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.circle_hinf_eq_3_20_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.4b
-  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum pose error norm over one cycle after the transient is 0.1 m."
+  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum pose error norm over one complete cycle after the initial transient is 0.1 m."
   paper: 0.1
   unit: m
-  kind: qualitative
-  metric: readings:circle_hinf_eq_3_20_pose_nearest
-  band: {abs: 0.06}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:hinf_eq_3_20_pose_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.154-0.157 m in the settled window (from 18.85 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.154, max: 0.158}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.circle_hinf_eq_3_20_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.4b
-  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum twist error norm over one cycle after the transient is 0.2 m/s."
+  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum twist error norm over one complete cycle after the initial transient is 0.2 m/s."
   paper: 0.2
   unit: m/s
-  kind: qualitative
-  metric: readings:circle_hinf_eq_3_20_twist_nearest
-  band: {abs: 0.07}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:hinf_eq_3_20_twist_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.391-0.392 m/s in the settled window (from 18.85 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.39, max: 0.393}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_classical_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.6a
-  statement: "Simulation, bowtie reference, classical: the maximum pose error norm over one cycle after the transient is 0.3 m."
+  statement: "Simulation, bowtie reference, classical: the maximum pose error norm over one complete cycle after the initial transient is 0.3 m."
   paper: 0.3
   unit: m
-  kind: qualitative
-  metric: readings:bowtie_classical_pose_nearest
-  band: {abs: 0.08}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:classical_pose_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_classical_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_classical_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_classical_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_classical_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_classical_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_classical_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_classical_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_classical_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_classical_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_classical_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_classical_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_classical_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_classical_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_classical_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_classical_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_classical_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_classical_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_classical_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_classical_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_classical_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_classical_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_classical_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_classical_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_classical_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_classical_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_classical_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_classical_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_classical_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_classical_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_classical_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_classical_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_classical_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.6a
-  statement: "Simulation, bowtie reference, classical: the maximum twist error norm over one cycle after the transient is 0.18 m/s."
+  statement: "Simulation, bowtie reference, classical: the maximum twist error norm over one complete cycle after the initial transient is 0.18 m/s."
   paper: 0.18
   unit: m/s
-  kind: qualitative
-  metric: readings:bowtie_classical_twist_nearest
-  band: {abs: 0.023}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:classical_twist_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_classical_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_classical_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_classical_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_classical_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_classical_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_classical_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_classical_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_classical_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_classical_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_classical_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_classical_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_classical_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_classical_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_classical_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_classical_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_classical_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_classical_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_classical_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_classical_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_classical_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_classical_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_classical_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_classical_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_classical_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_classical_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_classical_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_classical_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_classical_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_classical_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_classical_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_classical_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_hinf_eq_3_20_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.6b
-  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum pose error norm over one cycle after the transient is 0.1 m."
+  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum pose error norm over one complete cycle after the initial transient is 0.1 m."
   paper: 0.1
   unit: m
-  kind: qualitative
-  metric: readings:bowtie_hinf_eq_3_20_pose_nearest
-  band: {abs: 0.06}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:hinf_eq_3_20_pose_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.171-0.177 m in the settled window (from 12.57 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.17, max: 0.178}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_hinf_eq_3_20_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.6b
-  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum twist error norm over one cycle after the transient is 0.22 m/s."
+  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum twist error norm over one complete cycle after the initial transient is 0.22 m/s."
   paper: 0.22
   unit: m/s
-  kind: qualitative
-  metric: readings:bowtie_hinf_eq_3_20_twist_nearest
-  band: {abs: 0.027}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:hinf_eq_3_20_twist_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.389-0.392 m/s in the settled window (from 12.57 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.388, max: 0.392}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.hinf_lowers_max_pose_error
   study: omni
   where: Sec. 3.1.3, Figs 3.4 and 3.6
   statement: With the gain of Eq. 3.20 the H-infinity controller lowers the maximum pose error below the classical controller's on both references.
   paper: lower on both
-  unit: predicate
+  unit: m (worst of classical - H-infinity over the two references)
   kind: qualitative
-  metric: readings:hinf_lowers_max_pose_in_every_reading
-  band: {equals: true}
-  band_reason: The paper's central simulation claim, required to hold in every reading of the grid, not just in one.
-  note: Minimum over readings and both references of (classical - H-infinity) maximum pose error, which must be positive.
+  metric: readings:hinf_pose_advantage_primary
+  band: {min: 1.0e-9}
+  band_reason: The paper's central simulation claim; any positive advantage on both references holds it.
+  note: "Primary reading, min over the two references of (classical - H-infinity) maximum pose error. Until issue 16 this claim required every reading of the grid; with the settled window two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s), so the every-reading form is undefined; the other readings with a window are the alternatives (shown, never used to pass)."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:hinf_pose_advantage__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:hinf_pose_advantage__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:hinf_pose_advantage__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:hinf_pose_advantage__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:hinf_pose_advantage__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:hinf_pose_advantage__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:hinf_pose_advantage__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:hinf_pose_advantage__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:hinf_pose_advantage__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:hinf_pose_advantage__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:hinf_pose_advantage__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:hinf_pose_advantage__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:hinf_pose_advantage__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:hinf_pose_advantage__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:hinf_pose_advantage__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:hinf_pose_advantage__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:hinf_pose_advantage__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:hinf_pose_advantage__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:hinf_pose_advantage__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:hinf_pose_advantage__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:hinf_pose_advantage__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:hinf_pose_advantage__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:hinf_pose_advantage__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:hinf_pose_advantage__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:hinf_pose_advantage__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:hinf_pose_advantage__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:hinf_pose_advantage__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:hinf_pose_advantage__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:hinf_pose_advantage__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:hinf_pose_advantage__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:hinf_pose_advantage__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_second_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_second_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:hinf_pose_advantage__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:hinf_pose_advantage__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_measured_last_cycle
+
+- id: omni.circle_hinf_lowers_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.4
+  statement: "On the circle the H-infinity controller (Eq. 3.20) reduces the maximum twist error of the classical controller."
+  paper: "reduces (0.27 -> 0.2 m/s)"
+  unit: m/s (classical - H-infinity)
+  kind: qualitative
+  metric: "{circle:classical_twist_max} - {circle:hinf_eq_3_20_twist_max}"
+  band: {min: 1.0e-9}
+  band_reason: "The direction the text states (\"reduces\"); checked in the primary reading; any positive difference holds it."
+  note: "The numbers themselves are the claims omni.circle_classical_twist and omni.circle_hinf_eq_3_20_twist."
+  known_failure:
+    reason: "The Eq. 3.20 loop passes the twist and pose noise of Eq. 3.19 to the true twist (|T(jw)| about 1 at 2-4 rad/s), the slow classical loop filters it: closed form (phasors plus the decaying transient, no simulation) 0.12-0.16 m/s classical against 0.391-0.392 m/s H-infinity in their settled windows, a difference of -0.27 to -0.23 m/s. The paper's reduction would need measured-state errors (alternatives of the two maxima claims)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: -0.28, max: -0.22}
+
+
+- id: omni.bowtie_hinf_raises_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.6
+  statement: "On the bowtie the H-infinity controller (Eq. 3.20) slightly raises the maximum twist error of the classical controller."
+  paper: "slightly raises (0.18 -> 0.22 m/s)"
+  unit: m/s (H-infinity - classical)
+  kind: qualitative
+  metric: "{bowtie:hinf_eq_3_20_twist_max} - {bowtie:classical_twist_max}"
+  band: {min: 1.0e-9}
+  band_reason: "The direction the text states (\"slightly raises\"); checked in the primary reading; any positive difference holds it."
+  note: "The numbers themselves are the claims omni.bowtie_classical_twist and omni.bowtie_hinf_eq_3_20_twist."
+
+- id: omni.eq_3_20_k_xx
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 1, column 1 (x pose gain) is 5.01."
+  paper: 5.01
+  unit: N/m
+  kind: quantitative
+  metric: lmi:literal_min_k_xx
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the x pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_xx
+    weighted_min_gamma: lmi:weighted_min_k_xx
+    weighted_backed_off: lmi:weighted_backed_k_xx
+
+- id: omni.eq_3_20_k_yy
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 2, column 2 (y pose gain) is 5.01."
+  paper: 5.01
+  unit: N/m
+  kind: quantitative
+  metric: lmi:literal_min_k_yy
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the y pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_yy
+    weighted_min_gamma: lmi:weighted_min_k_yy
+    weighted_backed_off: lmi:weighted_backed_k_yy
+
+- id: omni.eq_3_20_k_xxd
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 1, column 4 (x twist gain) is 12.33."
+  paper: 12.33
+  unit: N s/m
+  kind: quantitative
+  metric: lmi:literal_min_k_xxd
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the x twist gain is at least sqrt(500 x 1 kg / 0.002) = 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_xxd
+    weighted_min_gamma: lmi:weighted_min_k_xxd
+    weighted_backed_off: lmi:weighted_backed_k_xxd
+
+- id: omni.eq_3_20_k_yyd
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 2, column 5 (y twist gain) is 12.33."
+  paper: 12.33
+  unit: N s/m
+  kind: quantitative
+  metric: lmi:literal_min_k_yyd
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the y twist gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_yyd
+    weighted_min_gamma: lmi:weighted_min_k_yyd
+    weighted_backed_off: lmi:weighted_backed_k_yyd
+
+- id: omni.eq_3_20_k_pp
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 3, column 3 (heading pose gain) is 35.31."
+  paper: 35.31
+  unit: N m/rad
+  kind: quantitative
+  metric: lmi:literal_min_k_pp
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the heading pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_pp
+    weighted_min_gamma: lmi:weighted_min_k_pp
+    weighted_backed_off: lmi:weighted_backed_k_pp
+
+- id: omni.eq_3_20_k_ppd
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 3, column 6 (heading twist gain) is 39.54."
+  paper: 39.54
+  unit: N m s/rad
+  kind: quantitative
+  metric: lmi:literal_min_k_ppd
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the heading twist gain is at least sqrt(500 x 0.005 kg m^2 / 0.002) = 35 (a weak bound at gamma = 1.001; at the solver's gamma - 1 of order 1e-7 it is of order 1e5); the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 35}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_ppd
+    weighted_min_gamma: lmi:weighted_min_k_ppd
+    weighted_backed_off: lmi:weighted_backed_k_ppd
+
+- id: omni.eq_3_20_zero_entries
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "The H-infinity-optimal gain of Eq. 3.20 is decoupled: its 12 other entries (x-y, x-heading and y-heading couplings) are 0."
+  paper: 0
+  unit: largest |entry| of the 12 printed as 0
+  kind: quantitative
+  metric: lmi:literal_min_k_zero_entries_max_abs
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints 0 among entries given to two decimals: an entry below 0.005 in magnitude prints as 0; no uncertainty is stated."
+  note: "Primary LMI reading as for omni.eq_3_20_k_xx. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_zero_entries_max_abs
+    weighted_min_gamma: lmi:weighted_min_k_zero_entries_max_abs
+    weighted_backed_off: lmi:weighted_backed_k_zero_entries_max_abs
 
 - id: omni.eq_3_20_stabilizes
   study: omni
   where: Eq. 3.20, Eq. 3.15
-  statement: The printed gain of Eq. 3.20 gives a Hurwitz closed loop A + B2 K.
-  paper: stabilizing
+  statement: "The printed gain of Eq. 3.20 gives a Hurwitz closed loop A + B2 K."
+  paper: "stabilizing"
   unit: max Re(eig) [1/s]
-  kind: qualitative
+  kind: identity
   metric: lmi:eq_3_20_max_real_eigenvalue
   band: {max: -1.0e-6}
-  band_reason: An H-infinity-optimal gain must stabilize; the mass and inertia are not given (m = 1 kg, d = 0.1 m chosen), so stability, not a number, is the predicate.
-  note: Whether Eq. 3.20 is consistent with any LMI formulation is reported in the LMI table (its closed-loop norm in each formulation's channels).
+  band_reason: "Any positive pose and twist gains stabilize a double integrator (per channel s^2 + (k_d/m) s + k_p/m), so this holds by construction for any m and d; a sanity check of the model and the gain as configured."
+  note: "Whether Eq. 3.20 is consistent with any LMI formulation: the claims omni.eq_3_20_k_* and the LMI table."
 
 - id: omni.literal_lmi_gamma_is_one
   study: omni
   where: Eq. 3.16 with Eq. 3.7-3.8
-  statement: Taken literally (the reference passes straight to the error through D11 = [I 0 0; 0 0 0]), the bounded real lemma has the optimal gamma = 1.
-  paper: not reported
+  statement: "Taken literally (the reference passes straight to the error through D11 = [I 0 0; 0 0 0]), the bounded real lemma has the optimal gamma = 1."
+  paper: "not reported"
   unit: gamma
-  kind: quantitative
+  kind: target
   metric: lmi:literal_gamma
   band: {min: 1.0, max: 1.001}
   band_reason: "||T|| >= sigma_max(D11) = 1 for every gain, and the infimum 1 is approached as the gains grow; the LMI margin (1e-7) and floor on P (1e-7) keep the solver's gamma a hair above 1."
-  note: The printed LMI is garbled (its right side reads D11^T); we solve the standard bounded-real-lemma LMI.
+  note: "Not in the dissertation: a property of its LMI taken literally. The printed LMI is garbled (its right side reads D11^T); we solve the standard bounded-real-lemma LMI."
 
 - id: omni.literal_lmi_gains_unbounded
   study: omni
-  where: Eq. 3.16
-  statement: The literal min-gamma problem drives P to its floor and the gain to very large values (the optimum is not attained).
-  paper: not reported
-  unit: "||K||"
-  kind: qualitative
-  metric: lmi:literal_gain_norm
-  band: {min: 1000.0}
-  band_reason: Measured before filing at 1e5-1e6; the predicate is only that the gain runs away (more than 1e3), which Eq. 3.20's gain (norm 53) does not.
-  note: Backing off to 1.05 gamma* and minimizing a bound on the gain gives finite gains (LMI table).
+  where: Eq. 3.16 with Eq. 3.7-3.8
+  statement: "The literal min-gamma problem has no minimizer: a gain certified at level gamma needs sigma_min(K_p) >= gamma / (gamma^2 - 1), which grows without bound as gamma -> 1, and the solver's design obeys that bound."
+  paper: "not reported"
+  unit: sigma_min(K_p) (gamma^2 - 1) / gamma
+  kind: target
+  metric: lmi:literal_dc_bound_ratio
+  band: {min: 0.99}
+  band_reason: "At s = 0 the loop must cancel the disturbance (u = -d) with pose error e = -K_p^-1 d, so T(0) = [[I, [-K_p^-1; 0], 0], [0, -I, 0]] and ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p); a valid certificate ||T|| < gamma therefore gives a ratio >= 1 exactly. The 1 % allows for the solver's accuracy on gamma - 1 (the LMI margin 1e-7 makes the certificate strict)."
+  note: "Replaces the earlier predicate ||K|| > 1e3, whose threshold was set after measuring. Eq. 3.20's own pose gain 5.01 gives ||T|| >= 1.105 in these channels by the same bound."
 
 - id: omni.lmi_certificates_hold
   study: omni
   where: Eq. 3.15-3.16
-  statement: For every formulation solved, the closed-loop H-infinity norm computed independently (frequency sweep) does not exceed the LMI's gamma, and every design is Hurwitz.
-  paper: not reported
+  statement: "For every formulation solved, the closed-loop H-infinity norm computed independently (frequency sweep) does not exceed the LMI's gamma, and every design is Hurwitz."
+  paper: "not reported"
   unit: predicate
-  kind: quantitative
+  kind: target
   metric: lmi:lmi_bound_holds
   band: {equals: true}
-  band_reason: The bounded real lemma certifies ||T|| < gamma; a violation would mean a wrong LMI or an inaccurate solver answer.
-  note: Solver hygiene (Clarabel, margins, status and P > 0 checked).
+  band_reason: "The bounded real lemma certifies ||T|| < gamma; a violation would mean a wrong LMI or an inaccurate solver answer."
+  note: "Solver hygiene (Clarabel, margins, status and P > 0 checked)."
 
 - id: omni.norm_by_two_methods
   study: omni
   where: Eq. 3.15
-  statement: The closed-loop H-infinity norms of the finite designs agree between a frequency sweep and Hamiltonian bisection.
-  paper: not reported
+  statement: "The closed-loop H-infinity norms of the finite designs agree between a frequency sweep and Hamiltonian bisection."
+  paper: "not reported"
   unit: max relative difference
-  kind: quantitative
+  kind: target
   metric: lmi:sweep_vs_hamiltonian_max_rel
   band: {max: 1.0e-6}
-  band_reason: Both methods are exact up to the sweep's refinement (xatol 1e-10 in log-frequency) and the bisection tolerance (1e-9).
-  note: The literal min-gamma design is too ill-conditioned for the Hamiltonian test and is excluded.
+  band_reason: "Both methods are exact up to the sweep's refinement (xatol 1e-10 in log-frequency) and the bisection tolerance (1e-9)."
+  note: "The literal min-gamma design is too ill-conditioned for the Hamiltonian test and is excluded."
 
 - id: omni.wheel_pipeline_matches
   study: omni
   where: Eq. 3.21-3.22, Sec. 3.1.4
-  statement: Passing the controller's wrench through wheel torques (Eq. 3.22) and measuring the pose by wheel odometry (Eq. 3.21) reproduces the direct simulation.
-  paper: not reported
+  statement: "Passing the controller's wrench through wheel torques (Eq. 3.22) and measuring the pose by wheel odometry (Eq. 3.21) reproduces the direct simulation."
+  paper: "not reported"
   unit: max abs difference of the error norms [m, m/s]
-  kind: quantitative
+  kind: target
   metric: wheels:max_abs_difference
   band: {max: 1.0e-3}
   band_reason: "With consistent maps the round trip is exact; what remains is the implicit integrator's tolerance (Radau, rtol 1e-8) and the direct run's linear input interpolation over 5 ms, about dt^2/8 max|w''| ||G|| = 3e-6 x 4 x 13 = 2e-4."
-  note: Eq. 3.21 is read with -r/3 as its third first-row entry so that Eq. 3.22 is its transpose (errata).
+  note: "Eq. 3.21 is read with -r/3 as its third first-row entry so that Eq. 3.22 is its transpose (errata)."
 
 - id: omni.experiment_circle
   study: omni
@@ -506,18 +1197,31 @@
   band_reason: The paper only claims r_ij > 0; the safety distance 0.1 m (about a Crazyflie 2.1's 92 mm motor-to-motor size) is chosen. Recomputed from the sampled trajectories of all UAVs (flying and failed) in 3D.
   note: Also checked from trajectory.csv in the tests.
 
+
+- id: uav.matlab_1.encloses_target
+  study: uav
+  where: Sec. 3.6.3, Fig. 3.56
+  statement: 'MATLAB scenario 1: the UAVs converge to a fixed formation that tracks the WMR, enclosing its position in the x-y plane.'
+  paper: encloses the target
+  unit: m (smallest signed distance of the target inside the formation's convex hull)
+  kind: qualitative
+  metric: matlab_1:target_enclosure_margin_m
+  band:
+    min: 0.0
+  band_reason: 'Written before the run. The text gives no number; the predicate is that the target''s x-y position lies inside the convex hull of the flying UAVs'' x-y positions (signed distance to the hull boundary, positive inside) at every sample from the initial convergence (the centroid stays within the 2-cm tolerance) to the end of the run.'
+  note: A degenerate (collinear) formation has no interior and counts as not enclosing (the margin is then minus the target's distance to the hull).
 - id: uav.matlab_1.lyapunov_nonincreasing
   study: uav
   where: Eq. 3.122-3.123, Fig. 3.56
   statement: 'MATLAB scenario 1 (3 UAVs, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: matlab_1:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1).
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16).
 
 - id: uav.matlab_2.velocity_converges
   study: uav
@@ -577,12 +1281,12 @@
   statement: 'MATLAB scenario 2 (5 UAVs, one fails at 20 s, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: matlab_2:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1).
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16).
 
 - id: uav.gazebo_1.velocity_converges
   study: uav
@@ -642,12 +1346,12 @@
   statement: 'Gazebo-like scenario 1 (3 UAVs, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: gazebo_1:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
 
 - id: uav.gazebo_2.velocity_converges
   study: uav
@@ -707,38 +1411,38 @@
   statement: 'Gazebo-like scenario 2 (4 UAVs, one fails at 30 s, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: gazebo_2:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
 
 - id: uav.lyapunov_balance
   study: uav
   where: Eq. 3.123, Appendix
-  statement: H(t) + int_t0^t sum_i e_i' Lambda K1 e_i' dt = H(t0) on every failure-free interval (H' equals Eq. 3.123, not just <= 0), summed over the four scenarios.
+  statement: H(t) + int_t0^t sum_i e_i' Lambda K1 e_i' dt = H(t0) on every failure-free interval (H' equals Eq. 3.123, not just <= 0), in each of the four scenarios (the worst one is checked).
   paper: 0
-  unit: sum of max relative deviations
-  kind: quantitative
-  metric: '{matlab_1:H_balance_max_rel} + {matlab_2:H_balance_max_rel} + {gazebo_1:H_balance_max_rel} + {gazebo_2:H_balance_max_rel}'
+  unit: max relative deviation (worst scenario)
+  kind: qualitative
+  metric: 'max({matlab_1:H_balance_max_rel}, {matlab_2:H_balance_max_rel}, {gazebo_1:H_balance_max_rel}, {gazebo_2:H_balance_max_rel})'
   band:
-    max: 4.0e-08
+    max: 1.0e-08
   band_reason: 'The dissipation integral is integrated with the state (rtol 1e-11); the identity is exact, so only integration error remains: 1e-8 per scenario, about 1000 times the tolerance.'
-  note: A tight check that the simulated dynamics are those of Eq. 3.121 with H of Eq. 3.122.
+  note: A tight check that the simulated dynamics are those of Eq. 3.121 with H of Eq. 3.122. Until issue 16 the four deviations were summed against 4e-8; the worst one is now held to the per-scenario 1e-8 the band_reason always gave.
 
 - id: uav.centroid_closed_form
   study: uav
   where: Eq. 3.128
-  statement: The forces of the potential cancel in the sum (sum_i h_i = 0), so the centroid error obeys m c'' + k1 lam c' + k1 c = 0 exactly; summed over the four scenarios.
+  statement: The forces of the potential cancel in the sum (sum_i h_i = 0), so the centroid error obeys m c'' + k1 lam c' + k1 c = 0 exactly; in each of the four scenarios (the worst one is checked).
   paper: 0
-  unit: m (sum of max deviations)
-  kind: quantitative
-  metric: '{matlab_1:centroid_closed_form_max_dev_m} + {matlab_2:centroid_closed_form_max_dev_m} + {gazebo_1:centroid_closed_form_max_dev_m} + {gazebo_2:centroid_closed_form_max_dev_m}'
+  unit: m (max deviation, worst scenario)
+  kind: identity
+  metric: 'max({matlab_1:centroid_closed_form_max_dev_m}, {matlab_2:centroid_closed_form_max_dev_m}, {gazebo_1:centroid_closed_form_max_dev_m}, {gazebo_2:centroid_closed_form_max_dev_m})'
   band:
-    max: 4.0e-07
+    max: 1.0e-07
   band_reason: Exact by Eq. 3.128 (pairwise forces are antisymmetric); the simulated centroid is compared with the matrix-exponential solution from the start of each interval; 1e-7 m per scenario allows integration error only.
-  note: The reason the centroid reconverges after a failure at a rate set by k1, lam and m alone.
+  note: The reason the centroid reconverges after a failure at a rate set by k1, lam and m alone. An identity of our implementation (since issue 16), not a reproduction - our h_i is a sum of antisymmetric pair terms, so sum_i h_i = 0 for every configuration by construction, and every UAV gets the same linear PD and feedforward terms, so the centroid ODE is exact whatever the run does. Until issue 16 the four deviations were summed against 4e-7; the worst one is now held to the per-scenario 1e-7 the band_reason gave.
 
 - id: uav.matlab_2.reconverges
   study: uav
@@ -772,12 +1476,12 @@
   statement: The reconvergence time after the failure equals the one predicted by the centroid's closed-form linear dynamics.
   paper: 0
   unit: s (simulated - predicted)
-  kind: quantitative
+  kind: identity
   metric: '{matlab_2:reconvergence_time_s} - {matlab_2:reconvergence_time_predicted_s}'
   band:
     abs: 0.04
   band_reason: Both are read on the same 0.02-s sample grid; the band is two samples.
-  note: 'Beyond the dissertation: reconvergence is set by the centroid ODE, not by the formation.'
+  note: 'Beyond the dissertation: reconvergence is set by the centroid ODE, not by the formation. An identity (since issue 16) - it follows from uav.centroid_closed_form, which holds by construction.'
 
 - id: uav.script_circle.converges
   study: uav
@@ -785,12 +1489,12 @@
   statement: With the published script's law and values (k1 = 1, k2 = 1, k3 = 0.02, a = 1, m = 0.05) and its circle (v = 0.1 m/s, r = 0.25 m), the velocity errors converge to zero.
   paper: -> 0
   unit: m/s (max over the last 5 s)
-  kind: qualitative
+  kind: target
   metric: script_circle:velocity_error_final_mps
   band:
     max: 0.001
   band_reason: 'Predicate as for the dissertation''s law: below 1 mm/s over the last 5 s.'
-  note: The script's law is Eq. 3.116 with lam = k2/k1 and K2 = k3 (same family); 3 UAVs and their start are chosen.
+  note: The script's law is Eq. 3.116 with lam = k2/k1 and K2 = k3 (same family); 3 UAVs and their start are chosen. A project target (since issue 16), the author's script, not the dissertation's text.
 
 - id: uav.script_circle.min_distance
   study: uav
@@ -798,12 +1502,12 @@
   statement: With the script's values the UAVs stay above the safety distance 0.1 m.
   paper: '> 0'
   unit: m
-  kind: qualitative
+  kind: target
   metric: script_circle:min_distance_m
   band:
     min: 0.1
   band_reason: Chosen safety distance 0.1 m, as for the other runs; the weak potential (k3 = 0.02) gives a tighter formation.
-  note: Recomputed from the sampled trajectories.
+  note: Recomputed from the sampled trajectories. A project target (since issue 16), the author's script, not the dissertation's text.
 
 - id: uav.script_circle.lyapunov_nonincreasing
   study: uav
@@ -811,12 +1515,12 @@
   statement: With the script's values the mass-weighted H is non-increasing.
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: target
   metric: script_circle:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact for the continuous-time loop; allowed discretization error 1e-8 H(t0) with rtol 1e-11 (samples every 0.05 s).
-  note: Eq. 3.122 as printed (no mass) is also evaluated and reported in the observations.
+  note: Eq. 3.122 as printed (no mass) is also evaluated and reported in the observations. A project target (since issue 16), the author's script, not the dissertation's text.
 
 - id: uav.sweep.all_reconverge
   study: uav
@@ -824,12 +1528,12 @@
   statement: In every run of the sweep (N = 4, 5, 6; 1 to N-2 failures at random times, 3 seeds) the centroid reconverges to within 2 cm after every failure before the next one.
   paper: 'true'
   unit: ''
-  kind: qualitative
+  kind: target
   metric: failure_sweep:all_reconverged
   band:
     equals: true
   band_reason: Predicate chosen before the runs; failures are at least 8 s apart and the last at most 20 s before the end.
-  note: The dissertation claims robustness to 'one or more' failures (Sec. 3.6.4) without numbers.
+  note: The dissertation claims robustness to 'one or more' failures (Sec. 3.6.4) without numbers. A project target (since issue 16), beyond the dissertation.
 
 - id: uav.sweep.min_distance
   study: uav
@@ -837,12 +1541,12 @@
   statement: In every run of the sweep the minimum pairwise distance stays above the safety distance 0.1 m.
   paper: '> 0'
   unit: m
-  kind: qualitative
+  kind: target
   metric: failure_sweep:min_distance_m
   band:
     min: 0.1
   band_reason: Chosen safety distance; random ground starts at least 0.8 m apart.
-  note: All UAV pairs, flying and failed, in 3D.
+  note: All UAV pairs, flying and failed, in 3D. A project target (since issue 16), beyond the dissertation.
 
 - id: uav.sweep.lyapunov_nonincreasing
   study: uav
@@ -850,18 +1554,18 @@
   statement: In every run of the sweep H is non-increasing on every failure-free interval.
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: target
   metric: failure_sweep:H_max_increase_rel
   band:
     max: 1.0e-06
   band_reason: The sweep integrates at rtol 1e-9 (to keep the pipeline short); allowed discretization error 1e-6 H(t0), 1000 times the tolerance.
-  note: 27 runs.
+  note: 27 runs. A project target (since issue 16), beyond the dissertation.
 
 - id: uav.experiment_one_uav
   study: uav
   where: Fig. 3.61
   statement: One Crazyflie tracks the Turtlebot3's circular trajectory while keeping a specific distance (20 s).
-  paper: reported
+  paper: reported (20 s)
   unit: ''
   kind: not-computational
   note: Physical experiment; no data. Listed, not reproduced.
@@ -870,7 +1574,7 @@
   study: uav
   where: Fig. 3.62
   statement: Three Crazyflies track the moving Turtlebot3 without colliding; their centre tracks the target (30 s).
-  paper: reported
+  paper: reported (30 s)
   unit: ''
   kind: not-computational
   note: Physical experiment; no data. Listed, not reproduced.
@@ -879,7 +1583,7 @@
   study: uav
   where: Fig. 3.63
   statement: Four Crazyflies; one lands at t = 15 s; the distance between the centre of the remaining three and the target jumps and then returns to about its earlier value (40 s).
-  paper: reported
+  paper: reported (40 s; failure at t = 15 s, after 30 s in the set-up text)
   unit: ''
   kind: not-computational
   note: Physical experiment; no data. Listed, not reproduced.
@@ -899,10 +1603,10 @@
   statement: With k_w < k_v < 0, beta evolves monotonically along every trajectory of (3.32)-(3.33) (m = -1, 0, 1).
   paper: monotone
   unit: fraction of trajectories
-  kind: quantitative
+  kind: identity
   metric: portrait_negative:beta_monotone_fraction
   band: {min: 1.0}
-  band_reason: Exact by Eq. 3.36 (tan(beta/2) is a pure exponential); every trajectory must be monotone.
+  band_reason: "True by construction: the portrait integrates the scalar autonomous Eq. 3.33, and every solution of a scalar autonomous ODE with a Lipschitz right side is monotone whatever the gains, so this checks the integrator, not the theorem. The theorem's statement is checked on the unicycle runs (quaternion.unicycle_beta_monotone_negative)."
   note: 72 trajectories, rho0 in 0.5-2 m, beta0 / pi in (-3, 3) away from the equilibria; gains -0.1, -0.5 (those of Fig. 3.14, Fig. 3.13 gives none).
 
 - id: quaternion.portrait_negative_converges
@@ -923,10 +1627,10 @@
   statement: With 0 < k_v < k_w, beta evolves monotonically along every trajectory (m = -1, 0, 1).
   paper: monotone
   unit: fraction of trajectories
-  kind: quantitative
+  kind: identity
   metric: portrait_positive:beta_monotone_fraction
   band: {min: 1.0}
-  band_reason: Exact by Eq. 3.36 with beta shifted by pi.
+  band_reason: "True by construction: a solution of the scalar autonomous Eq. 3.33 is monotone whatever the gains (a sanity check of the integrator). The corollary's statement is checked on the unicycle runs (quaternion.unicycle_beta_monotone_positive)."
   note: Gains 0.1, 0.5 (those of Fig. 3.14's cases 7-12).
 
 - id: quaternion.portrait_positive_converges
@@ -951,7 +1655,43 @@
   metric: portrait_negative:linearization_as_stated
   band: {equals: true}
   band_reason: A sign pattern of exactly computed eigenvalues (central differences of a linear-in-rho system).
-  note: n = -3..3; the converse for positive gains is portrait_positive:linearization_as_stated (shown in the report).
+  note: n = -3..3; the converse for positive gains is quaternion.linearization_positive.
+
+- id: quaternion.linearization_positive
+  study: quaternion
+  where: Sec. 3.2.1, below Eq. 3.33
+  statement: A converse statement about even and odd n holds true if 0 < k_v < k_w (linearized, the odd equilibria are stable and the even ones unstable).
+  paper: odd stable, even unstable
+  unit: boolean
+  kind: quantitative
+  metric: portrait_positive:linearization_as_stated
+  band: {equals: true}
+  band_reason: A sign pattern of exactly computed eigenvalues (central differences of a linear-in-rho system); written before the run that first checks it as a claim.
+  note: n = -3..3, k_v = 0.1, k_w = 0.5 (the gains of portrait_positive).
+
+- id: quaternion.unicycle_beta_monotone_negative
+  study: quaternion
+  where: Theorem 3.2.4, Fig. 3.14 cases 1-6
+  statement: With k_w < k_v < 0, beta = theta - alpha evolves monotonically along the unicycle's closed loop (Eq. 3.23 under Eq. 3.29-3.30).
+  paper: monotone
+  unit: fraction of runs (cases 1-6)
+  kind: quantitative
+  metric: fig_3_14:beta_monotone_fraction_negative
+  band: {min: 1.0}
+  band_reason: "Eq. 3.33 follows from the closed loop (3.31), so beta of the full plant must be monotone in every run (written before the run). beta is recomputed from x, y, theta while rho >= 1 um, where the state's noise (atol 1e-13 m / rho, rtol 1e-11) is below 1e-7 rad, so a step against the direction of more than 1e-6 rad (beta_monotone_tolerance_rad) is a real violation."
+  note: The reduced system is an outcome here, not the model (the portrait's monotone claims are identities). Cases 4 and 6 start on equilibria, where beta must stay within 1e-6 rad at every step.
+
+- id: quaternion.unicycle_beta_monotone_positive
+  study: quaternion
+  where: Corollary 3.2.5, Fig. 3.14 cases 7-12
+  statement: With 0 < k_v < k_w, beta = theta - alpha evolves monotonically along the unicycle's closed loop.
+  paper: monotone
+  unit: fraction of runs (cases 7-12)
+  kind: quantitative
+  metric: fig_3_14:beta_monotone_fraction_positive
+  band: {min: 1.0}
+  band_reason: "As for negative gains (written before the run): every run monotone, backward steps above 1e-6 rad while rho >= 1 um count as violations."
+  note: Cases 7 and 10 start on equilibria (beta0 = pi, -pi).
 
 - id: quaternion.beta_closed_form
   study: quaternion
@@ -974,14 +1714,14 @@
   kind: qualitative
   metric: fig_3_14:converged_fraction
   band: {min: 1.0}
-  band_reason: The initial configurations are not given (chosen); the predicate is that every run ends within 1 mm of the origin after 200 s.
+  band_reason: "The initial configurations are not given (chosen); the predicate is that every run ends within 1 mm of the origin after 200 s. Basis of the 1 mm: it is over three orders below rho0 (2.5-4.3 m) and, by Eq. 3.42 with its constant, orders above rho(200 s) of any case (rho0 exp(-|k_v| 200 s) = 2e-9 rho0 times a factor bounded by the start's beta0), so it separates convergence from stalling without deciding the outcome."
   note: Full unicycle (Eq. 3.23) under Eq. 3.29-3.30 computed from x, y, q_z, q_w. Cases 4, 6 have beta0 = 0, 2 pi; cases 7, 10 have beta0 = pi, -pi.
 
 - id: quaternion.remark_special_converge
   study: quaternion
   where: Remark 3.2.6, Fig. 3.14 cases 4, 6, 7, 10
   statement: With the gain sign the remark prescribes, the special initial angles beta0 = 2 m pi (negative gains) and (2m+1) pi (positive gains) converge.
-  paper: 4 of 4
+  paper: "cases 4, 6, 7, 10: 4 of 4"
   unit: runs
   kind: quantitative
   metric: fig_3_14:special_converged_count
@@ -1009,9 +1749,11 @@
   unit: max relative error
   kind: quantitative
   metric: fig_3_14:rho_closed_form_max_rel_error
+  alternatives:
+    printed_eq_3_42: fig_3_14:rho_printed_form_max_rel_error
   band: {max: 1.0e-6}
   band_reason: Exact for the closed loop (3.31); integration at rtol 1e-11 leaves ~1e-9. Compared while the closed form is >= 1e-6 m.
-  note: Eq. 3.42 as printed lacks its integration constant (rho(0) != rho0, errata); the form with the constant, rho0 [zeta/(1+zeta)^2 / (zeta0/(1+zeta0)^2)]^(k_v/2k_beta), is compared. The printed form's error at t = 0 is reported in the observations.
+  note: "Primary reading: Eq. 3.42 with its integration constant, rho0 [zeta/(1+zeta)^2 / (zeta0/(1+zeta0)^2)]^(k_v/2k_beta), because the text defines rho0 as the value of rho at t = 0 (below Eq. 3.39), which the printed form violates (errata). Alternative printed_eq_3_42: the form as printed, largest relative error over the non-special runs (reported, never used to pass)."
 
 - id: quaternion.rho_closed_form_divergent
   study: quaternion
@@ -1033,12 +1775,15 @@
   unit: runs whose clearance reached 0
   kind: qualitative
   metric: fig_3_15_nav:collisions
+  alternatives:
+    gradient: fig_3_15_nav_gradient:collisions
   band: {equals: 0}
   band_reason: Layout and initial configurations are not given (chosen before any run by a rule independent of the obstacles); the predicate is the theorem's claim of no collision.
   note: Literal ("polar") reading of Eq. 3.44, k_v = -0.5, k_w = 2 k_v. Clearance recomputed from the trajectory in the tests.
   known_failure:
-    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too."
-    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. So 4 of the 7 runs collide."
+    evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
+    expected: {min: 4, max: 4}
 
 - id: quaternion.fig_3_15_nav_converge
   study: quaternion
@@ -1048,12 +1793,15 @@
   unit: fraction of runs with rho < 1 mm
   kind: qualitative
   metric: fig_3_15_nav:converged_fraction
+  alternatives:
+    gradient: fig_3_15_nav_gradient:converged_fraction
   band: {min: 1.0}
   band_reason: Initial configurations chosen; predicate from the theorem ("almost any initial position").
   note: A run ends at a collision, at rho = 1 mm, or after 2000 s.
   known_failure:
-    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too; the converge claim fails because colliding runs end at contact."
-    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. A colliding run ends at contact and the other 3 reach the origin, so 3 of the 7 runs (0.43) converge."
+    evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
+    expected: {min: 0.428, max: 0.429}
 
 - id: quaternion.fig_3_15_art_no_collision
   study: quaternion
@@ -1063,12 +1811,15 @@
   unit: runs whose clearance reached 0
   kind: qualitative
   metric: fig_3_15_art:collisions
+  alternatives:
+    gradient: fig_3_15_art_gradient:collisions
   band: {equals: 0}
   band_reason: Layout and starts chosen before any run; predicate from the theorem.
   note: Literal ("polar") reading of Eq. 3.44, k_w = 2 k_v.
   known_failure:
-    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too."
-    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. So 4 of the 7 runs collide."
+    evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
+    expected: {min: 4, max: 4}
 
 - id: quaternion.fig_3_15_art_converge
   study: quaternion
@@ -1078,12 +1829,15 @@
   unit: fraction of runs with rho < 1 mm
   kind: qualitative
   metric: fig_3_15_art:converged_fraction
+  alternatives:
+    gradient: fig_3_15_art_gradient:converged_fraction
   band: {min: 1.0}
   band_reason: Starts chosen; predicate from the theorem.
   note: A run ends at a collision, at rho = 1 mm, or after 200 s.
   known_failure:
-    reason: "Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so the path is the obstacle-free path of Eq. 3.28 (a circle through the origin for k_w = 2 k_v) and the field only sets the speed along it; from starts whose obstacle-free path crosses an obstacle the robot collides, with either field and in the gradient reading too; the converge claim fails because colliding runs end at contact."
-    evidence: tests/test_quaternion_theory.py::test_path_of_eq_3_44_does_not_depend_on_the_field
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. A colliding run ends at contact and the other 3 reach the origin, so 3 of the 7 runs (0.43) converge."
+    evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
+    expected: {min: 0.428, max: 0.429}
 
 - id: quaternion.lemma_3_2_8_invariant_nav
   study: quaternion
@@ -1163,10 +1917,10 @@
   statement: With k_v = -0.5, k_w = -1.5 (backward) and k_v = 0.5, k_w = 1.5 (forward) the robot is stabilized to the target in both scenarios.
   paper: 4 of 4
   unit: fraction of runs with rho(T) < 1 mm
-  kind: qualitative
+  kind: target
   metric: fig_3_16_sim:converged_fraction
   band: {min: 1.0}
-  band_reason: The experiments' initial configurations are not given (chosen); predicate from the text.
+  band_reason: "A project target, not a dissertation result: the dissertation reports these runs as experiments (quaternion.experiments_position); the simulation and its initial configurations are the project's. Predicate from the text; 1 mm is over three orders below rho0 (1.8 m) and far above rho0 exp(-0.5 x 40 s) = 2e-9 rho0."
   note: A simulation standing in for the experiments; the experiments themselves are claim quaternion.experiments_position.
 
 - id: quaternion.fig_3_16_sim_no_cusps
@@ -1175,53 +1929,89 @@
   statement: The trajectories have no cusps (the speed v never changes sign).
   paper: no cusps
   unit: sign changes of v over all runs
-  kind: qualitative
+  kind: identity
   metric: fig_3_16_sim:v_sign_changes
   band: {equals: 0}
-  band_reason: A cusp of a unicycle path needs v to change sign; predicate stands in for the visual statement.
-  note: v = k_v rho keeps the sign of k_v while rho > 0.
+  band_reason: "True by construction: v = k_v rho (Eq. 3.29) with rho = ||x|| >= 0, and rho(t) > 0 at every finite time (Eq. 3.42 is a product of positive factors), so v keeps the sign of k_v in every run whatever the start; the count cannot be nonzero unless the law is mis-implemented. A sanity check, not a reproduction of the experiments' 'no cusps' (quaternion.experiments_position)."
+  note: A cusp of a unicycle path needs v to change sign; the metric counts sign changes of k_v rho recomputed from the state.
 
-- id: quaternion.fig_3_18_sim_no_collision
+- id: quaternion.fig_3_18_sim_nav_no_collision
   study: quaternion
-  where: Sec. 3.2.2, Fig. 3.18 (simulated counterpart)
-  statement: With 6 obstacles inside a 2.5 m boundary, the robot converges without collision for both fields.
+  where: Sec. 3.2.2, Fig. 3.18a (simulated counterpart)
+  statement: With the navigation function and 6 obstacles inside the 2.5 m boundary, the robot reaches the target without collision.
   paper: 0 collisions
-  unit: collisions over both fields
-  kind: qualitative
-  metric: "{fig_3_18_sim_nav:collisions} + {fig_3_18_sim_art:collisions}"
+  unit: runs whose clearance reached 1 mm
+  kind: target
+  metric: fig_3_18_sim_nav:collisions
   band: {equals: 0}
-  band_reason: Layout and starts chosen (not given); predicate from the text.
-  note: Two starts per field, k_v = -0.5, k_w = 2 k_v.
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Predicate from the text (no run touches an obstacle or the boundary)."
+  note: "Two starts, k_v = -0.5, k_w = 2 k_v. Both starts' obstacle-free circles (the path of Eq. 3.44, see the Fig. 3.15 claims) keep 0.18-0.21 m from every obstacle, so the field plays no part in this avoidance."
 
-- id: quaternion.fig_3_18_sim_converge
+- id: quaternion.fig_3_18_sim_nav_converge
   study: quaternion
-  where: Sec. 3.2.2, Fig. 3.18 (simulated counterpart)
-  statement: The robot converges to the target for both fields.
+  where: Sec. 3.2.2, Fig. 3.18a (simulated counterpart)
+  statement: With the navigation function, the robot converges to the target from every start.
   paper: all
-  unit: converged runs over both fields (of 4)
-  kind: qualitative
-  metric: "{fig_3_18_sim_nav:converged_count} + {fig_3_18_sim_art:converged_count}"
-  band: {equals: 4}
-  band_reason: Starts chosen; predicate from the text.
+  unit: fraction of runs with rho < 1 mm before the end
+  kind: target
+  metric: fig_3_18_sim_nav:converged_fraction
+  band: {min: 1.0}
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Predicate from the text; one claim per field so that a failing field cannot hide behind the other."
   note: Converged means rho < 1 mm before the end of the run.
 
-- id: quaternion.fig_3_19_sim_phi_to_zero
+- id: quaternion.fig_3_19_sim_nav_phi_to_zero
   study: quaternion
-  where: Sec. 3.2.2, Fig. 3.19 (simulated counterpart)
-  statement: phi and ||grad phi|| converge to zero as the robot approaches the target.
+  where: Sec. 3.2.2, Fig. 3.19 (simulated counterpart, navigation function)
+  statement: phi converges to zero as the robot approaches the target (navigation function).
   paper: to zero
-  unit: largest phi(T) / phi(0) over both fields
-  kind: qualitative
-  metric: "{fig_3_18_sim_nav:phi_final_rel_max} + {fig_3_18_sim_art:phi_final_rel_max}"
+  unit: largest phi(T) / phi(0) over the runs
+  kind: target
+  metric: fig_3_18_sim_nav:phi_final_rel_max
   band: {max: 1.0e-4}
-  band_reason: Near the goal phi ~ c rho^2, and rho falls from ~2 m to 1 mm, so phi / phi(0) ~ 1e-6 or less; 1e-4 allows for the shape of phi.
-  note: Sum of the two fields' ratios; ||grad phi|| is in the metrics and Fig. 3.19 (sim).
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Near the goal phi ~ c rho^2, and rho falls from ~2 m to 1 mm, so phi / phi(0) ~ 1e-6 or less; 1e-4 allows for the shape of phi."
+  note: "||grad phi|| is in the metrics (mu_final_rel_max) and in Fig. 3.19 (sim); it has no claim (no predicate was written for it before its values were seen)."
+
+- id: quaternion.fig_3_18_sim_art_no_collision
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.18b (simulated counterpart)
+  statement: With the attractive-repulsive field and 6 obstacles, the robot reaches the target without collision.
+  paper: 0 collisions
+  unit: runs whose clearance reached 1 mm
+  kind: target
+  metric: fig_3_18_sim_art:collisions
+  band: {equals: 0}
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Predicate from the text (no run touches an obstacle)."
+  note: "Two starts, k_v = -0.5, k_w = 2 k_v. Both starts' obstacle-free circles (the path of Eq. 3.44, see the Fig. 3.15 claims) keep 0.18-0.21 m from every obstacle, so the field plays no part in this avoidance."
+
+- id: quaternion.fig_3_18_sim_art_converge
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.18b (simulated counterpart)
+  statement: With the attractive-repulsive field, the robot converges to the target from every start.
+  paper: all
+  unit: fraction of runs with rho < 1 mm before the end
+  kind: target
+  metric: fig_3_18_sim_art:converged_fraction
+  band: {min: 1.0}
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Predicate from the text; one claim per field so that a failing field cannot hide behind the other."
+  note: Converged means rho < 1 mm before the end of the run.
+
+- id: quaternion.fig_3_19_sim_art_phi_to_zero
+  study: quaternion
+  where: Sec. 3.2.2, Fig. 3.19 (simulated counterpart, attractive-repulsive field)
+  statement: phi converges to zero as the robot approaches the target (attractive-repulsive field).
+  paper: to zero
+  unit: largest phi(T) / phi(0) over the runs
+  kind: target
+  metric: fig_3_18_sim_art:phi_final_rel_max
+  band: {max: 1.0e-4}
+  band_reason: "A project target, not a dissertation result: the dissertation reports Fig. 3.18 as an experiment (quaternion.experiments_avoidance); layout and starts are the project's. Near the goal phi ~ c rho^2, and rho falls from ~2 m to 1 mm, so phi / phi(0) ~ 1e-6 or less; 1e-4 allows for the shape of phi."
+  note: "||grad phi|| is in the metrics (mu_final_rel_max) and in Fig. 3.19 (sim); it has no claim (no predicate was written for it before its values were seen)."
 
 - id: quaternion.experiments_position
   study: quaternion
   where: Sec. 3.2.2, Figs 3.16-3.17
-  statement: On a TurtleBot3 Burger the position controller stabilizes the robot smoothly in four experiments (two per gain sign).
-  paper: experiment
+  statement: On a TurtleBot3 Burger the position controller stabilizes the robot smoothly, without oscillations or cusps, in four experiments (two per gain sign).
+  paper: 4 experiments
   unit: ""
   kind: not-computational
   note: Physical experiment; the simulated counterpart is fig_3_16_sim / fig_3_17_sim.
@@ -1230,7 +2020,7 @@
   study: quaternion
   where: Sec. 3.2.2, Figs 3.18-3.19
   statement: On a TurtleBot3 Burger the obstacle-avoidance controller reaches the target among 6 obstacles with both fields, phi and ||grad phi|| going to zero.
-  paper: experiment
+  paper: "2 experiments (6 obstacles, 2.5 m boundary)"
   unit: ""
   kind: not-computational
   note: Physical experiment; the simulated counterpart is fig_3_18_sim / fig_3_19_sim.

@@ -40,19 +40,25 @@
   issue: >-
       The letter shapes, their size and place, the spacing of the points of P and the definition of the "average RMSE" are not given.
   reading: >-
-      Block letters of height 4 cm from straight strokes and circular arcs (module mamp.consensus.letters), points at most 2 mm apart with every corner a point, transits between letters excluded; RMSE per letter of the tip path sampled uniformly in arc length, distance to the exact outline, averaged over the three letters. Time-uniform sampling and distance to the discretized polyline are reported too, and the RMSE is tabulated against the spacing.
+      Block letters of height 4 cm from straight strokes and circular arcs (module mamp.consensus.letters), points at most 2 mm apart with every corner a point, transits between letters excluded; RMSE per letter of the tip path sampled uniformly in arc length, distance to the exact outline, averaged over the three letters. Time-uniform sampling and distance to the discretized polyline are reported too, and the RMSE is tabulated against the spacing. Since issue 16 the stated 0.024 cm (and 0.16 %) is checked as a number (a factor-of-two band written before the run), not as the bound "at most 0.16 %"; the other readings and spacings are reported beside it.
 - study: consensus
   where: Sec. 2.1.4, Fig. 2.5
   issue: >-
-      "Large overshoots" is not defined.
+      "Large overshoots" is not defined, and no threshold for "large" is given.
   reading: >-
-      A link overshoots when its length leaves the interval between its initial and its final value by more than 5 % of the final value.
+      Overshoot in its control meaning: a link overshoots when its length passes its final value p_d / N (on the side away from its start) by more than a numerical tolerance, 1e-6 of the final length; every such link counts, as the text gives no basis for "large". Until issue 16 a link overshot when it left the interval between its initial and final value by more than 5 % of the final value (a threshold with no stated basis that decided the outcome); that count is reported as an alternative reading.
+- study: consensus
+  where: Sec. 2.1.4, Figs 2.4-2.5 (K versus lambda2)
+  issue: >-
+      The text contrasts K = 0.0382 < lambda2 (the links "undergo similar changes") with K = 0.764 > lambda2 (lengths "still changing significantly, two with large overshoots") from one unstated start, and turns it into a guideline (K not much larger than lambda2). Read as "no overshoot for K < lambda2", the statement does not hold in general.
+  reading: >-
+      Checked over K / lambda2 from 0.05 to 5 and six starts (scenario overshoot_sweep, tables/table_2_overshoot_region). The tip moves on the straight line of Eq. 2.35 whatever K; for K much smaller than lambda2 every chord stays near tip / N, so every length follows ||tip|| / N and passes below ||p_d|| / N when that straight path passes closer to the base than p_d (our Fig. 2.4 start, 2.2 % on every link: similar changes, as the text says, but an overshoot). As K nears lambda2 the forced modes of Eq. 2.28, weighted K / (lambda_j - K), make the leader link overshoot from every start. The claim consensus.no_overshoot_below_lambda2 fails, explained.
 - study: omni
   where: Eq. 3.16
   issue: >-
       The printed LMI is garbled (its right side reads D11^T), and taken literally with the realization of Eq. 3.7-3.8
       (D11 = [I 0 0; 0 0 0]: the reference passes straight to the error) its optimum gamma = 1 is not attained: P runs to
-      its floor and the gain to about 1e7.
+      its floor and the gain to about 1e7 (||K|| = 4.5e7 with the margins 1e-7).
   reading: >-
       The standard bounded-real-lemma LMI for u = K X. Reported: the literal min-gamma design (degenerate), the literal
       problem backed off to 1.05 gamma* with the smallest gain bound, and a weighted error-coordinate formulation
@@ -70,13 +76,54 @@
 - study: omni
   where: Sec. 3.1.3, Figs 3.4 and 3.6
   issue: >-
-      Whether the plotted errors use the true or the measured (noisy) state, which window "one complete cycle after the
-      transient" is, and the initial state are not given.
+      Whether the plotted errors use the true or the measured (noisy) state, which window "one complete cycle of the
+      robot around the reference trajectory after the robot's initial transient behavior" is, and the initial state
+      are not given. Eq. 3.6 defines e = r - y_p (the noise-free output) and Eq. 3.11 calls x the "measured" pose.
   reading: >-
-      Primary reading (fixed before any run): start at rest at the origin, true-state errors, maxima over the second
-      cycle [2 pi, 4 pi] s. The grid of 32 readings (mass 1 or 2.5 kg, printed or mass feedforward, start at the origin
-      or on the reference, true or measured errors, second or last cycle) is run and tabulated; each paper number is
-      checked against the nearest reading, and the best single reading is reported.
+      Primary reading: start at rest at the origin, true-state errors (Eq. 3.6, the performance output the LMI
+      bounds), m = 1 kg, printed feedforward, and the window given by a stated criterion: the run is cut into whole
+      reference cycles [k T, (k+1) T] (T = 2 pi s, counted from t = 0); each error norm's transient ends at its first
+      cycle k >= 1 whose maximum has stopped decreasing by more than 5 % (M_k >= 0.95 M_(k-1)), and the window is the
+      first whole cycle in which both norms are past their transient (k = max(k_pose, k_twist)), applied the same way
+      to every run on its own errors (mamp.omni.windows; config settle_fraction). A run in which a norm never stops
+      decreasing has no window (its maxima are missing, an error). A first version of the criterion (commit 93c228e)
+      required both norms to pass at the same k; as the steady state is not cycle-periodic (the disturbance of Eq.
+      3.19 has periods 2T and 4T) it left the classical circle run of the primary reading without a window (pose past
+      its transient at k = 5, twist at k = 6, the pose maximum 15 % lower in cycle 6 than in cycle 5) and 16 of the 48
+      readings without one; it was revised for that reason, before any claim was evaluated, with the first run's
+      per-cycle maxima and Eq. 3.20 window maxima already seen. Until issue 16 the primary window was the
+      second cycle [2 pi, 4 pi] s; it starts inside the classical run's transient (the circle's maximum 1.71 m falls
+      at t = 6.29 s, the first sample of the window), so the transient, not the controller, set the comparison. The
+      criterion was fixed before any claim was evaluated under it; the claims are the primary reading's values and
+      fall where they fall. The grid of 48 readings (mass 1 or 2.5 kg, printed or mass feedforward, start at the origin
+      or on the reference, true or measured errors, settled, second or last cycle) is run and tabulated and given
+      beside each claim as alternatives (min, max, nearest), never used to pass.
+- study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  issue: >-
+      The text says Eq. 3.20 is the optimal gain of the LMI of Eq. 3.16 (YALMIP with SeDuMi); m, I and the weights
+      are not given. Taken as stated (min gamma in the channels of Eq. 3.7-3.8) the problem has no minimizer: D11
+      passes r to e, so ||T|| >= 1 for every gain, and at s = 0 ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1 /
+      sigma_min(K_p), so any gain certified at gamma needs sigma_min(K_p) >= gamma / (gamma^2 - 1) (and twist gains
+      k_d >= sqrt(k_p m_i / (gamma^2 - 1)) from the entry u <- d at sqrt(k_p / m_i)).
+  reading: >-
+      The primary LMI reading is Eq. 3.16 as stated (literal min gamma, m = 1 kg, d = 0.1 m); its entries are checked
+      against the six nonzero entries of Eq. 3.20 (bands from the rounding) and fail, explained by the bounds above
+      (gains of order 1e6-1e7). No other formulation of the LMI table gives Eq. 3.20 either (alternatives: nearest
+      11.7-11.8 for 5.01, 20.4 for 12.33, 60.6 for 35.31, 26.9 for 39.54). Its zero entries are reproduced (the
+      designs are decoupled). Eq. 3.20 has ||T|| = 1.105 in the literal channels, exactly its DC bound.
+- study: omni
+  where: Sec. 3.1.3, Figs 3.4 and 3.6 (H-infinity maxima)
+  issue: >-
+      With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops
+      out, and past the transient the true errors are the steady state of the noise and disturbance of Eq. 3.19. The
+      Eq. 3.20 loop has |T(jw)| about 1 at the noise's 2-4 rad/s, so the true state follows the measurement noise:
+      true pose error about 0.16-0.17 m and twist error about 0.39 m/s on either reference (the paper: 0.1 m and
+      0.2 / 0.22 m/s), and the H-infinity twist error is larger, not smaller, than the classical one on the circle.
+  reading: >-
+      The primary reading (true-state errors, fixed before any run) is kept and these claims fail, explained by a closed
+      form (phasors plus the decaying transient, tests/test_omni_registry.py). The measured-error readings give 0.12-0.21
+      m/s for the H-infinity twist (alternatives), which suggests the paper plotted measured errors.
 - study: omni
   where: Eq. 3.19
   issue: >-
@@ -155,12 +202,18 @@
       The Gazebo simulations (quadrotor dynamics, firmware-like control) cannot be reproduced here.
   reading: >-
       Scenarios gazebo_1 and gazebo_2 are the same double-integrator simulation with the Gazebo scenarios' UAV counts (3; 4), failure time (30 s) and duration (100 s). The Gazebo runs themselves and the Crazyflie experiments are not-computational claims.
+- study: uav
+  where: Sec. 3.6.3 (experiments), Figs 3.61-3.63
+  issue: >-
+      The experimental set-up says Scenario 1 has three UAVs and that in Scenario 2 a UAV lands "after 30 s", while Fig. 3.61 shows one UAV (20 s), Fig. 3.62 three (30 s), and the results text and Fig. 3.63 have the UAV land at t = 15 s of a 40-s trial.
+  reading: >-
+      Physical experiments, not reproduced: listed as not-computational claims (uav.experiment_*) with every stated number, both failure times recorded.
 - study: quaternion
   where: Eq. 3.42
   issue: >-
       The closed form rho(t) = rho0 (zeta / (1 + zeta)^2)^(k_v / 2 k_beta) omits the integration constant of Eq. 3.39-3.41: at t = 0 it gives rho0 (zeta0 / (1 + zeta0)^2)^(k_v / 2 k_beta), not rho0 (zeta0/(1+zeta0)^2 <= 1/4), and it is 0 or undefined for eta0 = 0 or infinity.
   reading: >-
-      rho(t) = rho0 [ (zeta/(1+zeta)^2) / (zeta0/(1+zeta0)^2) ]^(k_v / 2 k_beta) = rho0 exp(k_v t) (cos^2(beta0/2) + sin^2(beta0/2) exp(2 k_beta t))^(-k_v / k_beta), finite for every beta0. This form is compared with the simulations; the printed form's error at t = 0 is reported.
+      rho(t) = rho0 [ (zeta/(1+zeta)^2) / (zeta0/(1+zeta0)^2) ]^(k_v / 2 k_beta) = rho0 exp(k_v t) (cos^2(beta0/2) + sin^2(beta0/2) exp(2 k_beta t))^(-k_v / k_beta), finite for every beta0. Primary because the text defines rho0 as the value of rho at t = 0 (below Eq. 3.39), which the printed form violates; it is compared with the simulations (quaternion.rho_closed_form). The printed form is that claim's alternative reading printed_eq_3_42 (its largest relative error over the non-special Fig. 3.14 runs, reported beside the claim, never used to pass); its error at t = 0 is in the observations.
 - study: quaternion
   where: Theorem 3.2.7 vs Figs 3.14-3.19
   issue: >-
@@ -172,7 +225,7 @@
   issue: >-
       Eq. 3.44 multiplies both v and omega of Eq. 3.28 by mu / rho. With alpha the polar angle of the position (as in Eq. 3.27 and the proof), d rho / d beta does not depend on mu, so the potential field only changes the speed along the obstacle-free path (a circle through the origin for k_w = 2 k_v, by Lemma 3.2.8) and cannot steer around an obstacle. The text's claim that any gradient-based holonomic law is adapted suggests alpha might be meant as the direction of grad phi.
   reading: >-
-      Primary ("polar"): Eq. 3.44 as printed, alpha = atan2(y, x), which the proof uses. Alternative ("gradient"): alpha = direction of grad phi, everything else as printed (both equal Eq. 3.28 for phi = ||x||^2 / 2). Both are run (fig_3_15, fig_3_15_gradient, table_3_avoidance, 30 random starts per field and reading).
+      Primary ("polar"): Eq. 3.44 as printed, alpha = atan2(y, x), which the proof uses. Alternative ("gradient"): alpha = direction of grad phi, everything else as printed (both equal Eq. 3.28 for phi = ||x||^2 / 2). Both are run (fig_3_15, fig_3_15_gradient, table_3_avoidance, 30 random starts per field and reading); the gradient reading is the alternative of the four Fig. 3.15 claims (reported beside them, never used to pass). The primary reading fails those claims: its path is the obstacle-free circle through the origin tangent to the initial heading, and the 4 of the 7 starts whose circle crosses an obstacle collide with either field (predicted from the start poses alone in tests/test_quaternion_theory.py). The simulated Fig. 3.18 starts were chosen with circles that clear every obstacle by 0.18 m, so those runs avoid collisions without help from the field.
 - study: quaternion
   where: Eq. 3.54
   issue: >-

@@ -18,7 +18,9 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       link_length_limits_m: [0.002, 0.03]  # chosen: prismatic limits 0.2-3 cm (not given)
       samples: 4001              # output samples, uniform in time
       snapshot_times_s: [0.0, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 400.0]  # grey configurations (Fig. 2.7)
-      overshoot_threshold: 0.05  # chosen: an excursion of 5 % of the final length is an overshoot
+      overshoot_tolerance: 1.0e-6  # chosen (numerical tolerance): a length passing its final value by more than 1e-6 of it overshoots (Sec. 2.1.4 "overshoot", control meaning)
+      excursion_threshold: 0.05  # the former reading (excursion outside [initial, final] > 5 %, no stated basis): reported as an alternative only
+      rate_fit_window: [1.0e-8, 1.0e-4]  # fit the disagreement's log-slope where signal / initial value is in here (as rate_sweep)
       integrator: &tight {rtol: 1.0e-11, atol: 1.0e-14}
     regulation_fast:             # Figs 2.5, 2.6, 2.8
       <<: *regulation
@@ -50,6 +52,24 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       <<: *asu
       kind: spacing_study
       spacings_m: [0.001, 0.002, 0.005, 0.01]
+    overshoot_sweep:             # Sec. 2.1.4: overshoot for K < lambda2 versus K > lambda2, over K / lambda2 and starts
+      kind: overshoot_sweep
+      n_segments: 5              # Sec. 2.1.4: 5-segment robot
+      gain_ratios: [0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.05, 1.2, 1.5, 2.0, 3.0, 5.0]  # K / lambda2 (chosen grid; 0.1 and 2.0 are the gains of Figs 2.4 and 2.5)
+      initial_lengths_m: [0.01, 0.01, 0.01, 0.01, 0.01]       # start 0: the Fig. 2.4 start (as regulation_slow)
+      initial_directions_deg: [10.0, 30.0, 50.0, 70.0, 90.0]
+      target_m: [0.04, 0.01]     # start 0's target (as regulation_slow)
+      random_starts: 5           # chosen: five seeded starts besides start 0
+      seed: 11
+      segment_length_m: 0.01     # seeded starts: links of 1 cm ...
+      length_variation: 0.3      # ... +- 30 %
+      bend_max_deg: 30.0         # bends between links uniform in +- 30 deg
+      target_fraction: [0.4, 0.9]  # target distance / initial total length, uniform; direction uniform
+      link_length_limits_m: [0.002, 0.03]  # as for regulation (reachability of the seeded targets)
+      horizon_decades: 8.0       # each run lasts until min(K, lambda2) has decayed by 8 decades (any later passing is below the 1e-6 tolerance)
+      samples: 2000
+      overshoot_tolerance: 1.0e-6  # as for regulation
+      integrator: {rtol: 1.0e-10, atol: 1.0e-14}  # integration error far below the 1e-6 overshoot tolerance
     rate_sweep:                  # the K-versus-lambda2 runs (Eq. 2.24-2.33)
       kind: rate_sweep
       n_segments: [3, 5, 10, 20]
@@ -96,7 +116,12 @@ omni:                            # Sec. 3.1, H-infinity vs classical tracking, o
         feedforward: printed     # u_ff = x_r'' as printed in Eq. 3.9 / 3.14
         initial_state: origin    # at rest at the origin, so the robot "approaches" the trajectory
       error_signal: "true"       # plotted errors of the true state
-      window: second_cycle       # "one complete cycle after the initial transient": [2 pi, 4 pi] s
+      window: settled            # "one complete cycle ... after the robot's initial transient behavior" (Sec. 3.1.3):
+                                 # whole reference cycles [k T, (k+1) T] (T = 2 pi s, from t = 0); each error norm's
+                                 # transient ends at its first cycle whose maximum drops by no more than settle_fraction;
+                                 # the window is the first cycle past both (mamp.omni.windows; errata), for every run
+      settle_fraction: 0.05      # chosen (the issue's example): a per-cycle drop of 5 % or less is no longer transient;
+                                 # fixed before any run was looked at under this criterion
       duration_s: 50.0           # Sec. 3.1.3: 50 s
       dt_s: 0.005
     bowtie:                      # Figs 3.5, 3.6
@@ -112,8 +137,9 @@ omni:                            # Sec. 3.1, H-infinity vs classical tracking, o
       feedforwards: [printed, mass]
       initial_states: [origin, reference]
       error_signals: ["true", measured]
-      windows: [second_cycle, last_cycle]
-      primary: {mass_kg: 1.0, feedforward: printed, initial_state: origin, error_signal: "true", window: second_cycle}
+      windows: [settled, second_cycle, last_cycle]
+      primary: {mass_kg: 1.0, feedforward: printed, initial_state: origin, error_signal: "true", window: settled}
+      settle_fraction: 0.05      # as in the tracking scenarios
       paper_maxima:              # Sec. 3.1.3, the maxima over one cycle (m, m/s)
         circle_classical_pose: 0.62
         circle_classical_twist: 0.27
@@ -259,6 +285,7 @@ quaternion:                      # Sec. 3.2, quaternion-based stabilization of a
       samples: 2001
       rho_tolerance_m: 1.0e-3    # chosen: converged when rho(T) < 1 mm
       divergence_factor: 10.0    # chosen: diverged when rho(T) > 10 rho(0) and rho never decreased
+      beta_monotone_tolerance_rad: 1.0e-6  # chosen: beta (from x, y, theta, while rho >= 1 um) may step back at most this (state noise ~1e-7 rad there)
       integrator: *tight_q
     remark_other_sign:           # Remark 3.2.6: cases 4, 6, 7, 10 with the other gain sign
       <<: *position

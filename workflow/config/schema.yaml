@@ -17,7 +17,7 @@ properties:
           type: object
           required: [kind]
           properties:
-            kind: {enum: [regulation, tracking, spacing_study, rate_sweep]}
+            kind: {enum: [regulation, tracking, spacing_study, rate_sweep, overshoot_sweep]}
           allOf:
             - if: {properties: {kind: {const: regulation}}}
               then: {$ref: "#/$defs/regulation"}
@@ -27,6 +27,8 @@ properties:
               then: {$ref: "#/$defs/spacing_study"}
             - if: {properties: {kind: {const: rate_sweep}}}
               then: {$ref: "#/$defs/rate_sweep"}
+            - if: {properties: {kind: {const: overshoot_sweep}}}
+              then: {$ref: "#/$defs/overshoot_sweep"}
   omni:
     description: Sec. 3.1, H-infinity versus classical tracking of an omnidirectional robot.
     type: object
@@ -159,7 +161,8 @@ $defs:
     type: object
     additionalProperties: false
     required: [kind, n_segments, gain, gamma_m, duration_s, initial_lengths_m, initial_directions_deg,
-               target_m, link_length_limits_m, samples, snapshot_times_s, overshoot_threshold, integrator]
+               target_m, link_length_limits_m, samples, snapshot_times_s, overshoot_tolerance,
+               excursion_threshold, rate_fit_window, integrator]
     properties:
       kind: {const: regulation}
       n_segments: {type: integer, minimum: 1, description: number of segments N}
@@ -172,7 +175,9 @@ $defs:
       link_length_limits_m: {$ref: "#/$defs/limits"}
       samples: {type: integer, minimum: 2}
       snapshot_times_s: {type: array, items: {type: number, minimum: 0}}
-      overshoot_threshold: {$ref: "#/$defs/positive"}
+      overshoot_tolerance: {$ref: "#/$defs/positive", description: passage beyond the final length / final length that counts as overshoot}
+      excursion_threshold: {$ref: "#/$defs/positive", description: former excursion reading, reported only}
+      rate_fit_window: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
       integrator: {$ref: "#/$defs/integrator"}
   letters:
     type: object
@@ -216,6 +221,30 @@ $defs:
     properties:
       <<: *tracking_fields
       spacings_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+  overshoot_sweep:
+    type: object
+    additionalProperties: false
+    required: [kind, n_segments, gain_ratios, initial_lengths_m, initial_directions_deg, target_m, random_starts,
+               seed, segment_length_m, length_variation, bend_max_deg, target_fraction, link_length_limits_m,
+               horizon_decades, samples, overshoot_tolerance, integrator]
+    properties:
+      kind: {const: overshoot_sweep}
+      n_segments: {type: integer, minimum: 2}
+      gain_ratios: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1, description: K / lambda2 of the runs}
+      initial_lengths_m: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 1}
+      initial_directions_deg: {type: array, items: {type: number}, minItems: 1}
+      target_m: {$ref: "#/$defs/point"}
+      random_starts: {type: integer, minimum: 0}
+      seed: {type: integer}
+      segment_length_m: {$ref: "#/$defs/positive"}
+      length_variation: {type: number, minimum: 0, exclusiveMaximum: 1}
+      bend_max_deg: {type: number, minimum: 0}
+      target_fraction: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
+      link_length_limits_m: {$ref: "#/$defs/limits"}
+      horizon_decades: {$ref: "#/$defs/positive"}
+      samples: {type: integer, minimum: 20}
+      overshoot_tolerance: {$ref: "#/$defs/positive"}
+      integrator: {$ref: "#/$defs/integrator"}
   rate_sweep:
     type: object
     additionalProperties: false
@@ -289,20 +318,22 @@ $defs:
     reference: {enum: [circle, bowtie]}
     reading: {$ref: "#/$defs/omni_reading"}
     error_signal: {enum: ["true", measured]}
-    window: {enum: [second_cycle, last_cycle]}
+    window: {enum: [settled, second_cycle, last_cycle]}
+    settle_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
     duration_s: {$ref: "#/$defs/positive"}
     dt_s: {$ref: "#/$defs/positive"}
   omni_tracking:
     allOf: [{$ref: "#/$defs/omni_common_fields"}]
     type: object
     additionalProperties: false
-    required: [kind, robot, gains, design, reference, reading, error_signal, window, duration_s, dt_s]
+    required: [kind, robot, gains, design, reference, reading, error_signal, window, settle_fraction, duration_s, dt_s]
     properties: *omni_tracking_fields
   omni_wheels:
     allOf: [{$ref: "#/$defs/omni_common_fields"}]
     type: object
     additionalProperties: false
-    required: [kind, robot, gains, design, reference, reading, error_signal, window, duration_s, dt_s, rtol, atol]
+    required: [kind, robot, gains, design, reference, reading, error_signal, window, settle_fraction, duration_s, dt_s,
+               rtol, atol]
     properties:
       <<: *omni_tracking_fields
       rtol: {$ref: "#/$defs/positive"}
@@ -322,7 +353,7 @@ $defs:
     type: object
     additionalProperties: false
     required: [kind, robot, gains, design, masses_kg, feedforwards, initial_states, error_signals, windows, primary,
-               paper_maxima, duration_s, dt_s]
+               paper_maxima, settle_fraction, duration_s, dt_s]
     properties:
       kind: {const: readings}
       robot: {}
@@ -332,7 +363,8 @@ $defs:
       feedforwards: {type: array, items: {enum: [printed, mass]}, minItems: 1}
       initial_states: {type: array, items: {enum: [origin, reference]}, minItems: 1}
       error_signals: {type: array, items: {enum: ["true", measured]}, minItems: 1}
-      windows: {type: array, items: {enum: [second_cycle, last_cycle]}, minItems: 1}
+      windows: {type: array, items: {enum: [settled, second_cycle, last_cycle]}, minItems: 1}
+      settle_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       primary:
         type: object
         additionalProperties: false
@@ -342,7 +374,7 @@ $defs:
           feedforward: {enum: [printed, mass]}
           initial_state: {enum: [origin, reference]}
           error_signal: {enum: ["true", measured]}
-          window: {enum: [second_cycle, last_cycle]}
+          window: {enum: [settled, second_cycle, last_cycle]}
       paper_maxima: {type: object, additionalProperties: {$ref: "#/$defs/positive"}}
       duration_s: {$ref: "#/$defs/positive"}
       dt_s: {$ref: "#/$defs/positive"}
@@ -452,7 +484,8 @@ $defs:
   q_position:
     type: object
     additionalProperties: false
-    required: [kind, cases, duration_s, samples, rho_tolerance_m, divergence_factor, integrator]
+    required: [kind, cases, duration_s, samples, rho_tolerance_m, divergence_factor, beta_monotone_tolerance_rad,
+               integrator]
     properties:
       kind: {const: position}
       cases: {type: array, items: {$ref: "#/$defs/q_case"}, minItems: 1}
@@ -460,6 +493,7 @@ $defs:
       samples: {type: integer, minimum: 2}
       rho_tolerance_m: {$ref: "#/$defs/positive"}
       divergence_factor: {$ref: "#/$defs/positive"}
+      beta_monotone_tolerance_rad: {$ref: "#/$defs/positive"}
       integrator: {$ref: "#/$defs/integrator"}
   q_field:
     type: object
