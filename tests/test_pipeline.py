@@ -29,7 +29,7 @@ def test_claim_holds_on_fresh_results(pipeline, claim):
     expected failure); a missing or non-finite metric is an error for every claim."""
     row = evaluate(claim, results_lookup(pipeline / "results"))
     assert row["status"] != "error", f"{claim.id}: {row['error']}"
-    if claim.machine_dependent:   # a measured time: DESIGN.md has no timed tests, so it is reported, not asserted
+    if claim.machine_dependent:   # a measured time: benchmarked, never timed in tests, so it is reported, not asserted
         if row["status"] == "failed":
             pytest.xfail(f"machine-dependent {claim.id}: measured {row['reproduced']} outside {row['band']}")
         return

@@ -3,7 +3,7 @@
 # (the classical gains K = 0.25 I and Lambda = 0.5 I, the amplitudes of Eq. 3.19, the 50-s, 25-s and 10-s
 # plot spans, the 120-degree wheel spacing, the coefficients of Eq. 3.17-3.18) are inputs, not results, and
 # are left out. The experimental numbers map to not-computational claims. Quotes are verbatim from
-# /work/shared/dissertation.md (its LaTeX included).
+# the dissertation's text (its LaTeX included).
 - where: Sec. 3.1 (abstract)
   quote: up to a $47.8 \%$ and $45.8 \%$ decrease in the maxi-
   value: 47.8

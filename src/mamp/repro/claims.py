@@ -160,7 +160,7 @@ class Claim:
     known_failure: str = ""   # why the dissertation's statement fails, when the project has shown it
     evidence: str = ""        # the test that demonstrates that mechanism
     expected: Band | None = None  # where the failing metric must lie for the failure to be the one explained
-    machine_dependent: bool = False  # a measured time: reported, never gating (DESIGN.md: no timed tests)
+    machine_dependent: bool = False  # a measured time: reported, never gating (performance is benchmarked, never timed in tests)
     alternatives: dict[str, str] = field(default_factory=dict)  # other readings: shown, never used to pass
 
     def references(self) -> list[tuple[str, str]]:
