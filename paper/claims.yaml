@@ -54,6 +54,30 @@
   band_reason: The paper gives no times; the predicate is that the ratio exceeds 1 (Eq. 2.37 predicts 0.764 / 0.0382 = 20 from the same start).
   note: Same initial configuration and target for both gains (chosen; not given).
 
+- id: consensus.consensus_rate_slow
+  study: consensus
+  where: Sec. 2.1.4, Fig. 2.4
+  statement: "With K = 0.0382 < lambda2, K governs the asymptotic convergence rate of the consensus dynamics: the disagreement of the segment vectors decays at 0.0382 /s."
+  paper: 0.0382
+  unit: "1/s"
+  kind: quantitative
+  metric: regulation_slow:dispersion_fitted_rate
+  band: {rel: 0.01}
+  band_reason: "Written before the run. By Eq. 2.28 the disagreement is a sum of exp(-K t) and exp(-lambda_j t) terms; with K = lambda2 / 10 the next mode (0.382 /s) is gone long before the fit window (disagreement between 1e-8 and 1e-4 of its initial value), so only the log-linear fit's integration noise remains; 1 % is generous for that and still excludes lambda2 or any other rate."
+  note: Fitted slope of log sqrt(sum_i ||Gp_i - mean||^2) on the Fig. 2.4 run.
+
+- id: consensus.consensus_rate_fast
+  study: consensus
+  where: Sec. 2.1.4, Fig. 2.5
+  statement: "With K = 0.764 > lambda2, lambda2 = 0.382 governs the asymptotic convergence rate of the consensus dynamics."
+  paper: 0.382
+  unit: "1/s"
+  kind: quantitative
+  metric: regulation_fast:dispersion_fitted_rate
+  band: {rel: 0.01}
+  band_reason: "Written before the run. The paper rounds lambda2 = 0.381966 to 0.382 (0.01 %); in the fit window (1e-4 to 1e-8 of the initial disagreement, t > 24 s) the next mode, exp(-K t) with K - lambda2 = 0.382 /s, weighs 1e-4 times its coefficient ratio or less, which biases the slope by well under 1 %."
+  note: Fitted slope of log sqrt(sum_i ||Gp_i - mean||^2) on the Fig. 2.5 run.
+
 - id: consensus.closed_form_slow
   study: consensus
   where: Eq. 2.27-2.28
@@ -128,15 +152,19 @@
 
 - id: consensus.no_overshoot_below_lambda2
   study: consensus
-  where: Sec. 2.1.4, Fig. 2.4
-  statement: With K = 0.0382 < lambda2 the link lengths converge without overshoot.
+  where: Sec. 2.1.4, Figs 2.4-2.5 (K versus lambda2)
+  statement: "For K < lambda2 the link lengths converge to their common value without overshoot (the text's contrast between K = 0.0382 < lambda2, where the links undergo similar changes, and K = 0.764 > lambda2, with overshoots), checked over K / lambda2 in [0.05, 0.95] and six starts."
   paper: 0
-  unit: links overshooting
+  unit: runs with K < lambda2 in which a link overshoots
   kind: qualitative
-  metric: regulation_slow:overshoot_count
+  metric: overshoot_sweep:overshooting_runs_below_lambda2
   band: {equals: 0}
-  band_reason: The initial configuration is not given, so the lengths cannot be compared; the predicate is the text's statement that no link overshoots.
-  note: A link overshoots when its length leaves the range between its initial and final value by more than 5 % of the final length. Initial configuration (a 90-degree arc of 1-cm links) and target chosen.
+  band_reason: "The statement is about the regime K < lambda2, not one gain or one start, so it is checked on every run of the sweep with K < lambda2 (5-segment robot, the Fig. 2.4 start and five seeded starts). Overshoot has its control meaning, the only basis the text gives: a link's length passes its final value p_d / N (on the side away from its start) by more than a numerical tolerance, 1e-6 of the final length (integration error is below 1e-9)."
+  note: tables/table_2_overshoot_region gives every run of the sweep (K / lambda2 from 0.05 to 5) and the region where the statement holds. Before issue 16 this was checked at K = 0.0382 from one start with a 5 % excursion threshold that had no stated basis.
+  known_failure:
+    reason: 'The tip moves on the straight line of Eq. 2.35 from its start to p_d whatever K. For K much smaller than lambda2 the consensus keeps every chord near tip / N, so every length follows ||tip|| / N and passes below ||p_d|| / N whenever that straight path passes closer to the base than p_d: four of the six starts (the Fig. 2.4 start among them, by 2.2 % on every link) overshoot at every K < lambda2. The other two overshoot as K nears lambda2, where the forced modes of Eq. 2.28, weighted K / (lambda_j - K), grow on the leader link. So at least the 44 runs of the four dipping starts (4 x 11 gains below lambda2) overshoot, at most all 66.'
+    evidence: tests/test_consensus_overshoot.py::test_straight_tip_path_makes_the_links_pass_their_final_value_for_k_below_lambda2
+    expected: {min: 44, max: 66}
 
 - id: consensus.two_overshoots_above_lambda2
   study: consensus
@@ -147,20 +175,68 @@
   kind: qualitative
   metric: regulation_fast:overshoot_count
   band: {equals: 2}
-  band_reason: The count depends on the unknown initial configuration; the predicate is the text's count of two.
-  note: Same definition of overshoot, configuration and target as for K = 0.0382.
+  band_reason: "The count depends on the unknown initial configuration; the predicate is the text's count of two. Overshoot in its control meaning (the text gives no other basis): the length passes its final value, on the side away from its start, by more than the numerical tolerance 1e-6 of the final length; \"large\" has no stated threshold, so every overshoot above the tolerance counts."
+  alternatives:
+    excursion_over_5_percent: regulation_fast:excursion_count
+  note: "Same configuration and target as for K = 0.0382. The alternative is the former reading (the length leaves the range between its initial and final value by more than 5 % of the final length), reported, never used to pass."
+  known_failure:
+    reason: 'Every link passes its final value: links 4 and 5, next to the leader (the only segment that sees E, Eq. 2.5), by far more than the 2.2 % dip of the straight tip path (Eq. 2.35), links 1 to 3, which follow the mean chord tip / N, by less than that dip but above the numerical tolerance. The text''s "two" are the two large ones; with no stated threshold for "large", the small ones count too, so three to five links overshoot.'
+    evidence: tests/test_consensus_overshoot.py::test_fast_run_passes_final_value_on_every_link_by_eq_2_28
+    expected: {min: 3, max: 5}
+
+- id: consensus.fifth_link_large_elongation
+  study: consensus
+  where: Sec. 2.1.4, Fig. 2.8
+  statement: With K = 0.764 the fifth link undergoes a large elongation, which could exceed its prismatic joint limit in practice.
+  paper: link 5
+  unit: link with the largest elongation
+  kind: qualitative
+  metric: regulation_fast:largest_elongation_link
+  band: {equals: 5}
+  band_reason: "Written before the run. The text singles out the fifth link as the one that elongates; the predicate is that link 5 has the largest elongation of the five links, elongation being max over t of (length - initial length) / initial length, and that it is positive (the metric is 0 when no link grows beyond its initial length by more than 1e-6)."
+  note: Initial configuration and target are chosen (errata); the elongation of every link is in the metrics (elongation_link_i).
+  known_failure:
+    reason: 'Only segment N sees the error (Eq. 2.5), so for K > lambda2 the last link changes length first along P_N . (p_d - tip_0). From our chosen start the target lies behind the last link (that product is negative) and every link starts longer than p_d / N (1 cm against 0.82 cm), so no link ever grows beyond its initial length: link 5 contracts most instead. The same start with a target ahead of the last link makes link 5 elongate most, as the text says; the dissertation''s start is not given.'
+    evidence: tests/test_consensus_overshoot.py::test_last_link_contracts_when_the_target_lies_behind_it_and_elongates_when_ahead
+    expected: {equals: 0}
 
 - id: consensus.asu_rmse
   study: consensus
   where: Sec. 2.1.4, Fig. 2.9
-  statement: The 15-link robot tracks "ASU" with an average RMSE of 0.024 cm, 0.16 % of its 15-cm length.
+  statement: The 15-link robot tracks "ASU" with an average RMSE of 0.024 cm.
+  paper: 0.024
+  unit: cm
+  kind: quantitative
+  metric: asu:rmse_mean_cm
+  band: {min: 0.012, max: 0.048}
+  band_reason: "Written before the run. The letter shapes, their size, the point spacing and the RMSE definition are not given, so the paper's two digits cannot be pinned; a reproduction within a factor of two (0.012-0.048 cm) shows the same tracking accuracy, one outside it a different one. Our letters and the 2-mm spacing were fixed before any run."
+  alternatives:
+    time_uniform_samples: asu:rmse_time_mean_cm
+    distance_to_polyline: asu:rmse_polyline_mean_cm
+    spacing_1mm: asu_spacing:rmse_cm_at_0.1cm
+    spacing_5mm: asu_spacing:rmse_cm_at_0.5cm
+    spacing_10mm: asu_spacing:rmse_cm_at_1cm
+  note: "RMSE per letter of the tip path (arc-length samples) against the exact letter outline, averaged over A, S and U; transits between letters excluded. Before issue 16 this claim checked the bound RMSE <= 0.16 % of the length instead of the number. The alternatives are other readings of the RMSE and other spacings, reported beside the claim, never used to pass."
+  known_failure:
+    reason: 'At the pre-registered 2-mm spacing the tip cuts the chords between the points of P (straight lines between gamma-balls, Eq. 2.35), so its RMSE against our letters is the chords'' sag on the 1-cm arcs of S and U (s^2 / 8R = 0.005 cm at most, about 0.002 cm averaged over the three letters by geometry alone) plus at most gamma = 0.01 cm of offset: 0.001-0.012 cm, below the factor-two band around 0.024 cm. The same geometry puts 0.024 cm between spacings of 5 and 10 mm for our letters; the dissertation gives neither its spacing nor its letters.'
+    evidence: tests/test_consensus_asu.py::test_chord_sag_puts_the_2mm_rmse_far_below_the_paper_and_the_spacing_decides
+    expected: {min: 0.001, max: 0.012}
+
+- id: consensus.asu_rmse_percent
+  study: consensus
+  where: Sec. 2.1 (introduction), Sec. 2.1.4
+  statement: The average RMSE of the "ASU" tracking is 0.16 % of the robot's initial length (15 cm).
   paper: 0.16
   unit: "% of initial length"
-  kind: qualitative
+  kind: quantitative
   metric: asu:rmse_mean_percent_of_length
-  band: {max: 0.16}
-  band_reason: The letter shapes, their size, the point spacing and the RMSE definition are not given, so 0.024 cm cannot be pinned; the predicate is the paper's point, an average RMSE no larger than 0.16 % of the length, on our documented letters at a 2-mm spacing fixed before the run.
-  note: RMSE per letter of the tip path (arc-length samples) against the exact letter outline, averaged over A, S and U; transits between letters excluded. The table of RMSE versus spacing shows how it depends on the spacing.
+  band: {min: 0.08, max: 0.32}
+  band_reason: "Written before the run. The same measurement as consensus.asu_rmse divided by the 15-cm initial length (0.024 / 15 = 0.16 %), so the same factor-of-two band for the same reasons (letters, spacing and RMSE definition not given)."
+  note: The text states "0.16 %" as the value of the error ("only 0.16 %"), not as a bound, so no separate bound claim.
+  known_failure:
+    reason: 'The same measurement as consensus.asu_rmse over the 15-cm length: the chord sag of the 2-mm spacing plus at most gamma gives 0.001-0.012 cm, that is 0.0067-0.08 % of 15 cm, below the factor-two band around 0.16 %.'
+    evidence: tests/test_consensus_asu.py::test_chord_sag_puts_the_2mm_rmse_far_below_the_paper_and_the_spacing_decides
+    expected: {min: 0.0067, max: 0.08}
 
 - id: consensus.asu_all_points_reached
   study: consensus
@@ -168,11 +244,11 @@
   statement: The switching controller brings the tip into the gamma-ball of every point of P in finite time.
   paper: 0
   unit: points missed
-  kind: quantitative
+  kind: qualitative
   metric: asu:switch_failures
   band: {equals: 0}
   band_reason: Corollary 2.1.4 guarantees it; a switch counts as missed if it takes longer than 3 x Eq. 2.37's dwell time.
-  note: Every one of the points of the designed "ASU" path.
+  note: Every one of the points of the designed "ASU" path. The 0 is the corollary's statement checked as a predicate, not a number stated by the text (kind qualitative since issue 16).
 
 - id: consensus.asu_dwell_times
   study: consensus
@@ -190,13 +266,13 @@
   study: consensus
   where: Eq. 2.8, 2.35
   statement: Between two points the tip moves in a straight line from within gamma of the first to the second, so it never leaves a gamma-tube around the polyline through P.
-  paper: 1.0e-4
+  paper: within gamma = 1e-4 m
   unit: m
-  kind: quantitative
+  kind: qualitative
   metric: asu:max_deviation_polyline_m
   band: {max: 1.0001e-4}
   band_reason: The tip obeys E' = -K E (Eq. 2.34), a straight line to the target; gamma = 1e-4 m bounds the offset at each switch, plus 0.01 % for integration and resampling.
-  note: Distance of arc-length samples of the tip path to the polyline through the points of each letter.
+  note: Distance of arc-length samples of the tip path to the polyline through the points of each letter. gamma is a parameter of the text, not a stated result, so the claim is Eq. 2.35's straight-line motion checked as a predicate (kind qualitative since issue 16).
 
 - id: consensus.rmse_grows_with_spacing
   study: consensus
@@ -204,11 +280,11 @@
   statement: The ASU RMSE grows with the spacing of the points of P.
   paper: not reported
   unit: predicate
-  kind: qualitative
+  kind: target
   metric: asu_spacing:rmse_increases_with_spacing
   band: {equals: true}
   band_reason: The tip cuts the chords between points, so a coarser spacing must deviate more from the curved strokes.
-  note: Spacings 1, 2, 5 and 10 mm; tables/table_2_rmse_spacing gives the values.
+  note: Spacings 1, 2, 5 and 10 mm; tables/table_2_rmse_spacing gives the values. Not a statement of the dissertation (a project target since issue 16).
 
 - id: consensus.tip_rate_is_K
   study: consensus
@@ -240,192 +316,807 @@
   statement: Every run of the sweep reaches the fit window (enough samples to fit both rates).
   paper: 0
   unit: runs without a fit
-  kind: quantitative
+  kind: identity
   metric: rate_sweep:unfitted_runs
   band: {equals: 0}
   band_reason: A run without a fit would silently drop out of the two rate claims above.
-  note: At least 10 samples inside the fit window for both signals.
+  note: At least 10 samples inside the fit window for both signals. A sanity check of our sweep (its horizon is chosen to reach the window), not a statement of the dissertation (an identity since issue 16).
 
 # ---------------------------------------------------------------- Sec. 3.1 omni
 - id: omni.circle_classical_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.4a
-  statement: "Simulation, circle reference, classical: the maximum pose error norm over one cycle after the transient is 0.62 m."
+  statement: "Simulation, circle reference, classical: the maximum pose error norm over one complete cycle after the initial transient is 0.62 m."
   paper: 0.62
   unit: m
-  kind: qualitative
-  metric: readings:circle_classical_pose_nearest
-  band: {abs: 0.067}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:classical_pose_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
+  known_failure:
+    reason: "The paper's 0.62 m is the maximum of cycle 3 (0.619 m in our run), still inside the classical transient: the slow classical loop (poles -0.125 +- 0.70j) drops the per-cycle maximum by 36 % to the next cycle. Past the transient (the settled window, cycle 6, from 37.7 s) the error is the steady state of the sinusoids of Eq. 3.19 (the reference drops out for M = I) plus what is left of the transient: closed form (phasors plus exp(A_cl t), no simulation) steady-state maximum 0.361 m, transient at most 0.030 m there, so 0.33-0.39 m."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.33, max: 0.40}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_classical_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_classical_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_classical_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_classical_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_classical_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_classical_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_classical_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_classical_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_classical_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_classical_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_classical_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_classical_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_classical_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_classical_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_classical_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_classical_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_classical_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_classical_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_classical_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_classical_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_classical_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_classical_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_classical_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_classical_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_classical_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_classical_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_classical_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_classical_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_classical_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_classical_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_classical_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_classical_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_classical_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_classical_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_classical_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_second_cycle: readings:circle_classical_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_classical_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_second_cycle: readings:circle_classical_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_classical_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_classical_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_classical_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_classical_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_classical_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_classical_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_classical_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.circle_classical_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.4a
-  statement: "Simulation, circle reference, classical: the maximum twist error norm over one cycle after the transient is 0.27 m/s."
+  statement: "Simulation, circle reference, classical: the maximum twist error norm over one complete cycle after the initial transient is 0.27 m/s."
   paper: 0.27
   unit: m/s
-  kind: qualitative
-  metric: readings:circle_classical_twist_nearest
-  band: {abs: 0.032}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:classical_twist_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
+  known_failure:
+    reason: "Past the transient (settled window from 37.7 s) the classical twist error is the steady state of the sinusoids of Eq. 3.19 (the reference drops out for M = I) plus what is left of the transient: closed form (phasors plus exp(A_cl t), no simulation) steady-state maximum 0.142 m/s, transient at most 0.022 m/s there, so 0.12-0.16 m/s; no post-transient cycle reaches the paper's 0.27 m/s (cycle 2, in the transient, has 0.57 m/s, cycle 3 0.21 m/s)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.11, max: 0.17}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_classical_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_classical_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_classical_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_classical_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_classical_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_classical_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_classical_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_classical_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_classical_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_classical_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_classical_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_classical_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_classical_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_classical_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_classical_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_classical_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_classical_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_classical_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_classical_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_classical_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_classical_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_classical_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_classical_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_classical_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_classical_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_classical_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_classical_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_classical_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_classical_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_classical_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_classical_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_classical_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_classical_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_classical_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_classical_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_second_cycle: readings:circle_classical_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_classical_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_second_cycle: readings:circle_classical_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_classical_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_classical_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_classical_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_classical_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_classical_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_classical_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_classical_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.circle_hinf_eq_3_20_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.4b
-  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum pose error norm over one cycle after the transient is 0.1 m."
+  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum pose error norm over one complete cycle after the initial transient is 0.1 m."
   paper: 0.1
   unit: m
-  kind: qualitative
-  metric: readings:circle_hinf_eq_3_20_pose_nearest
-  band: {abs: 0.06}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:hinf_eq_3_20_pose_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.154-0.157 m in the settled window (from 18.85 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.154, max: 0.158}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.circle_hinf_eq_3_20_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.4b
-  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum twist error norm over one cycle after the transient is 0.2 m/s."
+  statement: "Simulation, circle reference, H-infinity (Eq. 3.20): the maximum twist error norm over one complete cycle after the initial transient is 0.2 m/s."
   paper: 0.2
   unit: m/s
-  kind: qualitative
-  metric: readings:circle_hinf_eq_3_20_twist_nearest
-  band: {abs: 0.07}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: circle:hinf_eq_3_20_twist_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.391-0.392 m/s in the settled window (from 18.85 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.39, max: 0.393}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_classical_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.6a
-  statement: "Simulation, bowtie reference, classical: the maximum pose error norm over one cycle after the transient is 0.3 m."
+  statement: "Simulation, bowtie reference, classical: the maximum pose error norm over one complete cycle after the initial transient is 0.3 m."
   paper: 0.3
   unit: m
-  kind: qualitative
-  metric: readings:bowtie_classical_pose_nearest
-  band: {abs: 0.08}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:classical_pose_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_classical_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_classical_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_classical_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_classical_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_classical_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_classical_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_classical_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_classical_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_classical_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_classical_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_classical_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_classical_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_classical_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_classical_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_classical_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_classical_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_classical_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_classical_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_classical_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_classical_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_classical_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_classical_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_classical_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_classical_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_classical_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_classical_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_classical_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_classical_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_classical_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_classical_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_classical_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_classical_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_classical_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_classical_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_classical_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.6a
-  statement: "Simulation, bowtie reference, classical: the maximum twist error norm over one cycle after the transient is 0.18 m/s."
+  statement: "Simulation, bowtie reference, classical: the maximum twist error norm over one complete cycle after the initial transient is 0.18 m/s."
   paper: 0.18
   unit: m/s
-  kind: qualitative
-  metric: readings:bowtie_classical_twist_nearest
-  band: {abs: 0.023}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:classical_twist_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_classical_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_classical_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_classical_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_classical_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_classical_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_classical_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_classical_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_classical_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_classical_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_classical_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_classical_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_classical_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_classical_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_classical_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_classical_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_classical_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_classical_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_classical_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_classical_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_classical_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_classical_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_classical_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_classical_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_classical_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_classical_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_classical_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_classical_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_classical_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_classical_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_classical_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_classical_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_classical_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_classical_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_classical_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_hinf_eq_3_20_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.6b
-  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum pose error norm over one cycle after the transient is 0.1 m."
+  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum pose error norm over one complete cycle after the initial transient is 0.1 m."
   paper: 0.1
   unit: m
-  kind: qualitative
-  metric: readings:bowtie_hinf_eq_3_20_pose_nearest
-  band: {abs: 0.06}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:hinf_eq_3_20_pose_max
+  band: {abs: 0.05}
+  band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.171-0.177 m in the settled window (from 12.57 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.17, max: 0.178}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.bowtie_hinf_eq_3_20_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.6b
-  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum twist error norm over one cycle after the transient is 0.22 m/s."
+  statement: "Simulation, bowtie reference, H-infinity (Eq. 3.20): the maximum twist error norm over one complete cycle after the initial transient is 0.22 m/s."
   paper: 0.22
   unit: m/s
-  kind: qualitative
-  metric: readings:bowtie_hinf_eq_3_20_twist_nearest
-  band: {abs: 0.027}
-  band_reason: The mass, the initial state, the cycle and whether the plotted errors are true or measured are not given, so the number cannot be pinned; the predicate is that at least one reading of the documented grid (32 readings) gives the paper's value within half a unit of its last printed digit plus 10 %.
-  note: The claims table shows the nearest reading's value; the readings table gives every reading, the primary reading among them, and which reading is nearest.
+  kind: quantitative
+  metric: bowtie:hinf_eq_3_20_twist_max
+  band: {abs: 0.005}
+  band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  known_failure:
+    reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.389-0.392 m/s in the settled window (from 12.57 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: 0.388, max: 0.392}
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_settled
+    m2.5_mass_origin_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_settled
+    m2.5_mass_origin_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_last_cycle
 
 - id: omni.hinf_lowers_max_pose_error
   study: omni
   where: Sec. 3.1.3, Figs 3.4 and 3.6
   statement: With the gain of Eq. 3.20 the H-infinity controller lowers the maximum pose error below the classical controller's on both references.
   paper: lower on both
-  unit: predicate
+  unit: m (worst of classical - H-infinity over the two references)
   kind: qualitative
-  metric: readings:hinf_lowers_max_pose_in_every_reading
-  band: {equals: true}
-  band_reason: The paper's central simulation claim, required to hold in every reading of the grid, not just in one.
-  note: Minimum over readings and both references of (classical - H-infinity) maximum pose error, which must be positive.
+  metric: readings:hinf_pose_advantage_primary
+  band: {min: 1.0e-9}
+  band_reason: The paper's central simulation claim; any positive advantage on both references holds it.
+  note: "Primary reading, min over the two references of (classical - H-infinity) maximum pose error. Until issue 16 this claim required every reading of the grid; with the settled window two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s), so the every-reading form is undefined; the other readings with a window are the alternatives (shown, never used to pass)."
+  alternatives:
+    m1_printed_origin_true_second_cycle: readings:hinf_pose_advantage__m1_printed_origin_true_second_cycle
+    m1_printed_origin_true_last_cycle: readings:hinf_pose_advantage__m1_printed_origin_true_last_cycle
+    m1_printed_origin_measured_settled: readings:hinf_pose_advantage__m1_printed_origin_measured_settled
+    m1_printed_origin_measured_second_cycle: readings:hinf_pose_advantage__m1_printed_origin_measured_second_cycle
+    m1_printed_origin_measured_last_cycle: readings:hinf_pose_advantage__m1_printed_origin_measured_last_cycle
+    m1_printed_reference_true_settled: readings:hinf_pose_advantage__m1_printed_reference_true_settled
+    m1_printed_reference_true_second_cycle: readings:hinf_pose_advantage__m1_printed_reference_true_second_cycle
+    m1_printed_reference_true_last_cycle: readings:hinf_pose_advantage__m1_printed_reference_true_last_cycle
+    m1_printed_reference_measured_settled: readings:hinf_pose_advantage__m1_printed_reference_measured_settled
+    m1_printed_reference_measured_second_cycle: readings:hinf_pose_advantage__m1_printed_reference_measured_second_cycle
+    m1_printed_reference_measured_last_cycle: readings:hinf_pose_advantage__m1_printed_reference_measured_last_cycle
+    m1_mass_origin_true_settled: readings:hinf_pose_advantage__m1_mass_origin_true_settled
+    m1_mass_origin_true_second_cycle: readings:hinf_pose_advantage__m1_mass_origin_true_second_cycle
+    m1_mass_origin_true_last_cycle: readings:hinf_pose_advantage__m1_mass_origin_true_last_cycle
+    m1_mass_origin_measured_settled: readings:hinf_pose_advantage__m1_mass_origin_measured_settled
+    m1_mass_origin_measured_second_cycle: readings:hinf_pose_advantage__m1_mass_origin_measured_second_cycle
+    m1_mass_origin_measured_last_cycle: readings:hinf_pose_advantage__m1_mass_origin_measured_last_cycle
+    m1_mass_reference_true_settled: readings:hinf_pose_advantage__m1_mass_reference_true_settled
+    m1_mass_reference_true_second_cycle: readings:hinf_pose_advantage__m1_mass_reference_true_second_cycle
+    m1_mass_reference_true_last_cycle: readings:hinf_pose_advantage__m1_mass_reference_true_last_cycle
+    m1_mass_reference_measured_settled: readings:hinf_pose_advantage__m1_mass_reference_measured_settled
+    m1_mass_reference_measured_second_cycle: readings:hinf_pose_advantage__m1_mass_reference_measured_second_cycle
+    m1_mass_reference_measured_last_cycle: readings:hinf_pose_advantage__m1_mass_reference_measured_last_cycle
+    m2.5_printed_origin_true_settled: readings:hinf_pose_advantage__m2.5_printed_origin_true_settled
+    m2.5_printed_origin_true_second_cycle: readings:hinf_pose_advantage__m2.5_printed_origin_true_second_cycle
+    m2.5_printed_origin_true_last_cycle: readings:hinf_pose_advantage__m2.5_printed_origin_true_last_cycle
+    m2.5_printed_origin_measured_settled: readings:hinf_pose_advantage__m2.5_printed_origin_measured_settled
+    m2.5_printed_origin_measured_second_cycle: readings:hinf_pose_advantage__m2.5_printed_origin_measured_second_cycle
+    m2.5_printed_origin_measured_last_cycle: readings:hinf_pose_advantage__m2.5_printed_origin_measured_last_cycle
+    m2.5_printed_reference_true_settled: readings:hinf_pose_advantage__m2.5_printed_reference_true_settled
+    m2.5_printed_reference_true_second_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_true_second_cycle
+    m2.5_printed_reference_true_last_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_true_last_cycle
+    m2.5_printed_reference_measured_settled: readings:hinf_pose_advantage__m2.5_printed_reference_measured_settled
+    m2.5_printed_reference_measured_second_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_measured_second_cycle
+    m2.5_printed_reference_measured_last_cycle: readings:hinf_pose_advantage__m2.5_printed_reference_measured_last_cycle
+    m2.5_mass_origin_true_second_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_true_second_cycle
+    m2.5_mass_origin_true_last_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_true_last_cycle
+    m2.5_mass_origin_measured_second_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_measured_second_cycle
+    m2.5_mass_origin_measured_last_cycle: readings:hinf_pose_advantage__m2.5_mass_origin_measured_last_cycle
+    m2.5_mass_reference_true_settled: readings:hinf_pose_advantage__m2.5_mass_reference_true_settled
+    m2.5_mass_reference_true_second_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_true_second_cycle
+    m2.5_mass_reference_true_last_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_true_last_cycle
+    m2.5_mass_reference_measured_settled: readings:hinf_pose_advantage__m2.5_mass_reference_measured_settled
+    m2.5_mass_reference_measured_second_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_measured_second_cycle
+    m2.5_mass_reference_measured_last_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_measured_last_cycle
+
+- id: omni.circle_hinf_lowers_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.4
+  statement: "On the circle the H-infinity controller (Eq. 3.20) reduces the maximum twist error of the classical controller."
+  paper: "reduces (0.27 -> 0.2 m/s)"
+  unit: m/s (classical - H-infinity)
+  kind: qualitative
+  metric: "{circle:classical_twist_max} - {circle:hinf_eq_3_20_twist_max}"
+  band: {min: 1.0e-9}
+  band_reason: "The direction the text states (\"reduces\"); checked in the primary reading; any positive difference holds it."
+  note: "The numbers themselves are the claims omni.circle_classical_twist and omni.circle_hinf_eq_3_20_twist."
+  known_failure:
+    reason: "The Eq. 3.20 loop passes the twist and pose noise of Eq. 3.19 to the true twist (|T(jw)| about 1 at 2-4 rad/s), the slow classical loop filters it: closed form (phasors plus the decaying transient, no simulation) 0.12-0.16 m/s classical against 0.391-0.392 m/s H-infinity in their settled windows, a difference of -0.27 to -0.23 m/s. The paper's reduction would need measured-state errors (alternatives of the two maxima claims)."
+    evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
+    expected: {min: -0.28, max: -0.22}
+
+
+- id: omni.bowtie_hinf_raises_twist
+  study: omni
+  where: Sec. 3.1.3, Fig. 3.6
+  statement: "On the bowtie the H-infinity controller (Eq. 3.20) slightly raises the maximum twist error of the classical controller."
+  paper: "slightly raises (0.18 -> 0.22 m/s)"
+  unit: m/s (H-infinity - classical)
+  kind: qualitative
+  metric: "{bowtie:hinf_eq_3_20_twist_max} - {bowtie:classical_twist_max}"
+  band: {min: 1.0e-9}
+  band_reason: "The direction the text states (\"slightly raises\"); checked in the primary reading; any positive difference holds it."
+  note: "The numbers themselves are the claims omni.bowtie_classical_twist and omni.bowtie_hinf_eq_3_20_twist."
+
+- id: omni.eq_3_20_k_xx
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 1, column 1 (x pose gain) is 5.01."
+  paper: 5.01
+  unit: N/m
+  kind: quantitative
+  metric: lmi:literal_min_k_xx
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the x pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_xx
+    weighted_min_gamma: lmi:weighted_min_k_xx
+    weighted_backed_off: lmi:weighted_backed_k_xx
+
+- id: omni.eq_3_20_k_yy
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 2, column 2 (y pose gain) is 5.01."
+  paper: 5.01
+  unit: N/m
+  kind: quantitative
+  metric: lmi:literal_min_k_yy
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the y pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_yy
+    weighted_min_gamma: lmi:weighted_min_k_yy
+    weighted_backed_off: lmi:weighted_backed_k_yy
+
+- id: omni.eq_3_20_k_xxd
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 1, column 4 (x twist gain) is 12.33."
+  paper: 12.33
+  unit: N s/m
+  kind: quantitative
+  metric: lmi:literal_min_k_xxd
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the x twist gain is at least sqrt(500 x 1 kg / 0.002) = 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_xxd
+    weighted_min_gamma: lmi:weighted_min_k_xxd
+    weighted_backed_off: lmi:weighted_backed_k_xxd
+
+- id: omni.eq_3_20_k_yyd
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 2, column 5 (y twist gain) is 12.33."
+  paper: 12.33
+  unit: N s/m
+  kind: quantitative
+  metric: lmi:literal_min_k_yyd
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the y twist gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_yyd
+    weighted_min_gamma: lmi:weighted_min_k_yyd
+    weighted_backed_off: lmi:weighted_backed_k_yyd
+
+- id: omni.eq_3_20_k_pp
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 3, column 3 (heading pose gain) is 35.31."
+  paper: 35.31
+  unit: N m/rad
+  kind: quantitative
+  metric: lmi:literal_min_k_pp
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the heading pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 500}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_pp
+    weighted_min_gamma: lmi:weighted_min_k_pp
+    weighted_backed_off: lmi:weighted_backed_k_pp
+
+- id: omni.eq_3_20_k_ppd
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "Solving the LMI of Eq. 3.16 gives the H-infinity-optimal gain of Eq. 3.20; its entry row 3, column 6 (heading twist gain) is 39.54."
+  paper: 39.54
+  unit: N m s/rad
+  kind: quantitative
+  metric: lmi:literal_min_k_ppd
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
+  note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  known_failure:
+    reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the heading twist gain is at least sqrt(500 x 0.005 kg m^2 / 0.002) = 35 (a weak bound at gamma = 1.001; at the solver's gamma - 1 of order 1e-7 it is of order 1e5); the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
+    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    expected: {min: 35}
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_ppd
+    weighted_min_gamma: lmi:weighted_min_k_ppd
+    weighted_backed_off: lmi:weighted_backed_k_ppd
+
+- id: omni.eq_3_20_zero_entries
+  study: omni
+  where: Sec. 3.1.3, Eq. 3.20
+  statement: "The H-infinity-optimal gain of Eq. 3.20 is decoupled: its 12 other entries (x-y, x-heading and y-heading couplings) are 0."
+  paper: 0
+  unit: largest |entry| of the 12 printed as 0
+  kind: quantitative
+  metric: lmi:literal_min_k_zero_entries_max_abs
+  band: {abs: 0.005}
+  band_reason: "Eq. 3.20 prints 0 among entries given to two decimals: an entry below 0.005 in magnitude prints as 0; no uncertainty is stated."
+  note: "Primary LMI reading as for omni.eq_3_20_k_xx. The alternatives are the other formulations of the LMI table; shown, never used to pass."
+  alternatives:
+    literal_backed_off: lmi:literal_backed_k_zero_entries_max_abs
+    weighted_min_gamma: lmi:weighted_min_k_zero_entries_max_abs
+    weighted_backed_off: lmi:weighted_backed_k_zero_entries_max_abs
 
 - id: omni.eq_3_20_stabilizes
   study: omni
   where: Eq. 3.20, Eq. 3.15
-  statement: The printed gain of Eq. 3.20 gives a Hurwitz closed loop A + B2 K.
-  paper: stabilizing
+  statement: "The printed gain of Eq. 3.20 gives a Hurwitz closed loop A + B2 K."
+  paper: "stabilizing"
   unit: max Re(eig) [1/s]
-  kind: qualitative
+  kind: identity
   metric: lmi:eq_3_20_max_real_eigenvalue
   band: {max: -1.0e-6}
-  band_reason: An H-infinity-optimal gain must stabilize; the mass and inertia are not given (m = 1 kg, d = 0.1 m chosen), so stability, not a number, is the predicate.
-  note: Whether Eq. 3.20 is consistent with any LMI formulation is reported in the LMI table (its closed-loop norm in each formulation's channels).
+  band_reason: "Any positive pose and twist gains stabilize a double integrator (per channel s^2 + (k_d/m) s + k_p/m), so this holds by construction for any m and d; a sanity check of the model and the gain as configured."
+  note: "Whether Eq. 3.20 is consistent with any LMI formulation: the claims omni.eq_3_20_k_* and the LMI table."
 
 - id: omni.literal_lmi_gamma_is_one
   study: omni
   where: Eq. 3.16 with Eq. 3.7-3.8
-  statement: Taken literally (the reference passes straight to the error through D11 = [I 0 0; 0 0 0]), the bounded real lemma has the optimal gamma = 1.
-  paper: not reported
+  statement: "Taken literally (the reference passes straight to the error through D11 = [I 0 0; 0 0 0]), the bounded real lemma has the optimal gamma = 1."
+  paper: "not reported"
   unit: gamma
-  kind: quantitative
+  kind: target
   metric: lmi:literal_gamma
   band: {min: 1.0, max: 1.001}
   band_reason: "||T|| >= sigma_max(D11) = 1 for every gain, and the infimum 1 is approached as the gains grow; the LMI margin (1e-7) and floor on P (1e-7) keep the solver's gamma a hair above 1."
-  note: The printed LMI is garbled (its right side reads D11^T); we solve the standard bounded-real-lemma LMI.
+  note: "Not in the dissertation: a property of its LMI taken literally. The printed LMI is garbled (its right side reads D11^T); we solve the standard bounded-real-lemma LMI."
 
 - id: omni.literal_lmi_gains_unbounded
   study: omni
-  where: Eq. 3.16
-  statement: The literal min-gamma problem drives P to its floor and the gain to very large values (the optimum is not attained).
-  paper: not reported
-  unit: "||K||"
-  kind: qualitative
-  metric: lmi:literal_gain_norm
-  band: {min: 1000.0}
-  band_reason: Measured before filing at 1e5-1e6; the predicate is only that the gain runs away (more than 1e3), which Eq. 3.20's gain (norm 53) does not.
-  note: Backing off to 1.05 gamma* and minimizing a bound on the gain gives finite gains (LMI table).
+  where: Eq. 3.16 with Eq. 3.7-3.8
+  statement: "The literal min-gamma problem has no minimizer: a gain certified at level gamma needs sigma_min(K_p) >= gamma / (gamma^2 - 1), which grows without bound as gamma -> 1, and the solver's design obeys that bound."
+  paper: "not reported"
+  unit: sigma_min(K_p) (gamma^2 - 1) / gamma
+  kind: target
+  metric: lmi:literal_dc_bound_ratio
+  band: {min: 0.99}
+  band_reason: "At s = 0 the loop must cancel the disturbance (u = -d) with pose error e = -K_p^-1 d, so T(0) = [[I, [-K_p^-1; 0], 0], [0, -I, 0]] and ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p); a valid certificate ||T|| < gamma therefore gives a ratio >= 1 exactly. The 1 % allows for the solver's accuracy on gamma - 1 (the LMI margin 1e-7 makes the certificate strict)."
+  note: "Replaces the earlier predicate ||K|| > 1e3, whose threshold was set after measuring. Eq. 3.20's own pose gain 5.01 gives ||T|| >= 1.105 in these channels by the same bound."
 
 - id: omni.lmi_certificates_hold
   study: omni
   where: Eq. 3.15-3.16
-  statement: For every formulation solved, the closed-loop H-infinity norm computed independently (frequency sweep) does not exceed the LMI's gamma, and every design is Hurwitz.
-  paper: not reported
+  statement: "For every formulation solved, the closed-loop H-infinity norm computed independently (frequency sweep) does not exceed the LMI's gamma, and every design is Hurwitz."
+  paper: "not reported"
   unit: predicate
-  kind: quantitative
+  kind: target
   metric: lmi:lmi_bound_holds
   band: {equals: true}
-  band_reason: The bounded real lemma certifies ||T|| < gamma; a violation would mean a wrong LMI or an inaccurate solver answer.
-  note: Solver hygiene (Clarabel, margins, status and P > 0 checked).
+  band_reason: "The bounded real lemma certifies ||T|| < gamma; a violation would mean a wrong LMI or an inaccurate solver answer."
+  note: "Solver hygiene (Clarabel, margins, status and P > 0 checked)."
 
 - id: omni.norm_by_two_methods
   study: omni
   where: Eq. 3.15
-  statement: The closed-loop H-infinity norms of the finite designs agree between a frequency sweep and Hamiltonian bisection.
-  paper: not reported
+  statement: "The closed-loop H-infinity norms of the finite designs agree between a frequency sweep and Hamiltonian bisection."
+  paper: "not reported"
   unit: max relative difference
-  kind: quantitative
+  kind: target
   metric: lmi:sweep_vs_hamiltonian_max_rel
   band: {max: 1.0e-6}
-  band_reason: Both methods are exact up to the sweep's refinement (xatol 1e-10 in log-frequency) and the bisection tolerance (1e-9).
-  note: The literal min-gamma design is too ill-conditioned for the Hamiltonian test and is excluded.
+  band_reason: "Both methods are exact up to the sweep's refinement (xatol 1e-10 in log-frequency) and the bisection tolerance (1e-9)."
+  note: "The literal min-gamma design is too ill-conditioned for the Hamiltonian test and is excluded."
 
 - id: omni.wheel_pipeline_matches
   study: omni
   where: Eq. 3.21-3.22, Sec. 3.1.4
-  statement: Passing the controller's wrench through wheel torques (Eq. 3.22) and measuring the pose by wheel odometry (Eq. 3.21) reproduces the direct simulation.
-  paper: not reported
+  statement: "Passing the controller's wrench through wheel torques (Eq. 3.22) and measuring the pose by wheel odometry (Eq. 3.21) reproduces the direct simulation."
+  paper: "not reported"
   unit: max abs difference of the error norms [m, m/s]
-  kind: quantitative
+  kind: target
   metric: wheels:max_abs_difference
   band: {max: 1.0e-3}
   band_reason: "With consistent maps the round trip is exact; what remains is the implicit integrator's tolerance (Radau, rtol 1e-8) and the direct run's linear input interpolation over 5 ms, about dt^2/8 max|w''| ||G|| = 3e-6 x 4 x 13 = 2e-4."
-  note: Eq. 3.21 is read with -r/3 as its third first-row entry so that Eq. 3.22 is its transpose (errata).
+  note: "Eq. 3.21 is read with -r/3 as its third first-row entry so that Eq. 3.22 is its transpose (errata)."
 
 - id: omni.experiment_circle
   study: omni
@@ -506,18 +1197,31 @@
   band_reason: The paper only claims r_ij > 0; the safety distance 0.1 m (about a Crazyflie 2.1's 92 mm motor-to-motor size) is chosen. Recomputed from the sampled trajectories of all UAVs (flying and failed) in 3D.
   note: Also checked from trajectory.csv in the tests.
 
+
+- id: uav.matlab_1.encloses_target
+  study: uav
+  where: Sec. 3.6.3, Fig. 3.56
+  statement: 'MATLAB scenario 1: the UAVs converge to a fixed formation that tracks the WMR, enclosing its position in the x-y plane.'
+  paper: encloses the target
+  unit: m (smallest signed distance of the target inside the formation's convex hull)
+  kind: qualitative
+  metric: matlab_1:target_enclosure_margin_m
+  band:
+    min: 0.0
+  band_reason: 'Written before the run. The text gives no number; the predicate is that the target''s x-y position lies inside the convex hull of the flying UAVs'' x-y positions (signed distance to the hull boundary, positive inside) at every sample from the initial convergence (the centroid stays within the 2-cm tolerance) to the end of the run.'
+  note: A degenerate (collinear) formation has no interior and counts as not enclosing (the margin is then minus the target's distance to the hull).
 - id: uav.matlab_1.lyapunov_nonincreasing
   study: uav
   where: Eq. 3.122-3.123, Fig. 3.56
   statement: 'MATLAB scenario 1 (3 UAVs, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: matlab_1:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1).
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16).
 
 - id: uav.matlab_2.velocity_converges
   study: uav
@@ -577,12 +1281,12 @@
   statement: 'MATLAB scenario 2 (5 UAVs, one fails at 20 s, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: matlab_2:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1).
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16).
 
 - id: uav.gazebo_1.velocity_converges
   study: uav
@@ -642,12 +1346,12 @@
   statement: 'Gazebo-like scenario 1 (3 UAVs, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: gazebo_1:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
 
 - id: uav.gazebo_2.velocity_converges
   study: uav
@@ -707,38 +1411,38 @@
   statement: 'Gazebo-like scenario 2 (4 UAVs, one fails at 30 s, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: qualitative
   metric: gazebo_2:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
 
 - id: uav.lyapunov_balance
   study: uav
   where: Eq. 3.123, Appendix
-  statement: H(t) + int_t0^t sum_i e_i' Lambda K1 e_i' dt = H(t0) on every failure-free interval (H' equals Eq. 3.123, not just <= 0), summed over the four scenarios.
+  statement: H(t) + int_t0^t sum_i e_i' Lambda K1 e_i' dt = H(t0) on every failure-free interval (H' equals Eq. 3.123, not just <= 0), in each of the four scenarios (the worst one is checked).
   paper: 0
-  unit: sum of max relative deviations
-  kind: quantitative
-  metric: '{matlab_1:H_balance_max_rel} + {matlab_2:H_balance_max_rel} + {gazebo_1:H_balance_max_rel} + {gazebo_2:H_balance_max_rel}'
+  unit: max relative deviation (worst scenario)
+  kind: qualitative
+  metric: 'max({matlab_1:H_balance_max_rel}, {matlab_2:H_balance_max_rel}, {gazebo_1:H_balance_max_rel}, {gazebo_2:H_balance_max_rel})'
   band:
-    max: 4.0e-08
+    max: 1.0e-08
   band_reason: 'The dissipation integral is integrated with the state (rtol 1e-11); the identity is exact, so only integration error remains: 1e-8 per scenario, about 1000 times the tolerance.'
-  note: A tight check that the simulated dynamics are those of Eq. 3.121 with H of Eq. 3.122.
+  note: A tight check that the simulated dynamics are those of Eq. 3.121 with H of Eq. 3.122. Until issue 16 the four deviations were summed against 4e-8; the worst one is now held to the per-scenario 1e-8 the band_reason always gave.
 
 - id: uav.centroid_closed_form
   study: uav
   where: Eq. 3.128
-  statement: The forces of the potential cancel in the sum (sum_i h_i = 0), so the centroid error obeys m c'' + k1 lam c' + k1 c = 0 exactly; summed over the four scenarios.
+  statement: The forces of the potential cancel in the sum (sum_i h_i = 0), so the centroid error obeys m c'' + k1 lam c' + k1 c = 0 exactly; in each of the four scenarios (the worst one is checked).
   paper: 0
-  unit: m (sum of max deviations)
-  kind: quantitative
-  metric: '{matlab_1:centroid_closed_form_max_dev_m} + {matlab_2:centroid_closed_form_max_dev_m} + {gazebo_1:centroid_closed_form_max_dev_m} + {gazebo_2:centroid_closed_form_max_dev_m}'
+  unit: m (max deviation, worst scenario)
+  kind: identity
+  metric: 'max({matlab_1:centroid_closed_form_max_dev_m}, {matlab_2:centroid_closed_form_max_dev_m}, {gazebo_1:centroid_closed_form_max_dev_m}, {gazebo_2:centroid_closed_form_max_dev_m})'
   band:
-    max: 4.0e-07
+    max: 1.0e-07
   band_reason: Exact by Eq. 3.128 (pairwise forces are antisymmetric); the simulated centroid is compared with the matrix-exponential solution from the start of each interval; 1e-7 m per scenario allows integration error only.
-  note: The reason the centroid reconverges after a failure at a rate set by k1, lam and m alone.
+  note: The reason the centroid reconverges after a failure at a rate set by k1, lam and m alone. An identity of our implementation (since issue 16), not a reproduction - our h_i is a sum of antisymmetric pair terms, so sum_i h_i = 0 for every configuration by construction, and every UAV gets the same linear PD and feedforward terms, so the centroid ODE is exact whatever the run does. Until issue 16 the four deviations were summed against 4e-7; the worst one is now held to the per-scenario 1e-7 the band_reason gave.
 
 - id: uav.matlab_2.reconverges
   study: uav
@@ -772,12 +1476,12 @@
   statement: The reconvergence time after the failure equals the one predicted by the centroid's closed-form linear dynamics.
   paper: 0
   unit: s (simulated - predicted)
-  kind: quantitative
+  kind: identity
   metric: '{matlab_2:reconvergence_time_s} - {matlab_2:reconvergence_time_predicted_s}'
   band:
     abs: 0.04
   band_reason: Both are read on the same 0.02-s sample grid; the band is two samples.
-  note: 'Beyond the dissertation: reconvergence is set by the centroid ODE, not by the formation.'
+  note: 'Beyond the dissertation: reconvergence is set by the centroid ODE, not by the formation. An identity (since issue 16) - it follows from uav.centroid_closed_form, which holds by construction.'
 
 - id: uav.script_circle.converges
   study: uav
@@ -785,12 +1489,12 @@
   statement: With the published script's law and values (k1 = 1, k2 = 1, k3 = 0.02, a = 1, m = 0.05) and its circle (v = 0.1 m/s, r = 0.25 m), the velocity errors converge to zero.
   paper: -> 0
   unit: m/s (max over the last 5 s)
-  kind: qualitative
+  kind: target
   metric: script_circle:velocity_error_final_mps
   band:
     max: 0.001
   band_reason: 'Predicate as for the dissertation''s law: below 1 mm/s over the last 5 s.'
-  note: The script's law is Eq. 3.116 with lam = k2/k1 and K2 = k3 (same family); 3 UAVs and their start are chosen.
+  note: The script's law is Eq. 3.116 with lam = k2/k1 and K2 = k3 (same family); 3 UAVs and their start are chosen. A project target (since issue 16), the author's script, not the dissertation's text.
 
 - id: uav.script_circle.min_distance
   study: uav
@@ -798,12 +1502,12 @@
   statement: With the script's values the UAVs stay above the safety distance 0.1 m.
   paper: '> 0'
   unit: m
-  kind: qualitative
+  kind: target
   metric: script_circle:min_distance_m
   band:
     min: 0.1
   band_reason: Chosen safety distance 0.1 m, as for the other runs; the weak potential (k3 = 0.02) gives a tighter formation.
-  note: Recomputed from the sampled trajectories.
+  note: Recomputed from the sampled trajectories. A project target (since issue 16), the author's script, not the dissertation's text.
 
 - id: uav.script_circle.lyapunov_nonincreasing
   study: uav
@@ -811,12 +1515,12 @@
   statement: With the script's values the mass-weighted H is non-increasing.
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: target
   metric: script_circle:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact for the continuous-time loop; allowed discretization error 1e-8 H(t0) with rtol 1e-11 (samples every 0.05 s).
-  note: Eq. 3.122 as printed (no mass) is also evaluated and reported in the observations.
+  note: Eq. 3.122 as printed (no mass) is also evaluated and reported in the observations. A project target (since issue 16), the author's script, not the dissertation's text.
 
 - id: uav.sweep.all_reconverge
   study: uav
@@ -824,12 +1528,12 @@
   statement: In every run of the sweep (N = 4, 5, 6; 1 to N-2 failures at random times, 3 seeds) the centroid reconverges to within 2 cm after every failure before the next one.
   paper: 'true'
   unit: ''
-  kind: qualitative
+  kind: target
   metric: failure_sweep:all_reconverged
   band:
     equals: true
   band_reason: Predicate chosen before the runs; failures are at least 8 s apart and the last at most 20 s before the end.
-  note: The dissertation claims robustness to 'one or more' failures (Sec. 3.6.4) without numbers.
+  note: The dissertation claims robustness to 'one or more' failures (Sec. 3.6.4) without numbers. A project target (since issue 16), beyond the dissertation.
 
 - id: uav.sweep.min_distance
   study: uav
@@ -837,12 +1541,12 @@
   statement: In every run of the sweep the minimum pairwise distance stays above the safety distance 0.1 m.
   paper: '> 0'
   unit: m
-  kind: qualitative
+  kind: target
   metric: failure_sweep:min_distance_m
   band:
     min: 0.1
   band_reason: Chosen safety distance; random ground starts at least 0.8 m apart.
-  note: All UAV pairs, flying and failed, in 3D.
+  note: All UAV pairs, flying and failed, in 3D. A project target (since issue 16), beyond the dissertation.
 
 - id: uav.sweep.lyapunov_nonincreasing
   study: uav
@@ -850,18 +1554,18 @@
   statement: In every run of the sweep H is non-increasing on every failure-free interval.
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: quantitative
+  kind: target
   metric: failure_sweep:H_max_increase_rel
   band:
     max: 1.0e-06
   band_reason: The sweep integrates at rtol 1e-9 (to keep the pipeline short); allowed discretization error 1e-6 H(t0), 1000 times the tolerance.
-  note: 27 runs.
+  note: 27 runs. A project target (since issue 16), beyond the dissertation.
 
 - id: uav.experiment_one_uav
   study: uav
   where: Fig. 3.61
   statement: One Crazyflie tracks the Turtlebot3's circular trajectory while keeping a specific distance (20 s).
-  paper: reported
+  paper: reported (20 s)
   unit: ''
   kind: not-computational
   note: Physical experiment; no data. Listed, not reproduced.
@@ -870,7 +1574,7 @@
   study: uav
   where: Fig. 3.62
   statement: Three Crazyflies track the moving Turtlebot3 without colliding; their centre tracks the target (30 s).
-  paper: reported
+  paper: reported (30 s)
   unit: ''
   kind: not-computational
   note: Physical experiment; no data. Listed, not reproduced.
@@ -879,7 +1583,7 @@
   study: uav
   where: Fig. 3.63
   statement: Four Crazyflies; one lands at t = 15 s; the distance between the centre of the remaining three and the target jumps and then returns to about its earlier value (40 s).
-  paper: reported
+  paper: reported (40 s; failure at t = 15 s, after 30 s in the set-up text)
   unit: ''
   kind: not-computational
   note: Physical experiment; no data. Listed, not reproduced.
@@ -2256,56 +2960,67 @@
 
 # ---------------------------------------------------------------- Sec. 3.3 nmpc_pose
 
-# Claims of the nmpc_pose study (Sec. 3.3), parked while the study is in progress (issue 6 stays open).
-# Bands were written before the runs (helper branch nmpc_pose). 22 of these 50 fail in the current runs
-# (see paper/pending/README.md); they move back into paper/claims.yaml, unchanged, when the study is
-# registered in src/mamp/studies.py.
+# Claims of the nmpc_pose study (Sec. 3.3). Bands were written before the runs; the claims added for
+# issue 16 (Sec. 3.3.5 tuning: Ts and N_P cost, the ends of the recommended N_P range) were committed with
+# their bands before their first run. kinds: identity = true by construction (sanity check), target =
+# a project or issue target (not the dissertation's scorecard).
 
 - id: nmpc_pose.m1.reached
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 1)
   statement: 'one robot changes its pose: every robot reaches its goal position within the stated tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: m1:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: m1:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: chosen
   known_failure:
-    reason: "With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does, so the optimal first input is ~0. The run ends with robot 1 0.229 m off along x, where IPOPT finds no manoeuvre cheaper than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected."
+    reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
+      robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
+      needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does,
+      so the optimal first input is ~0. The run ends with robot 1 0.229 m off along x, where IPOPT finds no manoeuvre cheaper
+      than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected.'
     evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
+    expected: {min: 0.1, max: 0.35}
+
 - id: nmpc_pose.m1.input_bounds
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 1), Eq. 3.69
   statement: 'one robot changes its pose: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: m1:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.m2.reached
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 2)
   statement: 'two robots swap along nearly the same line: every robot reaches its goal position within the stated tolerance
     (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: m2:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: m2:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: chosen
+
 - id: nmpc_pose.m2.min_distance
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 2), Eq. 3.68
@@ -2321,36 +3036,46 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.m2.input_bounds
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 2), Eq. 3.69
   statement: 'two robots swap along nearly the same line: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: m2:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.m3.reached
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 3)
   statement: 'three robots cross paths: every robot reaches its goal position within the stated tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: m3:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: m3:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: chosen
   known_failure:
-    reason: "With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does, so the optimal first input is ~0. The run ends with robot 2 0.253 m off along x, where IPOPT finds no manoeuvre cheaper than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected."
+    reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
+      robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
+      needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does,
+      so the optimal first input is ~0. The run ends with robot 2 0.253 m off along x, where IPOPT finds no manoeuvre cheaper
+      than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected.'
     evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
+    expected: {min: 0.1, max: 0.35}
+
 - id: nmpc_pose.m3.min_distance
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 3), Eq. 3.68
@@ -2366,34 +3091,39 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.m3.input_bounds
   study: nmpc_pose
   where: Sec. 3.3.4 (videos, m = 3), Eq. 3.69
   statement: 'three robots cross paths: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: m3:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc1_sim.reached
   study: nmpc_pose
   where: Fig. 3.24, Table 3.1
   statement: 'Scenario 1 (4-robot square swap), simulation parameters: every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc1_sim:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc1_sim:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: goals of Fig. 3.24; d_min = 0.3, square at +-1 m, Ts = 0.1, Np = 50 (the author's 4-robot script and Table 3.1)
+
 - id: nmpc_pose.sc1_sim.min_distance
   study: nmpc_pose
   where: Fig. 3.24, Table 3.1, Eq. 3.68
@@ -2409,37 +3139,47 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.sc1_sim.input_bounds
   study: nmpc_pose
   where: Fig. 3.24, Table 3.1, Eq. 3.69
   statement: 'Scenario 1 (4-robot square swap), simulation parameters: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc1_sim:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc2_sim.reached
   study: nmpc_pose
   where: Fig. 3.26, Table 3.1
   statement: 'Scenario 2 (5 robots, V to the goal formation), simulation parameters: every robot reaches its goal position
     within the stated tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc2_sim:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc2_sim:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: 'goals of Fig. 3.26; the V start is chosen; d_min = 0.2 (chosen: goals 3 and 4 are only 0.25 m apart)'
   known_failure:
-    reason: "With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does, so the optimal first input is ~0. The run ends with robot 2 0.131 m off along x, where IPOPT finds no manoeuvre cheaper than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected."
+    reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
+      robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
+      needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does,
+      so the optimal first input is ~0. The run ends with robot 2 0.131 m off along x, where IPOPT finds no manoeuvre cheaper
+      than staying; offsets up to at least 0.35 m (Np = 30) are such equilibria, a 0.6-m offset is corrected.'
     evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
+    expected: {min: 0.1, max: 0.35}
+
 - id: nmpc_pose.sc2_sim.min_distance
   study: nmpc_pose
   where: Fig. 3.26, Table 3.1, Eq. 3.68
@@ -2455,6 +3195,7 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.sc2_sim.input_bounds
   study: nmpc_pose
   where: Fig. 3.26, Table 3.1, Eq. 3.69
@@ -2462,28 +3203,32 @@
     bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc2_sim:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc3_sim.reached
   study: nmpc_pose
   where: Fig. 3.28, Table 3.1
   statement: 'Scenario 3 (6-robot hexagon swap), simulation parameters: every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc3_sim:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc3_sim:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: 'goals of Fig. 3.28; Ts = 0.35 from Table 3.1 (the script: 0.3), Np = 35, d_min = 0.3'
+
 - id: nmpc_pose.sc3_sim.min_distance
   study: nmpc_pose
   where: Fig. 3.28, Table 3.1, Eq. 3.68
@@ -2500,21 +3245,30 @@
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   known_failure:
-    reason: "Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but sc3_sim runs at Ts = 0.35 s (Table 3.1), where one exact step at the input bounds lands 3.7 cm from the Euler point per robot, up to 7 cm for a pair the plan places exactly at d_min. The run's first violation (-1.2 cm) follows a successful step; the largest (-4.5 cm) follows a fallback step (see sim_no_solver_failures). The same run with the plant's exact step as the prediction model (scenario sc3_sim_exact_prediction) keeps every pair d_min apart to 2e-8 m."
+    reason: Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but
+      sc3_sim runs at Ts = 0.35 s (Table 3.1), where one exact step at the input bounds lands 3.7 cm from the Euler point
+      per robot, up to 7 cm for a pair the plan places exactly at d_min. The run's first violation (-1.2 cm) follows a successful
+      step; the largest (-4.5 cm) follows a fallback step (see nmpc_pose.sc3_sim.no_solver_failures). The same run with the
+      plant's exact step as the prediction model (scenario sc3_sim_exact_prediction) keeps every pair d_min apart to 2e-8
+      m.
     evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_misses_the_exact_plant_by_more_than_the_band_at_ts_0_35
+    expected: {min: -0.08, max: -0.01}
+
 - id: nmpc_pose.sc3_sim.input_bounds
   study: nmpc_pose
   where: Fig. 3.28, Table 3.1, Eq. 3.69
   statement: 'Scenario 3 (6-robot hexagon swap), simulation parameters: the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc3_sim:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc3_sim_exact_prediction.min_distance
   study: nmpc_pose
   where: Eq. 3.57 and 3.68 (alternative reading, beyond the dissertation)
@@ -2522,7 +3276,7 @@
     every pair at least d_min minus 1 cm apart: the violation of the Euler run comes from the model mismatch.'
   paper: n/a (tests the explanation of nmpc_pose.sc3_sim.min_distance)
   unit: m (min pairwise distance - d_min)
-  kind: qualitative
+  kind: target
   metric: '{sc3_sim_exact_prediction:min_pairwise_distance_m} - {sc3_sim_exact_prediction:d_min_m}'
   band:
     min: -0.01
@@ -2538,19 +3292,26 @@
   statement: 'Scenario 1 with the experiment''s parameters (simulated): every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc1_exp:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc1_exp:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: square at +-0.71 m (Fig. 3.25, garbled goals read as the simulation's layout), Ts = 0.1, Np = 45, d_min = 0.4 (hardware
     script), odometry noise
   known_failure:
-    reason: "With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1 and 2 on the bottom edge, each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan; from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena is large enough (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect. The noise-free run stalls the same way."
+    reason: With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1 and 2 on the bottom edge, each 0.9 m short
+      of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan;
+      from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena is large enough
+      (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect. The noise-free
+      run stalls the same way.
     evidence: tests/test_nmpc_pose_theory.py::test_experiment_deadlock_is_a_local_minimum_with_a_cheaper_way_out
+    expected: {min: 0.7, max: 1.1}
+
 - id: nmpc_pose.sc1_exp.min_distance
   study: nmpc_pose
   where: Fig. 3.25, Table 3.1, Eq. 3.68
@@ -2567,36 +3328,45 @@
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   known_failure:
-    reason: "The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise of the experiment runs (5 mm per coordinate) the plant is 1-2 cm inside d_min on steps whose plan holds the pair at exactly d_min (no fallback involved). The band's reason covers the Euler mismatch only (6 mm per pair at Ts = 0.1 s); the noise-free run stays within it (-1.7 mm)."
+    reason: The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise of the experiment
+      runs (5 mm per coordinate) the plant is 1-2 cm inside d_min on steps whose plan holds the pair at exactly d_min (no
+      fallback involved). The band's reason covers the Euler mismatch only (6 mm per pair at Ts = 0.1 s); the noise-free run
+      stays within it (-1.7 mm).
     evidence: tests/test_nmpc_pose_theory.py::test_odometry_noise_moves_the_plant_inside_d_min
+    expected: {min: -0.03, max: -0.01}
+
 - id: nmpc_pose.sc1_exp.input_bounds
   study: nmpc_pose
   where: Fig. 3.25, Table 3.1, Eq. 3.69
   statement: 'Scenario 1 with the experiment''s parameters (simulated): the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc1_exp:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc2_exp.reached
   study: nmpc_pose
   where: Fig. 3.27, Table 3.1
   statement: 'Scenario 2 with the experiment''s parameters (simulated): every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc2_exp:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc2_exp:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: goals of Fig. 3.27; chosen V start; Ts = 0.1, Np = 40, d_min = 0.4, odometry noise
+
 - id: nmpc_pose.sc2_exp.min_distance
   study: nmpc_pose
   where: Fig. 3.27, Table 3.1, Eq. 3.68
@@ -2613,39 +3383,53 @@
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   known_failure:
-    reason: "The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise (5 mm per coordinate) the plant is 1.7 cm inside the plan's distance on a regular step, beyond the band's 6 mm of Euler mismatch per pair. The noise-free run breaks the band too (-1.8 cm), on fallback steps after false infeasibility reports (the mechanism of sim_no_solver_failures)."
+    reason: The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise (5 mm per coordinate)
+      the plant is 1.7 cm inside the plan's distance on a regular step, beyond the band's 6 mm of Euler mismatch per pair.
+      The noise-free run breaks the band too (-1.8 cm), on fallback steps after false infeasibility reports (the mechanism
+      of nmpc_pose.sc3_sim.no_solver_failures).
     evidence: tests/test_nmpc_pose_theory.py::test_odometry_noise_moves_the_plant_inside_d_min
+    expected: {min: -0.04, max: -0.01}
+
 - id: nmpc_pose.sc2_exp.input_bounds
   study: nmpc_pose
   where: Fig. 3.27, Table 3.1, Eq. 3.69
   statement: 'Scenario 2 with the experiment''s parameters (simulated): the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc2_exp:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
+
 - id: nmpc_pose.sc3_exp.reached
   study: nmpc_pose
   where: Fig. 3.29, Table 3.1
   statement: 'Scenario 3 with the experiment''s parameters (simulated): every robot reaches its goal position within the stated
     tolerance (no deadlock).'
   paper: all reach
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: sc3_exp:all_reached
-  band:
-    equals: true
-  band_reason: The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
-    predicate is that the final position error of every robot is at most goal_position_tolerance_m = 0.1 m (chosen; the NMPC
-    without terminal cost keeps a few-cm offset) within the run's time cap.
+  metric: sc3_exp:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'The dissertation shows the runs only as snapshots/videos; start poses or constants are partly chosen, so the
+    predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position within the run''s time
+    cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing radius (about 0.105 m;
+    Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
+    terminal cost keeps an offset of a few cm.'
   note: goals of Fig. 3.29; Ts = 0.3, Np = 35, v in +-0.15, w in +-1.5, d_min = 0.4, odometry noise
   known_failure:
-    reason: "With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1, 3 on y = -0.4 and 4, 6 on y = +0.4, each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan; from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena is large enough (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect. Which run stalls depends on the noise realisation: the noise-free run reaches."
+    reason: 'With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1, 3 on y = -0.4 and 4, 6 on y = +0.4,
+      each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns
+      the stalled plan; from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena
+      is large enough (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect.
+      Which run stalls depends on the noise realisation: the noise-free run reaches.'
     evidence: tests/test_nmpc_pose_theory.py::test_experiment_deadlock_is_a_local_minimum_with_a_cheaper_way_out
+    expected: {min: 0.7, max: 1.1}
+
 - id: nmpc_pose.sc3_exp.min_distance
   study: nmpc_pose
   where: Fig. 3.29, Table 3.1, Eq. 3.68
@@ -2662,138 +3446,358 @@
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   known_failure:
-    reason: "At Ts = 0.3 s with |v| <= 0.15 m/s, |w| <= 1.5 rad/s the exact plant can end 2 cm closer than the Euler prediction for a converging pair, twice the band, before any noise; the odometry noise (5 mm per coordinate) and fallback steps after false infeasibility reports add to it (noise-free: -4.3 cm)."
+    reason: 'At Ts = 0.3 s with |v| <= 0.15 m/s, |w| <= 1.5 rad/s the exact plant can end 2 cm closer than the Euler prediction
+      for a converging pair, twice the band, before any noise; the odometry noise (5 mm per coordinate) and fallback steps
+      after false infeasibility reports add to it (noise-free: -4.3 cm).'
     evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_alone_can_break_the_band_in_experiment_scenario_3
+    expected: {min: -0.07, max: -0.01}
+
 - id: nmpc_pose.sc3_exp.input_bounds
   study: nmpc_pose
   where: Fig. 3.29, Table 3.1, Eq. 3.69
   statement: 'Scenario 3 with the experiment''s parameters (simulated): the applied velocities respect their bounds.'
   paper: '|v| <= v_max, |w| <= w_max'
   unit: m/s or rad/s (largest excess)
-  kind: quantitative
+  kind: identity
   metric: sc3_exp:input_bound_excess
   band:
     max: 1.0e-06
-  band_reason: Bounds are variable bounds of the NLP; IPOPT may exceed them only by its bound relaxation (1e-8 relative),
-    far below 1e-6.
+  band_reason: 'True by construction: v and w are bounded variables of the NLP (Eq. 3.69), and the applied input is the solution''s
+    first input, a previous plan''s input or zero (fallback), all inside the bounds; IPOPT may exceed them only by its bound
+    relaxation (1e-8 relative), far below 1e-6. A sanity check of the implementation.'
   note: Excess = max(|v| - v_max, |w| - w_max, 0) over the run.
-- id: nmpc_pose.sim_no_solver_failures
+
+- id: nmpc_pose.sc1_sim.no_solver_failures
   study: nmpc_pose
-  where: Sec. 3.3.4, Algorithm 1
-  statement: IPOPT solves every step of the three simulation scenarios (no failure, no fallback).
+  where: Sec. 3.3.4, Algorithm 1, Table 3.1 (Scenario 1, simulation)
+  statement: IPOPT solves every step of the Scenario 1 simulation run (no failure, no fallback).
   paper: implied
   unit: failed steps
   kind: qualitative
-  metric: '{sc1_sim:failures} + {sc2_sim:failures} + {sc3_sim:failures}'
-  band:
-    max: 0
+  metric: sc1_sim:failures
+  band: {max: 0}
   band_reason: The dissertation reports no failure; any failed step (counted, with the fallback applied) fails the predicate.
+    One claim per scenario (was one sum over the three).
+  note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
+
+- id: nmpc_pose.sc2_sim.no_solver_failures
+  study: nmpc_pose
+  where: Sec. 3.3.4, Algorithm 1, Table 3.1 (Scenario 2, simulation)
+  statement: IPOPT solves every step of the Scenario 2 simulation run (no failure, no fallback).
+  paper: implied
+  unit: failed steps
+  kind: qualitative
+  metric: sc2_sim:failures
+  band: {max: 0}
+  band_reason: The dissertation reports no failure; any failed step (counted, with the fallback applied) fails the predicate.
+    One claim per scenario (was one sum over the three).
+  note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
+
+- id: nmpc_pose.sc3_sim.no_solver_failures
+  study: nmpc_pose
+  where: Sec. 3.3.4, Algorithm 1, Table 3.1 (Scenario 3, simulation)
+  statement: IPOPT solves every step of the Scenario 3 simulation run (no failure, no fallback).
+  paper: implied
+  unit: failed steps
+  kind: qualitative
+  metric: sc3_sim:failures
+  band: {max: 0}
+  band_reason: The dissertation reports no failure; any failed step (counted, with the fallback applied) fails the predicate.
+    One claim per scenario (was one sum over the three).
   note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
   known_failure:
-    reason: "All 4 failures are in sc3_sim (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has put a pair 0.5-4 cm inside d_min. The problem is feasible at each of them (one step along the measured headings can open every pair beyond d_min, by 6.5 cm at step 8, and staying still then keeps all later rows); at step 8 IPOPT started from rest solves it. The report is a local infeasibility of IPOPT from the shifted warm start (Algorithm 3): the k = 1 distance rows move only along the measured headings and are non-convex in v. With the exact step as the prediction model (sc3_sim_exact_prediction) the run has no failed step."
+    reason: 'The 4 failures (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has
+      put a pair 0.5-4 cm inside d_min. The problem is feasible at each of them (one step along the measured headings can
+      open every pair beyond d_min, by 6.5 cm at step 8, and staying still then keeps all later rows); at step 8 IPOPT started
+      from rest solves it. The report is a local infeasibility of IPOPT from the shifted warm start (Algorithm 3): the k =
+      1 distance rows move only along the measured headings and are non-convex in v. With the exact step as the prediction
+      model (sc3_sim_exact_prediction) the run has no failed step.'
     evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
+    expected: {min: 1, max: 8}
+
 - id: nmpc_pose.sc1_plateau
   study: nmpc_pose
-  where: Sec. 3.3.2 (stop test), Algorithm 1
-  statement: Noise free, Scenario 1's full-state error plateaus above the script's stop test of 0.05 (NMPC without terminal
-    cost keeps an offset), so the while loop of Algorithm 1 would not end.
-  paper: stop test ||X - X_ref|| < delta = 0.05
-  unit: full-state error norm at the end
+  where: Sec. 3.3.2 (stop test), Algorithm 1, Theorem 3.3.7
+  statement: 'Noise free, Scenario 1''s closed loop ends Algorithm 1''s while loop: the full-state error ||X - X_ref|| falls
+    below the stop test''s delta (asymptotic stability without terminal cost or constraint, Theorem 3.3.7).'
+  paper: '||X - X_ref|| < delta: the loop ends'
+  unit: full-state error norm, smallest over the run
   kind: qualitative
-  metric: sc1_sim:final_state_error_norm
-  band:
-    min: 0.05
-    max: 0.2
-  band_reason: 'Measured before filing (issue): a plateau near 0.098. Predicate: the final error lies above delta = 0.05 (the
-    stop test is not met) and below 0.2 (the robots are at their goals up to the known offset).'
-  note: The run stops at its time cap instead; the position tolerance decides 'reached'.
+  metric: sc1_sim:min_state_error_norm
+  band: {max: 0.05}
+  band_reason: 'Written from the text before this run (the old band [0.05, 0.2] was set after measuring): Algorithm 1 repeats
+    while ||X - X_ref|| > delta, and Theorem 3.3.7''s asymptotic stability makes the error tend to 0, so it falls below any
+    delta > 0; delta is not in the text, the author''s 4-robot script''s 0.05 is used (errata). The run stops at the first
+    sample below delta, so the loop ends exactly when the smallest error over the run is at most 0.05.'
+  note: The run stops at the stop test or at its time cap (30 s); the position tolerance decides 'reached'.
+  known_failure:
+    reason: 'Without a terminal cost the closed loop settles at a fixed point of the NMPC short of the goal poses: at the
+      pose where the run ends the optimal first input is ~0 for every robot (the mechanism of the lateral-offset equilibria,
+      here with offsets inside the 0.1-m tolerance, as nmpc_pose.sc1_sim.reached holds), so the state no longer changes and
+      the error stays above delta; with four robots each within 0.1 m and their headings near the goals, the norm lies between
+      delta and sqrt(4) x 0.1 = 0.2. The fixed point depends on the horizon: with N_P = 110 (sc1_np110) the same scenario
+      meets the stop test at t = 16 s.'
+    evidence: tests/test_nmpc_pose_theory.py::test_scenario_1_ends_at_a_fixed_point_of_the_nmpc_above_delta
+    expected: {min: 0.05, max: 0.2}
+
+- id: nmpc_pose.ts_smaller_raises_cost_0p05
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning T_s)
+  statement: 'Reducing Ts raises the computational cost: Scenario 1 (simulation parameters, N_P = 50) at Ts = 0.05 s costs
+    more CPU time per simulated second than at Ts = 0.1 s.'
+  paper: reducing T_s increases the computational cost
+  unit: CPU-time ratio Ts = 0.05 s / Ts = 0.1 s
+  kind: qualitative
+  machine_dependent: true
+  metric: '{sc1_ts005:cpu_time_per_simulated_s} / {sc1_sim:cpu_time_per_simulated_s}'
+  alternatives:
+    CPU per solve (median), fixed N_P: '{sc1_ts005:cpu_time_median_s} / {sc1_sim:cpu_time_median_s}'
+    CPU per simulated second, fixed look-ahead N_P Ts: '{sc1_ts005_np100:cpu_time_per_simulated_s} / {sc1_sim:cpu_time_per_simulated_s}'
+    CPU per solve (median), fixed look-ahead N_P Ts: '{sc1_ts005_np100:cpu_time_median_s} / {sc1_sim:cpu_time_median_s}'
+    IPOPT iterations per simulated second, fixed N_P: '{sc1_ts005:iterations_per_simulated_s} / {sc1_sim:iterations_per_simulated_s}'
+  band: {min: 1.0}
+  band_reason: 'Sec. 3.3.5 states an increase, so the predicate is a ratio above 1 (no other threshold). Computational cost:
+    the CPU time of the solves after the first, summed, per simulated second of the run (the load of a controller that solves
+    Eq. 3.69 once per Ts, the rate Ts sets), process CPU time, not wall time, on a shared machine; a measured time, so machine-dependent.'
+  note: 'Primary reading (errata): same N_P, cost per simulated second (Ts sets the rate of the solves). Alternatives beside
+    it: per solve; at the same look-ahead N_P Ts = 5 s (N_P = 100); IPOPT iterations.'
+
+- id: nmpc_pose.ts_smaller_raises_cost_0p1
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning T_s)
+  statement: 'Reducing Ts raises the computational cost: Scenario 1 (simulation parameters, N_P = 50) at Ts = 0.1 s costs
+    more CPU time per simulated second than at Ts = 0.2 s.'
+  paper: reducing T_s increases the computational cost
+  unit: CPU-time ratio Ts = 0.1 s / Ts = 0.2 s
+  kind: qualitative
+  machine_dependent: true
+  metric: '{sc1_sim:cpu_time_per_simulated_s} / {sc1_ts02:cpu_time_per_simulated_s}'
+  alternatives:
+    CPU per solve (median), fixed N_P: '{sc1_sim:cpu_time_median_s} / {sc1_ts02:cpu_time_median_s}'
+    CPU per simulated second, fixed look-ahead N_P Ts: '{sc1_sim:cpu_time_per_simulated_s} / {sc1_ts02_np25:cpu_time_per_simulated_s}'
+    CPU per solve (median), fixed look-ahead N_P Ts: '{sc1_sim:cpu_time_median_s} / {sc1_ts02_np25:cpu_time_median_s}'
+    IPOPT iterations per simulated second, fixed N_P: '{sc1_sim:iterations_per_simulated_s} / {sc1_ts02:iterations_per_simulated_s}'
+  band: {min: 1.0}
+  band_reason: 'Sec. 3.3.5 states an increase, so the predicate is a ratio above 1 (no other threshold). Computational cost:
+    the CPU time of the solves after the first, summed, per simulated second of the run (the load of a controller that solves
+    Eq. 3.69 once per Ts, the rate Ts sets), process CPU time, not wall time, on a shared machine; a measured time, so machine-dependent.'
+  note: 'Primary reading (errata): same N_P, cost per simulated second. Alternatives: per solve; at the same look-ahead N_P
+    Ts = 5 s (N_P = 25 at Ts = 0.2 s); IPOPT iterations.'
+
+- id: nmpc_pose.np_larger_raises_cost_50
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P)
+  statement: 'Increasing N_P raises the computational cost: Scenario 1 (simulation parameters, Ts = 0.1 s) with N_P = 50 costs
+    more CPU time per simulated second than with N_P = 25.'
+  paper: increasing N_P raises the computational cost
+  unit: CPU-time ratio N_P = 50 / N_P = 25
+  kind: qualitative
+  machine_dependent: true
+  metric: '{sc1_sim:cpu_time_per_simulated_s} / {sc1_np25:cpu_time_per_simulated_s}'
+  alternatives:
+    CPU per solve (median): '{sc1_sim:cpu_time_median_s} / {sc1_np25:cpu_time_median_s}'
+  band: {min: 1.0}
+  band_reason: 'Sec. 3.3.5 states an increase, so the predicate is a ratio above 1 (no other threshold). Computational cost:
+    the CPU time of the solves after the first, summed, per simulated second of the run (the load of a controller that solves
+    Eq. 3.69 once per Ts, the rate Ts sets), process CPU time, not wall time, on a shared machine; a measured time, so machine-dependent.'
+  note: Same Ts, so the same number of solves per simulated second; only the NLP's size differs.
+
+- id: nmpc_pose.np_larger_raises_cost_110
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P)
+  statement: 'Increasing N_P raises the computational cost: Scenario 1 (simulation parameters, Ts = 0.1 s) with N_P = 110
+    costs more CPU time per simulated second than with N_P = 50.'
+  paper: increasing N_P raises the computational cost
+  unit: CPU-time ratio N_P = 110 / N_P = 50
+  kind: qualitative
+  machine_dependent: true
+  metric: '{sc1_np110:cpu_time_per_simulated_s} / {sc1_sim:cpu_time_per_simulated_s}'
+  alternatives:
+    CPU per solve (median): '{sc1_np110:cpu_time_median_s} / {sc1_sim:cpu_time_median_s}'
+  band: {min: 1.0}
+  band_reason: 'Sec. 3.3.5 states an increase, so the predicate is a ratio above 1 (no other threshold). Computational cost:
+    the CPU time of the solves after the first, summed, per simulated second of the run (the load of a controller that solves
+    Eq. 3.69 once per Ts, the rate Ts sets), process CPU time, not wall time, on a shared machine; a measured time, so machine-dependent.'
+  note: Same Ts, so the same number of solves per simulated second; only the NLP's size differs.
+
+- id: nmpc_pose.sc1_np25.reached
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P), Fig. 3.24
+  statement: 'With N_P = 25 (an end of the recommended 25-110) Scenario 1 (simulation parameters): every robot reaches its
+    goal position within the stated tolerance (no deadlock).'
+  paper: recommended N_P between 25 and 110
+  unit: m (largest final distance of a robot from its goal position)
+  kind: qualitative
+  metric: sc1_np25:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'Sec. 3.3.5 recommends N_P between 25 and 110 ''based on our empirical observations'': the method works at
+    both ends of the range. Checked at each end on Scenario 1 (simulation parameters, Ts = 0.1 s) with the scenario runs''
+    predicates, written before these runs. The dissertation shows the runs only as snapshots/videos; start poses or constants
+    are partly chosen, so the predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position
+    within the run''s time cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing
+    radius (about 0.105 m; Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal
+    point. The NMPC without terminal cost keeps an offset of a few cm.'
+  note: 'sc1_sim with horizon 25 (Table 3.1: 50); everything else as sc1_sim.'
+  known_failure:
+    reason: 'Without a terminal cost a 25-step horizon leaves each robot at a fixed point of the NMPC off its goal: at its goal
+      heading, where the Q-weighted position error (Q = diag(1, 5, 0.1), Eq. 3.79) has no component along the heading, so
+      driving cannot lower the cost and the rest of the error needs a turn that costs more over 25 steps than the offset.
+      The run ends with all four robots at rest 0.116 m from their goals (0.095 m sideways, 0.063 m short), just beyond the
+      0.1-m tolerance; over N_P = 110 the same pose is left (a cheaper manoeuvre exists), and sc1_sim (N_P = 50) ends
+      0.052 m off.'
+    evidence: tests/test_nmpc_pose_theory.py::test_scenario_1_with_np_25_ends_at_a_fixed_point_off_the_goals_that_a_longer_horizon_leaves
+    expected: {min: 0.1, max: 0.15}
+
+- id: nmpc_pose.sc1_np25.min_distance
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P), Eq. 3.68
+  statement: 'With N_P = 25 (an end of the recommended 25-110) Scenario 1 (simulation parameters): the minimum pairwise distance
+    of the plant trajectory is at least d_min minus an integration tolerance.'
+  paper: recommended N_P between 25 and 110
+  unit: m (margin over d_min)
+  kind: qualitative
+  metric: '{sc1_np25:min_pairwise_distance_m} - {sc1_np25:d_min_m}'
+  band: {min: -0.01}
+  band_reason: 'Sec. 3.3.5 recommends N_P between 25 and 110 ''based on our empirical observations'': the method works at
+    both ends of the range. Checked at each end on Scenario 1 (simulation parameters, Ts = 0.1 s) with the scenario runs''
+    predicates, written before these runs. Eq. 3.68 holds on the Euler predictions at the samples; the exact plant differs
+    from Euler by about v w Ts^2 / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the
+    stated tolerance. Recomputed from the plant states at the samples (the between-sample minimum is reported too).'
+  note: 'sc1_sim with horizon 25; plant: exact unicycle, prediction: Euler (Eq. 3.57).'
+
+- id: nmpc_pose.sc1_np110.reached
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P), Fig. 3.24
+  statement: 'With N_P = 110 (an end of the recommended 25-110) Scenario 1 (simulation parameters): every robot reaches its
+    goal position within the stated tolerance (no deadlock).'
+  paper: recommended N_P between 25 and 110
+  unit: m (largest final distance of a robot from its goal position)
+  kind: qualitative
+  metric: sc1_np110:max_final_position_error_m
+  band: {max: 0.1}
+  band_reason: 'Sec. 3.3.5 recommends N_P between 25 and 110 ''based on our empirical observations'': the method works at
+    both ends of the range. Checked at each end on Scenario 1 (simulation parameters, Ts = 0.1 s) with the scenario runs''
+    predicates, written before these runs. The dissertation shows the runs only as snapshots/videos; start poses or constants
+    are partly chosen, so the predicate is that every robot ends within goal_position_tolerance_m = 0.1 m of its goal position
+    within the run''s time cap (the largest final distance is at most 0.1 m). Basis of the 0.1 m: the Burger''s enclosing
+    radius (about 0.105 m; Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal
+    point. The NMPC without terminal cost keeps an offset of a few cm.'
+  note: 'sc1_sim with horizon 110 (Table 3.1: 50); everything else as sc1_sim.'
+
+- id: nmpc_pose.sc1_np110.min_distance
+  study: nmpc_pose
+  where: Sec. 3.3.5 (tuning N_P), Eq. 3.68
+  statement: 'With N_P = 110 (an end of the recommended 25-110) Scenario 1 (simulation parameters): the minimum pairwise distance
+    of the plant trajectory is at least d_min minus an integration tolerance.'
+  paper: recommended N_P between 25 and 110
+  unit: m (margin over d_min)
+  kind: qualitative
+  metric: '{sc1_np110:min_pairwise_distance_m} - {sc1_np110:d_min_m}'
+  band: {min: -0.01}
+  band_reason: 'Sec. 3.3.5 recommends N_P between 25 and 110 ''based on our empirical observations'': the method works at
+    both ends of the range. Checked at each end on Scenario 1 (simulation parameters, Ts = 0.1 s) with the scenario runs''
+    predicates, written before these runs. Eq. 3.68 holds on the Euler predictions at the samples; the exact plant differs
+    from Euler by about v w Ts^2 / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the
+    stated tolerance. Recomputed from the plant states at the samples (the between-sample minimum is reported too).'
+  note: 'sc1_sim with horizon 110; plant: exact unicycle, prediction: Euler (Eq. 3.57).'
+
 - id: nmpc_pose.deadlock1_resolved
   study: nmpc_pose
   where: Sec. 3.3.5, Fig. 3.42 (type 1)
   statement: 'Deadlock type 1 (two robots head-on): the centralized NMPC with an adequate horizon brings every robot to its
     goal.'
   paper: resolved
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock1:all_reached
-  band:
-    equals: true
+  metric: deadlock1:max_final_position_error_m
+  band: {max: 0.1}
   band_reason: 'The deadlock layouts are our design of Fig. 3.42 (not given numerically); predicate: every robot within 0.1
-    m of its goal within the time cap.'
+    m of its goal within the time cap (the largest final distance is at most 0.1 m; 0.1 m: the Burger''s enclosing radius,
+    as for the scenario runs).'
   note: Np = 30, Ts = 0.1 (chosen, inside the recommended 25-110); a 2-cm lateral offset breaks the exact mirror symmetry
     (chosen).
+
 - id: nmpc_pose.deadlock1_short_horizon_fails
   study: nmpc_pose
   where: Sec. 3.3.5 (tuning N_P), Fig. 3.42 (type 1)
   statement: 'Deadlock type 1: with a horizon that is too short the robots stall before their goals.'
   paper: too small N_P -> deadlock
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock1_short:all_reached
-  band:
-    equals: false
+  metric: deadlock1_short:max_final_position_error_m
+  band: {min: 0.1}
   band_reason: 'Sec. 3.3.5: if N_P is too small robots ''can become stuck in immobile deadlock configurations''. Predicate:
-    with Np = 3 not every robot is within 0.1 m of its goal at the time cap.'
+    with Np = 3 (far below the recommended 25) not every robot is within 0.1 m of its goal at the time cap (the largest final
+    distance is at least 0.1 m).'
   note: Same layout and time cap as the resolved run; only Np differs.
+
 - id: nmpc_pose.deadlock2_resolved
   study: nmpc_pose
   where: Sec. 3.3.5, Fig. 3.42 (type 2)
   statement: 'Deadlock type 2 (three robots converging symmetrically on the centre): the centralized NMPC with an adequate
     horizon brings every robot to its goal.'
   paper: resolved
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock2:all_reached
-  band:
-    equals: true
+  metric: deadlock2:max_final_position_error_m
+  band: {max: 0.1}
   band_reason: 'The deadlock layouts are our design of Fig. 3.42 (not given numerically); predicate: every robot within 0.1
-    m of its goal within the time cap.'
+    m of its goal within the time cap (the largest final distance is at most 0.1 m; 0.1 m: the Burger''s enclosing radius,
+    as for the scenario runs).'
   note: Np = 30, Ts = 0.1 (chosen, inside the recommended 25-110); a 2-cm lateral offset breaks the exact mirror symmetry
     (chosen).
+
 - id: nmpc_pose.deadlock2_short_horizon_fails
   study: nmpc_pose
   where: Sec. 3.3.5 (tuning N_P), Fig. 3.42 (type 2)
   statement: 'Deadlock type 2: with a horizon that is too short the robots stall before their goals.'
   paper: too small N_P -> deadlock
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock2_short:all_reached
-  band:
-    equals: false
+  metric: deadlock2_short:max_final_position_error_m
+  band: {min: 0.1}
   band_reason: 'Sec. 3.3.5: if N_P is too small robots ''can become stuck in immobile deadlock configurations''. Predicate:
-    with Np = 3 not every robot is within 0.1 m of its goal at the time cap.'
+    with Np = 3 (far below the recommended 25) not every robot is within 0.1 m of its goal at the time cap (the largest final
+    distance is at least 0.1 m).'
   note: Same layout and time cap as the resolved run; only Np differs.
+
 - id: nmpc_pose.deadlock3_resolved
   study: nmpc_pose
   where: Sec. 3.3.5, Fig. 3.42 (type 3)
   statement: 'Deadlock type 3 (a robot whose goal lies behind a robot parked at its own goal): the centralized NMPC with an
     adequate horizon brings every robot to its goal.'
   paper: resolved
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock3:all_reached
-  band:
-    equals: true
+  metric: deadlock3:max_final_position_error_m
+  band: {max: 0.1}
   band_reason: 'The deadlock layouts are our design of Fig. 3.42 (not given numerically); predicate: every robot within 0.1
-    m of its goal within the time cap.'
+    m of its goal within the time cap (the largest final distance is at most 0.1 m; 0.1 m: the Burger''s enclosing radius,
+    as for the scenario runs).'
   note: Np = 30, Ts = 0.1 (chosen, inside the recommended 25-110); a 2-cm lateral offset breaks the exact mirror symmetry
     (chosen).
+
 - id: nmpc_pose.deadlock3_short_horizon_fails
   study: nmpc_pose
   where: Sec. 3.3.5 (tuning N_P), Fig. 3.42 (type 3)
   statement: 'Deadlock type 3: with a horizon that is too short the robots stall before their goals.'
   paper: too small N_P -> deadlock
-  unit: bool
+  unit: m (largest final distance of a robot from its goal position)
   kind: qualitative
-  metric: deadlock3_short:all_reached
-  band:
-    equals: false
+  metric: deadlock3_short:max_final_position_error_m
+  band: {min: 0.1}
   band_reason: 'Sec. 3.3.5: if N_P is too small robots ''can become stuck in immobile deadlock configurations''. Predicate:
-    with Np = 3 not every robot is within 0.1 m of its goal at the time cap.'
+    with Np = 3 (far below the recommended 25) not every robot is within 0.1 m of its goal at the time cap (the largest final
+    distance is at least 0.1 m).'
   note: Same layout and time cap as the resolved run; only Np differs.
   known_failure:
-    reason: "Sec. 3.3.5 says robots 'can become' stuck. In this layout the 2-cm offset gives the contact normal a y component, so robot 2 (parked facing +y) opens the gap by backing along its own heading while robot 1 advances: a descent direction needing no turn, which a 3-step horizon sees, so robot 2 gives way and both reach. Without the offset the same contact is a stall of the Np = 3 plan (the mechanism the claim expected)."
+    reason: 'Sec. 3.3.5 says robots ''can become'' stuck. In this layout the 2-cm offset gives the contact normal a y component,
+      so robot 2 (parked facing +y) opens the gap by backing along its own heading while robot 1 advances: a descent direction
+      needing no turn, which a 3-step horizon sees, so robot 2 gives way and both reach. Without the offset the same contact
+      is a stall of the Np = 3 plan (the mechanism the claim expected).'
     evidence: tests/test_nmpc_pose_theory.py::test_parked_robot_gives_way_along_its_heading_only_with_the_offset
+    expected: {min: 0.0, max: 0.1}
+
 - id: nmpc_pose.shooting_m2
   study: nmpc_pose
   where: Sec. 3.3.3 (multiple shooting), Sec. 3.3.6
@@ -2808,6 +3812,7 @@
   band_reason: 'The dissertation gives no numbers; predicate: single shooting''s median per-step solve time exceeds multiple
     shooting''s on the same closed-loop steps.'
   note: Both transcriptions from the same pieces, reference IPOPT options, SX expressions; the first steps of the run.
+
 - id: nmpc_pose.shooting_sc1_sim
   study: nmpc_pose
   where: Sec. 3.3.3 (multiple shooting), Sec. 3.3.6
@@ -2822,13 +3827,14 @@
   band_reason: 'The dissertation gives no numbers; predicate: single shooting''s median per-step solve time exceeds multiple
     shooting''s on the same closed-loop steps.'
   note: Both transcriptions from the same pieces, reference IPOPT options, SX expressions; the first steps of the run.
+
 - id: nmpc_pose.realtime_sc1_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc1_sim: every step after the first solves in under Ts / 2.'
   paper: real time
   unit: max solve time after the first / Ts
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc1_sim_tuned_max_over_ts
   band:
@@ -2837,15 +3843,21 @@
     CPU cap (Ts / 2) makes a timed-out step count as a failure (next claim), so both must hold.'
   note: Shared 2-core machine; timings measured in the same process for both configurations.
   known_failure:
-    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs 25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration) that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
+    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
+      next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs
+      25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration)
+      that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the
+      cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
     evidence: tests/test_nmpc_engine.py::test_scenario_1_crossing_needs_more_iterations_than_half_a_sample_holds
+    expected: {min: 0.5, max: 1.0}
+
 - id: nmpc_pose.tuned_no_failures_sc1_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc1_sim: no step fails or times out.'
   paper: implied
   unit: failed steps
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc1_sim_tuned_failures
   band:
@@ -2853,15 +3865,21 @@
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
   known_failure:
-    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs 25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration) that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
+    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
+      next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs
+      25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration)
+      that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the
+      cap, so the max also exceeds Ts / 2). Every other step is far below (median 2 iterations, 6 ms).'
     evidence: tests/test_nmpc_engine.py::test_scenario_1_crossing_needs_more_iterations_than_half_a_sample_holds
+    expected: {min: 1, max: 66}
+
 - id: nmpc_pose.speedup_sc1_sim
   study: nmpc_pose
   where: 'issue target (anchors: about 10 ms reference, 5 ms warm duals)'
   statement: 'Tuned configuration, sc1_sim: median solve time at least 2x faster than the reference configuration.'
   paper: '>= 2x'
   unit: median ratio reference / tuned
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc1_sim_median_speedup
   band:
@@ -2869,13 +3887,14 @@
   band_reason: 'The issue''s target, written before measuring (anchor: 10 ms reference versus about 5 ms with warm duals on
     Scenario 1).'
   note: Same closed loop (same scenario, same steps cap) for both configurations.
+
 - id: nmpc_pose.realtime_sc2_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc2_sim: every step after the first solves in under Ts / 2.'
   paper: real time
   unit: max solve time after the first / Ts
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc2_sim_tuned_max_over_ts
   band:
@@ -2883,26 +3902,28 @@
   band_reason: 'The issue''s target, written before measuring: below Ts / 2 on every step after the (offline) first one. The
     CPU cap (Ts / 2) makes a timed-out step count as a failure (next claim), so both must hold.'
   note: Shared 2-core machine; timings measured in the same process for both configurations.
+
 - id: nmpc_pose.tuned_no_failures_sc2_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc2_sim: no step fails or times out.'
   paper: implied
   unit: failed steps
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc2_sim_tuned_failures
   band:
     max: 0
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
+
 - id: nmpc_pose.speedup_sc2_sim
   study: nmpc_pose
   where: 'issue target (anchors: about 10 ms reference, 5 ms warm duals)'
   statement: 'Tuned configuration, sc2_sim: median solve time at least 2x faster than the reference configuration.'
   paper: '>= 2x'
   unit: median ratio reference / tuned
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc2_sim_median_speedup
   band:
@@ -2910,13 +3931,14 @@
   band_reason: 'The issue''s target, written before measuring (anchor: 10 ms reference versus about 5 ms with warm duals on
     Scenario 1).'
   note: Same closed loop (same scenario, same steps cap) for both configurations.
+
 - id: nmpc_pose.realtime_sc3_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc3_sim: every step after the first solves in under Ts / 2.'
   paper: real time
   unit: max solve time after the first / Ts
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc3_sim_tuned_max_over_ts
   band:
@@ -2924,13 +3946,14 @@
   band_reason: 'The issue''s target, written before measuring: below Ts / 2 on every step after the (offline) first one. The
     CPU cap (Ts / 2) makes a timed-out step count as a failure (next claim), so both must hold.'
   note: Shared 2-core machine; timings measured in the same process for both configurations.
+
 - id: nmpc_pose.tuned_no_failures_sc3_sim
   study: nmpc_pose
   where: Sec. 3.3 (real time), issue target
   statement: 'Tuned configuration, sc3_sim: no step fails or times out.'
   paper: implied
   unit: failed steps
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc3_sim_tuned_failures
   band:
@@ -2938,15 +3961,21 @@
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
   known_failure:
-    reason: "At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one step can open every pair beyond d_min and IPOPT from rest solves it), as in the reference run; under the Ts/2 CPU cap the hard steps that follow also time out. The reference run has the same reports (12 failed steps summed over 3 repeats, 4 steps in most repeats); the tuned run 15 (5). A retry from rest (SolverConfig.retry_from_rest) solves such a step, but tried in the tuned configuration its second solve hit the cap and raised the tuned failures to 19, so it is off."
+    reason: At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one
+      step can open every pair beyond d_min and IPOPT from rest solves it), as in the reference run; under the Ts/2 CPU cap
+      the hard steps that follow also time out. The reference run has the same reports (12 failed steps summed over 3 repeats,
+      4 steps in most repeats); the tuned run 15 (5). A retry from rest (SolverConfig.retry_from_rest) solves such a step,
+      but tried in the tuned configuration its second solve hit the cap and raised the tuned failures to 19, so it is off.
     evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
+    expected: {min: 6, max: 30}
+
 - id: nmpc_pose.speedup_sc3_sim
   study: nmpc_pose
   where: 'issue target (anchors: about 10 ms reference, 5 ms warm duals)'
   statement: 'Tuned configuration, sc3_sim: median solve time at least 2x faster than the reference configuration.'
   paper: '>= 2x'
   unit: median ratio reference / tuned
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: timing:sc3_sim_median_speedup
   band:
@@ -2955,8 +3984,13 @@
     Scenario 1).'
   note: Same closed loop (same scenario, same steps cap) for both configurations.
   known_failure:
-    reason: 'At Ts = 0.35 s the robots move up to 7.7 cm per step, so consecutive problems differ much: the warm-started tuned solver still needs a median 9 IPOPT iterations against the reference''s 15 (more than half), and each of its iterations solves the same KKT system plus the adaptive-mu oracle (3.3 against 2.5 ms CPU per iteration, tables/nmpc_timing.csv), so the median time drops by about 1.2x, not 2x.'
+    reason: 'At Ts = 0.35 s the robots move up to 7.7 cm per step, so consecutive problems differ much: the warm-started tuned
+      solver still needs a median 9 IPOPT iterations against the reference''s 15 (more than half), and each of its iterations
+      solves the same KKT system plus the adaptive-mu oracle (3.3 against 2.5 ms CPU per iteration, tables/nmpc_timing.csv),
+      so the median time drops by about 1.2x, not 2x.'
     evidence: tests/test_nmpc_engine.py::test_scenario_3_warm_start_saves_less_than_half_the_iterations
+    expected: {min: 0.8, max: 2.0}
+
 - id: nmpc_pose.scale_success
   study: nmpc_pose
   where: 'Sec. 3.3.5 (limitations: scalability)'
@@ -2964,7 +3998,7 @@
     step.'
   paper: limited by computation
   unit: fraction of successful cases
-  kind: qualitative
+  kind: target
   machine_dependent: true
   metric: scale:success_fraction
   band:
@@ -2973,8 +4007,12 @@
     within 0.1 m of their goals, no failed solve and no distance violation beyond 1 cm.'
   note: 'Random swaps: starts on a circle, goals antipodal with a random rotation (seeded).'
   known_failure:
-    reason: "Three mechanisms shown elsewhere: warm-start infeasibility reports on feasible steps (m = 4, 8; as in sc3_sim), the lateral offset equilibrium without terminal cost (m = 8 ends 0.107 m from a goal), and steps that need 13-18 IPOPT iterations at about 10 ms each for m = 10, 12, which exceed the cap of Ts = 0.2 s on most steps."
+    reason: 'Three mechanisms shown elsewhere: warm-start infeasibility reports on feasible steps (m = 4, 8; as in sc3_sim),
+      the lateral offset equilibrium without terminal cost (m = 8 ends 0.107 m from a goal), and steps that need 13-18 IPOPT
+      iterations at about 10 ms each for m = 10, 12, which exceed the cap of Ts = 0.2 s on most steps.'
     evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
+    expected: {min: 0.0, max: 0.34}
+
 - id: nmpc_pose.scale_cost_grows
   study: nmpc_pose
   where: 'Sec. 3.3.5 (limitations: scalability)'
@@ -2989,25 +4027,29 @@
   band_reason: 'Pairwise constraints grow as m^2 and the KKT system at least as m; predicate: the median at m = 12 is at least
     twice that at m = 2.'
   note: Tuned configuration.
+
 - id: nmpc_pose.experiments
   study: nmpc_pose
-  where: Figs 3.25, 3.27, 3.29, 3.31, 3.33, 3.35, 3.37, 3.39, 3.41
+  where: Sec. 3.3 (introduction), Sec. 3.3.4, Figs 3.25, 3.27, 3.29, 3.31, 3.33, 3.35, 3.37, 3.39, 3.41
   statement: 'The physical experiments with Turtlebot3 Burger robots (Scenarios 1-3 and m = 1-3): all robots reach their goals
     without collisions or deadlock.'
-  paper: reported
+  paper: 'reported: all robots reach their goals in the 6 scenarios (m = 1-6)'
   unit: ''
   kind: not-computational
   note: Not run here; the experiment-condition and simulation scenarios are kinematic simulations with the dissertation's
     parameters (exact unicycle plant).
+
 - id: nmpc_pose.gazebo
   study: nmpc_pose
-  where: Figs 3.24, 3.26, 3.28
-  statement: The Gazebo simulations of Scenarios 1-3 (robot simulator with dynamics and ROS in the loop).
-  paper: reported
+  where: Sec. 3.3 (introduction), Sec. 3.3.4, Figs 3.24, 3.26, 3.28
+  statement: 'The Gazebo simulations of the six scenarios (Scenarios 1-3 in Figs 3.24, 3.26, 3.28; m = 1-3 in the videos),
+    robot simulator with dynamics and ROS in the loop: all robots reach their goals without collisions or deadlock.'
+  paper: 'reported: all robots reach their goals in the 6 scenarios (m = 1-6)'
   unit: ''
   kind: not-computational
   note: Not run here; the experiment-condition and simulation scenarios are kinematic simulations with the dissertation's
     parameters (exact unicycle plant).
+
 - id: nmpc_pose.stability_theorem
   study: nmpc_pose
   where: Theorem 3.3.7, Eq. 3.74-3.75
