@@ -9,21 +9,94 @@ from matplotlib.patches import Circle
 
 from mamp.repro import paths
 from mamp.repro.results import SimulationResult, load_result
-from mamp.repro.style import PALETTE, new_figure
+from mamp.repro.style import (
+    NOT_REACHED,
+    NOTE,
+    PALETTE,
+    STALL,
+    Mark,
+    agent_names,
+    data_limits,
+    draw_marks,
+    draw_note,
+    freeze_layout,
+    goal_misses,
+    mark_legend_handles,
+    merge_close_labels,
+    new_figure,
+    pair_violations,
+    place_labels,
+    set_data_limits,
+    stall_onset,
+    stalls,
+    with_marks,
+)
 
 SNAPSHOT_FRACTIONS = (0.0, 0.15, 0.3, 0.5, 1.0)
+LIMIT_MARGIN = 0.04              # axis limits: the data's span plus 4 % on each side (chosen)
+VIOLATION_TOLERANCE_M = 0.01     # pairs marked when closer than d_min - 1 cm: the integration tolerance of the
+                                 # min-distance claims (Euler prediction vs exact plant, 6 mm per pair at Ts = 0.1 s)
+STALL_PROGRESS_M = 0.05          # a stall: the robot gets no more than 5 cm closer to its goal until the end ...
+STALL_MIN_DURATION_S = 2.0       # ... for at least 2 s (chosen; odometry noise moves a stopped robot by ~1 cm)
+TIME_LABEL_MIN_PT = 14.0         # time labels closer than this (points) are merged into one
 
 
 def _colour(i: int) -> str:
     return PALETTE[i % len(PALETTE)]
 
 
+def failure_marks(result: SimulationResult, panel: str = "") -> list[Mark]:
+    """What went wrong in a pose run, from its saved arrays: robots outside the goal tolerance at the end,
+    where their final stall starts, and pairs closer than d_min - VIOLATION_TOLERANCE_M (worst sample)."""
+    a, m = result.arrays, result.metrics
+    states, goals, t = a["states"], a["goals"], a["t"]
+    tol = m["goal_position_tolerance_m"]
+    distance = np.linalg.norm(states[:, :, :2] - goals[None, :, :2], axis=2)
+    marks = goal_misses(states[-1, :, :2], goals[:, :2], tol, float(t[-1]), panel=panel)
+    marks += stalls(t, distance, STALL_MIN_DURATION_S, STALL_PROGRESS_M, tol, xy=states[:, :, :2], panel=panel)
+    if states.shape[1] > 1:
+        marks += pair_violations(t, states[:, :, :2], m["d_min_m"], VIOLATION_TOLERANCE_M, panel=panel)
+    return marks
+
+
+def _miss_labels(marks: list[Mark]) -> list[tuple[tuple[float, float], str]]:
+    """Labels of the drawn marks: a robot's miss label names where its stall started (the stall marker has none)."""
+    onset = {m.who: m.t_s for m in marks if m.kind == STALL}
+    out = []
+    for m in marks:
+        if m.kind == STALL or m.kind == NOTE:
+            continue
+        text = m.label + (f"\nstalled from {onset[m.who]:.1f} s" if m.kind == NOT_REACHED and m.who in onset else "")
+        out.append(((m.x, m.y), text))
+    return out
+
+
+def outcome_line(result: SimulationResult, marks: list[Mark]) -> str:
+    """One line stating the run's outcome: who ends outside the goal tolerance, and the closest pair."""
+    m = result.metrics
+    n, tol = m["n_robots"], m["goal_position_tolerance_m"]
+    missed = [k for k in marks if k.kind == NOT_REACHED]
+    if missed:
+        line = f"{len(missed)} of {n} end outside {tol:g} m of their goal"
+    else:
+        line = f"all {n} within {tol:g} m of goal (max {m['max_final_position_error_m']:.3f} m)"
+    if not m["stop_test_met"]:
+        line += "; stop test never met"
+    if n > 1:
+        gap = m["min_pairwise_distance_m"] - m["d_min_m"]
+        bad = sum(k.kind == "violation" for k in marks)
+        line += (f"; {bad} pair(s) below d_min - {100 * VIOLATION_TOLERANCE_M:g} cm" if bad
+                 else f"; closest pair d_min {'-' if gap < 0 else '+'} {100 * abs(gap):.1f} cm")
+    return line
+
+
 def snapshots(result: SimulationResult, title: str) -> tuple[Figure, pd.DataFrame]:
-    """Figs 3.24-3.29: trajectories dashed, robots at several times, goal positions (circles) and headings (arrows)."""
+    """Figs 3.24-3.29: trajectories dashed, robots at several times, goal positions (circles) and headings (arrows),
+    with what went wrong marked where it happened (:func:`failure_marks`)."""
     a, m = result.arrays, result.metrics
     states, goals, t = a["states"], a["goals"], a["t"]
     d_min = m["d_min_m"]
-    fig, ax = new_figure(figsize=(6.0, 6.6))
+    fig, ax = new_figure(figsize=(6.4, 7.4))
     idx = sorted({int(round(f * (len(t) - 1))) for f in SNAPSHOT_FRACTIONS})
     for i in range(states.shape[1]):
         c = _colour(i)
@@ -36,16 +109,35 @@ def snapshots(result: SimulationResult, title: str) -> tuple[Figure, pd.DataFram
             alpha = 0.25 + 0.75 * n / max(len(idx) - 1, 1)
             ax.add_patch(Circle((x, y), d_min / 2, fill=False, ec=c, alpha=alpha, lw=0.8))
             ax.plot([x, x + 0.12 * np.cos(th)], [y, y + 0.12 * np.sin(th)], color=c, alpha=alpha, lw=1.2)
-            if i == 0:
-                ax.annotate(f"{t[k]:.1f} s", (x, y), fontsize=6, color="0.35", xytext=(2, -8), textcoords="offset points")
+    marks = failure_marks(result)
+    draw_marks(ax, marks, labels=False)
+    arrow_tips = goals[:, :2] + 0.25 * np.column_stack([np.cos(goals[:, 2]), np.sin(goals[:, 2])])
+    r = d_min / 2
+    ax.set_aspect("equal", adjustable="box")
+    set_data_limits(ax, [states[..., 0] - r, states[..., 0] + r, goals[:, 0], arrow_tips[:, 0]],
+                    [states[..., 1] - r, states[..., 1] + r, goals[:, 1], arrow_tips[:, 1]], LIMIT_MARGIN)
     ax.plot([], [], "o", mfc="none", mec="k", label="goal position (arrow: heading)")
-    ax.plot([], [], color="0.4", lw=0.8, label=r"robot at snapshot times (circle: $d_{min}/2$)")
-    ax.set_aspect("equal", adjustable="datalim")
+    ax.plot([], [], color="0.4", lw=0.8, label=r"robot at snapshot times (circle: $d_{min}/2$), faint to solid: "
+            + ", ".join(f"{t[k]:.1f}" for k in idx) + " s (grey labels on R#1)")
+    handles, names = ax.get_legend_handles_labels()
+    extra = mark_legend_handles({k.kind for k in marks})
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(f"{title}\nTs = {m['ts_s']:g} s, Np = {m['horizon']}, d_min = {d_min:g} m", fontsize=9)
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=4)
-    data = trajectory_frame(result)
+    ax.set_title(f"{title}\nTs = {m['ts_s']:g} s, Np = {m['horizon']}, d_min = {d_min:g} m\n"
+                 f"{outcome_line(result, marks)}", fontsize=8.5)
+    n = states.shape[1]
+    ax.legend(handles[:n], names[:n], fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=min(n, 6))
+    fig.legend(handles[n:] + extra, names[n:] + [h.get_label() for h in extra], fontsize=7,
+               loc="outside lower center", ncol=1)
+    # labels: failures first (they get the free places), then the snapshot times of R#1, merged where they coincide
+    freeze_layout(fig)
+    times_px = ax.transData.transform(states[idx, 0, :2]) * 72.0 / fig.dpi
+    times = [(tuple(states[idx[j], 0, :2]), text)
+             for j, text in merge_close_labels(times_px, [f"{t[k]:.1f} s" for k in idx], TIME_LABEL_MIN_PT)]
+    labels = _miss_labels(marks) + times
+    place_labels(ax, [p for p, _ in labels], [s for _, s in labels],
+                 colours=["k"] * (len(labels) - len(times)) + ["0.35"] * len(times))
+    data = with_marks(trajectory_frame(result), marks)
     return fig, data
 
 

@@ -1,11 +1,16 @@
-"""One figure style for the whole report, and the one way figures are saved.
+"""One figure style for the whole report, the one way figures are saved, and the shared vocabulary of marks.
 
 Every figure is written as PDF (print) and PNG (report) with the data it plots as CSV
-next to it, so tests compare data, never pixels.
+next to it, so tests compare data, never pixels. A figure marks what went wrong where it
+happened (an agent that ends outside its goal tolerance, a stall, a constraint violation),
+takes its axis limits from its data with a stated margin, places labels so they do not
+overprint, and records the marks it drew in its CSV.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
@@ -13,8 +18,11 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from matplotlib.colors import to_rgba  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 
 from mamp.repro import paths  # noqa: E402
 
@@ -55,3 +63,393 @@ def save_figure(fig: Figure, data: pd.DataFrame, name: str, root: Path | None = 
     written.append(csv_path)
     plt.close(fig)
     return written
+
+
+# --------------------------------------------------------------------------- failure marks
+#
+# A figure must show what went wrong where it went wrong. The functions below find the
+# events in the saved arrays (pure functions, no drawing), draw them with one look in
+# every study, and record them in the figure's CSV (rows with a non-empty ``mark``), so
+# tests check which marks a figure drew from its data, never its pixels.
+
+NOT_REACHED, STALL, VIOLATION, NOTE = "not_reached", "stall", "violation", "note"
+MARK_KINDS = (NOT_REACHED, STALL, VIOLATION, NOTE)
+MARK_COLUMNS = ("mark", "panel", "who", "mark_x", "mark_y", "mark_t_s", "mark_value", "mark_unit", "mark_label")
+FAIL_COLOUR = "k"
+MARK_STYLE = {  # one look per kind, in every figure
+    NOT_REACHED: {"marker": "X", "ms": 9, "mfc": "w", "mec": FAIL_COLOUR, "mew": 1.6, "ls": "none"},
+    STALL: {"marker": "v", "ms": 8, "mfc": FAIL_COLOUR, "mec": FAIL_COLOUR, "ls": "none"},
+    VIOLATION: {"marker": "D", "ms": 7, "mfc": "none", "mec": FAIL_COLOUR, "mew": 1.4, "ls": "none"},
+}
+SEGMENT_STYLE = {NOT_REACHED: {"color": FAIL_COLOUR, "ls": ":", "lw": 1.1},   # final position to its goal
+                 VIOLATION: {"color": FAIL_COLOUR, "ls": "-", "lw": 1.1}}      # the pair at its worst sample
+MARK_LEGEND = {
+    NOT_REACHED: "ends outside goal tolerance (dotted: to its goal; label: distance)",
+    STALL: "stall starts (no progress from here on)",
+    VIOLATION: "constraint violated at its worst sample (segment: the pair; label: distance, time)",
+}
+
+
+@dataclass(frozen=True)
+class Mark:
+    """One event a figure marks: what, where (data coordinates), when, and how large."""
+
+    kind: str
+    label: str
+    x: float = float("nan")
+    y: float = float("nan")
+    t_s: float = float("nan")
+    value: float = float("nan")
+    unit: str = ""
+    who: str = ""
+    panel: str = ""
+    segment: tuple[float, float, float, float] | None = None  # a line drawn with the mark: x0, y0, x1, y1
+
+    def __post_init__(self) -> None:
+        if self.kind not in MARK_KINDS:
+            raise ValueError(f"mark kind must be one of {MARK_KINDS}, got {self.kind!r}")
+
+
+def agent_names(n: int, prefix: str = "R#") -> list[str]:
+    return [f"{prefix}{i + 1}" for i in range(n)]
+
+
+def goal_misses(final_xy: np.ndarray, goals_xy: np.ndarray, tolerance: float, t_end: float,
+                names: Sequence[str] | None = None, panel: str = "") -> list[Mark]:
+    """A mark at the final position of every agent that ends farther than ``tolerance`` from its goal."""
+    final_xy, goals_xy = np.asarray(final_xy, float), np.asarray(goals_xy, float)
+    names = list(names) if names is not None else agent_names(len(final_xy))
+    distance = np.linalg.norm(final_xy - goals_xy, axis=1)
+    return [Mark(NOT_REACHED, f"{names[i]} {distance[i]:.2f} m from goal", float(final_xy[i, 0]),
+                 float(final_xy[i, 1]), float(t_end), float(distance[i]), "m", names[i], panel,
+                 (*map(float, final_xy[i]), *map(float, goals_xy[i])))
+            for i in np.flatnonzero(distance > tolerance)]
+
+
+def stall_onset(t: np.ndarray, distance: np.ndarray, min_duration_s: float, progress: float,
+                tolerance: float) -> int | None:
+    """Index where a final stall starts, or None.
+
+    A stall is no progress for at least ``min_duration_s``: from sample k to the end the
+    distance to the goal never drops more than ``progress`` below ``distance[k]`` and stays
+    above ``tolerance``. The onset is the first such k (the earliest time after which the agent
+    gets no closer); an agent that ends inside ``tolerance`` has no stall.
+    """
+    t, d = np.asarray(t, float), np.asarray(distance, float)
+    if d[-1] <= tolerance:
+        return None
+    later_min = np.minimum.accumulate(d[::-1])[::-1]      # min of d[k:], per k
+    stalled = (later_min >= d - progress) & (later_min > tolerance) & (t[-1] - t >= min_duration_s)
+    if not stalled.any():
+        return None
+    k = int(np.flatnonzero(stalled)[0])
+    return k
+
+
+def stalls(t: np.ndarray, distance: np.ndarray, min_duration_s: float, progress: float, tolerance: float,
+           xy: np.ndarray | None = None, names: Sequence[str] | None = None, panel: str = "") -> list[Mark]:
+    """A mark where each agent's final stall starts (``distance``: (T, n) distance to goal).
+
+    The mark sits at the agent's position at that time when ``xy`` (T, n, 2) is given, else at
+    (t, distance). Value: the distance to the goal at the onset.
+    """
+    d = np.asarray(distance, float)
+    names = list(names) if names is not None else agent_names(d.shape[1])
+    marks = []
+    for i in range(d.shape[1]):
+        k = stall_onset(t, d[:, i], min_duration_s, progress, tolerance)
+        if k is None:
+            continue
+        x, y = (float(xy[k, i, 0]), float(xy[k, i, 1])) if xy is not None else (float(t[k]), float(d[k, i]))
+        marks.append(Mark(STALL, f"{names[i]} stalls from {t[k]:.1f} s ({d[k, i]:.2f} m from goal)", x, y,
+                          float(t[k]), float(d[k, i]), "m", names[i], panel))
+    return marks
+
+
+def pair_violations(t: np.ndarray, xy: np.ndarray, d_min: float, tolerance: float = 0.0,
+                    names: Sequence[str] | None = None, panel: str = "") -> list[Mark]:
+    """A mark at the worst sample of every pair closer than ``d_min - tolerance`` (``xy``: (T, n, 2)).
+
+    The mark sits midway between the two agents at that sample; its value is the distance, and
+    the label states the distance and the time (the figure states ``d_min``).
+    """
+    t, xy = np.asarray(t, float), np.asarray(xy, float)
+    n = xy.shape[1]
+    names = list(names) if names is not None else agent_names(n)
+    marks = []
+    for i in range(n):
+        for j in range(i + 1, n):
+            dist = np.linalg.norm(xy[:, i] - xy[:, j], axis=1)
+            k = int(np.argmin(dist))
+            if dist[k] < d_min - tolerance:
+                mid = (xy[k, i] + xy[k, j]) / 2
+                marks.append(Mark(VIOLATION, f"{names[i]}-{names[j]} {dist[k]:.3f} m at {t[k]:.2f} s",
+                                  float(mid[0]), float(mid[1]),
+                                  float(t[k]), float(dist[k]), "m", f"{names[i]}-{names[j]}", panel,
+                                  (*map(float, xy[k, i]), *map(float, xy[k, j]))))
+    return marks
+
+
+def marks_frame(marks: Sequence[Mark]) -> pd.DataFrame:
+    """The marks as rows of the figure's CSV (columns ``MARK_COLUMNS``)."""
+    rows = [{"mark": m.kind, "panel": m.panel, "who": m.who, "mark_x": m.x, "mark_y": m.y, "mark_t_s": m.t_s,
+             "mark_value": m.value, "mark_unit": m.unit, "mark_label": m.label} for m in marks]
+    return pd.DataFrame(rows, columns=list(MARK_COLUMNS))
+
+
+def with_marks(data: pd.DataFrame, marks: Sequence[Mark]) -> pd.DataFrame:
+    """The figure's plotted data followed by one row per drawn mark (data rows have an empty ``mark``)."""
+    frame = marks_frame(marks)
+    if frame.empty:
+        out = data.copy()
+        for column in MARK_COLUMNS:
+            out[column] = np.nan if column.startswith("mark_") and column not in ("mark_unit", "mark_label") else ""
+        return out
+    return pd.concat([data, frame], ignore_index=True)
+
+
+def read_marks(data: pd.DataFrame) -> pd.DataFrame:
+    """The mark rows of a figure's CSV (empty when the figure drew none)."""
+    if "mark" not in data.columns:
+        return marks_frame([])
+    return data[data["mark"].fillna("").astype(str) != ""].reset_index(drop=True)
+
+
+def plotted_rows(data: pd.DataFrame) -> pd.DataFrame:
+    """The rows of a figure's CSV that are plotted data, not marks."""
+    if "mark" not in data.columns:
+        return data
+    return data[data["mark"].fillna("").astype(str) == ""].reset_index(drop=True)
+
+
+# --------------------------------------------------------------------------- limits and labels
+
+def data_limits(*values: np.ndarray, margin: float = 0.05) -> tuple[float, float]:
+    """Limits spanning every finite value, widened by ``margin`` times the span on each side."""
+    finite = np.concatenate([np.asarray(v, float).ravel() for v in values])
+    finite = finite[np.isfinite(finite)]
+    if finite.size == 0:
+        raise ValueError("data_limits needs at least one finite value")
+    lo, hi = float(finite.min()), float(finite.max())
+    pad = margin * (hi - lo) if hi > lo else max(abs(lo) * margin, 1e-9) + margin
+    return lo - pad, hi + pad
+
+
+def set_data_limits(ax, x: Sequence[np.ndarray], y: Sequence[np.ndarray], margin: float = 0.05,
+                    log_y: bool = False) -> None:
+    """Axis limits from the plotted data with the stated margin (a fraction of the span; log axes in decades)."""
+    ax.set_xlim(*data_limits(*x, margin=margin))
+    if log_y:
+        lo, hi = data_limits(*(np.log10(np.asarray(v, float)[np.asarray(v, float) > 0]) for v in y), margin=margin)
+        ax.set_ylim(10 ** lo, 10 ** hi)
+    else:
+        ax.set_ylim(*data_limits(*y, margin=margin))
+
+
+def merge_close_labels(points: np.ndarray, texts: Sequence[str], min_distance: float,
+                       joiner: str = ", ") -> list[tuple[int, str]]:
+    """Labels closer than ``min_distance`` (display units) merged into the first one of their group.
+
+    Returns (index of the point that keeps the label, merged text) in input order: labels at
+    the same place ("19.9 s" and "39.9 s" of a stopped robot) become one ("19.9, 39.9 s" when
+    the texts share a unit suffix).
+    """
+    points = np.asarray(points, float).reshape(-1, 2)
+    groups: list[list[int]] = []
+    for k in range(len(points)):
+        for g in groups:
+            if np.linalg.norm(points[g[0]] - points[k]) < min_distance:
+                g.append(k)
+                break
+        else:
+            groups.append([k])
+    merged = []
+    for g in groups:
+        parts = [texts[k] for k in g]
+        suffix = parts[0].split(" ")[-1] if " " in parts[0] else ""
+        if suffix and len(parts) > 1 and all(p.endswith(" " + suffix) for p in parts):
+            text = joiner.join(p[: -len(suffix) - 1] for p in parts) + " " + suffix
+        else:
+            text = joiner.join(parts)
+        merged.append((g[0], text))
+    return merged
+
+
+def _overlap(a: np.ndarray, b: np.ndarray) -> float:
+    """Overlap area of two boxes (x0, y0, x1, y1)."""
+    w = min(a[2], b[2]) - max(a[0], b[0])
+    h = min(a[3], b[3]) - max(a[1], b[1])
+    return max(w, 0.0) * max(h, 0.0)
+
+
+def label_offsets(anchors: np.ndarray, sizes: np.ndarray, bounds: tuple[float, float, float, float],
+                  radii: Sequence[float] = (4.0, 12.0, 22.0, 34.0, 48.0), gap: float = 1.0) -> np.ndarray:
+    """Offsets (display units) placing each label box near its anchor without overprinting another.
+
+    Greedy, in order: each label (box of ``sizes[k]`` = width, height) takes the first of eight
+    directions on growing radii whose box stays inside ``bounds`` (x0, y0, x1, y1) and overlaps
+    neither an earlier label nor another label's anchor; if none is free, the least overlapping
+    candidate. Returns (n, 2) offsets of the boxes' lower-left corners from their anchors.
+    """
+    anchors, sizes = np.asarray(anchors, float).reshape(-1, 2), np.asarray(sizes, float).reshape(-1, 2)
+    directions = [(1, -1), (1, 1), (-1, 1), (-1, -1), (1, 0), (0, 1), (-1, 0), (0, -1)]
+    placed: list[np.ndarray] = []
+    offsets = np.zeros_like(anchors)
+    for k, ((ax_, ay), (w, h)) in enumerate(zip(anchors, sizes)):
+        best, best_cost = None, np.inf
+        for r in radii:
+            for dx, dy in directions:
+                x0 = ax_ + dx * r - (w if dx < 0 else (w / 2 if dx == 0 else 0))
+                y0 = ay + dy * r - (h if dy < 0 else (h / 2 if dy == 0 else 0))
+                box = np.array([x0 - gap, y0 - gap, x0 + w + gap, y0 + h + gap])
+                cost = sum(_overlap(box, p) for p in placed)
+                cost += sum(_overlap(box, np.array([px - 2, py - 2, px + 2, py + 2]))
+                            for j, (px, py) in enumerate(anchors) if j != k)
+                outside = (max(bounds[0] - box[0], 0) + max(box[2] - bounds[2], 0)
+                           + max(bounds[1] - box[1], 0) + max(box[3] - bounds[3], 0))
+                cost += 1e3 * outside
+                if cost < best_cost:
+                    best, best_cost = (x0, y0, box), cost
+                if cost == 0:
+                    break
+            if best_cost == 0:
+                break
+        x0, y0, box = best
+        placed.append(box)
+        offsets[k] = (x0 - ax_, y0 - ay)
+    return offsets
+
+
+def freeze_layout(fig: Figure) -> None:
+    """Run the layout once and keep it: call after titles and legends, before :func:`place_labels`,
+    so that the labels' display-space placement still holds when the figure is saved."""
+    fig.canvas.draw()
+    fig.set_layout_engine("none")
+
+
+def place_labels(ax, anchors: Sequence[tuple[float, float]], texts: Sequence[str], fontsize: float = 6.5,
+                 colours: Sequence[str] | None = None) -> list:
+    """Annotate ``texts`` at data ``anchors`` so that no two overprint; far labels get a leader line.
+
+    Call it after the axes limits, titles and legends are set and the layout is frozen
+    (:func:`freeze_layout`): the labels are placed in display space (:func:`label_offsets`).
+    """
+    if not texts:
+        return []
+    fig = ax.figure
+    fig.canvas.draw()
+    to_pt = 72.0 / fig.dpi
+    anchors_pt = ax.transData.transform(np.asarray(anchors, float)) * to_pt
+    box = ax.get_window_extent()
+    bounds = (box.x0 * to_pt, box.y0 * to_pt, box.x1 * to_pt, box.y1 * to_pt)
+    sizes = np.array([(0.6 * fontsize * max(len(line) for line in s.split("\n")) + 2,
+                       1.25 * fontsize * (s.count("\n") + 1) + 1) for s in texts])
+    offsets = label_offsets(anchors_pt, sizes, bounds)
+    colours = colours or ["0.2"] * len(texts)
+    artists = []
+    for (x, y), text, (dx, dy), (w, h), c in zip(anchors, texts, offsets, sizes, colours):
+        far = np.hypot(dx + w / 2, dy + h / 2) > 30
+        artists.append(ax.annotate(text, (x, y), xytext=(dx, dy), textcoords="offset points", fontsize=fontsize,
+                                   color=c, ha="left", va="bottom", annotation_clip=False, zorder=7,
+                                   bbox={"boxstyle": "square,pad=0.1", "fc": "w", "ec": "none", "alpha": 0.75},
+                                   arrowprops={"arrowstyle": "-", "color": "0.5", "lw": 0.6, "shrinkA": 0,
+                                               "shrinkB": 2} if far else None))
+    return artists
+
+
+def draw_marks(ax, marks: Sequence[Mark], labels: bool = True) -> list[tuple[tuple[float, float], str]]:
+    """Draw each mark's marker at (x, y); return the (anchor, text) pairs to label (see :func:`place_labels`)."""
+    pending = []
+    for m in marks:
+        if m.kind == NOTE:
+            continue
+        if m.segment is not None and m.kind in SEGMENT_STYLE:
+            x0, y0, x1, y1 = m.segment
+            ax.plot([x0, x1], [y0, y1], zorder=5, **SEGMENT_STYLE[m.kind])
+        ax.plot([m.x], [m.y], zorder=6, **MARK_STYLE[m.kind])
+        if labels:
+            pending.append(((m.x, m.y), m.label))
+    return pending
+
+
+def draw_note(ax, text: str, where: tuple[float, float] = (0.02, 0.98)) -> None:
+    """A statement inside the panel (e.g. that the run shows no failure), top left by default."""
+    ax.text(*where, text, transform=ax.transAxes, fontsize=7.5, va="top", ha="left",
+            bbox={"boxstyle": "round,pad=0.3", "fc": "w", "ec": "0.6", "lw": 0.6})
+
+
+def mark_legend_handles(kinds: Sequence[str]) -> list[Line2D]:
+    """Legend proxies for the mark kinds used (in ``MARK_KINDS`` order)."""
+    return [Line2D([], [], label=MARK_LEGEND[k], **{**MARK_STYLE[k], **SEGMENT_STYLE.get(k, {})})
+            for k in MARK_KINDS if k in kinds and k != NOTE]
+
+
+# --------------------------------------------------------------------------- audits (for tests)
+
+def _is_series(line: Line2D) -> bool:
+    return len(np.atleast_1d(line.get_xdata())) >= 2 and line.get_visible() and line.get_linestyle() not in ("None", "")
+
+
+def _legend_handles(fig: Figure) -> list:
+    handles = []
+    for legend in [*fig.legends, *(ax.get_legend() for ax in fig.axes)]:
+        if legend is not None:
+            handles.extend(getattr(legend, "legend_handles", None) or legend.legendHandles)
+    return handles
+
+
+def legend_gaps(fig: Figure, per_line: bool = False) -> list[str]:
+    """Series that no legend entry explains (empty when the legends distinguish every series).
+
+    A line (2 or more points) is explained when a legend handle has its colour and line style,
+    or one handle has its colour (any style) and another its line style (in a neutral grey or
+    black). With ``per_line`` every line needs its own labelled legend entry.
+    """
+    handles = [h for h in _legend_handles(fig) if isinstance(h, Line2D)]
+    texts = {t.get_text() for legend in [*fig.legends, *(ax.get_legend() for ax in fig.axes)] if legend is not None
+             for t in legend.get_texts()}
+
+    def neutral(colour) -> bool:
+        r, g, b, _ = to_rgba(colour)
+        return abs(r - g) < 0.05 and abs(g - b) < 0.05
+
+    pairs = {(to_rgba(h.get_color()), str(h.get_linestyle())) for h in handles}
+    colours = {to_rgba(h.get_color()) for h in handles}
+    styles = {str(h.get_linestyle()) for h in handles if neutral(h.get_color())}
+    gaps = []
+    for k, ax in enumerate(fig.axes):
+        for line in ax.get_lines():
+            if not _is_series(line):
+                continue
+            colour, style = to_rgba(line.get_color()), str(line.get_linestyle())
+            name = f"axes {k}: {line.get_label()} ({line.get_color()}, {style})"
+            if per_line and line.get_label() not in texts:
+                gaps.append(name)
+            elif not per_line and (colour, style) not in pairs and not (colour in colours and style in styles):
+                gaps.append(name)
+    return gaps
+
+
+def hidden_lines(fig: Figure) -> list[str]:
+    """Lines drawn exactly over another line of the same axes with the same dash pattern (one hides the other)."""
+    hidden = []
+    for k, ax in enumerate(fig.axes):
+        lines = [line for line in ax.get_lines() if _is_series(line)]
+        for a in range(len(lines)):
+            for b in range(a + 1, len(lines)):
+                la, lb = lines[a], lines[b]
+                xa, ya, xb, yb = (np.asarray(v, float) for v in (la.get_xdata(), la.get_ydata(),
+                                                                 lb.get_xdata(), lb.get_ydata()))
+                same = xa.shape == xb.shape and np.allclose(xa, xb) and np.allclose(ya, yb)
+                if same and la._dash_pattern == lb._dash_pattern and la.get_marker() == lb.get_marker():
+                    hidden.append(f"axes {k}: {la.get_label()} / {lb.get_label()}")
+    return hidden
+
+
+def outside_limits(ax, x: np.ndarray, y: np.ndarray) -> int:
+    """How many finite (x, y) points fall outside the axes limits (0 when none is clipped)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    (x0, x1), (y0, y1) = sorted(ax.get_xlim()), sorted(ax.get_ylim())
+    inside = (x[ok] >= x0) & (x[ok] <= x1) & (y[ok] >= y0) & (y[ok] <= y1)
+    return int((~inside).sum())
