@@ -5,12 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
 from mamp.repro import paths
 from mamp.repro.results import SimulationResult, load_result
 from mamp.repro.style import (
     NOT_REACHED,
+    MARK_STYLE,
     NOTE,
     PALETTE,
     STALL,
@@ -19,6 +21,7 @@ from mamp.repro.style import (
     data_limits,
     draw_marks,
     draw_note,
+    equal_span_limits,
     freeze_layout,
     goal_misses,
     mark_legend_handles,
@@ -36,7 +39,7 @@ SNAPSHOT_FRACTIONS = (0.0, 0.15, 0.3, 0.5, 1.0)
 LIMIT_MARGIN = 0.04              # axis limits: the data's span plus 4 % on each side (chosen)
 VIOLATION_TOLERANCE_M = 0.01     # pairs marked when closer than d_min - 1 cm: the integration tolerance of the
                                  # min-distance claims (Euler prediction vs exact plant, 6 mm per pair at Ts = 0.1 s)
-STALL_PROGRESS_M = 0.05          # a stall: the robot gets no more than 5 cm closer to its goal until the end ...
+STALL_PROGRESS_M = 0.02          # a stall: the robot gets no more than 2 cm closer to its goal until the end ...
 STALL_MIN_DURATION_S = 2.0       # ... for at least 2 s (chosen; odometry noise moves a stopped robot by ~1 cm)
 TIME_LABEL_MIN_PT = 14.0         # time labels closer than this (points) are merged into one
 
@@ -150,22 +153,41 @@ def trajectory_frame(result: SimulationResult) -> pd.DataFrame:
 
 
 def velocities(result: SimulationResult, which: int, title: str) -> tuple[Figure, pd.DataFrame]:
-    """Figs 3.30-3.41: the optimal (applied) linear (which = 0) or angular (1) velocities over time."""
+    """Figs 3.30-3.41: the optimal (applied) linear (which = 0) or angular (1) velocities over time, with a
+    vertical line where a robot that ends outside its goal tolerance starts its final stall."""
     u, t, m = result.arrays["inputs"], result.arrays["t"][:-1], result.metrics
     bound = m["v_max_mps"] if which == 0 else m["w_max_radps"]
-    fig, ax = new_figure()
+    fig, ax = new_figure(figsize=(7.4, 4.2))
     for i in range(u.shape[1]):
         ax.step(t, u[:, i, which], where="post", color=_colour(i), lw=1.1, label=f"R#{i + 1}")
     for sign in (-1, 1):
         ax.axhline(sign * bound, color="k", ls=":", lw=0.8, label="bound" if sign > 0 else None)
+    marks = [mk for mk in failure_marks(result) if mk.kind == STALL]
+    for mk in marks:
+        i = int(mk.who[2:]) - 1
+        k = min(int(np.searchsorted(t, mk.t_s)), len(t) - 1)
+        ax.axvline(mk.t_s, color=_colour(i), ls=(0, (5, 2, 1, 2)), lw=1.2,
+                   label=f"{mk.who}: final stall from {mk.t_s:.1f} s ({mk.value:.2f} m from goal)")
+        ax.plot([mk.t_s], [u[k, i, which]], **MARK_STYLE[STALL], zorder=6)
+    marks = [Mark(mk.kind, mk.label, mk.t_s, float(u[min(int(np.searchsorted(t, mk.t_s)), len(t) - 1),
+                                                     int(mk.who[2:]) - 1, which]),
+                  mk.t_s, mk.value, mk.unit, mk.who) for mk in marks]
+    set_data_limits(ax, [t], [u[:, :, which], [-bound, bound]], LIMIT_MARGIN)
     ax.set_xlabel("time t [s]")
     ax.set_ylabel("linear velocity v [m/s]" if which == 0 else "angular velocity w [rad/s]")
-    ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=7, ncol=2, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    missed = int(np.sum(result.arrays["position_error"][-1] > m["goal_position_tolerance_m"]))
+    ax.set_title(title + (f"\n{missed} robot(s) end outside {m['goal_position_tolerance_m']:g} m of their goal; "
+                          f"dash-dot: final stall (< {100 * STALL_PROGRESS_M:g} cm closer after)"
+                          if marks else ""), fontsize=9)
+    handles, labels = ax.get_legend_handles_labels()
+    if marks:
+        extra = mark_legend_handles({STALL})
+        handles, labels = handles + extra, labels + [h.get_label() for h in extra]
+    ax.legend(handles, labels, fontsize=7, ncol=1, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     name = "v_mps" if which == 0 else "w_radps"
     data = pd.DataFrame({"t_s": np.repeat(t, u.shape[1]), "robot": np.tile(np.arange(1, u.shape[1] + 1), len(t)),
                          name: u[:, :, which].ravel()})
-    return fig, data
+    return fig, with_marks(data, marks)
 
 
 def _snap(scenario: str, title: str):
@@ -179,61 +201,125 @@ def _vel(scenario: str, which: int, title: str):
 DEADLOCKS = ("deadlock1", "deadlock2", "deadlock3")
 
 
+def _deadlock_note(long: SimulationResult, short: SimulationResult) -> str:
+    """What a deadlock panel shows, in words: which horizon stalls, or that neither does."""
+    ml, ms = long.metrics, short.metrics
+    if ml["all_reached"] and ms["all_reached"]:
+        return (f"no deadlock in these runs: Np = {ms['horizon']} also reaches every goal\n"
+                f"(in {ms['time_to_goal_s']:.1f} s, Np = {ml['horizon']}: {ml['time_to_goal_s']:.1f} s)")
+    parts = [f"Np = {r['horizon']}: {'reached' if r['all_reached'] else 'deadlock'}" for r in (ml, ms)]
+    return "; ".join(parts)
+
+
 def fig_3_42(results) -> tuple[Figure, pd.DataFrame]:
-    """Fig. 3.42 as scenarios: each deadlock type with an adequate (solid) and a too short (dashed) horizon."""
-    fig, axes = new_figure(ncols=3, figsize=(11.5, 4.6))
-    frames = []
+    """Fig. 3.42 as scenarios: each deadlock type with an adequate (solid) and a too short (dashed) horizon;
+    robots left outside their goal tolerance are marked with their distance, and a panel without deadlock says so."""
+    fig, axes = new_figure(ncols=3, figsize=(12.5, 5.0))
+    frames, marks, pending, spans = [], [], [], []
+    n_max = 0
     for ax, name in zip(axes, DEADLOCKS):
-        for variant, ls in ((name, "-"), (f"{name}_short", "--")):
+        xs, ys = [], []
+        for variant, ls, end in ((name, "-", "o"), (f"{name}_short", "--", "s")):
             r = results[variant]
             s, g = r.arrays["states"], r.arrays["goals"]
+            n_max = max(n_max, s.shape[1])
             for i in range(s.shape[1]):
                 ax.plot(s[:, i, 0], s[:, i, 1], ls, color=_colour(i), lw=1.2)
-                ax.plot(*s[-1, i, :2], "s" if ls == "--" else "o", color=_colour(i), ms=5)
+                ax.plot(*s[-1, i, :2], end, color=_colour(i), ms=5)
                 ax.plot(*g[i, :2], "o", mfc="none", mec=_colour(i), ms=11)
+            xs += [s[..., 0], g[:, 0]]
+            ys += [s[..., 1], g[:, 1]]
             frames.append(trajectory_frame(r).assign(scenario=variant))
-        long, short = results[name].metrics, results[f"{name}_short"].metrics
-        ax.set_title(f"type {name[-1]}: Np = {long['horizon']} "
-                     f"{'reached' if long['all_reached'] else 'stalled'}; Np = {short['horizon']} "
-                     f"{'reached' if short['all_reached'] else 'stalled'}", fontsize=8)
-        ax.set_aspect("equal", adjustable="datalim")
+            found = [mk for mk in failure_marks(r, panel=variant) if mk.kind != STALL]
+            for mk in found:
+                mk_label = f"Np = {r.metrics['horizon']}: {mk.label}"
+                marks.append(Mark(mk.kind, mk_label, mk.x, mk.y, mk.t_s, mk.value, mk.unit, mk.who, mk.panel,
+                                  mk.segment))
+            pending.append((ax, draw_marks(ax, marks[len(marks) - len(found):])))
+        long, short = results[name], results[f"{name}_short"]
+        note = _deadlock_note(long, short)
+        if long.metrics["all_reached"] and short.metrics["all_reached"]:
+            marks.append(Mark(NOTE, note.replace("\n", " "), panel=name))
+        draw_note(ax, note)
+        ax.set_title(f"type {name[-1]}", fontsize=9)
+        ax.set_aspect("equal", adjustable="box")
+        y0, y1 = data_limits(*ys, margin=LIMIT_MARGIN)
+        spans.append((*data_limits(*xs, margin=LIMIT_MARGIN), y0, y1 + 0.25 * (y1 - y0)))  # room for the note
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
-    axes[0].plot([], [], "k-", label="adequate horizon (end: dot)")
-    axes[0].plot([], [], "k--", label="too short horizon (end: square)")
-    axes[0].plot([], [], "o", mfc="none", mec="k", label="goal")
-    fig.legend(*axes[0].get_legend_handles_labels(), fontsize=8, loc="lower center", ncol=3,
-               bbox_to_anchor=(0.5, -0.07))
-    return fig, pd.concat(frames, ignore_index=True)
+    for ax, (x0, x1, y0, y1) in zip(axes, equal_span_limits(spans)):
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+    handles = [Line2D([], [], color=_colour(i), lw=1.6, label=f"R#{i + 1}") for i in range(n_max)]
+    handles += [Line2D([], [], color="k", ls="-", marker="o", ms=5, label=f"Np = {results[DEADLOCKS[0]].metrics['horizon']} (adequate horizon), end: dot"),
+                Line2D([], [], color="k", ls="--", marker="s", ms=5,
+                       label=f"Np = {results[DEADLOCKS[0] + '_short'].metrics['horizon']} (too short), end: square"),
+                Line2D([], [], ls="none", marker="o", mfc="none", mec="k", ms=11, label="goal position")]
+    handles += mark_legend_handles({mk.kind for mk in marks})
+    fig.legend(handles=handles, fontsize=8, loc="outside lower center", ncol=4)
+    freeze_layout(fig)
+    for ax, labels in pending:
+        place_labels(ax, [p for p, _ in labels], [t for _, t in labels], fontsize=7)
+    return fig, with_marks(pd.concat(frames, ignore_index=True), marks)
 
 
 PLATEAU = ("sc1_sim", "sc2_sim", "sc3_sim")
 
 
+PLATEAU_PROGRESS = 0.005          # the error "plateaus" when it falls by less than this (-) over the rest of the run
+
+
 def fig_3_plateau(results) -> tuple[Figure, pd.DataFrame]:
-    """The full-state error ||X - X_ref|| of Algorithm 1 over time, with the scripts' stop tests delta."""
-    fig, ax = new_figure()
-    frames = []
+    """The full-state error ||X - X_ref|| of Algorithm 1 over time, with each scenario's stop test delta.
+
+    One legend entry per line; delta lines of equal value are drawn with interleaved dashes so both
+    colours show. A run whose error never falls below its delta is marked where its plateau starts
+    (no fall by PLATEAU_PROGRESS until the end) and at its end with the final error.
+    """
+    fig, ax = new_figure(figsize=(7.6, 4.4))
+    frames, marks, ys, ts = [], [], [], []
+    deltas = [results[name].metrics["stop_state_norm"] for name in PLATEAU]
     for k, name in enumerate(PLATEAU):
         r = results[name]
         t, e = r.arrays["t"], r.arrays["state_error_norm"]
-        ax.semilogy(t, e, color=_colour(k), label=name)
-        ax.axhline(r.metrics["stop_state_norm"], color=_colour(k), ls=":", lw=1 + k)
-        frames.append(pd.DataFrame({"scenario": name, "t_s": t, "state_error_norm": e}))
-    ax.plot([], [], "k:", lw=1, label=r"stop test $\delta$ (scripts)")
+        delta = r.metrics["stop_state_norm"]
+        ax.semilogy(t, e, color=_colour(k), label=f"{name}: $\\|X - X_{{ref}}\\|$")
+        same = [j for j, d in enumerate(deltas) if np.isclose(d, delta)]
+        dash = 4.0 * len(same)
+        ax.axhline(delta, color=_colour(k), lw=1.6, ls=(4.0 * same.index(k), (4.0, dash - 4.0 + 1e-9)) if len(same) > 1
+                   else (0, (1.5, 1.5)), label=f"{name}: stop test $\\delta$ = {delta:g}")
+        ys += [e, [delta]]
+        ts.append(t)
+        frames.append(pd.DataFrame({"scenario": name, "t_s": t, "state_error_norm": e, "stop_state_norm": delta}))
+        if not r.metrics["stop_test_met"]:
+            onset = stall_onset(t, e, STALL_MIN_DURATION_S, PLATEAU_PROGRESS, delta)
+            if onset is not None:
+                marks.append(Mark(STALL, f"{name}: plateau from {t[onset]:.1f} s", float(t[onset]),
+                                  float(e[onset]), float(t[onset]), float(e[onset]), "-", name, name))
+            marks.append(Mark(NOT_REACHED, f"{name}: final {e[-1]:.3f} > delta {delta:g}",
+                              float(t[-1]), float(e[-1]), float(t[-1]), float(e[-1]), "-", name, name))
+    labels = draw_marks(ax, marks)
+    set_data_limits(ax, ts, ys, LIMIT_MARGIN, log_y=True)
     ax.set_xlabel("time t [s]")
     ax.set_ylabel(r"$\|X - X_{ref}\|$ [-]")
-    ax.legend(fontsize=8)
-    return fig, pd.concat(frames, ignore_index=True)
+    handles, names = ax.get_legend_handles_labels()
+    extra = [Line2D([], [], label="plateau starts (falls < " + f"{PLATEAU_PROGRESS:g} after)", **MARK_STYLE[STALL]),
+             Line2D([], [], label="stop test never met (end of run)", **MARK_STYLE[NOT_REACHED])]
+    extra = [h for h, kind in zip(extra, (STALL, NOT_REACHED)) if any(mk.kind == kind for mk in marks)]
+    ax.legend(handles + extra, names + [h.get_label() for h in extra], fontsize=7.5, loc="upper left",
+              bbox_to_anchor=(1.01, 1.0))
+    freeze_layout(fig)
+    place_labels(ax, [p for p, _ in labels], [text for _, text in labels], fontsize=7)
+    return fig, with_marks(pd.concat(frames, ignore_index=True), marks)
 
 
 SMALL = ("m1", "m2", "m3")
 
 
 def fig_3_small(results) -> tuple[Figure, pd.DataFrame]:
-    """The m = 1, 2, 3 runs (shown only in videos): trajectories and goals."""
-    fig, axes = new_figure(ncols=3, figsize=(11.5, 4.0))
-    frames = []
+    """The m = 1, 2, 3 runs (shown only in videos): trajectories and goals, robots that stop short marked."""
+    fig, axes = new_figure(ncols=3, figsize=(12.5, 5.0))
+    frames, marks, pending, spans = [], [], [], []
     for ax, name in zip(axes, SMALL):
         r = results[name]
         s, g = r.arrays["states"], r.arrays["goals"]
@@ -243,14 +329,31 @@ def fig_3_small(results) -> tuple[Figure, pd.DataFrame]:
             ax.plot(*g[i, :2], "o", mfc="none", mec=_colour(i), ms=11)
             ax.annotate("", g[i, :2] + 0.25 * np.array([np.cos(g[i, 2]), np.sin(g[i, 2])]), g[i, :2],
                         arrowprops={"arrowstyle": "->", "color": _colour(i)})
-        ax.set_title(f"m = {s.shape[1]}: max final position error {r.metrics['max_final_position_error_m']:.3f} m",
-                     fontsize=8)
-        ax.set_aspect("equal", adjustable="datalim")
+        found = [mk for mk in failure_marks(r, panel=name) if mk.kind != STALL]
+        marks += found
+        pending.append((ax, draw_marks(ax, found)))
+        tips = g[:, :2] + 0.25 * np.column_stack([np.cos(g[:, 2]), np.sin(g[:, 2])])
+        ax.set_title(f"m = {s.shape[1]}: max final position error {r.metrics['max_final_position_error_m']:.3f} m "
+                     f"(tolerance {r.metrics['goal_position_tolerance_m']:g} m)", fontsize=8)
+        y0, y1 = data_limits(s[..., 1], g[:, 1], tips[:, 1], margin=LIMIT_MARGIN)
+        spans.append((*data_limits(s[..., 0], g[:, 0], tips[:, 0], margin=LIMIT_MARGIN), y0, y1))
+        ax.set_aspect("equal", adjustable="box")
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
-        ax.legend(fontsize=7)
         frames.append(trajectory_frame(r).assign(scenario=name))
-    return fig, pd.concat(frames, ignore_index=True)
+    for ax, (x0, x1, y0, y1) in zip(axes, equal_span_limits(spans)):
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+    n_max = max(results[name].arrays["states"].shape[1] for name in SMALL)
+    handles = [Line2D([], [], color=_colour(i), ls="--", lw=1.2, label=f"R#{i + 1} path") for i in range(n_max)]
+    handles += [Line2D([], [], ls="none", marker="o", color="k", ms=4, label="final position"),
+                Line2D([], [], ls="none", marker="o", mfc="none", mec="k", ms=11, label="goal position (arrow: heading)")]
+    handles += mark_legend_handles({mk.kind for mk in marks})
+    fig.legend(handles=handles, fontsize=8, loc="outside lower center", ncol=3)
+    freeze_layout(fig)
+    for ax, labels in pending:
+        place_labels(ax, [p for p, _ in labels], [t for _, t in labels], fontsize=7)
+    return fig, with_marks(pd.concat(frames, ignore_index=True), marks)
 
 
 def _timing_table(result: SimulationResult) -> pd.DataFrame:

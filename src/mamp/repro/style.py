@@ -246,6 +246,17 @@ def set_data_limits(ax, x: Sequence[np.ndarray], y: Sequence[np.ndarray], margin
         ax.set_ylim(*data_limits(*y, margin=margin))
 
 
+def equal_span_limits(limits: Sequence[tuple[float, float, float, float]]) -> list[tuple[float, float, float, float]]:
+    """Panels of equal-aspect plots on one scale: each (x0, x1, y0, y1) widened about its centre to the
+    largest span of all panels and both axes, so no panel is squashed and lengths compare across panels."""
+    span = max(max(x1 - x0, y1 - y0) for x0, x1, y0, y1 in limits)
+    out = []
+    for x0, x1, y0, y1 in limits:
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        out.append((cx - span / 2, cx + span / 2, cy - span / 2, cy + span / 2))
+    return out
+
+
 def merge_close_labels(points: np.ndarray, texts: Sequence[str], min_distance: float,
                        joiner: str = ", ") -> list[tuple[int, str]]:
     """Labels closer than ``min_distance`` (display units) merged into the first one of their group.
