@@ -140,7 +140,7 @@ def snapshots(result: SimulationResult, title: str) -> tuple[Figure, pd.DataFram
     labels = _miss_labels(marks) + times
     place_labels(ax, [p for p, _ in labels], [s for _, s in labels],
                  colours=["k"] * (len(labels) - len(times)) + ["0.35"] * len(times))
-    data = with_marks(trajectory_frame(result), marks)
+    data = with_marks(trajectory_frame(result), marks + [Mark(NOTE, outcome_line(result, marks))])
     return fig, data
 
 

@@ -212,14 +212,14 @@ def read_marks(data: pd.DataFrame) -> pd.DataFrame:
     """The mark rows of a figure's CSV (empty when the figure drew none)."""
     if "mark" not in data.columns:
         return marks_frame([])
-    return data[data["mark"].fillna("").astype(str) != ""].reset_index(drop=True)
+    return data[data["mark"].astype("string").fillna("") != ""].reset_index(drop=True)
 
 
 def plotted_rows(data: pd.DataFrame) -> pd.DataFrame:
     """The rows of a figure's CSV that are plotted data, not marks."""
     if "mark" not in data.columns:
         return data
-    return data[data["mark"].fillna("").astype(str) == ""].reset_index(drop=True)
+    return data[data["mark"].astype("string").fillna("") == ""].reset_index(drop=True)
 
 
 # --------------------------------------------------------------------------- limits and labels
@@ -442,7 +442,8 @@ def legend_gaps(fig: Figure, per_line: bool = False) -> list[str]:
 
 
 def hidden_lines(fig: Figure) -> list[str]:
-    """Lines drawn exactly over another line of the same axes with the same dash pattern (one hides the other)."""
+    """Lines drawn exactly over a line of another colour in the same axes with the same dash pattern and
+    marker (the later hides the earlier; a line repeated in its own colour hides nothing)."""
     hidden = []
     for k, ax in enumerate(fig.axes):
         lines = [line for line in ax.get_lines() if _is_series(line)]
@@ -452,7 +453,8 @@ def hidden_lines(fig: Figure) -> list[str]:
                 xa, ya, xb, yb = (np.asarray(v, float) for v in (la.get_xdata(), la.get_ydata(),
                                                                  lb.get_xdata(), lb.get_ydata()))
                 same = xa.shape == xb.shape and np.allclose(xa, xb) and np.allclose(ya, yb)
-                if same and la._dash_pattern == lb._dash_pattern and la.get_marker() == lb.get_marker():
+                if (same and to_rgba(la.get_color())[:3] != to_rgba(lb.get_color())[:3]
+                        and la._dash_pattern == lb._dash_pattern and la.get_marker() == lb.get_marker()):
                     hidden.append(f"axes {k}: {la.get_label()} / {lb.get_label()}")
     return hidden
 
