@@ -99,7 +99,14 @@ def snapshots(result: SimulationResult, title: str) -> tuple[Figure, pd.DataFram
     a, m = result.arrays, result.metrics
     states, goals, t = a["states"], a["goals"], a["t"]
     d_min = m["d_min_m"]
-    fig, ax = new_figure(figsize=(6.4, 7.4))
+    r = d_min / 2
+    arrow_tips = goals[:, :2] + 0.25 * np.column_stack([np.cos(goals[:, 2]), np.sin(goals[:, 2])])
+    xlim = data_limits(states[..., 0] - r, states[..., 0] + r, goals[:, 0], arrow_tips[:, 0], margin=LIMIT_MARGIN)
+    ylim = data_limits(states[..., 1] - r, states[..., 1] + r, goals[:, 1], arrow_tips[:, 1], margin=LIMIT_MARGIN)
+    aspect = (ylim[1] - ylim[0]) / (xlim[1] - xlim[0])
+    marks = failure_marks(result)
+    rows = 2 + len({k.kind for k in marks})                          # lines of the legend below the robots'
+    fig, ax = new_figure(figsize=(6.4, 2.2 + 0.2 * rows + 4.9 * min(max(aspect, 0.5), 1.4)))
     idx = sorted({int(round(f * (len(t) - 1))) for f in SNAPSHOT_FRACTIONS})
     for i in range(states.shape[1]):
         c = _colour(i)
@@ -112,13 +119,10 @@ def snapshots(result: SimulationResult, title: str) -> tuple[Figure, pd.DataFram
             alpha = 0.25 + 0.75 * n / max(len(idx) - 1, 1)
             ax.add_patch(Circle((x, y), d_min / 2, fill=False, ec=c, alpha=alpha, lw=0.8))
             ax.plot([x, x + 0.12 * np.cos(th)], [y, y + 0.12 * np.sin(th)], color=c, alpha=alpha, lw=1.2)
-    marks = failure_marks(result)
     draw_marks(ax, marks, labels=False)
-    arrow_tips = goals[:, :2] + 0.25 * np.column_stack([np.cos(goals[:, 2]), np.sin(goals[:, 2])])
-    r = d_min / 2
     ax.set_aspect("equal", adjustable="box")
-    set_data_limits(ax, [states[..., 0] - r, states[..., 0] + r, goals[:, 0], arrow_tips[:, 0]],
-                    [states[..., 1] - r, states[..., 1] + r, goals[:, 1], arrow_tips[:, 1]], LIMIT_MARGIN)
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
     ax.plot([], [], "o", mfc="none", mec="k", label="goal position (arrow: heading)")
     ax.plot([], [], color="0.4", lw=0.8, label=r"robot at snapshot times (circle: $d_{min}/2$), faint to solid: "
             + ", ".join(f"{t[k]:.1f}" for k in idx) + " s (grey labels on R#1)")
