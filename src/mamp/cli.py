@@ -1,12 +1,19 @@
 """Command line: run one scenario with overrides, draw figures, check claims, render the report.
 
     python -m mamp list
-    python -m mamp run consensus regulation_fast --set gain=0.5 --outdir /tmp/k05
-    python -m mamp figure fig_2_6
-    python -m mamp claims && python -m mamp check
+    python -m mamp run consensus regulation_fast --set gain=5e-1 --outdir /tmp/k05
+    python -m mamp run consensus regulation_slow --outdir /tmp/k05
+    python -m mamp figure fig_2_6 --results /tmp/k05     # -> /tmp/k05/figures/fig_2_6.{pdf,png,csv}
+    python -m mamp claims --results /tmp/k05             # -> /tmp/k05/tables/claims.{csv,md}
+    python -m mamp figure fig_2_6 && python -m mamp claims && python -m mamp check
     python -m mamp report
 
-The workflow rules call the same commands, so a rule and a hand-run do the same thing.
+A results root holds ``<root>/<study>/<scenario>/`` (data.npz, metrics.json, trajectory.csv,
+provenance.json); ``results/`` is the registered one. ``run --outdir`` writes one, ``figure``,
+``table`` and ``claims --results`` read one and then write their outputs beside it (under
+``<results>/figures`` and ``<results>/tables``) unless ``--root`` says where, so a what-if run
+never overwrites the registered outputs. The workflow rules call the same commands, so a rule
+and a hand-run do the same thing.
 """
 
 from __future__ import annotations
@@ -17,33 +24,36 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-import yaml
-
 from mamp.repro import paths
-from mamp.repro.config import apply_overrides, load_config, scenario_params
-from mamp.repro.errors import MampError
-from mamp.repro.provenance import provenance_record
+from mamp.repro.config import apply_overrides, load_config, parse_yaml, scenario_params, validate_scenario
+from mamp.repro.errors import MampError, ResultsError
+from mamp.repro.provenance import provenance_record, run_applicability
 from mamp.repro.results import SimulationResult, load_result, save_result, save_table
 from mamp.studies import all_studies, find_benchmark, find_figure, find_table, get_study
 
 
 def parse_overrides(items: Sequence[str]) -> dict[str, object]:
-    """``key=value`` pairs; values are read as YAML (numbers, lists, booleans)."""
+    """``key=value`` pairs; values are read as YAML 1.2 (``5e-1`` and ``1e-8`` are numbers; lists, booleans)."""
     overrides = {}
     for item in items:
         key, sep, value = item.partition("=")
-        if not sep or not key:
+        if not sep or not key.strip():
             raise MampError(f"--set expects key=value, got {item!r}")
-        overrides[key.strip()] = yaml.safe_load(value)
+        try:
+            overrides[key.strip()] = parse_yaml(value)
+        except Exception as error:  # a YAML syntax error: name the key, not the parser's internals
+            raise MampError(f"--set {key.strip()}: cannot read {value!r} as a value ({error})") from None
     return overrides
 
 
 def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], config_path: Path | None,
                  outdir: Path | None, params_json: str | None = None) -> tuple[SimulationResult, list[Path]]:
-    """Simulate one scenario and save it; returns the result and the files written.
+    """Simulate one scenario and save it to ``<outdir>/<study>/<scenario>/``; returns the result and the files.
 
     The parameters come from the validated config file, or verbatim from ``params_json``
-    (the workflow passes the scenario's entry of its own, already validated, config).
+    (the workflow passes the scenario's entry of its own, already validated, config); after
+    the overrides they are validated against the scenario's schema, so a wrong type is an
+    error naming its key. ``outdir`` is a results root (default ``results/``).
     """
     if params_json is not None:
         base = json.loads(params_json)
@@ -52,6 +62,7 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     else:
         base = scenario_params(load_config(config_path), study_id, scenario)
     params = apply_overrides(base, overrides)
+    validate_scenario(study_id, scenario, params)
     study = get_study(study_id)
     kind = params.get("kind")
     if kind not in study.kinds:
@@ -60,13 +71,31 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     record = provenance_record(study_id, scenario, params)
     record["overrides"] = overrides
     result = SimulationResult(result.arrays, result.metrics, result.trajectory, record)
-    folder = outdir or paths.scenario_dir(study_id, scenario)
+    folder = (outdir or paths.results_dir()) / study_id / scenario
     return result, save_result(result, folder)
 
 
 def load_scenarios(study_id: str, scenarios: Sequence[str], results_root: Path | None) -> dict[str, SimulationResult]:
+    """The saved results of ``scenarios`` from ``<results_root>/<study>/<scenario>/``; a clear error names the
+    missing ones and the commands that make them. Runs with other parameters than registered are noted on stderr."""
     base = results_root or paths.results_dir()
+    missing = [name for name in scenarios if not (base / study_id / name / "data.npz").is_file()]
+    if missing:
+        hint = "; ".join(f"python -m mamp run {study_id} {name}" + (f" --outdir {base}" if results_root else "")
+                         for name in missing)
+        raise ResultsError(f"{base} has no results of {', '.join(f'{study_id}/{n}' for n in missing)} "
+                           f"(a results root holds <root>/<study>/<scenario>/): run {hint}")
+    applies = run_applicability(base)
+    for name in scenarios:
+        reason = applies(study_id, name)
+        if reason:
+            print(f"mamp: note: {reason}", file=sys.stderr)
     return {name: load_result(base / study_id / name) for name in scenarios}
+
+
+def output_root(args: argparse.Namespace) -> Path | None:
+    """Where figures/ and tables/ go: ``--root``, else beside ``--results``, else the project (None)."""
+    return args.root if args.root is not None else args.results
 
 
 def cmd_list(args: argparse.Namespace) -> int:
@@ -100,7 +129,7 @@ def cmd_figure(args: argparse.Namespace) -> int:
     fig, data = spec.draw(load_scenarios(study.id, spec.scenarios, args.results))
     from mamp.repro.style import save_figure
 
-    for path in save_figure(fig, data, spec.name, args.root):
+    for path in save_figure(fig, data, spec.name, output_root(args)):
         print(path)
     return 0
 
@@ -108,7 +137,8 @@ def cmd_figure(args: argparse.Namespace) -> int:
 def cmd_table(args: argparse.Namespace) -> int:
     study, spec = find_table(args.name)
     frame = spec.build(load_scenarios(study.id, spec.scenarios, args.results))
-    csv_path, md_path = paths.table_file(spec.name, "csv", args.root), paths.table_file(spec.name, "md", args.root)
+    root = output_root(args)
+    csv_path, md_path = paths.table_file(spec.name, "csv", root), paths.table_file(spec.name, "md", root)
     save_table(frame, csv_path, md_path, spec.title)
     print(csv_path)
     print(md_path)
@@ -134,8 +164,8 @@ def cmd_claims(args: argparse.Namespace) -> int:
         write_claims_table,
     )
 
-    table = claims_table(load_claims(), results_lookup(args.results))
-    for path in write_claims_table(table, args.root):
+    table = claims_table(load_claims(), results_lookup(args.results), run_applicability(args.results))
+    for path in write_claims_table(table, output_root(args)):
         print(path)
     print("Dissertation claims:\n" + status_counts(table).to_string())
     for kind in ("identity", "target"):
@@ -194,23 +224,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario parameter (dotted keys reach nested ones); repeatable")
     p.add_argument("--config", type=Path, help="config file (default workflow/config/config.yaml)")
-    p.add_argument("--outdir", type=Path, help="output folder (default results/<study>/<scenario>)")
+    p.add_argument("--outdir", type=Path,
+                   help="results root: writes <outdir>/<study>/<scenario>/ (default results/), which "
+                        "'figure', 'table' and 'claims' read with --results <outdir>")
     p.add_argument("--params-json", help="the scenario's parameters as JSON instead of the config file")
     p.set_defaults(func=cmd_run)
     for name, func, helptext in (("figure", cmd_figure, "draw one figure from saved results"),
                                  ("table", cmd_table, "build one table from saved results")):
         p = sub.add_parser(name, help=helptext)
         p.add_argument("name")
-        p.add_argument("--results", type=Path, help="results folder (default results/)")
-        p.add_argument("--root", type=Path, help="project root for the outputs (default: this project)")
+        p.add_argument("--results", type=Path, help="results root holding <study>/<scenario>/ (default results/)")
+        p.add_argument("--root", type=Path, help="where figures/ and tables/ go (default: beside --results "
+                                                 "when it is given, else this project)")
         p.set_defaults(func=func)
     p = sub.add_parser("bench", help="run one benchmark and write its table")
     p.add_argument("name")
     p.add_argument("--root", type=Path, help="project root for the outputs")
     p.set_defaults(func=cmd_bench)
-    p = sub.add_parser("claims", help="evaluate paper/claims.yaml into tables/claims.{csv,md}")
-    p.add_argument("--results", type=Path, help="results folder (default results/)")
-    p.add_argument("--root", type=Path, help="project root for the outputs")
+    p = sub.add_parser("claims", help="evaluate paper/claims.yaml into tables/claims.{csv,md}; claims on runs "
+                                      "with other parameters than registered, or not run, are not-applicable")
+    p.add_argument("--results", type=Path, help="results root holding <study>/<scenario>/ (default results/)")
+    p.add_argument("--root", type=Path, help="where tables/ goes (default: beside --results when it is given, "
+                                             "else this project)")
     p.set_defaults(func=cmd_claims)
     p = sub.add_parser("check", help="exit 1 when any claim failed")
     p.add_argument("--table", type=Path, help="claims table (default tables/claims.csv)")

@@ -20,6 +20,13 @@ Outside its band a claim is ``failed``. A metric that is missing, not a number (
 boolean for an ``equals: true/false`` band) or not finite gives ``error``: an error of the
 pipeline, never an expected failure, and it stops the check whatever the claim's kind.
 
+A claim is ``not-applicable`` when a run it reads was not made with the registered
+parameters (its ``provenance.json`` records another parameter hash than the scenario of
+the config file, or there is no run): the band was written for the registered scenario, so
+the claim is not judged (never reproduced, never failed) and the check stops on it. The
+reason is in the column ``not_applicable``; :func:`mamp.repro.provenance.run_applicability`
+tells which runs apply.
+
 A claim may carry ``known_failure: {reason, evidence, expected}``: the project has shown
 *why* the statement does not hold (``evidence`` names the test that demonstrates the
 mechanism) and ``expected`` pins the range the failing metric must lie in, written from
@@ -60,10 +67,11 @@ KINDS = ("quantitative", "qualitative", "identity", "target", "not-computational
 DISSERTATION_KINDS = ("quantitative", "qualitative", "not-computational")  # what the scorecard counts
 PASSING = {"quantitative": "reproduced", "qualitative": "qualitative", "identity": "holds", "target": "met"}
 STATUSES = ("reproduced", "qualitative", "failed", "not-computational")  # the scorecard's statuses
-ALL_STATUSES = (*STATUSES, "holds", "met", "error")
+NOT_APPLICABLE = "not-applicable"  # a run it reads was made with other parameters, or is missing
+ALL_STATUSES = (*STATUSES, "holds", "met", "error", NOT_APPLICABLE)
 COLUMNS = ("id", "study", "kind", "where", "statement", "paper", "reproduced", "unit", "band", "status", "note",
            "metric", "band_reason", "known_failure", "evidence", "expected", "explained", "machine_dependent",
-           "alternatives", "error")
+           "alternatives", "error", "not_applicable")
 REQUIRED = ("id", "study", "where", "statement", "paper", "unit", "kind", "note")
 OPTIONAL = ("metric", "band", "band_reason", "known_failure", "machine_dependent", "alternatives")
 REFERENCE = re.compile(r"\{([A-Za-z0-9_.\-]+):([A-Za-z0-9_.\-]+)\}")
@@ -274,6 +282,7 @@ def _arithmetic(node: ast.AST, names: Mapping[str, Any]) -> Any:
 
 
 MetricLookup = Callable[[str, str, str], Any]
+Applicability = Callable[[str, str], str]  # (study, scenario) -> "" when its run applies, else why not
 
 
 def expression_value(expression: str, study: str, lookup: MetricLookup, claim_id: str) -> Any:
@@ -334,20 +343,33 @@ def alternatives_text(claim: Claim, lookup: MetricLookup) -> str:
     return text
 
 
-def evaluate(claim: Claim, lookup: MetricLookup) -> dict[str, Any]:
-    """One row of the claims table."""
+def _not_applicable(study: str, expressions: list[str], applies: Applicability | None) -> str:
+    """Why the runs these metric expressions read do not apply ("" when they all do)."""
+    if applies is None:
+        return ""
+    scenarios = dict.fromkeys(scenario for e in expressions for scenario, _ in expression_references(e))
+    return "; ".join(reason for scenario in scenarios if (reason := applies(study, scenario)))
+
+
+def evaluate(claim: Claim, lookup: MetricLookup, applies: Applicability | None = None) -> dict[str, Any]:
+    """One row of the claims table; with ``applies``, a claim on a run that does not apply is not judged."""
     row = {
         "id": claim.id, "study": claim.study, "kind": claim.kind, "where": claim.where,
         "statement": claim.statement, "paper": claim.paper, "unit": claim.unit, "note": claim.note,
         "metric": claim.metric or "", "band": claim.band.text() if claim.band else "",
         "band_reason": claim.band_reason, "known_failure": claim.known_failure, "evidence": claim.evidence,
         "expected": claim.expected.text() if claim.expected else "", "explained": False,
-        "machine_dependent": claim.machine_dependent, "alternatives": "", "error": "",
+        "machine_dependent": claim.machine_dependent, "alternatives": "", "error": "", "not_applicable": "",
     }
     if claim.kind == "not-computational":
         return {**row, "reproduced": "", "status": "not-computational"}
     assert claim.band is not None
-    row["alternatives"] = alternatives_text(claim, lookup)
+    assert claim.metric is not None
+    reason = _not_applicable(claim.study, [claim.metric], applies)
+    if reason:
+        return {**row, "reproduced": "", "status": NOT_APPLICABLE, "not_applicable": reason}
+    other = _not_applicable(claim.study, list(claim.alternatives.values()), applies)
+    row["alternatives"] = f"not shown: {other}" if other else alternatives_text(claim, lookup)
     try:
         value = metric_value(claim, lookup)
     except (ResultsError, KeyError, ClaimError, ZeroDivisionError, TypeError) as error:
@@ -360,8 +382,8 @@ def evaluate(claim: Claim, lookup: MetricLookup) -> dict[str, Any]:
     return {**row, "reproduced": value, "status": status, "explained": explained}
 
 
-def claims_table(claims: list[Claim], lookup: MetricLookup) -> pd.DataFrame:
-    return pd.DataFrame([evaluate(claim, lookup) for claim in claims], columns=list(COLUMNS))
+def claims_table(claims: list[Claim], lookup: MetricLookup, applies: Applicability | None = None) -> pd.DataFrame:
+    return pd.DataFrame([evaluate(claim, lookup, applies) for claim in claims], columns=list(COLUMNS))
 
 
 def write_claims_table(table: pd.DataFrame, root: Path | None = None) -> tuple[Path, Path]:
@@ -418,10 +440,10 @@ def scorecard_label(table: pd.DataFrame) -> pd.Series:
 def status_counts(table: pd.DataFrame) -> pd.DataFrame:
     """Dissertation claims by study and status (the report's scorecard); identities and targets are not counted."""
     claims = dissertation_claims(table)
-    columns = [*STATUSES[:3], "failed (explained)", "failed (machine-dependent)", STATUSES[3], "error"]
+    columns = [*STATUSES[:3], "failed (explained)", "failed (machine-dependent)", STATUSES[3], "error",
+               NOT_APPLICABLE]
     counts = pd.crosstab(claims["study"], scorecard_label(claims)).reindex(columns=columns, fill_value=0)
-    if not counts["error"].any():
-        counts = counts.drop(columns="error")
+    counts = counts.drop(columns=[c for c in ("error", NOT_APPLICABLE) if not counts[c].any()])
     counts.loc["all"] = counts.sum()
     return counts
 
@@ -429,8 +451,10 @@ def status_counts(table: pd.DataFrame) -> pd.DataFrame:
 def kind_counts(table: pd.DataFrame, kind: str) -> pd.DataFrame:
     """Identities or targets by study and status."""
     rows = claims_of_kind(table, kind)
-    columns = [PASSING[kind], "failed", "failed (explained)", "failed (machine-dependent)", "error"]
+    columns = [PASSING[kind], "failed", "failed (explained)", "failed (machine-dependent)", "error", NOT_APPLICABLE]
     counts = pd.crosstab(rows["study"], scorecard_label(rows)).reindex(columns=columns, fill_value=0)
+    if not counts[NOT_APPLICABLE].any():
+        counts = counts.drop(columns=NOT_APPLICABLE)
     counts.loc["all"] = counts.sum()
     return counts
 
@@ -438,6 +462,11 @@ def kind_counts(table: pd.DataFrame, kind: str) -> pd.DataFrame:
 def errors(table: pd.DataFrame) -> pd.DataFrame:
     """Claims whose metric is missing, not finite or of the wrong type: always stop the check."""
     return table[table["status"] == "error"]
+
+
+def not_applicable(table: pd.DataFrame) -> pd.DataFrame:
+    """Claims not judged because a run they read has other parameters than registered, or is missing."""
+    return table[table["status"] == NOT_APPLICABLE]
 
 
 def unexplained_failures(table: pd.DataFrame) -> pd.DataFrame:
@@ -472,8 +501,9 @@ def failed_claims(table: pd.DataFrame) -> pd.DataFrame:
 
 
 def gating_problems(table: pd.DataFrame) -> list[str]:
-    """One line per reason the check fails: errors, unexplained failures, drifted and stale known failures."""
+    """One line per reason the check fails: errors, claims not applicable, unexplained, drifted and stale failures."""
     lines = [f"ERROR: {r['id']}: {r['error']}" for _, r in errors(table).iterrows()]
+    lines += [f"NOT APPLICABLE: {r['id']}: {r.get('not_applicable', '')}" for _, r in not_applicable(table).iterrows()]
     drifted = set(drifted_known_failures(table)["id"])
     for _, r in unexplained_failures(table).iterrows():
         if r["id"] in drifted:

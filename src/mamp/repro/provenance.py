@@ -6,17 +6,18 @@ new commit does not rerun the pipeline.
 
 from __future__ import annotations
 
+import json
 import platform
 import subprocess
 import sys
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 from mamp.repro import paths
-from mamp.repro.config import params_hash
+from mamp.repro.config import load_config, params_hash
 
 TRACKED_PACKAGES = (
     "mamp", "numpy", "scipy", "pandas", "matplotlib", "snakemake", "casadi", "cvxpy",
@@ -63,3 +64,75 @@ def provenance_record(study: str, scenario: str, params: Mapping[str, Any]) -> d
         "platform": platform.platform(),
         "created_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
+
+
+def read_provenance(folder: Path) -> dict[str, Any] | None:
+    """The ``provenance.json`` of one scenario folder, or None when there is none."""
+    path = folder / "provenance.json"
+    if not path.is_file():
+        return None
+    record = json.loads(path.read_text(encoding="utf-8"))
+    return record if isinstance(record, dict) else None
+
+
+def flat_params(params: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """Nested parameters as ``{dotted.key: value}`` (the keys ``--set`` takes)."""
+    flat: dict[str, Any] = {}
+    for key, value in params.items():
+        if isinstance(value, Mapping):
+            flat.update(flat_params(value, f"{prefix}{key}."))
+        else:
+            flat[f"{prefix}{key}"] = value
+    return flat
+
+
+def params_difference(run: Mapping[str, Any], registered: Mapping[str, Any], limit: int = 4) -> str:
+    """The dotted keys whose values differ, ``key = run (registered value)``, at most ``limit`` of them."""
+    a, b = flat_params(run), flat_params(registered)
+    keys = sorted(k for k in set(a) | set(b) if json.dumps(a.get(k), default=str) != json.dumps(b.get(k), default=str))
+    shown = [f"{k} = {a.get(k, '<absent>')!r} (registered {b.get(k, '<absent>')!r})" for k in keys[:limit]]
+    return ", ".join(shown) + (f" and {len(keys) - limit} more" if len(keys) > limit else "")
+
+
+def applicability_reason(folder: Path, registered: Mapping[str, Any]) -> str:
+    """Why the run in ``folder`` does not apply to the registered scenario ("" when it does).
+
+    It applies when its ``provenance.json`` records the parameter hash of ``registered``
+    (:func:`mamp.repro.config.params_hash`): the run used the registered parameters.
+    """
+    record = read_provenance(folder)
+    if record is None:
+        has_run = (folder / "metrics.json").is_file()
+        return (f"{folder} has no provenance.json: the parameters of the run are unknown" if has_run
+                else f"not run: {folder} has no results")
+    wanted = params_hash(registered)
+    if record.get("params_hash") == wanted:
+        return ""
+    study_scenario = "/".join(folder.parts[-2:])
+    difference = params_difference(record.get("params") or {}, registered)
+    return (f"{study_scenario} was run with other parameters than the registered scenario "
+            f"(params_hash {record.get('params_hash')} != {wanted}" + (f"; {difference}" if difference else "") + ")")
+
+
+def run_applicability(results_root: Path | None = None,
+                      config: Mapping[str, Any] | None = None) -> Callable[[str, str], str]:
+    """A function ``(study, scenario) -> reason`` ("" when ``<results_root>/<study>/<scenario>`` was run
+    with the registered parameters of ``config``, by default the validated ``workflow/config/config.yaml``).
+
+    The claims were written for the registered scenarios: :func:`mamp.repro.claims.claims_table` marks a
+    claim on a run that does not apply ``not-applicable`` instead of judging it.
+    """
+    base = results_root or paths.results_dir()
+    registered_config = config if config is not None else load_config()
+    cache: dict[tuple[str, str], str] = {}
+
+    def reason(study: str, scenario: str) -> str:
+        if (study, scenario) not in cache:
+            scenarios = registered_config.get(study, {}).get("scenarios", {})
+            if scenario not in scenarios:
+                cache[(study, scenario)] = f"{study}/{scenario} is not a scenario of the registered config"
+            else:
+                cache[(study, scenario)] = applicability_reason(base / study / scenario, scenarios[scenario])
+        return cache[(study, scenario)]
+
+    return reason
