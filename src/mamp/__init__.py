@@ -8,4 +8,4 @@ Each dissertation section is a study folder (``mamp.consensus`` for Section 2.1,
 figure style, provenance).
 """
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"  # follows the releases in CHANGELOG.md
