@@ -17,11 +17,12 @@ def test_list_shows_studies_scenarios_and_figures(capsys):
 
 
 def test_run_with_overrides_writes_results_and_provenance(tmp_path, capsys):
-    outdir = tmp_path / "k05"
+    root = tmp_path / "k05"
     code = main(["run", "consensus", "regulation_fast", "--set", "gain=0.5", "--set", "duration_s=15",
-                 "--outdir", str(outdir)])
+                 "--outdir", str(root)])
     assert code == 0
     out = capsys.readouterr().out
+    outdir = root / "consensus" / "regulation_fast"   # --outdir is a results root
     assert str(outdir / "metrics.json") in out
     metrics = json.loads((outdir / "metrics.json").read_text())
     assert metrics["gain"] == 0.5
@@ -37,7 +38,8 @@ def test_unknown_override_is_an_error_naming_it(capsys):
 
 def test_bad_value_is_an_error_naming_the_parameter(capsys):
     assert main(["run", "consensus", "regulation_fast", "--set", "gain=-1"]) == 2
-    assert "gain K" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "gain: -1 is less than or equal to the minimum of 0" in err
 
 
 def test_unknown_scenario_lists_the_known_ones(capsys):
