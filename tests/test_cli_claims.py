@@ -149,3 +149,12 @@ def test_claims_cli_judges_the_registered_run_and_not_the_changed_one(two_roots,
     assert other.loc[computational & ~on_fast, "not_applicable"].str.startswith("not run: ").all()
     assert main(["check", "--table", str(changed / "tables" / "claims.csv")]) == 1
     assert "NOT APPLICABLE: consensus." in capsys.readouterr().err
+
+
+def test_the_report_shows_not_applicable_claims(tmp_path):
+    from mamp.repro.report import kind_counts_html, scorecard_html
+
+    claims = [claim_from_entry({**BASE, "id": "x.b", "metric": "b:value"}),
+              claim_from_entry({**BASE, "id": "x.t", "kind": "target", "metric": "b:value"})]
+    table = claims_table(claims, lookup(tmp_path), run_applicability(tmp_path, CONFIG))
+    assert "<th>not-applicable</th>" in scorecard_html(table) and "not-applicable" in kind_counts_html(table, "target")

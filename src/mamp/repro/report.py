@@ -21,7 +21,8 @@ from mamp.repro.study import Study
 
 STATUS_COLOURS = {"reproduced": "#d9f2d9", "qualitative": "#fff3c4", "failed": "#f8d0d0",
                   "failed (explained)": "#f3c6e0", "failed (machine-dependent)": "#dcd0f0",
-                  "not-computational": "#e4e4e4", "holds": "#d9ecf2", "met": "#d9ecf2", "error": "#ff9c9c"}
+                  "not-computational": "#e4e4e4", "holds": "#d9ecf2", "met": "#d9ecf2", "error": "#ff9c9c",
+                  "not-applicable": "#cfd8dc"}  # a run with other parameters than registered, or none
 
 
 def claims_frame(root: Path | None = None) -> pd.DataFrame:
@@ -61,6 +62,8 @@ def _status_cell(row: pd.Series) -> str:
                      f"<code>{html.escape(str(row['evidence']))}</code>; expected {html.escape(str(row['expected']))})")
     if str(row.get("error", "")):
         notes.append(f"<b>error:</b> {html.escape(str(row['error']))}")
+    if str(row.get("not_applicable", "")):
+        notes.append(f"<b>not applicable:</b> {html.escape(str(row['not_applicable']))}")
     extra = "".join(f"<br><small>{n}</small>" for n in notes)
     return f"<td style='background:{STATUS_COLOURS.get(label, 'white')}'><b>{label}</b>{extra}</td>"
 
