@@ -129,6 +129,11 @@ rule table_3_shooting:
         table_files("table_3_shooting"),
 
 
+rule table_3_tuning:
+    input:
+        table_files("table_3_tuning"),
+
+
 rule table_3_scale:
     input:
         table_files("table_3_scale"),
