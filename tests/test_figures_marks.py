@@ -271,12 +271,13 @@ SNAPSHOTS = ("fig_3_24", "fig_3_25", "fig_3_26", "fig_3_27", "fig_3_28", "fig_3_
 def _saved(names: tuple[str, ...]) -> dict[str, SimulationResult]:
     folders = {n: paths.scenario_dir("nmpc_pose", n) for n in names}
     if not all((f / "metrics.json").is_file() for f in folders.values()):
-        pytest.skip("no saved nmpc_pose results (run the pipeline, or set MAMP_ROOT to a checkout that has them)")
+        pytest.fail("the pipeline ran but left no saved nmpc_pose results for " + ", ".join(names))
     return {n: load_result(f, trajectory=False) for n, f in folders.items()}
 
 
+@pytest.mark.pipeline
 @pytest.mark.parametrize("name", SNAPSHOTS)
-def test_saved_snapshots_mark_every_failure_the_metrics_flag(name):
+def test_saved_snapshots_mark_every_failure_the_metrics_flag(pipeline, name):
     spec = STUDY.figure(name)
     results = _saved(spec.scenarios)
     run = results[spec.scenarios[0]]
@@ -293,7 +294,8 @@ def test_saved_snapshots_mark_every_failure_the_metrics_flag(name):
         assert worst == pytest.approx(m["min_pairwise_distance_m"])
 
 
-def test_saved_fig_3_31_marks_the_stalls():
+@pytest.mark.pipeline
+def test_saved_fig_3_31_marks_the_stalls(pipeline):
     spec = STUDY.figure("fig_3_31")
     results = _saved(spec.scenarios)
     fig, data = spec.draw(results)
@@ -303,7 +305,8 @@ def test_saved_fig_3_31_marks_the_stalls():
     assert short and set(read_marks(data).query("mark == @STALL")["who"]) == short
 
 
-def test_saved_fig_3_42_plateau_and_small():
+@pytest.mark.pipeline
+def test_saved_fig_3_42_plateau_and_small(pipeline):
     spec = STUDY.figure("fig_3_42")
     results = _saved(spec.scenarios)
     fig, data = spec.draw(results)
