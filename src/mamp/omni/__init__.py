@@ -41,6 +41,11 @@ def run_wheels(params: Mapping[str, Any]) -> SimulationResult:
 
 THIRD_PANEL = "Panel (c), our own LMI gain (literal bounded real lemma backed off to 1.05 gamma*), is an addition."
 
+ERROR_NORMS = (" Shaded: each run's cycle of the maxima (dashed), the first whole cycle after the per-cycle maxima "
+               "stop decreasing by more than 5 %. The y-axis holds every sample, start-up transient included (5 % "
+               "above the largest); where the transient is more than 2.5 times the steady part (the circle), an inset "
+               "shows the steady part from the earliest shaded cycle on, on its own scale.")
+
 STUDY = Study(
     id="omni",
     section="3.1",
@@ -62,16 +67,14 @@ STUDY = Study(
         FigureSpec("fig_3_4", "Norm of the Pose and Twist Errors Over 50 s of the Simulations in which the Robot Tracks "
                    "the Circular Reference Trajectory Using (a) The Classical Full-State Feedback Controller, (b) The "
                    "Full-State Feedback H-infinity-Optimal Controller.", ("circle",), figures.fig_3_4,
-                   note=THIRD_PANEL + " Shaded: each run's cycle of the maxima (dashed), the first whole "
-                   "cycle after the per-cycle maxima stop decreasing by more than 5 %."),
+                   note=THIRD_PANEL + ERROR_NORMS),
         FigureSpec("fig_3_5", "Trajectory of a Simulated Three-Wheeled Omnidirectional Robot that Tracks the Bowtie "
                    "Reference Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The Full-State "
                    "Feedback H-infinity-Optimal Controller.", ("bowtie",), figures.fig_3_5, note=THIRD_PANEL),
         FigureSpec("fig_3_6", "Norm of the Pose and Twist Errors Over 50 s of the Simulations in which the Robot Tracks "
                    "the Bowtie Reference Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The "
                    "Full-State Feedback H-infinity-Optimal Controller.", ("bowtie",), figures.fig_3_6,
-                   note=THIRD_PANEL + " Shaded: each run's cycle of the maxima (dashed), the first whole "
-                   "cycle after the per-cycle maxima stop decreasing by more than 5 %."),
+                   note=THIRD_PANEL + ERROR_NORMS),
         FigureSpec("fig_3_readings", "Not in the dissertation: the eight maxima of Sec. 3.1.3 in every reading of the "
                    "grid (grey; a reading whose run has no settled window is missing), the primary reading (blue) and the "
                    "paper's values (red).", ("readings",),

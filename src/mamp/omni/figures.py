@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 
 from mamp.omni.simulation import CONTROLLERS
 from mamp.repro.style import PALETTE, new_figure
@@ -32,26 +34,65 @@ def trajectories(result) -> tuple:
     return fig, pd.concat(frames, ignore_index=True)
 
 
+MARGIN = 0.05  # fraction of the data range added above the data (limits from the data, never fixed)
+INSET_RATIO = 2.5  # an inset zooms on the steady state when the transient peak exceeds 2.5 x its top
+
+
+def _top(values, margin: float = MARGIN) -> float:
+    """Upper axis limit from the data: their maximum plus ``margin`` of it (a norm starts at 0)."""
+    return float(np.nanmax(values)) * (1.0 + margin)
+
+
 def error_norms(result) -> tuple:
-    """Figs 3.4 / 3.6: ||e|| and ||e'|| over 50 s, dashed at their maxima over each run's window (shaded)."""
+    """Figs 3.4 / 3.6: ||e|| [m] and ||e'|| [m/s] over 50 s, dashed at their maxima over each run's window (shaded).
+
+    The y-axis holds every sample (start-up transient included). When the transient peak exceeds
+    ``INSET_RATIO`` times the steady part (from the earliest window start on), each panel gets an
+    inset of that part on its own scale, so the maxima of Sec. 3.1.3 stay readable.
+    """
     a, m = result.arrays, result.metrics
     signal = m["error_signal"]
-    fig, axes = new_figure(ncols=3, figsize=(12, 3.8), sharey=True)
-    top = 1.15 * max([1.0] + [m[f"{name}_{q}_max"] for name in CONTROLLERS for q in ("pose", "twist")])
+    fig, axes = new_figure(ncols=3, figsize=(12, 4.4), sharey=True)
+    series = {name: (a[f"{name}_pose_error_{signal}"], a[f"{name}_twist_error_{signal}"]) for name in CONTROLLERS}
+    t = a["t"]
+    top = _top([np.nanmax(v) for pair in series.values() for v in pair])
+    steady_from = min(m[f"{name}_window_start_s"] for name in CONTROLLERS)
+    steady = t >= steady_from
+    steady_top = _top([np.nanmax(v[steady]) for pair in series.values() for v in pair]
+                      + [m[f"{name}_{q}_max"] for name in CONTROLLERS for q in ("pose", "twist")])
+    inset = top > INSET_RATIO * steady_top
     frames = []
     for ax, name in zip(axes, CONTROLLERS):
-        pose, twist = a[f"{name}_pose_error_{signal}"], a[f"{name}_twist_error_{signal}"]
-        ax.plot(a["t"], pose, color="k", lw=1.0, label=r"$\|e(t)\|_2$ [m]")
-        ax.plot(a["t"], twist, color=PALETTE[0], lw=1.0, label=r"$\|\dot e(t)\|_2$ [m/s]")
-        ax.axhline(m[f"{name}_pose_max"], color="k", ls="--", lw=0.9, label=f"max {m[f'{name}_pose_max']:.2f} m")
-        ax.axhline(m[f"{name}_twist_max"], color=PALETTE[0], ls="--", lw=0.9, label=f"max {m[f'{name}_twist_max']:.2f} m/s")
-        ax.axvspan(m[f"{name}_window_start_s"], m[f"{name}_window_end_s"], color="0.9", zorder=0)
+        pose, twist = series[name]
+        ax.set_label(f"panel {name}")
+        targets = [ax]
+        if inset:
+            ix = ax.inset_axes([0.36, 0.34, 0.62, 0.56])
+            ix.set_label(f"inset {name}")
+            ix.set_xlim(steady_from, t[-1])
+            ix.set_ylim(0, steady_top)
+            ix.tick_params(labelsize=7)
+            ix.set_title(f"detail: t \u2265 {steady_from:.1f} s", fontsize=7, pad=2)
+            ax.indicate_inset_zoom(ix, edgecolor="0.5")
+            targets.append(ix)
+        for target in targets:
+            target.plot(t, pose, color="k", lw=1.0)
+            target.plot(t, twist, color=PALETTE[0], lw=1.0)
+            target.axhline(m[f"{name}_pose_max"], color="k", ls="--", lw=0.9)
+            target.axhline(m[f"{name}_twist_max"], color=PALETTE[0], ls="--", lw=0.9)
+            target.axvspan(m[f"{name}_window_start_s"], m[f"{name}_window_end_s"], color="0.88", zorder=0)
         ax.set_xlabel("time t [s]")
-        ax.set_title(TITLES[name], fontsize=10)
+        ax.set_xlim(t[0], t[-1])
+        ax.set_title(f"{TITLES[name]}\nmax over the shaded cycle: {m[f'{name}_pose_max']:.2f} m, "
+                     f"{m[f'{name}_twist_max']:.2f} m/s", fontsize=9)
         ax.set_ylim(0, top)
-        ax.legend(fontsize=7, loc="upper right")
-        frames.append(pd.DataFrame({"controller": name, "t_s": a["t"], "pose_error_m": pose, "twist_error_m_s": twist}))
-    axes[0].set_ylabel(f"error norm ({signal} state)")
+        frames.append(pd.DataFrame({"controller": name, "t_s": t, "pose_error_m": pose, "twist_error_m_s": twist}))
+    axes[0].set_ylabel(f"error norm ({signal} state): $\\|e\\|$ [m], $\\|\\dot e\\|$ [m/s]")
+    handles = [Line2D([], [], color="k", lw=1.0, label=r"$\|e(t)\|_2$ [m]"),
+               Line2D([], [], color=PALETTE[0], lw=1.0, label=r"$\|\dot e(t)\|_2$ [m/s]"),
+               Line2D([], [], color="0.3", ls="--", lw=0.9, label="maximum over the shaded cycle"),
+               Patch(color="0.88", label="cycle of the maxima")]
+    fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8)
     return fig, pd.concat(frames, ignore_index=True)
 
 

@@ -56,6 +56,11 @@ SUMMARY = (
     "claim does not hold in general (see the claims and observations)."
 )
 
+SAME_PATHS = ("The finding drawn in the figure's note: both fields give the same path from each start (the largest "
+              "Hausdorff distance between the two polylines, in the note and the CSV column paths_apart_max_m, is "
+              "below 1 cm), because mu = ||grad phi|| multiplies v and omega alike in Eq. (3.44); the field changes "
+              "only the speed along the path (Fig. 3.19). Colour bars: the field's contour values.")
+
 STUDY = Study(
     id="quaternion",
     section="3.2",
@@ -66,7 +71,8 @@ STUDY = Study(
     figures=(
         FigureSpec("fig_3_13", "The Phase Portrait of the Closed-Loop System when the (a) Negative and (b) "
                    "Positive Controller Gains are Used.", ("portrait_negative", "portrait_positive"), figures.fig_3_13,
-                   note="Gains not given for Fig. 3.13: those of Fig. 3.14 (-0.1, -0.5 and 0.1, 0.5)."),
+                   note="Gains not given for Fig. 3.13: those of Fig. 3.14 (-0.1, -0.5 and 0.1, 0.5). Axes span the "
+                   "trajectories and every equilibrium of the data, 4 % wider."),
         FigureSpec("fig_3_14", "Stabilization of a Simulated Nonholonomic WMR to the Origin from Different Initial "
                    "Configurations, Using Negative Controller Gains k_v = -0.1 and k_omega = -0.5 (1 to 6), and "
                    "Positive Controller Gains k_v = 0.1 and k_omega = 0.5 (7 to 12). The Robot's Heading at Each "
@@ -79,7 +85,7 @@ STUDY = Study(
                    "attractive-repulsive potential field (Khatib, 1985).", ("fig_3_15_nav", "fig_3_15_art"),
                    figures.fig_3_15,
                    note="Obstacle layout, gains (k_v = -0.5, k_w = 2 k_v) and the 7 starts (4 m from the origin, "
-                   "beta0 = 45 deg) are chosen; Eq. (3.44) as printed (alpha = polar angle). Red crosses: collisions."),
+                   "beta0 = 45 deg) are chosen; Eq. (3.44) as printed (alpha = polar angle). Red crosses: collisions. " + SAME_PATHS),
         FigureSpec("fig_3_15_gradient", "Not in the dissertation: Fig. 3.15 with alpha in Eq. (3.44) read as the "
                    "direction of grad phi (the alternative reading, errata).",
                    ("fig_3_15_nav_gradient", "fig_3_15_art_gradient"), figures.fig_3_15_gradient),
@@ -88,7 +94,8 @@ STUDY = Study(
                    "producing forward motion. The robot's heading at its initial configuration is indicated by a "
                    "green arrow, and its trajectory is plotted as a yellow dashed line.", ("fig_3_16_sim",),
                    figures.fig_3_16_sim,
-                   note="Simulated, not the experiment: gains from the caption, initial configurations chosen."),
+                   note="Simulated, not the experiment: gains from the caption, initial configurations chosen. Scenario 1 "
+                   "in the caption's yellow dashes, scenario 2 in purple dash-dots."),
         FigureSpec("fig_3_17_sim", "Simulated counterpart of Fig. 3.17 (an experiment in the dissertation): time "
                    "evolution of rho, the robot's distance to the target position, in the runs of fig_3_16_sim.",
                    ("fig_3_16_sim",), figures.fig_3_17_sim, note="Simulated, not the experiment."),
@@ -96,7 +103,7 @@ STUDY = Study(
                    "obstacle avoidance controller with phi defined as (a) a navigation function; (b) an "
                    "attractive-repulsive potential field, 6 obstacles, a 2.5 m boundary for (a).",
                    ("fig_3_18_sim_nav", "fig_3_18_sim_art"), figures.fig_3_18_sim,
-                   note="Simulated, not the experiment: obstacle layout and starts chosen."),
+                   note="Simulated, not the experiment: obstacle layout and starts chosen. " + SAME_PATHS),
         FigureSpec("fig_3_19_sim", "Simulated counterpart of Fig. 3.19 (an experiment in the dissertation): time "
                    "evolution of phi and ||grad phi||, phi = psi or phi = U, in the runs of fig_3_18_sim.",
                    ("fig_3_18_sim_nav", "fig_3_18_sim_art"), figures.fig_3_19_sim, note="Simulated, not the experiment."),

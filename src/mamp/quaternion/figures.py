@@ -15,9 +15,18 @@ from mamp.quaternion.fields import AttractiveRepulsive, NavigationFunction, Obst
 from mamp.repro.results import SimulationResult
 from mamp.repro.style import PALETTE, new_figure
 
+MARGIN = 0.04  # fraction of the data range added on each side of a data-driven axis limit
 GREEN = "#2ca02c"
 DARK_GREEN = "#006400"
 YELLOW = "#d4a017"
+# the caption's yellow dashes for scenario 1; scenario 2 in purple dash-dots, so the two can be told apart
+SCENARIO_STYLES = ((YELLOW, "--"), ("#9467bd", "-."))
+
+
+def _padded(low: float, high: float, margin: float = MARGIN) -> tuple[float, float]:
+    """Axis limits from the data range, widened by ``margin`` of it on each side."""
+    pad = margin * (high - low) if high > low else max(abs(high), 1.0) * margin
+    return low - pad, high + pad
 
 
 def runs_of(result: SimulationResult) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -51,10 +60,9 @@ def portrait_panel(ax, result: SimulationResult, title: str) -> pd.DataFrame:
     ax.set_xlabel(r"$\rho$ [m]")
     ax.set_ylabel(r"$\beta / \pi$")
     ax.set_title(title)
-    ax.set_xlim(-0.1, 4.3)  # room for the legend right of the trajectories
-    low, high = np.floor(a["beta0"].min() / np.pi) - 0.2, np.ceil(a["beta0"].max() / np.pi) + 0.2
-    ax.set_ylim(low, high)
-    ax.legend(fontsize=7, loc="center right", framealpha=0.9, frameon=True)
+    ax.set_xlim(*_padded(0.0, float(np.nanmax(rho))))
+    shown = np.concatenate([beta.ravel() / np.pi, orders])
+    ax.set_ylim(*_padded(float(np.nanmin(shown)), float(np.nanmax(shown))))
     k_index = np.repeat(np.arange(rho.shape[1])[None, :], rho.shape[0], axis=0)
     return pd.DataFrame({"trajectory": k_index.ravel(), "t_s": np.repeat(a["t"], rho.shape[1]),
                          "rho_m": rho.ravel(), "beta_rad": beta.ravel()})
@@ -70,6 +78,8 @@ def fig_3_13(results) -> tuple[Figure, pd.DataFrame]:
         frame = portrait_panel(axis, r, title)
         frame.insert(0, "panel", tag)
         frames.append(frame)
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=8)
     return fig, pd.concat(frames, ignore_index=True)
 
 
@@ -121,11 +131,42 @@ def draw_world(ax, result: SimulationResult, contour_values=None, extent: float 
     ax.set_ylim(-extent, extent)
 
 
-def field_contours(ax, values: np.ndarray, grid: np.ndarray, log: bool) -> None:
+def field_contours(ax, values: np.ndarray, grid: np.ndarray, log: bool):
     """Contours at quantiles of the field over the free space, so that every region shows lines."""
     shown = np.log10(np.clip(values, 1e-6, None)) if log else values
     levels = np.unique(np.nanquantile(shown, np.linspace(0.02, 0.98, 20)))
-    ax.contour(grid, grid, shown, levels=levels, cmap="viridis", linewidths=0.6, alpha=0.7, zorder=1)
+    return ax.contour(grid, grid, shown, levels=levels, cmap="viridis", linewidths=0.6, alpha=0.7, zorder=1)
+
+
+# colour-bar labels of the contours: psi is dimensionless (Rimon-Koditschek), U = k_a rho^2 / 2 + ... in m^2/s
+FIELD_LABELS = {"navigation": r"navigation function $\psi$ [-]",
+                "attractive_repulsive": r"$\log_{10} U$, $U$ in m$^2$/s"}
+SAME_PATH_M = 0.01  # paths closer than 1 cm (Hausdorff distance) are reported as the same path
+
+
+def point_to_polyline(points: np.ndarray, line: np.ndarray) -> np.ndarray:
+    """Distance [m] of each point (n, 2) to the polyline through ``line`` (m, 2), segment by segment."""
+    if len(line) == 1:
+        return np.linalg.norm(points - line[0], axis=1)
+    a, b = line[:-1], line[1:]
+    ab = b - a
+    length2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
+    ap = points[:, None, :] - a[None, :, :]
+    u = np.clip(np.einsum("nmj,mj->nm", ap, ab) / length2, 0.0, 1.0)
+    nearest = a[None, :, :] + u[..., None] * ab[None, :, :]
+    return np.linalg.norm(points[:, None, :] - nearest, axis=2).min(axis=1)
+
+
+def path_distance(p: np.ndarray, q: np.ndarray) -> float:
+    """Symmetric Hausdorff distance [m] between two paths drawn as polylines (each an (n, 2) array of x, y):
+    the farthest any sample of one lies from the polyline of the other."""
+    return float(max(point_to_polyline(p, q).max(), point_to_polyline(q, p).max()))
+
+
+def paths_apart(first: SimulationResult, second: SimulationResult) -> float:
+    """The largest Hausdorff distance [m] between the paths of the same start under two fields."""
+    pairs = zip(runs_of(first), runs_of(second))
+    return max(path_distance(s[:, :2], u[:, :2]) for (_, s), (_, u) in pairs)
 
 
 def avoidance_panel(ax, result: SimulationResult, title: str, field_kind: str, extent: float) -> pd.DataFrame:
@@ -137,7 +178,10 @@ def avoidance_panel(ax, result: SimulationResult, title: str, field_kind: str, e
     with np.errstate(all="ignore"):
         phi, _, _ = field.value_and_gradient(gx, gy)
         free = field.obstacles.clearance(gx, gy) > 0
-    field_contours(ax, np.where(free, phi, np.nan), grid, log=field_kind != "navigation")
+    contours = field_contours(ax, np.where(free, phi, np.nan), grid, log=field_kind != "navigation")
+    bar = ax.figure.colorbar(contours, ax=ax, shrink=0.8, pad=0.02)
+    bar.set_label(FIELD_LABELS[field_kind], fontsize=8)
+    bar.ax.tick_params(labelsize=7)
     rows = []
     for k, (t, s) in enumerate(runs_of(result)):
         ax.plot(s[:, 0], s[:, 1], color="k", lw=1.2, zorder=3)
@@ -179,7 +223,18 @@ def two_fields(results, nav: str, art: str, extent: float, suffix: str = "") -> 
         frame = avoidance_panel(axis, r, title, kind, extent)
         frame.insert(0, "field", kind)
         frames.append(frame)
-    return fig, pd.concat(frames, ignore_index=True)
+    apart = paths_apart(results[nav], results[art])
+    if apart < SAME_PATH_M:
+        note = (f"Finding: every start follows the same path under both fields (apart by at most {1e3 * apart:.2g} mm): "
+                r"in Eq. (3.44) $\mu = \|\nabla\varphi\|$ scales v and $\omega$ alike, so the field sets only the "
+                "speed along the path.")
+    else:
+        note = f"The paths of the same start differ between the fields by up to {apart:.2f} m (Hausdorff distance)."
+    fig.text(0.5, 0.0, note, ha="center", va="bottom", fontsize=8, wrap=True)
+    fig.get_layout_engine().set(rect=(0, 0.04, 1, 0.96))
+    data = pd.concat(frames, ignore_index=True)
+    data["paths_apart_max_m"] = apart
+    return fig, data
 
 
 def fig_3_15(results) -> tuple[Figure, pd.DataFrame]:
@@ -206,7 +261,8 @@ def fig_3_16_sim(results) -> tuple[Figure, pd.DataFrame]:
             if not label.startswith(prefix):
                 continue
             t, s = runs[k]
-            axis.plot(s[:, 0], s[:, 1], color=YELLOW, ls="--", lw=2, label=f"scenario {label[1:]}")
+            colour, dash = SCENARIO_STYLES[(int(label[1:]) - 1) % len(SCENARIO_STYLES)]
+            axis.plot(s[:, 0], s[:, 1], color=colour, ls=dash, lw=2, label=f"scenario {label[1:]}")
             heading_arrow(axis, s[0], 0.3)
             axis.annotate(f"scenario {label[1:]}", s[0, :2], xytext=(5, 5), textcoords="offset points", fontsize=8)
             frames.append(pd.DataFrame({"run": label, "t_s": t, "x_m": s[:, 0], "y_m": s[:, 1], "theta_rad": s[:, 2]}))
