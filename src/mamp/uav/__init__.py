@@ -49,6 +49,13 @@ SUMMARY = (
     "of 1 to N-2 failures at random times goes beyond the dissertation."
 )
 
+START = "The black triangle at the target's start points along its initial heading."
+FAILURE = ("The failure is the caption's small black circle, filled white with a dot at the exact position so that "
+           "it stands out on the black target path.")
+CENTRE = ("Panel (b) draws the target's whole path, from the same start as (a); the centre of the UAVs is drawn from "
+          "the end of take-off (t = 8 s, diamonds), when tracking starts: the target has then driven 0.8 m "
+          "(0.1 m/s for 8 s), which is where the centre's curve begins.")
+
 STUDY = Study(
     id="uav",
     section="3.6",
@@ -58,25 +65,31 @@ STUDY = Study(
     kinds={"tracking": run_tracking, "failure_sweep": run_failure_sweep},
     figures=(
         FigureSpec("fig_3_56", "Robot Trajectories During a MATLAB Simulation of Scenario 1.", ("matlab_1",),
-                   figures.fig_3_56, note="Gains, start positions and the target's plan are chosen (errata)."),
+                   figures.fig_3_56, note="Gains, start positions and the target's plan are chosen (errata). " + START),
         FigureSpec("fig_3_57", "Robot Trajectories During a MATLAB Simulation of Scenario 2. The Position at "
-                   "which One UAV Fails is Indicated by a Small Black Circle.", ("matlab_2",), figures.fig_3_57),
+                   "which One UAV Fails is Indicated by a Small Black Circle.", ("matlab_2",), figures.fig_3_57,
+                   note=START + " " + FAILURE),
         FigureSpec("fig_3_59", "Robot Trajectories During a Gazebo Simulation of Scenario 1. (a) View in x-y "
                    "Plane of the Target and UAV Trajectories; (b) View in x-y Plane of Trajectories of the Target "
                    "and Center of UAV Formation.", ("gazebo_1",), figures.fig_3_59,
                    note="Gazebo is not run: the double-integrator simulation with the Gazebo scenario's UAV count "
-                        "and duration."),
+                        "and duration. " + START + " " + CENTRE),
         FigureSpec("fig_3_60", "Robot Trajectories During a Gazebo Simulation of Scenario 2. The Position at "
                    "which One UAV Fails is Indicated by a Small Black Circle. (a) Target and UAV trajectories; "
                    "(b) Target and Center of UAV Formation.", ("gazebo_2",), figures.fig_3_60,
                    note="Gazebo is not run: the double-integrator simulation with the Gazebo scenario's UAV count, "
-                        "failure time and duration."),
+                        "failure time and duration. " + START + " " + CENTRE + " " + FAILURE),
         FigureSpec("fig_3_lyapunov", "Not in the dissertation: H of Eq. 3.122 (left) and the centroid error of "
                    "Eq. 3.129 (right) over the four scenarios; H falls on every failure-free interval and drops "
-                   "when a failed UAV leaves the sum.", figures.SCENARIOS, figures.fig_3_lyapunov),
+                   "when a failed UAV leaves the sum.", figures.SCENARIOS, figures.fig_3_lyapunov,
+                   note="MATLAB scenarios solid, Gazebo-like dashed (matlab_1 and gazebo_1 nearly coincide). Centroid "
+                        "errors below 1e-11 m, integration rounding at rtol 1e-11, are drawn at that floor (a grey "
+                        "line); the CSV keeps the raw values."),
         FigureSpec("fig_3_failure_sweep", "Not in the dissertation: longest reconvergence time of the centroid "
                    "(to 2 cm) and minimum pairwise distance when 1 to N-2 UAVs fail at random times "
-                   "(N = 4, 5, 6; 3 seeds).", ("failure_sweep",), figures.fig_3_failure_sweep),
+                   "(N = 4, 5, 6; 3 seeds).", ("failure_sweep",), figures.fig_3_failure_sweep,
+                   note="Open circles, N side by side and seeds slightly apart so that equal values stay visible; "
+                        "y-axes from 0 to 5 % above the largest value."),
     ),
     tables=(
         TableSpec("table_3_failure_sweep", "Failure sweep: reconvergence time and minimum distance",
