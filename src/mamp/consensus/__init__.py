@@ -68,6 +68,9 @@ SUMMARY = (
     "are checked, not assumed."
 )
 
+TIME_LABELS = ("Time labels are placed where they keep clear of the links, letters and other labels, with thin "
+               "leader lines to the tips they name.")
+
 STUDY = Study(
     id="consensus",
     section="2.1",
@@ -91,27 +94,33 @@ STUDY = Study(
                    note="The text calls Fig. 2.5 a snapshot figure; we follow the caption (errata)."),
         FigureSpec("fig_2_6", "Plots of Tracking Error ||E(t)||_2 Over Time During the Position Regulator "
                    "Simulations. The Gain K = 0.764 Results in Faster Convergence of the Robot's Tip to the "
-                   "Target Point than the Gain K = 0.0382.", REGULATION, figures.fig_2_6),
+                   "Target Point than the Gain K = 0.0382.", REGULATION, figures.fig_2_6,
+                   note="Both runs are drawn down to a floor (grey line), the error below which the fast run departs "
+                        "from Eq. 2.26 by more than 1 % (integration rounding); the slow run ends above it, at 400 s."),
         FigureSpec("fig_2_7", "Configuration Over Time of the Simulated 5-Link Robot when Controlled by the "
                    "Position Regulator (2.3) with Gain K = 0.0382. The Robot Reconfigures from its Initial "
                    "Configuration to Approach the Target Point with its Tip. Intermediate Configurations are "
-                   "Shown in Gray.", ("regulation_slow",), figures.fig_2_7),
+                   "Shown in Gray.", ("regulation_slow",), figures.fig_2_7, note=TIME_LABELS),
         FigureSpec("fig_2_8", "Configuration Over Time of the Simulated 5-Link Robot when Controlled by the "
                    "Position Regulator (2.3) with Gain K = 0.764. The Robot Reconfigures from its Initial "
                    "Configuration to Approach the Target Point with its Tip. Intermediate Configurations are "
-                   "Shown in Gray.", ("regulation_fast",), figures.fig_2_8),
+                   "Shown in Gray.", ("regulation_fast",), figures.fig_2_8, note=TIME_LABELS),
         FigureSpec("fig_2_9", "Configuration Over Time of a Simulated 15-Link Robot, Equivalent to a "
                    "15-Segment Soft Continuum Robot, when Controlled by the Trajectory Tracking Controller "
                    "(2.8) with Gain K = 0.25. The Robot Reconfigures such that its Tip Moves Between a Series "
                    "of Points Defined Along a Trajectory that Spells ASU. Intermediate Configurations and "
                    "Their Corresponding Times Are Shown in Gray. The Average RMSE of Tracking is 0.024 cm.",
                    ("asu",), figures.fig_2_9,
-                   note="Letter shapes and point spacing are our design (errata)."),
+                   note="Letter shapes and point spacing are our design (errata). " + TIME_LABELS),
         FigureSpec("fig_2_rates", "Not in the dissertation: decay rates of the tip error and of the "
                    "disagreement of the segment vectors over K / lambda2 for N = 3, 5, 10, 20 (Eq. 2.26, 2.28).",
-                   ("rate_sweep",), figures.fig_2_rates),
+                   ("rate_sweep",), figures.fig_2_rates,
+                   note="(a) one ring size per N (largest for N = 3): the rates of all N coincide, so the rings are "
+                        "concentric. (b) one colour per K / lambda2 from a sequential map, read on the colour bar; "
+                        "solid K < lambda2, dashed K > lambda2."),
         FigureSpec("fig_2_rmse_spacing", "Not in the dissertation: the ASU average RMSE against the spacing of "
-                   "the points of P.", ("asu_spacing",), figures.fig_2_rmse_spacing),
+                   "the points of P.", ("asu_spacing",), figures.fig_2_rmse_spacing,
+                   note="The legend sits below the axes, clear of the curves and of the paper's 0.024 cm line."),
     ),
     tables=(
         TableSpec("table_2_rates", "Decay rates over K / lambda2 and N (Eq. 2.26, 2.28)", ("rate_sweep",),

@@ -8,14 +8,80 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from matplotlib import colormaps
+from matplotlib.cm import ScalarMappable
+from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 
 from mamp.repro.results import SimulationResult
 from mamp.repro.style import PALETTE, new_figure
 
 CM = 100.0
+PAPER_ASU_RMSE_CM = 0.024  # Fig. 2.9's caption: "The Average RMSE of Tracking is 0.024 cm"
+GAMMA_CM = 0.01  # Sec. 2.1.4: gamma = 0.01 cm "in all simulations" (the asu_spacing results do not store it)
+ROUNDING_REL = 0.01  # Fig. 2.6's floor: below it the integrated error departs from Eq. 2.26 by more than 1 %
 SLOW, FAST = "regulation_slow", "regulation_fast"
 GAIN_COLOURS = {SLOW: "#d62728", FAST: "#2ca02c"}  # red and green, as in Fig. 2.6
+
+
+def _polyline_samples(polyline: np.ndarray, step: float) -> np.ndarray:
+    """Points every ``step`` (or closer) along a polyline (n, 2), vertices included."""
+    out = [polyline[:1]]
+    for a, b in zip(polyline[:-1], polyline[1:]):
+        count = max(int(np.ceil(np.linalg.norm(b - a) / step)), 1)
+        out.append(a + (b - a) * np.linspace(0, 1, count + 1)[1:, None])
+    return np.vstack(out)
+
+
+def _label_box(centre: np.ndarray, half: np.ndarray, count: int = 5) -> np.ndarray:
+    """Sample points of the rectangle around ``centre`` with half-sizes ``half`` (its outline and middle line)."""
+    u = np.linspace(-1, 1, count)
+    edge = np.concatenate([np.stack([u, np.full(count, s)], 1) for s in (-1, 0, 1)]
+                          + [np.stack([np.full(count, s), u], 1) for s in (-1, 1)])
+    return centre + edge * half
+
+
+def place_time_labels(ax, anchors: np.ndarray, texts: list[str], obstacles: np.ndarray, fontsize: float = 7) -> list:
+    """Label each anchor with its text where the label keeps clear of the drawing, with a thin leader line.
+
+    For every anchor, candidate positions on two rings around it (16 directions) are scored by the
+    distance of the label's box to ``obstacles`` (points sampled along everything drawn) and to the
+    labels placed before; the clearest wins. Sizes come from the axes' scale after layout, so the
+    axis limits must be final. Returns the annotations.
+    """
+    fig = ax.figure
+    fig.canvas.draw()
+    to_px = ax.transData.transform
+    px_per_unit = np.abs(to_px((1.0, 1.0)) - to_px((0.0, 0.0)))
+    pt = fig.dpi / 72.0
+    height = fontsize * pt / px_per_unit[1]
+    radii = (2.2 * height, 3.6 * height)
+    angles = np.radians(np.arange(0, 360, 22.5))
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    placed: list[np.ndarray] = []
+    annotations = []
+    for anchor, text in zip(np.asarray(anchors, float), texts):
+        half = np.array([0.5 * 0.62 * fontsize * len(text) * pt / px_per_unit[0] + 0.3 * height, 0.75 * height])
+        best, best_score = None, -np.inf
+        for ring, radius in enumerate(radii):
+            for angle in angles:
+                centre = anchor + radius * np.array([np.cos(angle), np.sin(angle)]) * np.array([1.0 + half[0] / radius, 1.0])
+                box = _label_box(centre, half)
+                if box[:, 0].min() < x0 or box[:, 0].max() > x1 or box[:, 1].min() < y0 or box[:, 1].max() > y1:
+                    continue
+                others = np.vstack([obstacles] + placed) if placed else obstacles
+                clearance = np.min(np.linalg.norm(box[:, None, :] - others[None, :, :], axis=2))
+                score = clearance - 0.25 * height * ring   # prefer the inner ring at equal clearance
+                if score > best_score:
+                    best, best_score = centre, score
+        if best is None:
+            best = anchor + np.array([half[0], half[1]])
+        placed.append(_label_box(best, half, count=9))
+        annotations.append(ax.annotate(text, anchor, xytext=best, textcoords="data", ha="center", va="center",
+                                       fontsize=fontsize, color="0.3", zorder=6,
+                                       arrowprops={"arrowstyle": "-", "color": "0.55", "lw": 0.6, "shrinkA": 0,
+                                                   "shrinkB": 1}))
+    return annotations
 
 
 def link_lengths(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
@@ -49,21 +115,42 @@ def fig_2_6(results) -> tuple[Figure, pd.DataFrame]:
     """Fig. 2.6: ||E(t)|| for both gains, log scale, with Eq. 2.26 dashed."""
     fig, ax = new_figure()
     frames = []
-    for name in (SLOW, FAST):
+    runs = {name: (results[name].arrays["t"], results[name].arrays["tip_error"] * CM,
+                   results[name].arrays["tip_error_predicted"] * CM) for name in (SLOW, FAST)}
+    floor = rounding_floor([(error, predicted) for _, error, predicted in runs.values()])
+    for name, (t, error, predicted) in runs.items():
         r = results[name]
-        t, error, predicted = r.arrays["t"], r.arrays["tip_error"] * CM, r.arrays["tip_error_predicted"] * CM
-        keep = error > 1e-9
+        keep = error >= floor
         ax.semilogy(t[keep], error[keep], color=GAIN_COLOURS[name], label=f"K = {r.metrics['gain']:g}")
         ax.semilogy(t[keep], predicted[keep], color="k", ls="--", lw=0.8)
-        frames.append(pd.DataFrame({"gain": r.metrics["gain"], "t_s": t, "error_cm": error, "eq_2_26_cm": predicted}))
+        frames.append(pd.DataFrame({"gain": r.metrics["gain"], "t_s": t, "error_cm": error, "eq_2_26_cm": predicted,
+                                    "plotted": keep}))
     ax.plot([], [], color="k", ls="--", lw=0.8, label=r"$\|E_0\| e^{-Kt}$ (Eq. 2.26)")
-    gamma = results[SLOW].metrics.get("gamma_m", 1e-4)
-    ax.axhline(gamma * CM, color="0.4", ls=":", lw=1, label=r"$\gamma$ = 0.01 cm")
+    gamma = results[SLOW].metrics["gamma_m"]
+    ax.axhline(gamma * CM, color="0.4", ls=":", lw=1, label=f"$\\gamma$ = {gamma * CM:g} cm")
+    ax.axhline(floor, color="0.7", lw=0.8, label=f"floor {floor:.0e} cm: below, integration rounding")
     ax.set_xlabel("time t [s]")
     ax.set_ylabel(r"tracking error $\|E(t)\|_2$ [cm]")
-    ax.set_ylim(1e-6, None)
-    ax.legend()
+    top = max(float(error.max()) for _, error, _ in runs.values())
+    ax.set_ylim(floor / 2, top * 2)
+    ax.legend(fontsize=8)
     return fig, pd.concat(frames, ignore_index=True)
+
+
+def rounding_floor(runs: list[tuple[np.ndarray, np.ndarray]], rel: float = ROUNDING_REL) -> float:
+    """The smallest error (a power of ten) down to which every run still follows its closed form within ``rel``.
+
+    Below it the integrated error is rounding, not dynamics: Fig. 2.6 draws the runs down to this floor.
+    A run that never departs (it ends first) does not set the floor; if none departs, the smallest error does.
+    """
+    lows = []   # per run that departs: the smallest error before it departs
+    for error, predicted in runs:
+        off = np.abs(error - predicted) > rel * predicted
+        if off.any():
+            first_off = int(np.argmax(off))
+            lows.append(float(error[:first_off].min()) if first_off else float(error[0]))
+    low = max(lows) if lows else min(float(error.min()) for error, _ in runs)
+    return float(10 ** np.ceil(np.log10(low)))
 
 
 def configuration_snapshots(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
@@ -75,15 +162,16 @@ def configuration_snapshots(result: SimulationResult) -> tuple[Figure, pd.DataFr
     fig, ax = new_figure(figsize=(5.6, 4.6))
     rows = []
     labelled: list[np.ndarray] = []
+    texts: list[str] = []
     for k, i in enumerate(index):
         first, last = k == 0, k == len(index) - 1
         colour = "k" if first else (PALETTE[0] if last else "0.65")
         label = "initial" if first else ("final" if last else ("intermediate" if k == 1 else None))
         ax.plot(joints[i, :, 0], joints[i, :, 1], "-o", color=colour, ms=3, lw=1.4 if first or last else 1, label=label)
         tip = joints[i, -1, :2]
-        if all(np.linalg.norm(tip - other) > 0.12 for other in labelled):  # skip labels that would overlap
-            ax.annotate(f"{t[i]:.3g} s", tip, fontsize=7, color="0.3", xytext=(3, 3), textcoords="offset points")
+        if all(np.linalg.norm(tip - other) > 0.12 for other in labelled):  # one label per 0.12 cm of tip positions
             labelled.append(tip)
+            texts.append(f"{t[i]:.3g} s")
         for j, point in enumerate(joints[i]):
             rows.append({"t_s": t[i], "joint": j, "x_cm": point[0], "y_cm": point[1]})
     ax.plot(*target[:2], "*", color=PALETTE[1], ms=12, label=r"target $p_d$")
@@ -92,7 +180,10 @@ def configuration_snapshots(result: SimulationResult) -> tuple[Figure, pd.DataFr
     ax.set_xlabel("x [cm]")
     ax.set_ylabel("y [cm]")
     ax.set_title(f"K = {result.metrics['gain']:g}")
-    ax.legend(fontsize=8, loc="best")
+    ax.legend(fontsize=8, loc="upper left")
+    drawn = [joints[i, :, :2] for i in index]
+    obstacles = np.vstack([_polyline_samples(line, 0.02) for line in drawn] + [target[None, :2], np.zeros((1, 2))])
+    place_time_labels(ax, np.array(labelled), texts, obstacles)
     return fig, pd.DataFrame(rows)
 
 
@@ -113,9 +204,9 @@ def fig_2_9(results) -> tuple[Figure, pd.DataFrame]:
         outline = a[f"outline_{name}"] * CM
         ax.plot(outline[:, 0], outline[:, 1], color=PALETTE[3], lw=4, alpha=0.35,
                 label="reference letters" if name == "A" else None)
-    for k, (time, joints) in enumerate(zip(a["snapshot_times"], a["snapshot_joints"] * CM)):
+    snapshots = a["snapshot_joints"] * CM
+    for k, joints in enumerate(snapshots):
         ax.plot(joints[:, 0], joints[:, 1], "-o", color="0.6", ms=2, lw=0.8, label="configurations" if k == 0 else None)
-        ax.annotate(f"{time:.0f} s", joints[-1, :2], fontsize=7, color="0.35", xytext=(3, -9), textcoords="offset points")
     tip = a["tip"] * CM
     labels = a["point_labels"]
     index = a["target_index"]
@@ -132,35 +223,63 @@ def fig_2_9(results) -> tuple[Figure, pd.DataFrame]:
     ax.set_ylabel("y [cm]")
     ax.set_title(f"N = 15, K = 0.25, average RMSE = {r.metrics['rmse_mean_cm']:.4f} cm")
     ax.legend(fontsize=8, loc="lower right")
+    drawn = [a[f"outline_{name}"] * CM for name in ("A", "S", "U")] + [j[:, :2] for j in snapshots]
+    obstacles = np.vstack([_polyline_samples(line, 0.05) for line in drawn] + [tip[::5, :2], points[:, :2]])
+    place_time_labels(ax, snapshots[:, -1, :2], [f"{time:.0f} s" for time in a["snapshot_times"]], obstacles)
     data = pd.DataFrame({"t_s": a["t"], "tip_x_cm": tip[:, 0], "tip_y_cm": tip[:, 1], "target_index": a["target_index"]})
     return fig, data
 
 
+def _log_limits(values, margin_decades: float = 0.15) -> tuple[float, float]:
+    """Log-axis limits from the positive data, widened by ``margin_decades`` on each side."""
+    positive = np.asarray(values, float)
+    positive = positive[np.isfinite(positive) & (positive > 0)]
+    low, high = np.log10(positive.min()), np.log10(positive.max())
+    return 10 ** (low - margin_decades), 10 ** (high + margin_decades)
+
+
 def fig_2_rates(results) -> tuple[Figure, pd.DataFrame]:
-    """Fitted decay rates over K / lambda2: tip error at K, disagreement at min(K, lambda2)."""
+    """Fitted decay rates over K / lambda2: tip error at K, disagreement at min(K, lambda2).
+
+    (a) One marker size per N (largest for the smallest N), so rates that coincide across N stay
+    visible as concentric rings. (b) One colour per K / lambda2 from a sequential map with a colour bar
+    (12 curves: a categorical palette would repeat).
+    """
     a = results["rate_sweep"].arrays
-    fig, (ax, bx) = new_figure(ncols=2, figsize=(10, 4.2))
+    fig, (ax, bx) = new_figure(ncols=2, figsize=(11, 4.4))
     ratio = np.geomspace(a["gain_ratio"].min(), a["gain_ratio"].max(), 200)
     ax.loglog(ratio, ratio, "k-", lw=0.8, label=r"$K/\lambda_2$ (Eq. 2.26)")
     ax.loglog(ratio, np.minimum(ratio, 1), "k--", lw=0.8, label=r"$\min(K,\lambda_2)/\lambda_2$ (Eq. 2.28)")
+    sizes = np.linspace(11, 4, len(np.unique(a["n_segments"])))
     for k, n in enumerate(np.unique(a["n_segments"])):
         sel = a["n_segments"] == n
-        ax.loglog(a["gain_ratio"][sel], a["tip_rate"][sel] / a["lambda2"][sel], "o", mfc="none", color=PALETTE[k], label=f"tip, N = {n}")
-        ax.loglog(a["gain_ratio"][sel], a["dispersion_rate"][sel] / a["lambda2"][sel], "s", ms=4, color=PALETTE[k], label=f"disagreement, N = {n}")
-    ax.set_xlabel(r"$K / \lambda_2(L)$")
-    ax.set_ylabel(r"fitted decay rate $/ \lambda_2(L)$")
-    ax.legend(fontsize=7, ncol=2)
-    ax.set_title("(a) decay rates")
+        ax.loglog(a["gain_ratio"][sel], a["tip_rate"][sel] / a["lambda2"][sel], "o", ms=sizes[k], mfc="none", mew=1.2,
+                  color=PALETTE[k], label=f"tip, N = {n}")
+        ax.loglog(a["gain_ratio"][sel], a["dispersion_rate"][sel] / a["lambda2"][sel], "s", ms=0.8 * sizes[k],
+                  mfc="none", mew=1.0, color=PALETTE[k], label=f"disagreement, N = {n}")
+    shown = np.concatenate([a["tip_rate"] / a["lambda2"], a["dispersion_rate"] / a["lambda2"], ratio])
+    ax.set_xlim(*_log_limits(ratio, 0.1))
+    ax.set_ylim(*_log_limits(shown))
+    ax.set_xlabel(r"$K / \lambda_2(L)$ [-]")
+    ax.set_ylabel(r"fitted decay rate $/ \lambda_2(L)$ [-]")
+    ax.legend(fontsize=7, ncol=2, loc="upper left")
+    ax.set_title("(a) decay rates (rings: N = 3, 5, 10, 20 coincide)" if len(sizes) == 4 else "(a) decay rates",
+                 fontsize=10)
     sel = np.flatnonzero(a["n_segments"] == 5)
-    for k, i in enumerate(sel):
+    norm = LogNorm(a["gain_ratio"][sel].min(), a["gain_ratio"][sel].max())
+    cmap = colormaps["viridis"]
+    curves = []
+    for i in sel:
         scale = min(a["gain"][i], a["lambda2"][i])
-        bx.semilogy(a["time"][i] * scale, a["dispersion_normalized"][i], color=PALETTE[k % len(PALETTE)], lw=1,
-                    label=f"K/$\\lambda_2$ = {a['gain_ratio'][i]:.2g}")
-    bx.set_xlabel(r"$t \cdot \min(K, \lambda_2)$")
-    bx.set_ylabel("disagreement / initial value")
-    bx.set_ylim(1e-12, 10)
-    bx.set_title("(b) disagreement, N = 5")
-    bx.legend(fontsize=6, ncol=2)
+        ls = "-" if a["gain_ratio"][i] < 1 else "--"
+        bx.semilogy(a["time"][i] * scale, a["dispersion_normalized"][i], color=cmap(norm(a["gain_ratio"][i])), lw=1, ls=ls)
+        curves.append(a["dispersion_normalized"][i])
+    bx.set_ylim(*_log_limits(np.concatenate(curves), 0.3))
+    bar = fig.colorbar(ScalarMappable(norm=norm, cmap=cmap), ax=bx, pad=0.02)
+    bar.set_label(r"$K / \lambda_2$ [-] (solid: $K < \lambda_2$, dashed: $K > \lambda_2$)", fontsize=8)
+    bx.set_xlabel(r"$t \cdot \min(K, \lambda_2)$ [-]")
+    bx.set_ylabel("disagreement / initial value [-]")
+    bx.set_title("(b) disagreement, N = 5", fontsize=10)
     data = pd.DataFrame({key: a[key] for key in ("n_segments", "gain_ratio", "gain", "lambda2", "tip_rate",
                                                   "dispersion_rate", "predicted_dispersion_rate")})
     return fig, data
@@ -174,11 +293,12 @@ def fig_2_rmse_spacing(results) -> tuple[Figure, pd.DataFrame]:
     ax.loglog(spacing, a["rmse_mean_cm"], "o-", color=PALETTE[0], label="arc-length samples vs outline (primary)")
     ax.loglog(spacing, a["rmse_time_mean_cm"], "s--", color=PALETTE[2], label="time samples vs outline")
     ax.loglog(spacing, a["rmse_polyline_mean_cm"], "^:", color=PALETTE[4], label="arc-length samples vs polyline of P")
-    ax.axhline(0.024, color=PALETTE[1], lw=1, label="paper: 0.024 cm")
-    ax.axhline(0.01, color="0.4", ls=":", lw=1, label=r"$\gamma$ = 0.01 cm")
+    ax.axhline(PAPER_ASU_RMSE_CM, color=PALETTE[1], lw=1, label=f"paper: {PAPER_ASU_RMSE_CM:g} cm")
+    ax.axhline(GAMMA_CM, color="0.4", ls=":", lw=1, label=f"$\\gamma$ = {GAMMA_CM:g} cm")
     ax.set_xlabel("largest spacing of the points of P [cm]")
     ax.set_ylabel("average RMSE [cm]")
-    ax.legend(fontsize=8)
+    # the legend goes below the axes so that it covers neither the curves nor the reference lines
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=8, loc="outside lower center", ncol=2)
     data = pd.DataFrame({"spacing_cm": spacing, "rmse_cm": a["rmse_mean_cm"], "rmse_time_cm": a["rmse_time_mean_cm"],
                          "rmse_polyline_cm": a["rmse_polyline_mean_cm"]})
     return fig, data
