@@ -83,7 +83,12 @@ STUDY = Study(
         FigureSpec("fig_2_motions", "Not in the dissertation: the four octopus motions along each trajectory (total "
                    "length, base-to-tip bending, largest segment torsion, first and last segment lengths ||p_i||; "
                    "segment lengths, not leg lengths or leg rates).",
-                   TRAJECTORIES, figures.fig_2_motions),
+                   TRAJECTORIES, figures.fig_2_motions,
+                   note="Panels (a)-(d); one colour per trajectory (legend below), in (d) solid segment N and dotted "
+                        "segment 1. The dotted line in (a) is the initial length. Torsions below 1e-3 deg are "
+                        "rounding (the raw values reach 1e-14 deg) and are drawn at that floor (grey line); the CSV "
+                        "keeps raw and plotted values. A run that stopped at a singular Jacobian lasts milliseconds "
+                        "and shows as a point at t = 0 (its legend entry says when it stopped)."),
         FigureSpec("fig_2_timing", "Not in the dissertation: time per controller step against N (log axes), ours, "
                    "the dense pinv baseline and Table 2.1.", ("timing",), figures.fig_2_timing),
     ),

@@ -138,11 +138,22 @@ def fig_2_15(results) -> tuple[Figure, pd.DataFrame]:
     return fig, pd.concat(frames, ignore_index=True)
 
 
+TORSION_FLOOR_DEG = 1e-3  # torsions below 1e-3 deg are rounding (down to 1e-14 deg): drawn at this floor
+SAME_LENGTH_REL = 0.01  # first and last segment lengths within 1 % of each other are reported as coinciding
+
+
 def fig_2_motions(results) -> tuple[Figure, pd.DataFrame]:
-    """Not in the dissertation: the four octopus motions along each trajectory."""
-    fig, axes = new_figure(ncols=2, nrows=2, figsize=(10, 6.4))
+    """Not in the dissertation: the four octopus motions along each trajectory, panels (a)-(d).
+
+    Colours name the trajectories (one legend below the panels); in (d) solid is segment N and
+    dotted segment 1. Torsions below ``TORSION_FLOOR_DEG`` are drawn at that floor (the CSV keeps the
+    raw values next to the plotted ones).
+    """
+    fig, axes = new_figure(ncols=2, nrows=2, figsize=(10, 7.0))
     rows = []
-    for k, name in enumerate(("line", "ellipse", "sinusoid", "reach", "fetch")):
+    names = ("line", "ellipse", "sinusoid", "reach", "fetch")
+    spread = 0.0
+    for k, name in enumerate(names):
         r = results[name]
         a = r.arrays
         t = a["t"]
@@ -150,25 +161,38 @@ def fig_2_motions(results) -> tuple[Figure, pd.DataFrame]:
         total = a["total_length"]
         label = name if r.metrics["singular"] == "none" else f"{name} (stopped at t = {1e3 * t[-1]:.2g} ms)"
         axes[0, 0].plot(t, total, color=colour, label=label)
-        axes[0, 1].plot(t, a["bending_deg"], color=colour, label=name)
+        axes[0, 1].plot(t, a["bending_deg"], color=colour)
         twist = np.degrees(np.abs(a["twist"]).max(axis=1))
-        axes[1, 0].plot(t, twist, color=colour, label=name)
-        axes[1, 1].plot(t, a["lengths"][:, -1], color=colour, label=f"{name}, segment N")
-        axes[1, 1].plot(t, a["lengths"][:, 0], color=colour, ls=":", label=f"{name}, segment 1")
+        shown = np.maximum(twist, TORSION_FLOOR_DEG)
+        axes[1, 0].plot(t, shown, color=colour)
+        first, last = a["lengths"][:, 0], a["lengths"][:, -1]
+        spread = max(spread, float(np.max(np.abs(first - last) / np.maximum(last, 1e-300))))
+        axes[1, 1].plot(t, last, color=colour)
+        axes[1, 1].plot(t, first, color=colour, ls=":", lw=2.2)
         rows.append(pd.DataFrame({"trajectory": name, "t_s": t, "total_length_m": total, "bending_deg": a["bending_deg"],
-                                  "max_twist_deg": twist, "length_segment_1_m": a["lengths"][:, 0],
-                                  "length_segment_N_m": a["lengths"][:, -1]}))
-    axes[0, 0].axhline(results["line"].metrics["initial_length_m"], color="0.4", ls=":", lw=1)
+                                  "max_twist_deg": twist, "max_twist_plotted_deg": shown,
+                                  "length_segment_1_m": first, "length_segment_N_m": last}))
+    initial = results["line"].metrics["initial_length_m"]
+    axes[0, 0].axhline(initial, color="0.4", ls=":", lw=1, label=f"initial length {initial:g} m")
+    axes[1, 0].axhline(TORSION_FLOOR_DEG, color="0.6", lw=0.8,
+                       label=f"floor {TORSION_FLOOR_DEG:g} deg: smaller torsions (rounding) drawn here")
+    axes[1, 0].legend(fontsize=7, loc="lower right")
+    axes[1, 1].plot([], [], color="0.3", label="segment N")
+    axes[1, 1].plot([], [], color="0.3", ls=":", lw=2.2, label="segment 1")
+    # where the two lengths coincide (a uniform arm), the dotted line hides the solid one: say so
+    same = f"segments 1 and N coincide within {100 * spread:.2g} %" if spread < SAME_LENGTH_REL else None
+    axes[1, 1].legend(fontsize=7, loc="lower right", title=same, title_fontsize=7)
+    titles = ("(a) total length", "(b) bending", "(c) largest segment torsion", "(d) first and last segment lengths")
+    for ax, title in zip(axes.ravel(), titles):
+        ax.set_title(title, fontsize=9, loc="left")
+        ax.set_xlabel("time t [s]")
     axes[0, 0].set_ylabel("total length [m]")
-    axes[0, 1].set_ylabel("bending: base-to-tip normal angle [deg]")
+    axes[0, 1].set_ylabel("base-to-tip normal angle [deg]")
     axes[1, 0].set_ylabel("largest segment torsion [deg]")
     axes[1, 0].set_yscale("log")
-    axes[1, 1].set_ylabel("segment length [m]")
+    axes[1, 1].set_ylabel(r"segment length $\|p_i\|$ [m]")
     axes[1, 1].set_yscale("log")
-    for ax in axes.ravel():
-        ax.set_xlabel("time t [s]")
-    axes[0, 0].legend(fontsize=7)
-    axes[1, 1].legend(fontsize=6, ncol=2)
+    fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="outside lower center", ncol=6, fontsize=8)
     return fig, pd.concat(rows, ignore_index=True)
 
 
@@ -194,9 +218,9 @@ def fig_2_timing(results) -> tuple[Figure, pd.DataFrame]:
     a = results["timing"].arrays
     fig, ax = new_figure()
     n = frame["N"].to_numpy()
-    ax.loglog(n, a["fast_median_ms"], "o-", color=PALETTE[0], label="ours: O(N) least-norm solve (median)")
+    ax.loglog(n, a["fast_median_ms"], "o-", color=PALETTE[0], label="ours: O(N) least-norm solve (median; band: 25-75 %)")
     ax.fill_between(n, a["fast_q25_ms"], a["fast_q75_ms"], color=PALETTE[0], alpha=0.25)
-    ax.loglog(n, a["dense_median_ms"], "s--", color=PALETTE[3], label="baseline: dense 6 x 6N Jacobian + pinv")
+    ax.loglog(n, a["dense_median_ms"], "s--", color=PALETTE[3], label="baseline: dense 6 x 6N Jacobian + pinv (median; band: 25-75 %)")
     ax.fill_between(n, a["dense_q25_ms"], a["dense_q75_ms"], color=PALETTE[3], alpha=0.25)
     paper = ~np.isnan(a["paper_ms"])
     ax.loglog(n[paper], a["paper_ms"][paper], "^", color=PALETTE[1], label="paper, Table 2.1 (MATLAB, i7-8750H)")
