@@ -79,3 +79,13 @@ def test_different_paths_are_reported_as_different(avoidance):
     notes = " ".join(text.get_text() for text in fig.texts)
     assert "same path" not in notes and "differ" in notes
     plt.close(fig)
+
+
+def test_fig_3_17_sim_shows_the_whole_run():
+    fig, data = figures.fig_3_17_sim({"fig_3_16_sim": simulate("fig_3_16_sim")})
+    ax = fig.axes[0]
+    assert ax.get_xlim()[0] <= data["t_s"].min() and data["t_s"].max() <= ax.get_xlim()[1]
+    assert ax.get_ylim()[0] <= data["rho_m"].min() and data["rho_m"].max() <= ax.get_ylim()[1]
+    labels = [line.get_label() for line in ax.get_lines()]
+    assert len(labels) == len(set(labels)) == data["run"].nunique()
+    plt.close(fig)

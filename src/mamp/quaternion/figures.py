@@ -290,8 +290,9 @@ def fig_3_17_sim(results) -> tuple[Figure, pd.DataFrame]:
     ax.set_ylabel(r"distance to target $\rho$ [m]")
     ax.set_title("simulated counterpart of the experiments")
     ax.legend(fontsize=8)
-    ax.set_xlim(0, 20)
-    return fig, pd.concat(frames, ignore_index=True)
+    data = pd.concat(frames, ignore_index=True)
+    ax.set_xlim(0, float(data["t_s"].max()))   # the whole run (it was cut at 20 s of 40)
+    return fig, data
 
 
 def fig_3_18_sim(results) -> tuple[Figure, pd.DataFrame]:
