@@ -17,6 +17,7 @@ from mamp.repro.results import SimulationResult
 from mamp.repro.style import PALETTE, STYLE, new_figure
 
 XYZ_COLOURS = (PALETTE[0], PALETTE[1], PALETTE[2])
+STILL_FRACTION = 0.01  # snapshots whose joints moved less than 1 % of the arm's reach are said to coincide
 
 
 def _snapshots(ax, result: SimulationResult, title: str) -> pd.DataFrame:
@@ -35,6 +36,11 @@ def _snapshots(ax, result: SimulationResult, title: str) -> pd.DataFrame:
         ax.plot(chain[:, 0], chain[:, 1], chain[:, 2], "-o", color=colour, alpha=alpha, lw=width, ms=2.0, label=label)
         for j, point in enumerate(chain):
             rows.append({"t_s": times[k], "joint": j, "x_m": point[0], "y_m": point[1], "z_m": point[2]})
+    moved = float(np.max(np.linalg.norm(origins[-1] - origins[0], axis=1)))
+    if moved < STILL_FRACTION * float(np.max(np.linalg.norm(origins[0], axis=1))):
+        # a run that stopped at once: its configurations coincide, which is the failure, not a drawing fault
+        ax.text2D(0.02, 0.74, f"configurations coincide:\nthe arm moved {1e3 * moved:.2g} mm before it stopped",
+                  transform=ax.transAxes, fontsize=7, color="0.2", bbox={"fc": "white", "ec": "none", "alpha": 0.85})
     ref = a["reference"]
     ax.plot(ref[:, 0], ref[:, 1], ref[:, 2], "--", color="red", lw=1.4, label="reference")
     if np.linalg.norm(ref[0] - ref[-1]) < 1e-6 * np.ptp(ref):  # a closed curve (the ellipse)

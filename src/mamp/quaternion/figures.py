@@ -57,6 +57,7 @@ def portrait_panel(ax, result: SimulationResult, title: str) -> pd.DataFrame:
     ax.plot(np.zeros((~stable).sum()), orders[~stable], "o", mfc="none", mec=GREEN, ms=8, mew=1.5,
             label="unstable equilibrium")
     ax.plot(a["rho0"], a["beta0"] / np.pi, ".", color="k", ms=3, label="initial state")
+    ax.plot([], [], color=PALETTE[0], lw=0.8, label="trajectory (arrow: direction of motion)")
     ax.set_xlabel(r"$\rho$ [m]")
     ax.set_ylabel(r"$\beta / \pi$")
     ax.set_title(title)
@@ -193,6 +194,7 @@ def avoidance_panel(ax, result: SimulationResult, title: str, field_kind: str, e
                                   "collided": bool(a["collided"][k])}))
     ax.plot(0, 0, "o", color=DARK_GREEN, ms=7, zorder=4, label="target")
     ax.plot([], [], "x", color=PALETTE[1], ms=8, mew=2, label="collision (clearance 1 mm)")
+    ax.plot([], [], color="k", lw=1.2, label="path (number: its start)")
     ax.plot([], [], color=GREEN, lw=1.8, label="initial heading")
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
