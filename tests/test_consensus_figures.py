@@ -102,3 +102,12 @@ def test_fig_2_rmse_spacing_legend_is_outside_the_axes():
     renderer = fig.canvas.get_renderer()
     assert not fig.legends[0].get_window_extent(renderer).overlaps(ax.get_window_extent(renderer))
     plt.close(fig)
+
+
+def test_regulation_figures_explain_every_series(regulation):
+    from mamp.repro.style import legend_gaps
+
+    for draw in (figures.fig_2_6, figures.fig_2_7, figures.fig_2_8):
+        fig, _ = draw(regulation)
+        assert legend_gaps(fig) == []
+        plt.close(fig)

@@ -58,3 +58,9 @@ def test_the_initial_length_line_is_named_and_the_trajectory_legend_sits_below(d
     assert not any(legend.overlaps(a.get_window_extent(renderer)) for a in fig.axes[:4])
     labels = [text.get_text() for text in fig.legends[0].get_texts()]
     assert len(labels) == len(set(labels)) == 6
+
+
+def test_every_series_has_a_legend_entry(drawn):
+    from mamp.repro.style import legend_gaps
+
+    assert legend_gaps(drawn[1]) == []

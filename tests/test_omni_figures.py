@@ -77,3 +77,9 @@ def test_the_y_label_names_both_units(drawn):
     fig, _ = drawn
     label = _axes(fig, "panel ")["classical"].get_ylabel()
     assert "[m]" in label and "[m/s]" in label
+
+
+def test_every_series_has_a_legend_entry(drawn):
+    from mamp.repro.style import legend_gaps
+
+    assert legend_gaps(drawn[0]) == []

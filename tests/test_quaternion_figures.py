@@ -89,3 +89,13 @@ def test_fig_3_17_sim_shows_the_whole_run():
     labels = [line.get_label() for line in ax.get_lines()]
     assert len(labels) == len(set(labels)) == data["run"].nunique()
     plt.close(fig)
+
+
+def test_every_series_has_a_legend_entry_and_none_hides_another(avoidance):
+    from mamp.repro.style import hidden_lines, legend_gaps
+
+    drawn = [figures.fig_3_18_sim(avoidance), figures.fig_3_16_sim({"fig_3_16_sim": simulate("fig_3_16_sim")}),
+             figures.fig_3_13({name: simulate(name) for name in ("portrait_negative", "portrait_positive")})]
+    for fig, _ in drawn:
+        assert legend_gaps(fig) == [] and hidden_lines(fig) == []
+        plt.close(fig)

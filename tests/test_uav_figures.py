@@ -87,3 +87,15 @@ def test_failure_sweep_points_are_inside_with_a_margin():
         points = [line for line in ax.get_lines() if line.get_label().startswith("N = ")]
         assert points and all(_inside(ax, *line.get_xydata().T) for line in points)    # jittered x included
     plt.close(fig)
+
+
+def test_every_series_has_a_legend_entry_and_none_hides_another(gazebo_2):
+    from mamp.repro.style import hidden_lines, legend_gaps
+
+    for draw in (figures.fig_3_60, figures.fig_3_lyapunov):
+        results = {"gazebo_2": gazebo_2} if draw is figures.fig_3_60 else dict.fromkeys(figures.SCENARIOS, gazebo_2)
+        fig, _ = draw(results)
+        assert legend_gaps(fig) == []
+        if draw is figures.fig_3_60:          # (the Lyapunov stand-in repeats one run four times on purpose)
+            assert hidden_lines(fig) == []
+        plt.close(fig)
