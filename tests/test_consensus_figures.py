@@ -81,6 +81,8 @@ def test_fig_2_rates_every_curve_of_panel_b_has_its_own_colour():
     ax, bx = fig.axes[:2]
     colours = [to_rgba(line.get_color()) for line in bx.get_lines()]
     assert len(colours) == int(np.sum(sweep.arrays["n_segments"] == 5)) == len(set(colours))
+    spread = figures._spread_over_n(sweep.arrays, "tip_rate")
+    assert spread < figures.SAME_RATE_REL and "within" in ax.get_title()     # Eq. 2.26: the tip rate is K for any N
     labels = [line.get_label() for line in ax.get_lines() if not line.get_label().startswith("_")]
     assert len(labels) == len(set(labels))
     rates = np.concatenate([data["tip_rate"] / data["lambda2"], data["dispersion_rate"] / data["lambda2"]])

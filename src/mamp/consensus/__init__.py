@@ -115,8 +115,8 @@ STUDY = Study(
         FigureSpec("fig_2_rates", "Not in the dissertation: decay rates of the tip error and of the "
                    "disagreement of the segment vectors over K / lambda2 for N = 3, 5, 10, 20 (Eq. 2.26, 2.28).",
                    ("rate_sweep",), figures.fig_2_rates,
-                   note="(a) one ring size per N (largest for N = 3): the rates of all N coincide, so the rings are "
-                        "concentric. (b) one colour per K / lambda2 from a sequential map, read on the colour bar; "
+                   note="(a) one ring size per N (largest for N = 3), so rates that coincide across N show as concentric "
+                        "rings; the title gives their largest spread when it is under 1 %. (b) one colour per K / lambda2 from a sequential map, read on the colour bar; "
                         "solid K < lambda2, dashed K > lambda2."),
         FigureSpec("fig_2_rmse_spacing", "Not in the dissertation: the ASU average RMSE against the spacing of "
                    "the points of P.", ("asu_spacing",), figures.fig_2_rmse_spacing,

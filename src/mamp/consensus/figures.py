@@ -238,6 +238,19 @@ def _log_limits(values, margin_decades: float = 0.15) -> tuple[float, float]:
     return 10 ** (low - margin_decades), 10 ** (high + margin_decades)
 
 
+SAME_RATE_REL = 0.01  # rates of all N within 1 % of each other at every K / lambda2 are said to coincide
+
+
+def _spread_over_n(a, key: str) -> float:
+    """The largest relative spread over N of a fitted rate / lambda2 at one K / lambda2."""
+    spreads = []
+    for ratio in np.unique(a["gain_ratio"]):
+        at = a["gain_ratio"] == ratio
+        values = a[key][at] / a["lambda2"][at]
+        spreads.append(float(np.ptp(values) / np.mean(values)))
+    return max(spreads)
+
+
 def fig_2_rates(results) -> tuple[Figure, pd.DataFrame]:
     """Fitted decay rates over K / lambda2: tip error at K, disagreement at min(K, lambda2).
 
@@ -263,8 +276,10 @@ def fig_2_rates(results) -> tuple[Figure, pd.DataFrame]:
     ax.set_xlabel(r"$K / \lambda_2(L)$ [-]")
     ax.set_ylabel(r"fitted decay rate $/ \lambda_2(L)$ [-]")
     ax.legend(fontsize=7, ncol=2, loc="upper left")
-    ax.set_title("(a) decay rates (rings: N = 3, 5, 10, 20 coincide)" if len(sizes) == 4 else "(a) decay rates",
-                 fontsize=10)
+    spread = max(_spread_over_n(a, "tip_rate"), _spread_over_n(a, "dispersion_rate"))
+    counts = ", ".join(str(n) for n in np.unique(a["n_segments"]))
+    ax.set_title(f"(a) decay rates: N = {counts} within {100 * spread:.2g} % (concentric rings)"
+                 if spread < SAME_RATE_REL else "(a) decay rates", fontsize=10)
     sel = np.flatnonzero(a["n_segments"] == 5)
     norm = LogNorm(a["gain_ratio"][sel].min(), a["gain_ratio"][sel].max())
     cmap = colormaps["viridis"]
