@@ -110,7 +110,7 @@ display(HTML(R.kind_counts_html(claims, "target")))
 # %%
 def show_study(study):
     display(Markdown(f"## Sec. {study.section}: {study.title}\n\n{study.summary}"))
-    display(HTML(R.study_figures_html(study)))
+    display(HTML(R.study_figures_html(study, claims=claims)))
     for spec in study.tables + study.benchmarks:
         display(Markdown(f"**{spec.name}**: {spec.title}"))
         display(HTML(R.table_html(spec.name)))

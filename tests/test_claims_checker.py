@@ -233,3 +233,17 @@ def test_band_commits_name_a_commit_for_every_band_in_a_git_checkout(root):
     computational = [c.id for c in load_claims() if c.kind != "not-computational"]
     assert set(computational) <= set(commits)
     assert all(len(h) == 10 or h == "uncommitted" for h, _ in commits.values())
+
+
+def test_a_figure_caption_names_the_failed_claims_on_its_runs():
+    from mamp.repro.report import failures_line, figure_failures
+
+    claims = [claim(id="x.a", metric="run:value"), claim(id="x.b", metric="max({other:value}, {run:value})"),
+              claim(id="x.c", metric="third:value"), claim(id="x.d", metric="run:value", band={"abs": 10.0})]
+    metrics = {"run": {"value": 5.0}, "other": {"value": 0.0}, "third": {"value": 5.0}}
+    table = claims_table(claims, lookup_from(metrics))
+    shown = figure_failures(table, "x", ["run"])
+    assert list(shown["id"]) == ["x.a", "x.b"]  # x.c reads another scenario, x.d passes
+    line = failures_line(shown)
+    assert "x.a</code> (unexplained; reproduced 5 against 1.0)" in line
+    assert failures_line(figure_failures(table, "x", ["nothing"])) == ""

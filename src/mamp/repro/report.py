@@ -15,7 +15,15 @@ from pathlib import Path
 import pandas as pd
 
 from mamp.repro import paths
-from mamp.repro.claims import band_commits, claims_of_kind, dissertation_claims, format_value, kind_counts, status_counts
+from mamp.repro.claims import (
+    band_commits,
+    claims_of_kind,
+    dissertation_claims,
+    expression_references,
+    format_value,
+    kind_counts,
+    status_counts,
+)
 from mamp.repro.config import load_yaml
 from mamp.repro.study import Study
 
@@ -106,7 +114,37 @@ def study_claims_html(table: pd.DataFrame, study: str) -> str:
                    for title, rows in parts if (rows["study"] == study).any() or title.startswith("Claims"))
 
 
-def figure_html(name: str, caption: str, note: str = "", root: Path | None = None) -> str:
+def figure_failures(table: pd.DataFrame, study: str, scenarios: tuple[str, ...] | list[str]) -> pd.DataFrame:
+    """The failed (or errored) claims of ``study`` whose metric reads one of a figure's scenarios."""
+    shown = set(scenarios)
+    rows = table[(table["study"] == study) & table["status"].isin(("failed", "error"))]
+    reads = rows["metric"].map(lambda m: {s for s, _ in expression_references(str(m))} if m else set())
+    return rows[reads.map(lambda used: bool(used & shown))]
+
+
+def _shown(value: object) -> str:
+    """A reproduced value as the tables show it (numbers to 4 digits; CSV cells arrive as strings)."""
+    try:
+        return format_value(float(value))  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        return str(value)
+
+
+def failures_line(failures: pd.DataFrame) -> str:
+    """The caption line that names the failed claims drawn in a figure, with their labels."""
+    if failures.empty:
+        return ""
+    items = []
+    for _, row in failures.iterrows():
+        label = "error" if row["status"] == "error" else (
+            "explained" if str(row.get("explained", "")) == "True" else
+            "machine-dependent" if str(row.get("machine_dependent", "")) == "True" else "unexplained")
+        items.append(f"<code>{html.escape(row['id'])}</code> ({label}; reproduced "
+                     f"{html.escape(_shown(row['reproduced']))} against {html.escape(str(row['paper']))})")
+    return "<br><i>Failed claims on this figure's runs:</i> " + ", ".join(items)
+
+
+def figure_html(name: str, caption: str, note: str = "", root: Path | None = None, failures: str = "") -> str:
     path = paths.figure_file(name, "png", root)
     if not path.is_file():
         return f"<p><b>{name}</b>: missing ({path})</p>"
@@ -115,11 +153,15 @@ def figure_html(name: str, caption: str, note: str = "", root: Path | None = Non
     numbered = re.fullmatch(r"fig_(\d+)_(\d+)", name)
     title = f"Fig. {numbered[1]}.{numbered[2]}</b> (dissertation caption)" if numbered else f"{name}</b>"
     return (f"<figure><img src='data:image/png;base64,{encoded}' style='max-width:760px;width:100%'>"
-            f"<figcaption><b>{title}: {html.escape(caption)}{extra}</figcaption></figure>")
+            f"<figcaption><b>{title}: {html.escape(caption)}{extra}{failures}</figcaption></figure>")
 
 
-def study_figures_html(study: Study, root: Path | None = None) -> str:
-    return "\n".join(figure_html(spec.name, spec.caption, spec.note, root) for spec in study.figures)
+def study_figures_html(study: Study, root: Path | None = None, claims: pd.DataFrame | None = None) -> str:
+    """Every figure of a study with its caption, reproduction note and the failed claims on its runs."""
+    return "\n".join(
+        figure_html(spec.name, spec.caption, spec.note, root,
+                    failures_line(figure_failures(claims, study.id, spec.scenarios)) if claims is not None else "")
+        for spec in study.figures)
 
 
 def table_html(name: str, root: Path | None = None) -> str:
