@@ -390,6 +390,21 @@ def simulate_spacing_study(settings: SpacingStudySettings) -> SimulationResult:
     return SimulationResult(arrays, metrics)
 
 
+def _sweep_run(lap: np.ndarray, target: np.ndarray, gain: float, lambda2: float, state0: ChainState,
+               settings: RateSweepSettings | OvershootSweepSettings, label: str) -> tuple[np.ndarray, object]:
+    """One run of a K-versus-lambda2 sweep (Eq. 2.3 under Eq. 2.19), long enough for the slowest mode of
+    Eq. 2.28 to decay by ``settings.horizon_decades`` decades; raises naming the run if integration fails."""
+    horizon = settings.horizon_decades * np.log(10) / theory.asymptotic_dispersion_rate(gain, lambda2)
+    times = np.linspace(0.0, horizon, settings.samples)
+    solution = solve_ivp(
+        closed_loop(lap, target, gain), (0.0, horizon), state0.to_vector(), method="DOP853",
+        t_eval=times, rtol=settings.integrator.rtol, atol=settings.integrator.atol,
+    )
+    if not solution.success:
+        raise RuntimeError(f"integration failed for {label}: {solution.message}")
+    return times, solution
+
+
 def sweep_initial_state(n_segments: int, settings: RateSweepSettings) -> ChainState:
     """A generic bent chain: seeded random link lengths and bends around the configured means."""
     rng = np.random.default_rng(settings.seed + n_segments)
@@ -416,14 +431,8 @@ def simulate_rate_sweep(settings: RateSweepSettings) -> SimulationResult:
         for ratio in settings.gain_ratios():
             gain = float(ratio * lambda2)
             slowest = theory.asymptotic_dispersion_rate(gain, lambda2)
-            horizon = settings.horizon_decades * np.log(10) / slowest
-            times = np.linspace(0.0, horizon, settings.samples)
-            solution = solve_ivp(
-                closed_loop(lap, target, gain), (0.0, horizon), state0.to_vector(), method="DOP853",
-                t_eval=times, rtol=settings.integrator.rtol, atol=settings.integrator.atol,
-            )
-            if not solution.success:
-                raise RuntimeError(f"integration failed for N={n}, K/lambda2={ratio:.3g}: {solution.message}")
+            times, solution = _sweep_run(lap, target, gain, lambda2, state0, settings,
+                                         f"N={n}, K/lambda2={ratio:.3g}")
             chords = chord_history(solution.y)
             error = np.linalg.norm(chords.sum(axis=1) - np.array([*target, 0.0]), axis=1)
             spread = theory.dispersion(chords)
@@ -492,14 +501,8 @@ def simulate_overshoot_sweep(settings: OvershootSweepSettings) -> SimulationResu
         final_length = float(np.linalg.norm(target)) / n
         for ratio in settings.gain_ratios:
             gain = float(ratio * lambda2)
-            horizon = settings.horizon_decades * np.log(10) / theory.asymptotic_dispersion_rate(gain, lambda2)
-            times = np.linspace(0.0, horizon, settings.samples)
-            solution = solve_ivp(
-                closed_loop(lap, target, gain), (0.0, horizon), state0.to_vector(), method="DOP853",
-                t_eval=times, rtol=settings.integrator.rtol, atol=settings.integrator.atol,
-            )
-            if not solution.success:
-                raise RuntimeError(f"integration failed for start {start}, K/lambda2={ratio:.3g}: {solution.message}")
+            times, solution = _sweep_run(lap, target, gain, lambda2, state0, settings,
+                                         f"start {start}, K/lambda2={ratio:.3g}")
             lengths = np.linalg.norm(chord_history(solution.y), axis=2)
             overshoot = overshoots(lengths, final_length)
             flagged = overshoot > settings.overshoot_tolerance

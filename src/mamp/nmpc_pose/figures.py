@@ -251,16 +251,27 @@ def fig_3_42(results) -> tuple[Figure, pd.DataFrame]:
         spans.append((*data_limits(*xs, margin=LIMIT_MARGIN), y0, y1 + 0.25 * (y1 - y0)))  # room for the note
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
-    for ax, (x0, x1, y0, y1) in zip(axes, equal_span_limits(spans)):
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(y0, y1)
+    _set_panel_limits(axes, spans)
     handles = [Line2D([], [], color=_colour(i), lw=1.6, label=f"R#{i + 1}") for i in range(n_max)]
     handles += [Line2D([], [], color="k", ls="-", marker="o", ms=5, label=f"Np = {results[DEADLOCKS[0]].metrics['horizon']} (adequate horizon), end: dot"),
                 Line2D([], [], color="k", ls="--", marker="s", ms=5,
                        label=f"Np = {results[DEADLOCKS[0] + '_short'].metrics['horizon']} (too short), end: square"),
                 Line2D([], [], ls="none", marker="o", mfc="none", mec="k", ms=11, label="goal position")]
-    handles += mark_legend_handles({mk.kind for mk in marks})
-    fig.legend(handles=handles, fontsize=8, loc="outside lower center", ncol=4)
+    return _finish(fig, handles, marks, pending, frames, ncol=4)
+
+
+def _set_panel_limits(axes, spans) -> None:
+    """Equal-aspect panels on one scale (the spans are each panel's data limits with the margin)."""
+    for ax, (x0, x1, y0, y1) in zip(axes, equal_span_limits(spans)):
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+
+
+def _finish(fig, handles, marks, pending, frames, ncol: int):
+    """Shared legend (series plus every kind of mark drawn), labels placed after the layout is fixed, and the
+    plotted data with the marks recorded."""
+    handles = handles + mark_legend_handles({mk.kind for mk in marks})
+    fig.legend(handles=handles, fontsize=8, loc="outside lower center", ncol=ncol)
     freeze_layout(fig)
     for ax, labels in pending:
         place_labels(ax, [p for p, _ in labels], [t for _, t in labels], fontsize=7)
@@ -345,19 +356,12 @@ def fig_3_small(results) -> tuple[Figure, pd.DataFrame]:
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
         frames.append(trajectory_frame(r).assign(scenario=name))
-    for ax, (x0, x1, y0, y1) in zip(axes, equal_span_limits(spans)):
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(y0, y1)
+    _set_panel_limits(axes, spans)
     n_max = max(results[name].arrays["states"].shape[1] for name in SMALL)
     handles = [Line2D([], [], color=_colour(i), ls="--", lw=1.2, label=f"R#{i + 1} path") for i in range(n_max)]
     handles += [Line2D([], [], ls="none", marker="o", color="k", ms=4, label="final position"),
                 Line2D([], [], ls="none", marker="o", mfc="none", mec="k", ms=11, label="goal position (arrow: heading)")]
-    handles += mark_legend_handles({mk.kind for mk in marks})
-    fig.legend(handles=handles, fontsize=8, loc="outside lower center", ncol=3)
-    freeze_layout(fig)
-    for ax, labels in pending:
-        place_labels(ax, [p for p, _ in labels], [t for _, t in labels], fontsize=7)
-    return fig, with_marks(pd.concat(frames, ignore_index=True), marks)
+    return _finish(fig, handles, marks, pending, frames, ncol=3)
 
 
 def _timing_table(result: SimulationResult) -> pd.DataFrame:
