@@ -53,6 +53,7 @@ import re
 import subprocess
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
@@ -540,7 +541,6 @@ def band_commits(path: Path | None = None) -> dict[str, tuple[str, str]]:
         if re.match(r"^[0-9a-f]{40} ", line):
             commit = line[:40]
         elif line.startswith("committer-time "):
-            from datetime import datetime, timezone
             date = datetime.fromtimestamp(int(line.split()[1]), tz=timezone.utc).strftime("%Y-%m-%d")
         elif line.startswith("\t"):
             text = line[1:]
