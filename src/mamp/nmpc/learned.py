@@ -1,0 +1,342 @@
+"""A barrier function learned online from LiDAR (Sec. 3.5.2): data, the tanh MLP, and the same MLP in CasADi.
+
+- Data (Algorithm 7): samples along every ray at ``d_{r,s} = d_max s / S`` (Eq. 3.100) labelled
+  ``h = |d_{r,s} - d_{r,lidar}| - delta`` (Eq. 3.101); or, as the author's published script does,
+  ``h = d_{r,lidar} - margin - d_{r,s}`` on the samples of the band around each return only.
+- The network (Eq. 3.102): fully connected, tanh on every hidden node, 2 inputs (a position in the
+  world frame); the output node is affine (Eq. 3.101's labels reach d_max - delta, beyond tanh's
+  range: see paper/errata.yaml). It is trained in torch (float64, one thread, seeded), incrementally:
+  the weights and the Adam moments are carried from one control step to the next.
+- The same network as a CasADi expression of a position and a weight vector (Eq. 3.102 forward,
+  Eq. 3.103's gradient by CasADi's algorithmic differentiation): the weights are NLP parameters,
+  so the NLP is built once per robot and only its parameter vector changes.
+- :class:`LearnedBarrierCbc`, the constraint piece of Eq. (3.105) with gamma(h) = beta h.
+
+torch is imported only where a network is trained (it is the extra ``learning``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
+from mamp.robots.lidar import Scan, ray_distances
+
+LABELS = ("eq_3_101", "script")
+SAMPLINGS = ("full", "band")
+DTYPES = ("float64", "float32")   # the float32 of Keras, or float64
+
+
+# --------------------------------------------------------------------------- data (Eq. 3.100-3.101)
+
+def sample_distances(range_m: float, n_samples: int) -> np.ndarray:
+    """``d_{r,s} = d_max s / S``, s = 1..S (Eq. 3.100)."""
+    require_positive("range_m", range_m)
+    require_int_at_least("n_samples", n_samples, 1)
+    return range_m * np.arange(1, n_samples + 1) / n_samples
+
+
+def sample_positions(scan: Scan, distances: np.ndarray) -> np.ndarray:
+    """``x_{r,s} = x_c + R_z(theta) d_{r,s} [cos alpha_r, sin alpha_r]`` (Eq. 3.100): (R, S, 2), world frame."""
+    return scan.pose[:2] + scan.directions[:, None, :] * np.asarray(distances)[None, :, None]
+
+
+def label_eq_3_101(distances: np.ndarray, ranges: np.ndarray, delta: float) -> np.ndarray:
+    """``h(x_{r,s}) = |d_{r,s} - d_{r,lidar}| - delta`` (Eq. 3.101): (R, S)."""
+    return np.abs(np.asarray(distances)[None, :] - np.asarray(ranges)[:, None]) - delta
+
+
+def label_script(distances: np.ndarray, ranges: np.ndarray, margin: float) -> np.ndarray:
+    """The author's script: ``d_{r,lidar} - margin - d_{r,s}`` (positive before the return, negative past it)."""
+    return np.asarray(ranges)[:, None] - margin - np.asarray(distances)[None, :]
+
+
+@dataclass(frozen=True)
+class SamplingSpec:
+    """How one scan becomes a training set: S samples per ray, the label and which samples are kept."""
+
+    n_samples: int                 # S (Sec. 3.5.2: 50)
+    delta_m: float                 # delta of Eq. (3.101) (0.2 m); for the script label, its margin
+    label: str = "eq_3_101"        # "eq_3_101" or "script"
+    sampling: str = "full"         # "full": every sample of Eq. (3.100); "band": |d - d_lidar| <= band of hit rays
+    band_half_width_m: float = 0.3
+
+    def __post_init__(self) -> None:
+        require_int_at_least("n_samples", self.n_samples, 1)
+        require_positive("delta_m", self.delta_m)
+        require_positive("band_half_width_m", self.band_half_width_m)
+        if self.label not in LABELS:
+            raise ParameterError(f"label must be one of {LABELS}, got {self.label!r}")
+        if self.sampling not in SAMPLINGS:
+            raise ParameterError(f"sampling must be one of {SAMPLINGS}, got {self.sampling!r}")
+
+
+def training_set(scan: Scan, spec: SamplingSpec) -> tuple[np.ndarray, np.ndarray]:
+    """Algorithm 7: the inputs X_s (N, 2) and labels H_s (N,) of one scan."""
+    if spec.delta_m >= scan.range_m:
+        raise ParameterError(f"delta_m = {spec.delta_m} must be smaller than the LiDAR range d_max = {scan.range_m}")
+    d = sample_distances(scan.range_m, spec.n_samples)
+    x = sample_positions(scan, d)
+    if spec.label == "eq_3_101":
+        h = label_eq_3_101(d, scan.ranges, spec.delta_m)
+    else:
+        h = label_script(d, scan.ranges, spec.delta_m)
+    if spec.sampling == "full":
+        keep = np.ones(h.shape, dtype=bool)
+    else:
+        keep = scan.hits[:, None] & (np.abs(d[None, :] - scan.ranges[:, None]) <= spec.band_half_width_m)
+    return x[keep], h[keep]
+
+
+def label_field(points: np.ndarray, origin: np.ndarray, centres: np.ndarray, radii: np.ndarray, range_m: float,
+                delta: float, label: str = "eq_3_101") -> np.ndarray:
+    """The label of Eq. (3.101) (or the script's) as a field of the plane: the ray from ``origin`` through each point.
+
+    The noise-free ground truth of Proposition 1 at any point (not only on the sample grid): ``rho`` is the
+    point's distance from the sensor and ``D`` the range of the ray through it.
+    """
+    points = np.asarray(points, dtype=float)
+    rel = points - np.asarray(origin, dtype=float)[:2]
+    rho = np.linalg.norm(rel, axis=-1)
+    safe = np.where(rho > 0, rho, 1.0)
+    directions = rel / safe[..., None]
+    directions = np.where((rho > 0)[..., None], directions, np.array([1.0, 0.0]))
+    distance = ray_distances(np.asarray(origin, dtype=float)[:2], directions, centres, radii, range_m)
+    if label == "eq_3_101":
+        return np.abs(rho - distance) - delta
+    return distance - delta - rho
+
+
+def field_gradient(field: Callable[[np.ndarray], np.ndarray], points: np.ndarray, step: float = 1e-5) -> np.ndarray:
+    """Central finite differences of a scalar field of the plane at (N, 2) points: (N, 2)."""
+    points = np.asarray(points, dtype=float)
+    grads = []
+    for axis in range(2):
+        e = np.zeros(2)
+        e[axis] = step
+        grads.append((field(points + e) - field(points - e)) / (2 * step))
+    return np.stack(grads, axis=-1)
+
+
+# --------------------------------------------------------------------------- the network (Eq. 3.102-3.103)
+
+@dataclass(frozen=True)
+class MlpLayout:
+    """A fully connected tanh network: inputs, hidden widths, one affine output."""
+
+    hidden: tuple[int, ...]        # Sec. 3.5.2: (32, 32, 16, 16, 8); the script: (32, 32, 16, 8)
+    n_inputs: int = 2
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "hidden", tuple(int(h) for h in self.hidden))
+        if not self.hidden:
+            raise ParameterError("hidden must list at least one hidden layer width")
+        for width in self.hidden:
+            require_int_at_least("hidden", width, 1)
+        if self.n_inputs != 2:
+            raise ParameterError(f"n_inputs must be 2 (the network of a barrier takes a position [x, y]), "
+                                 f"got {self.n_inputs}")
+
+    @property
+    def widths(self) -> tuple[int, ...]:
+        return (self.n_inputs, *self.hidden, 1)
+
+    @property
+    def shapes(self) -> list[tuple[int, int]]:
+        """(out, in) of every layer's weight matrix, in order."""
+        w = self.widths
+        return [(w[i + 1], w[i]) for i in range(len(w) - 1)]
+
+    @property
+    def n_weights(self) -> int:
+        return sum(o * i + o for o, i in self.shapes)
+
+
+def mlp_casadi(layout: MlpLayout, x, weights):
+    """Eq. (3.102) on CasADi symbols: ``A_l = tanh(W_l A_{l-1} + b_l)``, affine output.
+
+    The weight vector stacks, layer by layer, W_l row by row (torch's ``nn.Linear.weight``) then b_l.
+    """
+    a, offset = x, 0
+    n_layers = len(layout.shapes)
+    for index, (out, inp) in enumerate(layout.shapes):
+        w = ca.reshape(weights[offset:offset + out * inp], inp, out).T     # row-major (out, in)
+        offset += out * inp
+        b = weights[offset:offset + out]
+        offset += out
+        z = ca.mtimes(w, a) + b
+        a = z if index == n_layers - 1 else ca.tanh(z)
+    return a
+
+
+def mlp_functions(layout: MlpLayout) -> tuple[ca.Function, ca.Function]:
+    """``h_hat(x, w)`` and ``grad_h_hat(x, w)`` (Eq. 3.103 by algorithmic differentiation) as CasADi functions."""
+    x = ca.SX.sym("x", layout.n_inputs)
+    w = ca.SX.sym("w", layout.n_weights)
+    h = mlp_casadi(layout, x, w)
+    return (ca.Function("h_hat", [x, w], [h], ["x", "w"], ["h"]),
+            ca.Function("grad_h_hat", [x, w], [ca.gradient(h, x)], ["x", "w"], ["grad"]))
+
+
+def mlp_numpy(layout: MlpLayout, weights: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Value and gradient of the network at (N, 2) points from the flat weights (NumPy, for diagnostics)."""
+    weights = np.asarray(weights, dtype=float)
+    if weights.size != layout.n_weights:
+        raise ParameterError(f"weights must have {layout.n_weights} entries for {layout}, got {weights.size}")
+    a = np.asarray(points, dtype=float).T                     # (in, N)
+    jac = np.broadcast_to(np.eye(layout.n_inputs)[:, :, None], (layout.n_inputs, layout.n_inputs, a.shape[1]))
+    offset, n_layers = 0, len(layout.shapes)
+    for index, (out, inp) in enumerate(layout.shapes):
+        w = weights[offset:offset + out * inp].reshape(out, inp)
+        offset += out * inp
+        b = weights[offset:offset + out]
+        offset += out
+        z = w @ a + b[:, None]
+        jac = np.einsum("oi,ijn->ojn", w, jac)
+        if index < n_layers - 1:
+            a = np.tanh(z)
+            jac = jac * (1 - a ** 2)[:, None, :]
+        else:
+            a = z
+    return a[0], jac[0].T
+
+
+def _torch():
+    import torch
+
+    torch.set_num_threads(1)      # one thread: the same sums in the same order, every run
+    return torch
+
+
+def glorot_weights(layout: MlpLayout, seed: int) -> np.ndarray:
+    """Keras' default start (Glorot-uniform kernels, zero biases), seeded, as a flat vector."""
+    rng = np.random.default_rng(seed)
+    parts = []
+    for out, inp in layout.shapes:
+        bound = np.sqrt(6.0 / (inp + out))
+        parts += [rng.uniform(-bound, bound, out * inp), np.zeros(out)]
+    return np.concatenate(parts)
+
+
+class BarrierLearner:
+    """The DeepNN of Sec. 3.5.2 trained incrementally (Adam, MSE), warm-started from step to step.
+
+    ``batch_size=None`` is full-batch Adam (one step per epoch). ``dtype`` is the training precision;
+    :meth:`weights` are always float64 (the NLP's parameters).
+    """
+
+    def __init__(self, layout: MlpLayout, learning_rate: float, batch_size: int | None, seed: int,
+                 dtype: str = "float64") -> None:
+        torch = _torch()
+        if dtype not in DTYPES:
+            raise ParameterError(f"dtype must be one of {DTYPES}, got {dtype!r}")
+        self.dtype = getattr(torch, dtype)
+        self.layout = layout
+        require_positive("learning_rate", learning_rate)
+        if batch_size is not None:
+            require_int_at_least("batch_size", batch_size, 1)
+        self.batch_size = batch_size
+        layers = []
+        for index, (out, inp) in enumerate(layout.shapes):
+            layers.append(torch.nn.Linear(inp, out, dtype=self.dtype))
+            if index < len(layout.shapes) - 1:
+                layers.append(torch.nn.Tanh())
+        self.model = torch.nn.Sequential(*layers)
+        self.set_weights(glorot_weights(layout, seed))
+        self.optimizer = torch.optim.Adam(self.model.parameters(), lr=learning_rate)
+        self.generator = torch.Generator().manual_seed(int(seed))
+        self.epochs_done = 0
+
+    def weights(self) -> np.ndarray:
+        """The flat weight vector of :func:`mlp_casadi` (W_l row-major, then b_l, layer by layer)."""
+        return np.concatenate([p.detach().numpy().astype(float).ravel() for p in self.model.parameters()])
+
+    def set_weights(self, flat: np.ndarray) -> None:
+        torch = _torch()
+        flat = np.asarray(flat, dtype=float)
+        if flat.size != self.layout.n_weights:
+            raise ParameterError(f"weights must have {self.layout.n_weights} entries, got {flat.size}")
+        offset = 0
+        with torch.no_grad():
+            for p in self.model.parameters():
+                n = p.numel()
+                p.copy_(torch.from_numpy(flat[offset:offset + n].reshape(p.shape)).to(self.dtype))
+                offset += n
+
+    def fit(self, x: np.ndarray, h: np.ndarray, epochs: int) -> float:
+        """``epochs`` passes of Adam over (x, h) (mini-batches drawn by the seeded generator); the last MSE."""
+        torch = _torch()
+        require_int_at_least("epochs", epochs, 0)
+        xt = torch.from_numpy(np.ascontiguousarray(x, dtype=float)).to(self.dtype)
+        ht = torch.from_numpy(np.ascontiguousarray(h, dtype=float)).to(self.dtype).reshape(-1, 1)
+        n = xt.shape[0]
+        if n == 0:
+            return float("nan")
+        loss_value = float("nan")
+        batch = n if self.batch_size is None else min(self.batch_size, n)
+        for _ in range(epochs):
+            order = torch.randperm(n, generator=self.generator) if batch < n else torch.arange(n)
+            for start in range(0, n, batch):
+                idx = order[start:start + batch]
+                self.optimizer.zero_grad()
+                loss = torch.mean((self.model(xt[idx]) - ht[idx]) ** 2)
+                loss.backward()
+                self.optimizer.step()
+                loss_value = float(loss.detach())
+            self.epochs_done += 1
+        return loss_value
+
+    def value_and_gradient(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The network's value and its input gradient by torch autograd at (N, 2) points."""
+        torch = _torch()
+        p = torch.from_numpy(np.ascontiguousarray(points, dtype=float)).to(self.dtype).requires_grad_(True)
+        out = self.model(p).reshape(-1)
+        (grad,) = torch.autograd.grad(out.sum(), p)
+        return out.detach().numpy().astype(float), grad.numpy().astype(float)
+
+
+# --------------------------------------------------------------------------- the constraint (Eq. 3.105)
+
+@dataclass(frozen=True)
+class LearnedBarrierCbc:
+    """Eq. (3.105)'s CBC with gamma(h) = beta h: ``grad h_hat(p(k))^T f(x(k), u(k)) + beta h_hat(p(k)) >= 0``.
+
+    One agent (each robot solves its own NLP), k = 0..steps-1 (``steps=None``: the whole horizon,
+    N_s = N_p of Sec. 3.5.2; the author's script: the first N_p / 2). ``rhs`` is the continuous
+    vector field of the model (Eq. 3.94); its first two rows move the position p = x[:2].
+    NLP parameters: ``beta`` (1, 1) and ``mlp_weights`` (n_weights, 1).
+    """
+
+    layout: MlpLayout
+    rhs: Callable
+    steps: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.steps is not None:
+            require_int_at_least("steps", self.steps, 1)
+
+    def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        return {"beta": (1, 1), "mlp_weights": (self.layout.n_weights, 1)}
+
+    def build(self, ctx) -> tuple[list, np.ndarray, np.ndarray]:
+        if ctx.n_agents != 1:
+            raise ParameterError(f"LearnedBarrierCbc is decentralized: one agent per NLP, got n_agents={ctx.n_agents}")
+        h_fn, grad_fn = mlp_functions(self.layout)
+        steps = ctx.horizon if self.steps is None else min(self.steps, ctx.horizon)
+        rows = []
+        for k in range(steps):
+            x, u = ctx.state(0, k), ctx.U[:, k]
+            p, w = x[:2], ctx.p["mlp_weights"]
+            f = self.rhs(x, u)
+            rows.append(ca.dot(grad_fn(p, w), f[:2]) + ctx.p["beta"] * h_fn(p, w))
+        return rows, np.zeros(len(rows)), np.full(len(rows), np.inf)
+
+    @staticmethod
+    def check(values) -> None:
+        beta = float(np.asarray(values["beta"]).ravel()[0])
+        if not beta > 0:
+            raise ParameterError(f"beta must be positive (gamma(h) = beta h is class K), got {beta}")
