@@ -136,13 +136,21 @@ def test_dual_shift_maps_have_the_right_size():
     assert t.n_distance_rows == 8
 
 
-def test_a_failed_solve_falls_back_and_is_counted():
-    """An infeasible d_min (larger than the robots' initial distance) fails every solve without raising."""
+def test_an_infeasible_start_is_refused_before_any_solve():
+    """d_min larger than the robots' initial distance: run_closed_loop names the pair and d_min (Eq. 3.68)."""
     controller = NmpcController(swap_spec(5))
     x0 = np.array([[0.0, 0.0, 0.0], [0.3, 0.0, 0.0]])
-    log = run_closed_loop(controller, x0, {"x_ref": x0.ravel(), "d_min": 1.0}, 3)
-    assert log.failures == 3 and log.fallback.all()
-    np.testing.assert_allclose(log.inputs, 0.0)   # no plan ever: the safe stop
+    with pytest.raises(ParameterError, match=r"no feasible start: robots 1 and 2 start 0.3 m apart, inside d_min = 1"):
+        run_closed_loop(controller, x0, {"x_ref": x0.ravel(), "d_min": 1.0}, 3)
+
+
+def test_a_failed_solve_falls_back_and_is_counted():
+    """Mid-run (no start check), an infeasible step fails without raising: the fallback is the safe stop."""
+    controller = NmpcController(swap_spec(5))
+    x0 = np.array([[0.0, 0.0, 0.0], [0.3, 0.0, 0.0]])
+    steps = [controller.solve(x0, {"x_ref": x0.ravel(), "d_min": 1.0}) for _ in range(3)]
+    assert not any(s.success for s in steps) and all(s.fallback for s in steps)
+    np.testing.assert_allclose([s.u for s in steps], 0.0)   # no plan ever: the safe stop
 
 
 def test_tuned_solver_warm_starts_the_duals():

@@ -6,12 +6,17 @@
   with the reference (Algorithm 1) and a tuned IPOPT configuration and a safe fallback.
 - :mod:`mamp.nmpc.closed_loop`: the loop of Algorithms 1-2 against a separate plant.
 
+- :mod:`mamp.nmpc.barriers`: control barrier conditions (Sec. 3.4), continuous or discrete form.
+
 A new study plugs in by writing a piece: a class with ``parameters(n_agents, horizon)``
 (name -> shape) and ``expression(ctx)`` (a cost) or ``build(ctx)`` (constraint rows and
 their bounds); see :class:`~mamp.nmpc.ocp.PairwiseDistance`.
 """
 
-from mamp.nmpc.closed_loop import ClosedLoopLog, pairwise_min_distance, pairwise_min_distance_continuous, run_closed_loop
+from mamp.nmpc.barriers import FORMS as CBC_FORMS
+from mamp.nmpc.barriers import ObstacleCbc, RobotRobotCbc, barrier_condition, cbc_row, check_beta
+from mamp.nmpc.closed_loop import (ClosedLoopLog, pairwise_min_distance, pairwise_min_distance_continuous,
+                                   resolve_plant, run_closed_loop)
 from mamp.nmpc.ocp import (
     EULER_UNICYCLE,
     EXACT_UNICYCLE,
@@ -26,10 +31,13 @@ from mamp.nmpc.ocp import (
     euler_unicycle_step,
     exact_unicycle_step,
     linear_dynamics,
+    offset_unicycle,
+    unicycle_rhs,
 )
 from mamp.nmpc.solver import NmpcController, SolverConfig, StepSolution, reference_config, tuned_config
 
-__all__ = ["ClosedLoopLog", "Context", "Dynamics", "EULER_UNICYCLE", "EXACT_UNICYCLE", "NmpcController", "OcpSpec",
+__all__ = ["CBC_FORMS", "ObstacleCbc", "RobotRobotCbc", "barrier_condition", "cbc_row", "check_beta",
+           "offset_unicycle", "unicycle_rhs", "resolve_plant", "ClosedLoopLog", "Context", "Dynamics", "EULER_UNICYCLE", "EXACT_UNICYCLE", "NmpcController", "OcpSpec",
            "PREDICTION_MODELS", "exact_unicycle_step",
            "PairwiseDistance", "QuadraticCost", "SolverConfig", "StepSolution", "TerminalCost", "build",
            "euler_unicycle_step", "linear_dynamics", "pairwise_min_distance", "pairwise_min_distance_continuous",

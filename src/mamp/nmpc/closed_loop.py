@@ -46,7 +46,7 @@ def run_closed_loop(
     x0: np.ndarray,
     parameters: Callable[[int], Mapping[str, np.ndarray]] | Mapping[str, np.ndarray],
     max_steps: int,
-    plant: str = "exact",
+    plant: str | Callable[[np.ndarray, np.ndarray, float], np.ndarray] = "exact",
     stop: Callable[[np.ndarray], bool] | None = None,
     noise_std: tuple[float, float, float] = (0.0, 0.0, 0.0),
     seed: int = 0,
@@ -55,12 +55,15 @@ def run_closed_loop(
 
     ``parameters`` gives the NMPC parameters other than ``x0`` (a mapping, or a function
     of the step index for time-varying ones). ``stop(measured)`` ends the loop before a
-    solve (the while condition of Algorithm 1).
+    solve (the while condition of Algorithm 1). ``plant`` is a name of
+    :data:`mamp.robots.unicycle.STEPPERS` or a stepper ``step(state, control, dt)`` (for
+    example :func:`mamp.robots.unicycle.offset_stepper`). The start is checked by every
+    constraint piece (nothing overlapping at X(0)) before the first solve.
     """
-    if plant not in STEPPERS:
-        raise ParameterError(f"plant must be one of {sorted(STEPPERS)}, got {plant!r}")
+    step = resolve_plant(plant)
     require_int_at_least("max_steps", max_steps, 1)
-    step = STEPPERS[plant]
+    first = parameters(0) if callable(parameters) else parameters
+    controller.check_start(np.asarray(x0, dtype=float), first)
     dt = controller.spec.dt
     rng = np.random.default_rng(seed)
     noise = np.asarray(noise_std, dtype=float)
@@ -96,6 +99,16 @@ def run_closed_loop(
     )
 
 
+def resolve_plant(plant: str | Callable[[np.ndarray, np.ndarray, float], np.ndarray]
+                  ) -> Callable[[np.ndarray, np.ndarray, float], np.ndarray]:
+    """A plant stepper from its name in STEPPERS, or the callable itself."""
+    if callable(plant):
+        return plant
+    if plant not in STEPPERS:
+        raise ParameterError(f"plant must be one of {sorted(STEPPERS)} or a stepper function, got {plant!r}")
+    return STEPPERS[plant]
+
+
 def pairwise_min_distance(states: np.ndarray) -> float:
     """Smallest distance between any two agents over the samples of (T, m, >=2) positions."""
     p = np.asarray(states)[..., :2]
@@ -106,10 +119,12 @@ def pairwise_min_distance(states: np.ndarray) -> float:
     return float(np.linalg.norm(p[:, i] - p[:, j], axis=-1).min())
 
 
-def pairwise_min_distance_continuous(states: np.ndarray, inputs: np.ndarray, dt: float, substeps: int = 10) -> float:
-    """The same between samples: each step re-integrated exactly in ``substeps`` pieces."""
+def pairwise_min_distance_continuous(states: np.ndarray, inputs: np.ndarray, dt: float, substeps: int = 10,
+                                     plant: str | Callable[[np.ndarray, np.ndarray, float], np.ndarray] = "exact"
+                                     ) -> float:
+    """The same between samples: each step re-integrated by the plant in ``substeps`` pieces."""
     require_int_at_least("substeps", substeps, 1)
-    exact = STEPPERS["exact"]
+    exact = resolve_plant(plant)
     best = pairwise_min_distance(states)
     for k in range(inputs.shape[0]):
         x = states[k]

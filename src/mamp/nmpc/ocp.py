@@ -36,6 +36,7 @@ class Dynamics:
     nu: int
     step: Callable[[ca.SX, ca.SX, float], ca.SX]
     name: str = ""
+    rhs: Callable[[ca.SX, ca.SX], ca.SX] | None = None   # continuous f(x, u), for Lie derivatives (CBCs)
 
 
 def euler_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
@@ -43,7 +44,12 @@ def euler_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
     return ca.vertcat(x[0] + u[0] * ca.cos(x[2]) * dt, x[1] + u[0] * ca.sin(x[2]) * dt, x[2] + u[1] * dt)
 
 
-EULER_UNICYCLE = Dynamics(3, 2, euler_unicycle_step, "Euler unicycle, Eq. (3.57)")
+def unicycle_rhs(x: ca.SX, u: ca.SX) -> ca.SX:
+    """Eq. (3.56): ``[v cos(theta), v sin(theta), omega]``."""
+    return ca.vertcat(u[0] * ca.cos(x[2]), u[0] * ca.sin(x[2]), u[1])
+
+
+EULER_UNICYCLE = Dynamics(3, 2, euler_unicycle_step, "Euler unicycle, Eq. (3.57)", unicycle_rhs)
 
 
 def exact_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
@@ -59,8 +65,41 @@ def exact_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
     return ca.vertcat(x[0] + chord * ca.cos(x[2] + half), x[1] + chord * ca.sin(x[2] + half), x[2] + u[1] * dt)
 
 
-EXACT_UNICYCLE = Dynamics(3, 2, exact_unicycle_step, "exact unicycle over Ts (Eq. 3.56, zero-order hold)")
+EXACT_UNICYCLE = Dynamics(3, 2, exact_unicycle_step, "exact unicycle over Ts (Eq. 3.56, zero-order hold)",
+                          unicycle_rhs)
 PREDICTION_MODELS = {"euler": EULER_UNICYCLE, "exact": EXACT_UNICYCLE}
+
+
+def offset_unicycle_rhs(x: ca.SX, u: ca.SX, a: float) -> ca.SX:
+    """Eq. (3.94), consistent form: the point ``a`` ahead of the axle,
+    ``[v cos(theta) - a omega sin(theta), v sin(theta) + a omega cos(theta), omega]``."""
+    c, s = ca.cos(x[2]), ca.sin(x[2])
+    return ca.vertcat(u[0] * c - a * u[1] * s, u[0] * s + a * u[1] * c, u[1])
+
+
+def offset_unicycle(a: float, model: str = "euler") -> Dynamics:
+    """The modified unicycle (Eq. 3.94) with offset ``a`` [m] as a prediction model.
+
+    ``"euler"``: ``x + f(x, u) Ts`` (Eq. 3.94, the model of Sec. 3.4-3.5); ``"exact"``: the axle's exact
+    arc over Ts (:func:`exact_unicycle_step`) with the point kept ``a`` ahead (the plant, zero-order hold).
+    """
+    a = require_positive("a", a)
+    if model not in ("euler", "exact"):
+        raise ParameterError(f"model must be 'euler' or 'exact', got {model!r}")
+
+    def rhs(x: ca.SX, u: ca.SX) -> ca.SX:
+        return offset_unicycle_rhs(x, u, a)
+
+    if model == "euler":
+        def step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
+            return x + rhs(x, u) * dt
+        return Dynamics(3, 2, step, f"Euler modified unicycle, Eq. (3.94), a = {a:g} m", rhs)
+
+    def step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
+        axle = ca.vertcat(x[0] - a * ca.cos(x[2]), x[1] - a * ca.sin(x[2]), x[2])
+        nxt = exact_unicycle_step(axle, u, dt)
+        return ca.vertcat(nxt[0] + a * ca.cos(nxt[2]), nxt[1] + a * ca.sin(nxt[2]), nxt[2])
+    return Dynamics(3, 2, step, f"exact modified unicycle over Ts (Eq. 3.94), a = {a:g} m", rhs)
 
 
 def linear_dynamics(a: np.ndarray, b: np.ndarray) -> Dynamics:
@@ -84,10 +123,21 @@ class Context:
     dt: float
     nx: int
     nu: int
+    dynamics: Dynamics | None = None
 
     def state(self, agent: int, k: int) -> ca.SX:
         """State of one agent at step k of the horizon (Eq. 3.65 stacks them by agent)."""
         return self.X[agent * self.nx:(agent + 1) * self.nx, k]
+
+    def input(self, agent: int, k: int) -> ca.SX:
+        """Input of one agent at step k (k = 0..N-1)."""
+        return self.U[agent * self.nu:(agent + 1) * self.nu, k]
+
+    def velocity(self, agent: int, k: int) -> ca.SX:
+        """The agent's position rate ``f(x(k), u(k))[:2]`` from the model's continuous vector field."""
+        if self.dynamics is None or self.dynamics.rhs is None:
+            raise ParameterError("this piece needs a prediction model with a continuous vector field (Dynamics.rhs)")
+        return self.dynamics.rhs(self.state(agent, k), self.input(agent, k))[:2]
 
     def position(self, agent: int, k: int) -> ca.SX:
         return self.X[agent * self.nx:agent * self.nx + 2, k]
@@ -105,6 +155,10 @@ class Cost(Piece, Protocol):
 
 class Constraint(Piece, Protocol):
     def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]: ...
+
+# A piece may also define ``check(values, start, n_agents)``: raise a ParameterError naming the parameter for a
+# value it cannot work with (called with the named parameter values, ``x0`` included, before every
+# solve), and, when ``start`` is True (before the first solve of a run), for an infeasible start.
 
 
 def _weight(name: str, matrix: np.ndarray, size: int, definite: bool) -> np.ndarray:
@@ -176,6 +230,22 @@ class TerminalCost:
         return ca.bilin(ca.DM(p), e, e)
 
 
+def agent_positions(x0: np.ndarray, n_agents: int) -> np.ndarray:
+    """(m, 2) positions from a stacked state (m nx,) or (m, nx): each agent's first two states."""
+    return np.asarray(x0, dtype=float).reshape(n_agents, -1)[:, :2]
+
+
+def _closest_pair(x0: np.ndarray, n_agents: int) -> tuple[float, int, int] | None:
+    """The smallest distance between two agents' positions in a stacked state (and the pair), or None."""
+    p = agent_positions(x0, n_agents)
+    if len(p) < 2:
+        return None
+    i, j = np.triu_indices(len(p), 1)
+    d = np.linalg.norm(p[i] - p[j], axis=1)
+    k = int(np.argmin(d))
+    return float(d[k]), int(i[k]), int(j[k])
+
+
 @dataclass(frozen=True)
 class PairwiseDistance:
     """Eq. (3.68): ``||p_i(k) - p_j(k)|| >= d_min`` for every pair i < j and k = 1..N.
@@ -188,6 +258,16 @@ class PairwiseDistance:
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
         return {"d_min": (1, 1)}
+
+    def check(self, values: Mapping[str, np.ndarray], start: bool, n_agents: int) -> None:
+        d_min = float(np.asarray(values["d_min"]).ravel()[0])
+        if not (np.isfinite(d_min) and d_min >= 0):
+            raise ParameterError(f"d_min must be a finite distance >= 0, got {d_min}")
+        if start:
+            gap = _closest_pair(np.asarray(values["x0"], dtype=float), n_agents)
+            if gap is not None and gap[0] < d_min:
+                raise ParameterError(f"no feasible start: robots {gap[1] + 1} and {gap[2] + 1} start {gap[0]:.3g} m "
+                                     f"apart, inside d_min = {d_min:g} m (Eq. 3.68)")
 
     def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]:
         rows = []
@@ -264,6 +344,12 @@ class Transcription:
     n_distance_rows: int = 0
     w_shift: np.ndarray | None = None     # index map: shifted w = w[w_shift] (one stage forward)
     g_shift: np.ndarray | None = None     # the same for the constraint rows (and their duals)
+    checks: tuple = ()                    # pieces' ``check(values, start, n_agents)``: bad values raise before a solve
+
+    def check(self, values: Mapping[str, np.ndarray], start: bool = False) -> None:
+        """Run every piece's ``check``; ``start=True`` also tests the start (nothing overlapping at X(0))."""
+        for check in self.checks:
+            check(values, start, self.spec.n_agents)
 
     def parameter_vector(self, values: Mapping[str, np.ndarray]) -> np.ndarray:
         """Flatten named parameter values (column-major, as CasADi) into the NLP's p."""
@@ -274,6 +360,7 @@ class Transcription:
         unknown = sorted(set(values) - set(self.parameter_slices))
         if unknown:
             raise ParameterError(f"unknown NMPC parameter(s) {unknown}; known: {sorted(self.parameter_slices)}")
+        self.check(values)
         for name, (where, shape) in self.parameter_slices.items():
             value = np.asarray(values[name], dtype=float)
             if value.ndim == 2 and value.shape == shape:
@@ -340,7 +427,7 @@ def build(spec: OcpSpec) -> Transcription:
 
         def pack(xg: np.ndarray, ug: np.ndarray) -> np.ndarray:
             return np.asarray(ug).ravel(order="F")
-    ctx = Context(Xexpr, U, symbols, m, n, spec.dt, nx, nu)
+    ctx = Context(Xexpr, U, symbols, m, n, spec.dt, nx, nu, spec.dynamics)
     objective = sum(piece.expression(ctx) for piece in spec.costs)
     if spec.shooting == "multiple":
         s = nx * m
@@ -375,4 +462,5 @@ def build(spec: OcpSpec) -> Transcription:
     return Transcription(spec, nlp, slices, offset, lbw, ubw,
                          np.concatenate(lbg) if lbg else np.zeros(0), np.concatenate(ubg) if ubg else np.zeros(0),
                          unpack, pack, n_distance, w_shift,
-                         np.concatenate(g_shift) if g_shift else np.zeros(0, dtype=int))
+                         np.concatenate(g_shift) if g_shift else np.zeros(0, dtype=int),
+                         tuple(piece.check for piece in (*spec.costs, *spec.constraints) if hasattr(piece, "check")))

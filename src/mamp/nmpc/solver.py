@@ -166,6 +166,14 @@ class NmpcController:
         out = ca.vertcat(*new, lam_g[s * (n + 1):])
         return ca.Function("shifted_duals", [w, p, lam_g, lam_x], [out])
 
+    def check_start(self, x0: np.ndarray, parameters: Mapping[str, np.ndarray]) -> None:
+        """Raise a ParameterError naming the parameter when a piece cannot start from ``x0`` (before any solve)."""
+        m, nx = self.spec.n_agents, self.spec.dynamics.nx
+        x0 = np.asarray(x0, dtype=float)
+        if x0.size != m * nx:
+            raise ParameterError(f"x0 must hold {m} x {nx} states, got shape {x0.shape}")
+        self.transcription.check({"x0": x0.reshape(m * nx), **parameters}, start=True)
+
     def reset(self) -> None:
         """Forget the warm start (a new run)."""
         self._plan: tuple[np.ndarray, np.ndarray] | None = None   # last successful (X (nx m, N+1), U (nu m, N))

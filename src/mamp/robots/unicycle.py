@@ -106,3 +106,71 @@ def heading_quaternion(theta: np.ndarray | float) -> tuple[np.ndarray, np.ndarra
     """``(q_z, q_w) = (sin(theta/2), cos(theta/2))``, the planar heading quaternion, Eq. (3.25)."""
     half = 0.5 * np.asarray(theta, dtype=float)
     return np.sin(half), np.cos(half)
+
+
+def offset_rhs(state: np.ndarray, control: np.ndarray, a: float) -> np.ndarray:
+    """The modified unicycle of a point ``a`` ahead of the wheel axle, Eq. (3.94) (consistent form).
+
+    ``[v cos(theta) - a omega sin(theta), v sin(theta) + a omega cos(theta), omega]``: the velocity of
+    ``p = c + a (cos theta, sin theta)`` when the axle centre c moves as Eq. (3.23). Eq. (3.81) writes
+    the same model with ``a omega`` inside g and the sign of the y row flipped (erratum).
+    """
+    state, control = _check(state, control)
+    a = require_positive("a", a)
+    v, omega = control[..., 0], control[..., 1]
+    theta = state[..., 2]
+    c, s = np.cos(theta), np.sin(theta)
+    return np.stack([v * c - a * omega * s, v * s + a * omega * c, omega], axis=-1)
+
+
+def axle_from_offset(state: np.ndarray, a: float) -> np.ndarray:
+    """The axle-centre pose of a robot whose offset point (Eq. 3.94) has pose ``state``."""
+    state = np.asarray(state, dtype=float)
+    theta = state[..., 2]
+    return np.stack([state[..., 0] - a * np.cos(theta), state[..., 1] - a * np.sin(theta), theta], axis=-1)
+
+
+def offset_from_axle(state: np.ndarray, a: float) -> np.ndarray:
+    """The offset-point pose ``p = c + a (cos theta, sin theta)`` of an axle-centre pose."""
+    state = np.asarray(state, dtype=float)
+    theta = state[..., 2]
+    return np.stack([state[..., 0] + a * np.cos(theta), state[..., 1] + a * np.sin(theta), theta], axis=-1)
+
+
+def step_offset_exact(state: np.ndarray, control: np.ndarray, dt: float, a: float) -> np.ndarray:
+    """Exact solution of Eq. (3.94) over ``dt`` for held ``(v, omega)``: the axle follows the exact arc
+    of Eq. (3.23) (:func:`step_exact`) and the point stays ``a`` ahead of it."""
+    a = require_positive("a", a)
+    return offset_from_axle(step_exact(axle_from_offset(state, a), control, dt), a)
+
+
+def step_offset_rk4(state: np.ndarray, control: np.ndarray, dt: float, a: float) -> np.ndarray:
+    """One classical Runge-Kutta step of Eq. (3.94) with the input held."""
+    dt = require_positive("dt", dt)
+    k1 = offset_rhs(state, control, a)
+    k2 = offset_rhs(state + 0.5 * dt * k1, control, a)
+    k3 = offset_rhs(state + 0.5 * dt * k2, control, a)
+    k4 = offset_rhs(state + dt * k3, control, a)
+    return np.asarray(state, dtype=float) + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+def step_offset_euler(state: np.ndarray, control: np.ndarray, dt: float, a: float) -> np.ndarray:
+    """Forward Euler of Eq. (3.94): ``x + f(x, u) Ts``, the NMPC prediction model of Sec. 3.4-3.5."""
+    return np.asarray(state, dtype=float) + require_positive("dt", dt) * offset_rhs(state, control, a)
+
+
+_OFFSET_STEPPERS = {"exact": step_offset_exact, "rk4": step_offset_rk4, "euler": step_offset_euler}
+
+
+def offset_stepper(a: float, method: str = "exact") -> Callable[[np.ndarray, np.ndarray, float], np.ndarray]:
+    """A plant ``step(state, control, dt)`` of the modified unicycle (Eq. 3.94) with offset ``a`` [m]."""
+    a = require_positive("a", a)
+    if method not in _OFFSET_STEPPERS:
+        raise ParameterError(f"method must be one of {sorted(_OFFSET_STEPPERS)}, got {method!r}")
+    inner = _OFFSET_STEPPERS[method]
+
+    def step(state: np.ndarray, control: np.ndarray, dt: float) -> np.ndarray:
+        return inner(state, control, dt, a)
+
+    step.__name__ = f"offset_{method}_a{a:g}"
+    return step
