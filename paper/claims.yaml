@@ -4058,3 +4058,319 @@
   unit: ''
   kind: not-computational
   note: A proof, not a computation; the plateau claim shows the practical offset of the closed loop without terminal ingredients.
+
+# --------------------------------------------------------------------------- Sec. 3.5, NMPC-LBF (study nmpc_lbf)
+# Bands written before the registered runs (issue 13). Every safety number is recomputed from the plant
+# trajectories between samples against the true circles; the robots' controllers saw only their own scans.
+
+- id: nmpc_lbf.sc1.reached
+  study: nmpc_lbf
+  where: Sec. 3.5.3, Figs 3.51 and 3.53 (scenario 1)
+  statement: 'In scenario 1 a single robot stabilizes to its goal pose at the origin among six unknown static obstacles: it
+    comes within e_ref of the goal (the loop of Algorithm 6 ends).'
+  paper: reaches the goal
+  unit: m (final distance of the robot from its goal position)
+  kind: qualitative
+  metric: sc1:max_final_distance_m
+  band: {max: 0.1}
+  band_reason: 'Algorithm 6 runs until the distance to the goal is below e_ref = 0.1 (Sec. 3.5.2), so reaching the goal is
+    a final distance of at most 0.1 m within the run''s time cap (40 s, about three times the straight-line time at
+    0.2 m/s).'
+  note: 'Layout of Sec. 3.2 (six obstacles, radius 0.2 m on a 1.2 m ring, as the quaternion study sets it); start chosen.'
+  alternatives:
+    author_script: sc1_script:max_final_distance_m
+    true_barrier_baseline: sc1:true_max_final_distance_m
+
+- id: nmpc_lbf.sc1.no_collision
+  study: nmpc_lbf
+  where: Sec. 3.5 (introduction), Sec. 3.5.3 (scenario 1)
+  statement: 'NMPC-LBF navigates the robot without collision with the unknown obstacles.'
+  paper: collision-free
+  unit: m (smallest surface-to-surface clearance, robot disc of 0.105 m, between samples)
+  note: 'Plant: exact integration of Eq. 3.94; prediction: Euler.'
+  kind: qualitative
+  metric: sc1:min_clearance_m
+  band: {min: 0.0}
+  band_reason: 'A collision is a negative clearance between the robot''s disc and a true obstacle circle; recomputed from the
+    exact plant at 10 points per Ts, so a contact between samples counts.'
+  alternatives:
+    author_script: sc1_script:min_clearance_m
+    true_barrier_baseline: sc1:true_min_clearance_m
+
+- id: nmpc_lbf.sc1.cbc_learned
+  study: nmpc_lbf
+  where: Sec. 3.5.2, Eq. 3.105 (scenario 1)
+  statement: 'Each applied input satisfies the CBC of Eq. 3.105 with the barrier learned at that step: grad h_hat . f + beta
+    h_hat >= 0 at the measured pose.'
+  paper: CBC holds
+  unit: smallest CBC value along the applied inputs (m/s)
+  note: 'Evaluated with the network the NLP used at that step (NumPy forward and gradient of the same weights).'
+  kind: qualitative
+  metric: sc1:cbc_learned_min
+  band: {min: -1.0e-06}
+  band_reason: 'The CBC is a constraint of the NLP at k = 0, where X(0) is the measured pose; a solved step keeps it to IPOPT''s
+    constraint tolerance (1e-8 scale), so -1e-6 is the tolerance. A step whose solve fails applies the previous plan''s input,
+    which need not satisfy the new network''s CBC: such a step fails the predicate.'
+  alternatives:
+    author_script: sc1_script:cbc_learned_min
+
+- id: nmpc_lbf.sc2.reached
+  study: nmpc_lbf
+  where: Sec. 3.5.3, Figs 3.52 and 3.54 (scenario 2)
+  statement: 'In scenario 2 four robots stabilize to their goal poses among two unknown static obstacles, each seeing the
+    others only through its LiDAR.'
+  paper: all reach
+  unit: m (largest final distance of a robot from its goal position)
+  kind: qualitative
+  metric: sc2:max_final_distance_m
+  band: {max: 0.1}
+  band_reason: 'e_ref = 0.1 (Sec. 3.5.2) per robot: every robot ends within 0.1 m of its goal within the time cap (30 s,
+    about four times the straight-line time).'
+  note: 'Layout chosen (the text gives none): a pinwheel of four 1.6-m paths, one obstacle on each horizontal path.'
+  alternatives:
+    true_barrier_baseline: sc2:true_max_final_distance_m
+
+- id: nmpc_lbf.sc2.no_collision
+  study: nmpc_lbf
+  where: Sec. 3.5 (introduction), Sec. 3.5.3 (scenario 2)
+  statement: 'No robot collides with another robot or an obstacle (decentralized, no communication).'
+  paper: collision-free
+  unit: m (smallest surface-to-surface clearance over robot pairs and robot-obstacle pairs, between samples)
+  note: 'Robot discs of 0.105 m; each robot''s LiDAR sees the other robots'' discs.'
+  kind: qualitative
+  metric: sc2:min_clearance_m
+  band: {min: 0.0}
+  band_reason: 'A collision is a negative clearance between two robot discs (0.105 m) or a disc and an obstacle, recomputed
+    from the exact plant at 10 points per Ts.'
+  alternatives:
+    true_barrier_baseline: sc2:true_min_clearance_m
+
+- id: nmpc_lbf.sc2.cbc_learned
+  study: nmpc_lbf
+  where: Sec. 3.5.2, Eq. 3.105 (scenario 2)
+  statement: 'Each applied input of every robot satisfies its CBC with its own learned barrier at that step.'
+  paper: CBC holds
+  unit: smallest CBC value over the robots' applied inputs (m/s)
+  note: 'Each robot''s own network and NLP.'
+  kind: qualitative
+  metric: sc2:cbc_learned_min
+  band: {min: -1.0e-06}
+  band_reason: 'As in scenario 1: a constraint at k = 0, kept to IPOPT''s tolerance by every solved step; a fallback step can
+    violate it.'
+
+- id: nmpc_lbf.sc3.reached
+  study: nmpc_lbf
+  where: Sec. 3.5.3 ("the case where the environment changes over time", videos only)
+  statement: 'With an obstacle crossing its path more slowly than it moves, the robot still reaches its goal.'
+  paper: reaches the goal
+  unit: m (final distance from the goal position)
+  kind: qualitative
+  metric: sc3:max_final_distance_m
+  band: {max: 0.1}
+  band_reason: 'e_ref = 0.1 (Sec. 3.5.2), within the 30-s cap. The scenario is ours (the text shows it only in videos).'
+  note: chosen
+
+- id: nmpc_lbf.sc3.no_collision
+  study: nmpc_lbf
+  where: Sec. 3.5.3-3.5.4 (dynamic obstacles; the limitation names only faster obstacles along the robot's velocity)
+  statement: 'A non-aggressive dynamic obstacle crossing the path (slower than the robot) is avoided.'
+  paper: collision-free
+  unit: m (smallest surface-to-surface clearance, between samples)
+  note: 'chosen'
+  kind: qualitative
+  metric: sc3:min_clearance_m
+  band: {min: 0.0}
+  band_reason: 'Negative clearance is a collision, recomputed from the exact plant and the obstacle''s true motion at 10
+    points per Ts.'
+  alternatives:
+    true_barrier_baseline: sc3:true_min_clearance_m
+
+- id: nmpc_lbf.sc4.limitation_collides
+  study: nmpc_lbf
+  where: Sec. 3.5.4 (Limitations)
+  statement: 'If the velocity vector of a dynamic obstacle aligns with that of the robot and has a greater magnitude, they
+    might collide, since the robot''s inputs are bounded and nothing constrains the obstacle.'
+  paper: might collide
+  unit: m (smallest surface-to-surface clearance, between samples)
+  kind: qualitative
+  metric: sc4:min_clearance_m
+  band: {max: 0.0}
+  band_reason: 'The limitation shows when the run collides (clearance <= 0): an obstacle at 0.3 m/s from behind, faster than
+    v_max = 0.2 m/s. A run that escapes (positive clearance) would not refute "might", but it would not show the limitation
+    either, and is reported as failed.'
+  note: chosen
+  alternatives:
+    true_barrier_baseline: sc4:true_min_clearance_m
+
+- id: nmpc_lbf.sc1.prop1_guarantee
+  study: nmpc_lbf
+  where: Sec. 3.5.4, Proposition 1, Eq. 3.107
+  statement: 'If beta satisfies Eq. 3.107, the CBC of the learned barrier guarantees safety: wherever (3.107) and the learned
+    CBC hold, the CBC of the true barrier (3.98) holds.'
+  paper: no counterexample
+  unit: predicted points (k = 1..N_s-1 of every applied plan) where (3.107) and the learned CBC hold and the true CBC fails
+  note: 'True CBC at predicted points k >= 1 (the label field is not defined at the sensor itself).'
+  kind: qualitative
+  metric: sc1:prop1_counterexamples
+  band: {max: 0}
+  band_reason: 'A sufficient condition has no counterexample: any point where its premises hold and its conclusion fails
+    refutes it. The true barrier is Eq. 3.101''s label as a field of the plane (noise-free ray casting from the same
+    sensor pose), sigma_h its largest error on 200 held-out points of the step, gradients by central differences.'
+  alternatives:
+    author_script: sc1_script:prop1_counterexamples
+
+- id: nmpc_lbf.sc1.proof_step_3_112
+  study: nmpc_lbf
+  where: Sec. 3.5.4, proof of Proposition 1, Eqs. 3.110-3.112
+  statement: 'The proof''s step: (3.107) with |e_h| <= sigma_h gives e_grad^T f + beta e_h >= 0 (Eq. 3.112).'
+  paper: no counterexample
+  unit: predicted points where (3.107) holds and (3.112) does not
+  note: 'Primary reading of sigma_h: the largest |e_h| on the step''s held-out points.'
+  kind: qualitative
+  metric: sc1:cond_107_not_112
+  band: {max: 0}
+  band_reason: 'A valid implication has no counterexample among the points where its premise holds; evaluated with the same
+    errors as the Proposition''s check.'
+
+- id: nmpc_lbf.sc2.prop1_guarantee
+  study: nmpc_lbf
+  where: Sec. 3.5.4, Proposition 1, Eq. 3.107 (scenario 2)
+  statement: 'As for scenario 1, on every robot of scenario 2.'
+  paper: no counterexample
+  unit: predicted points where (3.107) and the learned CBC hold and the true CBC fails
+  note: 'As scenario 1.'
+  kind: qualitative
+  metric: sc2:prop1_counterexamples
+  band: {max: 0}
+  band_reason: 'A sufficient condition has no counterexample (as nmpc_lbf.sc1.prop1_guarantee).'
+
+- id: nmpc_lbf.sc1.sigma_h
+  study: nmpc_lbf
+  where: 'Sec. 3.5.4, Eq. 3.106 (issue target: the approximation error per step, beyond the text)'
+  statement: 'The learned barrier is sigma_h-close to the true one with sigma_h below delta on the median step (held-out
+    points over the sensing disc).'
+  paper: not reported
+  unit: m (median over steps of sigma_h = max |e_h| on 200 held-out points)
+  note: 'Ground truth: Eq. 3.101''s label as a field (noise-free), from the step''s sensor pose.'
+  kind: target
+  metric: sc1:sigma_h_median_m
+  band: {max: 0.2}
+  band_reason: 'sigma_h < delta = 0.2 m keeps the learned zero level inside the unsafe band of half width delta on every
+    held-out point; the text gives no value (issue 13: report sigma_h per step).'
+  alternatives:
+    rmse_median: sc1:rmse_h_median_m
+    author_script: sc1_script:sigma_h_median_m
+
+- id: nmpc_lbf.sc1.rmse_h
+  study: nmpc_lbf
+  where: 'Sec. 3.5.4, Eq. 3.106 (issue target)'
+  statement: 'The learned barrier''s RMS error on held-out points is below delta / 2 on the median step.'
+  paper: not reported
+  unit: m (median over steps of the RMS of e_h on 200 held-out points)
+  note: 'Same held-out points as sigma_h.'
+  kind: target
+  metric: sc1:rmse_h_median_m
+  band: {max: 0.1}
+  band_reason: 'Half the unsafe band''s half width (delta / 2 = 0.1 m): a typical error that leaves the zero level well
+    inside the band (chosen).'
+
+- id: nmpc_lbf.sc1.baseline_reached
+  study: nmpc_lbf
+  where: 'issue 13: the baseline with the true barrier of the known obstacles (Sec. 3.4''s CBC, Eq. 3.89)'
+  statement: 'The same NMPC with the true barrier of the known obstacles reaches the goal of scenario 1 without collision.'
+  paper: beyond the dissertation
+  unit: m (final distance from the goal position)
+  note: 'Sec. 3.4''s barrier ||p - z||^2 - (delta + r_obs)^2 (ObstacleCbc), told the obstacles.'
+  kind: target
+  metric: sc1:true_max_final_distance_m
+  band: {max: 0.1}
+  band_reason: 'e_ref = 0.1 as for NMPC-LBF, so the two runs compare.'
+
+- id: nmpc_lbf.sc1.baseline_no_collision
+  study: nmpc_lbf
+  where: 'issue 13: the true-barrier baseline'
+  statement: 'The true-barrier baseline keeps a positive clearance in scenario 1.'
+  paper: beyond the dissertation
+  unit: m (smallest clearance between samples)
+  note: 'Same clearance computation as NMPC-LBF.'
+  kind: target
+  metric: sc1:true_min_clearance_m
+  band: {min: 0.0}
+  band_reason: 'Eq. 3.89 with the safety radius delta keeps delta = 0.2 m from every surface on the Euler model; the exact
+    plant and the between-sample motion take far less than the 0.095 m left beyond the robot''s radius.'
+
+- id: nmpc_lbf.sc2.baseline_no_collision
+  study: nmpc_lbf
+  where: 'issue 13: the true-barrier baseline (the other robots told, with their velocities)'
+  statement: 'The true-barrier baseline keeps a positive clearance in scenario 2.'
+  paper: beyond the dissertation
+  unit: m (smallest clearance between samples)
+  note: 'Same clearance computation as NMPC-LBF.'
+  kind: target
+  metric: sc2:true_min_clearance_m
+  band: {min: 0.0}
+  band_reason: 'As for scenario 1; each robot takes the others as obstacles moving at their last velocity.'
+
+- id: nmpc_lbf.sc1.step_median
+  study: nmpc_lbf
+  where: 'Sec. 3.5.4 ("a powerful computational resource on the robot is required"); issue 13 speed target'
+  statement: 'Per-step time (LiDAR and sampling, training, NLP solve) below Ts on the median step, one robot, Ts = 0.05 s.'
+  paper: issue target
+  unit: median step time / Ts
+  note: 'Machine-dependent: reported, never gating; split in tables/lbf_timing.'
+  kind: target
+  machine_dependent: true
+  metric: sc1:step_median_over_ts
+  band: {max: 1.0}
+  band_reason: 'Real time: a step must finish within its sample (issue 13: median below Ts). Wall time on the 2-core shared
+    machine, steps after the first (the first includes the initial training).'
+
+- id: nmpc_lbf.sc1.step_p95
+  study: nmpc_lbf
+  where: 'issue 13 speed target'
+  statement: 'The 95th percentile of the per-step time is below 2 Ts, one robot.'
+  paper: issue target
+  unit: p95 step time / Ts
+  note: 'Machine-dependent.'
+  kind: target
+  machine_dependent: true
+  metric: sc1:step_p95_over_ts
+  band: {max: 2.0}
+  band_reason: 'issue 13: p95 below 2 Ts.'
+
+- id: nmpc_lbf.sc2.step_median
+  study: nmpc_lbf
+  where: 'issue 13 speed target (per robot, scenario 2)'
+  statement: 'Per robot in scenario 2, the median step time is below Ts (the slowest robot).'
+  paper: issue target
+  unit: median step time / Ts (largest over the robots)
+  note: 'Machine-dependent.'
+  kind: target
+  machine_dependent: true
+  metric: sc2:step_median_over_ts
+  band: {max: 1.0}
+  band_reason: 'issue 13: median below Ts per robot (each robot would run on its own computer; here they share one core in
+    turn, and each robot''s own steps are timed).'
+
+- id: nmpc_lbf.sc2.step_p95
+  study: nmpc_lbf
+  where: 'issue 13 speed target (per robot, scenario 2)'
+  statement: 'Per robot in scenario 2, the 95th percentile of the step time is below 2 Ts.'
+  paper: issue target
+  unit: p95 step time / Ts (largest over the robots)
+  note: 'Machine-dependent.'
+  kind: target
+  machine_dependent: true
+  metric: sc2:step_p95_over_ts
+  band: {max: 2.0}
+  band_reason: 'issue 13: p95 below 2 Ts.'
+
+- id: nmpc_lbf.experiments
+  study: nmpc_lbf
+  where: Sec. 3.5.3 (experimental tests)
+  statement: 'The method was implemented on an actual TB3 Burger in three scenarios with one or two unknown static obstacles
+    (and with a changing environment).'
+  paper: 3 experimental scenarios
+  unit: physical experiments
+  note: 'Physical experiments: listed, not reproduced.'
+  kind: not-computational

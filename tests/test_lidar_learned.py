@@ -1,6 +1,5 @@
 """The simulated LiDAR, the training data of Eq. (3.100)-(3.101) and the learned barrier (torch and CasADi)."""
 
-import casadi as ca
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -216,9 +215,14 @@ def test_bad_network_layouts_are_named(kwargs, message):
 
 
 def test_the_cbc_piece_rejects_a_non_positive_beta_and_several_agents():
-    piece = LearnedBarrierCbc(TEXT, lambda x, u: ca.vertcat(u[0], u[1], 0))
+    piece = LearnedBarrierCbc(TEXT)
+    w = glorot_weights(TEXT, 0)
     with pytest.raises(ParameterError, match="beta"):
-        piece.check({"beta": np.array([0.0])})
+        piece.check({"beta": np.array([0.0]), "mlp_weights": w})
+    with pytest.raises(ParameterError, match="mlp_weights"):
+        piece.check({"beta": np.array([0.1]), "mlp_weights": w[:-1]})
+    with pytest.raises(ParameterError, match="form"):
+        LearnedBarrierCbc(TEXT, form="implicit")
     assert piece.parameters(1, 10) == {"beta": (1, 1), "mlp_weights": (TEXT.n_weights, 1)}
 
 

@@ -646,3 +646,88 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       radius_m: 1.5              # chosen: starts on a circle of radius 1.5 m
       max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s
       cpu_fraction: 1.0          # chosen: tuned CPU cap = Ts (a step must at least finish within its sample)
+nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier learned online from LiDAR (NMPC-LBF)
+  # Default runs are short (one repeat each, about 3 CPU-minutes in all); the longer campaign is the overlay
+  # workflow/config/nmpc_lbf_campaign.yaml (snakemake nmpc_lbf --configfile workflow/config/nmpc_lbf_campaign.yaml).
+  scenarios:
+    sc1: &lbf                    # Scenario 1 (Fig. 3.51): one robot, six unknown static obstacles, goal at the origin
+      kind: lbf
+      starts: [[1.75, 0.45, 3.14159]]   # chosen: outside the ring, facing the goal side; the straight line to the goal passes 0.03 m from an obstacle
+      goals: [[0.0, 0.0, 3.14159]]   # Fig. 3.51 caption: the goal at the origin; heading chosen along the approach (a reversed goal heading leaves the NMPC without terminal cost 0.2-0.4 m off the goal, as in Sec. 3.3)
+      obstacles:                 # [x, y, r, vx, vy]: the six-obstacle layout of Sec. 3.2 (Figs 3.18-3.19) as the quaternion study sets it (the text gives no coordinates): radius 0.2 m on a 1.2 m ring
+        - [1.0392, 0.6, 0.2, 0.0, 0.0]
+        - [0.0, 1.2, 0.2, 0.0, 0.0]
+        - [-1.0392, 0.6, 0.2, 0.0, 0.0]
+        - [-1.0392, -0.6, 0.2, 0.0, 0.0]
+        - [0.0, -1.2, 0.2, 0.0, 0.0]
+        - [1.0392, -0.6, 0.2, 0.0, 0.0]
+      ts_s: 0.05                 # Sec. 3.5.2: Ts = 0.01-0.05 s (the script: 0.05)
+      horizon: 10                # Sec. 3.5.2: Np = 10-20 (the lower end, chosen for the CPU budget; the script: 20)
+      cbc_steps: null            # Sec. 3.5.2: N_s = N_p, the CBC at every predicted step
+      cbc_form: continuous       # Eq. 3.98 / 3.105 (the Lie derivative form)
+      q_diag: [5.0, 5.0, 0.05]   # Sec. 3.5.2: Q = diag(5, 5, 0.05)
+      r_diag: [2.0, 0.5]         # Sec. 3.5.2: R = diag(2, 0.5)
+      v_min_mps: -0.2            # the author's script: |v| <= 0.2 m/s
+      v_max_mps: 0.2             # the author's script
+      w_max_radps: 0.75          # the author's script: |w| <= 0.75 rad/s
+      xy_bound_m: 3.0            # chosen: x_min, x_max of Eq. 3.95 well outside the scene
+      offset_m: 0.05             # a of Eq. 3.94: "a small positive constant" (chosen)
+      robot_radius_m: 0.105      # chosen: the circle around a TB3 Burger's footprint (138 x 178 mm)
+      beta: 0.2                  # Sec. 3.5.2: beta = 0.1-0.2 (the upper end, chosen: Eq. 3.101 caps the speed at beta (d_max - delta))
+      lidar_rays: 72             # the author's script (the text gives no R)
+      lidar_range_m: 1.5         # d_max: the author's script
+      lidar_noise_std_m: 0.0     # chosen: noise-free ranges (configurable)
+      n_samples: 50              # Sec. 3.5.2: S = 50 samples per ray
+      delta_m: 0.2               # Sec. 3.5.2: delta = 0.2 m
+      label: eq_3_101            # Eq. 3.101: |d_rs - d_r,lidar| - delta
+      sampling: full             # Eq. 3.100: every sample of every ray
+      band_half_width_m: 0.3     # unused with full sampling
+      hidden: [32, 32, 16, 16, 8]   # Sec. 3.5.2: 5 hidden layers
+      learning_rate: 0.01        # Sec. 3.5.2: l_r = 0.01 (Adam: the author's script)
+      epochs_per_step: 20        # Sec. 3.5.2: n_epochs = 20
+      initial_epochs: 500        # chosen: the text does not say how the network starts (the script: 5000 epochs)
+      batch_size: null           # chosen: full batch (Keras' default 32 would be 2250 Adam steps per control step)
+      dtype: float32             # Keras' default precision (chosen; float64 is the alternative)
+      goal_tolerance_m: 0.1      # Algorithm 6: e_ref = 0.1 (distance to the goal)
+      max_duration_s: 40.0       # chosen time cap
+      plant: exact               # the plant integrates Eq. 3.94 exactly; the NMPC predicts with Euler
+      seed: 0
+      heldout_points: 200        # chosen: held-out points per step for sigma_h (Proposition 1)
+      substeps: 10               # chosen: clearance recomputed 10 times per Ts
+      snapshot_every: 5          # chosen: the network's weights kept every 5 steps (figures, animation)
+      baseline: true             # the same NMPC with the true barrier (Eq. 3.89) of the known obstacles
+    sc2:                         # Scenario 2 (Fig. 3.52): four robots, two unknown static obstacles (layout chosen: not given)
+      <<: *lbf
+      starts: [[-0.8, 0.4, 0.0], [0.8, -0.4, 3.14159], [-0.4, -0.8, 1.5708], [0.4, 0.8, -1.5708]]   # chosen: a pinwheel, each path crossing two others at different times
+      goals: [[0.8, 0.4, 0.0], [-0.8, -0.4, 3.14159], [-0.4, 0.8, 1.5708], [0.4, -0.8, -1.5708]]     # chosen: goal headings along the paths
+      obstacles:                 # chosen: one obstacle on each horizontal path
+        - [0.0, 0.4, 0.12, 0.0, 0.0]
+        - [0.0, -0.4, 0.12, 0.0, 0.0]
+      max_duration_s: 30.0
+    sc3:                         # dynamic obstacle crossing the robot's path, slower than the robot (videos only; chosen)
+      <<: *lbf
+      starts: [[-1.0, 0.0, 0.0]]
+      goals: [[1.0, 0.0, 0.0]]
+      obstacles:
+        - [0.3, -1.0, 0.15, 0.0, 0.1]    # chosen: crosses the line y = 0 at x = 0.3 after 10 s at 0.1 m/s
+      max_duration_s: 30.0
+    sc4:                         # Sec. 3.5.4's limitation: an obstacle moving along the robot's velocity, faster than the robot
+      <<: *lbf
+      starts: [[-0.5, 0.0, 0.0]]
+      goals: [[1.5, 0.0, 0.0]]
+      obstacles:
+        - [-1.3, 0.0, 0.15, 0.3, 0.0]    # chosen: from behind at 0.3 m/s > v_max = 0.2 m/s
+      max_duration_s: 12.0
+      baseline: true
+    sc1_script:                  # Scenario 1 with the author's published NMPC-LBF script's choices (documented alternative)
+      <<: *lbf
+      horizon: 20                # the script: Np = 20
+      cbc_steps: 10              # the script: the CBC on the first Np / 2 steps only
+      hidden: [32, 32, 16, 8]    # the script: 2-32-32-16-8-1 (one hidden layer fewer than the text)
+      epochs_per_step: 30        # the script: 30 epochs per step
+      initial_epochs: 5000       # the script: 5000 epochs at the start
+      label: script              # the script: d_lidar - margin - d
+      delta_m: 0.15              # the script's margin (in place of delta)
+      sampling: band             # the script's safe-sample test is never true, so it learns from the band around returns only
+      band_half_width_m: 0.3     # chosen: the band's half width around each return (the script's is not stated in the issue)
+      baseline: false            # the baseline is Scenario 1's

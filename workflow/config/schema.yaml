@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus, omni, uav, quaternion, octopus, nmpc_pose]
+required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_lbf]
 properties:
   consensus:
     description: Sec. 2.1, consensus control of a planar soft robot.
@@ -140,6 +140,23 @@ properties:
               then: {$ref: "#/$defs/nmpc_pose_timing"}
             - if: {properties: {kind: {const: scale}}}
               then: {$ref: "#/$defs/nmpc_pose_scale"}
+  nmpc_lbf:
+    description: Sec. 3.5, decentralized NMPC with a barrier function learned online from LiDAR (NMPC-LBF).
+    type: object
+    additionalProperties: false
+    required: [scenarios]
+    properties:
+      scenarios:
+        type: object
+        description: Scenario name -> parameters; the kind selects the simulation.
+        additionalProperties:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [lbf]}
+          allOf:
+            - if: {properties: {kind: {const: lbf}}}
+              then: {$ref: "#/$defs/nmpc_lbf_run"}
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -664,3 +681,52 @@ $defs:
       seeds: {type: array, minItems: 1, items: {type: integer}}
       radius_m: {$ref: "#/$defs/positive"}
       max_duration_s: {$ref: "#/$defs/positive"}
+  nmpc_lbf_run:
+    type: object
+    additionalProperties: false
+    required: [kind, starts, goals, obstacles, ts_s, horizon, cbc_steps, cbc_form, q_diag, r_diag, v_min_mps, v_max_mps,
+               w_max_radps, xy_bound_m, offset_m, robot_radius_m, beta, lidar_rays, lidar_range_m, lidar_noise_std_m,
+               n_samples, delta_m, label, sampling, band_half_width_m, hidden, learning_rate, epochs_per_step,
+               initial_epochs, batch_size, dtype, goal_tolerance_m, max_duration_s, plant, seed, heldout_points,
+               substeps, snapshot_every, baseline]
+    properties:
+      kind: {const: lbf}
+      starts: {type: array, minItems: 1, items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}}
+      goals: {type: array, minItems: 1, items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}}
+      obstacles: {type: array, items: {type: array, items: {type: number}, minItems: 5, maxItems: 5},
+                  description: "[x, y, r, vx, vy] per obstacle"}
+      ts_s: {$ref: "#/$defs/positive", description: sampling time Ts (Sec. 3.5.2)}
+      horizon: {type: integer, minimum: 1, description: prediction horizon Np (Sec. 3.5.2)}
+      cbc_steps: {type: [integer, "null"], minimum: 1, description: CBC on the first steps only (null = all)}
+      cbc_form: {enum: [continuous, discrete]}
+      q_diag: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3}
+      r_diag: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
+      v_min_mps: {type: number}
+      v_max_mps: {$ref: "#/$defs/positive"}
+      w_max_radps: {$ref: "#/$defs/positive"}
+      xy_bound_m: {$ref: "#/$defs/positive"}
+      offset_m: {$ref: "#/$defs/positive", description: a of Eq. 3.94}
+      robot_radius_m: {$ref: "#/$defs/positive"}
+      beta: {type: number, description: gamma(h) = beta h (must be > 0)}
+      lidar_rays: {type: integer, description: number of rays R (must be >= 1)}
+      lidar_range_m: {$ref: "#/$defs/positive", description: d_max}
+      lidar_noise_std_m: {type: number, minimum: 0}
+      n_samples: {type: integer, minimum: 1, description: S samples per ray}
+      delta_m: {$ref: "#/$defs/positive", description: delta of Eq. 3.101 (the script's margin for its label)}
+      label: {enum: [eq_3_101, script]}
+      sampling: {enum: [full, band]}
+      band_half_width_m: {$ref: "#/$defs/positive"}
+      hidden: {type: array, minItems: 1, items: {type: integer, minimum: 1}}
+      learning_rate: {$ref: "#/$defs/positive"}
+      epochs_per_step: {type: integer, minimum: 1}
+      initial_epochs: {type: integer, minimum: 0}
+      batch_size: {type: [integer, "null"], minimum: 1}
+      dtype: {enum: [float32, float64]}
+      goal_tolerance_m: {$ref: "#/$defs/positive", description: e_ref of Algorithm 6}
+      max_duration_s: {$ref: "#/$defs/positive"}
+      plant: {enum: [exact, rk4]}
+      seed: {type: integer, minimum: 0}
+      heldout_points: {type: integer, minimum: 1}
+      substeps: {type: integer, minimum: 1}
+      snapshot_every: {type: integer, minimum: 1}
+      baseline: {type: boolean}

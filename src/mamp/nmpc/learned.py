@@ -17,12 +17,14 @@ torch is imported only where a network is trained (it is the extra ``learning``)
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
 
+from mamp.nmpc.barriers import FORMS as CBC_FORMS
+from mamp.nmpc.barriers import barrier_condition, check_beta
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
 from mamp.robots.lidar import Scan, ray_distances
 
@@ -303,40 +305,43 @@ class BarrierLearner:
 
 @dataclass(frozen=True)
 class LearnedBarrierCbc:
-    """Eq. (3.105)'s CBC with gamma(h) = beta h: ``grad h_hat(p(k))^T f(x(k), u(k)) + beta h_hat(p(k)) >= 0``.
+    """Eq. (3.105)'s CBC with gamma(h) = beta h on the learned barrier: ``grad h_hat(p(k)) . f(x(k), u(k))
+    + beta h_hat(p(k)) >= 0`` (continuous form, Eq. 3.98), built by :func:`mamp.nmpc.barriers.barrier_condition`.
 
     One agent (each robot solves its own NLP), k = 0..steps-1 (``steps=None``: the whole horizon,
-    N_s = N_p of Sec. 3.5.2; the author's script: the first N_p / 2). ``rhs`` is the continuous
-    vector field of the model (Eq. 3.94); its first two rows move the position p = x[:2].
-    NLP parameters: ``beta`` (1, 1) and ``mlp_weights`` (n_weights, 1).
+    N_s = N_p of Sec. 3.5.2; the author's script: the first N_p / 2); f is the prediction model's
+    vector field (the modified unicycle, Eq. 3.94). ``form="discrete"`` is the discrete-time alternative
+    of the engine. NLP parameters: ``beta`` (1, 1) and ``mlp_weights`` (n_weights, 1).
     """
 
     layout: MlpLayout
-    rhs: Callable
     steps: int | None = None
+    form: str = "continuous"
+    staged = True
 
     def __post_init__(self) -> None:
         if self.steps is not None:
             require_int_at_least("steps", self.steps, 1)
+        if self.form not in CBC_FORMS:
+            raise ParameterError(f"form must be one of {CBC_FORMS}, got {self.form!r}")
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
         return {"beta": (1, 1), "mlp_weights": (self.layout.n_weights, 1)}
 
+    def check(self, values: Mapping[str, np.ndarray], start: bool = False, n_agents: int = 1) -> None:
+        check_beta(values["beta"], self.form)
+        w = np.asarray(values["mlp_weights"], dtype=float)
+        if w.size != self.layout.n_weights or not np.all(np.isfinite(w)):
+            raise ParameterError(f"mlp_weights must be {self.layout.n_weights} finite numbers, got size {w.size}")
+
     def build(self, ctx) -> tuple[list, np.ndarray, np.ndarray]:
         if ctx.n_agents != 1:
             raise ParameterError(f"LearnedBarrierCbc is decentralized: one agent per NLP, got n_agents={ctx.n_agents}")
-        h_fn, grad_fn = mlp_functions(self.layout)
-        steps = ctx.horizon if self.steps is None else min(self.steps, ctx.horizon)
-        rows = []
-        for k in range(steps):
-            x, u = ctx.state(0, k), ctx.U[:, k]
-            p, w = x[:2], ctx.p["mlp_weights"]
-            f = self.rhs(x, u)
-            rows.append(ca.dot(grad_fn(p, w), f[:2]) + ctx.p["beta"] * h_fn(p, w))
-        return rows, np.zeros(len(rows)), np.full(len(rows), np.inf)
+        h_fn, _ = mlp_functions(self.layout)
+        weights = ctx.p["mlp_weights"]
 
-    @staticmethod
-    def check(values) -> None:
-        beta = float(np.asarray(values["beta"]).ravel()[0])
-        if not beta > 0:
-            raise ParameterError(f"beta must be positive (gamma(h) = beta h is class K), got {beta}")
+        def h(p):
+            return h_fn(p, weights)
+        steps = ctx.horizon if self.steps is None else min(self.steps, ctx.horizon)
+        rows = [barrier_condition(h, ctx, 0, k, ctx.p["beta"], self.form) for k in range(steps)]
+        return rows, np.zeros(len(rows)), np.full(len(rows), np.inf)
