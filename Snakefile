@@ -19,6 +19,11 @@ validate(config, "workflow/config/schema.yaml")
 include: "workflow/rules/common.smk"
 
 
+EXTRA_TARGETS = []  # outputs beyond figures and tables (e.g. animations) that a study's rule file adds
+
+
+
+
 # one rule file per study, named by its id (src/mamp/studies.py lists the studies)
 for study_id in STUDY_MODULES:
 
@@ -34,5 +39,6 @@ rule all:
         ALL_FIGURES,
         ALL_TABLES,
         ALL_BENCHMARKS,
+        EXTRA_TARGETS,
         "tables/claims.csv",
         "paper/report.html",

@@ -317,7 +317,14 @@ def _after_first(values: np.ndarray, active: np.ndarray) -> np.ndarray:
     return out
 
 
-def run_metrics(s: LbfSettings, log: RunLog, prefix: str) -> dict:
+def _stat(fn, values) -> float:
+    """``fn`` of the finite values, NaN when there are none (a run with no step)."""
+    v = np.asarray(values, dtype=float).ravel()
+    v = v[np.isfinite(v)]
+    return float(fn(v)) if v.size else float("nan")
+
+
+def run_metrics(s: LbfSettings, log: RunLog, prefix: str) -> tuple[dict, np.ndarray, np.ndarray]:
     """Goal, safety (between samples) and solver metrics of one run."""
     goals = np.array(s.goals)
     final = np.linalg.norm(log.states[-1, :, :2] - goals[:, :2], axis=1)
@@ -345,7 +352,7 @@ def run_metrics(s: LbfSettings, log: RunLog, prefix: str) -> dict:
         f"{prefix}fallback_steps": int(np.sum(log.active & log.fallback)),
         f"{prefix}steps": int(log.active.sum()),
         f"{prefix}duration_s": float(log.t[-1]),
-        f"{prefix}solve_time_median_s": float(np.median(np.concatenate(solve))) if solve else float("nan"),
+        f"{prefix}solve_time_median_s": _stat(np.median, np.concatenate(solve)),
         f"{prefix}max_abs_v_mps": float(np.abs(log.inputs[..., 0]).max()) if log.inputs.size else 0.0,
         f"{prefix}max_abs_w_radps": float(np.abs(log.inputs[..., 1]).max()) if log.inputs.size else 0.0,
     }
@@ -363,8 +370,8 @@ def timing_metrics(s: LbfSettings, log: RunLog) -> tuple[dict, pd.DataFrame]:
         for name, values in (("LiDAR + sampling", log.sense_time_s), ("training", log.train_time_s),
                              ("NLP solve", log.solve_time_s), ("step", total)):
             v = values[idx, i]
-            row[f"{name} median [ms]"] = 1e3 * float(np.median(v))
-            row[f"{name} p95 [ms]"] = 1e3 * float(np.percentile(v, 95))
+            row[f"{name} median [ms]"] = 1e3 * _stat(np.median, v)
+            row[f"{name} p95 [ms]"] = 1e3 * _stat(lambda x: np.percentile(x, 95), v)
         row["median step / Ts"] = row["step median [ms]"] / (1e3 * s.ts_s)
         row["p95 step / Ts"] = row["step p95 [ms]"] / (1e3 * s.ts_s)
         rows.append(row)
@@ -393,13 +400,14 @@ def simulate_lbf(s: LbfSettings) -> SimulationResult:
     metrics.update({
         "n_robots": s.n_robots, "ts_s": s.ts_s, "horizon": s.horizon, "beta": s.beta, "delta_m": s.delta_m,
         "goal_tolerance_m": s.goal_tolerance_m, "label": s.label, "sampling": s.sampling,
+        "lidar_rays": s.lidar_rays, "lidar_range_m": s.lidar_range_m, "n_samples": s.n_samples,
         "hidden": "-".join(str(h) for h in (2, *s.hidden, 1)),
-        "cbc_learned_min": float(cbc.min()),
-        "cbc_learned_min_solved": float(cbc[ok].min()) if ok.any() else float("nan"),
+        "cbc_learned_min": _stat(np.min, cbc),
+        "cbc_learned_min_solved": _stat(np.min, cbc[ok]),
         "cbc_learned_violations": int(np.sum(cbc < -CBC_TOLERANCE)),
-        "sigma_h_median_m": float(np.median(ex["sigma_h"][act])), "sigma_h_max_m": float(ex["sigma_h"][act].max()),
-        "rmse_h_median_m": float(np.median(ex["rmse_h"][act])),
-        "grad_error_median": float(np.median(ex["grad_error"][act])),
+        "sigma_h_median_m": _stat(np.median, ex["sigma_h"][act]), "sigma_h_max_m": _stat(np.max, ex["sigma_h"][act]),
+        "rmse_h_median_m": _stat(np.median, ex["rmse_h"][act]),
+        "grad_error_median": _stat(np.median, ex["grad_error"][act]),
         "prop1_points": totals["points"], "cond_107_points": totals["cond_107"],
         "cond_107_fraction": totals["cond_107"] / totals["points"] if totals["points"] else float("nan"),
         "cond_107_not_112": totals["cond_107_not_112"],

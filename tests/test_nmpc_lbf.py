@@ -1,0 +1,221 @@
+"""Sec. 3.5 study (NMPC-LBF): decentralization, determinism, the CBC in the NLP, safety recomputed from the
+trajectories, Proposition 1's proof checked on numbers, and bad input."""
+
+import dataclasses
+import inspect
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from mamp.nmpc.learned import LearnedBarrierCbc, glorot_weights, label_field, mlp_numpy
+from mamp.nmpc.ocp import build
+from mamp.nmpc_lbf.controller import ControllerSettings, LbfController, controller_settings, ocp_spec
+from mamp.nmpc_lbf.settings import lbf_from_params
+from mamp.nmpc_lbf.simulation import clearances, simulate_lbf
+from mamp.repro.config import load_config
+from mamp.repro.errors import ParameterError
+from mamp.robots.lidar import scan
+from mamp.robots.unicycle import offset_rhs
+
+SCENARIOS = load_config()["nmpc_lbf"]["scenarios"]
+
+
+def quick(name="sc1", **changes):
+    """A scenario cut to a few steps with a small scan (seconds of CPU)."""
+    params = {**SCENARIOS[name], "max_duration_s": 0.4, "lidar_rays": 24, "n_samples": 20, "initial_epochs": 30,
+              "heldout_points": 40, **changes}
+    return lbf_from_params(params)
+
+
+@pytest.mark.parametrize("name", list(SCENARIOS))
+def test_every_scenario_builds_its_settings(name):
+    s = lbf_from_params(SCENARIOS[name])
+    assert s.n_robots == len(SCENARIOS[name]["goals"])
+
+
+def test_scenario_1_uses_the_six_obstacle_ring_of_sec_3_2():
+    obstacles = np.array(SCENARIOS["sc1"]["obstacles"])
+    assert len(obstacles) == 6
+    np.testing.assert_allclose(np.hypot(obstacles[:, 0], obstacles[:, 1]), 1.2, atol=1e-4)
+    np.testing.assert_allclose(obstacles[:, 2], 0.2)
+    assert np.all(obstacles[:, 3:] == 0)
+    assert SCENARIOS["sc1"]["goals"][0][:2] == [0.0, 0.0]
+
+
+def test_scenario_4_obstacle_moves_along_the_robot_faster_than_v_max():
+    p = SCENARIOS["sc4"]
+    start, goal, obstacle = np.array(p["starts"][0]), np.array(p["goals"][0]), np.array(p["obstacles"][0])
+    heading = (goal[:2] - start[:2]) / np.linalg.norm(goal[:2] - start[:2])
+    velocity = obstacle[3:5]
+    assert np.linalg.norm(velocity) > p["v_max_mps"]
+    assert velocity @ heading == pytest.approx(np.linalg.norm(velocity))     # aligned with the robot's way
+    assert (start[:2] - obstacle[:2]) @ heading > 0                           # coming from behind
+
+
+# --------------------------------------------------------------------------- decentralization
+
+def test_a_controller_is_given_nothing_of_the_world():
+    """Structural: the controller's settings hold no obstacle, start or other robot; a step takes scan and pose."""
+    fields = {f.name for f in dataclasses.fields(ControllerSettings)}
+    assert not fields & {"obstacles", "starts", "goals", "n_robots", "robot_radius_m"}
+    assert list(inspect.signature(LbfController.step).parameters) == ["self", "scan", "pose"]
+    assert list(inspect.signature(LbfController.__init__).parameters) == ["self", "settings", "goal", "seed", "nlp"]
+
+
+def test_what_the_lidar_cannot_see_does_not_change_a_robot_s_inputs():
+    """Two worlds that differ only beyond the LiDAR's range (and behind an obstacle) give the same inputs."""
+    s = quick()
+    c = controller_settings(s)
+    near = np.array([[1.0392, 0.6, 0.2], [0.0, 1.2, 0.2]])
+    far = np.vstack([near, [[-2.8, -2.8, 0.3], [-0.3, 0.55, 0.05]]])   # out of range; hidden behind obstacle 1
+    runs = []
+    for world in (near, far):
+        robot = LbfController(c, np.array(s.goals[0]), seed=0)
+        x, us = np.array(s.starts[0]), []
+        for _ in range(4):
+            rec = robot.step(scan(x, c.lidar, world[:, :2], world[:, 2]), x)
+            us.append(rec.u)
+            x = x + s.ts_s * offset_rhs(x, rec.u, s.offset_m)
+        runs.append(np.array(us))
+    np.testing.assert_array_equal(runs[0], runs[1])
+
+
+def test_two_robots_learn_their_own_networks():
+    """In a multi-robot run every robot has its own weights (no shared learner)."""
+    s = quick("sc2", max_duration_s=0.2)
+    result = simulate_lbf(s)
+    w = result.arrays["snapshots"][0]
+    assert w.shape[0] == 4
+    assert not np.array_equal(w[0], w[1])
+
+
+# --------------------------------------------------------------------------- determinism and the NLP
+
+def test_two_runs_give_identical_trajectories():
+    """Seeded, single-threaded training and a deterministic solver: the same plant trajectory, bit for bit."""
+    s = quick(max_duration_s=0.3, baseline=False)
+    a, b = simulate_lbf(s), simulate_lbf(s)
+    np.testing.assert_array_equal(a.arrays["states"], b.arrays["states"])
+    np.testing.assert_array_equal(a.arrays["snapshots"], b.arrays["snapshots"])
+
+
+def test_the_nlp_s_cbc_rows_are_grad_h_hat_f_plus_beta_h_hat():
+    """The CBC rows of the built NLP equal Eq. 3.105 evaluated by NumPy at arbitrary states, inputs and weights."""
+    s = quick()
+    c = controller_settings(s)
+    spec = ocp_spec(c, LearnedBarrierCbc(c.layout))
+    t = build(spec)
+    g = ca.Function("g", [t.nlp["x"], t.nlp["p"]], [t.nlp["g"]])
+    rng = np.random.default_rng(1)
+    X = rng.uniform(-1, 1, (3, spec.horizon + 1))
+    U = rng.uniform(-0.2, 0.2, (2, spec.horizon))
+    weights = glorot_weights(c.layout, 3) + rng.normal(0, 0.1, c.layout.n_weights)
+    beta = 0.15
+    p = t.parameter_vector({"x0": X[:, 0], "x_ref": np.zeros(3), "beta": np.array([beta]), "mlp_weights": weights})
+    rows = np.asarray(g(t.pack_guess(X, U), p)).ravel()[-spec.horizon:]
+    h, grad = mlp_numpy(c.layout, weights, X[:2, :-1].T)
+    f = offset_rhs(X[:, :-1].T, U.T, s.offset_m)[:, :2]
+    np.testing.assert_allclose(rows, np.sum(grad * f, axis=1) + beta * h, rtol=1e-10, atol=1e-12)
+
+
+# --------------------------------------------------------------------------- safety recomputed
+
+@pytest.fixture(scope="module")
+def short_run():
+    s = quick(max_duration_s=1.0)
+    return s, simulate_lbf(s)
+
+
+def test_clearance_recomputed_from_the_trajectory_table(short_run):
+    s, result = short_run
+    traj = result.trajectory
+    obstacles = s.obstacle_array
+    worst = min(clearances(group[["x", "y"]].to_numpy(), obstacles, t, s.robot_radius_m)[0]
+                for t, group in traj.groupby("t"))
+    assert worst == pytest.approx(result.metrics["min_clearance_at_samples_m"], abs=1e-12)
+    assert result.metrics["min_clearance_m"] <= worst + 1e-12       # between samples is never above at samples
+
+
+def test_the_learned_cbc_metric_is_the_network_at_the_measured_pose(short_run):
+    s, result = short_run
+    a = result.arrays
+    k = int(a["snapshot_steps"][-1])
+    pose, u = a["states"][k, 0], a["inputs"][k, 0]
+    h, grad = mlp_numpy(s.layout, a["snapshots"][-1, 0], pose[None, :2])
+    value = grad[0] @ offset_rhs(pose, u, s.offset_m)[:2] + s.beta * h[0]
+    assert value == pytest.approx(a["cbc_applied"][k, 0], abs=1e-12)
+
+
+def test_a_stopped_robot_stays_where_it_stopped():
+    s = quick(goals=[[1.70, 0.45, 3.14159]], max_duration_s=1.0, baseline=False)   # starts 5 cm from its goal
+    result = simulate_lbf(s)
+    assert result.metrics["all_reached"] and result.metrics["steps"] == 0
+    np.testing.assert_array_equal(result.arrays["states"][-1], result.arrays["states"][0])
+
+
+# --------------------------------------------------------------------------- Proposition 1 (Sec. 3.5.4)
+
+def test_condition_3_107_does_not_give_3_112():
+    """The step (3.110)-(3.112) of the proof fails on plain numbers: (3.107) holds and (3.112) does not.
+
+    With e_grad^T f = -||e_grad|| ||f|| (the error points against the motion), |e_h| = sigma_h and e_h > 0,
+    (3.107) reads beta <= ||e_grad|| ||f|| / sigma_h, while (3.112) needs ||e_grad|| ||f|| <= beta e_h, i.e.
+    beta >= ||e_grad|| ||f|| / sigma_h: both hold only at equality.
+    """
+    e_grad, f, e_h = np.array([-0.3, 0.0]), np.array([0.2, 0.0]), 0.5
+    sigma_h = abs(e_h)
+    beta = 0.5 * np.linalg.norm(e_grad) * np.linalg.norm(f) / sigma_h
+    assert beta <= np.linalg.norm(e_grad) * np.linalg.norm(f) / sigma_h          # (3.107)
+    assert e_grad @ f + beta * e_h < 0                                             # (3.112) fails
+
+
+
+def test_proposition_1_has_a_counterexample():
+    """(3.107) and the learned CBC hold, |e_h| <= sigma_h, and the true CBC (3.98) fails: h = h_hat + e_h and
+    grad h = grad h_hat + e_grad (Eq. 3.106), the robot moving with f towards the obstacle the network misses."""
+    f = np.array([0.2, 0.0])
+    h_hat, grad_hat = 0.1, np.array([0.1, 0.0])           # the network: safe and rising along f
+    e_h, e_grad = -0.05, np.array([-0.5, 0.0])            # the truth: closer and falling along f
+    sigma_h, beta = 0.05, 0.2
+    assert abs(e_h) <= sigma_h
+    assert beta <= np.linalg.norm(e_grad) * np.linalg.norm(f) / sigma_h          # (3.107): 0.2 <= 2
+    assert grad_hat @ f + beta * h_hat >= 0                                        # learned CBC
+    assert (grad_hat + e_grad) @ f + beta * (h_hat + e_h) < 0                      # true CBC fails
+
+
+def test_cauchy_schwarz_runs_against_the_second_inequality_of_3_110():
+    """(3.110) claims ||e_grad|| ||f|| / sigma_h <= |e_grad^T f| / |e_h|; with |e_h| = sigma_h it needs
+    ||e_grad|| ||f|| <= |e_grad^T f|, the reverse of Cauchy-Schwarz (strict unless e_grad and f are parallel)."""
+    rng = np.random.default_rng(0)
+    e_grad, f = rng.normal(size=(200, 2)), rng.normal(size=(200, 2))
+    lhs = np.linalg.norm(e_grad, axis=1) * np.linalg.norm(f, axis=1)
+    rhs = np.abs(np.sum(e_grad * f, axis=1))
+    assert np.all(lhs >= rhs - 1e-12) and np.mean(lhs > rhs + 1e-9) > 0.99
+
+
+def test_eq_3_101_marks_the_end_of_every_empty_ray_unsafe():
+    """A ray without a return reads d_max, so Eq. 3.101 puts an unsafe band at the edge of the range (errata)."""
+    origin = np.zeros(3)
+    ring = np.array([[1.45, 0.0], [0.0, 1.45], [-0.5, 0.0], [0.0, 0.2]])
+    h = label_field(ring[:2], origin, np.zeros((0, 2)), np.zeros(0), 1.5, 0.2)
+    assert np.all(h < 0)                                # 5 cm inside the range, no obstacle anywhere
+    assert np.all(label_field(ring[2:], origin, np.zeros((0, 2)), np.zeros(0), 1.5, 0.2) > 0)
+
+
+# --------------------------------------------------------------------------- bad input
+
+@pytest.mark.parametrize("changes, message", [
+    ({"lidar_rays": 0}, "lidar_rays"),
+    ({"lidar_range_m": 0.2}, "delta_m"),
+    ({"goals": [[1.0392, 0.6, 0.0]]}, "inside obstacle"),
+    ({"beta": 0.0}, "beta"),
+    ({"beta": -0.1}, "beta"),
+    ({"hidden": []}, "hidden"),
+    ({"delta_m": 0.1}, "robot_radius_m"),
+    ({"starts": [[1.0, 0.5, 0.0]]}, "inside obstacle"),
+    ({"label": "squared"}, "label"),
+])
+def test_bad_input_is_named_before_the_loop(changes, message):
+    with pytest.raises(ParameterError, match=message):
+        lbf_from_params({**SCENARIOS["sc1"], **changes})

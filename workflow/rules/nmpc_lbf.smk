@@ -1,0 +1,89 @@
+# Sec. 3.5: decentralized NMPC with a learned barrier function (study "nmpc_lbf").
+# Scenarios: workflow/config/config.yaml (nmpc_lbf.scenarios); figures: mamp.nmpc_lbf.STUDY.
+# The speed table tables/lbf_timing.{csv,md} is built by the rule lbf_timing from the saved runs; the
+# animations of scenarios 2 and 3 by the rule lbf_animations (figures/anim_nmpc_lbf_<scenario>.gif).
+
+LBF_ANIMATIONS = ["figures/anim_nmpc_lbf_sc2.gif", "figures/anim_nmpc_lbf_sc3.gif"]
+EXTRA_TARGETS += LBF_ANIMATIONS
+
+
+rule fig_3_49:
+    input:
+        figure_files("fig_3_49"),
+
+
+rule fig_3_51:
+    input:
+        figure_files("fig_3_51"),
+
+
+rule fig_3_52:
+    input:
+        figure_files("fig_3_52"),
+
+
+rule fig_3_53:
+    input:
+        figure_files("fig_3_53"),
+
+
+rule fig_3_54:
+    input:
+        figure_files("fig_3_54"),
+
+
+rule fig_3_lbf_field:
+    input:
+        figure_files("fig_3_lbf_field"),
+
+
+rule fig_3_lbf_dynamic:
+    input:
+        figure_files("fig_3_lbf_dynamic"),
+
+
+rule fig_3_lbf_error:
+    input:
+        figure_files("fig_3_lbf_error"),
+
+
+rule lbf_timing:
+    message:
+        "Tabulating the NMPC-LBF speed table"
+    input:
+        [f for s in ("sc1", "sc2", "sc3", "sc4", "sc1_script") for f in result_files("nmpc_lbf", s)],
+        str(SRC / "nmpc_lbf" / "figures.py"),
+    output:
+        csv="tables/lbf_timing.csv",
+        md="tables/lbf_timing.md",
+    log:
+        "logs/benchmarks/lbf_timing.log",
+    shell:
+        "{PY} -m mamp bench lbf_timing > {log} 2>&1"
+
+
+rule anim_nmpc_lbf:
+    message:
+        "Animating nmpc_lbf/{wildcards.scenario}"
+    input:
+        result_files("nmpc_lbf", "{scenario}"),
+        str(SRC / "nmpc_lbf" / "animation.py"),
+    output:
+        "figures/anim_nmpc_lbf_{scenario}.gif",
+    wildcard_constraints:
+        scenario="sc2|sc3",
+    log:
+        "logs/figures/anim_nmpc_lbf_{scenario}.log",
+    shell:
+        "{PY} -m mamp.nmpc_lbf.animation {wildcards.scenario} {output} > {log} 2>&1"
+
+
+rule lbf_animations:
+    input:
+        LBF_ANIMATIONS,
+
+
+rule nmpc_lbf:
+    input:
+        study_outputs("nmpc_lbf"),
+        LBF_ANIMATIONS,
