@@ -4124,8 +4124,8 @@
   kind: qualitative
   metric: sc2:max_final_distance_m
   band: {max: 0.1}
-  band_reason: 'e_ref = 0.1 (Sec. 3.5.2) per robot: every robot ends within 0.1 m of its goal within the time cap (30 s,
-    about four times the straight-line time).'
+  band_reason: 'e_ref = 0.1 (Sec. 3.5.2) per robot: every robot ends within 0.1 m of its goal within the time cap (25 s, about three
+    times the straight-line time).'
   note: 'Layout chosen (the text gives none): a pinwheel of four 1.6-m paths, one obstacle on each horizontal path.'
   alternatives:
     true_barrier_baseline: sc2:true_max_final_distance_m

@@ -671,10 +671,10 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
       v_max_mps: 0.2             # the author's script
       w_max_radps: 0.75          # the author's script: |w| <= 0.75 rad/s
       xy_bound_m: 3.0            # chosen: x_min, x_max of Eq. 3.95 well outside the scene
-      offset_m: 0.05             # a of Eq. 3.94: "a small positive constant" (chosen)
+      offset_m: 0.15             # a of Eq. 3.94, "a small positive constant" (chosen): the offset point's sideways speed is a w; with a = 0.05 the NMPC (Np = 10, no terminal cost) stalls 0.1-0.26 m from the goals of scenarios 2-3 (baseline runs), with a = 0.15 it reaches them. The robot's disc and LiDAR are centred on the controlled point
       robot_radius_m: 0.105      # chosen: the circle around a TB3 Burger's footprint (138 x 178 mm)
       beta: 0.2                  # Sec. 3.5.2: beta = 0.1-0.2 (the upper end, chosen: Eq. 3.101 caps the speed at beta (d_max - delta))
-      lidar_rays: 72             # the author's script (the text gives no R)
+      lidar_rays: 36             # chosen: the text gives no R; the author's script's 72 (sc1_script, the campaign) doubles the training time
       lidar_range_m: 1.5         # d_max: the author's script
       lidar_noise_std_m: 0.0     # chosen: noise-free ranges (configurable)
       n_samples: 50              # Sec. 3.5.2: S = 50 samples per ray
@@ -703,13 +703,13 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
       obstacles:                 # chosen: one obstacle on each horizontal path
         - [0.0, 0.4, 0.12, 0.0, 0.0]
         - [0.0, -0.4, 0.12, 0.0, 0.0]
-      max_duration_s: 30.0
+      max_duration_s: 25.0
     sc3:                         # dynamic obstacle crossing the robot's path, slower than the robot (videos only; chosen)
       <<: *lbf
       starts: [[-1.0, 0.0, 0.0]]
       goals: [[1.0, 0.0, 0.0]]
       obstacles:
-        - [0.3, -1.0, 0.15, 0.0, 0.1]    # chosen: crosses the line y = 0 at x = 0.3 after 10 s at 0.1 m/s
+        - [-0.2, -0.6, 0.15, 0.0, 0.1]   # chosen: crosses the robot's line y = 0 at x = -0.2 after 6 s at 0.1 m/s, when the robot is about there
       max_duration_s: 30.0
     sc4:                         # Sec. 3.5.4's limitation: an obstacle moving along the robot's velocity, faster than the robot
       <<: *lbf
@@ -717,10 +717,11 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
       goals: [[1.5, 0.0, 0.0]]
       obstacles:
         - [-1.3, 0.0, 0.15, 0.3, 0.0]    # chosen: from behind at 0.3 m/s > v_max = 0.2 m/s
-      max_duration_s: 12.0
+      max_duration_s: 10.0
       baseline: true
     sc1_script:                  # Scenario 1 with the author's published NMPC-LBF script's choices (documented alternative)
       <<: *lbf
+      lidar_rays: 72             # the author's script
       horizon: 20                # the script: Np = 20
       cbc_steps: 10              # the script: the CBC on the first Np / 2 steps only
       hidden: [32, 32, 16, 8]    # the script: 2-32-32-16-8-1 (one hidden layer fewer than the text)

@@ -22,9 +22,11 @@ from mamp.nmpc.solver import REFERENCE_IPOPT
 from mamp.nmpc_lbf.settings import LbfSettings
 from mamp.robots.lidar import LidarSpec, Scan
 
-# Algorithm 1's IPOPT options with a quasi-Newton Hessian (chosen): the exact Hessian of the CBC rows needs
-# third derivatives of the network, which made a solve several times slower in our measurements.
-LBF_IPOPT = {**REFERENCE_IPOPT, "hessian_approximation": "limited-memory"}
+# Algorithm 1's IPOPT options with a quasi-Newton Hessian and at most 100 iterations (chosen): the exact Hessian of
+# the CBC rows needs third derivatives of the network, which made a solve several times slower in our
+# measurements; a solved step takes about 20 iterations, and the cap bounds the cost of an infeasible step (an
+# obstacle faster than the robot) deterministically (a CPU-time cap would make the runs machine-dependent).
+LBF_IPOPT = {**REFERENCE_IPOPT, "hessian_approximation": "limited-memory", "max_iter": 100}
 
 
 @dataclass(frozen=True)
