@@ -380,3 +380,33 @@
       (Scenario 1, simulation parameters, Ts = 0.05, 0.1, 0.2 s, N_P = 50). Reported beside it, never used to pass: the
       median CPU time per solve, the same at the fixed look-ahead N_P Ts = 5 s (N_P = 100 at 0.05 s, 25 at 0.2 s), and
       IPOPT iterations per simulated second (machine-independent). N_P's effect: Ts = 0.1 s, N_P = 25, 50, 110.
+- study: nmpc_lbf
+  where: Sec. 3.5.4, Proposition 1, Eqs. 3.107-3.113
+  issue: >-
+      The proof does not hold. (i) The second inequality of Eq. 3.110, ||e_grad|| ||f|| / sigma_h <= |e_grad^T f| / |e_h|, needs ||e_grad|| ||f|| <= |e_grad^T f| when |e_h| = sigma_h, the reverse of Cauchy-Schwarz. (ii) Eq. 3.111 writes h where f is meant, and from beta |e_h| <= |e_grad^T f| it does not follow that e_grad^T f + beta e_h >= 0 (Eq. 3.112): with e_grad^T f < 0 and e_h > 0 it fails. (iii) The proof starts from the true barrier satisfying its CBC and derives the learned CBC, the converse of what safety needs. Condition 3.107 also rewards a large gradient error (its right side grows with ||e_grad||).
+  reading: >-
+      Implemented as stated and evaluated along the runs: at every predicted point k >= 1 of every applied plan, sigma_h is the step's largest |e_h| on 200 held-out points, the true barrier is Eq. 3.101's label as a noise-free field of the plane (gradients by central differences), and the claims count the points where (3.107) holds and (3.112) fails and where (3.107) and the learned CBC hold and the true CBC fails (tests/test_nmpc_lbf.py has a three-number counterexample of each). Proposition 1 is not a valid sufficient condition.
+- study: nmpc_lbf
+  where: Sec. 3.5.2, Eq. 3.101 and Fig. 3.48
+  issue: >-
+      A ray without a return reads d_max, so the label |d - d_lidar| - delta marks the last delta of every empty ray unsafe (a ring at the edge of the sensing range), and points behind an obstacle (d > d_lidar + delta) safe. The label is an egocentric cone: moving away from the sensor lowers it in every direction, so the CBC caps the speed at about beta (d_lidar - delta) even in free space.
+  reading: >-
+      Eq. 3.101 as printed with the clipped range (the primary reading; the unsafe ring is drawn in Figs 3.49 and fig_3_lbf_field). The author's script's label d_lidar - margin - d on the band around returns is the documented alternative (scenario sc1_script).
+- study: nmpc_lbf
+  where: Sec. 3.5.2, Eq. 3.102
+  issue: >-
+      A_l = tanh(Z_l) for l = 1..L with A_L = h_hat puts tanh on the output too, so h_hat would lie in (-1, 1) while the labels of Eq. 3.101 reach d_max - delta (1.3 m); L is called the number of hidden layers.
+  reading: >-
+      tanh on every hidden node and an affine output node (the usual Keras regression head).
+- study: nmpc_lbf
+  where: Sec. 3.5.2, Eq. 3.104
+  issue: >-
+      The safe set is written C = {h_hat > delta}, while the CBC with gamma(h) = beta h keeps {h_hat >= 0} invariant and the labels already subtract delta.
+  reading: >-
+      The CBC of Eq. 3.105 as printed (zero level of h_hat, delta from every return along the ray); Eq. 3.104's threshold is taken as a typo for 0.
+- study: nmpc_lbf
+  where: Sec. 3.5.2-3.5.3 (unstated parameters)
+  issue: >-
+      The number of rays R, the offset a of Eq. 3.94, the batch size, the start of the network (the script: 5000 epochs), the solver options, the layouts of scenarios 1-2 (Figs 3.51-3.52 are snapshots) and of the dynamic-obstacle runs (videos) are not given.
+  reading: >-
+      R = 36 in the default runs (the script's 72 in sc1_script), a = 0.15 m (with 0.05 the NMPC without terminal cost stalls short of the goals), full-batch Adam, 500 initial epochs, IPOPT with a quasi-Newton Hessian and at most 100 iterations, scenario 1 on Sec. 3.2's six-obstacle ring, the other layouts ours, all in workflow/config/config.yaml.

@@ -219,3 +219,18 @@ def test_eq_3_101_marks_the_end_of_every_empty_ray_unsafe():
 def test_bad_input_is_named_before_the_loop(changes, message):
     with pytest.raises(ParameterError, match=message):
         lbf_from_params({**SCENARIOS["sc1"], **changes})
+
+
+def test_eq_3_101_jumps_across_an_obstacle_s_silhouette():
+    """Across the edge of an obstacle's shadow the label field jumps from |d - d_obs| - delta to |d - d_max| -
+    delta, so a continuous network's largest error near the edge is at least half the jump: above delta."""
+    origin = np.zeros(3)
+    centre, radius, d_max, delta = np.array([[0.8, 0.0]]), np.array([0.2]), 1.5, 0.2
+    edge = np.arcsin(0.2 / 0.8)                           # the tangent ray's angle
+    rho = 0.3                                             # a point in front of the obstacle, on either side of the edge
+    inside = rho * np.array([[np.cos(edge - 1e-6), np.sin(edge - 1e-6)]])
+    outside = rho * np.array([[np.cos(edge + 1e-6), np.sin(edge + 1e-6)]])
+    jump = float(label_field(outside, origin, centre, radius, d_max, delta)[0]
+                 - label_field(inside, origin, centre, radius, d_max, delta)[0])
+    assert jump / 2 > delta                               # so sigma_h = max |e_h| > delta near every silhouette
+    assert jump == pytest.approx((d_max - rho) - (np.sqrt(0.8 ** 2 - 0.2 ** 2) - rho), abs=1e-3)
