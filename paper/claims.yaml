@@ -4144,6 +4144,10 @@
     from the exact plant at 10 points per Ts.'
   alternatives:
     true_barrier_baseline: sc2:true_min_clearance_m
+  known_failure:
+    reason: 'Eq. 3.101''s labels are egocentric: all rays meet at the sensor, where the rays to a near obstacle (labels below 0 within delta of its surface) alternate with empty rays (labels near d_max - delta = 1.3 m). The network fits their average, so h_hat at the robot and one step ahead stays positive (about 1.2 in the run, 0.7 after a fresh training) while the truth on the obstacle''s ray is negative; the CBC at X(0) and X(1) then lets the robot approach, and a robot pushed inside the unsafe band (a narrow passage, another robot, a moving obstacle) can reach the surface. The baseline with the true barrier keeps its clearance in the same runs. Scenario 2: robot 1 passes over the obstacle at (0, 0.4) between the other robots.'
+    evidence: tests/test_nmpc_lbf.py::test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle
+    expected: {min: -0.225, max: 0.0}
 
 - id: nmpc_lbf.sc2.cbc_learned
   study: nmpc_lbf
@@ -4184,6 +4188,11 @@
     points per Ts.'
   alternatives:
     true_barrier_baseline: sc3:true_min_clearance_m
+  known_failure:
+    reason: 'Eq. 3.101''s labels are egocentric: all rays meet at the sensor, where the rays to a near obstacle (labels below 0 within delta of its surface) alternate with empty rays (labels near d_max - delta = 1.3 m). The network fits their average, so h_hat at the robot and one step ahead stays positive (about 1.2 in the run, 0.7 after a fresh training) while the truth on the obstacle''s ray is negative; the CBC at X(0) and X(1) then lets the robot approach, and a robot pushed inside the unsafe band (a narrow passage, another robot, a moving obstacle) can reach the surface. The baseline with the true barrier keeps its clearance in the same runs. Scenario 3: the crossing obstacle (0.1 m/s) pushes into the band; the CBC of a snapshot barrier has
+      no term for the obstacle''s motion either.'
+    evidence: tests/test_nmpc_lbf.py::test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle
+    expected: {min: -0.255, max: 0.0}
 
 - id: nmpc_lbf.sc4.limitation_collides
   study: nmpc_lbf
@@ -4218,6 +4227,13 @@
     sensor pose), sigma_h its largest error on 200 held-out points of the step, gradients by central differences.'
   alternatives:
     author_script: sc1_script:prop1_counterexamples
+  known_failure:
+    reason: 'Proposition 1 is not a valid sufficient condition (paper/errata.yaml): (3.107) bounds beta by the gradient
+      error''s norm, which says nothing about the sign of e_grad^T f, so wherever the true barrier falls faster along f
+      than the learned one (e_grad^T f < 0) the learned CBC can hold and the true one fail; a three-number counterexample
+      is in the evidence test. Expected: at least one such point, at most every point checked.'
+    evidence: tests/test_nmpc_lbf.py::test_proposition_1_has_a_counterexample
+    expected: {min: 1, max: 1000000}
 
 - id: nmpc_lbf.sc1.proof_step_3_112
   study: nmpc_lbf
@@ -4231,6 +4247,12 @@
   band: {max: 0}
   band_reason: 'A valid implication has no counterexample among the points where its premise holds; evaluated with the same
     errors as the Proposition''s check.'
+  known_failure:
+    reason: 'From beta |e_h| <= |e_grad^T f| it does not follow that e_grad^T f + beta e_h >= 0 (Eq. 3.112): it fails
+      wherever e_grad^T f < -beta e_h, e.g. e_grad^T f < 0 and e_h > 0; the second inequality of Eq. 3.110 also reverses
+      Cauchy-Schwarz (paper/errata.yaml). Expected: at least one point, at most every point where (3.107) holds.'
+    evidence: tests/test_nmpc_lbf.py::test_condition_3_107_does_not_give_3_112
+    expected: {min: 1, max: 1000000}
 
 - id: nmpc_lbf.sc2.prop1_guarantee
   study: nmpc_lbf
@@ -4243,6 +4265,11 @@
   metric: sc2:prop1_counterexamples
   band: {max: 0}
   band_reason: 'A sufficient condition has no counterexample (as nmpc_lbf.sc1.prop1_guarantee).'
+  known_failure:
+    reason: 'As nmpc_lbf.sc1.prop1_guarantee: (3.107) does not control the sign of e_grad^T f, so the learned CBC can hold
+      where the true one fails.'
+    evidence: tests/test_nmpc_lbf.py::test_proposition_1_has_a_counterexample
+    expected: {min: 1, max: 1000000}
 
 - id: nmpc_lbf.sc1.sigma_h
   study: nmpc_lbf
@@ -4260,6 +4287,13 @@
   alternatives:
     rmse_median: sc1:rmse_h_median_m
     author_script: sc1_script:sigma_h_median_m
+  known_failure:
+    reason: 'Eq. 3.101''s field jumps across the edge of every obstacle''s shadow (from |d - d_obs| - delta to
+      |d - d_max| - delta, 0.7 m at 0.3 m from the sensor for a 0.2-m obstacle 0.8 m away), so a continuous network''s
+      largest error near the edge is at least half the jump, above delta; the held-out points land near the edges at
+      every step that sees an obstacle. Expected between delta and d_max.'
+    evidence: tests/test_nmpc_lbf.py::test_eq_3_101_jumps_across_an_obstacle_s_silhouette
+    expected: {min: 0.2, max: 1.5}
 
 - id: nmpc_lbf.sc1.rmse_h
   study: nmpc_lbf
@@ -4273,6 +4307,13 @@
   band: {max: 0.1}
   band_reason: 'Half the unsafe band''s half width (delta / 2 = 0.1 m): a typical error that leaves the zero level well
     inside the band (chosen).'
+  known_failure:
+    reason: 'Eq. 3.101''s field has a jump at every shadow edge and a kink at every return, finer than 36 rays resolve
+      and sharper than the tanh network follows, so the held-out RMS error stays above delta / 2 even after the network
+      fits its own samples well (evidence: a network trained as configured on the start''s scan). Expected between
+      delta / 2 and 1.5 delta.'
+    evidence: tests/test_nmpc_lbf.py::test_the_configured_network_cannot_fit_eq_3_101_to_delta_over_2_rms
+    expected: {min: 0.1, max: 0.3}
 
 - id: nmpc_lbf.sc1.baseline_reached
   study: nmpc_lbf

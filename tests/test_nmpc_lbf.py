@@ -234,3 +234,49 @@ def test_eq_3_101_jumps_across_an_obstacle_s_silhouette():
                  - label_field(inside, origin, centre, radius, d_max, delta)[0])
     assert jump / 2 > delta                               # so sigma_h = max |e_h| > delta near every silhouette
     assert jump == pytest.approx((d_max - rho) - (np.sqrt(0.8 ** 2 - 0.2 ** 2) - rho), abs=1e-3)
+
+
+def test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle():
+    """The mechanism of the collisions of scenarios 2-3: Eq. 3.101's labels meet at the sensor, where the rays to
+    a near obstacle (labels < 0 within delta of it) alternate with empty rays (labels near d_max - delta). Trained
+    as configured (36 rays, S = 50, 500 + 20 full-batch epochs), the network's value at the robot and one step
+    towards an obstacle 0.1 m away (inside the unsafe band) is positive, while the truth on that ray is negative:
+    the CBC at X(0) and X(1) allows approaching, so the plan does not hold the robot off the surface."""
+    p = SCENARIOS["sc2"]
+    s = lbf_from_params(p)
+    c = controller_settings(s)
+    centre, radius = np.array([[0.1 + 0.12, 0.0]]), np.array([0.12])           # surface 0.1 m ahead
+    sc = scan(np.zeros(3), c.lidar, centre, radius)
+    from mamp.nmpc.learned import BarrierLearner, training_set
+    x, h = training_set(sc, c.sampling)
+    learner = BarrierLearner(c.layout, c.learning_rate, c.batch_size, seed=0, dtype=c.dtype)
+    learner.fit(x, h, c.initial_epochs + c.epochs_per_step)
+    step = s.v_max_mps * s.ts_s                         # X(1) at full speed: 1 cm towards the obstacle
+    towards = np.array([[1e-6, 0.0], [step, 0.0]])
+    learned, _ = learner.value_and_gradient(towards)
+    truth = label_field(towards, np.zeros(3), centre, radius, c.lidar.range_m, c.delta_m)
+    assert np.all(truth < -0.09)                        # Eq. 3.101 on the obstacle's ray: unsafe
+    assert np.all(learned > 0.2)                        # the learned barrier at X(0) and X(1): safe
+
+
+def test_the_configured_network_cannot_fit_eq_3_101_to_delta_over_2_rms():
+    """The RMS error of a network trained as configured (500 + 20 epochs on one scan of scenario 1's start) on
+    held-out points of Eq. 3.101's field exceeds delta / 2: the field's jumps at every shadow edge and its kinks at
+    every return are wider than the 36 rays resolve and sharper than the tanh network follows."""
+    s = lbf_from_params(SCENARIOS["sc1"])
+    c = controller_settings(s)
+    obstacles = s.obstacle_array
+    pose = np.array(s.starts[0])
+    sc = scan(pose, c.lidar, obstacles[:, :2], obstacles[:, 2])
+    from mamp.nmpc.learned import BarrierLearner, training_set
+    x, h = training_set(sc, c.sampling)
+    learner = BarrierLearner(c.layout, c.learning_rate, c.batch_size, seed=0, dtype=c.dtype)
+    learner.fit(x, h, c.initial_epochs + c.epochs_per_step)
+    rng = np.random.default_rng(5)
+    angle, rho = rng.uniform(0, 2 * np.pi, 2000), rng.uniform(0, c.lidar.range_m, 2000)
+    points = pose[:2] + rho[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
+    truth = label_field(points, pose, obstacles[:, :2], obstacles[:, 2], c.lidar.range_m, c.delta_m)
+    learned, _ = learner.value_and_gradient(points)
+    train_rms = np.sqrt(np.mean((learner.value_and_gradient(x)[0] - h) ** 2))
+    rms = np.sqrt(np.mean((learned - truth) ** 2))
+    assert rms > c.delta_m / 2 > train_rms / 2          # held out: above delta / 2, worse than on the samples

@@ -387,7 +387,7 @@ def fig_3_lbf_error(results):
                      for x, sh, rm, q in zip(t, a["sigma_h"][idx, i], a["rmse_h"][idx, i], a["ratio_107"][idx, i])]
         beta = m["beta"]
     axes[0].axhline(results["sc1"].metrics["delta_m"], color="k", lw=0.7, ls=":", label="delta")
-    axes[0].set_ylabel("held-out error [m]\n(thick: sigma_h = max, thin: RMS)")
+    axes[0].set_ylabel("held-out error [m]\n(sigma_h thick, RMS thin)")
     axes[0].legend(fontsize=6, ncol=3, loc="upper right")
     axes[1].axhline(beta, color="k", lw=0.8, ls=":", label=f"beta = {beta:g}")
     axes[1].set_yscale("log")
