@@ -6,6 +6,8 @@
   with the reference (Algorithm 1) and a tuned IPOPT configuration and a safe fallback.
 - :mod:`mamp.nmpc.closed_loop`: the loop of Algorithms 1-2 against a separate plant.
 
+- :mod:`mamp.nmpc.structured`: the stage layout, FATROP and a Gauss-Newton SQP / real-time iteration
+  with HPIPM (structure-exploiting alternatives to IPOPT).
 - :mod:`mamp.nmpc.barriers`: control barrier conditions (Sec. 3.4), continuous or discrete form.
 
 A new study plugs in by writing a piece: a class with ``parameters(n_agents, horizon)``
@@ -34,9 +36,12 @@ from mamp.nmpc.ocp import (
     offset_unicycle,
     unicycle_rhs,
 )
-from mamp.nmpc.solver import NmpcController, SolverConfig, StepSolution, reference_config, tuned_config
+from mamp.nmpc.solver import (SOLVERS, NmpcController, SolverConfig, StallPolicy, StepSolution, fatrop_config,
+                              reference_config, rti_config, tuned_config)
+from mamp.nmpc.structured import GaussNewtonSqp, StagedNlpSolver, stage_layout
 
-__all__ = ["CBC_FORMS", "ObstacleCbc", "RobotRobotCbc", "barrier_condition", "cbc_row", "check_beta",
+__all__ = ["SOLVERS", "StallPolicy", "fatrop_config", "rti_config", "GaussNewtonSqp", "StagedNlpSolver",
+           "stage_layout", "CBC_FORMS", "ObstacleCbc", "RobotRobotCbc", "barrier_condition", "cbc_row", "check_beta",
            "offset_unicycle", "unicycle_rhs", "resolve_plant", "ClosedLoopLog", "Context", "Dynamics", "EULER_UNICYCLE", "EXACT_UNICYCLE", "NmpcController", "OcpSpec",
            "PREDICTION_MODELS", "exact_unicycle_step",
            "PairwiseDistance", "QuadraticCost", "SolverConfig", "StepSolution", "TerminalCost", "build",

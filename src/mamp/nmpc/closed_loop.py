@@ -35,6 +35,8 @@ class ClosedLoopLog:
     stopped_by_test: bool          # the loop ended because the stop test held
     cpu_time_s: np.ndarray | None = None   # CPU time of each solve (solve_time_s is wall time)
     retried: np.ndarray | None = None      # steps solved again from rest after a local infeasibility
+    max_slack: np.ndarray | None = None    # per step: the largest slack of soft rows (0: all held as hard rows)
+    replanned: np.ndarray | None = None    # per step: the stall detector's winning guess ("" when none)
 
     @property
     def failures(self) -> int:
@@ -70,7 +72,7 @@ def run_closed_loop(
     x = np.asarray(x0, dtype=float).copy()
     controller.reset()
     states, measured, inputs, times, iters, ok, fb, status, predicted = [x.copy()], [], [], [], [], [], [], [], []
-    cpu, retried = [], []
+    cpu, retried, slack, replanned = [], [], [], []
     stopped = False
     for k in range(max_steps):
         y = x + rng.normal(0.0, 1.0, x.shape) * noise if noise.any() else x.copy()   # Algorithm 2
@@ -83,7 +85,7 @@ def run_closed_loop(
         u = sol.u
         inputs.append(u)
         times.append(sol.solve_time_s), iters.append(sol.iterations), ok.append(sol.success), cpu.append(sol.cpu_time_s)
-        retried.append(sol.retried)
+        retried.append(sol.retried), slack.append(sol.max_slack), replanned.append(sol.replanned)
         fb.append(sol.fallback), status.append(sol.status), predicted.append(sol.X[min(1, len(sol.X) - 1)])
         x = step(x, u, dt)
         states.append(x.copy())
@@ -95,7 +97,8 @@ def run_closed_loop(
         iterations=np.array(iters, dtype=int), success=np.array(ok, dtype=bool), fallback=np.array(fb, dtype=bool),
         status=np.array(status, dtype=str), predicted_next=np.stack(predicted) if K else np.zeros((0, m, 3)),
         stopped_by_test=stopped, cpu_time_s=np.array(cpu, dtype=float),
-        retried=np.array(retried, dtype=bool),
+        retried=np.array(retried, dtype=bool), max_slack=np.array(slack, dtype=float),
+        replanned=np.array(replanned, dtype=str),
     )
 
 

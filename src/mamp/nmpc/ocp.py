@@ -251,10 +251,17 @@ class PairwiseDistance:
     """Eq. (3.68): ``||p_i(k) - p_j(k)|| >= d_min`` for every pair i < j and k = 1..N.
 
     Written squared (smooth); ``d_min`` is the parameter ``d_min`` (1, 1), so it can
-    change without a rebuild.
+    change without a rebuild. ``soft_weight > 0`` makes the rows soft with an exact L1 penalty
+    (slack s >= 0 per row, cost ``soft_weight * sum(s)``): a step is never infeasible, and with a
+    weight above the rows' multipliers the solution is the hard one whenever that exists.
     """
 
+    soft_weight: float = 0.0
     staged = True   # its rows come in N equal blocks, one per step k = 1..N (their duals shift)
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.soft_weight) and self.soft_weight >= 0):
+            raise ParameterError(f"soft_weight must be a finite number >= 0, got {self.soft_weight}")
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
         return {"d_min": (1, 1)}
@@ -345,6 +352,7 @@ class Transcription:
     w_shift: np.ndarray | None = None     # index map: shifted w = w[w_shift] (one stage forward)
     g_shift: np.ndarray | None = None     # the same for the constraint rows (and their duals)
     checks: tuple = ()                    # pieces' ``check(values, start, n_agents)``: bad values raise before a solve
+    slack: slice = field(default_factory=lambda: slice(0, 0))   # the soft rows' slack variables in w (empty: every row hard)
 
     def check(self, values: Mapping[str, np.ndarray], start: bool = False) -> None:
         """Run every piece's ``check``; ``start=True`` also tests the start (nothing overlapping at X(0))."""
@@ -444,23 +452,46 @@ def build(spec: OcpSpec) -> Transcription:
             g_shift = []
     offset_g = sum(len(b) for b in lbg)
     n_distance = 0
+    slacks, slack_shift = [], []
     for piece in spec.constraints:
         rows, lo, hi = piece.build(ctx)
         if isinstance(piece, PairwiseDistance):
             n_distance += len(rows)
         if rows:
+            count = len(rows)
+            staged = getattr(piece, "staged", False) and count % n == 0
+            weight = float(getattr(piece, "soft_weight", 0.0) or 0.0)
+            if weight > 0:
+                # exact L1 penalty (soft rows): row + s >= lo, s >= 0, cost weight * sum(s); with a weight above
+                # the rows' multipliers the solution is the hard-constrained one whenever that is feasible
+                if np.any(np.isfinite(hi)):
+                    raise ParameterError("soft_weight needs one-sided rows (row >= lower bound)")
+                slack = ca.SX.sym(f"slack{len(slacks)}", count)
+                first = sum(v.shape[0] for v in slacks)
+                slacks.append(slack)
+                slack_shift.append(_block_shift(first, n, count // n) if staged else np.arange(first, first + count))
+                rows = [row + slack[i] for i, row in enumerate(rows)]
+                objective = objective + weight * ca.sum1(slack)
             g.append(ca.vertcat(*rows))
             lbg.append(lo), ubg.append(hi)
-            count = len(rows)
-            if getattr(piece, "staged", False) and count % n == 0:
-                g_shift.append(_block_shift(offset_g, n, count // n))
-            else:
-                g_shift.append(np.arange(offset_g, offset_g + count))
+            g_shift.append(_block_shift(offset_g, n, count // n) if staged else np.arange(offset_g, offset_g + count))
             offset_g += count
+    n_slack = sum(v.shape[0] for v in slacks)
+    if n_slack:
+        base = w.shape[0]
+        w = ca.vertcat(w, *slacks)
+        lbw, ubw = np.concatenate([lbw, np.zeros(n_slack)]), np.concatenate([ubw, np.full(n_slack, np.inf)])
+        w_shift = np.concatenate([w_shift, base + np.concatenate(slack_shift)])
+        inner_pack = pack
+
+        def pack(xg: np.ndarray, ug: np.ndarray) -> np.ndarray:
+            return np.concatenate([inner_pack(xg, ug), np.zeros(n_slack)])
     nlp = {"x": w, "p": p, "f": objective, "g": ca.vertcat(*g) if g else ca.SX(0, 1)}
     unpack = ca.Function("unpack", [w, p], [Xexpr, U], ["w", "p"], ["X", "U"])
-    return Transcription(spec, nlp, slices, offset, lbw, ubw,
-                         np.concatenate(lbg) if lbg else np.zeros(0), np.concatenate(ubg) if ubg else np.zeros(0),
-                         unpack, pack, n_distance, w_shift,
-                         np.concatenate(g_shift) if g_shift else np.zeros(0, dtype=int),
-                         tuple(piece.check for piece in (*spec.costs, *spec.constraints) if hasattr(piece, "check")))
+    transcription = Transcription(
+        spec, nlp, slices, offset, lbw, ubw,
+        np.concatenate(lbg) if lbg else np.zeros(0), np.concatenate(ubg) if ubg else np.zeros(0),
+        unpack, pack, n_distance, w_shift, np.concatenate(g_shift) if g_shift else np.zeros(0, dtype=int),
+        tuple(piece.check for piece in (*spec.costs, *spec.constraints) if hasattr(piece, "check")))
+    transcription.slack = slice(w.shape[0] - n_slack, w.shape[0])
+    return transcription

@@ -32,7 +32,11 @@ import casadi as ca
 import numpy as np
 
 from mamp.nmpc.ocp import OcpSpec, Transcription, build
+from mamp.nmpc.structured import QP_SOLVERS, GaussNewtonSqp, StagedNlpSolver
 from mamp.repro.errors import ParameterError
+
+SOLVERS = ("ipopt", "fatrop", "sqp")
+SQP_OPTIONS = ("qp_solver", "max_iter", "tol", "qp_options", "require_convergence", "regularization")   # the reference NLP solver, a structure-exploiting one, Gauss-Newton SQP
 
 REFERENCE_IPOPT = {"acceptable_tol": 1e-8, "acceptable_obj_change_tol": 1e-6, "max_iter": 2000}  # Algorithm 1
 
@@ -48,12 +52,27 @@ class SolverConfig:
     solver: str = "ipopt"
     model_tail: bool = False      # close the shifted guess with a model step (else repeat the last state)
     retry_from_rest: bool = False  # after a local-infeasibility report, solve once more from rest, duals cold
+    sqp: Mapping[str, Any] = field(default_factory=dict)    # solver="sqp": qp_solver, max_iter, tol, qp_options
+    fatrop: Mapping[str, Any] = field(default_factory=dict)  # solver="fatrop": options passed to FATROP
 
     def __post_init__(self) -> None:
-        if self.solver != "ipopt":
-            raise ParameterError(f"solver must be 'ipopt', got {self.solver!r}")
+        if self.solver not in SOLVERS:
+            raise ParameterError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
         if self.max_cpu_time_s is not None and not self.max_cpu_time_s > 0:
             raise ParameterError(f"max_cpu_time_s must be positive, got {self.max_cpu_time_s}")
+        unknown = sorted(set(self.sqp) - set(SQP_OPTIONS))
+        if unknown:
+            raise ParameterError(f"unknown sqp option(s) {unknown}; known: {', '.join(SQP_OPTIONS)}")
+        qp = self.sqp.get("qp_solver", "hpipm")
+        if qp not in QP_SOLVERS:
+            raise ParameterError(f"qp_solver must be one of {QP_SOLVERS}, got {qp!r}")
+        if self.solver != "ipopt" and self.warm_dual:
+            raise ParameterError("warm_dual is an IPOPT option (the Gauss-Newton SQP needs no multipliers)")
+
+    @property
+    def real_time(self) -> bool:
+        """One QP per sample (the real-time iteration)."""
+        return self.solver == "sqp" and int(self.sqp.get("max_iter", 1)) == 1
 
     def options(self) -> dict[str, Any]:
         ipopt = {"print_level": 0, "sb": "yes", **self.ipopt}
@@ -62,6 +81,22 @@ class SolverConfig:
         if self.max_cpu_time_s is not None:
             ipopt["max_cpu_time"] = float(self.max_cpu_time_s)
         return {"ipopt": ipopt, "print_time": False, "error_on_fail": False}
+
+
+def rti_config(qp_solver: str = "hpipm", max_iter: int = 1, tol: float = 1e-6,
+               require_convergence: bool = False, max_cpu_time_s: float | None = None,
+               regularization: float = 1e-8) -> SolverConfig:
+    """Gauss-Newton SQP on the stage-ordered NLP: a budget of ``max_iter`` QPs per sample (1: the real-time
+    iteration) from the shifted plan closed by a model step; ``hpipm`` is the Riccati-based QP solver."""
+    name = f"rti-{qp_solver}" if max_iter == 1 else f"sqp{max_iter}-{qp_solver}"
+    return SolverConfig(name, {}, solver="sqp", model_tail=True, max_cpu_time_s=max_cpu_time_s,
+                        sqp={"qp_solver": qp_solver, "max_iter": max_iter, "tol": tol,
+                             "require_convergence": require_convergence, "regularization": regularization})
+
+
+def fatrop_config(tol: float = 1e-8) -> SolverConfig:
+    """FATROP (structure-exploiting interior point) on the stage-ordered NLP, with the reference's tolerance."""
+    return SolverConfig("fatrop", {}, solver="fatrop", model_tail=True, fatrop={"tol": tol})
 
 
 def reference_config() -> SolverConfig:
@@ -94,6 +129,31 @@ _DUALS_USABLE = ("Solve_Succeeded", "Solved_To_Acceptable_Level", "Maximum_CpuTi
 
 
 @dataclass(frozen=True)
+class StallPolicy:
+    """Re-plan when no robot has moved for a while (beyond the dissertation; Sec. 3.3.5's deadlocks).
+
+    A step is *stalled* when over the last ``window_steps`` measurements every robot moved less than
+    ``min_motion_m`` while some robot is farther than ``goal_tolerance_m`` from its goal (x_ref). At a stalled
+    step the NLP is also solved from a straight-line guess and from guesses that detour every robot to its
+    own side by ``detour_m`` (left and right), and the cheapest successful plan is kept (the regular,
+    warm-started one included, so a re-plan never worsens the objective). Then the window restarts.
+    """
+
+    window_steps: int = 20
+    min_motion_m: float = 0.01
+    goal_tolerance_m: float = 0.05
+    detour_m: float = 0.5
+
+    def __post_init__(self) -> None:
+        if isinstance(self.window_steps, bool) or not isinstance(self.window_steps, int) or self.window_steps < 2:
+            raise ParameterError(f"window_steps must be an integer >= 2, got {self.window_steps!r}")
+        for name in ("min_motion_m", "goal_tolerance_m", "detour_m"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value > 0):
+                raise ParameterError(f"{name} must be a positive number, got {value}")
+
+
+@dataclass(frozen=True)
 class StepSolution:
     """One NMPC step: the applied input, the optimal plan and the solver's record."""
 
@@ -108,28 +168,51 @@ class StepSolution:
     objective: float
     cpu_time_s: float = float("nan")   # CPU time of this process for the same (warm start and solver call)
     retried: bool = False               # the step was solved again from rest after a local infeasibility
+    max_slack: float = 0.0              # largest slack of the soft rows (0: every soft row holds as a hard one)
+    replanned: str = ""                 # the stall detector's winning guess at this step ("" none, "shifted", ...)
+
+
+def _make_solver(t: Transcription, config: SolverConfig):
+    """A solver with the calling convention of a CasADi nlpsol function, in the transcription's order."""
+    if config.solver == "ipopt":
+        return ca.nlpsol("nmpc", "ipopt", t.nlp, config.options())
+    if config.solver == "fatrop":
+        return StagedNlpSolver(t, {"fatrop": dict(config.fatrop)})
+    sqp = dict(config.sqp)
+    return GaussNewtonSqp(t, sqp.get("qp_solver", "hpipm"), int(sqp.get("max_iter", 1)), float(sqp.get("tol", 1e-6)),
+                          sqp.get("qp_options"), float(sqp.get("regularization", 1e-8)),
+                          require_convergence=bool(sqp.get("require_convergence", False)),
+                          max_cpu_time_s=config.max_cpu_time_s)
 
 
 class NmpcController:
     """Eq. (3.69) solved once per step; the NLP is built once, at construction."""
 
-    def __init__(self, spec: OcpSpec, config: SolverConfig | None = None) -> None:
+    def __init__(self, spec: OcpSpec, config: SolverConfig | None = None, stall: StallPolicy | None = None) -> None:
         self.spec = spec
         self.config = config or reference_config()
+        self.stall = stall
+        if self.config.solver == "sqp" and self.config.max_cpu_time_s is not None \
+                and self.config.max_cpu_time_s >= spec.dt:
+            raise ParameterError(f"max_cpu_time_s = {self.config.max_cpu_time_s:g} s must be below Ts = {spec.dt:g} s "
+                                 "in the real-time (SQP) mode: a step must end within its sample")
         self.transcription: Transcription = build(spec)
         t = self.transcription
-        self.solver = ca.nlpsol("nmpc", self.config.solver, t.nlp, self.config.options())
+        self.solver = _make_solver(t, self.config)
         # the first (cold) solve is the initialization of Algorithm 1, before the robots move:
-        # no CPU cap and no dual warm start there
+        # IPOPT with Algorithm 1's options for every configuration, no CPU cap, no dual warm start
         cold = SolverConfig("cold", dict(REFERENCE_IPOPT), warm_dual=False)
-        self.cold_solver = ca.nlpsol("nmpc_cold", self.config.solver, t.nlp, cold.options())
+        self.cold_solver = ca.nlpsol("nmpc_cold", "ipopt", t.nlp, cold.options())
         # after a restoration failure the multipliers are unusable: the same options, duals cold
         if self.config.warm_dual:
             ipopt = {k: v for k, v in self.config.ipopt.items() if not k.startswith("warm_start")}
             recovery = SolverConfig("recovery", ipopt, warm_dual=False, max_cpu_time_s=self.config.max_cpu_time_s)
-            self.recovery_solver = ca.nlpsol("nmpc_recovery", self.config.solver, t.nlp, recovery.options())
+            self.recovery_solver = ca.nlpsol("nmpc_recovery", "ipopt", t.nlp, recovery.options())
         else:
             self.recovery_solver = self.solver
+        if stall is not None:
+            replan = SolverConfig("replan", dict(REFERENCE_IPOPT), max_cpu_time_s=self.config.max_cpu_time_s)
+            self.replan_solver = ca.nlpsol("nmpc_replan", "ipopt", t.nlp, replan.options())
         self._initial_dual = self._initial_dual_function() if self.config.warm_dual else None
         x, u = ca.SX.sym("x", spec.dynamics.nx * spec.n_agents), ca.SX.sym("u", spec.dynamics.nu * spec.n_agents)
         nx, nu = spec.dynamics.nx, spec.dynamics.nu
@@ -181,6 +264,7 @@ class NmpcController:
         self._lam: tuple[np.ndarray, np.ndarray] | None = None
         self._since_plan = 0
         self._duals_ok = True
+        self._positions: list[np.ndarray] = []    # measured positions since the last re-plan (stall detector)
 
     def _initial_guess(self, x0: np.ndarray) -> np.ndarray:
         n = self.spec.horizon
@@ -235,6 +319,20 @@ class NmpcController:
             status = str(stats.get("return_status", "unknown"))
             iterations += int(stats.get("iter_count", 0))
             retried = True
+        replanned = ""
+        if self.stall is not None and self._plan is not None and self._stalled(x0, parameters):
+            candidates = [("shifted", out, success)] if success else []
+            for name, guess in self._replan_guesses(x0, parameters):
+                trial = self.replan_solver(**{**{k: v for k, v in args.items() if not k.startswith("lam")}, "x0": guess})
+                st = self.replan_solver.stats()
+                iterations += int(st.get("iter_count", 0))
+                if st.get("success", False):
+                    candidates.append((name, trial, True))
+            if candidates:
+                replanned, out, success = min(candidates, key=lambda c: float(c[1]["f"]))
+                if replanned != "shifted":
+                    status = f"Replanned_{replanned}"
+            self._positions = []
         elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         X, U = (np.asarray(v) for v in t.unpack(out["x"], p))
         finite = bool(np.all(np.isfinite(X)) and np.all(np.isfinite(U)))
@@ -252,8 +350,68 @@ class NmpcController:
             X, U = self._plan if self._plan is not None else (X, U)
         shape_x = X.reshape(m, nx, n + 1).transpose(2, 0, 1)
         shape_u = U.reshape(m, nu, n).transpose(2, 0, 1)
+        w_out = np.asarray(out["x"]).ravel()
+        max_slack = float(w_out[t.slack].max()) if t.slack.stop > t.slack.start else 0.0
         return StepSolution(u.reshape(m, nu), shape_x, shape_u, success, status, iterations, elapsed, fallback,
-                            float(out["f"]), cpu, retried)
+                            float(out["f"]), cpu, retried, max_slack, replanned)
+
+    def _input_bound(self, bound: tuple[float, ...] | None, fill: float) -> np.ndarray:
+        nu = self.spec.dynamics.nu
+        base = np.full(nu, fill) if bound is None else np.asarray(bound, dtype=float)
+        return np.tile(base, self.spec.n_agents)[:, None]
+
+    def _goal_positions(self, parameters: Mapping[str, np.ndarray]) -> np.ndarray:
+        """(m, 2) goal positions from ``x_ref`` (a goal, or the last column of a reference trajectory)."""
+        m, nx = self.spec.n_agents, self.spec.dynamics.nx
+        ref = np.asarray(parameters["x_ref"], dtype=float).reshape(nx * m, -1, order="F")[:, -1]
+        return ref.reshape(m, nx)[:, :2]
+
+    def _stalled(self, x0: np.ndarray, parameters: Mapping[str, np.ndarray]) -> bool:
+        """The stall test of :class:`StallPolicy` on the measured positions (kept since the last re-plan)."""
+        policy, m = self.stall, self.spec.n_agents
+        positions = x0.reshape(m, -1)[:, :2]
+        self._positions.append(positions)
+        if len(self._positions) < policy.window_steps:
+            return False
+        window = np.stack(self._positions[-policy.window_steps:])
+        motion = np.linalg.norm(window - window[0], axis=2).max()
+        far = np.linalg.norm(positions - self._goal_positions(parameters), axis=1).max() > policy.goal_tolerance_m
+        return bool(motion < policy.min_motion_m and far)
+
+    def _replan_guesses(self, x0: np.ndarray, parameters: Mapping[str, np.ndarray]) -> list[tuple[str, np.ndarray]]:
+        """Straight-line and detour guesses (unicycle-type states [x, y, theta, ...], inputs [v, omega])."""
+        m, nx, nu, n, dt = (self.spec.n_agents, self.spec.dynamics.nx, self.spec.dynamics.nu, self.spec.horizon,
+                            self.spec.dt)
+        x0 = x0.reshape(m, nx)
+        goals = self._goal_positions(parameters)
+        v_cap = self.spec.input_upper[0] if self.spec.input_upper is not None and np.isfinite(
+            self.spec.input_upper[0]) else 0.2
+        k = np.arange(n + 1)
+        guesses = []
+        for name, side in (("straight", 0.0), ("detour_left", 1.0), ("detour_right", -1.0)):
+            X = np.zeros((m * nx, n + 1))
+            Ug = np.zeros((m * nu, n))
+            for i in range(m):
+                delta = goals[i] - x0[i, :2]
+                dist = float(np.linalg.norm(delta))
+                direction = delta / dist if dist > 1e-9 else np.array([np.cos(x0[i, 2]), np.sin(x0[i, 2])])
+                travel = np.minimum(k * dt * v_cap, dist)
+                normal = np.array([-direction[1], direction[0]])
+                bend = side * self.stall.detour_m * np.sin(np.pi * np.clip(travel / max(dist, 1e-9), 0, 1))
+                path = x0[i, :2] + travel[:, None] * direction + bend[:, None] * normal
+                step = np.diff(path, axis=0)
+                heading = np.concatenate([[x0[i, 2]], np.unwrap(np.arctan2(step[:, 1], step[:, 0]))])
+                heading[1:] = x0[i, 2] + np.angle(np.exp(1j * (heading[1:] - x0[i, 2])))
+                X[i * nx:i * nx + 2] = path.T
+                X[i * nx + 2] = heading
+                if nx > 3:
+                    X[i * nx + 3:(i + 1) * nx] = x0[i, 3:, None]
+                Ug[i * nu] = np.linalg.norm(step, axis=1) / dt
+                Ug[i * nu + 1] = np.diff(heading) / dt
+            Ug = np.clip(Ug, self._input_bound(self.spec.input_lower, -np.inf),
+                         self._input_bound(self.spec.input_upper, np.inf))
+            guesses.append((name, self.transcription.pack_guess(X, Ug)))
+        return guesses
 
     def _fallback(self) -> np.ndarray:
         """The next input of the last successful plan, or zero (stop) once it is used up."""
