@@ -4058,3 +4058,512 @@
   unit: ''
   kind: not-computational
   note: A proof, not a computation; the plateau claim shows the practical offset of the closed loop without terminal ingredients.
+
+# Issue 11: readings that repair (bands written before the runs)
+- id: nmpc_pose.m1_terminal.reached
+  study: nmpc_pose
+  where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.m1.reached
+  statement: 'With a terminal cost P = 50 Q per robot on X(N) (the literal Eq. 3.67 has none), m1 ends with every robot within the goal
+    tolerance (0.1 m): the lateral-offset equilibrium is the missing terminal cost''s, not the method''s.'
+  paper: all reach
+  unit: m (largest final position error)
+  kind: target
+  metric: m1_terminal:max_final_position_error_m
+  band:
+    max: 0.1
+  band_reason: 'The literal claim''s tolerance (goal_position_tolerance_m = 0.1 m), fixed before the run. NOT blind: w = 50 was chosen
+    on this scenario (w = 10 ended 0.16 m short, w = 50 0.074 m), so this row is the calibration, and the other terminal-cost rows test
+    it.'
+  note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+- id: nmpc_pose.m3_terminal.reached
+  study: nmpc_pose
+  where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.m3.reached
+  statement: 'With a terminal cost P = 50 Q per robot on X(N) (the literal Eq. 3.67 has none), m3 ends with every robot within the goal
+    tolerance (0.1 m): the lateral-offset equilibrium is the missing terminal cost''s, not the method''s.'
+  paper: all reach
+  unit: m (largest final position error)
+  kind: target
+  metric: m3_terminal:max_final_position_error_m
+  band:
+    max: 0.1
+  band_reason: 'The literal claim''s tolerance (goal_position_tolerance_m = 0.1 m), fixed before the run. Blind: w = 50 was chosen on
+    m1 alone; this scenario had not been run with a terminal cost when the band was written.'
+  note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+- id: nmpc_pose.sc2_sim_terminal.reached
+  study: nmpc_pose
+  where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.sc2_sim.reached
+  statement: 'With a terminal cost P = 50 Q per robot on X(N) (the literal Eq. 3.67 has none), sc2_sim ends with every robot within
+    the goal tolerance (0.1 m): the lateral-offset equilibrium is the missing terminal cost''s, not the method''s.'
+  paper: all reach
+  unit: m (largest final position error)
+  kind: target
+  metric: sc2_sim_terminal:max_final_position_error_m
+  band:
+    max: 0.1
+  band_reason: 'The literal claim''s tolerance (goal_position_tolerance_m = 0.1 m), fixed before the run. Blind: w = 50 was chosen on
+    m1 alone; this scenario had not been run with a terminal cost when the band was written.'
+  note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+- id: nmpc_pose.sc1_np25_terminal.reached
+  study: nmpc_pose
+  where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.sc1_np25.reached
+  statement: 'With a terminal cost P = 50 Q per robot on X(N) (the literal Eq. 3.67 has none), sc1_np25 ends with every robot within
+    the goal tolerance (0.1 m): the lateral-offset equilibrium is the missing terminal cost''s, not the method''s.'
+  paper: all reach
+  unit: m (largest final position error)
+  kind: target
+  metric: sc1_np25_terminal:max_final_position_error_m
+  band:
+    max: 0.1
+  band_reason: 'The literal claim''s tolerance (goal_position_tolerance_m = 0.1 m), fixed before the run. Blind: w = 50 was chosen on
+    m1 alone; this scenario had not been run with a terminal cost when the band was written.'
+  note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+- id: nmpc_pose.sc1_sim_terminal.reached
+  study: nmpc_pose
+  where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.sc1_sim.all_reached
+  statement: 'With a terminal cost P = 50 Q per robot on X(N) (the literal Eq. 3.67 has none), sc1_sim ends with every robot within
+    the goal tolerance (0.1 m): the lateral-offset equilibrium is the missing terminal cost''s, not the method''s.'
+  paper: all reach
+  unit: m (largest final position error)
+  kind: target
+  metric: sc1_sim_terminal:max_final_position_error_m
+  band:
+    max: 0.1
+  band_reason: 'The literal claim''s tolerance (goal_position_tolerance_m = 0.1 m), fixed before the run. Blind: w = 50 was chosen on
+    m1 alone; this scenario had not been run with a terminal cost when the band was written.'
+  note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+- id: nmpc_pose.sc1_sim_terminal.plateau
+  study: nmpc_pose
+  where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.sc1_plateau
+  statement: With the terminal cost, Scenario 1's full-state error falls below Algorithm 1's stop test delta = 0.05 (the loop ends).
+  paper: '||X - X_ref|| < delta'
+  unit: full-state error norm, smallest over the run
+  kind: target
+  metric: sc1_sim_terminal:min_state_error_norm
+  band:
+    max: 0.05
+  band_reason: The literal claim's band (delta of the author's script), fixed before the run.
+  note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+- id: nmpc_pose.sc3_sim_soft.no_solver_failures
+  study: nmpc_pose
+  where: robust step (exact L1 penalty on Eq. 3.68, weight 1e5); literal row nmpc_pose.sc3_sim.no_solver_failures
+  statement: 'With the distance rows softened by an exact L1 penalty (weight 1e5, 70 x the largest multiplier measured on sc1_sim),
+    Scenario 3 at Ts = 0.35 s has no failed step: the false infeasibility reports of the warm-started IPOPT are gone.'
+  paper: no failed step
+  unit: failed steps
+  kind: target
+  metric: sc3_sim_soft:failures
+  band:
+    max: 0
+  band_reason: 'Predicate fixed before the run: a soft problem is always feasible, so any remaining failure is a solver failure.'
+  note: Same settings as sc3_sim (Table 3.1, Ts = 0.35 s); PairwiseDistance(soft_weight = 1e5), reference IPOPT.
+- id: nmpc_pose.sc3_sim_soft.slack_small
+  study: nmpc_pose
+  where: robust step; literal row nmpc_pose.sc3_sim.min_distance
+  statement: 'The soft rows hold as hard rows up to the model-plant gap: the largest slack (in squared distance) stays below the Euler
+    mismatch''s share, (d_min)^2 - (d_min - 5 cm)^2 = 0.0275 m^2.'
+  paper: n/a
+  unit: m^2 (largest slack)
+  kind: target
+  metric: sc3_sim_soft:max_slack
+  band:
+    max: 0.0275
+  band_reason: 'Written before the run from the mechanism of nmpc_pose.sc3_sim.min_distance (a pair up to ~5 cm inside d_min after an
+    exact plant step at Ts = 0.35 s): the slack only absorbs what the measured start already violates.'
+  note: Same settings as sc3_sim (Table 3.1, Ts = 0.35 s); PairwiseDistance(soft_weight = 1e5), reference IPOPT.
+- id: nmpc_pose.sc1_exp_stall.reached
+  study: nmpc_pose
+  where: stall detector (beyond the dissertation); literal row nmpc_pose.sc1_exp.reached
+  statement: With the stall detector (re-plan after 2 s without motion from straight-line and detour guesses, keeping the cheapest plan),
+    sc1_exp's swap at d_min = 0.4 m ends with every robot within 0.1 m of its goal.
+  paper: all reach
+  unit: m (largest final position error)
+  kind: target
+  metric: sc1_exp_stall:max_final_position_error_m
+  band:
+    max: 0.1
+  band_reason: The literal claim's tolerance, fixed before the run (the detector has not been run on this layout).
+  note: Same settings as the literal experiment-condition scenario, with StallPolicy (window from config, 5 cm motion, 0.5 m detours).
+- id: nmpc_pose.sc3_exp_stall.reached
+  study: nmpc_pose
+  where: stall detector (beyond the dissertation); literal row nmpc_pose.sc3_exp.reached
+  statement: With the stall detector (re-plan after 3 s without motion from straight-line and detour guesses, keeping the cheapest plan),
+    sc3_exp's swap at d_min = 0.4 m ends with every robot within 0.1 m of its goal.
+  paper: all reach
+  unit: m (largest final position error)
+  kind: target
+  metric: sc3_exp_stall:max_final_position_error_m
+  band:
+    max: 0.1
+  band_reason: The literal claim's tolerance, fixed before the run (the detector has not been run on this layout).
+  note: Same settings as the literal experiment-condition scenario, with StallPolicy (window from config, 5 cm motion, 0.5 m detours).
+- id: nmpc_pose.rti_no_failures_sc1_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc1_sim: no failed step in any repeat.'
+  paper: no failure
+  unit: failed steps (sum over repeats)
+  kind: target
+  metric: timing:sc1_sim_rti_failures
+  band:
+    max: 0
+  band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_median_sc1_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc1_sim: median step at most Ts / 20.'
+  paper: <= Ts/20
+  unit: median / Ts
+  kind: target
+  machine_dependent: true
+  metric: timing:sc1_sim_rti_median_over_ts
+  band:
+    max: 0.05
+  band_reason: The issue's target (Ts / 20), fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_speedup_sc1_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc1_sim: median step at least 3x faster than the reference configuration,
+    in the same process.'
+  paper: '>= 3x'
+  unit: median reference / configuration
+  kind: target
+  machine_dependent: true
+  metric: timing:sc1_sim_rti_median_speedup
+  band:
+    min: 3.0
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_cost_sc1_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc1_sim: the same closed-loop cost (Eq. 3.67 along the plant) as the reference
+    to within 1 %.'
+  paper: within 1 %
+  unit: closed-loop cost / reference
+  kind: target
+  metric: timing:sc1_sim_rti_cost_ratio
+  band:
+    min: 0.99
+    max: 1.01
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_no_failures_sc1_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc1_sim: no failed step in any repeat.'
+  paper: no failure
+  unit: failed steps (sum over repeats)
+  kind: target
+  metric: timing:sc1_sim_sqp2_failures
+  band:
+    max: 0
+  band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_median_sc1_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc1_sim: median step at most Ts / 20.'
+  paper: <= Ts/20
+  unit: median / Ts
+  kind: target
+  machine_dependent: true
+  metric: timing:sc1_sim_sqp2_median_over_ts
+  band:
+    max: 0.05
+  band_reason: The issue's target (Ts / 20), fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_speedup_sc1_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc1_sim: median step at least 3x faster than the reference configuration,
+    in the same process.'
+  paper: '>= 3x'
+  unit: median reference / configuration
+  kind: target
+  machine_dependent: true
+  metric: timing:sc1_sim_sqp2_median_speedup
+  band:
+    min: 3.0
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_cost_sc1_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc1_sim: the same closed-loop cost (Eq. 3.67 along the plant) as the reference
+    to within 1 %.'
+  paper: within 1 %
+  unit: closed-loop cost / reference
+  kind: target
+  metric: timing:sc1_sim_sqp2_cost_ratio
+  band:
+    min: 0.99
+    max: 1.01
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_no_failures_sc2_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc2_sim: no failed step in any repeat.'
+  paper: no failure
+  unit: failed steps (sum over repeats)
+  kind: target
+  metric: timing:sc2_sim_rti_failures
+  band:
+    max: 0
+  band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_median_sc2_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc2_sim: median step at most Ts / 20.'
+  paper: <= Ts/20
+  unit: median / Ts
+  kind: target
+  machine_dependent: true
+  metric: timing:sc2_sim_rti_median_over_ts
+  band:
+    max: 0.05
+  band_reason: The issue's target (Ts / 20), fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_speedup_sc2_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc2_sim: median step at least 3x faster than the reference configuration,
+    in the same process.'
+  paper: '>= 3x'
+  unit: median reference / configuration
+  kind: target
+  machine_dependent: true
+  metric: timing:sc2_sim_rti_median_speedup
+  band:
+    min: 3.0
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_cost_sc2_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc2_sim: the same closed-loop cost (Eq. 3.67 along the plant) as the reference
+    to within 1 %.'
+  paper: within 1 %
+  unit: closed-loop cost / reference
+  kind: target
+  metric: timing:sc2_sim_rti_cost_ratio
+  band:
+    min: 0.99
+    max: 1.01
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_no_failures_sc2_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc2_sim: no failed step in any repeat.'
+  paper: no failure
+  unit: failed steps (sum over repeats)
+  kind: target
+  metric: timing:sc2_sim_sqp2_failures
+  band:
+    max: 0
+  band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_median_sc2_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc2_sim: median step at most Ts / 20.'
+  paper: <= Ts/20
+  unit: median / Ts
+  kind: target
+  machine_dependent: true
+  metric: timing:sc2_sim_sqp2_median_over_ts
+  band:
+    max: 0.05
+  band_reason: The issue's target (Ts / 20), fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_speedup_sc2_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc2_sim: median step at least 3x faster than the reference configuration,
+    in the same process.'
+  paper: '>= 3x'
+  unit: median reference / configuration
+  kind: target
+  machine_dependent: true
+  metric: timing:sc2_sim_sqp2_median_speedup
+  band:
+    min: 3.0
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_cost_sc2_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc2_sim: the same closed-loop cost (Eq. 3.67 along the plant) as the reference
+    to within 1 %.'
+  paper: within 1 %
+  unit: closed-loop cost / reference
+  kind: target
+  metric: timing:sc2_sim_sqp2_cost_ratio
+  band:
+    min: 0.99
+    max: 1.01
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_no_failures_sc3_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc3_sim: no failed step in any repeat.'
+  paper: no failure
+  unit: failed steps (sum over repeats)
+  kind: target
+  metric: timing:sc3_sim_rti_failures
+  band:
+    max: 0
+  band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_median_sc3_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc3_sim: median step at most Ts / 20.'
+  paper: <= Ts/20
+  unit: median / Ts
+  kind: target
+  machine_dependent: true
+  metric: timing:sc3_sim_rti_median_over_ts
+  band:
+    max: 0.05
+  band_reason: The issue's target (Ts / 20), fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_speedup_sc3_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc3_sim: median step at least 3x faster than the reference configuration,
+    in the same process.'
+  paper: '>= 3x'
+  unit: median reference / configuration
+  kind: target
+  machine_dependent: true
+  metric: timing:sc3_sim_rti_median_speedup
+  band:
+    min: 3.0
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.rti_cost_sc3_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'real-time iteration (one HPIPM QP per sample), sc3_sim: the same closed-loop cost (Eq. 3.67 along the plant) as the reference
+    to within 1 %.'
+  paper: within 1 %
+  unit: closed-loop cost / reference
+  kind: target
+  metric: timing:sc3_sim_rti_cost_ratio
+  band:
+    min: 0.99
+    max: 1.01
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_no_failures_sc3_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc3_sim: no failed step in any repeat.'
+  paper: no failure
+  unit: failed steps (sum over repeats)
+  kind: target
+  metric: timing:sc3_sim_sqp2_failures
+  band:
+    max: 0
+  band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_median_sc3_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc3_sim: median step at most Ts / 20.'
+  paper: <= Ts/20
+  unit: median / Ts
+  kind: target
+  machine_dependent: true
+  metric: timing:sc3_sim_sqp2_median_over_ts
+  band:
+    max: 0.05
+  band_reason: The issue's target (Ts / 20), fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_speedup_sc3_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc3_sim: median step at least 3x faster than the reference configuration,
+    in the same process.'
+  paper: '>= 3x'
+  unit: median reference / configuration
+  kind: target
+  machine_dependent: true
+  metric: timing:sc3_sim_sqp2_median_speedup
+  band:
+    min: 3.0
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.sqp2_cost_sc3_sim
+  study: nmpc_pose
+  where: issue target (engine real time)
+  statement: 'two Gauss-Newton SQP steps per sample (HPIPM), sc3_sim: the same closed-loop cost (Eq. 3.67 along the plant) as the reference
+    to within 1 %.'
+  paper: within 1 %
+  unit: closed-loop cost / reference
+  kind: target
+  metric: timing:sc3_sim_sqp2_cost_ratio
+  band:
+    min: 0.99
+    max: 1.01
+  band_reason: The issue's target, fixed before the run.
+  note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+- id: nmpc_pose.scale_rti_success
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration on the random swaps (m = 2 to 12): every case ends with all robots at their goals, no failed step,
+    pairs d_min apart (1-cm tolerance at the samples).'
+  paper: all succeed
+  unit: fraction of successful cases
+  kind: target
+  metric: scale:rti_success_fraction
+  band:
+    min: 1.0
+  band_reason: The same predicate as nmpc_pose.scale_success, fixed before the run.
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+- id: nmpc_pose.scale_rti_median
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration, random swaps m <= 12: the median step is at most Ts / 10 for every m.'
+  paper: <= Ts/10
+  unit: largest median / Ts over m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:rti_median_over_ts_max
+  band:
+    max: 0.1
+  band_reason: The issue's target, fixed before the run.
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+- id: nmpc_pose.scale_rti_p99
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration, random swaps m <= 12: the 95th-percentile step is at most Ts / 2 for every m (the table keeps p95;
+    the issue''s p99 is not measured by this table).'
+  paper: <= Ts/2
+  unit: largest p95 / Ts over m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:rti_p95_over_ts_max
+  band:
+    max: 0.5
+  band_reason: The issue's Ts / 2 bound, fixed before the run, on the p95 the table records.
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+- id: nmpc_pose.scale_rti_max
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration, random swaps m <= 12: every step ends within its sample (max < Ts).'
+  paper: < Ts
+  unit: largest max / Ts over m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:rti_max_over_ts_max
+  band:
+    max: 1.0
+  band_reason: The issue's target, fixed before the run.
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.

@@ -502,6 +502,10 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       solver: reference          # Algorithm 1 options, primal warm start (Algorithm 3)
       shooting: multiple         # Sec. 3.3.3: multiple shooting (Eq. 3.69)
       prediction: euler          # Eq. 3.57: the Euler model predicts (the plant is exact)
+      terminal_weight: 0.0       # Eq. 3.67 has no terminal cost (> 0: P = w Q on X(N), a reading beyond the text)
+      soft_distance_weight: 0.0  # hard Eq. 3.68 rows (> 0: exact L1 penalty, the engine's robust step)
+      stall_window_s: 0.0        # no stall detector (> 0: re-plan after this long without motion, beyond the text)
+      stall_motion_m: 0.05       # chosen: "no motion" = within 5 cm over the window (10 x the experiments' 5-mm odometry noise)
     m2:                          # m = 2: two robots swap along lines 0.2 m apart (< d_min) (chosen)
       <<: *pose
       starts: [[-1.0, -0.1, 0.0], [1.0, 0.1, 3.14159]]
@@ -587,6 +591,55 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       d_min_m: 0.4               # the hardware script
       max_duration_s: 40.0
       odometry_noise_std: [0.005, 0.005, 0.01]
+    # Readings that repair what the engine caused (issue: the literal rows above stay as they are).
+    # Terminal cost P = w Q on X(N) (Eq. 3.67 has none): w = 50 chosen on m1 alone (w = 10 left m1 0.16 m
+    # short, w = 50 0.074 m), then used unchanged on the others.
+    m1_terminal:
+      <<: *pose
+      terminal_weight: 50.0
+    m3_terminal:
+      <<: *pose
+      starts: [[-1.0, 0.0, 0.0], [0.2, -1.0, 1.5708], [1.0, -0.8, 2.4669]]
+      goals: [[1.0, 0.0, 0.0], [0.2, 1.0, 1.5708], [-1.0, 0.8, 2.4669]]
+      max_duration_s: 25.0
+      terminal_weight: 50.0
+    sc1_sim_terminal:
+      <<: *sc1
+      terminal_weight: 50.0
+    sc1_np25_terminal:
+      <<: *sc1
+      horizon: 25
+      terminal_weight: 50.0
+    sc2_sim_terminal:
+      <<: *sc2
+      terminal_weight: 50.0
+    # Robust step: the distance rows softened by an exact L1 penalty of weight 1e5, 70 x the largest
+    # distance-row multiplier measured along sc1_sim's reference run (1.4e3; sc2_sim: 147).
+    sc3_sim_soft:
+      <<: *sc3
+      soft_distance_weight: 1.0e5
+    # Stall detector (2 s without motion -> re-plan from straight and detour guesses) in the experiment
+    # conditions whose swaps stall in head-on pairs at d_min = 0.4 m.
+    sc1_exp_stall:
+      <<: *sc1
+      starts: [[-0.71, 0.71, -0.785], [0.71, 0.71, -2.356], [-0.71, -0.71, 0.785], [0.71, -0.71, 2.356]]
+      goals: [[0.71, -0.71, -0.785], [-0.71, -0.71, -2.356], [0.71, 0.71, 0.785], [-0.71, 0.71, 2.356]]
+      horizon: 45
+      d_min_m: 0.4
+      odometry_noise_std: [0.005, 0.005, 0.01]
+      stall_window_s: 2.0        # chosen: 20 samples at Ts = 0.1 s
+    sc3_exp_stall:
+      <<: *sc3
+      starts: [[0.7, 0.4, -2.618], [0.0, 0.8, -1.57], [-0.7, 0.4, -0.523], [-0.7, -0.4, 0.523], [0.0, -0.8, 1.57], [0.7, -0.4, 2.618]]
+      goals: [[-0.7, -0.4, -2.618], [0.0, -0.8, -1.57], [0.7, -0.4, -0.523], [0.7, 0.4, 0.523], [0.0, 0.8, 1.57], [-0.7, 0.4, 2.618]]
+      ts_s: 0.3
+      horizon: 35
+      v_max_mps: 0.15
+      w_max_radps: 1.5
+      d_min_m: 0.4
+      max_duration_s: 40.0
+      odometry_noise_std: [0.005, 0.005, 0.01]
+      stall_window_s: 3.0        # chosen: 10 samples at Ts = 0.3 s
     deadlock1: &dl1              # Fig. 3.42 type 1: two robots head-on (chosen layout, 2-cm offset)
       <<: *pose
       starts: [[-1.0, 0.02, 0.0], [1.0, -0.02, 3.14159]]
@@ -626,6 +679,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       repeats: 3                 # chosen: reference and tuned alternate 3 times; per-step median (shared machine)
       cpu_fraction: 0.5          # tuned: max_cpu_time = Ts / 2 (the real-time target)
       mu_init: 1.0e-4            # tuned: IPOPT mu_init (chosen; IPOPT default 0.1), then mu_strategy adaptive
+      configurations: [reference, tuned, rti, sqp2]   # reference first (the baseline); rti/sqp2: Gauss-Newton SQP with HPIPM, 1 or 2 QPs per sample
       cases:
         sc1_sim:
           <<: *sc1
@@ -646,3 +700,4 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       radius_m: 1.5              # chosen: starts on a circle of radius 1.5 m
       max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s
       cpu_fraction: 1.0          # chosen: tuned CPU cap = Ts (a step must at least finish within its sample)
+      configurations: [tuned, rti]   # tuned IPOPT (first: success_fraction) and the real-time iteration with HPIPM

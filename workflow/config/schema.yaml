@@ -608,7 +608,8 @@ $defs:
     additionalProperties: false
     required: [kind, starts, goals, ts_s, horizon, q_diag, r_diag, v_max_mps, w_max_radps, xy_bound_m, d_min_m,
                max_duration_s, stop_state_norm, goal_position_tolerance_m, plant, odometry_noise_std, seed, solver,
-               shooting, prediction]
+               shooting, prediction, terminal_weight, soft_distance_weight, stall_window_s,
+               stall_motion_m]
     properties:
       kind: {const: pose}
       starts: {$ref: "#/$defs/nmpc_pose_poses"}
@@ -627,9 +628,21 @@ $defs:
       plant: {enum: [exact, rk4]}
       odometry_noise_std: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3}
       seed: {type: integer}
-      solver: {enum: [reference, tuned]}
+      solver: {$ref: "#/$defs/nmpc_pose_solver"}
       shooting: {enum: [multiple, single]}
       prediction: {enum: [euler, exact], description: "prediction model: Euler (Eq. 3.57) or the exact step (alternative)"}
+      terminal_weight: {type: number, minimum: 0, description: "0: no terminal cost (Eq. 3.67); > 0: P = w Q on X(N)"}
+      soft_distance_weight: {type: number, minimum: 0, description: "0: hard Eq. 3.68 rows; > 0: exact L1 penalty weight"}
+      stall_window_s: {type: number, minimum: 0, description: "0: off; > 0: stall detector window [s]"}
+      stall_motion_m: {$ref: "#/$defs/positive", description: "stall detector: no motion = within this distance [m]"}
+  nmpc_pose_solver:
+    enum: [reference, tuned, rti, sqp2]
+    description: "IPOPT with Algorithm 1's options, tuned IPOPT, Gauss-Newton SQP with HPIPM (1 or 2 QPs per sample)"
+  nmpc_pose_configurations:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/$defs/nmpc_pose_solver"}
   nmpc_pose_cases:
     type: object
     minProperties: 1
@@ -645,9 +658,10 @@ $defs:
   nmpc_pose_timing:
     type: object
     additionalProperties: false
-    required: [kind, repeats, cpu_fraction, mu_init, cases]
+    required: [kind, repeats, cpu_fraction, mu_init, configurations, cases]
     properties:
       kind: {const: timing}
+      configurations: {$ref: "#/$defs/nmpc_pose_configurations"}
       repeats: {type: integer, minimum: 1}
       cpu_fraction: {$ref: "#/$defs/positive"}
       mu_init: {$ref: "#/$defs/positive"}
@@ -655,9 +669,10 @@ $defs:
   nmpc_pose_scale:
     type: object
     additionalProperties: false
-    required: [kind, base, robot_counts, seeds, radius_m, max_duration_s, cpu_fraction]
+    required: [kind, base, robot_counts, seeds, radius_m, max_duration_s, cpu_fraction, configurations]
     properties:
       kind: {const: scale}
+      configurations: {$ref: "#/$defs/nmpc_pose_configurations"}
       cpu_fraction: {$ref: "#/$defs/positive"}
       base: {$ref: "#/$defs/nmpc_pose_pose"}
       robot_counts: {type: array, minItems: 1, items: {type: integer, minimum: 2}}

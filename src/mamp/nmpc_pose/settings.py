@@ -15,7 +15,7 @@ import numpy as np
 from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
 from mamp.repro.params import from_params
 
-SOLVERS = ("reference", "tuned")
+SOLVERS = ("reference", "tuned", "rti", "sqp2")   # IPOPT (Algorithm 1), tuned IPOPT, RTI-HPIPM, 2 SQP steps
 PLANTS = ("exact", "rk4")
 PREDICTIONS = ("euler", "exact")
 
@@ -59,6 +59,10 @@ class PoseSettings:
     solver: str                      # "reference" (Algorithm 1) or "tuned"
     shooting: str = "multiple"
     prediction: str = "euler"        # Eq. (3.57); "exact": the plant's own step (an alternative reading)
+    terminal_weight: float = 0.0     # 0: none (Eq. 3.67); > 0: terminal cost ||X(N) - X_ref||^2 with P = w Q (a reading)
+    soft_distance_weight: float = 0.0  # 0: hard rows (Eq. 3.68); > 0: exact L1 penalty weight (robust step)
+    stall_window_s: float = 0.0      # 0: off; > 0: re-plan when no robot moved for this long (stall detector)
+    stall_motion_m: float = 0.05     # "no motion": every measured position within this distance over the window
 
     def __post_init__(self) -> None:
         starts, goals = _poses("starts", self.starts), _poses("goals", self.goals)
@@ -79,6 +83,17 @@ class PoseSettings:
             raise ParameterError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
         if self.prediction not in PREDICTIONS:
             raise ParameterError(f"prediction must be one of {PREDICTIONS}, got {self.prediction!r}")
+        require_positive("stall_motion_m", self.stall_motion_m)
+        for name in ("terminal_weight", "soft_distance_weight", "stall_window_s"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value >= 0):
+                raise ParameterError(f"{name} must be a finite number >= 0, got {value}")
+        if self.soft_distance_weight > 0 and self.solver in ("rti", "sqp2"):
+            raise ParameterError("soft_distance_weight needs an IPOPT solver (reference or tuned): the soft rows' "
+                                 "slacks lie outside the stages of the structure-exploiting QP")
+        if 0 < self.stall_window_s < 2 * self.ts_s:
+            raise ParameterError(f"stall_window_s must cover at least two samples (2 Ts = {2 * self.ts_s:g} s), "
+                                 f"got {self.stall_window_s}")
         noise = _positive_diag("odometry_noise_std", self.odometry_noise_std, 3, False)
         object.__setattr__(self, "odometry_noise_std", noise)
         for name, poses in (("starts", starts), ("goals", goals)):
@@ -122,8 +137,12 @@ class TimingSettings:
     repeats: int
     cpu_fraction: float              # tuned: max_cpu_time = cpu_fraction * Ts
     mu_init: float                   # tuned: IPOPT mu_init
+    configurations: tuple = ("reference", "tuned")   # the first is the baseline of the speed-ups
 
     def __post_init__(self) -> None:
+        _configurations(self.configurations)
+        if self.configurations[0] != "reference":
+            raise ParameterError(f"configurations must start with the baseline 'reference', got {self.configurations}")
         require_int_at_least("repeats", self.repeats, 1)
         require_positive("cpu_fraction", self.cpu_fraction)
         require_positive("mu_init", self.mu_init)
@@ -139,8 +158,10 @@ class ScaleSettings:
     radius_m: float
     max_duration_s: float
     cpu_fraction: float = 1.0        # tuned: max_cpu_time = cpu_fraction * Ts
+    configurations: tuple = ("tuned",)   # solver configurations swept (the first gives success_fraction)
 
     def __post_init__(self) -> None:
+        _configurations(self.configurations)
         require_positive("cpu_fraction", self.cpu_fraction)
         if not self.robot_counts:
             raise ParameterError("robot_counts must list at least one robot count")
@@ -150,6 +171,16 @@ class ScaleSettings:
             raise ParameterError("seeds must list at least one seed")
         require_positive("radius_m", self.radius_m)
         require_positive("max_duration_s", self.max_duration_s)
+
+
+def _configurations(value: Any) -> tuple[str, ...]:
+    names = tuple(value)
+    if not names:
+        raise ParameterError("configurations must list at least one solver configuration")
+    unknown = [n for n in names if n not in SOLVERS]
+    if unknown or len(set(names)) != len(names):
+        raise ParameterError(f"configurations must be distinct names from {SOLVERS}, got {list(names)}")
+    return names
 
 
 def pose_from_params(params: Mapping[str, Any]) -> PoseSettings:
@@ -170,10 +201,11 @@ def shooting_from_params(params: Mapping[str, Any]) -> ShootingSettings:
 
 
 def timing_from_params(params: Mapping[str, Any]) -> TimingSettings:
-    known = {"kind", "cases", "repeats", "cpu_fraction", "mu_init"}
+    known = {"kind", "cases", "repeats", "cpu_fraction", "mu_init", "configurations"}
     if set(params) - known or known - set(params) - {"kind"}:
         raise ConfigError(f"TimingSettings needs exactly {sorted(known - {'kind'})}, got {sorted(params)}")
-    return TimingSettings(_cases(params, "cases"), params["repeats"], params["cpu_fraction"], params["mu_init"])
+    return TimingSettings(_cases(params, "cases"), params["repeats"], params["cpu_fraction"], params["mu_init"],
+                          tuple(params["configurations"]))
 
 
 def scale_from_params(params: Mapping[str, Any]) -> ScaleSettings:
@@ -184,4 +216,5 @@ def scale_from_params(params: Mapping[str, Any]) -> ScaleSettings:
         raise ConfigError("missing parameter(s) ['base'] for ScaleSettings")
     return from_params(ScaleSettings, {**params, "base": pose_from_params(base),
                                        "robot_counts": tuple(params.get("robot_counts", ())),
+                                       "configurations": tuple(params.get("configurations", ("tuned",))),
                                        "seeds": tuple(params.get("seeds", ()))})

@@ -8,6 +8,7 @@ No file I/O.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 
 import numpy as np
 import pandas as pd
@@ -19,34 +20,61 @@ from mamp.nmpc import (
     OcpSpec,
     PairwiseDistance,
     QuadraticCost,
+    SolverConfig,
+    StallPolicy,
+    TerminalCost,
     pairwise_min_distance,
     pairwise_min_distance_continuous,
     reference_config,
+    rti_config,
     run_closed_loop,
     tuned_config,
 )
 from mamp.nmpc_pose.settings import PoseSettings, ScaleSettings, ShootingSettings, TimingSettings
+from mamp.repro.errors import ParameterError
 from mamp.repro.results import SimulationResult
 from mamp.robots.unicycle import wrap_angle
 
 
 def ocp_spec(s: PoseSettings, shooting: str | None = None) -> OcpSpec:
-    """Eq. (3.69) for the settings: Q, R of Eq. (3.79) per robot, Eq. (3.68) when m > 1."""
-    constraints = (PairwiseDistance(),) if s.n_robots > 1 else ()
+    """Eq. (3.69) for the settings: Q, R of Eq. (3.79) per robot, Eq. (3.68) when m > 1.
+
+    Two readings beyond Eq. (3.69): ``terminal_weight > 0`` adds ``||X(N) - X_ref||^2_P`` with P = w Q per
+    robot; ``soft_distance_weight > 0`` softens Eq. (3.68) with an exact L1 penalty (slacks reported).
+    """
+    constraints = (PairwiseDistance(s.soft_distance_weight),) if s.n_robots > 1 else ()
+    costs = [QuadraticCost(np.diag(s.q_diag), np.diag(s.r_diag))]
+    if s.terminal_weight > 0:
+        costs.append(TerminalCost(np.kron(np.eye(s.n_robots), s.terminal_weight * np.diag(s.q_diag))))
     return OcpSpec(
         n_agents=s.n_robots, horizon=s.horizon, dt=s.ts_s,
-        costs=(QuadraticCost(np.diag(s.q_diag), np.diag(s.r_diag)),), constraints=constraints,
+        costs=tuple(costs), constraints=constraints,
         state_lower=(-s.xy_bound_m, -s.xy_bound_m, -np.inf), state_upper=(s.xy_bound_m, s.xy_bound_m, np.inf),
         input_lower=(-s.v_max_mps, -s.w_max_radps), input_upper=(s.v_max_mps, s.w_max_radps),
         shooting=shooting or s.shooting, dynamics=PREDICTION_MODELS[s.prediction],
     )
 
 
+def solver_config(name: str, ts_s: float, cpu_fraction: float = 0.5, mu_init: float = 1e-4) -> SolverConfig:
+    """The named configurations: IPOPT with Algorithm 1's options (reference), tuned IPOPT, and the
+    Gauss-Newton SQP with HPIPM on the stage-ordered NLP, one QP per sample (rti) or two (sqp2)."""
+    if name == "reference":
+        return reference_config()
+    if name == "tuned":
+        return tuned_config(ts_s, cpu_fraction, mu_init)
+    if name == "rti":
+        return rti_config("hpipm", 1)
+    if name == "sqp2":
+        return rti_config("hpipm", 2)
+    raise ParameterError(f"unknown solver configuration {name!r}")
+
+
 def controller_for(s: PoseSettings, solver: str | None = None, shooting: str | None = None,
                    cpu_fraction: float = 0.5, mu_init: float = 1e-4) -> NmpcController:
-    name = solver or s.solver
-    config = reference_config() if name == "reference" else tuned_config(s.ts_s, cpu_fraction, mu_init)
-    return NmpcController(ocp_spec(s, shooting), config)
+    stall = StallPolicy(window_steps=max(2, int(round(s.stall_window_s / s.ts_s))), min_motion_m=s.stall_motion_m,
+                        goal_tolerance_m=s.goal_position_tolerance_m) if s.stall_window_s > 0 else None
+    return NmpcController(ocp_spec(s, shooting), solver_config(solver or s.solver, s.ts_s, cpu_fraction, mu_init),
+                          stall=stall)
 
 
 def nmpc_parameters(s: PoseSettings) -> dict[str, np.ndarray]:
@@ -118,6 +146,8 @@ def solve_time_metrics(log: ClosedLoopLog, ts: float, prefix: str = "") -> dict[
         f"{prefix}failures": log.failures,
         f"{prefix}fallback_steps": int(log.fallback.sum()),
         f"{prefix}retried_steps": int(log.retried.sum()) if log.retried is not None else 0,
+        f"{prefix}max_slack": float(log.max_slack.max()) if log.max_slack is not None and log.max_slack.size else 0.0,
+        f"{prefix}replanned_steps": int(np.sum(log.replanned != "")) if log.replanned is not None else 0,
         f"{prefix}failure_statuses": ", ".join(sorted(set(log.status[~log.success].tolist()))),
         f"{prefix}steps": int(times.size),
     }
@@ -203,9 +233,10 @@ def closed_loop_cost(s: PoseSettings, log: ClosedLoopLog) -> float:
 
 
 def simulate_timing(settings: TimingSettings) -> SimulationResult:
-    """Reference (Algorithm 1, primal warm start) versus tuned (dual warm start, adaptive mu, CPU cap) configurations.
+    """Reference (Algorithm 1, primal warm start) versus the other configurations (tuned IPOPT: dual warm
+    start, adaptive mu, CPU cap; rti / sqp2: Gauss-Newton SQP with HPIPM, one or two QPs per sample).
 
-    The two configurations run alternately in the same process, ``repeats`` times each; the
+    The configurations run alternately in the same process, ``repeats`` times each; the
     per-step time is the median over the repeats (a shared machine preempts single solves, a
     step's own cost is the same in every repeat), and a step counts as failed when it fails in
     most repeats (the sum over all repeats is kept too). Wall and CPU time are both kept; the
@@ -213,7 +244,7 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
     difference of the tuned plant trajectory from the reference one and both closed-loop costs.
     """
     metrics, rows, per_step = {}, [], {}
-    solvers = ("reference", "tuned")
+    solvers = settings.configurations
     for name, s in settings.cases.items():
         runs: dict[str, list[ClosedLoopLog]] = {solver: [] for solver in solvers}
         for _ in range(settings.repeats):
@@ -264,15 +295,25 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
             metrics[f"{name}_{solver}_iterations_max"] = row["iterations (max)"]
             metrics[f"{name}_{solver}_closed_loop_cost"] = row["closed-loop cost"]
             metrics[f"{name}_{solver}_all_reached"] = bool(pose_metrics(s, logs[0])[0]["all_reached"])
-        ref, tuned = runs["reference"][0].states, runs["tuned"][0].states
-        n = min(len(ref), len(tuned))
-        deviation = float(np.linalg.norm(ref[:n, :, :2] - tuned[:n, :, :2], axis=2).max())
-        metrics[f"{name}_max_position_deviation_m"] = deviation
-        rows[-1]["max position deviation from reference [m]"] = deviation
-        rows[-2]["max position deviation from reference [m]"] = 0.0
-        metrics[f"{name}_median_speedup"] = medians["reference"] / medians["tuned"]
-        metrics[f"{name}_cpu_median_speedup"] = (float(np.median(per_step[f"{name}_reference_cpu_time_s"][1:]))
-                                                 / float(np.median(per_step[f"{name}_tuned_cpu_time_s"][1:])))
+            metrics[f"{name}_{solver}_p95_over_ts"] = row["p95 [ms]"] / 1e3 / s.ts_s
+            metrics[f"{name}_{solver}_median_over_ts"] = medians[solver] / s.ts_s
+        reference_states = runs["reference"][0].states
+        reference_cost = metrics[f"{name}_reference_closed_loop_cost"]
+        for solver, row in zip(solvers, rows[-len(solvers):]):
+            states = runs[solver][0].states
+            n = min(len(reference_states), len(states))
+            deviation = float(np.linalg.norm(reference_states[:n, :, :2] - states[:n, :, :2], axis=2).max())
+            row["max position deviation from reference [m]"] = deviation
+            row["median speed-up vs reference"] = medians["reference"] / medians[solver]
+            row["closed-loop cost / reference"] = row["closed-loop cost"] / reference_cost
+            metrics[f"{name}_{solver}_median_speedup"] = row["median speed-up vs reference"]
+            metrics[f"{name}_{solver}_cost_ratio"] = row["closed-loop cost / reference"]
+            metrics[f"{name}_{solver}_max_position_deviation_m"] = deviation
+        if "tuned" in solvers:      # the names of the first timing claims (tuned against the reference)
+            metrics[f"{name}_max_position_deviation_m"] = metrics[f"{name}_tuned_max_position_deviation_m"]
+            metrics[f"{name}_median_speedup"] = metrics[f"{name}_tuned_median_speedup"]
+            metrics[f"{name}_cpu_median_speedup"] = (float(np.median(per_step[f"{name}_reference_cpu_time_s"][1:]))
+                                                     / float(np.median(per_step[f"{name}_tuned_cpu_time_s"][1:])))
     table = pd.DataFrame(rows)
     arrays = {f"table_{i}": table[c].to_numpy() for i, c in enumerate(table.columns)}
     arrays["table_columns"] = np.array(table.columns, dtype=str)
@@ -293,30 +334,39 @@ def random_swap(m: int, radius: float, seed: int) -> tuple[np.ndarray, np.ndarra
 def simulate_scale(settings: ScaleSettings) -> SimulationResult:
     """The engine on random swaps with m robots: per-step solve time and success against m."""
     rows = []
-    for m in settings.robot_counts:
-        for seed in settings.seeds:
-            starts, goals = random_swap(m, settings.radius_m, seed)
-            s = dataclasses.replace(settings.base, starts=tuple(map(tuple, starts)), goals=tuple(map(tuple, goals)),
-                                    max_duration_s=settings.max_duration_s, seed=seed)
-            log = run_pose(s, cpu_fraction=settings.cpu_fraction)
-            metrics, _ = pose_metrics(s, log)
-            ok = (metrics["all_reached"] and metrics["failures"] == 0
-                  and metrics["min_pairwise_distance_m"] >= s.d_min_m - 0.01)
-            rows.append({"m": m, "seed": seed, "median_s": metrics["solve_time_median_s"],
-                         "p95_s": metrics["solve_time_p95_s"], "max_s": metrics["solve_time_max_s"],
-                         "first_s": metrics["solve_time_first_s"], "failures": metrics["failures"],
-                         "all_reached": metrics["all_reached"], "min_distance_m": metrics["min_pairwise_distance_m"],
-                         "time_to_goal_s": metrics["time_to_goal_s"], "success": ok,
-                         "timeouts": int(np.sum(log.status == "Maximum_CpuTime_Exceeded")),
-                         "infeasible": int(np.sum(log.status == "Infeasible_Problem_Detected")),
-                         "iterations_median": float(np.median(log.iterations[1:])),
-                         "max_final_position_error_m": metrics["max_final_position_error_m"],
-                         "steps_over_half_ts": int(np.sum(log.solve_time_s[1:] > s.ts_s / 2)),
-                         "variables": (5 * s.horizon + 3) * m, "distance_rows": s.horizon * m * (m - 1) // 2})
+    for m, seed, configuration in itertools.product(settings.robot_counts, settings.seeds, settings.configurations):
+        starts, goals = random_swap(m, settings.radius_m, seed)
+        s = dataclasses.replace(settings.base, starts=tuple(map(tuple, starts)), goals=tuple(map(tuple, goals)),
+                                max_duration_s=settings.max_duration_s, seed=seed, solver=configuration)
+        log = run_pose(s, cpu_fraction=settings.cpu_fraction)
+        metrics, _ = pose_metrics(s, log)
+        ok = (metrics["all_reached"] and metrics["failures"] == 0
+              and metrics["min_pairwise_distance_m"] >= s.d_min_m - 0.01)
+        rows.append({"m": m, "seed": seed, "configuration": configuration,
+                     "median_s": metrics["solve_time_median_s"],
+                     "p95_s": metrics["solve_time_p95_s"], "max_s": metrics["solve_time_max_s"],
+                     "first_s": metrics["solve_time_first_s"], "failures": metrics["failures"],
+                     "all_reached": metrics["all_reached"], "min_distance_m": metrics["min_pairwise_distance_m"],
+                     "min_distance_continuous_m": metrics["min_pairwise_distance_continuous_m"],
+                     "time_to_goal_s": metrics["time_to_goal_s"], "success": ok,
+                     "timeouts": int(np.sum(log.status == "Maximum_CpuTime_Exceeded")),
+                     "infeasible": int(np.sum(log.status == "Infeasible_Problem_Detected")),
+                     "iterations_median": float(np.median(log.iterations[1:])),
+                     "max_final_position_error_m": metrics["max_final_position_error_m"],
+                     "steps_over_half_ts": int(np.sum(log.solve_time_s[1:] > s.ts_s / 2)),
+                     "variables": (5 * s.horizon + 3) * m, "distance_rows": s.horizon * m * (m - 1) // 2})
     table = pd.DataFrame(rows)
-    by_m = table.groupby("m")["median_s"].median()
-    metrics = {"cases": len(table), "success_fraction": float(table["success"].mean()),
+    first = table[table["configuration"] == settings.configurations[0]]
+    by_m = first.groupby("m")["median_s"].median()
+    metrics = {"cases": len(first), "success_fraction": float(first["success"].mean()),
                "median_ratio_largest_smallest": float(by_m.iloc[-1] / by_m.iloc[0]),
                "largest_m": int(by_m.index[-1]), "ts_s": settings.base.ts_s,
                "cpu_cap_s": settings.cpu_fraction * settings.base.ts_s}
+    ts = settings.base.ts_s
+    for configuration, part in table.groupby("configuration"):
+        at_most_12 = part[part["m"] <= 12]
+        metrics[f"{configuration}_success_fraction"] = float(part["success"].mean())
+        metrics[f"{configuration}_median_over_ts_max"] = float(at_most_12["median_s"].max() / ts)
+        metrics[f"{configuration}_p95_over_ts_max"] = float(at_most_12["p95_s"].max() / ts)
+        metrics[f"{configuration}_max_over_ts_max"] = float(at_most_12["max_s"].max() / ts)
     return SimulationResult({c: table[c].to_numpy() for c in table.columns}, metrics)
