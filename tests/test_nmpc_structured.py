@@ -129,3 +129,14 @@ def test_the_stall_detector_resolves_a_head_on_deadlock():
 def test_bad_solver_input_names_the_parameter(make, message):
     with pytest.raises(ParameterError, match=message):
         make()
+
+
+def test_timing_scenarios_claim_the_whole_machine():
+    """Scenario kinds that measure time run alone in the workflow (threads = all cores); the others take one."""
+    from mamp.studies import scenario_threads
+    assert scenario_threads("nmpc_pose", {"kind": "timing"}, 2) == 2
+    assert scenario_threads("nmpc_pose", {"kind": "scale"}, 8) == 8
+    assert scenario_threads("nmpc_pose", {"kind": "pose"}, 2) == 1
+    assert scenario_threads("octopus", {"kind": "timing"}, 2) == 2
+    rules = open("workflow/rules/common.smk").read()
+    assert "threads: simulation_threads" in rules and "threads: workflow.cores" in rules

@@ -32,6 +32,11 @@ def get_study(study_id: str) -> Study:
     return importlib.import_module(modules[study_id]).STUDY
 
 
+def scenario_threads(study_id: str, scenario: dict, cores: int) -> int:
+    """Cores a scenario's job claims: all of them when its kind measures time (``Study.timed_kinds``), else one."""
+    return cores if scenario.get("kind") in get_study(study_id).timed_kinds else 1
+
+
 def all_studies() -> list[Study]:
     return [get_study(study_id) for study_id in STUDY_MODULES]
 

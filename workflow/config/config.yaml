@@ -617,7 +617,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
     # distance-row multiplier measured along sc1_sim's reference run (1.4e3; sc2_sim: 147).
     sc3_sim_soft:
       <<: *sc3
-      soft_distance_weight: 1.0e5
+      soft_distance_weight: 100000.0
     # Stall detector (2 s without motion -> re-plan from straight and detour guesses) in the experiment
     # conditions whose swaps stall in head-on pairs at d_min = 0.4 m.
     sc1_exp_stall:

@@ -4,7 +4,8 @@
 import json
 from pathlib import Path
 
-from mamp.studies import STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table, get_study
+from mamp.studies import (STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table, get_study,
+                          scenario_threads)
 
 PY = sys.executable
 SRC = Path("src/mamp")
@@ -20,6 +21,11 @@ def study_sources(study):
     files = sorted(str(p) for p in (SRC / study).rglob("*.py") if p.name not in REPORT_ONLY)
     shared = sorted(str(p) for package in SHARED_PACKAGES for p in (SRC / package).rglob("*.py"))
     return files + shared + SIMULATION_SUPPORT
+
+
+def simulation_threads(wildcards):
+    """Scenarios that measure time run alone: they claim every core, so nothing runs beside them."""
+    return scenario_threads(wildcards.study, config[wildcards.study]["scenarios"][wildcards.scenario], workflow.cores)
 
 
 def result_files(study, scenario):
@@ -70,6 +76,7 @@ rule simulate:
         # the scenario's parameters from the validated config (so --configfile/--config
         # are honoured); a change of them reruns this scenario only, a new commit does not
         spec=lambda wc: json.dumps(config[wc.study]["scenarios"][wc.scenario], sort_keys=True),
+    threads: simulation_threads
     log:
         "logs/{study}/{scenario}.log",
     shell:
@@ -121,5 +128,6 @@ rule benchmark:
         name="bench_[A-Za-z0-9_]+",
     log:
         "logs/benchmarks/{name}.log",
+    threads: workflow.cores  # a benchmark claims the whole machine: nothing runs beside it
     shell:
         "{PY} -m mamp bench {wildcards.name} > {log} 2>&1"

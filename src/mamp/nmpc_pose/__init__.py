@@ -62,6 +62,7 @@ STUDY = Study(
     summary=SUMMARY,
     observations=observations,
     kinds={"pose": run_pose, "shooting": run_shooting, "timing": run_timing, "scale": run_scale},
+    timed_kinds=("timing", "scale", "shooting"),
     figures=(
         FigureSpec("fig_3_24", "Snapshots of the Gazebo Simulation of Scenario 1. The robots' Goal Poses Are: "
                    "x_g1 = [1 -1 -0.785], x_g2 = [-1 -1 -2.356], x_g3 = [1 1 0.785], x_g4 = [-1 1 2.356].",

@@ -65,6 +65,7 @@ STUDY = Study(
     summary=SUMMARY,
     observations=observations,
     kinds={"tracking": run_tracking, "sweep": run_sweep, "timing": run_timing},
+    timed_kinds=("timing",),
     figures=(
         FigureSpec("fig_2_12", "(a) Snapshots of the Simulated Hyper-Redundant Robot Tracking the Linear Trajectory "
                    "Eq. (2.63). Average Tracking RMSE = 0.032 cm. (b) Time Evolution of the Desired Position (x, y, z) "

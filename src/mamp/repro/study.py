@@ -64,6 +64,7 @@ class Study:
     benchmarks: tuple[BenchmarkSpec, ...] = ()
     summary: str = ""  # the report's introduction to the study (Markdown)
     observations: Callable[[Path], str] | None = None  # results folder -> Markdown, beyond the claims
+    timed_kinds: tuple[str, ...] = ()  # scenario kinds that measure time: their jobs claim the whole machine
 
     def figure(self, name: str) -> FigureSpec:
         return _by_name(self.figures, name, "figure", self.id)
