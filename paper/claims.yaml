@@ -2980,6 +2980,7 @@
     Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
     terminal cost keeps an offset of a few cm.'
   note: chosen
+  repaired_by: [nmpc_pose.m1_terminal.reached]
   known_failure:
     reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
       robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
@@ -3067,6 +3068,7 @@
     Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
     terminal cost keeps an offset of a few cm.'
   note: chosen
+  repaired_by: [nmpc_pose.m3_terminal.reached]
   known_failure:
     reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
       robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
@@ -3171,6 +3173,7 @@
     Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
     terminal cost keeps an offset of a few cm.'
   note: 'goals of Fig. 3.26; the V start is chosen; d_min = 0.2 (chosen: goals 3 and 4 are only 0.25 m apart)'
+  repaired_by: [nmpc_pose.sc2_sim_terminal.reached]
   known_failure:
     reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
       robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
@@ -3244,6 +3247,7 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+  repaired_by: [nmpc_pose.sc3_sim_exact_prediction.min_distance]
   known_failure:
     reason: Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but
       sc3_sim runs at Ts = 0.35 s (Table 3.1), where one exact step at the input bounds lands 3.7 cm from the Euler point
@@ -3303,6 +3307,7 @@
     terminal cost keeps an offset of a few cm.'
   note: square at +-0.71 m (Fig. 3.25, garbled goals read as the simulation's layout), Ts = 0.1, Np = 45, d_min = 0.4 (hardware
     script), odometry noise
+  repaired_by: [nmpc_pose.sc1_exp_stall.reached]
   known_failure:
     reason: With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1 and 2 on the bottom edge, each 0.9 m short
       of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan;
@@ -3421,6 +3426,7 @@
     Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal point. The NMPC without
     terminal cost keeps an offset of a few cm.'
   note: goals of Fig. 3.29; Ts = 0.3, Np = 35, v in +-0.15, w in +-1.5, d_min = 0.4, odometry noise
+  repaired_by: [nmpc_pose.sc3_exp_stall.reached]
   known_failure:
     reason: 'With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1, 3 on y = -0.4 and 4, 6 on y = +0.4,
       each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns
@@ -3505,6 +3511,7 @@
   band_reason: The dissertation reports no failure; any failed step (counted, with the fallback applied) fails the predicate.
     One claim per scenario (was one sum over the three).
   note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
+  repaired_by: [nmpc_pose.sc3_sim_soft.no_solver_failures]
   known_failure:
     reason: 'The 4 failures (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has
       put a pair 0.5-4 cm inside d_min. The problem is feasible at each of them (one step along the measured headings can
@@ -3530,6 +3537,7 @@
     delta > 0; delta is not in the text, the author''s 4-robot script''s 0.05 is used (errata). The run stops at the first
     sample below delta, so the loop ends exactly when the smallest error over the run is at most 0.05.'
   note: The run stops at the stop test or at its time cap (30 s); the position tolerance decides 'reached'.
+  repaired_by: [nmpc_pose.sc1_sim_terminal.plateau]
   known_failure:
     reason: 'Without a terminal cost the closed loop settles at a fixed point of the NMPC short of the goal poses: at the
       pose where the run ends the optimal first input is ~0 for every robot (the mechanism of the lateral-offset equilibria,
@@ -3638,6 +3646,7 @@
     radius (about 0.105 m; Sec. 3.3.3 defines d_min as twice that circle''s diameter): within it the robot covers its goal
     point. The NMPC without terminal cost keeps an offset of a few cm.'
   note: 'sc1_sim with horizon 25 (Table 3.1: 50); everything else as sc1_sim.'
+  repaired_by: [nmpc_pose.sc1_np25_terminal.reached]
   known_failure:
     reason: 'Without a terminal cost a 25-step horizon leaves each robot at a fixed point of the NMPC off its goal: at its goal
       heading, where the Q-weighted position error (Q = diag(1, 5, 0.1), Eq. 3.79) has no component along the heading, so
@@ -3842,6 +3851,7 @@
   band_reason: 'The issue''s target, written before measuring: below Ts / 2 on every step after the (offline) first one. The
     CPU cap (Ts / 2) makes a timed-out step count as a failure (next claim), so both must hold.'
   note: Shared 2-core machine; timings measured in the same process for both configurations.
+  repaired_by: [nmpc_pose.rti_median_sc1_sim]
   known_failure:
     reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
       next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs
@@ -3864,6 +3874,7 @@
     max: 0
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
+  repaired_by: [nmpc_pose.rti_no_failures_sc1_sim, nmpc_pose.sqp2_no_failures_sc1_sim]
   known_failure:
     reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
       next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs
@@ -3960,6 +3971,7 @@
     max: 0
   band_reason: 'A step that hits the CPU cap is a failure; predicate: none.'
   note: Fallback (shifted previous plan) would be applied and counted.
+  repaired_by: [nmpc_pose.rti_no_failures_sc3_sim, nmpc_pose.sqp2_no_failures_sc3_sim]
   known_failure:
     reason: At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one
       step can open every pair beyond d_min and IPOPT from rest solves it), as in the reference run; under the Ts/2 CPU cap
@@ -3983,6 +3995,7 @@
   band_reason: 'The issue''s target, written before measuring (anchor: 10 ms reference versus about 5 ms with warm duals on
     Scenario 1).'
   note: Same closed loop (same scenario, same steps cap) for both configurations.
+  repaired_by: [nmpc_pose.rti_speedup_sc3_sim, nmpc_pose.sqp2_speedup_sc3_sim]
   known_failure:
     reason: 'At Ts = 0.35 s the robots move up to 7.7 cm per step, so consecutive problems differ much: the warm-started tuned
       solver still needs a median 9 IPOPT iterations against the reference''s 15 (more than half), and each of its iterations
@@ -4006,6 +4019,7 @@
   band_reason: 'Not in the dissertation; predicate fixed before running: every case (each m, each seed) ends with all robots
     within 0.1 m of their goals, no failed solve and no distance violation beyond 1 cm.'
   note: 'Random swaps: starts on a circle, goals antipodal with a random rotation (seeded).'
+  repaired_by: [nmpc_pose.scale_rti_success]
   known_failure:
     reason: 'Three mechanisms shown elsewhere: warm-start infeasibility reports on feasible steps (m = 4, 8; as in sc3_sim),
       the lateral offset equilibrium without terminal cost (m = 8 ends 0.107 m from a goal), and steps that need 13-18 IPOPT

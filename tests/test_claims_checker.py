@@ -247,3 +247,19 @@ def test_a_figure_caption_names_the_failed_claims_on_its_runs():
     line = failures_line(shown)
     assert "x.a</code> (unexplained; reproduced 5 against 1.0)" in line
     assert failures_line(figure_failures(table, "x", ["nothing"])) == ""
+
+
+def test_repaired_by_links_a_literal_row_to_its_repair_and_must_name_a_claim(tmp_path):
+    from mamp.repro.claims import load_claims
+    from mamp.repro.errors import ClaimError
+    base = ("- id: s.literal\n  study: s\n  where: w\n  statement: st\n  paper: 1\n  unit: u\n  kind: qualitative\n"
+            "  note: n\n  metric: a:b\n  band: {max: 1}\n  band_reason: r\n  repaired_by: [{target}]\n"
+            "- id: s.repair\n  study: s\n  where: w\n  statement: st\n  paper: n/a\n  unit: u\n  kind: target\n"
+            "  note: n\n  metric: a:c\n  band: {max: 1}\n  band_reason: r\n")
+    good = tmp_path / "good.yaml"
+    good.write_text(base.replace("{target}", "s.repair"))
+    assert load_claims(good)[0].repaired_by == ("s.repair",)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(base.replace("{target}", "s.nowhere"))
+    with pytest.raises(ClaimError, match="repaired_by names no other claim"):
+        load_claims(bad)

@@ -74,7 +74,7 @@ COLUMNS = ("id", "study", "kind", "where", "statement", "paper", "reproduced", "
            "metric", "band_reason", "known_failure", "evidence", "expected", "explained", "machine_dependent",
            "alternatives", "error", "not_applicable")
 REQUIRED = ("id", "study", "where", "statement", "paper", "unit", "kind", "note")
-OPTIONAL = ("metric", "band", "band_reason", "known_failure", "machine_dependent", "alternatives")
+OPTIONAL = ("metric", "band", "band_reason", "known_failure", "machine_dependent", "alternatives", "repaired_by")
 REFERENCE = re.compile(r"\{([A-Za-z0-9_.\-]+):([A-Za-z0-9_.\-]+)\}")
 
 
@@ -171,6 +171,7 @@ class Claim:
     expected: Band | None = None  # where the failing metric must lie for the failure to be the one explained
     machine_dependent: bool = False  # a measured time: reported, never gating (performance is benchmarked, never timed in tests)
     alternatives: dict[str, str] = field(default_factory=dict)  # other readings: shown, never used to pass
+    repaired_by: tuple[str, ...] = ()  # claims of a documented repair (another reading or method) of this literal row
 
     def references(self) -> list[tuple[str, str]]:
         """The ``(scenario, key)`` pairs the metric expression and the alternatives read."""
@@ -236,13 +237,16 @@ def claim_from_entry(entry: Mapping[str, Any]) -> Claim:
     if not isinstance(alternatives, Mapping) or not all(isinstance(v, str) and v for v in alternatives.values()):
         raise ClaimError(f"claim {claim_id}: alternatives must map reading names to metrics, got {alternatives!r}")
     band = parse_band(entry["band"], entry["paper"], claim_id)
+    repaired = entry.get("repaired_by") or []
+    if not isinstance(repaired, list) or not all(isinstance(r, str) and r for r in repaired):
+        raise ClaimError(f"claim {claim_id}: repaired_by must list claim ids, got {repaired!r}")
     reason, evidence, expected = _known_failure(entry, claim_id)
     if expected is not None and _inside(expected, band):
         raise ClaimError(f"claim {claim_id}: known_failure.expected {expected.text()} lies inside the band "
                              f"{band.text()}: a failure cannot be there")
     return Claim(**{k: entry[k] for k in REQUIRED}, metric=entry["metric"], band=band,
                  band_reason=entry["band_reason"], known_failure=reason, evidence=evidence, expected=expected,
-                 machine_dependent=machine, alternatives=dict(alternatives))
+                 machine_dependent=machine, alternatives=dict(alternatives), repaired_by=tuple(repaired))
 
 
 def load_claims(path: Path | None = None) -> list[Claim]:
@@ -252,6 +256,11 @@ def load_claims(path: Path | None = None) -> list[Claim]:
     duplicates = sorted({i for i in ids if ids.count(i) > 1})
     if duplicates:
         raise ClaimError(f"duplicate claim ids: {duplicates}")
+    known = set(ids)
+    for claim in claims:
+        missing = [r for r in claim.repaired_by if r not in known or r == claim.id]
+        if missing:
+            raise ClaimError(f"claim {claim.id}: repaired_by names no other claim: {missing}")
     return claims
 
 
@@ -361,6 +370,7 @@ def evaluate(claim: Claim, lookup: MetricLookup, applies: Applicability | None =
         "band_reason": claim.band_reason, "known_failure": claim.known_failure, "evidence": claim.evidence,
         "expected": claim.expected.text() if claim.expected else "", "explained": False,
         "machine_dependent": claim.machine_dependent, "alternatives": "", "error": "", "not_applicable": "",
+        "repaired_by": ", ".join(claim.repaired_by),
     }
     if claim.kind == "not-computational":
         return {**row, "reproduced": "", "status": "not-computational"}

@@ -58,7 +58,7 @@ def kind_counts_html(table: pd.DataFrame, kind: str) -> str:
     return counts_html(kind_counts(table, kind))
 
 
-def _status_cell(row: pd.Series) -> str:
+def _status_cell(row: pd.Series, statuses: dict[str, str] | None = None) -> str:
     label = row["status"]
     if label == "failed" and str(row.get("explained", "")) == "True":
         label = "failed (explained)"
@@ -68,6 +68,11 @@ def _status_cell(row: pd.Series) -> str:
     if str(row.get("known_failure", "")):
         notes.append(f"<b>explained:</b> {html.escape(str(row['known_failure']))} (evidence: "
                      f"<code>{html.escape(str(row['evidence']))}</code>; expected {html.escape(str(row['expected']))})")
+    repaired = [r.strip() for r in str(row.get("repaired_by", "") or "").split(",") if r.strip()]
+    if repaired:
+        listed = ", ".join(f"<code>{html.escape(r)}</code> ({html.escape((statuses or {}).get(r, '?'))})"
+                           for r in repaired)
+        notes.append(f"<b>repaired by:</b> {listed}")
     if str(row.get("error", "")):
         notes.append(f"<b>error:</b> {html.escape(str(row['error']))}")
     if str(row.get("not_applicable", "")):
@@ -80,6 +85,7 @@ def claims_html(table: pd.DataFrame, study: str, commits: dict[str, tuple[str, s
     """One study's claims: statement, paper value, reproduced value (primary reading), the other readings'
     spread, band with its reason and the commit that wrote it, status."""
     commits = band_commits() if commits is None else commits
+    statuses = dict(zip(table["id"], table["status"]))
     rows = []
     for _, row in table[table["study"] == study].iterrows():
         reproduced = row["reproduced"]
@@ -96,7 +102,7 @@ def claims_html(table: pd.DataFrame, study: str, commits: dict[str, tuple[str, s
             f"<td>{html.escape(row['statement'])}</td><td>{html.escape(str(row['paper']))}</td>"
             f"<td>{html.escape(str(reproduced))}{spread}</td><td>{html.escape(str(row['unit']))}</td>"
             f"<td>{html.escape(row['band'])}<br><small>{html.escape(row['band_reason'])}</small>{written}</td>"
-            f"{_status_cell(row)}<td><small>{html.escape(row['note'])}</small></td></tr>"
+            f"{_status_cell(row, statuses)}<td><small>{html.escape(row['note'])}</small></td></tr>"
         )
     if not rows:
         return "<p>None.</p>"
