@@ -50,7 +50,14 @@ SUMMARY = (
     "designs. Safety numbers are recomputed from the plant states. `tables/nmpc_timing.csv` compares the "
     "reference configuration with a tuned one, three interleaved repeats in one process: shifted primal and "
     "dual warm start with the model-row multipliers recomputed by a backward costate sweep, IPOPT's adaptive "
-    "barrier from mu_init = 1e-4 with the reference's tolerances and a CPU cap of Ts/2."
+    "barrier from mu_init = 1e-4 with the reference's tolerances and a CPU cap of Ts/2, and two structure-exploiting "
+    "configurations: the Gauss-Newton SQP on the stage-ordered NLP with the Riccati-based QP solver HPIPM, one QP per "
+    "sample (real-time iteration, rti) or two (sqp2), with an L1-merit line search (docs/nmpc-engine.md). "
+    "Repair readings stand beside the literal rows where a failure is the engine's: a terminal cost P = 50 Q "
+    "(the lateral-offset equilibria without terminal cost), soft distance rows with an exact L1 penalty (false "
+    "infeasibility reports of the warm start), a stall detector that re-plans from straight and detour guesses (the "
+    "head-on deadlocks at d_min = 0.4 m) and the exact prediction model (the Euler-plant distance margin); each literal "
+    "row names its repair (repaired_by)."
 )
 
 SIM = "Gazebo Simulation"
