@@ -21,13 +21,14 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from mamp.repro import paths
+from mamp.repro import paths, progress
 from mamp.repro.config import apply_overrides, load_config, parse_yaml, scenario_params, validate_scenario
 from mamp.repro.errors import MampError, ResultsError
-from mamp.repro.provenance import provenance_record, run_applicability
+from mamp.repro.provenance import elapsed_seconds, format_duration, provenance_record, run_applicability
 from mamp.repro.results import SimulationResult, load_result, save_result, save_table
 from mamp.studies import all_studies, find_benchmark, find_figure, find_table, get_study
 
@@ -67,9 +68,12 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     kind = params.get("kind")
     if kind not in study.kinds:
         raise MampError(f"scenario {scenario!r} has kind {kind!r}; study {study_id!r} knows {sorted(study.kinds)}")
-    result = study.kinds[kind](params)
+    start = time.perf_counter()
+    with progress.reporting(f"{study_id}/{scenario}"):
+        result = study.kinds[kind](params)
     record = provenance_record(study_id, scenario, params)
     record["overrides"] = overrides
+    record["elapsed_s"] = round(time.perf_counter() - start, 3)  # wall time of the simulation: `mamp list` shows it
     result = SimulationResult(result.arrays, result.metrics, result.trajectory, record)
     folder = (outdir or paths.results_dir()) / study_id / scenario
     return result, save_result(result, folder)
@@ -98,12 +102,25 @@ def output_root(args: argparse.Namespace) -> Path | None:
     return args.root if args.root is not None else args.results
 
 
+def expected_run_time(results_root: Path, study_id: str, scenario: str, applies) -> str:
+    """The wall time of the scenario's last run in ``results_root`` (its provenance), or ``unknown``;
+    ``(other parameters)`` when that run does not match the registered scenario."""
+    folder = results_root / study_id / scenario
+    seconds = elapsed_seconds(folder)
+    if seconds is None:
+        return "unknown"
+    return format_duration(seconds) + (" (other parameters)" if applies(study_id, scenario) else "")
+
+
 def cmd_list(args: argparse.Namespace) -> int:
     config = load_config(args.config)
+    root = args.results or paths.results_dir()
+    applies = run_applicability(root, config)
     for study in all_studies():
         print(f"{study.id}  (Sec. {study.section}) {study.title}")
         for name, params in config.get(study.id, {}).get("scenarios", {}).items():
-            print(f"  scenario  {name:<20} kind={params['kind']}")
+            kind = f"kind={params['kind']}"
+            print(f"  scenario  {name:<20} {kind:<16} last run {expected_run_time(root, study.id, name, applies)}")
         for spec in study.figures:
             print(f"  figure    {spec.name:<20} from {', '.join(spec.scenarios)}")
         for spec in study.tables:
@@ -215,8 +232,11 @@ def cmd_report(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="mamp", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("list", help="list studies, scenarios, figures and tables")
+    p = sub.add_parser("list", help="list studies, scenarios (with the wall time of their last run), figures "
+                                    "and tables")
     p.add_argument("--config", type=Path, help="config file (default workflow/config/config.yaml)")
+    p.add_argument("--results", type=Path, help="results root whose provenance gives the run times "
+                                                "(default results/)")
     p.set_defaults(func=cmd_list)
     p = sub.add_parser("run", help="simulate one scenario and save its results")
     p.add_argument("study")

@@ -31,6 +31,7 @@ from mamp.nmpc import (
     tuned_config,
 )
 from mamp.nmpc_pose.settings import PoseSettings, ScaleSettings, ShootingSettings, TimingSettings
+from mamp.repro import progress
 from mamp.repro.errors import ParameterError
 from mamp.repro.results import SimulationResult
 from mamp.robots.unicycle import wrap_angle
@@ -98,8 +99,16 @@ def run_pose(s: PoseSettings, solver: str | None = None, shooting: str | None = 
     def stop(measured: np.ndarray) -> bool:
         return bool(state_error_norm(measured[None], goals)[0] < s.stop_state_norm)
 
-    return run_closed_loop(controller, np.array(s.starts), nmpc_parameters(s), max_steps or s.max_steps,
-                           plant=s.plant, stop=stop, noise_std=s.odometry_noise_std, seed=s.seed)
+    steps = max_steps or s.max_steps
+    parameters = nmpc_parameters(s)
+    with progress.track("closed-loop steps", steps, bounded=True) as tracker:   # on stderr under `mamp run`
+
+        def parameters_at(k: int) -> dict[str, np.ndarray]:   # called before the solve of step k: k steps done
+            tracker.at(k)
+            return parameters
+
+        return run_closed_loop(controller, np.array(s.starts), parameters_at, steps,
+                               plant=s.plant, stop=stop, noise_std=s.odometry_noise_std, seed=s.seed)
 
 
 def time_to_goal(t: np.ndarray, position_error: np.ndarray, tolerance: float) -> float:
@@ -208,7 +217,7 @@ def simulate_pose(s: PoseSettings) -> SimulationResult:
 def simulate_shooting(settings: ShootingSettings) -> SimulationResult:
     """Multiple (Eq. 3.69) versus single shooting (Eq. 3.60-style) on the same first closed-loop steps."""
     metrics, rows = {}, []
-    for name, s in settings.cases.items():
+    for name, s in progress.each("cases", settings.cases.items()):
         medians = {}
         for shooting in ("multiple", "single"):
             log = run_pose(s, solver="reference", shooting=shooting, max_steps=settings.steps)
@@ -245,9 +254,9 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
     """
     metrics, rows, per_step = {}, [], {}
     solvers = settings.configurations
-    for name, s in settings.cases.items():
+    for name, s in progress.each("cases", settings.cases.items()):
         runs: dict[str, list[ClosedLoopLog]] = {solver: [] for solver in solvers}
-        for _ in range(settings.repeats):
+        for _ in progress.each("repeats", range(settings.repeats)):
             for solver in solvers:
                 runs[solver].append(run_pose(s, solver=solver, cpu_fraction=settings.cpu_fraction,
                                              mu_init=settings.mu_init))
@@ -334,7 +343,8 @@ def random_swap(m: int, radius: float, seed: int) -> tuple[np.ndarray, np.ndarra
 def simulate_scale(settings: ScaleSettings) -> SimulationResult:
     """The engine on random swaps with m robots: per-step solve time and success against m."""
     rows = []
-    for m, seed, configuration in itertools.product(settings.robot_counts, settings.seeds, settings.configurations):
+    for m, seed, configuration in progress.each("runs", list(itertools.product(
+            settings.robot_counts, settings.seeds, settings.configurations))):
         starts, goals = random_swap(m, settings.radius_m, seed)
         s = dataclasses.replace(settings.base, starts=tuple(map(tuple, starts)), goals=tuple(map(tuple, goals)),
                                 max_duration_s=settings.max_duration_s, seed=seed, solver=configuration)

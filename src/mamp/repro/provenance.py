@@ -7,6 +7,7 @@ new commit does not rerun the pipeline.
 from __future__ import annotations
 
 import json
+import math
 import platform
 import subprocess
 import sys
@@ -73,6 +74,30 @@ def read_provenance(folder: Path) -> dict[str, Any] | None:
         return None
     record = json.loads(path.read_text(encoding="utf-8"))
     return record if isinstance(record, dict) else None
+
+
+def elapsed_seconds(folder: Path) -> float | None:
+    """The wall time of the last run saved in ``folder`` (``elapsed_s`` of its ``provenance.json``), or None
+    when there is no provenance, or it predates the record, or the value is not a finite non-negative number."""
+    record = read_provenance(folder)
+    value = record.get("elapsed_s") if record else None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
+        return None
+    return float(value)
+
+
+def format_duration(seconds: float | None) -> str:
+    """``"unknown"`` for None, else a short human duration: ``0.4 s``, ``12 s``, ``3 min 05 s``, ``1 h 02 min``."""
+    if seconds is None:
+        return "unknown"
+    if seconds < 10:
+        return f"{seconds:.1f} s"
+    whole = int(round(seconds))
+    if whole < 60:
+        return f"{whole} s"
+    if whole < 3600:
+        return f"{whole // 60} min {whole % 60:02d} s"
+    return f"{whole // 3600} h {whole % 3600 // 60:02d} min"
 
 
 def flat_params(params: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:

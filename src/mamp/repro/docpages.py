@@ -1,0 +1,285 @@
+"""The generated pages of the documentation site (``docs/``, built by Sphinx with MyST).
+
+One page per study, written from the declarations the pipeline itself runs on: the
+study's ``STUDY`` (:class:`mamp.repro.study.Study`: summary, figures, tables, benchmarks),
+its scenarios in ``workflow/config/config.yaml``, its claims in ``paper/claims.yaml`` and its
+readings in ``paper/errata.yaml``; the run times come from the last runs' provenance
+(``elapsed_s``), "unknown" where a scenario has not been run here. The API reference has
+one page per shared package and one per study. Every study of
+:data:`mamp.studies.STUDY_MODULES` and :data:`mamp.studies.PENDING_STUDIES` gets its pages,
+so a new study appears by itself. Pure text generation, plus :func:`write_pages`, which
+writes only the files whose text changed (Sphinx then rebuilds only those).
+"""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+from collections import Counter
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from mamp.repro import paths
+from mamp.repro.config import load_config, load_yaml
+from mamp.repro.provenance import elapsed_seconds, format_duration
+from mamp.repro.study import Study
+
+GENERATED = ("studies", "api")   # folders of docs/ that write_pages owns (git-ignored)
+API_SKIP = ("figures", "observations")   # drawing and report code: not part of a study's API
+SHARED_API = {   # package -> title of its API page
+    "mamp.nmpc": "The NMPC engine",
+    "mamp.robots": "Robot models",
+    "mamp.repro": "Pipeline machinery",
+}
+REPRO_API = ("study", "results", "provenance", "progress", "config", "claims")   # the machinery a study author uses
+KIND_ORDER = ("quantitative", "qualitative", "not-computational", "identity", "target")
+
+RunTime = Callable[[str, str], float | None]
+
+
+def cell(text: Any) -> str:
+    """One Markdown table cell: a single line, pipes escaped."""
+    return " ".join(str(text).split()).replace("|", "\\|")
+
+
+def code(text: Any) -> str:
+    """Inline code that may contain backticks."""
+    text = " ".join(str(text).split())
+    fence = "``" if "`" in text else "`"
+    return f"{fence} {text} {fence}" if fence == "``" else f"`{text}`"
+
+
+def table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(cell(value) for value in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def band_text(band: Mapping[str, Any] | None) -> str:
+    if not band:
+        return ""
+    return ", ".join(f"{key} {value}" for key, value in band.items())
+
+
+def provenance_run_time(results_root: Path | None = None) -> RunTime:
+    """``(study, scenario) -> seconds`` of the last run saved under ``results_root`` (default ``results/``)."""
+    root = results_root or paths.results_dir()
+    return lambda study, scenario: elapsed_seconds(root / study / scenario)
+
+
+def scenario_section(study: Study, scenarios: Mapping[str, Mapping[str, Any]], run_time: RunTime) -> str:
+    rows, total, timed = [], 0.0, 0
+    for name, params in scenarios.items():
+        seconds = run_time(study.id, name)
+        if seconds is not None:
+            total, timed = total + seconds, timed + 1
+        rows.append((code(name), code(params.get("kind", "")), format_duration(seconds)))
+    if not rows:
+        return "No scenarios in `workflow/config/config.yaml` yet.\n"
+    summary = (f"Run time of the {timed} scenarios run here: {format_duration(total)} (wall time, one process each)"
+               + (f"; {len(rows) - timed} not run here (unknown)." if timed < len(rows) else "."))
+    return ("Each scenario's wall time is the one its last run recorded in `provenance.json` "
+            "(`python -m mamp list` shows the same); \"unknown\" when it has not been run where these pages "
+            "were built.\n\n" + table(("scenario", "kind", "last run"), rows) + "\n\n" + summary + "\n")
+
+
+def figure_section(study: Study) -> str:
+    parts = []
+    for spec in study.figures:
+        parts.append(f"({spec.name})=\n### {spec.name}\n\n{cell(spec.caption)}\n\n"
+                     f"From {', '.join(code(s) for s in spec.scenarios)}; "
+                     f"`snakemake --cores 1 {spec.name}` writes `figures/{spec.name}.{{pdf,png,csv}}`."
+                     + (f"\n\n*Note:* {cell(spec.note)}" if spec.note else "") + "\n")
+    for spec in study.tables:
+        parts.append(f"({spec.name})=\n### {spec.name}\n\n{cell(spec.title)}\n\n"
+                     f"From {', '.join(code(s) for s in spec.scenarios)}; writes `tables/{spec.name}.{{csv,md}}`.\n")
+    for spec in study.benchmarks:
+        parts.append(f"({spec.name})=\n### {spec.name} (benchmark)\n\n{cell(spec.title)}\n\n"
+                     f"`python -m mamp bench {spec.name}` writes `tables/{spec.name}.{{csv,md}}`; "
+                     "its timings are reported, never asserted.\n")
+    return "\n".join(parts) if parts else "None declared.\n"
+
+
+def claims_section(claims: Sequence[Mapping[str, Any]]) -> str:
+    if not claims:
+        return "No claims registered in `paper/claims.yaml` yet.\n"
+    counts = Counter(c.get("kind", "") for c in claims)
+    order = [k for k in KIND_ORDER if k in counts] + sorted(set(counts) - set(KIND_ORDER))
+    lines = [", ".join(f"{counts[k]} {k}" for k in order) + " (kinds: [architecture](../architecture.md#kinds)). "
+             "Bands were written before the runs; the statuses of the last run are in `tables/claims.csv` and "
+             "the report.\n"]
+    rows = [(code(c["id"]), c.get("where", ""), c.get("statement", ""), c.get("paper", ""), c.get("unit", ""),
+             c.get("kind", ""), band_text(c.get("band")) + (" (machine-dependent)" if c.get("machine_dependent")
+                                                             else ""))
+            for c in sorted(claims, key=lambda c: order.index(c.get("kind", "")))]
+    lines.append(table(("claim", "where", "statement", "paper", "unit", "kind", "band"), rows))
+    readings = [c for c in claims if c.get("alternatives")]
+    if readings:
+        lines.append("\n### Readings of ambiguous quantities\n\nThe primary reading is the claim's metric; the "
+                     "alternatives are computed and shown beside it, never used to pass.\n")
+        lines.append(table(("claim", "primary reading", "alternative readings"),
+                           [(code(c["id"]), code(c.get("metric", "")),
+                             "; ".join(f"{name}: {code(metric)}" for name, metric in c["alternatives"].items()))
+                            for c in readings]))
+    failures = [c for c in claims if c.get("known_failure")]
+    if failures:
+        lines.append("\n### Known failures\n\nStatements the project has shown not to hold as read; each stays "
+                     "failed and names the test that demonstrates why.\n")
+        lines.append(table(("claim", "why", "evidence", "expected range"),
+                           [(code(c["id"]), c["known_failure"].get("reason", ""),
+                             code(c["known_failure"].get("evidence", "")),
+                             band_text(c["known_failure"].get("expected")))
+                            for c in failures]))
+    repaired = [c for c in claims if c.get("repaired_by")]
+    if repaired:
+        lines.append("\n### Repairs\n\nWhere a failure is the project's own (a solver, a discretization, a chosen "
+                     "parameter), a documented alternative method stands beside the literal row.\n")
+        lines.append(table(("literal claim", "repaired by"),
+                           [(code(c["id"]), ", ".join(code(r) for r in c["repaired_by"])) for c in repaired]))
+    return "\n".join(lines) + "\n"
+
+
+def errata_section(errata: Sequence[Mapping[str, Any]]) -> str:
+    if not errata:
+        return "None recorded in `paper/errata.yaml`.\n"
+    parts = [f"**{cell(e.get('where', ''))}.** {cell(e.get('issue', ''))}\n\n"
+             f"*Reading chosen:* {cell(e.get('reading', ''))}\n" for e in errata]
+    return "\n".join(parts)
+
+
+def study_page(study: Study, scenarios: Mapping[str, Mapping[str, Any]], claims: Sequence[Mapping[str, Any]],
+               errata: Sequence[Mapping[str, Any]], run_time: RunTime, pending: bool = False) -> str:
+    """The Markdown (MyST) page of one study."""
+    status = ("\n\n*Pending:* its code is here but it is not yet in the pipeline; its claims wait in "
+              "`paper/pending/`." if pending else "")
+    summary = study.summary.strip() or "(no summary declared)"
+    return "\n".join([
+        f"<!-- generated by mamp.repro.docpages from STUDY, config.yaml, claims.yaml, errata.yaml: do not edit -->",
+        f"(study-{study.id})=",
+        f"# Sec. {study.section}: {study.title}",
+        "",
+        f"Study `{study.id}` (package `mamp.{study.id}`, API: [](../api/{study.id}.md)).{status}",
+        "",
+        "## What it reproduces",
+        "",
+        summary,
+        "",
+        "```",
+        f"snakemake --cores 1 {study.id}            # every figure and table of the study",
+        f"python -m mamp run {study.id} <scenario>   # one scenario into results/{study.id}/<scenario>/",
+        "```",
+        "",
+        "## Scenarios and run time",
+        "",
+        scenario_section(study, scenarios, run_time),
+        "## Figures and tables",
+        "",
+        figure_section(study),
+        "## Claims",
+        "",
+        claims_section(claims),
+        "## Errata and readings of the text",
+        "",
+        "Where the dissertation is ambiguous, silent or inconsistent, and the reading chosen "
+        "(`paper/errata.yaml`).",
+        "",
+        errata_section(errata),
+    ])
+
+
+def module_names(package: str, skip: Sequence[str] = ()) -> list[str]:
+    """The submodules of ``package`` (not recursive), sorted, without ``skip``."""
+    module = importlib.import_module(package)
+    return sorted(f"{package}.{info.name}" for info in pkgutil.iter_modules(module.__path__)
+                  if info.name not in skip and not info.name.startswith("_"))
+
+
+def api_page(package: str, title: str, modules: Sequence[str]) -> str:
+    """A package's docstring, then each module's members from their docstrings (numpydoc)."""
+    blocks = [f"<!-- generated by mamp.repro.docpages: do not edit -->\n# {title} (`{package}`)\n",
+              f"```{{eval-rst}}\n.. automodule:: {package}\n   :no-members:\n```\n"]
+    for name in modules:
+        blocks.append(f"## `{name}`\n\n```{{eval-rst}}\n.. automodule:: {name}\n   :members:\n"
+                      f"   :show-inheritance:\n```\n")
+    return "\n".join(blocks)
+
+
+def index_page(studies: Sequence[tuple[Study, bool]], claims: Sequence[Mapping[str, Any]],
+               scenarios: Mapping[str, Mapping[str, Any]], run_time: RunTime) -> str:
+    rows = []
+    for study, pending in studies:
+        mine = [c for c in claims if c.get("study") == study.id]
+        names = scenarios.get(study.id, {})
+        times = [run_time(study.id, name) for name in names]
+        known = [t for t in times if t is not None]
+        total = format_duration(sum(known)) if known else "unknown"
+        if known and len(known) < len(times):
+            total += f" ({len(times) - len(known)} of {len(times)} unknown)"
+        rows.append((f"[{study.section}]({study.id}.md)", cell(study.title) + (" (pending)" if pending else ""),
+                     len(study.figures) + len(study.tables), len(mine), total))
+    body = table(("section", "study", "figures and tables", "claims", "run time here"), rows)
+    toc = "\n".join(f"{study.id}" for study, _ in studies)
+    return ("<!-- generated by mamp.repro.docpages: do not edit -->\n# Studies\n\nOne page per dissertation "
+            "section, generated from the study's declaration, its scenarios, its claims and its errata.\n\n"
+            f"{body}\n\n```{{toctree}}\n:hidden:\n\n{toc}\n```\n")
+
+
+def api_index_page(studies: Sequence[tuple[Study, bool]]) -> str:
+    entries = [p.split(".")[-1] for p in SHARED_API] + [study.id for study, _ in studies]
+    toc = "\n".join(entries)
+    return ("<!-- generated by mamp.repro.docpages: do not edit -->\n# API reference\n\nFrom the docstrings: "
+            "the shared packages (the NMPC engine, the robot models, the pipeline's machinery), then each study's "
+            "settings, models, controllers and simulations (its figure code is left out).\n\n"
+            f"```{{toctree}}\n:maxdepth: 1\n\n{toc}\n```\n")
+
+
+def registered_studies() -> list[tuple[Study, bool]]:
+    """Every study in the pipeline, then the pending ones: (study, pending)."""
+    from mamp.studies import PENDING_STUDIES, STUDY_MODULES, get_study
+
+    return ([(get_study(i), False) for i in STUDY_MODULES]
+            + [(get_study(i), True) for i in PENDING_STUDIES if i not in STUDY_MODULES])
+
+
+def pages(root: Path | None = None, results_root: Path | None = None) -> dict[str, str]:
+    """Every generated page: path relative to ``docs/`` -> text."""
+    config = load_config(paths.config_file(root), paths.schema_file(root))
+    claims = load_yaml(paths.claims_file(root)) or []
+    pending_dir = paths.paper_dir(root) / "pending"
+    for extra in sorted(pending_dir.glob("*.yaml")) if pending_dir.is_dir() else ():
+        claims += load_yaml(extra) or []
+    errata = load_yaml(paths.errata_file(root)) or []
+    run_time = provenance_run_time(results_root or paths.results_dir(root))
+    studies = registered_studies()
+    scenarios = {study.id: config.get(study.id, {}).get("scenarios", {}) for study, _ in studies}
+    out = {"studies/index.md": index_page(studies, claims, scenarios, run_time),
+           "api/index.md": api_index_page(studies)}
+    for study, pending in studies:
+        out[f"studies/{study.id}.md"] = study_page(
+            study, scenarios[study.id], [c for c in claims if c.get("study") == study.id],
+            [e for e in errata if e.get("study") == study.id], run_time, pending)
+        out[f"api/{study.id}.md"] = api_page(f"mamp.{study.id}", f"Sec. {study.section}: {study.title}",
+                                             module_names(f"mamp.{study.id}", API_SKIP))
+    for package, title in SHARED_API.items():
+        modules = ([f"mamp.repro.{m}" for m in REPRO_API] if package == "mamp.repro" else module_names(package))
+        out[f"api/{package.split('.')[-1]}.md"] = api_page(package, title, modules)
+    return out
+
+
+def write_pages(docs_dir: Path, root: Path | None = None, results_root: Path | None = None) -> list[Path]:
+    """Write the generated pages under ``docs_dir``; files whose text is unchanged are left alone, stale
+    generated pages (a study removed) are deleted. Returns the files written."""
+    generated = pages(root, results_root)
+    written = []
+    for relative, text in generated.items():
+        path = docs_dir / relative
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if not path.is_file() or path.read_text(encoding="utf-8") != text:
+            path.write_text(text, encoding="utf-8")
+            written.append(path)
+    for folder in GENERATED:
+        for path in (docs_dir / folder).glob("*.md"):
+            if f"{folder}/{path.name}" not in generated:
+                path.unlink()
+    return written
