@@ -1,4 +1,4 @@
-# The two entry points: `make reproduce` (everything, then the report) and `make test`.
+# The two entry points: `make reproduce` (everything, then the report) and `make test`; `make docs` builds the site.
 # Both create .venv from environment.lock when it is missing or older than the lock.
 PYTHON ?= python3.11
 VENV := .venv
@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= all
 
-.PHONY: reproduce test check report venv clean
+.PHONY: reproduce test check report docs venv clean
 
 reproduce: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all
@@ -21,6 +21,10 @@ check: $(STAMP)
 report: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) report
 
+# the documentation site: build/docs/index.html (warnings are errors, as in tests/test_docs.py)
+docs: $(STAMP)
+	$(BIN)/python -m sphinx -W --keep-going -b html docs build/docs
+
 venv: $(STAMP)
 
 $(STAMP): environment.lock pyproject.toml
@@ -32,4 +36,4 @@ $(STAMP): environment.lock pyproject.toml
 	touch $(STAMP)
 
 clean:
-	rm -rf results logs .snakemake figures/*.pdf figures/*.png figures/*.csv tables/*.csv tables/*.md paper/report.html
+	rm -rf results logs .snakemake build/docs docs/studies docs/api figures/*.pdf figures/*.png figures/*.csv tables/*.csv tables/*.md paper/report.html

@@ -48,13 +48,16 @@ def parse_overrides(items: Sequence[str]) -> dict[str, object]:
 
 
 def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], config_path: Path | None,
-                 outdir: Path | None, params_json: str | None = None) -> tuple[SimulationResult, list[Path]]:
+                 outdir: Path | None, params_json: str | None = None, progress_interval_s: float = 10.0
+                 ) -> tuple[SimulationResult, list[Path]]:
     """Simulate one scenario and save it to ``<outdir>/<study>/<scenario>/``; returns the result and the files.
 
     The parameters come from the validated config file, or verbatim from ``params_json``
     (the workflow passes the scenario's entry of its own, already validated, config); after
     the overrides they are validated against the scenario's schema, so a wrong type is an
-    error naming its key. ``outdir`` is a results root (default ``results/``).
+    error naming its key. ``outdir`` is a results root (default ``results/``). A long simulation reports
+    its progress on stderr every ``progress_interval_s`` seconds (:mod:`mamp.repro.progress`), and the
+    wall time of the simulation is recorded in the provenance (``elapsed_s``).
     """
     if params_json is not None:
         base = json.loads(params_json)
@@ -69,7 +72,7 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     if kind not in study.kinds:
         raise MampError(f"scenario {scenario!r} has kind {kind!r}; study {study_id!r} knows {sorted(study.kinds)}")
     start = time.perf_counter()
-    with progress.reporting(f"{study_id}/{scenario}"):
+    with progress.reporting(f"{study_id}/{scenario}", interval_s=progress_interval_s):
         result = study.kinds[kind](params)
     record = provenance_record(study_id, scenario, params)
     record["overrides"] = overrides
@@ -132,7 +135,7 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     result, written = run_scenario(args.study, args.scenario, parse_overrides(args.set), args.config, args.outdir,
-                                   args.params_json)
+                                   args.params_json, args.progress_interval)
     print(f"{args.study}/{args.scenario}: wrote")
     for path in written:
         print(f"  {path}")
@@ -248,6 +251,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="results root: writes <outdir>/<study>/<scenario>/ (default results/), which "
                         "'figure', 'table' and 'claims' read with --results <outdir>")
     p.add_argument("--params-json", help="the scenario's parameters as JSON instead of the config file")
+    p.add_argument("--progress-interval", type=float, default=10.0, metavar="SECONDS",
+                   help="a long simulation reports its progress (steps done, time left) on stderr at most this "
+                        "often (default 10; 0: every step)")
     p.set_defaults(func=cmd_run)
     for name, func, helptext in (("figure", cmd_figure, "draw one figure from saved results"),
                                  ("table", cmd_table, "build one table from saved results")):

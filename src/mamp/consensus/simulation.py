@@ -34,6 +34,7 @@ from mamp.consensus.settings import (
     TrackingSettings,
     check_reachable,
 )
+from mamp.repro import progress
 from mamp.repro.errors import ParameterError
 from mamp.repro.results import SimulationResult
 
@@ -421,14 +422,14 @@ def simulate_rate_sweep(settings: RateSweepSettings) -> SimulationResult:
     """
     rows = []
     tip_series, disp_series, time_series = [], [], []
-    for n in settings.n_segments:
+    for n in progress.each("segment counts", settings.n_segments):   # on stderr under `mamp run`
         lambda2 = algebraic_connectivity(n)
         lap = laplacian(chain_neighbours(n))
         state0 = sweep_initial_state(n, settings)
         total = float(np.sum(np.linalg.norm(global_chords(state0), axis=1)))
         angle = np.deg2rad(settings.target_direction_deg)
         target = settings.target_fraction * total * np.array([np.cos(angle), np.sin(angle)])
-        for ratio in settings.gain_ratios():
+        for ratio in progress.each("gain ratios", settings.gain_ratios()):
             gain = float(ratio * lambda2)
             slowest = theory.asymptotic_dispersion_rate(gain, lambda2)
             times, solution = _sweep_run(lap, target, gain, lambda2, state0, settings,
@@ -497,7 +498,7 @@ def simulate_overshoot_sweep(settings: OvershootSweepSettings) -> SimulationResu
     lambda2 = algebraic_connectivity(n)
     lap = laplacian(chain_neighbours(n))
     rows, per_link, chords0_all, targets = [], [], [], []
-    for start, (state0, target) in enumerate(overshoot_sweep_starts(settings)):
+    for start, (state0, target) in enumerate(progress.each("starts", overshoot_sweep_starts(settings))):
         final_length = float(np.linalg.norm(target)) / n
         for ratio in settings.gain_ratios:
             gain = float(ratio * lambda2)

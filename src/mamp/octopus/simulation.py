@@ -31,6 +31,7 @@ from mamp.octopus.model import (
 )
 from mamp.octopus.settings import SweepSettings, TimingSettings, TrackingSettings, with_segments
 from mamp.octopus.trajectories import reference, target_points
+from mamp.repro import progress
 from mamp.repro.bench import time_per_call
 from mamp.repro.errors import require_positive
 from mamp.repro.results import SimulationResult
@@ -391,8 +392,8 @@ def simulate_sweep(settings: SweepSettings) -> SimulationResult:
 
     ``largest_ineffective_n`` is computed for the first reading of the list."""
     rows = []
-    for reading, value in settings.readings:
-        for n in settings.n_segments_list:
+    for reading, value in progress.each("readings", settings.readings):   # on stderr under `mamp run`
+        for n in progress.each("segment counts", settings.n_segments_list):
             for name in settings.trajectories:
                 metrics = simulate_tracking(with_segments(settings.tracking, n, name, reading, value)).metrics
                 row = {"N": n, "alpha_reading": reading, "alpha_value": value, "alpha": metrics["alpha"],

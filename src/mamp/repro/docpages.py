@@ -14,6 +14,7 @@ writes only the files whose text changed (Sphinx then rebuilds only those).
 from __future__ import annotations
 
 import importlib
+import os
 import pkgutil
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
@@ -77,17 +78,25 @@ def scenario_section(study: Study, scenarios: Mapping[str, Mapping[str, Any]], r
         rows.append((code(name), code(params.get("kind", "")), format_duration(seconds)))
     if not rows:
         return "No scenarios in `workflow/config/config.yaml` yet.\n"
-    summary = (f"Run time of the {timed} scenarios run here: {format_duration(total)} (wall time, one process each)"
-               + (f"; {len(rows) - timed} not run here (unknown)." if timed < len(rows) else "."))
+    if not timed:
+        summary = f"None of its {len(rows)} scenarios has been run here: run time unknown."
+    else:
+        summary = (f"Wall time of the {timed} scenarios run here, one after another: {format_duration(total)}"
+                   + (f"; {len(rows) - timed} not run here (unknown)." if timed < len(rows) else "."))
     return ("Each scenario's wall time is the one its last run recorded in `provenance.json` "
             "(`python -m mamp list` shows the same); \"unknown\" when it has not been run where these pages "
             "were built.\n\n" + table(("scenario", "kind", "last run"), rows) + "\n\n" + summary + "\n")
 
 
-def figure_section(study: Study) -> str:
+def figure_section(study: Study, figures_dir: Path | None = None, page_dir: Path = Path(".")) -> str:
+    """Each figure's caption, scenarios and command, and its PNG where ``figures_dir`` holds one (drawn here;
+    linked relative to ``page_dir``, the folder of the page); then the tables and benchmarks."""
     parts = []
     for spec in study.figures:
-        parts.append(f"({spec.name})=\n### {spec.name}\n\n{cell(spec.caption)}\n\n"
+        png = figures_dir / f"{spec.name}.png" if figures_dir is not None else None
+        image = (f"```{{image}} {Path(os.path.relpath(png.resolve(), page_dir.resolve())).as_posix()}\n:alt: {spec.name}\n:width: 90%\n```\n\n"
+                 if png is not None and png.is_file() else "")
+        parts.append(f"({spec.name})=\n### {spec.name}\n\n{image}{cell(spec.caption)}\n\n"
                      f"From {', '.join(code(s) for s in spec.scenarios)}; "
                      f"`snakemake --cores 1 {spec.name}` writes `figures/{spec.name}.{{pdf,png,csv}}`."
                      + (f"\n\n*Note:* {cell(spec.note)}" if spec.note else "") + "\n")
@@ -109,11 +118,11 @@ def claims_section(claims: Sequence[Mapping[str, Any]]) -> str:
     lines = [", ".join(f"{counts[k]} {k}" for k in order) + " (kinds: [architecture](../architecture.md#kinds)). "
              "Bands were written before the runs; the statuses of the last run are in `tables/claims.csv` and "
              "the report.\n"]
-    rows = [(code(c["id"]), c.get("where", ""), c.get("statement", ""), c.get("paper", ""), c.get("unit", ""),
+    rows = [(code(c["id"]), c.get("where", ""), c.get("statement", ""), f"{c.get('paper', '')} {c.get('unit', '')}",
              c.get("kind", ""), band_text(c.get("band")) + (" (machine-dependent)" if c.get("machine_dependent")
                                                              else ""))
             for c in sorted(claims, key=lambda c: order.index(c.get("kind", "")))]
-    lines.append(table(("claim", "where", "statement", "paper", "unit", "kind", "band"), rows))
+    lines.append(table(("claim", "where", "statement", "paper", "kind", "band"), rows))
     readings = [c for c in claims if c.get("alternatives")]
     if readings:
         lines.append("\n### Readings of ambiguous quantities\n\nThe primary reading is the claim's metric; the "
@@ -149,8 +158,10 @@ def errata_section(errata: Sequence[Mapping[str, Any]]) -> str:
 
 
 def study_page(study: Study, scenarios: Mapping[str, Mapping[str, Any]], claims: Sequence[Mapping[str, Any]],
-               errata: Sequence[Mapping[str, Any]], run_time: RunTime, pending: bool = False) -> str:
-    """The Markdown (MyST) page of one study."""
+               errata: Sequence[Mapping[str, Any]], run_time: RunTime, pending: bool = False,
+               figures_dir: Path | None = None, page_dir: Path = Path(".")) -> str:
+    """The Markdown (MyST) page of one study (``figures_dir``: where drawn figures are, shown when present;
+    ``page_dir``: the folder the page is written to)."""
     status = ("\n\n*Pending:* its code is here but it is not yet in the pipeline; its claims wait in "
               "`paper/pending/`." if pending else "")
     summary = study.summary.strip() or "(no summary declared)"
@@ -175,7 +186,7 @@ def study_page(study: Study, scenarios: Mapping[str, Mapping[str, Any]], claims:
         scenario_section(study, scenarios, run_time),
         "## Figures and tables",
         "",
-        figure_section(study),
+        figure_section(study, figures_dir, page_dir),
         "## Claims",
         "",
         claims_section(claims),
@@ -242,8 +253,10 @@ def registered_studies() -> list[tuple[Study, bool]]:
             + [(get_study(i), True) for i in PENDING_STUDIES if i not in STUDY_MODULES])
 
 
-def pages(root: Path | None = None, results_root: Path | None = None) -> dict[str, str]:
-    """Every generated page: path relative to ``docs/`` -> text."""
+def pages(root: Path | None = None, results_root: Path | None = None, docs_dir: Path | None = None
+          ) -> dict[str, str]:
+    """Every generated page: path relative to ``docs_dir`` (default ``<root>/docs``) -> text."""
+    docs_dir = docs_dir or (root or paths.project_root()) / "docs"
     config = load_config(paths.config_file(root), paths.schema_file(root))
     claims = load_yaml(paths.claims_file(root)) or []
     pending_dir = paths.paper_dir(root) / "pending"
@@ -258,7 +271,8 @@ def pages(root: Path | None = None, results_root: Path | None = None) -> dict[st
     for study, pending in studies:
         out[f"studies/{study.id}.md"] = study_page(
             study, scenarios[study.id], [c for c in claims if c.get("study") == study.id],
-            [e for e in errata if e.get("study") == study.id], run_time, pending)
+            [e for e in errata if e.get("study") == study.id], run_time, pending,
+            paths.figures_dir(root), docs_dir / "studies")
         out[f"api/{study.id}.md"] = api_page(f"mamp.{study.id}", f"Sec. {study.section}: {study.title}",
                                              module_names(f"mamp.{study.id}", API_SKIP))
     for package, title in SHARED_API.items():
@@ -270,7 +284,7 @@ def pages(root: Path | None = None, results_root: Path | None = None) -> dict[st
 def write_pages(docs_dir: Path, root: Path | None = None, results_root: Path | None = None) -> list[Path]:
     """Write the generated pages under ``docs_dir``; files whose text is unchanged are left alone, stale
     generated pages (a study removed) are deleted. Returns the files written."""
-    generated = pages(root, results_root)
+    generated = pages(root, results_root, docs_dir)
     written = []
     for relative, text in generated.items():
         path = docs_dir / relative

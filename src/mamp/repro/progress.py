@@ -35,12 +35,18 @@ class _Reporter:
     last: float = float("-inf")
     levels: list[Tracker] = field(default_factory=list)
 
+    best: float = 0.0
+
     def fraction(self) -> float:
-        """The fraction of the whole done: the outer level's count plus the inner levels' fractions."""
+        """The fraction of the whole done: the outer level's count plus the inner levels' fractions.
+
+        Never less than before: between the end of an inner loop and the next count of the outer
+        one, the levels alone would say less."""
         done = 0.0
         for level in reversed(self.levels):
             done = (min(level.done, level.total) + (done if level.done < level.total else 0.0)) / level.total
-        return done
+        self.best = max(self.best, done)
+        return self.best
 
     def line(self, now: float) -> str:
         parts = [f"{level.what} {level.done} of {'at most ' if level.bounded else ''}{level.total}"
@@ -74,9 +80,10 @@ class Tracker:
     reporter: _Reporter | None = None
 
     def at(self, done: int) -> None:
-        """Mark ``done`` items finished (and write a line if the interval has passed)."""
-        self.done = int(done)
-        if self.reporter is not None:
+        """Mark ``done`` items finished (and write a line if the count moved and the interval has passed)."""
+        moved, self.done = int(done) != self.done, int(done)
+        if moved and self.reporter is not None:
+            self.reporter.fraction()   # keeps the largest fraction seen, whether a line is written or not
             self.reporter.maybe_write()
 
     def advance(self, n: int = 1) -> None:
