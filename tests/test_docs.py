@@ -146,6 +146,6 @@ def test_write_pages_rewrites_only_changed_pages_and_removes_stale_ones(tmp_path
 
 
 def test_a_table_cell_stays_one_cell():
-    assert docpages.cell("a | b\n c") == "a \\| b c"
+    assert docpages.cell("a | b\n c *d* <e>") == "a \\| b c \\*d\\* \\<e>"
     assert docpages.table(("x",), [("1|2",)]).splitlines()[2] == "| 1\\|2 |"
     assert docpages.code("a `b`") == "`` a `b` ``"
