@@ -140,3 +140,19 @@ def test_timing_scenarios_claim_the_whole_machine():
     assert scenario_threads("octopus", {"kind": "timing"}, 2) == 2
     rules = open("workflow/rules/common.smk").read()
     assert "threads: simulation_threads" in rules and "threads: workflow.cores" in rules
+
+
+def test_a_failed_real_time_step_is_rescued_by_soft_rows_and_counted():
+    """A pair measured inside d_min: the QP of the linearized step is infeasible; the rescue solves the step
+    with soft rows (exact L1 penalty) and says so in the status; without it the step fails."""
+    inside = np.array([[0.0, 0.0, 0.0], [0.2, 0.0, np.pi]])
+    params = {"x_ref": HEAD_ON_GOALS.ravel(), "d_min": 0.4}
+    runs = {}
+    for weight in (None, 1e5):
+        controller = NmpcController(spec(2), rti_config("hpipm", rescue_soft_weight=weight))
+        controller.solve(HEAD_ON, params)                      # a plan to warm-start from
+        runs[weight] = controller.solve(inside, params)
+    assert not runs[None].success
+    assert runs[1e5].success and runs[1e5].status.startswith("Rescued_Soft") and runs[1e5].max_slack > 0
+    with pytest.raises(ParameterError, match="rescue_soft_weight needs a constraint piece"):
+        NmpcController(spec(2, constraints=()), rti_config(rescue_soft_weight=1e5))

@@ -23,6 +23,7 @@ leaves unusable multipliers, so then the duals start cold).
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -52,6 +53,7 @@ class SolverConfig:
     solver: str = "ipopt"
     model_tail: bool = False      # close the shifted guess with a model step (else repeat the last state)
     retry_from_rest: bool = False  # after a local-infeasibility report, solve once more from rest, duals cold
+    rescue_soft_weight: float | None = None  # a failed step is solved again by IPOPT with soft rows of this weight
     sqp: Mapping[str, Any] = field(default_factory=dict)    # solver="sqp": qp_solver, max_iter, tol, qp_options
     fatrop: Mapping[str, Any] = field(default_factory=dict)  # solver="fatrop": options passed to FATROP
 
@@ -66,6 +68,9 @@ class SolverConfig:
         qp = self.sqp.get("qp_solver", "hpipm")
         if qp not in QP_SOLVERS:
             raise ParameterError(f"qp_solver must be one of {QP_SOLVERS}, got {qp!r}")
+        if self.rescue_soft_weight is not None and not (np.isfinite(self.rescue_soft_weight)
+                                                        and self.rescue_soft_weight > 0):
+            raise ParameterError(f"rescue_soft_weight must be a positive number, got {self.rescue_soft_weight}")
         if self.solver != "ipopt" and self.warm_dual:
             raise ParameterError("warm_dual is an IPOPT option (the Gauss-Newton SQP needs no multipliers)")
 
@@ -85,12 +90,13 @@ class SolverConfig:
 
 def rti_config(qp_solver: str = "hpipm", max_iter: int = 1, tol: float = 1e-6,
                require_convergence: bool = False, max_cpu_time_s: float | None = None,
-               regularization: float = 1e-8) -> SolverConfig:
+               regularization: float = 1e-8, rescue_soft_weight: float | None = None) -> SolverConfig:
     """Gauss-Newton SQP on the stage-ordered NLP: a budget of ``max_iter`` QPs per sample (1: the real-time
-    iteration) from the shifted plan closed by a model step; ``hpipm`` is the Riccati-based QP solver."""
+    iteration) from the shifted plan closed by a model step; ``hpipm`` is the Riccati-based QP solver.
+    ``rescue_soft_weight``: a step whose QP fails is solved by IPOPT with soft rows (the robust step)."""
     name = f"rti-{qp_solver}" if max_iter == 1 else f"sqp{max_iter}-{qp_solver}"
     return SolverConfig(name, {}, solver="sqp", model_tail=True, max_cpu_time_s=max_cpu_time_s,
-                        sqp={"qp_solver": qp_solver, "max_iter": max_iter, "tol": tol,
+                        rescue_soft_weight=rescue_soft_weight, sqp={"qp_solver": qp_solver, "max_iter": max_iter, "tol": tol,
                              "require_convergence": require_convergence, "regularization": regularization})
 
 
@@ -213,6 +219,7 @@ class NmpcController:
         if stall is not None:
             replan = SolverConfig("replan", dict(REFERENCE_IPOPT), max_cpu_time_s=self.config.max_cpu_time_s)
             self.replan_solver = ca.nlpsol("nmpc_replan", "ipopt", t.nlp, replan.options())
+        self.rescue = self._rescue_solver(self.config.rescue_soft_weight)
         self._initial_dual = self._initial_dual_function() if self.config.warm_dual else None
         x, u = ca.SX.sym("x", spec.dynamics.nx * spec.n_agents), ca.SX.sym("u", spec.dynamics.nu * spec.n_agents)
         nx, nu = spec.dynamics.nx, spec.dynamics.nu
@@ -248,6 +255,18 @@ class NmpcController:
             new[k] = rows[k] - r_k
         out = ca.vertcat(*new, lam_g[s * (n + 1):])
         return ca.Function("shifted_duals", [w, p, lam_g, lam_x], [out])
+
+    def _rescue_solver(self, weight: float | None):
+        """IPOPT on the same NLP with every softenable row soft (exact L1 penalty ``weight``), or None."""
+        if weight is None:
+            return None
+        if not any(hasattr(p, "soft_weight") for p in self.spec.constraints):
+            raise ParameterError("rescue_soft_weight needs a constraint piece with soft rows (soft_weight)")
+        pieces = tuple(dataclasses.replace(p, soft_weight=weight) if hasattr(p, "soft_weight") else p
+                       for p in self.spec.constraints)
+        soft = build(dataclasses.replace(self.spec, constraints=pieces))
+        rescue = SolverConfig("rescue", dict(REFERENCE_IPOPT), max_cpu_time_s=self.config.max_cpu_time_s)
+        return soft, ca.nlpsol("nmpc_rescue", "ipopt", soft.nlp, rescue.options())
 
     def check_start(self, x0: np.ndarray, parameters: Mapping[str, np.ndarray]) -> None:
         """Raise a ParameterError naming the parameter when a piece cannot start from ``x0`` (before any solve)."""
@@ -319,6 +338,20 @@ class NmpcController:
             status = str(stats.get("return_status", "unknown"))
             iterations += int(stats.get("iter_count", 0))
             retried = True
+        if not success and self.rescue is not None and self._plan is not None:
+            # the robust step: the same problem with soft rows (exact L1 penalty) cannot be infeasible
+            soft, rescue = self.rescue
+            n_hard = t.lbw.size
+            guess = np.concatenate([np.asarray(args["x0"], dtype=float), np.zeros(soft.lbw.size - n_hard)])
+            trial = rescue(x0=guess, p=p, lbx=soft.lbw, ubx=soft.ubw, lbg=soft.lbg, ubg=soft.ubg)
+            st = rescue.stats()
+            iterations += int(st.get("iter_count", 0))
+            if st.get("success", False):
+                w_soft = np.asarray(trial["x"]).ravel()
+                rescued_slack = float(w_soft[soft.slack].max())
+                out = {"x": w_soft[:n_hard], "f": float(trial["f"]),
+                       "lam_x": np.asarray(trial["lam_x"]).ravel()[:n_hard], "lam_g": np.asarray(trial["lam_g"]).ravel()}
+                success, status = True, f"Rescued_Soft (after {status})"
         replanned = ""
         if self.stall is not None and self._plan is not None and self._stalled(x0, parameters):
             candidates = [("shifted", out, success)] if success else []
@@ -352,6 +385,8 @@ class NmpcController:
         shape_u = U.reshape(m, nu, n).transpose(2, 0, 1)
         w_out = np.asarray(out["x"]).ravel()
         max_slack = float(w_out[t.slack].max()) if t.slack.stop > t.slack.start else 0.0
+        if status.startswith("Rescued_Soft"):
+            max_slack = max(max_slack, rescued_slack)
         return StepSolution(u.reshape(m, nu), shape_x, shape_u, success, status, iterations, elapsed, fallback,
                             float(out["f"]), cpu, retried, max_slack, replanned)
 

@@ -148,7 +148,9 @@ class GaussNewtonSqp:
     X(0) fixed by equal bounds, and takes the step found by a backtracking line search on the exact L1
     merit function. It stops when ``max |d| <= tol`` or after ``max_iter`` iterations (a fixed budget
     per sample: the real-time iteration and its multi-step variants); success means every QP was
-    solved and, with ``require_convergence``, that the step converged within the budget. Infinite bounds are replaced by ``big`` times the scale of the row (interior-point QP
+    solved and, with ``require_convergence``, that the step converged within the budget. A QP can be
+    infeasible where the NLP is not (one linearized step cannot push a measured pair out of d_min): the
+    controller's ``rescue_soft_weight`` then solves the step by IPOPT with soft rows. Infinite bounds are replaced by ``big`` times the scale of the row (interior-point QP
     solvers need finite ones).
     """
 

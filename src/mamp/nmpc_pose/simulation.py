@@ -55,17 +55,23 @@ def ocp_spec(s: PoseSettings, shooting: str | None = None) -> OcpSpec:
     )
 
 
+# the robust step's exact L1 weight: 70 x the largest distance-row multiplier along sc1_sim's reference run
+# (1.4e3; sc2_sim: 147), the same as the soft_distance_weight of the sc3_sim_soft scenario
+RESCUE_WEIGHT = 1.0e5
+
+
 def solver_config(name: str, ts_s: float, cpu_fraction: float = 0.5, mu_init: float = 1e-4) -> SolverConfig:
     """The named configurations: IPOPT with Algorithm 1's options (reference), tuned IPOPT, and the
-    Gauss-Newton SQP with HPIPM on the stage-ordered NLP, one QP per sample (rti) or two (sqp2)."""
+    Gauss-Newton SQP with HPIPM on the stage-ordered NLP, one QP per sample (rti) or two (sqp2); a step
+    whose QP fails is solved again by IPOPT with soft distance rows (the robust step, RESCUE_WEIGHT)."""
     if name == "reference":
         return reference_config()
     if name == "tuned":
         return tuned_config(ts_s, cpu_fraction, mu_init)
     if name == "rti":
-        return rti_config("hpipm", 1)
+        return rti_config("hpipm", 1, rescue_soft_weight=RESCUE_WEIGHT)
     if name == "sqp2":
-        return rti_config("hpipm", 2)
+        return rti_config("hpipm", 2, rescue_soft_weight=RESCUE_WEIGHT)
     raise ParameterError(f"unknown solver configuration {name!r}")
 
 
