@@ -371,47 +371,57 @@ def _timing_table(result: SimulationResult) -> pd.DataFrame:
 
 
 def fig_3_timing(results) -> tuple[Figure, pd.DataFrame]:
-    """Per-step solve time of the reference and the tuned configuration, with Ts / 2."""
+    """Per-step solve time of every configuration of the timing benchmark, with Ts / 2 and Ts / 20."""
     r = results["timing"]
     table = _timing_table(r)
     names = list(dict.fromkeys(table["scenario"]))
+    configurations = list(dict.fromkeys(table["configuration"]))
     fig, axes = new_figure(ncols=len(names), figsize=(4.0 * len(names), 3.8))
     axes = np.atleast_1d(axes)
     frames = []
     for ax, name in zip(axes, names):
         ts = float(table.loc[table["scenario"] == name, "Ts [s]"].iloc[0])
-        for k, solver in enumerate(("reference", "tuned")):
+        for k, solver in enumerate(configurations):
             times = r.arrays[f"{name}_{solver}_solve_time_s"] * 1e3
             ax.semilogy(np.arange(len(times)), times, ".", ms=3, color=_colour(k), label=solver)
             frames.append(pd.DataFrame({"scenario": name, "configuration": solver, "step": np.arange(len(times)),
                                         "solve_time_ms": times}))
         ax.axhline(ts / 2 * 1e3, color="k", ls="--", lw=1, label="Ts / 2")
+        ax.axhline(ts / 20 * 1e3, color="k", ls=":", lw=1, label="Ts / 20")
         ax.set_xlabel("step k")
         ax.set_ylabel("solve time [ms]")
         ax.set_title(name, fontsize=9)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, markerscale=3)
     return fig, pd.concat(frames, ignore_index=True)
 
 
 def fig_3_scale(results) -> tuple[Figure, pd.DataFrame]:
-    """Solve time against the number of robots on random swaps (median, p95, max per step)."""
+    """Solve time against the number of robots on random swaps, per configuration (median and max per step)."""
     a = results["scale"].arrays
-    table = pd.DataFrame({k: a[k] for k in ("m", "seed", "median_s", "p95_s", "max_s", "success")})
+    configuration = a["configuration"] if "configuration" in a else np.full(len(a["m"]), "tuned")
+    table = pd.DataFrame({"configuration": configuration,
+                          **{k: a[k] for k in ("m", "seed", "median_s", "p95_s", "max_s", "success")}})
     fig, ax = new_figure()
-    for key, style, label in (("median_s", "o-", "median"), ("p95_s", "s--", "p95"), ("max_s", "^:", "max")):
-        ax.semilogy(table["m"], table[key] * 1e3, style, label=f"{label} per step")
-    failed = table[~table["success"].astype(bool)]
-    ax.plot(failed["m"], failed["median_s"] * 1e3, "x", color="r", ms=10, mew=2, label="case not successful")
+    for k, (name, part) in enumerate(table.groupby("configuration", sort=False)):
+        by_m = part.groupby("m")
+        ax.semilogy(by_m["median_s"].median().index, by_m["median_s"].median() * 1e3, "o-", color=_colour(k),
+                    label=f"{name}: median per step")
+        ax.semilogy(by_m["max_s"].max().index, by_m["max_s"].max() * 1e3, "^:", color=_colour(k),
+                    label=f"{name}: max per step")
+        failed = part[~part["success"].astype(bool)]
+        if len(failed):
+            ax.plot(failed["m"], failed["median_s"] * 1e3, "x", color=_colour(k), ms=10, mew=2,
+                    label=f"{name}: case not successful")
     metrics = results["scale"].metrics
-    ax.axhline(metrics["ts_s"] / 2 * 1e3, color="k", ls="--", lw=1, label="Ts / 2")
-    cap = metrics.get("cpu_cap_s", metrics["ts_s"] / 2)
-    if not np.isclose(cap, metrics["ts_s"] / 2):
-        ax.axhline(cap * 1e3, color="k", ls=":", lw=1, label=f"CPU cap {cap:g} s")
+    ts = metrics["ts_s"]
+    ax.axhline(ts * 1e3, color="k", ls="-", lw=1, label="Ts")
+    ax.axhline(ts / 10 * 1e3, color="k", ls="--", lw=1, label="Ts / 10")
     ax.set_xlabel("number of robots m")
-    ax.set_ylabel("solve time [ms]")
-    ax.set_title(f"tuned configuration, Ts = {metrics['ts_s']:g} s, CPU cap {cap:g} s: timed-out steps sit at the cap",
+    ax.set_ylabel("solve time per step [ms]")
+    cap = metrics.get("cpu_cap_s", ts / 2)
+    ax.set_title(f"random swaps, Ts = {ts:g} s (tuned: CPU cap {cap:g} s, timed-out steps sit at the cap)",
                  fontsize=9)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     return fig, table
 
 

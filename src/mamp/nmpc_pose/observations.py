@@ -27,12 +27,13 @@ def observations(results_dir: Path) -> str:
             f"for d_min = {m['d_min_m']:g} m; solve median {1e3 * m['solve_time_median_s']:.1f} ms, max "
             f"{1e3 * m['solve_time_max_s']:.1f} ms (Ts = {m['ts_s']:g} s){failed}.")
     t = load_metrics(base / "timing")
+    configurations = [c for c in ("reference", "tuned", "rti", "sqp2") if f"sc1_sim_{c}_median_s" in t]
     for name in ("sc1_sim", "sc2_sim", "sc3_sim"):
-        lines.append(
-            f"- timing {name}: median reference {1e3 * t[f'{name}_reference_median_s']:.1f} ms, tuned "
-            f"{1e3 * t[f'{name}_tuned_median_s']:.1f} ms (x{t[f'{name}_median_speedup']:.2f}); max / Ts "
-            f"{t[f'{name}_reference_max_over_ts']:.2f} and {t[f'{name}_tuned_max_over_ts']:.2f}; failures "
-            f"{t[f'{name}_reference_failures']} and {t[f'{name}_tuned_failures']}.")
+        parts = [f"{c} {1e3 * t[f'{name}_{c}_median_s']:.1f} ms (x{t[f'{name}_{c}_median_speedup']:.2f}, max / Ts "
+                 f"{t[f'{name}_{c}_max_over_ts']:.2f}, {t[f'{name}_{c}_failures']} failed, cost "
+                 f"x{t[f'{name}_{c}_cost_ratio']:.4f})" for c in configurations]
+        lines.append(f"- timing {name} (median per step, speed-up and closed-loop cost against the reference): "
+                     + "; ".join(parts) + ".")
     sh = load_metrics(base / "shooting")
     lines.append(f"- shooting: median single / multiple = {sh['m2_median_ratio']:.1f} (m = 2) and "
                  f"{sh['sc1_sim_median_ratio']:.1f} (Scenario 1) on the same first steps.")

@@ -286,6 +286,8 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
                    "failures (sum over repeats)": failures, "steps failing in most repeats": failures_majority,
                    "retried from rest": int(sum(int(r.retried.sum()) for r in logs)),
                    "failure statuses": ", ".join(statuses),
+                   "median / Ts": float(medians[solver] / s.ts_s),
+                   "p95 / Ts": float(np.percentile(after, 95) / s.ts_s),
                    "max / Ts": float(after.max() / s.ts_s), "CPU max / Ts": float(cpu_after.max() / s.ts_s),
                    "closed-loop cost": closed_loop_cost(s, logs[0])}
             rows.append(row)
