@@ -3332,6 +3332,7 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+  repaired_by: [nmpc_pose.sc1_exp_margin.min_distance]
   known_failure:
     reason: The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise of the experiment
       runs (5 mm per coordinate) the plant is 1-2 cm inside d_min on steps whose plan holds the pair at exactly d_min (no
@@ -3387,6 +3388,7 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+  repaired_by: [nmpc_pose.sc2_exp_margin.min_distance]
   known_failure:
     reason: The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise (5 mm per coordinate)
       the plant is 1.7 cm inside the plan's distance on a regular step, beyond the band's 6 mm of Euler mismatch per pair.
@@ -3451,6 +3453,7 @@
     / 2 = 3 mm per robot and step at the bounds, 6 mm for a pair, so 1 cm below d_min is the stated tolerance. Recomputed
     from the plant states at the samples (the between-sample minimum is reported too).
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
+  repaired_by: [nmpc_pose.sc3_exp_margin.min_distance]
   known_failure:
     reason: 'At Ts = 0.3 s with |v| <= 0.15 m/s, |w| <= 1.5 rad/s the exact plant can end 2 cm closer than the Euler prediction
       for a converging pair, twice the band, before any noise; the odometry noise (5 mm per coordinate) and fallback steps
@@ -4581,3 +4584,45 @@
     max: 1.0
   band_reason: The issue's target, fixed before the run.
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+- id: nmpc_pose.sc1_exp_margin.min_distance
+  study: nmpc_pose
+  where: repair reading (constraint tightened by the odometry noise margin); literal row nmpc_pose.sc1_exp.min_distance
+  statement: With the NLP keeping the measured positions d_min + 2.1 cm apart (3 sqrt(2) sigma of the 5-mm odometry noise), sc1_exp's
+    plant keeps every pair at least d_min - 1 cm apart.
+  paper: n/a (repairs the literal row)
+  unit: m (min pairwise distance - d_min)
+  kind: target
+  metric: '{sc1_exp_margin:min_pairwise_distance_m} - {sc1_exp_margin:d_min_m}'
+  band:
+    min: -0.01
+  band_reason: 'The literal claim''s band, fixed before the run: the margin covers the measurement noise of a pair at three standard
+    deviations, so the plant should stay within the literal 1-cm tolerance.'
+  note: Same settings as sc1_exp; only d_min_margin_m = 0.021 differs.
+- id: nmpc_pose.sc2_exp_margin.min_distance
+  study: nmpc_pose
+  where: repair reading (constraint tightened by the odometry noise margin); literal row nmpc_pose.sc2_exp.min_distance
+  statement: With the NLP keeping the measured positions d_min + 2.1 cm apart (3 sqrt(2) sigma of the 5-mm odometry noise), sc2_exp's
+    plant keeps every pair at least d_min - 1 cm apart.
+  paper: n/a (repairs the literal row)
+  unit: m (min pairwise distance - d_min)
+  kind: target
+  metric: '{sc2_exp_margin:min_pairwise_distance_m} - {sc2_exp_margin:d_min_m}'
+  band:
+    min: -0.01
+  band_reason: 'The literal claim''s band, fixed before the run: the margin covers the measurement noise of a pair at three standard
+    deviations, so the plant should stay within the literal 1-cm tolerance.'
+  note: Same settings as sc2_exp; only d_min_margin_m = 0.021 differs.
+- id: nmpc_pose.sc3_exp_margin.min_distance
+  study: nmpc_pose
+  where: repair reading (constraint tightened by the odometry noise margin); literal row nmpc_pose.sc3_exp.min_distance
+  statement: With the NLP keeping the measured positions d_min + 2.1 cm apart (3 sqrt(2) sigma of the 5-mm odometry noise) and the exact
+    prediction model (the Euler gap at Ts = 0.3 s), sc3_exp's plant keeps every pair at least d_min - 1 cm apart.
+  paper: n/a (repairs the literal row)
+  unit: m (min pairwise distance - d_min)
+  kind: target
+  metric: '{sc3_exp_margin:min_pairwise_distance_m} - {sc3_exp_margin:d_min_m}'
+  band:
+    min: -0.01
+  band_reason: 'The literal claim''s band, fixed before the run: the margin covers the measurement noise of a pair at three standard
+    deviations, so the plant should stay within the literal 1-cm tolerance.'
+  note: 'Same settings as sc3_exp; only d_min_margin_m = 0.021 differs (and prediction: exact).'

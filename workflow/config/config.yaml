@@ -506,6 +506,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       soft_distance_weight: 0.0  # hard Eq. 3.68 rows (> 0: exact L1 penalty, the engine's robust step)
       stall_window_s: 0.0        # no stall detector (> 0: re-plan after this long without motion, beyond the text)
       stall_motion_m: 0.05       # chosen: "no motion" = within 5 cm over the window (10 x the experiments' 5-mm odometry noise)
+      d_min_margin_m: 0.0        # Eq. 3.68 as written (> 0: the NLP keeps measured positions d_min + margin apart)
     m2:                          # m = 2: two robots swap along lines 0.2 m apart (< d_min) (chosen)
       <<: *pose
       starts: [[-1.0, -0.1, 0.0], [1.0, 0.1, 3.14159]]
@@ -640,6 +641,38 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       max_duration_s: 40.0
       odometry_noise_std: [0.005, 0.005, 0.01]
       stall_window_s: 3.0        # chosen: 10 samples at Ts = 0.3 s
+    # Constraint tightening against the odometry noise of the experiment conditions: the NLP keeps the measured
+    # positions d_min + 3 sqrt(2) sigma apart (sigma = 5 mm per coordinate: 2.1 cm for a pair); Scenario 3's
+    # Ts = 0.3 s adds the Euler-plant gap, so its repair also predicts with the exact step.
+    sc1_exp_margin:
+      <<: *sc1
+      starts: [[-0.71, 0.71, -0.785], [0.71, 0.71, -2.356], [-0.71, -0.71, 0.785], [0.71, -0.71, 2.356]]
+      goals: [[0.71, -0.71, -0.785], [-0.71, -0.71, -2.356], [0.71, 0.71, 0.785], [-0.71, 0.71, 2.356]]
+      horizon: 45
+      d_min_m: 0.4
+      odometry_noise_std: [0.005, 0.005, 0.01]
+      d_min_margin_m: 0.021
+    sc2_exp_margin:
+      <<: *sc2
+      starts: [[-0.2, 0.8, 0.0], [-0.5, 0.4, 0.0], [-0.8, 0.0, 0.0], [-0.5, -0.4, 0.0], [-0.2, -0.8, 0.0]]
+      goals: [[0.56, -0.71, 0.0], [0.84, -0.36, 0.0], [1.18, 0.0, 0.0], [0.84, 0.36, 0.0], [0.56, 0.71, 0.0]]
+      horizon: 40
+      d_min_m: 0.4
+      odometry_noise_std: [0.005, 0.005, 0.01]
+      d_min_margin_m: 0.021
+    sc3_exp_margin:
+      <<: *sc3
+      starts: [[0.7, 0.4, -2.618], [0.0, 0.8, -1.57], [-0.7, 0.4, -0.523], [-0.7, -0.4, 0.523], [0.0, -0.8, 1.57], [0.7, -0.4, 2.618]]
+      goals: [[-0.7, -0.4, -2.618], [0.0, -0.8, -1.57], [0.7, -0.4, -0.523], [0.7, 0.4, 0.523], [0.0, 0.8, 1.57], [-0.7, 0.4, 2.618]]
+      ts_s: 0.3
+      horizon: 35
+      v_max_mps: 0.15
+      w_max_radps: 1.5
+      d_min_m: 0.4
+      max_duration_s: 40.0
+      odometry_noise_std: [0.005, 0.005, 0.01]
+      d_min_margin_m: 0.021
+      prediction: exact
     deadlock1: &dl1              # Fig. 3.42 type 1: two robots head-on (chosen layout, 2-cm offset)
       <<: *pose
       starts: [[-1.0, 0.02, 0.0], [1.0, -0.02, 3.14159]]

@@ -609,7 +609,7 @@ $defs:
     required: [kind, starts, goals, ts_s, horizon, q_diag, r_diag, v_max_mps, w_max_radps, xy_bound_m, d_min_m,
                max_duration_s, stop_state_norm, goal_position_tolerance_m, plant, odometry_noise_std, seed, solver,
                shooting, prediction, terminal_weight, soft_distance_weight, stall_window_s,
-               stall_motion_m]
+               stall_motion_m, d_min_margin_m]
     properties:
       kind: {const: pose}
       starts: {$ref: "#/$defs/nmpc_pose_poses"}
@@ -635,6 +635,7 @@ $defs:
       soft_distance_weight: {type: number, minimum: 0, description: "0: hard Eq. 3.68 rows; > 0: exact L1 penalty weight"}
       stall_window_s: {type: number, minimum: 0, description: "0: off; > 0: stall detector window [s]"}
       stall_motion_m: {$ref: "#/$defs/positive", description: "stall detector: no motion = within this distance [m]"}
+      d_min_margin_m: {type: number, minimum: 0, description: "the NLP keeps measured positions d_min + margin apart [m]"}
   nmpc_pose_solver:
     enum: [reference, tuned, rti, sqp2]
     description: "IPOPT with Algorithm 1's options, tuned IPOPT, Gauss-Newton SQP with HPIPM (1 or 2 QPs per sample)"

@@ -63,6 +63,7 @@ class PoseSettings:
     soft_distance_weight: float = 0.0  # 0: hard rows (Eq. 3.68); > 0: exact L1 penalty weight (robust step)
     stall_window_s: float = 0.0      # 0: off; > 0: re-plan when no robot moved for this long (stall detector)
     stall_motion_m: float = 0.05     # "no motion": every measured position within this distance over the window
+    d_min_margin_m: float = 0.0      # the NLP keeps measured positions d_min + margin apart (noise tightening)
 
     def __post_init__(self) -> None:
         starts, goals = _poses("starts", self.starts), _poses("goals", self.goals)
@@ -84,7 +85,7 @@ class PoseSettings:
         if self.prediction not in PREDICTIONS:
             raise ParameterError(f"prediction must be one of {PREDICTIONS}, got {self.prediction!r}")
         require_positive("stall_motion_m", self.stall_motion_m)
-        for name in ("terminal_weight", "soft_distance_weight", "stall_window_s"):
+        for name in ("terminal_weight", "soft_distance_weight", "stall_window_s", "d_min_margin_m"):
             value = getattr(self, name)
             if not (np.isfinite(value) and value >= 0):
                 raise ParameterError(f"{name} must be a finite number >= 0, got {value}")

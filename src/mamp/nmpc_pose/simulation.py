@@ -86,7 +86,7 @@ def controller_for(s: PoseSettings, solver: str | None = None, shooting: str | N
 def nmpc_parameters(s: PoseSettings) -> dict[str, np.ndarray]:
     params = {"x_ref": np.array(s.goals).ravel()}
     if s.n_robots > 1:
-        params["d_min"] = np.array([s.d_min_m])
+        params["d_min"] = np.array([s.d_min_m + s.d_min_margin_m])   # Eq. 3.68 (tightened by the margin, if any)
     return params
 
 
