@@ -182,7 +182,7 @@ class GaussNewtonSqp:
         user = dict(qp_options or {})
         if qp_solver == "hpipm":
             opts.update({"N": layout.horizon, "nx": layout.nx, "nu": layout.nu, "ng": layout.ng,
-                         "hpipm": {"mode": "robust", "iter_max": 50, **user.get("hpipm", {})}})
+                         "hpipm": {"mode": "speed", "iter_max": 50, **user.get("hpipm", {})}})
         elif qp_solver == "osqp":
             opts["osqp"] = {"verbose": False, "eps_abs": 1e-7, "eps_rel": 1e-7, "max_iter": 10000,
                             "polish": True, **user.get("osqp", {})}
