@@ -56,17 +56,23 @@ def ocp_spec(s: PoseSettings, shooting: str | None = None) -> OcpSpec:
     )
 
 
+# the robust step's exact L1 weight: 70 x the largest distance-row multiplier along sc1_sim's reference run
+# (1.4e3; sc2_sim: 147), the same as the soft_distance_weight of the sc3_sim_soft scenario
+RESCUE_WEIGHT = 1.0e5
+
+
 def solver_config(name: str, ts_s: float, cpu_fraction: float = 0.5, mu_init: float = 1e-4) -> SolverConfig:
     """The named configurations: IPOPT with Algorithm 1's options (reference), tuned IPOPT, and the
-    Gauss-Newton SQP with HPIPM on the stage-ordered NLP, one QP per sample (rti) or two (sqp2)."""
+    Gauss-Newton SQP with HPIPM on the stage-ordered NLP, one QP per sample (rti) or two (sqp2); a step
+    whose QP fails is solved again by IPOPT with soft distance rows (the robust step, RESCUE_WEIGHT)."""
     if name == "reference":
         return reference_config()
     if name == "tuned":
         return tuned_config(ts_s, cpu_fraction, mu_init)
     if name == "rti":
-        return rti_config("hpipm", 1)
+        return rti_config("hpipm", 1, rescue_soft_weight=RESCUE_WEIGHT)
     if name == "sqp2":
-        return rti_config("hpipm", 2)
+        return rti_config("hpipm", 2, rescue_soft_weight=RESCUE_WEIGHT)
     raise ParameterError(f"unknown solver configuration {name!r}")
 
 
@@ -81,7 +87,7 @@ def controller_for(s: PoseSettings, solver: str | None = None, shooting: str | N
 def nmpc_parameters(s: PoseSettings) -> dict[str, np.ndarray]:
     params = {"x_ref": np.array(s.goals).ravel()}
     if s.n_robots > 1:
-        params["d_min"] = np.array([s.d_min_m])
+        params["d_min"] = np.array([s.d_min_m + s.d_min_margin_m])   # Eq. 3.68 (tightened by the margin, if any)
     return params
 
 
@@ -289,6 +295,8 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
                    "failures (sum over repeats)": failures, "steps failing in most repeats": failures_majority,
                    "retried from rest": int(sum(int(r.retried.sum()) for r in logs)),
                    "failure statuses": ", ".join(statuses),
+                   "median / Ts": float(medians[solver] / s.ts_s),
+                   "p95 / Ts": float(np.percentile(after, 95) / s.ts_s),
                    "max / Ts": float(after.max() / s.ts_s), "CPU max / Ts": float(cpu_after.max() / s.ts_s),
                    "closed-loop cost": closed_loop_cost(s, logs[0])}
             rows.append(row)
