@@ -259,10 +259,11 @@ def pages(root: Path | None = None, results_root: Path | None = None, docs_dir: 
     """Every generated page: path relative to ``docs_dir`` (default ``<root>/docs``) -> text."""
     docs_dir = docs_dir or (root or paths.project_root()) / "docs"
     config = load_config(paths.config_file(root), paths.schema_file(root))
-    claims = load_yaml(paths.claims_file(root)) or []
+    claims = list(load_yaml(paths.claims_file(root)) or [])
     pending_dir = paths.paper_dir(root) / "pending"
     for extra in sorted(pending_dir.glob("*.yaml")) if pending_dir.is_dir() else ():
-        claims += load_yaml(extra) or []
+        entries = load_yaml(extra)
+        claims += entries if isinstance(entries, list) else []   # the pending studies' claims (same format)
     errata = load_yaml(paths.errata_file(root)) or []
     run_time = provenance_run_time(results_root or paths.results_dir(root))
     studies = registered_studies()
