@@ -34,5 +34,6 @@ rule all:
         ALL_FIGURES,
         ALL_TABLES,
         ALL_BENCHMARKS,
+        EXTRA_OUTPUTS,
         "tables/claims.csv",
         "paper/report.html",

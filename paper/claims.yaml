@@ -4058,3 +4058,1320 @@
   unit: ''
   kind: not-computational
   note: A proof, not a computation; the plateau claim shows the practical offset of the closed loop without terminal ingredients.
+
+# ---------------------------------------------------------------- Sec. 3.4 nmpc_cbf
+
+# Claims of the nmpc_cbf study (Sec. 3.4, issue 12). Bands written and committed before the runs that measure them.
+
+- id: nmpc_cbf.cross_free_cbc01.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.45, Sec. 3.4.3
+  statement: 'Intersection Cross without obstacles, continuous CBCs, beta = 0.1: no robot-robot or robot-obstacle collision
+    (recomputed from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: cross_free_cbc01:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only.'
+  alternatives:
+    robot_robot: cross_free_cbc01:min_robot_clearance_m
+    robot_robot_at_samples: cross_free_cbc01:min_robot_clearance_samples_m
+
+- id: nmpc_cbf.cross_free_cbc01.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Intersection Cross without obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution,
+    recomputed from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: cross_free_cbc01:cbc_residual_imposed_min
+  band:
+    min: -0.0001
+  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
+    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
+    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
+    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
+    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed).'
+  alternatives:
+    solved_steps_only: cross_free_cbc01:cbc_residual_imposed_min_solved
+    discrete_form: cross_free_cbc01:cbc_residual_discrete_min
+
+- id: nmpc_cbf.cross_free_cbc01.returns
+  study: nmpc_cbf
+  where: Fig. 3.45, Sec. 3.4.3
+  statement: 'Intersection Cross without obstacles, continuous CBCs, beta = 0.1: after avoiding, every robot is stabilized
+    again to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: cross_free_cbc01:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
+  alternatives:
+    max_over_run: cross_free_cbc01:max_tracking_error_m
+    mean_over_run: cross_free_cbc01:mean_tracking_error_m
+
+- id: nmpc_cbf.cross_free_cbc01.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.45, Sec. 3.4.3
+  statement: 'Intersection Cross without obstacles, continuous CBCs, beta = 0.1: no deadlock: every robot reaches the end
+    of its path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: cross_free_cbc01:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: chosen tolerance
+
+- id: nmpc_cbf.cross_obs_cbc01.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.45, Sec. 3.4.3
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.1: no robot-robot or robot-obstacle collision
+    (recomputed from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: cross_obs_cbc01:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only.'
+  alternatives:
+    robot_robot: cross_obs_cbc01:min_robot_clearance_m
+    robot_robot_at_samples: cross_obs_cbc01:min_robot_clearance_samples_m
+    robot_obstacle: cross_obs_cbc01:min_obstacle_clearance_m
+    robot_obstacle_at_samples: cross_obs_cbc01:min_obstacle_clearance_samples_m
+
+- id: nmpc_cbf.cross_obs_cbc01.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution,
+    recomputed from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: cross_obs_cbc01:cbc_residual_imposed_min
+  band:
+    min: -0.0001
+  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
+    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
+    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
+    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
+    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed).'
+  alternatives:
+    solved_steps_only: cross_obs_cbc01:cbc_residual_imposed_min_solved
+    discrete_form: cross_obs_cbc01:cbc_residual_discrete_min
+
+- id: nmpc_cbf.cross_obs_cbc01.returns
+  study: nmpc_cbf
+  where: Fig. 3.45, Sec. 3.4.3
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.1: after avoiding, every robot is stabilized
+    again to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: cross_obs_cbc01:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
+  alternatives:
+    max_over_run: cross_obs_cbc01:max_tracking_error_m
+    mean_over_run: cross_obs_cbc01:mean_tracking_error_m
+
+- id: nmpc_cbf.cross_obs_cbc01.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.45, Sec. 3.4.3
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.1: no deadlock: every robot reaches the end
+    of its path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: cross_obs_cbc01:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: chosen tolerance
+
+- id: nmpc_cbf.cross_obs_cbc02.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.45, Sec. 3.4.3
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.2: no robot-robot or robot-obstacle collision
+    (recomputed from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: cross_obs_cbc02:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only.'
+  alternatives:
+    robot_robot: cross_obs_cbc02:min_robot_clearance_m
+    robot_robot_at_samples: cross_obs_cbc02:min_robot_clearance_samples_m
+    robot_obstacle: cross_obs_cbc02:min_obstacle_clearance_m
+    robot_obstacle_at_samples: cross_obs_cbc02:min_obstacle_clearance_samples_m
+
+- id: nmpc_cbf.cross_obs_cbc02.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.2: the CBCs hold along the applied solution,
+    recomputed from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: cross_obs_cbc02:cbc_residual_imposed_min
+  band:
+    min: -0.0001
+  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
+    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
+    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
+    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
+    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed).'
+  alternatives:
+    solved_steps_only: cross_obs_cbc02:cbc_residual_imposed_min_solved
+    discrete_form: cross_obs_cbc02:cbc_residual_discrete_min
+
+- id: nmpc_cbf.cross_obs_cbc02.returns
+  study: nmpc_cbf
+  where: Fig. 3.45, Sec. 3.4.3
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.2: after avoiding, every robot is stabilized
+    again to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: cross_obs_cbc02:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
+  alternatives:
+    max_over_run: cross_obs_cbc02:max_tracking_error_m
+    mean_over_run: cross_obs_cbc02:mean_tracking_error_m
+
+- id: nmpc_cbf.cross_obs_cbc02.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.45, Sec. 3.4.3
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.2: no deadlock: every robot reaches the end
+    of its path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: cross_obs_cbc02:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: chosen tolerance
+
+- id: nmpc_cbf.cross_obs_dist.no_collision
+  study: nmpc_cbf
+  where: Sec. 3.3 (Eq. 3.68) in Sec. 3.4's scenarios (issue target)
+  statement: 'Intersection Cross with three obstacles, the plain distance constraints of Sec. 3.3 instead of CBCs: no robot-robot
+    or robot-obstacle collision (recomputed from the plant between samples).'
+  paper: collision-free
+  unit: m (smallest clearance)
+  kind: target
+  metric: cross_obs_dist:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The distance constraints (k = 1..Np) hold on the Euler predictions at the samples;
+    the exact plant differs from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1
+    mm for a pair), and between samples the clearance dips below its sampled values by about |relative acceleration| Ts^2
+    / 8 < 0.1 mm; 2 mm covers both (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed
+    from the plant re-integrated at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'The comparison the issue asks for: the distance constraint lets a robot reach the boundary of the safe set.'
+  alternatives:
+    robot_robot: cross_obs_dist:min_robot_clearance_m
+    robot_obstacle: cross_obs_dist:min_obstacle_clearance_m
+
+- id: nmpc_cbf.cross.beta_margin
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (choice of beta)
+  statement: 'Intersection Cross with obstacles: ''small values for beta ... avoid the boundary of the safe set by a wide
+    margin'': the smallest clearance is larger at beta = 0.1 than at beta = 0.2.'
+  paper: wider margin at smaller beta
+  unit: m (clearance at beta = 0.1 minus clearance at beta = 0.2)
+  kind: qualitative
+  metric: '{cross_obs_cbc01:min_clearance_m} - {cross_obs_cbc02:min_clearance_m}'
+  band:
+    min: 0.001
+  band_reason: 'Larger by at least 1 mm: above the plant-model mismatch of a step (0.5 mm per robot), which both runs share,
+    so a difference of sampling noise does not count as ''larger''. Primary: robot-robot and robot-obstacle together.'
+  note: 'Continuous form, the text''s. Alternatives: robot-robot and robot-obstacle apart.'
+  alternatives:
+    robot_robot: '{cross_obs_cbc01:min_robot_clearance_m} - {cross_obs_cbc02:min_robot_clearance_m}'
+    robot_obstacle: '{cross_obs_cbc01:min_obstacle_clearance_m} - {cross_obs_cbc02:min_obstacle_clearance_m}'
+
+- id: nmpc_cbf.cross.cbc_wider_than_distance
+  study: nmpc_cbf
+  where: Sec. 3.4.2 against Sec. 3.3 (issue target)
+  statement: 'Intersection Cross with obstacles: the CBCs (beta = 0.1) keep a larger smallest clearance than the plain distance
+    constraints of Sec. 3.3.'
+  paper: wider margin with CBCs
+  unit: m (clearance with CBCs minus clearance with distance constraints)
+  kind: target
+  metric: '{cross_obs_cbc01:min_clearance_m} - {cross_obs_dist:min_clearance_m}'
+  band:
+    min: 0.001
+  band_reason: Larger by at least 1 mm (above a step's plant-model mismatch, shared by both runs). The distance constraint
+    is active at the boundary (clearance ~ 0) whenever a conflict arises; a CBC with beta h slows the approach long before.
+  note: 'Alternatives: robot-robot and robot-obstacle apart.'
+  alternatives:
+    robot_robot: '{cross_obs_cbc01:min_robot_clearance_m} - {cross_obs_dist:min_robot_clearance_m}'
+    robot_obstacle: '{cross_obs_cbc01:min_obstacle_clearance_m} - {cross_obs_dist:min_obstacle_clearance_m}'
+
+- id: nmpc_cbf.cross_obs_cbc01.input_bounds
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (v in [0, 0.2] m/s, omega in [-1.5, 1.5] rad/s)
+  statement: 'Intersection Cross with obstacles, beta = 0.1: the applied velocities respect their bounds (no reversing).'
+  paper: v in [0, 0.2], |omega| <= 1.5
+  unit: m/s or rad/s (largest excess)
+  kind: identity
+  metric: cross_obs_cbc01:input_bound_excess
+  band:
+    max: 1.0e-06
+  band_reason: 'True by construction: the inputs are bounded NLP variables and the applied input is a solution''s (or a previous
+    plan''s) first input or zero; IPOPT''s bound relaxation is 1e-8 relative. A sanity check.'
+  note: Excess = max(v - v_max, v_min - v, |omega| - omega_max, 0).
+
+- id: nmpc_cbf.cross_obs_cbc01.timing_median
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (Ts = 0.05 s), issue target
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.1: the median per-step solve time (wall,
+    after the first solve) is at most Ts / 4.'
+  paper: real time
+  unit: solve time / Ts
+  kind: target
+  machine_dependent: true
+  metric: cross_obs_cbc01:solve_time_median_over_ts
+  band:
+    max: 0.25
+  band_reason: 'The issue''s real-time target at Ts = 0.05 s (median <= Ts / 4); measured on the pipeline''s own runs (tuned
+    configuration, CPU cap = Ts), not a timed test: machine-dependent, never gating.'
+  note: 'Per-step times of every run: tables/nmpc_cbf_timing (beside Sec. 3.3''s tables/nmpc_timing).'
+
+- id: nmpc_cbf.cross_obs_cbc01.timing_largest
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (Ts = 0.05 s), issue target
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.1: the largest per-step solve time (wall,
+    after the first solve) is below Ts.'
+  paper: real time
+  unit: solve time / Ts
+  kind: target
+  machine_dependent: true
+  metric: cross_obs_cbc01:solve_time_max_over_ts
+  band:
+    max: 1.0
+  band_reason: 'The issue''s real-time target at Ts = 0.05 s (max < Ts); measured on the pipeline''s own runs (tuned configuration,
+    CPU cap = Ts), not a timed test: machine-dependent, never gating.'
+  note: 'Per-step times of every run: tables/nmpc_cbf_timing (beside Sec. 3.3''s tables/nmpc_timing).'
+
+- id: nmpc_cbf.merge_free_cbc01.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.46, Sec. 3.4.3
+  statement: 'Lane Merging without obstacles, continuous CBCs, beta = 0.1: no robot-robot or robot-obstacle collision (recomputed
+    from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: merge_free_cbc01:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only.'
+  alternatives:
+    robot_robot: merge_free_cbc01:min_robot_clearance_m
+    robot_robot_at_samples: merge_free_cbc01:min_robot_clearance_samples_m
+
+- id: nmpc_cbf.merge_free_cbc01.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Lane Merging without obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution, recomputed
+    from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: merge_free_cbc01:cbc_residual_imposed_min
+  band:
+    min: -0.0001
+  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
+    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
+    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
+    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
+    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed).'
+  alternatives:
+    solved_steps_only: merge_free_cbc01:cbc_residual_imposed_min_solved
+    discrete_form: merge_free_cbc01:cbc_residual_discrete_min
+
+- id: nmpc_cbf.merge_free_cbc01.returns
+  study: nmpc_cbf
+  where: Fig. 3.46, Sec. 3.4.3
+  statement: 'Lane Merging without obstacles, continuous CBCs, beta = 0.1: after avoiding, every robot is stabilized again
+    to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: merge_free_cbc01:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
+  alternatives:
+    max_over_run: merge_free_cbc01:max_tracking_error_m
+    mean_over_run: merge_free_cbc01:mean_tracking_error_m
+
+- id: nmpc_cbf.merge_free_cbc01.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.46, Sec. 3.4.3
+  statement: 'Lane Merging without obstacles, continuous CBCs, beta = 0.1: no deadlock: every robot reaches the end of its
+    path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: merge_free_cbc01:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: chosen tolerance
+
+- id: nmpc_cbf.merge_obs_cbc01.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.46, Sec. 3.4.3
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.1: no robot-robot or robot-obstacle collision (recomputed
+    from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: merge_obs_cbc01:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only.'
+  alternatives:
+    robot_robot: merge_obs_cbc01:min_robot_clearance_m
+    robot_robot_at_samples: merge_obs_cbc01:min_robot_clearance_samples_m
+    robot_obstacle: merge_obs_cbc01:min_obstacle_clearance_m
+    robot_obstacle_at_samples: merge_obs_cbc01:min_obstacle_clearance_samples_m
+
+- id: nmpc_cbf.merge_obs_cbc01.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution, recomputed
+    from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: merge_obs_cbc01:cbc_residual_imposed_min
+  band:
+    min: -0.0001
+  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
+    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
+    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
+    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
+    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed).'
+  alternatives:
+    solved_steps_only: merge_obs_cbc01:cbc_residual_imposed_min_solved
+    discrete_form: merge_obs_cbc01:cbc_residual_discrete_min
+
+- id: nmpc_cbf.merge_obs_cbc01.returns
+  study: nmpc_cbf
+  where: Fig. 3.46, Sec. 3.4.3
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.1: after avoiding, every robot is stabilized again
+    to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: merge_obs_cbc01:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
+  alternatives:
+    max_over_run: merge_obs_cbc01:max_tracking_error_m
+    mean_over_run: merge_obs_cbc01:mean_tracking_error_m
+
+- id: nmpc_cbf.merge_obs_cbc01.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.46, Sec. 3.4.3
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.1: no deadlock: every robot reaches the end of
+    its path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: merge_obs_cbc01:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: chosen tolerance
+
+- id: nmpc_cbf.merge_obs_cbc02.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.46, Sec. 3.4.3
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.2: no robot-robot or robot-obstacle collision (recomputed
+    from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: merge_obs_cbc02:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only.'
+  alternatives:
+    robot_robot: merge_obs_cbc02:min_robot_clearance_m
+    robot_robot_at_samples: merge_obs_cbc02:min_robot_clearance_samples_m
+    robot_obstacle: merge_obs_cbc02:min_obstacle_clearance_m
+    robot_obstacle_at_samples: merge_obs_cbc02:min_obstacle_clearance_samples_m
+
+- id: nmpc_cbf.merge_obs_cbc02.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.2: the CBCs hold along the applied solution, recomputed
+    from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: merge_obs_cbc02:cbc_residual_imposed_min
+  band:
+    min: -0.0001
+  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
+    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
+    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
+    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
+    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed).'
+  alternatives:
+    solved_steps_only: merge_obs_cbc02:cbc_residual_imposed_min_solved
+    discrete_form: merge_obs_cbc02:cbc_residual_discrete_min
+
+- id: nmpc_cbf.merge_obs_cbc02.returns
+  study: nmpc_cbf
+  where: Fig. 3.46, Sec. 3.4.3
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.2: after avoiding, every robot is stabilized again
+    to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: merge_obs_cbc02:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
+  alternatives:
+    max_over_run: merge_obs_cbc02:max_tracking_error_m
+    mean_over_run: merge_obs_cbc02:mean_tracking_error_m
+
+- id: nmpc_cbf.merge_obs_cbc02.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.46, Sec. 3.4.3
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.2: no deadlock: every robot reaches the end of
+    its path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: merge_obs_cbc02:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: chosen tolerance
+
+- id: nmpc_cbf.merge_obs_dist.no_collision
+  study: nmpc_cbf
+  where: Sec. 3.3 (Eq. 3.68) in Sec. 3.4's scenarios (issue target)
+  statement: 'Lane Merging with three obstacles, the plain distance constraints of Sec. 3.3 instead of CBCs: no robot-robot
+    or robot-obstacle collision (recomputed from the plant between samples).'
+  paper: collision-free
+  unit: m (smallest clearance)
+  kind: target
+  metric: merge_obs_dist:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The distance constraints (k = 1..Np) hold on the Euler predictions at the samples;
+    the exact plant differs from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1
+    mm for a pair), and between samples the clearance dips below its sampled values by about |relative acceleration| Ts^2
+    / 8 < 0.1 mm; 2 mm covers both (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed
+    from the plant re-integrated at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'The comparison the issue asks for: the distance constraint lets a robot reach the boundary of the safe set.'
+  alternatives:
+    robot_robot: merge_obs_dist:min_robot_clearance_m
+    robot_obstacle: merge_obs_dist:min_obstacle_clearance_m
+
+- id: nmpc_cbf.merge.beta_margin
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (choice of beta)
+  statement: 'Lane Merging with obstacles: ''small values for beta ... avoid the boundary of the safe set by a wide margin'':
+    the smallest clearance is larger at beta = 0.1 than at beta = 0.2.'
+  paper: wider margin at smaller beta
+  unit: m (clearance at beta = 0.1 minus clearance at beta = 0.2)
+  kind: qualitative
+  metric: '{merge_obs_cbc01:min_clearance_m} - {merge_obs_cbc02:min_clearance_m}'
+  band:
+    min: 0.001
+  band_reason: 'Larger by at least 1 mm: above the plant-model mismatch of a step (0.5 mm per robot), which both runs share,
+    so a difference of sampling noise does not count as ''larger''. Primary: robot-robot and robot-obstacle together.'
+  note: 'Continuous form, the text''s. Alternatives: robot-robot and robot-obstacle apart.'
+  alternatives:
+    robot_robot: '{merge_obs_cbc01:min_robot_clearance_m} - {merge_obs_cbc02:min_robot_clearance_m}'
+    robot_obstacle: '{merge_obs_cbc01:min_obstacle_clearance_m} - {merge_obs_cbc02:min_obstacle_clearance_m}'
+
+- id: nmpc_cbf.merge.cbc_wider_than_distance
+  study: nmpc_cbf
+  where: Sec. 3.4.2 against Sec. 3.3 (issue target)
+  statement: 'Lane Merging with obstacles: the CBCs (beta = 0.1) keep a larger smallest clearance than the plain distance
+    constraints of Sec. 3.3.'
+  paper: wider margin with CBCs
+  unit: m (clearance with CBCs minus clearance with distance constraints)
+  kind: target
+  metric: '{merge_obs_cbc01:min_clearance_m} - {merge_obs_dist:min_clearance_m}'
+  band:
+    min: 0.001
+  band_reason: Larger by at least 1 mm (above a step's plant-model mismatch, shared by both runs). The distance constraint
+    is active at the boundary (clearance ~ 0) whenever a conflict arises; a CBC with beta h slows the approach long before.
+  note: 'Alternatives: robot-robot and robot-obstacle apart.'
+  alternatives:
+    robot_robot: '{merge_obs_cbc01:min_robot_clearance_m} - {merge_obs_dist:min_robot_clearance_m}'
+    robot_obstacle: '{merge_obs_cbc01:min_obstacle_clearance_m} - {merge_obs_dist:min_obstacle_clearance_m}'
+
+- id: nmpc_cbf.merge_obs_cbc01.input_bounds
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (v in [0, 0.2] m/s, omega in [-1.5, 1.5] rad/s)
+  statement: 'Lane Merging with obstacles, beta = 0.1: the applied velocities respect their bounds (no reversing).'
+  paper: v in [0, 0.2], |omega| <= 1.5
+  unit: m/s or rad/s (largest excess)
+  kind: identity
+  metric: merge_obs_cbc01:input_bound_excess
+  band:
+    max: 1.0e-06
+  band_reason: 'True by construction: the inputs are bounded NLP variables and the applied input is a solution''s (or a previous
+    plan''s) first input or zero; IPOPT''s bound relaxation is 1e-8 relative. A sanity check.'
+  note: Excess = max(v - v_max, v_min - v, |omega| - omega_max, 0).
+
+- id: nmpc_cbf.merge_obs_cbc01.timing_median
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (Ts = 0.05 s), issue target
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.1: the median per-step solve time (wall, after
+    the first solve) is at most Ts / 4.'
+  paper: real time
+  unit: solve time / Ts
+  kind: target
+  machine_dependent: true
+  metric: merge_obs_cbc01:solve_time_median_over_ts
+  band:
+    max: 0.25
+  band_reason: 'The issue''s real-time target at Ts = 0.05 s (median <= Ts / 4); measured on the pipeline''s own runs (tuned
+    configuration, CPU cap = Ts), not a timed test: machine-dependent, never gating.'
+  note: 'Per-step times of every run: tables/nmpc_cbf_timing (beside Sec. 3.3''s tables/nmpc_timing).'
+
+- id: nmpc_cbf.merge_obs_cbc01.timing_largest
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (Ts = 0.05 s), issue target
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.1: the largest per-step solve time (wall, after
+    the first solve) is below Ts.'
+  paper: real time
+  unit: solve time / Ts
+  kind: target
+  machine_dependent: true
+  metric: merge_obs_cbc01:solve_time_max_over_ts
+  band:
+    max: 1.0
+  band_reason: 'The issue''s real-time target at Ts = 0.05 s (max < Ts); measured on the pipeline''s own runs (tuned configuration,
+    CPU cap = Ts), not a timed test: machine-dependent, never gating.'
+  note: 'Per-step times of every run: tables/nmpc_cbf_timing (beside Sec. 3.3''s tables/nmpc_timing).'
+
+- id: nmpc_cbf.change_free_cbc01.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing without obstacles, continuous CBCs, beta = 0.1: no robot-robot or robot-obstacle collision (recomputed
+    from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: change_free_cbc01:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only.'
+  alternatives:
+    robot_robot: change_free_cbc01:min_robot_clearance_m
+    robot_robot_at_samples: change_free_cbc01:min_robot_clearance_samples_m
+
+- id: nmpc_cbf.change_free_cbc01.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Lane Changing without obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution, recomputed
+    from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: change_free_cbc01:cbc_residual_imposed_min
+  band:
+    min: -0.0001
+  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
+    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
+    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
+    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
+    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed).'
+  alternatives:
+    solved_steps_only: change_free_cbc01:cbc_residual_imposed_min_solved
+    discrete_form: change_free_cbc01:cbc_residual_discrete_min
+
+- id: nmpc_cbf.change_free_cbc01.returns
+  study: nmpc_cbf
+  where: Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing without obstacles, continuous CBCs, beta = 0.1: after avoiding, every robot is stabilized again
+    to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: change_free_cbc01:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
+  alternatives:
+    max_over_run: change_free_cbc01:max_tracking_error_m
+    mean_over_run: change_free_cbc01:mean_tracking_error_m
+
+- id: nmpc_cbf.change_free_cbc01.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing without obstacles, continuous CBCs, beta = 0.1: no deadlock: every robot reaches the end of its
+    path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: change_free_cbc01:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: chosen tolerance
+
+- id: nmpc_cbf.change_obs_cbc01.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.1: no robot-robot or robot-obstacle collision
+    (recomputed from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: change_obs_cbc01:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only.'
+  alternatives:
+    robot_robot: change_obs_cbc01:min_robot_clearance_m
+    robot_robot_at_samples: change_obs_cbc01:min_robot_clearance_samples_m
+    robot_obstacle: change_obs_cbc01:min_obstacle_clearance_m
+    robot_obstacle_at_samples: change_obs_cbc01:min_obstacle_clearance_samples_m
+
+- id: nmpc_cbf.change_obs_cbc01.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution, recomputed
+    from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: change_obs_cbc01:cbc_residual_imposed_min
+  band:
+    min: -0.0001
+  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
+    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
+    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
+    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
+    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed).'
+  alternatives:
+    solved_steps_only: change_obs_cbc01:cbc_residual_imposed_min_solved
+    discrete_form: change_obs_cbc01:cbc_residual_discrete_min
+
+- id: nmpc_cbf.change_obs_cbc01.returns
+  study: nmpc_cbf
+  where: Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.1: after avoiding, every robot is stabilized again
+    to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: change_obs_cbc01:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
+  alternatives:
+    max_over_run: change_obs_cbc01:max_tracking_error_m
+    mean_over_run: change_obs_cbc01:mean_tracking_error_m
+
+- id: nmpc_cbf.change_obs_cbc01.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.1: no deadlock: every robot reaches the end of
+    its path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: change_obs_cbc01:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: chosen tolerance
+
+- id: nmpc_cbf.change_obs_cbc02.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.2: no robot-robot or robot-obstacle collision
+    (recomputed from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: change_obs_cbc02:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only.'
+  alternatives:
+    robot_robot: change_obs_cbc02:min_robot_clearance_m
+    robot_robot_at_samples: change_obs_cbc02:min_robot_clearance_samples_m
+    robot_obstacle: change_obs_cbc02:min_obstacle_clearance_m
+    robot_obstacle_at_samples: change_obs_cbc02:min_obstacle_clearance_samples_m
+
+- id: nmpc_cbf.change_obs_cbc02.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.2: the CBCs hold along the applied solution, recomputed
+    from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: change_obs_cbc02:cbc_residual_imposed_min
+  band:
+    min: -0.0001
+  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
+    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
+    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
+    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
+    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed).'
+  alternatives:
+    solved_steps_only: change_obs_cbc02:cbc_residual_imposed_min_solved
+    discrete_form: change_obs_cbc02:cbc_residual_discrete_min
+
+- id: nmpc_cbf.change_obs_cbc02.returns
+  study: nmpc_cbf
+  where: Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.2: after avoiding, every robot is stabilized again
+    to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: change_obs_cbc02:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
+  alternatives:
+    max_over_run: change_obs_cbc02:max_tracking_error_m
+    mean_over_run: change_obs_cbc02:mean_tracking_error_m
+
+- id: nmpc_cbf.change_obs_cbc02.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.2: no deadlock: every robot reaches the end of
+    its path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: change_obs_cbc02:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: chosen tolerance
+
+- id: nmpc_cbf.change_obs_dcbc01.no_collision
+  study: nmpc_cbf
+  where: Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing with three obstacles, discrete-form CBCs, beta = 0.1 (alternative reading): no robot-robot or
+    robot-obstacle collision (recomputed from the plant between samples).'
+  paper: collision-free
+  unit: 'm (smallest clearance: distance minus the sum of radii)'
+  kind: qualitative
+  metric: change_obs_dcbc01:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1 mm for a pair), and between
+    samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1 mm; 2 mm covers both
+    (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed from the plant re-integrated
+    at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'Primary: robot-robot and robot-obstacle together; alternatives: each alone, and at the samples only. Alternative
+    reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
+  alternatives:
+    robot_robot: change_obs_dcbc01:min_robot_clearance_m
+    robot_robot_at_samples: change_obs_dcbc01:min_robot_clearance_samples_m
+    robot_obstacle: change_obs_dcbc01:min_obstacle_clearance_m
+    robot_obstacle_at_samples: change_obs_dcbc01:min_obstacle_clearance_samples_m
+
+- id: nmpc_cbf.change_obs_dcbc01.cbc_holds
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
+  statement: 'Lane Changing with three obstacles, discrete-form CBCs, beta = 0.1 (alternative reading): the CBCs hold along
+    the applied solution, recomputed from the plant in the form imposed.'
+  paper: CBCs satisfied
+  unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
+  kind: qualitative
+  metric: change_obs_dcbc01:cbc_residual_imposed_min
+  band:
+    min: -0.005
+  band_reason: The discrete CBC h(k+1) - h(k) + beta h(k) >= 0 is imposed on the Euler prediction of X(1); the plant's x(k+1)
+    differs from it by at most 0.5 mm per robot (1 mm per pair), which changes h = |p_i - p_j|^2 - R^2 by at most 2 d 1 mm,
+    4e-3 m^2 at the arena's largest separation (d = 2 m); 5e-3 m^2 covers it and IPOPT's 1e-4 tolerance. Fallback steps as
+    for the continuous form.
+  note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
+    residual (not imposed). Alternative reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
+  alternatives:
+    solved_steps_only: change_obs_dcbc01:cbc_residual_imposed_min_solved
+    continuous_form: change_obs_dcbc01:cbc_residual_continuous_min
+
+- id: nmpc_cbf.change_obs_dcbc01.returns
+  study: nmpc_cbf
+  where: Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing with three obstacles, discrete-form CBCs, beta = 0.1 (alternative reading): after avoiding, every
+    robot is stabilized again to its desired trajectory.'
+  paper: returns to the trajectory
+  unit: m (largest position error over the last second of the run)
+  kind: qualitative
+  metric: change_obs_dcbc01:max_tracking_error_window_m
+  band:
+    max: 0.05
+  band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
+    3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
+    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
+    after the last avoidance.'
+  note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only. Alternative
+    reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
+  alternatives:
+    max_over_run: change_obs_dcbc01:max_tracking_error_m
+    mean_over_run: change_obs_dcbc01:mean_tracking_error_m
+
+- id: nmpc_cbf.change_obs_dcbc01.no_deadlock
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (deadlock-free), Fig. 3.47, Sec. 3.4.3
+  statement: 'Lane Changing with three obstacles, discrete-form CBCs, beta = 0.1 (alternative reading): no deadlock: every
+    robot reaches the end of its path.'
+  paper: deadlock-free
+  unit: m (largest final distance from the path's end)
+  kind: qualitative
+  metric: change_obs_dcbc01:max_end_distance_m
+  band:
+    max: 0.1
+  band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
+    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+  note: 'Alternative reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
+
+- id: nmpc_cbf.change_obs_dist.no_collision
+  study: nmpc_cbf
+  where: Sec. 3.3 (Eq. 3.68) in Sec. 3.4's scenarios (issue target)
+  statement: 'Lane Changing with three obstacles, the plain distance constraints of Sec. 3.3 instead of CBCs: no robot-robot
+    or robot-obstacle collision (recomputed from the plant between samples).'
+  paper: collision-free
+  unit: m (smallest clearance)
+  kind: target
+  metric: change_obs_dist:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The distance constraints (k = 1..Np) hold on the Euler predictions at the samples;
+    the exact plant differs from one Euler step by at most (v w + a w^2) Ts^2 / 2 = 0.5 mm per robot at the input bounds (1
+    mm for a pair), and between samples the clearance dips below its sampled values by about |relative acceleration| Ts^2
+    / 8 < 0.1 mm; 2 mm covers both (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed
+    from the plant re-integrated at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'The comparison the issue asks for: the distance constraint lets a robot reach the boundary of the safe set.'
+  alternatives:
+    robot_robot: change_obs_dist:min_robot_clearance_m
+    robot_obstacle: change_obs_dist:min_obstacle_clearance_m
+
+- id: nmpc_cbf.change.beta_margin
+  study: nmpc_cbf
+  where: Sec. 3.4.2 (choice of beta)
+  statement: 'Lane Changing with obstacles: ''small values for beta ... avoid the boundary of the safe set by a wide margin'':
+    the smallest clearance is larger at beta = 0.1 than at beta = 0.2.'
+  paper: wider margin at smaller beta
+  unit: m (clearance at beta = 0.1 minus clearance at beta = 0.2)
+  kind: qualitative
+  metric: '{change_obs_cbc01:min_clearance_m} - {change_obs_cbc02:min_clearance_m}'
+  band:
+    min: 0.001
+  band_reason: 'Larger by at least 1 mm: above the plant-model mismatch of a step (0.5 mm per robot), which both runs share,
+    so a difference of sampling noise does not count as ''larger''. Primary: robot-robot and robot-obstacle together.'
+  note: 'Continuous form, the text''s. Alternatives: robot-robot and robot-obstacle apart.'
+  alternatives:
+    robot_robot: '{change_obs_cbc01:min_robot_clearance_m} - {change_obs_cbc02:min_robot_clearance_m}'
+    robot_obstacle: '{change_obs_cbc01:min_obstacle_clearance_m} - {change_obs_cbc02:min_obstacle_clearance_m}'
+
+- id: nmpc_cbf.change.cbc_wider_than_distance
+  study: nmpc_cbf
+  where: Sec. 3.4.2 against Sec. 3.3 (issue target)
+  statement: 'Lane Changing with obstacles: the CBCs (beta = 0.1) keep a larger smallest clearance than the plain distance
+    constraints of Sec. 3.3.'
+  paper: wider margin with CBCs
+  unit: m (clearance with CBCs minus clearance with distance constraints)
+  kind: target
+  metric: '{change_obs_cbc01:min_clearance_m} - {change_obs_dist:min_clearance_m}'
+  band:
+    min: 0.001
+  band_reason: Larger by at least 1 mm (above a step's plant-model mismatch, shared by both runs). The distance constraint
+    is active at the boundary (clearance ~ 0) whenever a conflict arises; a CBC with beta h slows the approach long before.
+  note: 'Alternatives: robot-robot and robot-obstacle apart.'
+  alternatives:
+    robot_robot: '{change_obs_cbc01:min_robot_clearance_m} - {change_obs_dist:min_robot_clearance_m}'
+    robot_obstacle: '{change_obs_cbc01:min_obstacle_clearance_m} - {change_obs_dist:min_obstacle_clearance_m}'
+
+- id: nmpc_cbf.change_obs_cbc01.input_bounds
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (v in [0, 0.2] m/s, omega in [-1.5, 1.5] rad/s)
+  statement: 'Lane Changing with obstacles, beta = 0.1: the applied velocities respect their bounds (no reversing).'
+  paper: v in [0, 0.2], |omega| <= 1.5
+  unit: m/s or rad/s (largest excess)
+  kind: identity
+  metric: change_obs_cbc01:input_bound_excess
+  band:
+    max: 1.0e-06
+  band_reason: 'True by construction: the inputs are bounded NLP variables and the applied input is a solution''s (or a previous
+    plan''s) first input or zero; IPOPT''s bound relaxation is 1e-8 relative. A sanity check.'
+  note: Excess = max(v - v_max, v_min - v, |omega| - omega_max, 0).
+
+- id: nmpc_cbf.change_obs_cbc01.timing_median
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (Ts = 0.05 s), issue target
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.1: the median per-step solve time (wall, after
+    the first solve) is at most Ts / 4.'
+  paper: real time
+  unit: solve time / Ts
+  kind: target
+  machine_dependent: true
+  metric: change_obs_cbc01:solve_time_median_over_ts
+  band:
+    max: 0.25
+  band_reason: 'The issue''s real-time target at Ts = 0.05 s (median <= Ts / 4); measured on the pipeline''s own runs (tuned
+    configuration, CPU cap = Ts), not a timed test: machine-dependent, never gating.'
+  note: 'Per-step times of every run: tables/nmpc_cbf_timing (beside Sec. 3.3''s tables/nmpc_timing).'
+
+- id: nmpc_cbf.change_obs_dcbc01.timing_median
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (Ts = 0.05 s), issue target
+  statement: 'Lane Changing with three obstacles, discrete-form CBCs, beta = 0.1 (alternative reading): the median per-step
+    solve time (wall, after the first solve) is at most Ts / 4.'
+  paper: real time
+  unit: solve time / Ts
+  kind: target
+  machine_dependent: true
+  metric: change_obs_dcbc01:solve_time_median_over_ts
+  band:
+    max: 0.25
+  band_reason: 'The issue''s real-time target at Ts = 0.05 s (median <= Ts / 4); measured on the pipeline''s own runs (tuned
+    configuration, CPU cap = Ts), not a timed test: machine-dependent, never gating.'
+  note: 'Per-step times of every run: tables/nmpc_cbf_timing (beside Sec. 3.3''s tables/nmpc_timing).'
+
+- id: nmpc_cbf.change_obs_cbc01.timing_largest
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (Ts = 0.05 s), issue target
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.1: the largest per-step solve time (wall, after
+    the first solve) is below Ts.'
+  paper: real time
+  unit: solve time / Ts
+  kind: target
+  machine_dependent: true
+  metric: change_obs_cbc01:solve_time_max_over_ts
+  band:
+    max: 1.0
+  band_reason: 'The issue''s real-time target at Ts = 0.05 s (max < Ts); measured on the pipeline''s own runs (tuned configuration,
+    CPU cap = Ts), not a timed test: machine-dependent, never gating.'
+  note: 'Per-step times of every run: tables/nmpc_cbf_timing (beside Sec. 3.3''s tables/nmpc_timing).'
+
+- id: nmpc_cbf.change_obs_dcbc01.timing_largest
+  study: nmpc_cbf
+  where: Sec. 3.4.3 (Ts = 0.05 s), issue target
+  statement: 'Lane Changing with three obstacles, discrete-form CBCs, beta = 0.1 (alternative reading): the largest per-step
+    solve time (wall, after the first solve) is below Ts.'
+  paper: real time
+  unit: solve time / Ts
+  kind: target
+  machine_dependent: true
+  metric: change_obs_dcbc01:solve_time_max_over_ts
+  band:
+    max: 1.0
+  band_reason: 'The issue''s real-time target at Ts = 0.05 s (max < Ts); measured on the pipeline''s own runs (tuned configuration,
+    CPU cap = Ts), not a timed test: machine-dependent, never gating.'
+  note: 'Per-step times of every run: tables/nmpc_cbf_timing (beside Sec. 3.3''s tables/nmpc_timing).'
+
+- id: nmpc_cbf.layout.model_consistent
+  study: nmpc_cbf
+  where: Eq. 3.94, Sec. 3.4.1 (heading along the tangent), Figs 3.45-3.47
+  statement: The desired trajectories of the three scenarios satisfy the modified unicycle (Eq. 3.94) with their desired inputs.
+  paper: consistent
+  unit: m/s or rad/s (largest |dx_d/dt - f(x_d, u_d)|, central difference)
+  kind: identity
+  metric: max({cross_layout:model_residual_max}, {merge_layout:model_residual_max}, {change_layout:model_residual_max})
+  band:
+    max: 0.0001
+  band_reason: True by construction (the controlled point a ahead of an axle that follows a unicycle path has exactly the
+    velocity of Eq. 3.94); the check is a central difference with step 1e-5 s, whose error is ~ h |x'''| ~ 1e-5 at the kinks
+    of the quintic lane changes' jerk; 1e-4 leaves a margin.
+  note: 'The axle''s path: a lane with quintic lane changes; heading: its tangent; v_d, omega_d: its speed and turn rate.'
+
+- id: nmpc_cbf.cross_layout.paths_cut_obstacles
+  study: nmpc_cbf
+  where: Sec. 3.4.3, Fig. 3.45
+  statement: 'Intersection Cross with obstacles: each of three robots'' desired trajectories intersects a circular obstacle.'
+  paper: 3
+  unit: robots whose desired path enters an obstacle
+  kind: identity
+  metric: cross_layout:paths_cutting_an_obstacle
+  band:
+    equals: 3
+  band_reason: Our design (config) places the obstacles so; the check recomputes it from the sampled desired trajectories
+    (closest approach below r_obs).
+  note: Design check, not a result.
+
+- id: nmpc_cbf.cross_layout.conflict
+  study: nmpc_cbf
+  where: Sec. 3.4.2, Fig. 3.44, Fig. 3.45
+  statement: 'Intersection Cross: robots following their desired trajectories would collide (the crossing robot meets each
+    lane''s robot).'
+  paper: collisions if followed
+  unit: m (smallest clearance along the desired trajectories)
+  kind: identity
+  metric: cross_layout:desired_min_robot_clearance_m
+  band:
+    max: -0.1
+  band_reason: Our design makes robot 1 reach each lane when that lane's robot does (within a = 0.05 m), so the desired clearance
+    is about a sqrt(2) - 2 r = -0.25 m; any value below -0.1 m is a real conflict.
+  note: Design check, not a result.
+
+- id: nmpc_cbf.merge_layout.one_line
+  study: nmpc_cbf
+  where: Sec. 3.4.3, Fig. 3.46
+  statement: 'Lane Merging: the robots'' desired trajectories all lie along the same line.'
+  paper: one line
+  unit: m (largest distance of a desired position from the line's mean)
+  kind: identity
+  metric: merge_layout:desired_collinear_max_offset_m
+  band:
+    max: 1.0e-09
+  band_reason: Our design puts every path on y = 0; exact up to rounding.
+  note: Design check, not a result.
+
+- id: nmpc_cbf.merge_layout.tangent_obstacles
+  study: nmpc_cbf
+  where: Sec. 3.4.3, Fig. 3.46
+  statement: 'Lane Merging: the line is tangent to the three circular obstacles.'
+  paper: tangent
+  unit: m (largest |closest approach - r_obs| over the obstacles)
+  kind: identity
+  metric: merge_layout:obstacles_tangent_max_gap_m
+  band:
+    max: 1.0e-09
+  band_reason: Our design puts each centre r_obs off the line; exact up to rounding.
+  note: Design check, not a result.
+
+- id: nmpc_cbf.change_layout.two_changes
+  study: nmpc_cbf
+  where: Sec. 3.4.3, Fig. 3.47
+  statement: 'Lane Changing: the robots exchange their desired trajectories at two times.'
+  paper: 2
+  unit: lane changes per robot (fewest)
+  kind: identity
+  metric: change_layout:lane_changes_per_robot_min
+  band:
+    equals: 2
+  band_reason: 'Our design (config): two lane changes per robot.'
+  note: Design check, not a result.
+
+- id: nmpc_cbf.change_layout.conflict
+  study: nmpc_cbf
+  where: Sec. 3.4.3, Fig. 3.47
+  statement: 'Lane Changing: side-by-side robots that swap lanes would collide if they followed their desired trajectories.'
+  paper: collisions if followed
+  unit: m (smallest clearance along the desired trajectories)
+  kind: identity
+  metric: change_layout:desired_min_robot_clearance_m
+  band:
+    max: -0.1
+  band_reason: Our design swaps side-by-side robots simultaneously, so they meet mid-way (clearance -2 r = -0.32 m); any value
+    below -0.1 m is a real conflict.
+  note: Design check, not a result.
+
+- id: nmpc_cbf.change_obs_cbc01_a002.no_collision
+  study: nmpc_cbf
+  where: Eq. 3.94 (a not given), issue target
+  statement: 'Lane Changing with obstacles, continuous CBCs, beta = 0.1, offset a = 0.02 m: no collision (the a sweep).'
+  paper: collision-free
+  unit: m (smallest clearance)
+  kind: target
+  metric: change_obs_cbc01_a002:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 <= 0.7 mm (a <= 0.15 m) per robot at the input bounds (1 mm for
+    a pair), and between samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1
+    mm; 2 mm covers both (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed
+    from the plant re-integrated at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'How the results move with a: table_3_cbf_a_sweep, fig_3_cbf_a_sweep.'
+
+- id: nmpc_cbf.change_obs_cbc01_a015.no_collision
+  study: nmpc_cbf
+  where: Eq. 3.94 (a not given), issue target
+  statement: 'Lane Changing with obstacles, continuous CBCs, beta = 0.1, offset a = 0.15 m: no collision (the a sweep).'
+  paper: collision-free
+  unit: m (smallest clearance)
+  kind: target
+  metric: change_obs_cbc01_a015:min_clearance_m
+  band:
+    min: -0.002
+  band_reason: 'Collision: the safety circles (r = 0.16 m about the controlled point; r + r_obs with an obstacle) overlap,
+    i.e. clearance = distance - radii < 0. The constraints hold on the Euler predictions at the samples; the exact plant differs
+    from one Euler step by at most (v w + a w^2) Ts^2 / 2 <= 0.7 mm (a <= 0.15 m) per robot at the input bounds (1 mm for
+    a pair), and between samples the clearance dips below its sampled values by about |relative acceleration| Ts^2 / 8 < 0.1
+    mm; 2 mm covers both (the 0.16-m circle covers the 0.155-m body circle with 5 mm to spare, so no contact). Recomputed
+    from the plant re-integrated at Ts / 10, robot-robot and robot-obstacle.'
+  note: 'How the results move with a: table_3_cbf_a_sweep, fig_3_cbf_a_sweep.'
+
+- id: nmpc_cbf.gazebo
+  study: nmpc_cbf
+  where: Sec. 3.4 (introduction), Sec. 3.4.3
+  statement: 'The 3D Gazebo/ROS simulations of the three scenarios with four TB3 Burger robots (videos): collision-free navigation
+    in all scenarios.'
+  paper: 'reported (videos): collision-free navigation in the 3 scenarios'
+  unit: ''
+  kind: not-computational
+  note: 'Not run here: our runs are kinematic simulations with the section''s parameters (exact modified-unicycle plant).'
+

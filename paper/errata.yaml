@@ -380,3 +380,52 @@
       (Scenario 1, simulation parameters, Ts = 0.05, 0.1, 0.2 s, N_P = 50). Reported beside it, never used to pass: the
       median CPU time per solve, the same at the fixed look-ahead N_P Ts = 5 s (N_P = 100 at 0.05 s, 25 at 0.2 s), and
       IPOPT iterations per simulated second (machine-independent). N_P's effect: Ts = 0.1 s, N_P = 25, 50, 110.
+- study: nmpc_cbf
+  where: Eq. 3.81 against Eq. 3.94 (and 3.85)
+  issue: >-
+      Eq. 3.81 writes the modified unicycle with a omega inside the input matrix g (g(x) = [[cos th - a w sin th, 0],
+      [sin th - a w cos th, 0], [0, 1]]), so g depends on the input it multiplies, and the y row has the wrong sign;
+      Eq. 3.94 (Sec. 3.5) writes f(x, u) = [[cos th, -a sin th], [sin th, a cos th], [0, 1]] u. The two disagree, and
+      only the second is the velocity of a point a ahead of the wheel axle of a unicycle. Eq. 3.85 adds a drift f that
+      Eq. 3.81 does not have.
+  reading: >-
+      The consistent model of Eq. 3.94, x' = v cos th - a w sin th, y' = v sin th + a w cos th, th' = w (no drift),
+      predicted by its Euler step and integrated exactly (the axle's exact arc, the point a ahead) as the plant, in
+      Sec. 3.4 and 3.5. Checked: the central difference of the exact step equals Eq. 3.94 (tests of the engine).
+- study: nmpc_cbf
+  where: Eq. 3.81, 3.94 (the offset a)
+  issue: >-
+      a is "a small positive constant"; its value is not given.
+  reading: >-
+      a = 0.05 m (chosen: small against the robots' 0.16-m safety radius and large enough for omega to move the point,
+      a omega_max = 7.5 cm/s against v_max = 0.2 m/s). The safety circle (0.16 m) is centred at the controlled point
+      and covers the Burger's 0.105-m body circle about the axle for a <= 0.055 m. Lane Changing with obstacles is run
+      at a = 0.02, 0.05, 0.15 m (table_3_cbf_a_sweep, fig_3_cbf_a_sweep; 0.1 m on demand), the largest a whose starts
+      keep clear of the obstacles; the safety radius is kept at 0.16 m so that only the dynamics change.
+- study: nmpc_cbf
+  where: Eq. 3.84, 3.86, 3.88 (form of the CBC), Sec. 3.4.3 (beta in [0.1, 0.2])
+  issue: >-
+      The CBC is written with the Lie derivative (continuous time, grad h . g u + beta h >= 0) at each predicted step
+      of a discrete-time NMPC, and beta in [0.1, 0.2] carries no unit. Read in continuous time, beta is a rate in 1/s
+      and h can shrink at most as exp(-beta t): with 1/beta = 5-10 s a robot can close a gap only slowly. In the
+      discrete form usual for NMPC (h(k+1) - h(k) + beta h(k) >= 0), beta is per step: with Ts = 0.05 s, the same
+      numbers allow a 20 times faster approach.
+  reading: >-
+      Primary (the text's form, as the issue asks): continuous, imposed at every k where u(k) exists (k = 0..Np-1,
+      Eq. 3.84 says k = 1..Np but u(Np) is not a decision variable), beta = 0.1 and 0.2 in 1/s. Alternative, run beside
+      it on Lane Changing (cross_obs_dcbc01 and merge_obs_dcbc01 on demand): the discrete form at beta = 0.1 per step.
+- study: nmpc_cbf
+  where: Sec. 3.4.3, Figs 3.45-3.47
+  issue: >-
+      The scenarios are described in words and in figures without coordinates, times, speeds, robot or obstacle radii;
+      the outcomes are only in videos. The robots' safety radius r_i is "the smallest circle that contains the robot"
+      centred at the origin of its frame, which the modified unicycle puts a ahead of the axle.
+  reading: >-
+      Our designs (config, with the figure each follows): Intersection Cross, robot 1 crosses three parallel lanes 0.4 m
+      apart when each lane's robot is at the crossing, and the paths of robots 2-4 cut an obstacle 0.07-0.1 m off its
+      centre; Lane Merging, four desired trajectories 0.6 m apart on one line tangent to three obstacles, the robots
+      starting 0.35 m either side (two merging lanes); Lane Changing, side-by-side robots swap lanes twice (5.5-s
+      quintic lane changes) with obstacles tangent to the lanes from outside. 0.1 m/s along the lanes for 14 s, then 4 s
+      holding the end pose; robot radius 0.16 m about the controlled point, obstacle radius 0.15 m. "Returns to its
+      trajectory": every robot within 5 cm of its desired position over the last second; "no deadlock": every robot
+      within 0.1 m of its path's end at the end of the run.

@@ -13,7 +13,7 @@ from mamp.repro.config import load_yaml
 CLAIMS = load_claims()
 BY_ID = {c.id: c for c in CLAIMS}
 # Sections whose stated numbers must all be registered (issue 16); the studies of Secs 3.4-3.5 add theirs.
-STATED_STUDIES = ("consensus", "octopus", "omni", "quaternion", "nmpc_pose", "uav")
+STATED_STUDIES = ("consensus", "octopus", "omni", "quaternion", "nmpc_pose", "nmpc_cbf", "uav")
 NOT_THE_DISSERTATION = re.compile(r"not reported|beyond|issue target|script", re.IGNORECASE)
 
 

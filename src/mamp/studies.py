@@ -16,6 +16,7 @@ STUDY_MODULES = {  # in the dissertation's order
     "omni": "mamp.omni",
     "quaternion": "mamp.quaternion",
     "nmpc_pose": "mamp.nmpc_pose",
+    "nmpc_cbf": "mamp.nmpc_cbf",
     "uav": "mamp.uav",
 }
 

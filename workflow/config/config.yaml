@@ -646,3 +646,121 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       radius_m: 1.5              # chosen: starts on a circle of radius 1.5 m
       max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s
       cpu_fraction: 1.0          # chosen: tuned CPU cap = Ts (a step must at least finish within its sample)
+nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barrier conditions, trajectory tracking
+  scenarios:
+    # Naming: <layout>_<obs|free>_<constraint>: cbc01 / cbc02 = continuous CBCs (Eq. 3.84, 3.86, 3.88) at
+    # beta = 0.1 / 0.2, dcbc01 = the discrete form h(k+1) - h(k) + beta h(k) >= 0 at beta = 0.1 (alternative),
+    # dist = the plain distance constraints of Sec. 3.3 (Eq. 3.68, and the same for obstacles) instead of CBCs.
+    # Desired trajectories: the wheel axle's path (a lane along heading_rad at speed_mps, lane changes
+    # [t_start_s, duration_s, shift_m] as quintic smoothsteps), heading along its tangent, v_d and w_d its speed
+    # and turn rate; the controlled point is a ahead (Eq. 3.94 then holds exactly, mamp.nmpc_cbf.trajectories).
+    # Run budget (3 CPU-minutes for the study): 18 s of simulated time per run (14 s of motion, 1.4 m at 0.1 m/s,
+    # then 4 s holding the end pose); without obstacles only beta = 0.1 is run (the other variants with obstacles), the
+    # discrete form by default on Lane Changing only, the a sweep at a = 0.02, 0.05, 0.15 m (0.1 m on demand).
+    cross_obs_cbc01: &cross
+      kind: track
+      layout: intersection_cross # Fig. 3.45: robot 1's path crosses the three parallel paths of robots 2-4
+      paths:                     # chosen: lanes 0.4 m apart (> 2 r = 0.32 m); robot 1 reaches lane y = -0.4, 0, 0.4 at t = 3, 7, 11 s, when that lane's robot does (a collision if followed)
+        - {origin: [0.0, -0.7], heading_rad: 1.5707963267948966, speed_mps: 0.1, changes: []}
+        - {origin: [-0.3, -0.4], heading_rad: 0.0, speed_mps: 0.1, changes: []}
+        - {origin: [-0.7, 0.0], heading_rad: 0.0, speed_mps: 0.1, changes: []}
+        - {origin: [-1.1, 0.4], heading_rad: 0.0, speed_mps: 0.1, changes: []}
+      start_lateral_m: [0.0, 0.0, 0.0, 0.0]   # Fig. 3.45: the robots start on their desired trajectories
+      path_duration_s: 14.0      # chosen: 1.4 m of motion (CPU budget, see above)
+      hold_s: 4.0                # chosen: 4 s holding the end pose (time to return: 0.8 m of lag at v_max)
+      obstacles: [[0.6, -0.3, 0.15], [0.3, 0.07, 0.15], [-0.35, 0.3, 0.15]]  # Fig. 3.45: the paths of robots 2-4 cut an obstacle, 0.07-0.1 m off its centre (chosen)
+      robot_radius_m: 0.16       # chosen: the Burger's enclosing circle (0.105 m, Sec. 3.3.3) about the point a = 0.05 m ahead of the axle, rounded up
+      offset_a_m: 0.05           # chosen (Eq. 3.94: "a small positive constant"); swept in change_obs_cbc01_a*
+      ts_s: 0.05                 # Sec. 3.4.3
+      horizon: 30                # Sec. 3.4.3
+      q_diag: [2.0, 2.0, 0.5]    # Sec. 3.4.3
+      r_diag: [0.5, 0.05]        # Sec. 3.4.3
+      v_min_mps: 0.0             # Sec. 3.4.3 (no reversing)
+      v_max_mps: 0.2             # Sec. 3.4.3
+      w_max_radps: 1.5           # Sec. 3.4.3
+      xy_bound_m: 2.0            # chosen: a 4 m x 4 m arena (x_min, x_max of Eq. 3.93)
+      constraint: cbc            # Eq. 3.93: inter-robot (3.86) and robot-obstacle (3.88) CBCs
+      form: continuous           # Eq. 3.84 as written (the Lie derivative at each predicted step)
+      beta: 0.1                  # Sec. 3.4.3: beta in [0.1, 0.2], lower end
+      plant: exact               # exact modified unicycle (zero-order hold); the NMPC predicts with Euler
+      prediction: euler          # Eq. 3.93 (x(k+1) = x(k) + g u Ts)
+      solver: tuned              # warm primal and dual start, CPU cap (mamp.nmpc.tuned_config)
+      cpu_fraction: 1.0          # chosen: IPOPT's CPU cap = Ts (a step must finish within its sample)
+      substeps: 10               # chosen: the plant re-integrated at Ts / 10 for the between-sample metrics
+      tracking_tolerance_m: 0.05 # chosen: "back on the trajectory" = within 5 cm (a third of the robot radius)
+      settle_window_s: 1.0       # chosen: ... over the last second of the run
+      end_tolerance_m: 0.1       # chosen: "reached the end of its path" = within 0.1 m (Sec. 3.3's goal tolerance)
+    cross_obs_cbc02:
+      <<: *cross
+      beta: 0.2                  # Sec. 3.4.3: upper end of [0.1, 0.2]
+    cross_obs_dist:
+      <<: *cross
+      constraint: distance       # Sec. 3.3's distance constraints instead of CBCs
+    cross_obs_dcbc01:            # on demand (not in the default pipeline: CPU budget)
+      <<: *cross
+      form: discrete             # alternative: discrete-time CBC, beta = 0.1 per step
+    cross_free_cbc01:
+      <<: *cross
+      obstacles: []              # Sec. 3.4.3: the same scenario without obstacles
+    merge_obs_cbc01: &merge
+      <<: *cross
+      layout: lane_merging       # Fig. 3.46: every desired trajectory on one line (y = 0), tangent to three obstacles
+      paths:                     # chosen: on y = 0 at 0.1 m/s, 0.6 m apart (room for an obstacle between two path ends)
+        - {origin: [-1.7, 0.0], heading_rad: 0.0, speed_mps: 0.1, changes: []}
+        - {origin: [-1.1, 0.0], heading_rad: 0.0, speed_mps: 0.1, changes: []}
+        - {origin: [-0.5, 0.0], heading_rad: 0.0, speed_mps: 0.1, changes: []}
+        - {origin: [0.1, 0.0], heading_rad: 0.0, speed_mps: 0.1, changes: []}
+      start_lateral_m: [0.35, -0.35, 0.35, -0.35]   # chosen: the robots come from two lanes 0.35 m either side and merge
+      obstacles: [[0.05, 0.15, 0.15], [0.65, -0.15, 0.15], [1.25, 0.15, 0.15]]   # Fig. 3.46: tangent to the line, alternately above and below, between path ends (chosen)
+    merge_obs_cbc02:
+      <<: *merge
+      beta: 0.2
+    merge_obs_dist:
+      <<: *merge
+      constraint: distance
+    merge_obs_dcbc01:            # on demand (not in the default pipeline: CPU budget)
+      <<: *merge
+      form: discrete
+    merge_free_cbc01:
+      <<: *merge
+      obstacles: []
+    change_obs_cbc01: &change
+      <<: *cross
+      layout: lane_changing      # Fig. 3.47: the robots exchange their parallel paths twice
+      paths:                     # chosen: lanes y = +-0.18 (0.36 m apart > 2 r); robots 1 and 2 (and 3 and 4) side by side swap lanes over 5.5 s from t = 1 s and back from t = 7.5 s (they meet mid-way if followed; peak desired speed 0.16 m/s)
+        - {origin: [-1.3, 0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, -0.36], [7.5, 5.5, 0.36]]}
+        - {origin: [-1.3, -0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, 0.36], [7.5, 5.5, -0.36]]}
+        - {origin: [-0.6, 0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, -0.36], [7.5, 5.5, 0.36]]}
+        - {origin: [-0.6, -0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, 0.36], [7.5, 5.5, -0.36]]}
+      start_lateral_m: [0.0, 0.0, 0.0, 0.0]
+      obstacles: [[-0.165, 0.33, 0.15], [0.535, -0.33, 0.15], [-0.86, -0.33, 0.15]]   # Fig. 3.47: tangent to a lane from outside (chosen)
+    change_obs_cbc02:
+      <<: *change
+      beta: 0.2
+    change_obs_dist:
+      <<: *change
+      constraint: distance
+    change_obs_dcbc01:
+      <<: *change
+      form: discrete
+    change_free_cbc01:
+      <<: *change
+      obstacles: []
+    change_obs_cbc01_a002:       # the offset a (not given): swept on Lane Changing with obstacles, beta = 0.1
+      <<: *change
+      offset_a_m: 0.02           # chosen
+    change_obs_cbc01_a010:       # on demand (not in the default pipeline: CPU budget)
+      <<: *change
+      offset_a_m: 0.1            # chosen
+    change_obs_cbc01_a015:
+      <<: *change
+      offset_a_m: 0.15           # chosen (the largest a whose starts keep clear of obstacle 3)
+    cross_layout:                # Fig. 3.45: the design only (desired trajectories, starts, obstacles; no solver)
+      <<: *cross
+      kind: layout
+    merge_layout:                # Fig. 3.46
+      <<: *merge
+      kind: layout
+    change_layout:               # Fig. 3.47
+      <<: *change
+      kind: layout

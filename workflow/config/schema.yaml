@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus, omni, uav, quaternion, octopus, nmpc_pose]
+required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_cbf]
 properties:
   consensus:
     description: Sec. 2.1, consensus control of a planar soft robot.
@@ -140,6 +140,24 @@ properties:
               then: {$ref: "#/$defs/nmpc_pose_timing"}
             - if: {properties: {kind: {const: scale}}}
               then: {$ref: "#/$defs/nmpc_pose_scale"}
+
+  nmpc_cbf:
+    description: Sec. 3.4, centralized NMPC with control barrier conditions for trajectory tracking among obstacles.
+    type: object
+    additionalProperties: false
+    required: [scenarios]
+    properties:
+      scenarios:
+        type: object
+        description: Scenario name -> parameters; the kind selects the simulation.
+        additionalProperties:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [track, layout]}
+          allOf:
+            - if: {properties: {kind: {enum: [track, layout]}}}
+              then: {$ref: "#/$defs/nmpc_cbf_track"}
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -664,3 +682,54 @@ $defs:
       seeds: {type: array, minItems: 1, items: {type: integer}}
       radius_m: {$ref: "#/$defs/positive"}
       max_duration_s: {$ref: "#/$defs/positive"}
+  nmpc_cbf_path:
+    type: object
+    additionalProperties: false
+    required: [origin, heading_rad, speed_mps, changes]
+    properties:
+      origin: {$ref: "#/$defs/point", description: the axle's desired position at t = 0 in m}
+      heading_rad: {type: number, description: direction of travel of the lane in rad}
+      speed_mps: {type: number, description: forward speed along the lane in m/s}
+      changes:
+        type: array
+        description: lane changes [t_start_s, duration_s, shift_m] (quintic smoothstep, shift to the left)
+        items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+  nmpc_cbf_track:
+    type: object
+    additionalProperties: false
+    required: [kind, layout, paths, start_lateral_m, path_duration_s, hold_s, obstacles, robot_radius_m, offset_a_m,
+               ts_s, horizon, q_diag, r_diag, v_min_mps, v_max_mps, w_max_radps, xy_bound_m, constraint, form, beta,
+               plant, prediction, solver, cpu_fraction, substeps, tracking_tolerance_m, settle_window_s,
+               end_tolerance_m]
+    properties:
+      kind: {enum: [track, layout]}
+      layout: {enum: [intersection_cross, lane_merging, lane_changing]}
+      paths: {type: array, minItems: 1, items: {$ref: "#/$defs/nmpc_cbf_path"}}
+      start_lateral_m: {type: array, items: {type: number}, description: per robot, start offset left of its desired start in m}
+      path_duration_s: {type: number, description: time the desired trajectories move in s}
+      hold_s: {type: number, description: time they then hold the end pose in s}
+      obstacles:
+        type: array
+        description: static circular obstacles [x, y, radius] in m
+        items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+      robot_radius_m: {type: number, description: r_i of Eq. 3.87 in m}
+      offset_a_m: {type: number, description: a of Eq. 3.94 in m (checked > 0 by the settings)}
+      ts_s: {type: number}
+      horizon: {type: integer}
+      q_diag: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+      r_diag: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+      v_min_mps: {type: number}
+      v_max_mps: {type: number}
+      w_max_radps: {type: number}
+      xy_bound_m: {type: number}
+      constraint: {enum: [cbc, distance]}
+      form: {enum: [continuous, discrete]}
+      beta: {type: number, description: gamma(h) = beta h (checked by the settings, beta > 0; < 1 for the discrete form)}
+      plant: {enum: [exact, rk4]}
+      prediction: {enum: [euler, exact]}
+      solver: {enum: [reference, tuned]}
+      cpu_fraction: {type: number}
+      substeps: {type: integer}
+      tracking_tolerance_m: {type: number}
+      settle_window_s: {type: number}
+      end_tolerance_m: {type: number}

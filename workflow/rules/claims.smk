@@ -42,6 +42,7 @@ rule report:
         ALL_FIGURES,
         ALL_TABLES,
         ALL_BENCHMARKS,
+        EXTRA_OUTPUTS,
         "tables/claims.csv",
         "paper/report.py",
         "paper/errata.yaml",

@@ -49,6 +49,7 @@ def study_outputs(study_id):
 ALL_FIGURES = [f for study in all_studies() for spec in study.figures for f in figure_files(spec.name)]
 ALL_TABLES = [f for study in all_studies() for spec in study.tables for f in table_files(spec.name)]
 ALL_BENCHMARKS = [f for study in all_studies() for spec in study.benchmarks for f in table_files(spec.name)]
+EXTRA_OUTPUTS = []  # a study's rule file may add outputs beyond figures and tables (animations): built by `all`, read by the report
 
 
 wildcard_constraints:
