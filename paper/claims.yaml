@@ -4120,9 +4120,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: cross_free_cbc01:max_tracking_error_m
@@ -4140,8 +4140,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: chosen tolerance
 
 - id: nmpc_cbf.cross_obs_cbc01.no_collision
@@ -4203,9 +4204,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: cross_obs_cbc01:max_tracking_error_m
@@ -4223,8 +4224,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: chosen tolerance
 
 - id: nmpc_cbf.cross_obs_cbc02.no_collision
@@ -4286,9 +4288,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: cross_obs_cbc02:max_tracking_error_m
@@ -4306,8 +4308,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: chosen tolerance
 
 - id: nmpc_cbf.cross_obs_dist.no_collision
@@ -4471,9 +4474,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: merge_free_cbc01:max_tracking_error_m
@@ -4491,8 +4494,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: chosen tolerance
 
 - id: nmpc_cbf.merge_obs_cbc01.no_collision
@@ -4554,9 +4558,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: merge_obs_cbc01:max_tracking_error_m
@@ -4574,8 +4578,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: chosen tolerance
 
 - id: nmpc_cbf.merge_obs_cbc02.no_collision
@@ -4637,9 +4642,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: merge_obs_cbc02:max_tracking_error_m
@@ -4657,8 +4662,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: chosen tolerance
 
 - id: nmpc_cbf.merge_obs_dist.no_collision
@@ -4822,9 +4828,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: change_free_cbc01:max_tracking_error_m
@@ -4842,8 +4848,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: chosen tolerance
 
 - id: nmpc_cbf.change_obs_cbc01.no_collision
@@ -4905,9 +4912,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: change_obs_cbc01:max_tracking_error_m
@@ -4925,8 +4932,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: chosen tolerance
 
 - id: nmpc_cbf.change_obs_cbc02.no_collision
@@ -4988,9 +4996,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: change_obs_cbc02:max_tracking_error_m
@@ -5008,8 +5016,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: chosen tolerance
 
 - id: nmpc_cbf.change_obs_dcbc01.no_collision
@@ -5071,9 +5080,9 @@
     max: 0.05
   band_reason: 'Our predicate for ''the robot is steered away ... and thereafter is stabilized again to the trajectory'' (Sec.
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
-    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories end on conflict-free straight
-    segments and then hold their end pose for 4 s, enough to make up 0.8 m of lag at v_max = 0.2 m/s, so this is the return
-    after the last avoidance.'
+    of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
+    0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
+    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only. Alternative
     reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
   alternatives:
@@ -5092,8 +5101,9 @@
   band:
     max: 0.1
   band_reason: 'No deadlock (Sec. 3.4.2: ''deadlock-free navigation by the robots is guaranteed if we set a large enough prediction
-    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path (chosen: Sec. 3.3''s goal tolerance,
-    the Burger''s enclosing radius) at the end of the run, 4 s after the desired trajectories stop.'
+    horizon''): every robot ends within end_tolerance_m = 0.1 m of the end of its path, its desired position at the end of
+    the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
+    behind.'
   note: 'Alternative reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
 
 - id: nmpc_cbf.change_obs_dist.no_collision

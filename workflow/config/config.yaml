@@ -654,8 +654,8 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     # Desired trajectories: the wheel axle's path (a lane along heading_rad at speed_mps, lane changes
     # [t_start_s, duration_s, shift_m] as quintic smoothsteps), heading along its tangent, v_d and w_d its speed
     # and turn rate; the controlled point is a ahead (Eq. 3.94 then holds exactly, mamp.nmpc_cbf.trajectories).
-    # Run budget (3 CPU-minutes for the study): 18 s of simulated time per run (14 s of motion, 1.4 m at 0.1 m/s,
-    # then 4 s holding the end pose); without obstacles only beta = 0.1 is run (the other variants with obstacles), the
+    # Run budget (3 CPU-minutes for the study): 18 s of simulated time per run (1.8 m at 0.1 m/s; the desired
+    # trajectories keep moving to the end of the run, see hold_s); without obstacles only beta = 0.1 is run (the other variants with obstacles), the
     # discrete form by default on Lane Changing only, the a sweep at a = 0.02, 0.05, 0.15 m (0.1 m on demand).
     cross_obs_cbc01: &cross
       kind: track
@@ -666,8 +666,8 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
         - {origin: [-0.7, 0.0], heading_rad: 0.0, speed_mps: 0.1, changes: []}
         - {origin: [-1.1, 0.4], heading_rad: 0.0, speed_mps: 0.1, changes: []}
       start_lateral_m: [0.0, 0.0, 0.0, 0.0]   # Fig. 3.45: the robots start on their desired trajectories
-      path_duration_s: 14.0      # chosen: 1.4 m of motion (CPU budget, see above)
-      hold_s: 4.0                # chosen: 4 s holding the end pose (time to return: 0.8 m of lag at v_max)
+      path_duration_s: 18.0      # chosen: 1.8 m of motion (CPU budget, see above); the last conflict ends by t = 13 s
+      hold_s: 0.0                # chosen: no hold at the end (a robot past a held end pose cannot reverse, v >= 0)
       obstacles: [[0.6, -0.3, 0.15], [0.3, 0.07, 0.15], [-0.35, 0.3, 0.15]]  # Fig. 3.45: the paths of robots 2-4 cut an obstacle, 0.07-0.1 m off its centre (chosen)
       robot_radius_m: 0.16       # chosen: the Burger's enclosing circle (0.105 m, Sec. 3.3.3) about the point a = 0.05 m ahead of the axle, rounded up
       offset_a_m: 0.05           # chosen (Eq. 3.94: "a small positive constant"); swept in change_obs_cbc01_a*
@@ -711,7 +711,7 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
         - {origin: [-0.5, 0.0], heading_rad: 0.0, speed_mps: 0.1, changes: []}
         - {origin: [0.1, 0.0], heading_rad: 0.0, speed_mps: 0.1, changes: []}
       start_lateral_m: [0.35, -0.35, 0.35, -0.35]   # chosen: the robots come from two lanes 0.35 m either side and merge
-      obstacles: [[0.05, 0.15, 0.15], [0.65, -0.15, 0.15], [1.25, 0.15, 0.15]]   # Fig. 3.46: tangent to the line, alternately above and below, between path ends (chosen)
+      obstacles: [[-0.15, 0.15, 0.15], [0.45, -0.15, 0.15], [1.05, 0.15, 0.15]]   # Fig. 3.46: tangent to the line, alternately above and below, between path ends (chosen)
     merge_obs_cbc02:
       <<: *merge
       beta: 0.2
@@ -727,13 +727,13 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     change_obs_cbc01: &change
       <<: *cross
       layout: lane_changing      # Fig. 3.47: the robots exchange their parallel paths twice
-      paths:                     # chosen: lanes y = +-0.18 (0.36 m apart > 2 r); robots 1 and 2 (and 3 and 4) side by side swap lanes over 5.5 s from t = 1 s and back from t = 7.5 s (they meet mid-way if followed; peak desired speed 0.16 m/s)
-        - {origin: [-1.3, 0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, -0.36], [7.5, 5.5, 0.36]]}
+      paths:                     # chosen: lanes y = +-0.18 (0.36 m apart > 2 r); robots 1 and 2 (and 3 and 4) side by side (3 cm staggered: in exact mirror symmetry a local solver's iterates stay symmetric and the pair cannot pass) swap lanes over 5.5 s from t = 1 s and back from t = 7.5 s (they meet mid-way if followed; peak desired speed 0.16 m/s)
+        - {origin: [-1.27, 0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, -0.36], [7.5, 5.5, 0.36]]}
         - {origin: [-1.3, -0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, 0.36], [7.5, 5.5, -0.36]]}
         - {origin: [-0.6, 0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, -0.36], [7.5, 5.5, 0.36]]}
-        - {origin: [-0.6, -0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, 0.36], [7.5, 5.5, -0.36]]}
+        - {origin: [-0.57, -0.18], heading_rad: 0.0, speed_mps: 0.1, changes: [[1.0, 5.5, 0.36], [7.5, 5.5, -0.36]]}
       start_lateral_m: [0.0, 0.0, 0.0, 0.0]
-      obstacles: [[-0.165, 0.33, 0.15], [0.535, -0.33, 0.15], [-0.86, -0.33, 0.15]]   # Fig. 3.47: tangent to a lane from outside (chosen)
+      obstacles: [[-0.165, 0.33, 0.15], [0.95, -0.33, 0.15], [-0.86, -0.33, 0.15]]   # Fig. 3.47: tangent to a lane from outside (chosen)
     change_obs_cbc02:
       <<: *change
       beta: 0.2

@@ -22,8 +22,9 @@ from mamp.repro import paths
 from mamp.repro.results import SimulationResult, load_result
 from mamp.repro.style import agent_names, data_limits, new_figure
 
-FRAME_STEP_S = 0.25      # simulated time per frame (chosen: 73 frames for an 18-s run)
-FPS = 8                  # frames per second of the GIF (chosen: twice real time)
+FRAME_STEP_S = 0.5       # simulated time per frame (chosen: 37 frames for an 18-s run, CPU budget)
+FPS = 4                  # frames per second of the GIF (chosen: twice real time)
+DPI = 70
 
 
 def frame_indices(t: np.ndarray, step_s: float = FRAME_STEP_S) -> np.ndarray:
@@ -39,10 +40,14 @@ def animate(result: SimulationResult, title: str, out: Path) -> Path:
     x, xd, t = a["states"], a["desired_states"], a["t"]
     radius = float(a["robot_radius"][0])
     names = agent_names(x.shape[1])
-    fig, ax = new_figure(figsize=(6.0, 4.6))
+    fig, ax = new_figure(figsize=(6.4, 4.4))
     _obstacles(ax, a["obstacles"], radius)
-    ax.set_xlim(*data_limits(x[..., 0], xd[..., 0], margin=LIMIT_MARGIN + 0.06))
-    ax.set_ylim(*data_limits(x[..., 1], xd[..., 1], margin=LIMIT_MARGIN + 0.1))
+    obstacles = np.asarray(a["obstacles"]).reshape(-1, 3)
+    reach = obstacles[:, 2] + radius
+    ax.set_xlim(*data_limits(x[..., 0] - radius, x[..., 0] + radius, xd[..., 0], obstacles[:, 0] - reach,
+                             obstacles[:, 0] + reach, margin=LIMIT_MARGIN))
+    ax.set_ylim(*data_limits(x[..., 1] - radius, x[..., 1] + radius, xd[..., 1], obstacles[:, 1] - reach,
+                             obstacles[:, 1] + reach, margin=LIMIT_MARGIN))
     ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
@@ -57,7 +62,7 @@ def animate(result: SimulationResult, title: str, out: Path) -> Path:
     handles = [Line2D([], [], color=_colour(i), lw=1.4, label=names[i]) for i in range(x.shape[1])]
     handles += [Line2D([], [], color="k", marker="o", mfc="none", ls="none", ms=5, label="desired position"),
                 Line2D([], [], color="k", ls="--", lw=0.7, label="desired trajectory")]
-    ax.legend(handles=handles, fontsize=6.5, loc="lower right", ncols=3)
+    fig.legend(handles=handles, fontsize=6.5, loc="outside lower center", ncols=3)
 
     def draw(k: int):
         for i in range(x.shape[1]):
@@ -70,7 +75,7 @@ def animate(result: SimulationResult, title: str, out: Path) -> Path:
         return [*bodies, *headings, *trails, *targets, clock]
 
     out.parent.mkdir(parents=True, exist_ok=True)
-    FuncAnimation(fig, draw, frames=frame_indices(t), blit=False).save(out, writer=PillowWriter(fps=FPS), dpi=80)
+    FuncAnimation(fig, draw, frames=frame_indices(t), blit=False).save(out, writer=PillowWriter(fps=FPS), dpi=DPI)
     return out
 
 

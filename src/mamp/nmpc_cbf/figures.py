@@ -147,7 +147,7 @@ def _clearance_marks(result: SimulationResult, panel: str) -> list[Mark]:
 
 def paths_figure(results, layout: str) -> tuple[Figure, pd.DataFrame]:
     """Actual (solid) against desired (dashed) trajectories of every variant of one scenario, one panel each."""
-    fig, axes = new_figure(ncols=3, nrows=2, figsize=(13.0, 8.2))
+    fig, axes = new_figure(ncols=2, nrows=3, figsize=(12.5, 10.5))
     axes = np.ravel(axes)
     frames, marks, spans = [], [], []
     names: list[str] = []
@@ -174,7 +174,9 @@ def paths_figure(results, layout: str) -> tuple[Figure, pd.DataFrame]:
         draw_note(ax, note)
         ax.set_title(VARIANTS[variant][0], fontsize=9)
         ax.set_aspect("equal", adjustable="box")
-        xs, ys = [x[..., 0], xd[..., 0]], [x[..., 1], xd[..., 1]]
+        obs = np.asarray(a["obstacles"]).reshape(-1, 3)
+        xs = [x[..., 0] - radius, x[..., 0] + radius, xd[..., 0], obs[:, 0] - obs[:, 2], obs[:, 0] + obs[:, 2]]
+        ys = [x[..., 1] - radius, x[..., 1] + radius, xd[..., 1], obs[:, 1] - obs[:, 2], obs[:, 1] + obs[:, 2]]
         spans.append((*data_limits(*xs, margin=LIMIT_MARGIN), *data_limits(*ys, margin=LIMIT_MARGIN)))
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
@@ -185,7 +187,7 @@ def paths_figure(results, layout: str) -> tuple[Figure, pd.DataFrame]:
     shown = len(VARIANTS_OF[layout])
     for ax in axes[:shown]:
         ax.set_xlim(x0, x1)
-        ax.set_ylim(y0, y1 + 0.35 * (y1 - y0))     # room for the note
+        ax.set_ylim(y0, y1 + 0.3 * (y1 - y0))      # room for the note
     for ax in axes[shown + 1:]:
         ax.axis("off")
     legend_ax = axes[shown]
