@@ -211,3 +211,12 @@ def test_the_continuous_cbc_holds_on_the_plant_at_solved_steps(short_run):
     solved = ~a["fallback"]
     assert np.min(a["cbc_residual_continuous"][solved]) >= -1e-4
     assert result.metrics["input_bound_excess"] <= 1e-6 and result.metrics["min_v_mps"] >= -1e-9
+
+
+def test_the_continuous_cbc_keeps_every_barrier_above_its_gronwall_bound(short_run):
+    """dh/dt >= -beta h at the samples makes h(t) >= h(0) exp(-beta t) on the plant (to O(Ts) per step)."""
+    s, result = short_run
+    a = result.arrays
+    h = barrier_values(a["states"], s.robot_radius_m, a["obstacles"])
+    bound = h[0] * np.exp(-s.beta * a["t"])[:, None]
+    assert np.all(h >= bound - 1e-3)

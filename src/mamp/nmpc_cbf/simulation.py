@@ -116,6 +116,8 @@ def dense_states(states: np.ndarray, inputs: np.ndarray, dt: float, substeps: in
 def robot_clearance(states: np.ndarray, radius: float) -> np.ndarray:
     """Smallest ``||p_i - p_j|| - 2 r`` over pairs at each sample (T,): > 0 means no robot-robot collision."""
     p = states[..., :2]
+    if p.shape[1] < 2:
+        return np.full(p.shape[0], np.inf)
     i, j = np.triu_indices(p.shape[1], 1)
     return (np.linalg.norm(p[:, i] - p[:, j], axis=-1) - 2 * radius).min(axis=1)
 
@@ -208,6 +210,8 @@ def track_metrics(s: TrackSettings, log: ClosedLoopLog) -> tuple[dict, dict]:
     per_step = lambda c: np.append(np.minimum.reduceat(c[:-1], np.arange(0, len(c) - 1, S)), c[-1])  # noqa: E731
     rr_t, ro_t = per_step(rr_dense), per_step(ro_dense)
     residual = cbc_residuals(states, u, r, obstacles, s.offset_a_m, s.beta)
+    if residual["continuous"].shape[1] == 0:      # one robot, no obstacle: no barrier at all
+        residual = {form: np.full((len(u), 1), np.inf) for form in residual}
     error = tracking_error(states, xd)
     window = t >= t[-1] - s.settle_window_s - 1e-9
     end = np.linalg.norm(states[-1, :, :2] - xd[-1, :, :2], axis=1)
