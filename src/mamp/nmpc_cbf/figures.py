@@ -52,6 +52,8 @@ A_SWEEP = ("change_obs_cbc01_a002", "change_obs_cbc01", "change_obs_cbc01_a015")
 LIMIT_MARGIN = 0.04              # axis limits: the data's span plus 4 % on each side (chosen)
 TIME_DOTS_S = 2.0                # dots on the desired trajectories every 2 s (when a robot should be where)
 CLEARANCE_FLOOR_M = -0.02        # clearance axes start here: a violation shows below the 0 line
+VIOLATION_TOLERANCE_M = 0.002    # marked when the clearance is below -2 mm: the no_collision claims' tolerance
+                                 # (Euler prediction against the exact plant, 1 mm per pair and step, and between samples)
 
 
 def _colour(i: int) -> str:
@@ -138,7 +140,7 @@ def _clearance_marks(result: SimulationResult, panel: str) -> list[Mark]:
     marks = []
     for key, what in (("robot_clearance", "robot-robot"), ("obstacle_clearance", "robot-obstacle")):
         c = a[key]
-        if np.isfinite(c).any() and np.nanmin(c) < 0:
+        if np.isfinite(c).any() and np.nanmin(c) < -VIOLATION_TOLERANCE_M:
             k = int(np.nanargmin(c))
             marks.append(Mark(VIOLATION, f"{what} clearance {c[k] * 100:.1f} cm at {a['t'][k]:.2f} s", float(a["t"][k]),
                               float(c[k]), float(a["t"][k]), float(c[k]), "m", what, panel))
@@ -241,7 +243,7 @@ def signals_figure(results, layout: str) -> tuple[Figure, pd.DataFrame]:
             found = [mk for mk in _clearance_marks(r, f"{layout}_{variant}") if mk.who == what]
             draw_marks(ax, found, labels=False)
             marks += found
-        ax.axhline(0.0, color="k", lw=1.0, label="0: at the safety radius (collision below)")
+        ax.axhline(0.0, color="k", lw=1.0, label="0: at the safety radius (diamond: below -2 mm)")
         top = max(0.05, min(0.6, float(np.nanmax([np.nanpercentile(results[f'{layout}_{v}'].arrays[key], 90)
                                                    for v in VARIANTS_OF[layout]
                                                    if np.isfinite(results[f'{layout}_{v}'].arrays[key]).any()]))))

@@ -8,6 +8,7 @@ from mamp.nmpc_cbf.figures import LAYOUTS, VARIANTS, VARIANTS_OF
 from mamp.repro import paths
 from mamp.repro.results import load_result
 
+COLLISION_TOLERANCE_M = 0.002   # the no_collision claims' tolerance
 ANIMATIONS = {layout: f"anim_nmpc_cbf_{layout}" for layout in LAYOUTS}   # figures/<name>.gif
 
 
@@ -20,7 +21,38 @@ def observations(results_dir: Path) -> str:
     for layout, title in LAYOUTS.items():
         lines.append(f"- {title}, CBC beta = 0.1 with obstacles: [figures/{ANIMATIONS[layout]}.gif]"
                      f"(../figures/{ANIMATIONS[layout]}.gif)")
-    lines += ["", "### The runs in numbers", "",
+    lines += ["", "### What the runs show", ""]
+    speeds = []
+    for layout, title in LAYOUTS.items():
+        for variant in VARIANTS_OF[layout]:
+            folder = results_dir / "nmpc_cbf" / f"{layout}_{variant}"
+            if (folder / "data.npz").is_file():
+                r = load_result(folder, trajectory=False)
+                speeds.append((title, VARIANTS[variant][0], float(r.arrays["inputs"][..., 0].mean()),
+                               float(r.arrays["desired_inputs"][..., 0].mean())))
+    if speeds:
+        lines.append("Mean applied linear velocity against the desired one (m/s): " + "; ".join(
+            f"{title}, {label}: {v:.3f} of {vd:.3f}" for title, label, v, vd in speeds) + ".")
+        lines.append("")
+    runs = [load_result(results_dir / "nmpc_cbf" / f"{layout}_{variant}", trajectory=False).metrics
+            for layout in LAYOUTS for variant in VARIANTS_OF[layout]
+            if (results_dir / "nmpc_cbf" / f"{layout}_{variant}" / "metrics.json").is_file()]
+    if runs:
+        safe = sum(m["min_clearance_m"] >= -COLLISION_TOLERANCE_M for m in runs)
+        returned = sum(m["max_tracking_error_window_m"] <= m["tracking_tolerance_m"] for m in runs)
+        cbc = [m for m in runs if m["constraint"] == "cbc"]
+        held = sum(m["cbc_residual_imposed_min"] >= -1e-4 if m["form"] == "continuous" else
+                   m["cbc_residual_imposed_min"] >= -5e-3 for m in cbc)
+        lines.append(f"{safe} of {len(runs)} runs are collision-free within the 2-mm tolerance; the CBCs hold "
+                     f"where they were imposed in {held} of {len(cbc)} CBC runs; {returned} of {len(runs)} runs end "
+                     f"with every robot within its tracking tolerance over the last second.")
+    lines += ["", "Why the robots end behind: under the continuous CBC (the text's form) with beta = 0.1-0.2 1/s a "
+              "barrier can shrink at most as exp(-beta t), so the robots crawl near their conflicts (the Gronwall "
+              "bound in tests/test_nmpc_cbf_theory.py shows from the design alone that several returns and "
+              "no_deadlock predicates cannot hold); and, with or without CBCs, the tracking NMPC with the section's "
+              "Q, R, Np and Ts closes a sideways offset only slowly (a lone robot with no constraint, same test "
+              "file).",
+              "", "### The runs in numbers", "",
               "| scenario | variant | min robot-robot clearance [cm] | min robot-obstacle clearance [cm] | "
               "max tracking error [m] | error in the last second [m] | reaches every path end |",
               "|---|---|---|---|---|---|---|"]
