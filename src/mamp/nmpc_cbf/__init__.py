@@ -62,6 +62,7 @@ STUDY = Study(
     summary=SUMMARY,
     observations=observations,
     kinds={"track": run_track, "layout": run_layout},
+    timed_kinds=("track",),    # the tracking runs measure the solve times of the timing claims
     figures=(
         FigureSpec("fig_3_45", "Overhead View of the Initial Configurations and Desired Trajectories of the Robots "
                    "in an Intersection Cross Scenario with Obstacles (gray circles).", ("cross_layout",),
