@@ -4075,7 +4075,8 @@
 
 # ---------------------------------------------------------------- Sec. 3.4 nmpc_cbf
 
-# Claims of the nmpc_cbf study (Sec. 3.4, issue 12). Bands written and committed before the runs that measure them.
+# Claims of the nmpc_cbf study (Sec. 3.4, issue 12). Bands written and committed before the runs that measure them;
+# the known_failure entries were added after the run (the bands unchanged).
 
 - id: nmpc_cbf.cross_free_cbc01.no_collision
   study: nmpc_cbf
@@ -4141,6 +4142,18 @@
   alternatives:
     max_over_run: cross_free_cbc01:max_tracking_error_m
     mean_over_run: cross_free_cbc01:mean_tracking_error_m
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
+      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
+      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.05
+      max: 5.65
 
 - id: nmpc_cbf.cross_free_cbc01.no_deadlock
   study: nmpc_cbf
@@ -4158,6 +4171,18 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
+      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
+      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.1
+      max: 5.65
 
 - id: nmpc_cbf.cross_obs_cbc01.no_collision
   study: nmpc_cbf
@@ -4225,6 +4250,16 @@
   alternatives:
     max_over_run: cross_obs_cbc01:max_tracking_error_m
     mean_over_run: cross_obs_cbc01:mean_tracking_error_m
+  known_failure:
+    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
+      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
+      is at least 0.17 m over the last second: the obstacles and robots that start far away cannot be approached as closely
+      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
+      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    expected:
+      min: 0.17
+      max: 5.65
 
 - id: nmpc_cbf.cross_obs_cbc01.no_deadlock
   study: nmpc_cbf
@@ -4242,6 +4277,18 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
+      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
+      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.1
+      max: 5.65
 
 - id: nmpc_cbf.cross_obs_cbc02.no_collision
   study: nmpc_cbf
@@ -4309,6 +4356,18 @@
   alternatives:
     max_over_run: cross_obs_cbc02:max_tracking_error_m
     mean_over_run: cross_obs_cbc02:mean_tracking_error_m
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
+      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
+      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.05
+      max: 5.65
 
 - id: nmpc_cbf.cross_obs_cbc02.no_deadlock
   study: nmpc_cbf
@@ -4326,6 +4385,18 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
+      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
+      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.1
+      max: 5.65
 
 - id: nmpc_cbf.cross_obs_dist.no_collision
   study: nmpc_cbf
@@ -4495,6 +4566,18 @@
   alternatives:
     max_over_run: merge_free_cbc01:max_tracking_error_m
     mean_over_run: merge_free_cbc01:mean_tracking_error_m
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
+      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
+      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.05
+      max: 5.65
 
 - id: nmpc_cbf.merge_free_cbc01.no_deadlock
   study: nmpc_cbf
@@ -4512,6 +4595,18 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
+      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
+      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.1
+      max: 5.65
 
 - id: nmpc_cbf.merge_obs_cbc01.no_collision
   study: nmpc_cbf
@@ -4579,6 +4674,16 @@
   alternatives:
     max_over_run: merge_obs_cbc01:max_tracking_error_m
     mean_over_run: merge_obs_cbc01:mean_tracking_error_m
+  known_failure:
+    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
+      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
+      is at least 0.58 m over the last second: the obstacles and robots that start far away cannot be approached as closely
+      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
+      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    expected:
+      min: 0.58
+      max: 5.65
 
 - id: nmpc_cbf.merge_obs_cbc01.no_deadlock
   study: nmpc_cbf
@@ -4596,6 +4701,16 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  known_failure:
+    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
+      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
+      is at least 0.58 m at the end of the run: the obstacles and robots that start far away cannot be approached as closely
+      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
+      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_reaching_the_end_of_the_path
+    expected:
+      min: 0.58
+      max: 5.65
 
 - id: nmpc_cbf.merge_obs_cbc02.no_collision
   study: nmpc_cbf
@@ -4663,6 +4778,16 @@
   alternatives:
     max_over_run: merge_obs_cbc02:max_tracking_error_m
     mean_over_run: merge_obs_cbc02:mean_tracking_error_m
+  known_failure:
+    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.2 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
+      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
+      is at least 0.16 m over the last second: the obstacles and robots that start far away cannot be approached as closely
+      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
+      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    expected:
+      min: 0.16
+      max: 5.65
 
 - id: nmpc_cbf.merge_obs_cbc02.no_deadlock
   study: nmpc_cbf
@@ -4680,6 +4805,16 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  known_failure:
+    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.2 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
+      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
+      is at least 0.13 m at the end of the run: the obstacles and robots that start far away cannot be approached as closely
+      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
+      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_reaching_the_end_of_the_path
+    expected:
+      min: 0.13
+      max: 5.65
 
 - id: nmpc_cbf.merge_obs_dist.no_collision
   study: nmpc_cbf
@@ -4849,6 +4984,18 @@
   alternatives:
     max_over_run: change_free_cbc01:max_tracking_error_m
     mean_over_run: change_free_cbc01:mean_tracking_error_m
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
+      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
+      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.05
+      max: 5.65
 
 - id: nmpc_cbf.change_free_cbc01.no_deadlock
   study: nmpc_cbf
@@ -4933,6 +5080,16 @@
   alternatives:
     max_over_run: change_obs_cbc01:max_tracking_error_m
     mean_over_run: change_obs_cbc01:mean_tracking_error_m
+  known_failure:
+    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
+      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
+      is at least 0.51 m over the last second: the obstacles and robots that start far away cannot be approached as closely
+      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
+      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    expected:
+      min: 0.51
+      max: 5.65
 
 - id: nmpc_cbf.change_obs_cbc01.no_deadlock
   study: nmpc_cbf
@@ -4950,6 +5107,16 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  known_failure:
+    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
+      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
+      is at least 0.51 m at the end of the run: the obstacles and robots that start far away cannot be approached as closely
+      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
+      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_reaching_the_end_of_the_path
+    expected:
+      min: 0.51
+      max: 5.65
 
 - id: nmpc_cbf.change_obs_cbc02.no_collision
   study: nmpc_cbf
@@ -5017,6 +5184,16 @@
   alternatives:
     max_over_run: change_obs_cbc02:max_tracking_error_m
     mean_over_run: change_obs_cbc02:mean_tracking_error_m
+  known_failure:
+    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.2 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
+      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
+      is at least 0.13 m over the last second: the obstacles and robots that start far away cannot be approached as closely
+      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
+      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    expected:
+      min: 0.13
+      max: 5.65
 
 - id: nmpc_cbf.change_obs_cbc02.no_deadlock
   study: nmpc_cbf
@@ -5034,6 +5211,18 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
+      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
+      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.1
+      max: 5.65
 
 - id: nmpc_cbf.change_obs_dcbc01.no_collision
   study: nmpc_cbf
@@ -5102,6 +5291,16 @@
   alternatives:
     max_over_run: change_obs_dcbc01:max_tracking_error_m
     mean_over_run: change_obs_dcbc01:mean_tracking_error_m
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.05
+      max: 5.65
 
 - id: nmpc_cbf.change_obs_dcbc01.no_deadlock
   study: nmpc_cbf
@@ -5119,6 +5318,16 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: 'Alternative reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
+  known_failure:
+    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
+      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
+      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
+      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
+      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    expected:
+      min: 0.1
+      max: 5.65
 
 - id: nmpc_cbf.change_obs_dist.no_collision
   study: nmpc_cbf

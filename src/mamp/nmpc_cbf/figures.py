@@ -330,6 +330,7 @@ def a_sweep_figure(results) -> tuple[Figure, pd.DataFrame]:
         ax.set_ylabel(ylabel)
         ax.legend(fontsize=7)
     axes[0].axhline(0.0, color="k", lw=0.8, label="0: at the safety radius")
+    axes[0].legend(fontsize=7)
     axes[2].axhline(float(results[A_SWEEP[0]].metrics["ts_s"]), color="k", lw=0.8, ls=":", label="Ts")
     axes[2].legend(fontsize=7)
     fig.suptitle("Lane Changing with obstacles, CBC beta = 0.1: results against the offset a of Eq. (3.94)",
