@@ -139,3 +139,22 @@ def test_a_lone_robot_returns_to_its_trajectory_only_slowly():
     # about exponential: the error's logarithm falls by at most 1 per 10 s
     rate = np.log(merging[0] / merging[-1]) / 18.0
     assert 0.0 < rate < 0.1
+
+
+def test_every_gronwall_known_failure_is_backed_by_the_bound():
+    """Each claim explained by the Gronwall bound names a run whose bound from the design is at least the claim's
+    expected minimum (so the explanation cannot outlive a change of the design)."""
+    from mamp.repro.claims import load_claims
+
+    tests = {"test_continuous_cbc_rules_out_the_return_to_the_trajectory": True,
+             "test_continuous_cbc_rules_out_reaching_the_end_of_the_path": False}
+    checked = 0
+    for claim in load_claims():
+        name = claim.evidence.partition("::")[2]
+        if claim.study != "nmpc_cbf" or name not in tests:
+            continue
+        run = claim.id.split(".")[1]
+        assert _bound(run, tests[name]) >= claim.expected.low, claim.id
+        assert run in (RETURNS_RULED_OUT if tests[name] else END_RULED_OUT), claim.id
+        checked += 1
+    assert checked >= 5
