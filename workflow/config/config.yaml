@@ -774,7 +774,7 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
       plant: exact               # exact modified unicycle (zero-order hold); the NMPC predicts with Euler
       prediction: euler          # Eq. 3.93 (x(k+1) = x(k) + g u Ts)
       solver: tuned              # warm primal and dual start, CPU cap (mamp.nmpc.tuned_config)
-      cpu_fraction: 1.0          # chosen: IPOPT's CPU cap = Ts (a step must finish within its sample)
+      cpu_fraction: 20.0         # chosen: IPOPT's CPU cap = 20 Ts = 1 s, a safety net only: with a cap near Ts a timed-out step falls back and the trajectory depends on the machine; the solve times are measured and compared with Ts in the timing table
       substeps: 10               # chosen: the plant re-integrated at Ts / 10 for the between-sample metrics
       tracking_tolerance_m: 0.05 # chosen: "back on the trajectory" = within 5 cm (a third of the robot radius)
       settle_window_s: 1.0       # chosen: ... over the last second of the run
