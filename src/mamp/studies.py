@@ -16,6 +16,7 @@ STUDY_MODULES = {  # in the dissertation's order
     "omni": "mamp.omni",
     "quaternion": "mamp.quaternion",
     "nmpc_pose": "mamp.nmpc_pose",
+    "nmpc_cbf": "mamp.nmpc_cbf",
     "nmpc_lbf": "mamp.nmpc_lbf",
     "uav": "mamp.uav",
 }
@@ -31,6 +32,11 @@ def get_study(study_id: str) -> Study:
     if study_id not in modules:
         raise KeyError(f"unknown study {study_id!r}; known: {sorted(modules)}")
     return importlib.import_module(modules[study_id]).STUDY
+
+
+def scenario_threads(study_id: str, scenario: dict, cores: int) -> int:
+    """Cores a scenario's job claims: all of them when its kind measures time (``Study.timed_kinds``), else one."""
+    return cores if scenario.get("kind") in get_study(study_id).timed_kinds else 1
 
 
 def all_studies() -> list[Study]:

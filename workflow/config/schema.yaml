@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_lbf]
+required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_cbf, nmpc_lbf]
 properties:
   consensus:
     description: Sec. 2.1, consensus control of a planar soft robot.
@@ -157,6 +157,24 @@ properties:
           allOf:
             - if: {properties: {kind: {const: lbf}}}
               then: {$ref: "#/$defs/nmpc_lbf_run"}
+
+  nmpc_cbf:
+    description: Sec. 3.4, centralized NMPC with control barrier conditions for trajectory tracking among obstacles.
+    type: object
+    additionalProperties: false
+    required: [scenarios]
+    properties:
+      scenarios:
+        type: object
+        description: Scenario name -> parameters; the kind selects the simulation.
+        additionalProperties:
+          type: object
+          required: [kind]
+          properties:
+            kind: {enum: [track, layout]}
+          allOf:
+            - if: {properties: {kind: {enum: [track, layout]}}}
+              then: {$ref: "#/$defs/nmpc_cbf_track"}
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -625,7 +643,8 @@ $defs:
     additionalProperties: false
     required: [kind, starts, goals, ts_s, horizon, q_diag, r_diag, v_max_mps, w_max_radps, xy_bound_m, d_min_m,
                max_duration_s, stop_state_norm, goal_position_tolerance_m, plant, odometry_noise_std, seed, solver,
-               shooting, prediction]
+               shooting, prediction, terminal_weight, soft_distance_weight, stall_window_s,
+               stall_motion_m, d_min_margin_m]
     properties:
       kind: {const: pose}
       starts: {$ref: "#/$defs/nmpc_pose_poses"}
@@ -644,9 +663,22 @@ $defs:
       plant: {enum: [exact, rk4]}
       odometry_noise_std: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3}
       seed: {type: integer}
-      solver: {enum: [reference, tuned]}
+      solver: {$ref: "#/$defs/nmpc_pose_solver"}
       shooting: {enum: [multiple, single]}
       prediction: {enum: [euler, exact], description: "prediction model: Euler (Eq. 3.57) or the exact step (alternative)"}
+      terminal_weight: {type: number, minimum: 0, description: "0: no terminal cost (Eq. 3.67); > 0: P = w Q on X(N)"}
+      soft_distance_weight: {type: number, minimum: 0, description: "0: hard Eq. 3.68 rows; > 0: exact L1 penalty weight"}
+      stall_window_s: {type: number, minimum: 0, description: "0: off; > 0: stall detector window [s]"}
+      stall_motion_m: {$ref: "#/$defs/positive", description: "stall detector: no motion = within this distance [m]"}
+      d_min_margin_m: {type: number, minimum: 0, description: "the NLP keeps measured positions d_min + margin apart [m]"}
+  nmpc_pose_solver:
+    enum: [reference, tuned, rti, sqp2]
+    description: "IPOPT with Algorithm 1's options, tuned IPOPT, Gauss-Newton SQP with HPIPM (1 or 2 QPs per sample)"
+  nmpc_pose_configurations:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/$defs/nmpc_pose_solver"}
   nmpc_pose_cases:
     type: object
     minProperties: 1
@@ -662,9 +694,10 @@ $defs:
   nmpc_pose_timing:
     type: object
     additionalProperties: false
-    required: [kind, repeats, cpu_fraction, mu_init, cases]
+    required: [kind, repeats, cpu_fraction, mu_init, configurations, cases]
     properties:
       kind: {const: timing}
+      configurations: {$ref: "#/$defs/nmpc_pose_configurations"}
       repeats: {type: integer, minimum: 1}
       cpu_fraction: {$ref: "#/$defs/positive"}
       mu_init: {$ref: "#/$defs/positive"}
@@ -672,15 +705,67 @@ $defs:
   nmpc_pose_scale:
     type: object
     additionalProperties: false
-    required: [kind, base, robot_counts, seeds, radius_m, max_duration_s, cpu_fraction]
+    required: [kind, base, robot_counts, seeds, radius_m, max_duration_s, cpu_fraction, configurations]
     properties:
       kind: {const: scale}
+      configurations: {$ref: "#/$defs/nmpc_pose_configurations"}
       cpu_fraction: {$ref: "#/$defs/positive"}
       base: {$ref: "#/$defs/nmpc_pose_pose"}
       robot_counts: {type: array, minItems: 1, items: {type: integer, minimum: 2}}
       seeds: {type: array, minItems: 1, items: {type: integer}}
       radius_m: {$ref: "#/$defs/positive"}
       max_duration_s: {$ref: "#/$defs/positive"}
+  nmpc_cbf_path:
+    type: object
+    additionalProperties: false
+    required: [origin, heading_rad, speed_mps, changes]
+    properties:
+      origin: {$ref: "#/$defs/point", description: the axle's desired position at t = 0 in m}
+      heading_rad: {type: number, description: direction of travel of the lane in rad}
+      speed_mps: {type: number, description: forward speed along the lane in m/s}
+      changes:
+        type: array
+        description: lane changes [t_start_s, duration_s, shift_m] (quintic smoothstep, shift to the left)
+        items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+  nmpc_cbf_track:
+    type: object
+    additionalProperties: false
+    required: [kind, layout, paths, start_lateral_m, path_duration_s, hold_s, obstacles, robot_radius_m, offset_a_m,
+               ts_s, horizon, q_diag, r_diag, v_min_mps, v_max_mps, w_max_radps, xy_bound_m, constraint, form, beta,
+               plant, prediction, solver, cpu_fraction, substeps, tracking_tolerance_m, settle_window_s,
+               end_tolerance_m]
+    properties:
+      kind: {enum: [track, layout]}
+      layout: {enum: [intersection_cross, lane_merging, lane_changing]}
+      paths: {type: array, minItems: 1, items: {$ref: "#/$defs/nmpc_cbf_path"}}
+      start_lateral_m: {type: array, items: {type: number}, description: per robot, start offset left of its desired start in m}
+      path_duration_s: {type: number, description: time the desired trajectories move in s}
+      hold_s: {type: number, description: time they then hold the end pose in s}
+      obstacles:
+        type: array
+        description: static circular obstacles [x, y, radius] in m
+        items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+      robot_radius_m: {type: number, description: r_i of Eq. 3.87 in m}
+      offset_a_m: {type: number, description: a of Eq. 3.94 in m (checked > 0 by the settings)}
+      ts_s: {type: number}
+      horizon: {type: integer}
+      q_diag: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+      r_diag: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+      v_min_mps: {type: number}
+      v_max_mps: {type: number}
+      w_max_radps: {type: number}
+      xy_bound_m: {type: number}
+      constraint: {enum: [cbc, distance]}
+      form: {enum: [continuous, discrete]}
+      beta: {type: number, description: gamma(h) = beta h (checked by the settings, beta > 0; < 1 for the discrete form)}
+      plant: {enum: [exact, rk4]}
+      prediction: {enum: [euler, exact]}
+      solver: {enum: [reference, tuned]}
+      cpu_fraction: {type: number}
+      substeps: {type: integer}
+      tracking_tolerance_m: {type: number}
+      settle_window_s: {type: number}
+      end_tolerance_m: {type: number}
   nmpc_lbf_run:
     type: object
     additionalProperties: false

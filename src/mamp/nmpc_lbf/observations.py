@@ -7,6 +7,7 @@ from pathlib import Path
 from mamp.repro.results import load_metrics
 
 RUNS = ("sc1", "sc2", "sc3", "sc4", "sc1_script")
+ANIMATED = ("sc2", "sc3")
 
 
 def _m(value) -> str:
@@ -33,4 +34,7 @@ def observations(results_dir: Path) -> str:
                      f" (final {m['true_max_final_distance_m']:.3f} m, time {m['true_time_to_goal_s']:.1f} s), "
                      f"min clearance {_m(m['true_min_clearance_m'])}.")
         lines.append(line)
+    for name in ANIMATED:
+        lines.append(f"- Animation of {name} (robots, LiDAR rays, each robot's learned zero level): "
+                     f"[figures/anim_nmpc_lbf_{name}.gif](../figures/anim_nmpc_lbf_{name}.gif)")
     return "\n".join(lines) + "\n"
