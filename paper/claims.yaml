@@ -6263,6 +6263,14 @@
   band: {min: -1.0e-06}
   band_reason: 'As in scenario 1: a constraint at k = 0, kept to IPOPT''s tolerance by every solved step; a fallback step can
     violate it.'
+  known_failure:
+    reason: 'Four of the 1173 solves stop at the 100-iteration cap (Maximum_Iterations_Exceeded) and the engine applies
+      the previous plan''s next input, which was planned for the previous network; the new network''s CBC at the new pose
+      need not hold for it (the worst, -5.98, on robot 1 at step 179). On every solved step the CBC holds to -1e-8
+      (metric cbc_learned_min_solved). Expected: negative, bounded by the network''s gradient times the speed (|grad
+      h_hat| up to about 80 near the sensor, times 0.2 m/s).'
+    evidence: tests/test_nmpc_lbf.py::test_a_failed_solve_applies_the_previous_plan_whatever_the_new_cbc
+    expected: {min: -20.0, max: -1.0e-06}
 
 - id: nmpc_lbf.sc3.reached
   study: nmpc_lbf

@@ -280,3 +280,24 @@ def test_the_configured_network_cannot_fit_eq_3_101_to_delta_over_2_rms():
     train_rms = np.sqrt(np.mean((learner.value_and_gradient(x)[0] - h) ** 2))
     rms = np.sqrt(np.mean((learned - truth) ** 2))
     assert rms > c.delta_m / 2 > train_rms / 2          # held out: above delta / 2, worse than on the samples
+
+
+def test_a_failed_solve_applies_the_previous_plan_whatever_the_new_cbc():
+    """The engine's fallback (a failed or capped solve applies the previous plan's next input) is not checked
+    against the new network's CBC: with a network that is -1 everywhere (the CBC row is -beta < 0, infeasible)
+    the step fails, applies the old plan's input and violates the new CBC by beta."""
+    from mamp.nmpc_lbf.controller import learned_nlp
+    s = quick()
+    c = controller_settings(s)
+    nlp = learned_nlp(c)
+    x0 = np.array(s.starts[0])
+    good = glorot_weights(c.layout, 0)
+    first = nlp.solve(x0[None], {"x_ref": np.zeros(3), "beta": np.array([c.beta]), "mlp_weights": good})
+    assert first.success
+    unsafe = np.zeros(c.layout.n_weights)
+    unsafe[-1] = -1.0                                   # the output bias: h_hat = -1, grad h_hat = 0 everywhere
+    second = nlp.solve(x0[None], {"x_ref": np.zeros(3), "beta": np.array([c.beta]), "mlp_weights": unsafe})
+    assert not second.success and second.fallback
+    np.testing.assert_allclose(second.u[0], first.U[1, 0])
+    h, grad = mlp_numpy(c.layout, unsafe, x0[None, :2])
+    assert grad[0] @ offset_rhs(x0, second.u[0], s.offset_m)[:2] + c.beta * h[0] == pytest.approx(-c.beta)

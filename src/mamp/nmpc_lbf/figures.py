@@ -11,6 +11,7 @@ from mamp.nmpc.learned import MlpLayout, label_field, mlp_numpy, sample_distance
 from mamp.repro import paths
 from mamp.repro.results import SimulationResult, load_result
 from mamp.repro.style import (
+    MARK_STYLE,
     PALETTE,
     VIOLATION,
     Mark,
@@ -329,7 +330,7 @@ def fig_3_lbf_field(results):
 
 def fig_3_lbf_dynamic(results):
     """Scenarios 3 and 4: clearance to the moving obstacle over time (NMPC-LBF and the baseline)."""
-    fig, axes = new_figure(2, 1, figsize=(6.4, 3.2))
+    fig, axes = new_figure(2, 1, figsize=(6.4, 4.4))
     rows, marks = [], []
     for ax, (name, title) in zip(axes, (("sc3", "(a) scenario 3: slow obstacle crossing"),
                                         ("sc4", "(b) scenario 4: fast obstacle from behind"))):
@@ -354,15 +355,21 @@ def fig_3_lbf_dynamic(results):
                 if c.size and c.min() < 0:
                     k = int(np.argmin(c))
                     tt = a[f"{prefix}t"][k]
-                    mk = Mark(VIOLATION, f"{'baseline' if prefix else 'NMPC-LBF'} collides at {tt:.1f} s", float(tt),
-                              float(c[k]), float(tt), float(c[k]), "m", prefix or "lbf", name)
+                    who = "baseline" if prefix else "NMPC-LBF"
+                    mk = Mark(VIOLATION, f"{who} collides at {tt:.1f} s", float(tt), float(c[k]), float(tt),
+                              float(c[k]), "m", who, name)
                     marks.append(mk)
                     draw_marks(ax, [mk])
         set_data_limits(ax, [t], ys + [np.zeros(1)], margin=LIMIT_MARGIN)
         ax.set_xlabel("t [s]")
         ax.set_ylabel("clearance [m]")
         ax.set_title(title, fontsize=8.5)
-        ax.legend(fontsize=6.5, loc="upper right")
+        drawn = [mk for mk in marks if mk.panel == name]
+        handles = ax.get_legend_handles_labels()[0] + [
+            Line2D([], [], label="collision, worst clearance:\n" + "\n".join(
+                f"{mk.who} {mk.value:.3f} m at {mk.t_s:.1f} s" for mk in drawn),
+                   **{k: v for k, v in MARK_STYLE[VIOLATION].items()})] if drawn else ax.get_legend_handles_labels()[0]
+        ax.legend(handles=handles, fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2))
     return fig, with_marks(pd.DataFrame(rows), marks)
 
 
