@@ -6317,9 +6317,7 @@
   band_reason: 'The limitation shows when the run collides (clearance <= 0): an obstacle at 0.3 m/s from behind, faster than
     v_max = 0.2 m/s. A run that escapes (positive clearance) would not refute "might", but it would not show the limitation
     either, and is reported as failed.'
-  note: chosen
-  alternatives:
-    true_barrier_baseline: sc4:true_min_clearance_m
+  note: 'chosen; the true-barrier baseline of this scenario runs in the campaign overlay only (its infeasible steps cost 80 CPU-s).'
 
 - id: nmpc_lbf.sc1.prop1_guarantee
   study: nmpc_lbf

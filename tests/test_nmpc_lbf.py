@@ -301,3 +301,19 @@ def test_a_failed_solve_applies_the_previous_plan_whatever_the_new_cbc():
     np.testing.assert_allclose(second.u[0], first.U[1, 0])
     h, grad = mlp_numpy(c.layout, unsafe, x0[None, :2])
     assert grad[0] @ offset_rhs(x0, second.u[0], s.offset_m)[:2] + c.beta * h[0] == pytest.approx(-c.beta)
+
+
+def test_the_nlp_is_built_once_per_run_not_per_step(monkeypatch):
+    """The network's weights are NLP parameters: one build for the learned NLP (shared by the robots, each with its
+    own warm start) and one for the baseline, however many steps and robots."""
+    import mamp.nmpc_lbf.controller as controller
+    builds = []
+    real = controller.NmpcController
+
+    def counting(*args, **kwargs):
+        builds.append(1)
+        return real(*args, **kwargs)
+    monkeypatch.setattr(controller, "NmpcController", counting)
+    result = simulate_lbf(quick("sc2", max_duration_s=0.25))
+    assert result.metrics["steps"] == 4 * 5
+    assert len(builds) == 2

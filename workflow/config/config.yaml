@@ -924,8 +924,8 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
       goals: [[1.5, 0.0, 0.0]]
       obstacles:
         - [-1.3, 0.0, 0.15, 0.3, 0.0]    # chosen: from behind at 0.3 m/s > v_max = 0.2 m/s
-      max_duration_s: 6.0        # chosen: the obstacle reaches the robot within about 5 s (CPU budget: its infeasible steps are costly)
-      baseline: true
+      max_duration_s: 6.0        # chosen: the obstacle reaches the robot within about 5 s
+      baseline: false            # chosen (CPU budget): the baseline's CBC, told the obstacle's velocity, is infeasible from the start and every step runs to the iteration cap (80 CPU-s); it is run by the campaign overlay
     sc1_script:                  # Scenario 1 with the author's published NMPC-LBF script's choices (documented alternative)
       <<: *lbf
       lidar_rays: 72             # the author's script

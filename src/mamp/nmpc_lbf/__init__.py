@@ -37,7 +37,7 @@ SUMMARY = (
     "built once (Ts = 0.05 s, Np = 10, beta = 0.2). The controller receives only its scan and its odometry pose; the "
     "world (obstacles at constant velocity, the other robots' discs) is known only to the simulation, which judges "
     "every run on the truth: clearance between samples, the CBC along the applied inputs, the learned barrier's "
-    "error on held-out points (Proposition 1's sigma_h) and condition (3.107). The same runs hold a baseline: the "
+    "error on held-out points (Proposition 1's sigma_h) and condition (3.107). The runs of scenarios 1-3 hold a baseline: the "
     "same NMPC with the true barrier of Eq. 3.89 on the obstacles it is told. `sc1_script` is Scenario 1 with the "
     "author's published script's choices (2-32-32-16-8-1, label d_lidar - margin - d on the band around returns, "
     "Np = 20 with the CBC on the first 10 steps, 30 epochs per step after 5000). Layouts of scenarios 2-4 are ours. "
