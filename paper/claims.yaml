@@ -4028,6 +4028,145 @@
     twice that at m = 2.'
   note: Tuned configuration.
 
+# ---- distributed NMPC (beyond the dissertation; targets of the real-time issue) ----
+- id: nmpc_pose.distributed_random_latency_median
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on random swaps (the scale study''s jittered circle, antipodal goals): at every m <= 12 the median step latency is at most Ts / 10.'
+  paper: not in the dissertation
+  unit: worst case's median latency / Ts
+  kind: target
+  machine_dependent: true
+  metric: distributed_random:latency_median_over_ts_max
+  band:
+    max: 0.1
+  band_reason: 'The issue''s target (median <= Ts/10 at every m <= 12), written before the run; the worst case over m and seeds (never a sum).'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+
+- id: nmpc_pose.distributed_random_latency_p99
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on random swaps (the scale study''s jittered circle, antipodal goals): at every m <= 12 the 99th percentile of the step latency is at most Ts / 2.'
+  paper: not in the dissertation
+  unit: worst case's p99 latency / Ts
+  kind: target
+  machine_dependent: true
+  metric: distributed_random:latency_p99_over_ts_max
+  band:
+    max: 0.5
+  band_reason: 'The issue''s target (p99 <= Ts/2 at every m <= 12), written before the run; the worst case over m and seeds.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+
+- id: nmpc_pose.distributed_random_latency_max
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on random swaps (the scale study''s jittered circle, antipodal goals): at every m <= 12 no step takes Ts or longer.'
+  paper: not in the dissertation
+  unit: worst case's max latency / Ts
+  kind: target
+  machine_dependent: true
+  metric: distributed_random:latency_max_over_ts_max
+  band:
+    max: 0.999
+  band_reason: 'The issue''s target (max < Ts, strictly: 0.999), written before the run; the worst step of every case with m <= 12.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+
+- id: nmpc_pose.distributed_random_reached
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on random swaps (the scale study''s jittered circle, antipodal goals): at every m <= 12 every robot ends within the goal tolerance (0.1 m) of its goal.'
+  paper: not in the dissertation
+  unit: fraction of cases (m <= 12) with every robot within 0.1 m at the end
+  kind: target
+  machine_dependent: true
+  metric: distributed_random:all_reached_fraction
+  band:
+    min: 1.0
+  band_reason: 'The issue''s target (every robot within the stop tolerance), written before the run; the tolerance is the study''s goal_position_tolerance_m. Machine-dependent: each robot''s solve is capped in CPU time, so which steps fall back depends on the machine.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first. The loop ends when every robot''s own ||x_i - x_ref,i|| < delta = 0.05 (Algorithm 1 per robot) or at 30 s.'
+
+- id: nmpc_pose.distributed_random_no_collision
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on random swaps (the scale study''s jittered circle, antipodal goals): no two robots come closer than d_min = 0.3 m at any instant, recomputed from the exact plant between samples (10 pieces per Ts), in any case of the sweep.'
+  paper: not in the dissertation
+  unit: cases with a collision (distance < d_min between samples)
+  kind: target
+  metric: distributed_random:all_collisions
+  band:
+    equals: 0
+  band_reason: 'The safety argument of mamp.nmpc.distributed (prediction = plant, shifted plans as fallback, commit test, between-samples separation D) guarantees it whatever the timing, so it is not machine-dependent; written before the run.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+
+- id: nmpc_pose.distributed_circle_latency_median
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on circle swaps (evenly spaced starts, antipodal goals): at every m <= 12 the median step latency is at most Ts / 10.'
+  paper: not in the dissertation
+  unit: worst case's median latency / Ts
+  kind: target
+  machine_dependent: true
+  metric: distributed_circle:latency_median_over_ts_max
+  band:
+    max: 0.1
+  band_reason: 'The issue''s target (median <= Ts/10 at every m <= 12), written before the run; the worst case over m and seeds (never a sum).'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+
+- id: nmpc_pose.distributed_circle_latency_p99
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on circle swaps (evenly spaced starts, antipodal goals): at every m <= 12 the 99th percentile of the step latency is at most Ts / 2.'
+  paper: not in the dissertation
+  unit: worst case's p99 latency / Ts
+  kind: target
+  machine_dependent: true
+  metric: distributed_circle:latency_p99_over_ts_max
+  band:
+    max: 0.5
+  band_reason: 'The issue''s target (p99 <= Ts/2 at every m <= 12), written before the run; the worst case over m and seeds.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+
+- id: nmpc_pose.distributed_circle_latency_max
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on circle swaps (evenly spaced starts, antipodal goals): at every m <= 12 no step takes Ts or longer.'
+  paper: not in the dissertation
+  unit: worst case's max latency / Ts
+  kind: target
+  machine_dependent: true
+  metric: distributed_circle:latency_max_over_ts_max
+  band:
+    max: 0.999
+  band_reason: 'The issue''s target (max < Ts, strictly: 0.999), written before the run; the worst step of every case with m <= 12.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+
+- id: nmpc_pose.distributed_circle_reached
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on circle swaps (evenly spaced starts, antipodal goals): at every m <= 12 every robot ends within the goal tolerance (0.1 m) of its goal.'
+  paper: not in the dissertation
+  unit: fraction of cases (m <= 12) with every robot within 0.1 m at the end
+  kind: target
+  machine_dependent: true
+  metric: distributed_circle:all_reached_fraction
+  band:
+    min: 1.0
+  band_reason: 'The issue''s target (every robot within the stop tolerance), written before the run; the tolerance is the study''s goal_position_tolerance_m. Machine-dependent: each robot''s solve is capped in CPU time, so which steps fall back depends on the machine.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first. The loop ends when every robot''s own ||x_i - x_ref,i|| < delta = 0.05 (Algorithm 1 per robot) or at 30 s.'
+
+- id: nmpc_pose.distributed_circle_no_collision
+  study: nmpc_pose
+  where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
+  statement: 'Distributed NMPC on circle swaps (evenly spaced starts, antipodal goals): no two robots come closer than d_min = 0.3 m at any instant, recomputed from the exact plant between samples (10 pieces per Ts), in any case of the sweep.'
+  paper: not in the dissertation
+  unit: cases with a collision (distance < d_min between samples)
+  kind: target
+  metric: distributed_circle:all_collisions
+  band:
+    equals: 0
+  band_reason: 'The safety argument of mamp.nmpc.distributed (prediction = plant, shifted plans as fallback, commit test, between-samples separation D) guarantees it whatever the timing, so it is not machine-dependent; written before the run.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+
 - id: nmpc_pose.experiments
   study: nmpc_pose
   where: Sec. 3.3 (introduction), Sec. 3.3.4, Figs 3.25, 3.27, 3.29, 3.31, 3.33, 3.35, 3.37, 3.39, 3.41

@@ -646,3 +646,31 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       radius_m: 1.5              # chosen: starts on a circle of radius 1.5 m
       max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s
       cpu_fraction: 1.0          # chosen: tuned CPU cap = Ts (a step must at least finish within its sample)
+    # ---- distributed NMPC (beyond the dissertation; mamp.nmpc.distributed, docs/distributed-nmpc.md) ----
+    distributed_random: &distributed   # the scale study's random swaps, each robot solving its own NLP
+      kind: distributed
+      base:
+        <<: *pose
+        ts_s: 0.2                # as the scale study (the centralized reference of the comparison)
+        horizon: 25              # as the scale study: a 5-s horizon
+        solver: tuned            # each robot's solve: the engine's tuned IPOPT configuration
+        prediction: exact        # chosen: the safety argument needs the prediction model to be the plant
+        max_duration_s: 30.0     # replaced by the sweep's cap below
+      layout: random             # the scale study's generator: jittered circle, antipodal goals
+      robot_counts: [2, 6, 12]   # chosen: the default sweep (CPU budget: about 1.5 CPU-min per layout)
+      full_sweep: false          # true: the longer campaign below (about 15 CPU-min per layout)
+      full_robot_counts: [2, 4, 6, 8, 12, 16, 24]   # the issue's sweep
+      seeds: [1, 2, 3]           # the issue: at least 3 seeds per m
+      radius_m: 1.5              # as the scale study
+      max_duration_s: 30.0       # chosen: 3 m at 0.22 m/s takes 14 s; room for detours
+      coordination: jacobi       # chosen by measurement (docs/distributed-nmpc.md): one parallel round, latency = slowest robot
+      rounds: 1                  # chosen: more rounds oscillate in head-on pairs (tests) and multiply the latency
+      max_neighbours: 8          # chosen: slots per robot NLP (the commit test checks every robot anyway)
+      cpu_fraction: 0.25         # chosen: each robot's solve capped at Ts/4 CPU (a capped solve falls back, safely)
+      stall_window_s: 2.0        # chosen: a robot that gained < 1 cm towards its goal over 2 s ...
+      stall_hold_s: 2.0          # ... aims to its right for 2 s ...
+      detour_m: 0.5              # ... at a waypoint 0.5 m to its right (StallDetour)
+      target_max_robots: 12      # the issue: the targets hold at every m <= 12
+    distributed_circle:          # circle swaps: evenly spaced starts (a seeded rotation), antipodal goals
+      <<: *distributed
+      layout: circle

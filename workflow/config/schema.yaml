@@ -130,7 +130,7 @@ properties:
           type: object
           required: [kind]
           properties:
-            kind: {enum: [pose, shooting, timing, scale]}
+            kind: {enum: [pose, shooting, timing, scale, distributed]}
           allOf:
             - if: {properties: {kind: {const: pose}}}
               then: {$ref: "#/$defs/nmpc_pose_pose"}
@@ -140,6 +140,8 @@ properties:
               then: {$ref: "#/$defs/nmpc_pose_timing"}
             - if: {properties: {kind: {const: scale}}}
               then: {$ref: "#/$defs/nmpc_pose_scale"}
+            - if: {properties: {kind: {const: distributed}}}
+              then: {$ref: "#/$defs/nmpc_pose_distributed"}
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -664,3 +666,27 @@ $defs:
       seeds: {type: array, minItems: 1, items: {type: integer}}
       radius_m: {$ref: "#/$defs/positive"}
       max_duration_s: {$ref: "#/$defs/positive"}
+  nmpc_pose_distributed:
+    type: object
+    additionalProperties: false
+    required: [kind, base, layout, robot_counts, full_sweep, full_robot_counts, seeds, radius_m, max_duration_s,
+               coordination, rounds, max_neighbours, cpu_fraction, stall_window_s, stall_hold_s, detour_m,
+               target_max_robots]
+    properties:
+      kind: {const: distributed}
+      base: {$ref: "#/$defs/nmpc_pose_pose"}
+      layout: {enum: [random, circle]}
+      robot_counts: {type: array, minItems: 1, items: {type: integer, minimum: 1}}
+      full_sweep: {type: boolean}
+      full_robot_counts: {type: array, minItems: 1, items: {type: integer, minimum: 1}}
+      seeds: {type: array, minItems: 1, items: {type: integer}}
+      radius_m: {$ref: "#/$defs/positive"}
+      max_duration_s: {$ref: "#/$defs/positive"}
+      coordination: {enum: [sequential, jacobi]}
+      rounds: {type: integer, minimum: 1}
+      max_neighbours: {type: integer, minimum: 1}
+      cpu_fraction: {$ref: "#/$defs/positive"}
+      stall_window_s: {$ref: "#/$defs/positive"}
+      stall_hold_s: {$ref: "#/$defs/positive"}
+      detour_m: {$ref: "#/$defs/positive"}
+      target_max_robots: {type: integer, minimum: 1}

@@ -157,3 +157,14 @@ rule nmpc_timing:
 rule nmpc_pose:
     input:
         study_outputs("nmpc_pose"),
+
+
+# distributed NMPC against the centralized one (beyond the dissertation)
+rule fig_3_scale_distributed:
+    input:
+        figure_files("fig_3_scale_distributed"),
+
+
+rule table_3_scale_distributed:
+    input:
+        table_files("table_3_scale_distributed"),

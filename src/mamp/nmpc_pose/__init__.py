@@ -14,6 +14,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from mamp.nmpc_pose import figures
+from mamp.nmpc_pose.distributed import distributed_from_params, simulate_distributed
 from mamp.nmpc_pose.observations import observations
 from mamp.nmpc_pose.settings import pose_from_params, scale_from_params, shooting_from_params, timing_from_params
 from mamp.nmpc_pose.simulation import simulate_pose, simulate_scale, simulate_shooting, simulate_timing
@@ -39,6 +40,10 @@ def run_scale(params: Mapping[str, Any]) -> SimulationResult:
     return simulate_scale(scale_from_params(params))
 
 
+def run_distributed(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_distributed(distributed_from_params(params))
+
+
 SUMMARY = (
     "The centralized NMPC of Eq. (3.69) drives m unicycles to goal poses: multiple shooting, Euler prediction "
     "model (3.57), pairwise distance constraints (3.68), no terminal cost or constraint, IPOPT with the options "
@@ -61,7 +66,8 @@ STUDY = Study(
     title="Pose stabilization of multiple nonholonomic robots with collision and deadlock avoidance",
     summary=SUMMARY,
     observations=observations,
-    kinds={"pose": run_pose, "shooting": run_shooting, "timing": run_timing, "scale": run_scale},
+    kinds={"pose": run_pose, "shooting": run_shooting, "timing": run_timing, "scale": run_scale,
+           "distributed": run_distributed},
     figures=(
         FigureSpec("fig_3_24", "Snapshots of the Gazebo Simulation of Scenario 1. The robots' Goal Poses Are: "
                    "x_g1 = [1 -1 -0.785], x_g2 = [-1 -1 -2.356], x_g3 = [1 1 0.785], x_g4 = [-1 1 2.356].",
@@ -127,6 +133,12 @@ STUDY = Study(
                    "tuned configuration, with Ts / 2.", ("timing",), figures.fig_3_timing),
         FigureSpec("fig_3_scale", "Not in the dissertation: solve time per step against the number of robots on "
                    "random swaps.", ("scale",), figures.fig_3_scale),
+        FigureSpec("fig_3_scale_distributed", "Not in the dissertation: step latency against the number of robots, "
+                   "the centralized NMPC of Eq. (3.69) (scale study) against the distributed NMPC (one small NLP per "
+                   "robot, neighbours' predicted trajectories as parameters), random and circle swaps.",
+                   ("scale", *figures.DISTRIBUTED), figures.fig_3_scale_distributed,
+                   note="Distributed latency: every robot on its own computer, one Jacobi round (the slowest robot's "
+                        "solve); the sum over robots is one computer solving them all."),
     ),
     tables=(
         TableSpec("table_3_1", "Table 3.1: sampling time and prediction horizon per scenario (as used), with the "
@@ -138,6 +150,9 @@ STUDY = Study(
                   figures.table_3_tuning),
         TableSpec("table_3_scale", "Random swaps: solve time and success against m", ("scale",),
                   figures.table_3_scale),
+        TableSpec("table_3_scale_distributed", "Distributed NMPC against m: step latency and its ratios to Ts, "
+                  "reach and collisions between samples, and the ratio to the centralized median at the same m",
+                  ("scale", *figures.DISTRIBUTED), figures.table_3_scale_distributed),
     ),
     benchmarks=(
         BenchmarkSpec("nmpc_timing", "NMPC solve time per step: reference (Algorithm 1) versus tuned configuration "

@@ -473,3 +473,94 @@ def table_3_scale(results) -> pd.DataFrame:
 def nmpc_timing_table() -> pd.DataFrame:
     """``tables/nmpc_timing.csv``: the timing scenario's table (from results/nmpc_pose/timing)."""
     return _timing_table(load_result(paths.scenario_dir("nmpc_pose", "timing"), trajectory=False))
+
+
+# ---- distributed NMPC against the centralized one (beyond the dissertation; mamp.nmpc.distributed) ----
+
+DISTRIBUTED = ("distributed_random", "distributed_circle")
+
+
+def _centralized_cases(results) -> pd.DataFrame:
+    """The scale study's cases with their configuration (the scale study runs its base solver, tuned)."""
+    a = results["scale"].arrays
+    frame = pd.DataFrame({k: a[k] for k in ("m", "seed", "median_s", "p95_s", "max_s", "success")})
+    frame["configuration"] = a["configuration"] if "configuration" in a else "tuned"
+    return frame
+
+
+def _distributed_cases(results) -> pd.DataFrame:
+    frames = []
+    for name in DISTRIBUTED:
+        a = results[name].arrays
+        frame = pd.DataFrame({k: a[k] for k in a})
+        frame["layout"] = name.removeprefix("distributed_")
+        frames.append(frame)
+    return pd.concat(frames, ignore_index=True)
+
+
+def fig_3_scale_distributed(results) -> tuple[Figure, pd.DataFrame]:
+    """Median step latency against m (log axis, Ts marked): centralized configurations and the distributed NMPC."""
+    central, dist = _centralized_cases(results), _distributed_cases(results)
+    ts = float(results[DISTRIBUTED[0]].metrics["ts_s"])
+    fig, ax = new_figure()
+    rows = []
+    colour = 0
+    for config, group in central.groupby("configuration"):
+        by_m = group.groupby("m")["median_s"].median() * 1e3
+        ax.semilogy(by_m.index, by_m.values, "o-", color=_colour(colour), label=f"centralized ({config}), median")
+        rows += [{"series": f"centralized {config} median", "m": m, "ms": v} for m, v in by_m.items()]
+        colour += 1
+    for layout, group in dist.groupby("layout"):
+        c = _colour(colour)
+        med = group.groupby("m")["latency_median_s"].median() * 1e3
+        worst = group.groupby("m")["latency_max_s"].max() * 1e3
+        total = group.groupby("m")["sum_median_s"].median() * 1e3
+        ax.semilogy(med.index, med.values, "s-", color=c, label=f"distributed, {layout} swaps: median latency")
+        ax.semilogy(worst.index, worst.values, "v:", color=c, label=f"distributed, {layout}: max latency")
+        ax.semilogy(total.index, total.values, "d--", color=c, alpha=0.6,
+                    label=f"distributed, {layout}: median sum over robots (one computer)")
+        for key, series in (("median", med), ("max", worst), ("sum median", total)):
+            rows += [{"series": f"distributed {layout} {key}", "m": m, "ms": v} for m, v in series.items()]
+        colour += 1
+    bad_c = central[~central["success"].astype(bool)]
+    bad_d = dist[~dist["all_reached"].astype(bool) | dist["collision"].astype(bool)]
+    xs = np.concatenate([bad_c["m"].to_numpy(), bad_d["m"].to_numpy()])
+    ys = np.concatenate([bad_c["median_s"].to_numpy(), bad_d["latency_median_s"].to_numpy()]) * 1e3
+    ax.plot(xs, ys, "x", color="r", ms=9, mew=2, label="case not successful (a robot off its goal, or a collision)")
+    rows += [{"series": "case not successful", "m": m, "ms": v} for m, v in zip(xs, ys)]
+    for level, style, label in ((ts, "-", "Ts"), (ts / 2, "--", "Ts / 2"), (ts / 10, ":", "Ts / 10")):
+        ax.axhline(level * 1e3, color="k", ls=style, lw=1, label=f"{label} = {level * 1e3:g} ms")
+    ax.set_xlabel("number of robots m")
+    ax.set_ylabel("step latency [ms]")
+    ax.set_title(f"Ts = {ts:g} s; distributed: one Jacobi round, every robot on its own computer", fontsize=9)
+    ax.legend(fontsize=6, loc="upper left", ncol=2)
+    return fig, pd.DataFrame(rows)
+
+
+def table_3_scale_distributed(results) -> pd.DataFrame:
+    """Per layout and m: latency (median over seeds of the per-case median, worst p99 and max), ratios to Ts,
+    outcome, and the centralized median at the same m over the distributed one."""
+    central, dist = _centralized_cases(results), _distributed_cases(results)
+    ts = float(results[DISTRIBUTED[0]].metrics["ts_s"])
+    central_median = central[central["configuration"] == "tuned"].groupby("m")["median_s"].median()
+    rows = []
+    for (layout, m), g in dist.groupby(["layout", "m"]):
+        median = float(g["latency_median_s"].median())
+        rows.append({
+            "layout": layout, "m": m, "seeds": len(g), "latency median [ms]": 1e3 * median,
+            "latency p99 (worst seed) [ms]": 1e3 * float(g["latency_p99_s"].max()),
+            "latency max [ms]": 1e3 * float(g["latency_max_s"].max()),
+            "median / Ts": median / ts, "p99 / Ts": float(g["latency_p99_s"].max()) / ts,
+            "max / Ts": float(g["latency_max_s"].max()) / ts,
+            "sum over robots, median [ms]": 1e3 * float(g["sum_median_s"].median()),
+            "robot solve median [ms]": 1e3 * float(g["robot_solve_median_s"].median()),
+            "all reached (cases)": f"{int(g['all_reached'].sum())}/{len(g)}",
+            "max final pos. error [m]": float(g["max_final_position_error_m"].max()),
+            "collisions (cases)": int(g["collision"].sum()),
+            "min distance between samples [m]": float(g["min_distance_between_samples_m"].min()),
+            "fallback fraction (worst seed)": float(g["fallback_fraction"].max()),
+            "detours": int(g["detours"].sum()),
+            "centralized tuned median [ms]": 1e3 * float(central_median.get(m, np.nan)),
+            "centralized / distributed median": float(central_median.get(m, np.nan)) / median,
+        })
+    return pd.DataFrame(rows)
