@@ -4038,6 +4038,8 @@
   kind: target
   machine_dependent: true
   metric: distributed_random:latency_median_over_ts_max
+  alternatives:
+    cpu_time_of_this_process: distributed_random:cpu_latency_median_over_ts_max
   band:
     max: 0.1
   band_reason: 'The issue''s target (median <= Ts/10 at every m <= 12), written before the run; the worst case over m and seeds (never a sum).'
@@ -4052,6 +4054,8 @@
   kind: target
   machine_dependent: true
   metric: distributed_random:latency_p99_over_ts_max
+  alternatives:
+    cpu_time_of_this_process: distributed_random:cpu_latency_p99_over_ts_max
   band:
     max: 0.5
   band_reason: 'The issue''s target (p99 <= Ts/2 at every m <= 12), written before the run; the worst case over m and seeds.'
@@ -4066,6 +4070,8 @@
   kind: target
   machine_dependent: true
   metric: distributed_random:latency_max_over_ts_max
+  alternatives:
+    cpu_time_of_this_process: distributed_random:cpu_latency_max_over_ts_max
   band:
     max: 0.999
   band_reason: 'The issue''s target (max < Ts, strictly: 0.999), written before the run; the worst step of every case with m <= 12.'
@@ -4107,6 +4113,8 @@
   kind: target
   machine_dependent: true
   metric: distributed_circle:latency_median_over_ts_max
+  alternatives:
+    cpu_time_of_this_process: distributed_circle:cpu_latency_median_over_ts_max
   band:
     max: 0.1
   band_reason: 'The issue''s target (median <= Ts/10 at every m <= 12), written before the run; the worst case over m and seeds (never a sum).'
@@ -4121,6 +4129,8 @@
   kind: target
   machine_dependent: true
   metric: distributed_circle:latency_p99_over_ts_max
+  alternatives:
+    cpu_time_of_this_process: distributed_circle:cpu_latency_p99_over_ts_max
   band:
     max: 0.5
   band_reason: 'The issue''s target (p99 <= Ts/2 at every m <= 12), written before the run; the worst case over m and seeds.'
@@ -4135,6 +4145,8 @@
   kind: target
   machine_dependent: true
   metric: distributed_circle:latency_max_over_ts_max
+  alternatives:
+    cpu_time_of_this_process: distributed_circle:cpu_latency_max_over_ts_max
   band:
     max: 0.999
   band_reason: 'The issue''s target (max < Ts, strictly: 0.999), written before the run; the worst step of every case with m <= 12.'

@@ -216,7 +216,9 @@ class DistributedLog:
     states: np.ndarray
     inputs: np.ndarray
     solve_time_s: np.ndarray       # (T, m) wall time of each robot's solves in the step (summed over rounds)
+    solve_cpu_s: np.ndarray        # (T, m) the same in CPU time of this process (free of other processes' load)
     latency_s: np.ndarray          # (T,) the step's latency under the scheme (critical path / sum of round maxima)
+    latency_cpu_s: np.ndarray      # (T,) the same from the CPU times
     step_max_s: np.ndarray         # (T,) the slowest robot (every robot on its own computer, one round)
     step_sum_s: np.ndarray         # (T,) all solves one after another (one computer)
     iterations: np.ndarray         # (T, m) IPOPT iterations (summed over rounds)
@@ -370,7 +372,7 @@ class DistributedNmpc:
         x = np.asarray(x, dtype=float)
         shifted_x, shifted_u = self.shifted(x)
         order = list(range(m))
-        times, iters = np.zeros(m), np.zeros(m, dtype=int)
+        times, cpu, iters = np.zeros(m), np.zeros(m), np.zeros(m, dtype=int)
         committed = np.zeros(m, bool)
         neighbours: list[list[int]] = [[] for _ in range(m)]
         dropped = np.zeros(m, dtype=int)
@@ -380,33 +382,36 @@ class DistributedNmpc:
             for i in order:   # plans_x holds this step's plans of the robots before i, the shifted plans after
                 neighbours[i], dropped[i] = self._neighbours(i, x, plans_x)
                 sol, cand = self._solve(self.controllers[0][i], i, x, own[i], plans_x, neighbours[i])
-                times[i], iters[i], solver_ok[i] = sol.solve_time_s, sol.iterations, cand is not None
+                times[i], cpu[i], iters[i] = sol.solve_time_s, sol.cpu_time_s, sol.iterations
+                solver_ok[i] = cand is not None
                 committed[i] = self._commit(i, cand, plans_x, plans_u)
-            latency = critical_path(order, neighbours, times)
+            latency, latency_cpu = critical_path(order, neighbours, times), critical_path(order, neighbours, cpu)
         else:
-            previous, candidates, round_max = shifted_x, [None] * m, []
+            previous, candidates, round_max, round_cpu_max = shifted_x, [None] * m, [], []
             for r in range(self.config.rounds):   # every robot against the previous round's plans
-                current, round_times = previous.copy(), np.zeros(m)
+                current, round_times, round_cpu = previous.copy(), np.zeros(m), np.zeros(m)
                 for i in order:
                     neighbours[i], dropped[i] = self._neighbours(i, x, previous)
                     sol, candidates[i] = self._solve(self.controllers[r][i], i, x, own[i], previous, neighbours[i])
-                    round_times[i], iters[i] = sol.solve_time_s, iters[i] + sol.iterations
+                    round_times[i], round_cpu[i], iters[i] = sol.solve_time_s, sol.cpu_time_s, iters[i] + sol.iterations
                     if candidates[i] is not None:
                         current[i] = candidates[i][0]
-                times += round_times
+                times, cpu = times + round_times, cpu + round_cpu
                 round_max.append(round_times.max())
+                round_cpu_max.append(round_cpu.max())
                 previous = current
             solver_ok = np.array([c is not None for c in candidates])
             for i in order:   # commit in priority order: the plans committed before i, the shifted plans after
                 committed[i] = self._commit(i, candidates[i], plans_x, plans_u)
-            latency = float(np.sum(round_max))
+            latency, latency_cpu = float(np.sum(round_max)), float(np.sum(round_cpu_max))
         self.plans_x, self.plans_u = plans_x, plans_u
         if m > 1:
             a, b = np.triu_indices(m, 1)
             planned = float(np.linalg.norm(plans_x[a, 1:, :2] - plans_x[b, 1:, :2], axis=-1).min())
         else:
             planned = float("inf")
-        return {"u": plans_u[:, 0].copy(), "solve_time_s": times, "latency_s": latency, "iterations": iters,
+        return {"u": plans_u[:, 0].copy(), "solve_time_s": times, "solve_cpu_s": cpu, "latency_s": latency,
+                "latency_cpu_s": latency_cpu, "iterations": iters,
                 "success": committed & solver_ok, "solver_success": solver_ok, "fallback": ~committed,
                 "neighbours": np.array([len(nb) for nb in neighbours]), "dropped": dropped,
                 "planned_min_distance": planned}
@@ -455,7 +460,8 @@ def run_distributed(
     times = stack("solve_time_s")
     return DistributedLog(
         t=np.arange(len(states)) * dt, states=np.stack(states), inputs=stack("u", shape=(m, 2)), solve_time_s=times,
-        latency_s=stack("latency_s", shape=()), step_max_s=times.max(axis=1) if records else np.zeros(0),
+        solve_cpu_s=stack("solve_cpu_s"), latency_s=stack("latency_s", shape=()),
+        latency_cpu_s=stack("latency_cpu_s", shape=()), step_max_s=times.max(axis=1) if records else np.zeros(0),
         step_sum_s=times.sum(axis=1) if records else np.zeros(0), iterations=stack("iterations", int),
         success=stack("success", bool), solver_success=stack("solver_success", bool),
         fallback=stack("fallback", bool), neighbours=stack("neighbours", int), dropped=stack("dropped", int),

@@ -127,7 +127,7 @@ def case_row(settings: DistributedScaleSettings, m: int, seed: int, log: Distrib
     """Per-case numbers, every time over the steps after the first (the cold start, as the centralized runs)."""
     s = settings.base
     ts = s.ts_s
-    lat, total, slowest = log.latency_s[1:], log.step_sum_s[1:], log.step_max_s[1:]
+    lat, total, slowest, cpu = log.latency_s[1:], log.step_sum_s[1:], log.step_max_s[1:], log.latency_cpu_s[1:]
     final_error = np.linalg.norm(log.states[-1, :, :2] - goals[:, :2], axis=1)
     between = pairwise_min_distance_continuous(log.states, log.inputs, ts, SUBSTEPS, plant=s.plant)
     return {
@@ -139,6 +139,8 @@ def case_row(settings: DistributedScaleSettings, m: int, seed: int, log: Distrib
         "robot_solve_median_s": float(np.median(log.solve_time_s[1:])),
         "latency_median_over_ts": float(np.median(lat) / ts), "latency_p99_over_ts": float(np.percentile(lat, 99) / ts),
         "latency_max_over_ts": float(lat.max() / ts),
+        "cpu_latency_median_over_ts": float(np.median(cpu) / ts),
+        "cpu_latency_p99_over_ts": float(np.percentile(cpu, 99) / ts), "cpu_latency_max_over_ts": float(cpu.max() / ts),
         "fallback_fraction": float(log.fallback[1:].mean()), "solver_failures": int((~log.solver_success).sum()),
         "iterations_median": float(np.median(log.iterations[1:])), "neighbours_max": int(log.neighbours.max()),
         "dropped_max": int(log.dropped.max()), "detours": int(detour.detours),
@@ -158,6 +160,9 @@ def _aggregate(table: pd.DataFrame, prefix: str = "") -> dict[str, Any]:
         f"{prefix}latency_median_over_ts_max": float(table["latency_median_over_ts"].max()),
         f"{prefix}latency_p99_over_ts_max": float(table["latency_p99_over_ts"].max()),
         f"{prefix}latency_max_over_ts_max": float(table["latency_max_over_ts"].max()),
+        f"{prefix}cpu_latency_median_over_ts_max": float(table["cpu_latency_median_over_ts"].max()),
+        f"{prefix}cpu_latency_p99_over_ts_max": float(table["cpu_latency_p99_over_ts"].max()),
+        f"{prefix}cpu_latency_max_over_ts_max": float(table["cpu_latency_max_over_ts"].max()),
         f"{prefix}all_reached_fraction": float(table["all_reached"].mean()),
         f"{prefix}max_final_position_error_m": float(table["max_final_position_error_m"].max()),
         f"{prefix}collisions": int(table["collision"].sum()),
