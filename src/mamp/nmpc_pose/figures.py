@@ -502,38 +502,38 @@ def fig_3_scale_distributed(results) -> tuple[Figure, pd.DataFrame]:
     """Median step latency against m (log axis, Ts marked): centralized configurations and the distributed NMPC."""
     central, dist = _centralized_cases(results), _distributed_cases(results)
     ts = float(results[DISTRIBUTED[0]].metrics["ts_s"])
-    fig, ax = new_figure()
+    fig, ax = new_figure(figsize=(6.4, 5.6))
     rows = []
-    colour = 0
+    central_colours = iter((PALETTE[0], PALETTE[7], PALETTE[5], PALETTE[9]))   # never the failure mark's red
     for config, group in central.groupby("configuration"):
         by_m = group.groupby("m")["median_s"].median() * 1e3
-        ax.semilogy(by_m.index, by_m.values, "o-", color=_colour(colour), label=f"centralized ({config}), median")
+        ax.semilogy(by_m.index, by_m.values, "o-", color=next(central_colours), label=f"centralized {config}: median")
         rows += [{"series": f"centralized {config} median", "m": m, "ms": v} for m, v in by_m.items()]
-        colour += 1
     for layout, group in dist.groupby("layout"):
-        c = _colour(colour)
+        c = {"random": PALETTE[2], "circle": PALETTE[4]}[layout]
         med = group.groupby("m")["latency_median_s"].median() * 1e3
         worst = group.groupby("m")["latency_max_s"].max() * 1e3
         total = group.groupby("m")["sum_median_s"].median() * 1e3
-        ax.semilogy(med.index, med.values, "s-", color=c, label=f"distributed, {layout} swaps: median latency")
-        ax.semilogy(worst.index, worst.values, "v:", color=c, label=f"distributed, {layout}: max latency")
+        ax.semilogy(med.index, med.values, "s-", color=c, label=f"distributed {layout}: median")
+        ax.semilogy(worst.index, worst.values, "v:", color=c, label=f"distributed {layout}: max")
         ax.semilogy(total.index, total.values, "d--", color=c, alpha=0.6,
-                    label=f"distributed, {layout}: median sum over robots (one computer)")
+                    label=f"distributed {layout}: sum over robots, median")
         for key, series in (("median", med), ("max", worst), ("sum median", total)):
             rows += [{"series": f"distributed {layout} {key}", "m": m, "ms": v} for m, v in series.items()]
-        colour += 1
     bad_c = central[~central["success"].astype(bool)]
     bad_d = dist[~dist["all_reached"].astype(bool) | dist["collision"].astype(bool)]
     xs = np.concatenate([bad_c["m"].to_numpy(), bad_d["m"].to_numpy()])
     ys = np.concatenate([bad_c["median_s"].to_numpy(), bad_d["latency_median_s"].to_numpy()]) * 1e3
-    ax.plot(xs, ys, "x", color="r", ms=9, mew=2, label="case not successful (a robot off its goal, or a collision)")
+    ax.plot(xs, ys, "x", color="r", ms=9, mew=2, label="case not successful")
     rows += [{"series": "case not successful", "m": m, "ms": v} for m, v in zip(xs, ys)]
     for level, style, label in ((ts, "-", "Ts"), (ts / 2, "--", "Ts / 2"), (ts / 10, ":", "Ts / 10")):
         ax.axhline(level * 1e3, color="k", ls=style, lw=1, label=f"{label} = {level * 1e3:g} ms")
     ax.set_xlabel("number of robots m")
     ax.set_ylabel("step latency [ms]")
-    ax.set_title(f"Ts = {ts:g} s; distributed: one Jacobi round, every robot on its own computer", fontsize=9)
-    ax.legend(fontsize=6, loc="upper left", ncol=2)
+    ax.set_title(f"Ts = {ts:g} s. Distributed latency: the slowest robot of one Jacobi round (a computer per "
+                 "robot);\nsum: one computer for all. Not successful: a robot > 0.1 m off its goal, or a collision",
+                 fontsize=8)
+    fig.legend(fontsize=7, loc="outside lower center", ncol=2)
     return fig, pd.DataFrame(rows)
 
 
