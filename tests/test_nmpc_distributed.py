@@ -279,3 +279,12 @@ def test_bad_problems_are_rejected_before_any_solve():
         ctl.template.transcription.parameter_vector({
             "x0": np.zeros(3), "x_ref": np.zeros(3), "neighbour_positions": np.zeros((2, N)),
             "neighbour_active": np.array([[1.0]]), "separation": np.array([0.0])})
+
+
+def test_the_swap_with_fatrop_per_robot_keeps_d_min_and_reaches():
+    """The robot NLP also runs on the engine's FATROP configuration (the scenarios' choice)."""
+    from mamp.nmpc.solver import fatrop_config
+    ctl = DistributedNmpc(2, robot_spec(), DistributedConfig(0.3, "jacobi", 1), fatrop_config())
+    log = run_distributed(ctl, np.array(SWAP[0]), [{"x_ref": np.array(g)} for g in SWAP[1]], 80)
+    assert min_distance_between_samples(log.states, log.inputs) >= 0.3
+    assert np.linalg.norm(log.states[-1, :, :2] - np.array(SWAP[1])[:, :2], axis=1).max() < 0.1

@@ -29,7 +29,7 @@ def test_circle_swap_is_evenly_spaced_and_antipodal():
 
 def test_a_small_sweep_keeps_d_min_recomputed_from_its_trajectory():
     params = {**SCENARIOS["distributed_circle"], "robot_counts": [3], "seeds": [1], "max_duration_s": 8.0,
-              "base": {**SCENARIOS["distributed_circle"]["base"], "solver": "reference", "horizon": 12}}
+              "robot_solver": "reference", "base": {**SCENARIOS["distributed_circle"]["base"], "horizon": 12}}
     result = simulate_distributed(distributed_from_params(params))
     traj = result.trajectory
     wide = traj.pivot(index="t", columns="agent", values=["x", "y"])
@@ -48,6 +48,8 @@ def test_a_small_sweep_keeps_d_min_recomputed_from_its_trajectory():
     ({"rounds": -1}, "rounds must be an integer >= 1"),
     ({"seeds": []}, "seeds must list at least one value"),
     ({"detour_m": 0.0}, "detour_m must be a positive"),
+    ({"robot_solver": "snopt"}, "robot_solver must be one of"),
+    ({"robot_max_iter": 0}, "robot_max_iter must be an integer >= 1"),
 ])
 def test_bad_settings_are_rejected_by_name(change, message):
     with pytest.raises(ParameterError, match=message):

@@ -653,7 +653,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
         <<: *pose
         ts_s: 0.2                # as the scale study (the centralized reference of the comparison)
         horizon: 25              # as the scale study: a 5-s horizon
-        solver: tuned            # each robot's solve: the engine's tuned IPOPT configuration
+        solver: tuned            # unused (robot_solver below)
         prediction: exact        # chosen: the safety argument needs the prediction model to be the plant
         max_duration_s: 30.0     # replaced by the sweep's cap below
       layout: random             # the scale study's generator: jittered circle, antipodal goals
@@ -666,7 +666,9 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       coordination: jacobi       # chosen by measurement (docs/distributed-nmpc.md): one parallel round, latency = slowest robot
       rounds: 1                  # chosen: more rounds oscillate in head-on pairs (tests) and multiply the latency
       max_neighbours: 8          # chosen: slots per robot NLP (the commit test checks every robot anyway)
-      cpu_fraction: 0.25         # chosen: each robot's solve capped at Ts/4 CPU (a capped solve falls back, safely)
+      robot_solver: fatrop       # chosen by measurement (docs/distributed-nmpc.md): the engine's FATROP, 3x faster than tuned IPOPT per robot
+      robot_max_iter: 50         # chosen: FATROP has no CPU cap; 50 iterations bound a solve (a capped solve falls back, safely)
+      cpu_fraction: 0.25         # robot_solver tuned only: each solve capped at Ts/4 CPU
       stall_window_s: 2.0        # chosen: a robot that gained < 1 cm towards its goal over 2 s ...
       stall_hold_s: 2.0          # ... aims to its right for 2 s ...
       detour_m: 0.5              # ... at a waypoint 0.5 m to its right (StallDetour)

@@ -670,8 +670,8 @@ $defs:
     type: object
     additionalProperties: false
     required: [kind, base, layout, robot_counts, full_sweep, full_robot_counts, seeds, radius_m, max_duration_s,
-               coordination, rounds, max_neighbours, cpu_fraction, stall_window_s, stall_hold_s, detour_m,
-               target_max_robots]
+               coordination, rounds, max_neighbours, robot_solver, robot_max_iter, cpu_fraction, stall_window_s,
+               stall_hold_s, detour_m, target_max_robots]
     properties:
       kind: {const: distributed}
       base: {$ref: "#/$defs/nmpc_pose_pose"}
@@ -685,6 +685,8 @@ $defs:
       coordination: {enum: [sequential, jacobi]}
       rounds: {type: integer, minimum: 1}
       max_neighbours: {type: integer, minimum: 1}
+      robot_solver: {enum: [reference, tuned, fatrop]}
+      robot_max_iter: {type: integer, minimum: 1}
       cpu_fraction: {$ref: "#/$defs/positive"}
       stall_window_s: {$ref: "#/$defs/positive"}
       stall_hold_s: {$ref: "#/$defs/positive"}

@@ -16,8 +16,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from mamp.nmpc import PREDICTION_MODELS, OcpSpec, QuadraticCost, pairwise_min_distance, \
+from mamp.nmpc import PREDICTION_MODELS, OcpSpec, QuadraticCost, SolverConfig, pairwise_min_distance, \
     pairwise_min_distance_continuous, reference_config, tuned_config
+from mamp.nmpc.solver import fatrop_config
 from mamp.nmpc.distributed import COORDINATIONS, DistributedConfig, DistributedLog, DistributedNmpc, StallDetour, \
     run_distributed
 from mamp.nmpc_pose.settings import PoseSettings, pose_from_params
@@ -28,6 +29,7 @@ from mamp.repro.results import SimulationResult
 from mamp.robots.unicycle import wrap_angle
 
 LAYOUTS = ("random", "circle")
+ROBOT_SOLVERS = ("reference", "tuned", "fatrop")
 SUBSTEPS = 10   # the plant re-integrated in 10 pieces per Ts for the distance between samples
 
 
@@ -35,7 +37,7 @@ SUBSTEPS = 10   # the plant re-integrated in 10 pieces per Ts for the distance b
 class DistributedScaleSettings:
     """Swaps of m robots solved by the distributed NMPC, for each m and seed."""
 
-    base: PoseSettings               # Ts, Np, Q, R, bounds, d_min, tolerances, plant, prediction, solver
+    base: PoseSettings               # Ts, Np, Q, R, bounds, d_min, tolerances, plant, prediction (its solver: unused)
     layout: str                      # "random": the scale study's jittered circle; "circle": evenly spaced
     robot_counts: tuple              # the default sweep
     full_sweep: bool                 # True: run full_robot_counts instead (the longer campaign)
@@ -46,6 +48,8 @@ class DistributedScaleSettings:
     coordination: str                # "jacobi" or "sequential" (mamp.nmpc.distributed)
     rounds: int                      # Jacobi rounds per step
     max_neighbours: int              # neighbour slots per robot NLP (capped at m - 1)
+    robot_solver: str                # each robot's NLP: "reference", "tuned" (IPOPT) or "fatrop" (the engine's)
+    robot_max_iter: int              # fatrop: iteration cap per solve (a capped solve falls back)
     cpu_fraction: float              # tuned: each robot's solve capped at cpu_fraction * Ts of CPU time
     stall_window_s: float            # StallDetour: no progress over this time ...
     stall_hold_s: float              # ... aims to the right for this long
@@ -66,6 +70,9 @@ class DistributedScaleSettings:
         require_int_at_least("rounds", self.rounds, 1)
         require_int_at_least("max_neighbours", self.max_neighbours, 1)
         require_int_at_least("target_max_robots", self.target_max_robots, 1)
+        if self.robot_solver not in ROBOT_SOLVERS:
+            raise ParameterError(f"robot_solver must be one of {ROBOT_SOLVERS}, got {self.robot_solver!r}")
+        require_int_at_least("robot_max_iter", self.robot_max_iter, 1)
         for name in ("radius_m", "max_duration_s", "cpu_fraction", "stall_window_s", "stall_hold_s", "detour_m"):
             require_positive(name, getattr(self, name))
 
@@ -103,8 +110,17 @@ def controller_for(settings: DistributedScaleSettings, m: int) -> DistributedNmp
     """The team's controller for m robots (the NLP is built here, once for every seed)."""
     s = settings.base
     config = DistributedConfig(s.d_min_m, settings.coordination, settings.rounds, settings.max_neighbours)
-    solver = reference_config() if s.solver == "reference" else tuned_config(s.ts_s, settings.cpu_fraction)
-    return DistributedNmpc(m, robot_spec(s), config, solver)
+    return DistributedNmpc(m, robot_spec(s), config, robot_solver(settings))
+
+
+def robot_solver(settings: DistributedScaleSettings) -> SolverConfig:
+    """Each robot's solver: IPOPT (reference, or tuned with its CPU cap) or FATROP with an iteration cap."""
+    if settings.robot_solver == "reference":
+        return reference_config()
+    if settings.robot_solver == "tuned":
+        return tuned_config(settings.base.ts_s, settings.cpu_fraction)
+    base = fatrop_config()
+    return dataclasses.replace(base, fatrop={**base.fatrop, "max_iter": settings.robot_max_iter})
 
 
 def run_case(settings: DistributedScaleSettings, controller: DistributedNmpc, starts: np.ndarray,
