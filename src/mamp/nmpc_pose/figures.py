@@ -530,8 +530,11 @@ def fig_3_scale_distributed(results) -> tuple[Figure, pd.DataFrame]:
         ax.axhline(level * 1e3, color="k", ls=style, lw=1, label=f"{label} = {level * 1e3:g} ms")
     ax.set_xlabel("number of robots m")
     ax.set_ylabel("step latency [ms]")
-    ax.set_title(f"Ts = {ts:g} s. Distributed latency: the slowest robot of one Jacobi round (a computer per "
-                 "robot);\nsum: one computer for all. Not successful: a robot > 0.1 m off its goal, or a collision",
+    d = results[DISTRIBUTED[0]].metrics
+    scheme = (f"the slowest robot per Jacobi round ({d['rounds']} round(s))" if d["coordination"] == "jacobi"
+              else "the critical path of the priority sweep")
+    ax.set_title(f"Ts = {ts:g} s. Distributed latency: {scheme}, a computer per robot;\nsum: one computer for all. "
+                 f"Not successful: a robot > {d['goal_position_tolerance_m']:g} m off its goal, or a collision",
                  fontsize=8)
     fig.legend(fontsize=7, loc="outside lower center", ncol=2)
     return fig, pd.DataFrame(rows)

@@ -51,4 +51,26 @@ def observations(results_dir: Path) -> str:
     lines.append(f"- scale: {s['cases']} random swaps up to m = {s['largest_m']}, success fraction "
                  f"{s['success_fraction']:.2f}, median solve time ratio largest / smallest m "
                  f"{s['median_ratio_largest_smallest']:.1f}.")
+    lines += distributed_observations(base)
     return "\n".join(lines) + "\n"
+
+
+# ---- distributed NMPC (beyond the dissertation) ----
+
+def distributed_observations(base: Path) -> list[str]:
+    """One line per distributed scenario: per m, the median latency and the sum over robots, and the outcome."""
+    lines = []
+    for name in ("distributed_random", "distributed_circle"):
+        d = load_metrics(base / name)
+        per_m = "; ".join(f"m = {m}: {1e3 * d[f'm{m}_latency_median_s']:.1f} ms (sum over robots "
+                          f"{1e3 * d[f'm{m}_sum_median_s']:.1f} ms)"
+                          for m in sorted(int(k[1:].split("_")[0]) for k in d if k.endswith("_latency_median_s")))
+        lines.append(
+            f"- {name} ({d['coordination']}, {d['rounds']} round): median step latency {per_m}; worst case median / "
+            f"p99 / max over Ts {d['all_latency_median_over_ts_max']:.3f} / {d['all_latency_p99_over_ts_max']:.3f} / "
+            f"{d['all_latency_max_over_ts_max']:.3f} (from CPU times {d['all_cpu_latency_median_over_ts_max']:.3f} / "
+            f"{d['all_cpu_latency_p99_over_ts_max']:.3f} / {d['all_cpu_latency_max_over_ts_max']:.3f}); all reached in "
+            f"{d['all_all_reached_fraction']:.2f} of the cases (worst final error {d['all_max_final_position_error_m']:.3f} "
+            f"m); {d['all_collisions']} collisions, min distance between samples "
+            f"{d['all_min_distance_between_samples_m']:.4f} m for d_min = {d['d_min_m']:g} m.")
+    return lines
