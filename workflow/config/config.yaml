@@ -657,7 +657,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
         prediction: exact        # chosen: the safety argument needs the prediction model to be the plant
         max_duration_s: 30.0     # replaced by the sweep's cap below
       layout: random             # the scale study's generator: jittered circle, antipodal goals
-      robot_counts: [2, 6, 12]   # chosen: the default sweep (CPU budget: about 1.5 CPU-min per layout)
+      robot_counts: [2, 6, 12]   # chosen: the default sweep (CPU budget: about 0.5 CPU-min per layout, measured)
       full_sweep: false          # true: the longer campaign below (about 15 CPU-min per layout)
       full_robot_counts: [2, 4, 6, 8, 12, 16, 24]   # the issue's sweep
       seeds: [1, 2, 3]           # the issue: at least 3 seeds per m
