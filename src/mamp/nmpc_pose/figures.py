@@ -542,10 +542,11 @@ def fig_3_scale_distributed(results) -> tuple[Figure, pd.DataFrame]:
 
 def table_3_scale_distributed(results) -> pd.DataFrame:
     """Per layout and m: latency (median over seeds of the per-case median, worst p99 and max), ratios to Ts,
-    outcome, and the centralized median at the same m over the distributed one."""
+    outcome, and each centralized configuration's median at the same m over the distributed one (NaN where the
+    scale study has no case with that m)."""
     central, dist = _centralized_cases(results), _distributed_cases(results)
     ts = float(results[DISTRIBUTED[0]].metrics["ts_s"])
-    central_median = central[central["configuration"] == "tuned"].groupby("m")["median_s"].median()
+    central_median = {c: g.groupby("m")["median_s"].median() for c, g in central.groupby("configuration")}
     rows = []
     for (layout, m), g in dist.groupby(["layout", "m"]):
         median = float(g["latency_median_s"].median())
@@ -563,7 +564,8 @@ def table_3_scale_distributed(results) -> pd.DataFrame:
             "min distance between samples [m]": float(g["min_distance_between_samples_m"].min()),
             "fallback fraction (worst seed)": float(g["fallback_fraction"].max()),
             "detours": int(g["detours"].sum()),
-            "centralized tuned median [ms]": 1e3 * float(central_median.get(m, np.nan)),
-            "centralized / distributed median": float(central_median.get(m, np.nan)) / median,
+            **{key: value for c, by_m in central_median.items() for key, value in (
+                (f"centralized {c} median [ms]", 1e3 * float(by_m.get(m, np.nan))),
+                (f"centralized {c} / distributed median", float(by_m.get(m, np.nan)) / median))},
         })
     return pd.DataFrame(rows)
