@@ -31,6 +31,7 @@ from mamp.nmpc import (
     tuned_config,
 )
 from mamp.nmpc_pose.settings import PoseSettings, ScaleSettings, ShootingSettings, TimingSettings
+from mamp.repro import progress
 from mamp.repro.errors import ParameterError
 from mamp.repro.results import SimulationResult
 from mamp.robots.unicycle import wrap_angle
@@ -55,17 +56,23 @@ def ocp_spec(s: PoseSettings, shooting: str | None = None) -> OcpSpec:
     )
 
 
+# the robust step's exact L1 weight: 70 x the largest distance-row multiplier along sc1_sim's reference run
+# (1.4e3; sc2_sim: 147), the same as the soft_distance_weight of the sc3_sim_soft scenario
+RESCUE_WEIGHT = 1.0e5
+
+
 def solver_config(name: str, ts_s: float, cpu_fraction: float = 0.5, mu_init: float = 1e-4) -> SolverConfig:
     """The named configurations: IPOPT with Algorithm 1's options (reference), tuned IPOPT, and the
-    Gauss-Newton SQP with HPIPM on the stage-ordered NLP, one QP per sample (rti) or two (sqp2)."""
+    Gauss-Newton SQP with HPIPM on the stage-ordered NLP, one QP per sample (rti) or two (sqp2); a step
+    whose QP fails is solved again by IPOPT with soft distance rows (the robust step, RESCUE_WEIGHT)."""
     if name == "reference":
         return reference_config()
     if name == "tuned":
         return tuned_config(ts_s, cpu_fraction, mu_init)
     if name == "rti":
-        return rti_config("hpipm", 1)
+        return rti_config("hpipm", 1, rescue_soft_weight=RESCUE_WEIGHT)
     if name == "sqp2":
-        return rti_config("hpipm", 2)
+        return rti_config("hpipm", 2, rescue_soft_weight=RESCUE_WEIGHT)
     raise ParameterError(f"unknown solver configuration {name!r}")
 
 
@@ -80,7 +87,7 @@ def controller_for(s: PoseSettings, solver: str | None = None, shooting: str | N
 def nmpc_parameters(s: PoseSettings) -> dict[str, np.ndarray]:
     params = {"x_ref": np.array(s.goals).ravel()}
     if s.n_robots > 1:
-        params["d_min"] = np.array([s.d_min_m])
+        params["d_min"] = np.array([s.d_min_m + s.d_min_margin_m])   # Eq. 3.68 (tightened by the margin, if any)
     return params
 
 
@@ -98,8 +105,16 @@ def run_pose(s: PoseSettings, solver: str | None = None, shooting: str | None = 
     def stop(measured: np.ndarray) -> bool:
         return bool(state_error_norm(measured[None], goals)[0] < s.stop_state_norm)
 
-    return run_closed_loop(controller, np.array(s.starts), nmpc_parameters(s), max_steps or s.max_steps,
-                           plant=s.plant, stop=stop, noise_std=s.odometry_noise_std, seed=s.seed)
+    steps = max_steps or s.max_steps
+    parameters = nmpc_parameters(s)
+    with progress.track("closed-loop steps", steps, bounded=True) as tracker:   # on stderr under `mamp run`
+
+        def parameters_at(k: int) -> dict[str, np.ndarray]:   # called before the solve of step k: k steps done
+            tracker.at(k)
+            return parameters
+
+        return run_closed_loop(controller, np.array(s.starts), parameters_at, steps,
+                               plant=s.plant, stop=stop, noise_std=s.odometry_noise_std, seed=s.seed)
 
 
 def time_to_goal(t: np.ndarray, position_error: np.ndarray, tolerance: float) -> float:
@@ -208,7 +223,7 @@ def simulate_pose(s: PoseSettings) -> SimulationResult:
 def simulate_shooting(settings: ShootingSettings) -> SimulationResult:
     """Multiple (Eq. 3.69) versus single shooting (Eq. 3.60-style) on the same first closed-loop steps."""
     metrics, rows = {}, []
-    for name, s in settings.cases.items():
+    for name, s in progress.each("cases", settings.cases.items()):
         medians = {}
         for shooting in ("multiple", "single"):
             log = run_pose(s, solver="reference", shooting=shooting, max_steps=settings.steps)
@@ -245,9 +260,9 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
     """
     metrics, rows, per_step = {}, [], {}
     solvers = settings.configurations
-    for name, s in settings.cases.items():
+    for name, s in progress.each("cases", settings.cases.items()):
         runs: dict[str, list[ClosedLoopLog]] = {solver: [] for solver in solvers}
-        for _ in range(settings.repeats):
+        for _ in progress.each("repeats", range(settings.repeats)):
             for solver in solvers:
                 runs[solver].append(run_pose(s, solver=solver, cpu_fraction=settings.cpu_fraction,
                                              mu_init=settings.mu_init))
@@ -280,6 +295,8 @@ def simulate_timing(settings: TimingSettings) -> SimulationResult:
                    "failures (sum over repeats)": failures, "steps failing in most repeats": failures_majority,
                    "retried from rest": int(sum(int(r.retried.sum()) for r in logs)),
                    "failure statuses": ", ".join(statuses),
+                   "median / Ts": float(medians[solver] / s.ts_s),
+                   "p95 / Ts": float(np.percentile(after, 95) / s.ts_s),
                    "max / Ts": float(after.max() / s.ts_s), "CPU max / Ts": float(cpu_after.max() / s.ts_s),
                    "closed-loop cost": closed_loop_cost(s, logs[0])}
             rows.append(row)
@@ -334,7 +351,8 @@ def random_swap(m: int, radius: float, seed: int) -> tuple[np.ndarray, np.ndarra
 def simulate_scale(settings: ScaleSettings) -> SimulationResult:
     """The engine on random swaps with m robots: per-step solve time and success against m."""
     rows = []
-    for m, seed, configuration in itertools.product(settings.robot_counts, settings.seeds, settings.configurations):
+    for m, seed, configuration in progress.each("runs", list(itertools.product(
+            settings.robot_counts, settings.seeds, settings.configurations))):
         starts, goals = random_swap(m, settings.radius_m, seed)
         s = dataclasses.replace(settings.base, starts=tuple(map(tuple, starts)), goals=tuple(map(tuple, goals)),
                                 max_duration_s=settings.max_duration_s, seed=seed, solver=configuration)
