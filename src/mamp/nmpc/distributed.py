@@ -50,7 +50,7 @@ robot be its plan advanced by one step with a hold (zero input) appended. Then:
 4. Between samples. With the prediction model equal to the plant (the exact unicycle with the
    inputs held, :data:`~mamp.nmpc.ocp.EXACT_UNICYCLE`, measured without noise), the robots move
    exactly along the committed plans. The relative position r(t) of two robots over one Ts has
-   |r'| <= 2 v_max and |r''| <= 2 v_max w_max (a unicycle's acceleration is |v w|), so it stays
+   ``|r'| <= 2 v_max`` and ``|r''| <= 2 v_max w_max`` (a unicycle's acceleration is ``|v w|``), so it stays
    within ``Ts^2 v_max w_max / 4`` of the chord between its samples, whose points are at least
    ``sqrt(D^2 - (v_max Ts)^2)`` from the origin when both ends are >= D apart. Planning with
    ``D = sqrt((d_min + Ts^2 v_max w_max / 4)^2 + (v_max Ts)^2)`` (:func:`intersample_separation`)

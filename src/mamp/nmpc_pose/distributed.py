@@ -125,7 +125,7 @@ def robot_solver(settings: DistributedScaleSettings) -> SolverConfig:
 
 def run_case(settings: DistributedScaleSettings, controller: DistributedNmpc, starts: np.ndarray,
              goals: np.ndarray) -> tuple[DistributedLog, StallDetour]:
-    """One swap: the loop ends when every robot's own ||x_i - x_ref,i|| is below delta (Algorithm 1) or at the cap."""
+    """One swap: the loop ends when every robot's own ``||x_i - x_ref,i||`` is below delta (Algorithm 1) or at the cap."""
     s = settings.base
     detour = StallDetour(goals, max(1, round(settings.stall_window_s / s.ts_s)),
                          max(1, round(settings.stall_hold_s / s.ts_s)), settings.detour_m, s.goal_position_tolerance_m)
