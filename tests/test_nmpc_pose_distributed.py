@@ -60,3 +60,31 @@ def test_missing_base_is_a_config_error():
     params = {k: v for k, v in SCENARIOS["distributed_random"].items() if k != "base"}
     with pytest.raises(ConfigError, match="base"):
         distributed_from_params(params)
+
+
+def test_figure_and_table_against_the_centralized_cases():
+    """The table's ratios are the centralized median over the distributed one; the figure explains every series."""
+    from mamp.nmpc_pose.figures import fig_3_scale_distributed, table_3_scale_distributed
+    from mamp.repro.results import SimulationResult
+    from mamp.repro.style import hidden_lines, legend_gaps
+    results = {}
+    for name in NAMES:
+        params = {**SCENARIOS[name], "robot_counts": [2], "seeds": [1, 2], "max_duration_s": 4.0,
+                  "robot_solver": "reference", "base": {**SCENARIOS[name]["base"], "horizon": 10}}
+        results[name] = simulate_distributed(distributed_from_params(params))
+    scale = {"m": np.array([2, 2, 4]), "seed": np.array([1, 1, 1]), "configuration": np.array(["tuned", "rti", "tuned"]),
+             "median_s": np.array([0.04, 0.002, 0.08]), "p95_s": np.zeros(3), "max_s": np.zeros(3),
+             "success": np.array([True, True, False])}
+    results["scale"] = SimulationResult(scale, {"ts_s": 0.2})
+    table = table_3_scale_distributed(results)
+    for _, row in table.iterrows():
+        a = results[f"distributed_{row['layout']}"].arrays
+        median = float(np.median(a["latency_median_s"][a["m"] == row["m"]]))
+        assert row["centralized tuned / distributed median"] == pytest.approx(0.04 / median)
+        assert row["centralized rti / distributed median"] == pytest.approx(0.002 / median)
+        assert row["median / Ts"] == pytest.approx(median / 0.2)
+    fig, data = fig_3_scale_distributed(results)
+    fig.canvas.draw()
+    assert legend_gaps(fig) == [] and hidden_lines(fig) == []
+    assert {"centralized tuned median", "centralized rti median", "distributed random median",
+            "distributed circle median"} <= set(data["series"])
