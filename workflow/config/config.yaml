@@ -248,6 +248,54 @@ uav:                             # Sec. 3.6, UAVs tracking a ground robot, robus
       min_failure_gap_s: 8.0     # chosen: failures at least 8 s apart
       start_box_m: 3.0           # ground positions uniform in [-3, 3]^2 m (chosen)
       min_start_distance_m: 0.8  # chosen
+    # Simulated counterparts of the Crazyflie experiments (Figs 3.58, 3.61-3.63): the same double integrator
+    # and gains as matlab_1, with the experiments' UAV counts, durations and failure time; the experiments
+    # themselves are not reproduced (uav.experiment_* are not-computational). A few seconds of CPU each.
+    exp_one_uav: &exp            # Figs 3.58 and 3.61: one UAV tracks the target on a circle, 20 s
+      <<: *matlab
+      duration_s: 20.0           # Fig. 3.61 caption: "Total Duration: 20 Seconds"
+      takeoff_s: 4.0             # chosen: a short take-off in a 20-s trial (the UAV is still settling when tracking starts)
+      altitude_m: 0.5            # chosen: the text's "near-ground altitude" of the Crazyflies
+      sample_dt_s: 0.05          # Sec. 3.6.3: positions "collected at 20 Hz"
+      initial_positions_m:       # chosen: a lab-sized start on the ground
+        - [-0.6, -0.5]
+      target:                    # chosen: "the circular trajectory of the target robot" (Fig. 3.61 text)
+        start: [0.0, 0.0, 90.0]
+        speed_mps: 0.1           # chosen: a Turtlebot3 Burger's speed (at most 0.22 m/s)
+        segments:
+          - [1.0, 19.098593171027442]  # a circle of radius 0.3 m (omega = v / r = 1/3 rad/s), held to the end
+    exp_1:                       # Fig. 3.62: three UAVs, 30 s
+      <<: *exp
+      duration_s: 30.0           # Fig. 3.62 caption: "Duration: 30 s"
+      initial_positions_m:       # chosen
+        - [-0.8, -0.6]
+        - [0.8, -0.5]
+        - [0.0, 0.9]
+      target:                    # chosen: "curved trajectories ... by setting arbitrary linear and angular velocities"
+        start: [0.0, 0.0, 90.0]
+        speed_mps: 0.1
+        segments:
+          - [8.0, 0.0]           # straight
+          - [12.0, 15.0]         # a left turn of 180 deg
+          - [1.0, -5.0]          # a gentle right turn to the end
+    exp_2:                       # Fig. 3.63: four UAVs, 40 s, one lands at 15 s
+      <<: *exp
+      duration_s: 40.0           # Fig. 3.63 caption: "duration: 40 s"
+      initial_positions_m:       # chosen
+        - [-0.8, -0.6]
+        - [0.8, -0.5]
+        - [0.0, 0.9]
+        - [-0.9, 0.6]
+      target:                    # chosen: a straight, one circle of radius 0.4 m, a straight
+        start: [0.0, 0.0, 90.0]
+        speed_mps: 0.1
+        segments:
+          - [8.0, 0.0]
+          - [25.132741228718345, 14.32394487827058]  # omega = 0.25 rad/s for one full turn
+          - [1.0, 0.0]
+      failures:
+        - {uav: 2, time_s: 15.0} # Sec. 3.6.3 results: "At t = 15 s, one UAV stops tracking and lands" (the set-up
+                                 # text says "after 30 s": errata); which UAV: chosen
 quaternion:                      # Sec. 3.2, quaternion-based stabilization of a nonholonomic robot
   scenarios:
     portrait_negative: &portrait # Fig. 3.13a: reduced system (3.32)-(3.33), k_w < k_v < 0

@@ -419,7 +419,7 @@ $defs:
     takeoff_s: {$ref: "#/$defs/positive"}
     altitude_m: {$ref: "#/$defs/positive"}
     gravity_mps2: {$ref: "#/$defs/positive"}
-    initial_positions_m: {type: array, minItems: 2, items: {$ref: "#/$defs/point"}}
+    initial_positions_m: {type: array, minItems: 1, items: {$ref: "#/$defs/point"}}
     target: {$ref: "#/$defs/uav_target"}
     failures:
       type: array

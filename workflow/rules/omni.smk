@@ -22,6 +22,16 @@ rule fig_3_6:
         figure_files("fig_3_6"),
 
 
+rule fig_3_9_sim:
+    input:
+        figure_files("fig_3_9_sim"),
+
+
+rule fig_3_11_sim:
+    input:
+        figure_files("fig_3_11_sim"),
+
+
 rule fig_3_readings:
     input:
         figure_files("fig_3_readings"),

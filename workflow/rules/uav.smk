@@ -23,6 +23,26 @@ rule fig_3_60:
         figure_files("fig_3_60"),
 
 
+rule fig_3_58_sim:
+    input:
+        figure_files("fig_3_58_sim"),
+
+
+rule fig_3_61_sim:
+    input:
+        figure_files("fig_3_61_sim"),
+
+
+rule fig_3_62_sim:
+    input:
+        figure_files("fig_3_62_sim"),
+
+
+rule fig_3_63_sim:
+    input:
+        figure_files("fig_3_63_sim"),
+
+
 rule fig_3_lyapunov:
     input:
         figure_files("fig_3_lyapunov"),

@@ -46,6 +46,13 @@ ERROR_NORMS = (" Shaded: each run's cycle of the maxima (dashed), the first whol
                "above the largest); where the transient is more than 2.5 times the steady part (the circle), an inset "
                "shows the steady part from the earliest shaded cycle on, on its own scale.")
 
+EXPERIMENT_NOTE = ("Simulated, not the experiment: the first seconds of the Sec. 3.1.3 simulation (the run of Figs 3.3-3.6: "
+                   "point mass, Eq. 3.19 disturbance and noise, primary reading with the robot at rest at the origin, "
+                   "3.6 m from the circle's start and 0.5 m from the bowtie's), with the classical and Eq. 3.20 gains the experiment used. The robot "
+                   "of Fig. 3.7, its wheel friction, odometry and start are not reproduced (omni.experiment_* are "
+                   "not-computational). Dotted: the maxima the text states for the experiment, for comparison only. A panel "
+                   "whose start-up transient is more than 2.5 times its later part gets an inset from the second cycle on.")
+
 STUDY = Study(
     id="omni",
     section="3.1",
@@ -75,6 +82,14 @@ STUDY = Study(
                    "the Bowtie Reference Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The "
                    "Full-State Feedback H-infinity-Optimal Controller.", ("bowtie",), figures.fig_3_6,
                    note=THIRD_PANEL + ERROR_NORMS),
+        FigureSpec("fig_3_9_sim", "Simulated counterpart of Fig. 3.9 (an experiment in the dissertation): Norm of the "
+                   "Pose and Twist Errors Over 25 s of the Simulation in which the Robot Tracks the Circular Reference "
+                   "Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The Full-State Feedback "
+                   "H-infinity-Optimal Controller.", ("circle",), figures.fig_3_9_sim, note=EXPERIMENT_NOTE),
+        FigureSpec("fig_3_11_sim", "Simulated counterpart of Fig. 3.11 (an experiment in the dissertation): Norm of the "
+                   "Pose and Twist Errors Over 10 s of the Simulation in which the Robot Tracks the Bowtie Reference "
+                   "Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The Full-State Feedback "
+                   "H-infinity-Optimal Controller.", ("bowtie",), figures.fig_3_11_sim, note=EXPERIMENT_NOTE),
         FigureSpec("fig_3_readings", "Not in the dissertation: the eight maxima of Sec. 3.1.3 in every reading of the "
                    "grid (grey; a reading whose run has no settled window is missing), the primary reading (blue) and the "
                    "paper's values (red).", ("readings",),

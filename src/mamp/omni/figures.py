@@ -146,3 +146,82 @@ def table_3_lmi(results):
 def table_3_readings(results):
     a = results["readings"].arrays
     return pd.DataFrame({key: a[key] for key in a})
+
+
+# --------------------------------------------------------------------------- simulated counterparts of Figs 3.9, 3.11
+#
+# Figs 3.9 and 3.11 are experiments (Sec. 3.1.4): the error norms over 25 s (circle) and 10 s (bowtie)
+# with the classical and the Eq. 3.20 controllers. Their counterparts draw the simulations of Sec. 3.1.3
+# (runs "circle" and "bowtie", the primary reading: start at rest at the origin, Eq. 3.19 disturbance
+# and noise) over the same first 25 s and 10 s; the maxima the text states for the experiment are drawn
+# as dotted lines, labelled as such, for comparison.
+
+EXPERIMENT_CONTROLLERS = ("classical", "hinf_eq_3_20")
+EXPERIMENT_TITLES = {"classical": "(a) classical full-state feedback (Eq. 3.9)",
+                     "hinf_eq_3_20": "(b) full-state feedback H-infinity (Eq. 3.20 gain)"}
+# Sec. 3.1.4, the maxima stated for the experiments (pose m, twist m/s); drawn as reference lines only
+EXPERIMENT_MAXIMA = {"circle": {"classical": (0.4, 0.24), "hinf_eq_3_20": (0.11, 0.13)},
+                     "bowtie": {"classical": (0.23, 0.12), "hinf_eq_3_20": (0.12, 0.07)}}
+STATED = "#7f7f7f"
+
+
+def experiment_error_norms(result, duration_s: float) -> tuple:
+    """||e|| [m] and ||e'|| [m/s] of the simulated run over its first ``duration_s``, (a) classical and (b)
+    Eq. 3.20, with the experiment's stated maxima dotted; a panel whose start-up transient is more than
+    ``INSET_RATIO`` times its later part (t >= one reference period) gets an inset of that part."""
+    a, m = result.arrays, result.metrics
+    signal = m["error_signal"]
+    reference = m["reference"]
+    t_all = a["t"]
+    keep = t_all <= duration_s + 1e-9
+    t = t_all[keep]
+    period = 2 * np.pi
+    later = t >= period
+    fig, axes = new_figure(ncols=2, figsize=(10.5, 4.4), sharey=True)
+    series = {name: (a[f"{name}_pose_error_{signal}"][keep], a[f"{name}_twist_error_{signal}"][keep])
+              for name in EXPERIMENT_CONTROLLERS}
+    stated = EXPERIMENT_MAXIMA[reference]
+    top = _top([np.nanmax(v) for pair in series.values() for v in pair] + [v for pair in stated.values() for v in pair])
+    frames = []
+    for ax, name in zip(axes, EXPERIMENT_CONTROLLERS):
+        pose, twist = series[name]
+        pose_stated, twist_stated = stated[name]
+        ax.set_label(f"panel {name}")
+        targets = [ax]
+        detail_top = _top([np.nanmax(pose[later]), np.nanmax(twist[later]), pose_stated, twist_stated])
+        if later.any() and top > INSET_RATIO * detail_top:
+            ix = ax.inset_axes([0.36, 0.34, 0.62, 0.56])
+            ix.set_label(f"inset {name}")
+            ix.set_xlim(period, t[-1])
+            ix.set_ylim(0, detail_top)
+            ix.tick_params(labelsize=7)
+            ix.set_title(f"detail: t \u2265 {period:.1f} s (after the first cycle)", fontsize=7, pad=2)
+            ax.indicate_inset_zoom(ix, edgecolor="0.5")
+            targets.append(ix)
+        for target in targets:
+            target.plot(t, pose, color="k", lw=1.0)
+            target.plot(t, twist, color=PALETTE[0], lw=1.0)
+            target.axhline(pose_stated, color="k", ls=":", lw=1.0)
+            target.axhline(twist_stated, color=PALETTE[0], ls=":", lw=1.0)
+        ax.set_xlabel("time t [s]")
+        ax.set_xlim(t[0], t[-1])
+        ax.set_ylim(0, top)
+        ax.set_title(f"{EXPERIMENT_TITLES[name]}\nexperiment's stated maxima: {pose_stated:g} m, {twist_stated:g} m/s",
+                     fontsize=9)
+        frames.append(pd.DataFrame({"controller": name, "t_s": t, "pose_error_m": pose, "twist_error_m_s": twist,
+                                    "experiment_pose_max_m": pose_stated, "experiment_twist_max_m_s": twist_stated}))
+    axes[0].set_ylabel(f"simulated error norm ({signal} state): $\\|e\\|$ [m], $\\|\\dot e\\|$ [m/s]")
+    handles = [Line2D([], [], color="k", lw=1.0, label=r"$\|e(t)\|_2$ [m] (simulated)"),
+               Line2D([], [], color=PALETTE[0], lw=1.0, label=r"$\|\dot e(t)\|_2$ [m/s] (simulated)"),
+               Line2D([], [], color="0.3", ls=":", lw=1.0,
+                      label="maximum stated for the experiment (Sec. 3.1.4), in the colour of its norm")]
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, fontsize=8)
+    return fig, pd.concat(frames, ignore_index=True)
+
+
+def fig_3_9_sim(results):
+    return experiment_error_norms(results["circle"], 25.0)
+
+
+def fig_3_11_sim(results):
+    return experiment_error_norms(results["bowtie"], 10.0)

@@ -168,10 +168,11 @@ def stalls(t: np.ndarray, distance: np.ndarray, min_duration_s: float, progress:
 
 def pair_violations(t: np.ndarray, xy: np.ndarray, d_min: float, tolerance: float = 0.0,
                     names: Sequence[str] | None = None, panel: str = "") -> list[Mark]:
-    """A mark at the worst sample of every pair closer than ``d_min - tolerance`` (``xy``: (T, n, 2)).
+    """A mark at the worst sample of every pair closer than ``d_min - tolerance`` (``xy``: (T, n, 2) or (T, n, 3)).
 
-    The mark sits midway between the two agents at that sample; its value is the distance, and
-    the label states the distance and the time (the figure states ``d_min``).
+    The distance is taken in all the coordinates given (3-D for UAVs); the mark sits midway between
+    the two agents at that sample, in the plotted x-y plane; its value is the distance, and the label
+    states the distance and the time (the figure states ``d_min``).
     """
     t, xy = np.asarray(t, float), np.asarray(xy, float)
     n = xy.shape[1]
@@ -186,7 +187,7 @@ def pair_violations(t: np.ndarray, xy: np.ndarray, d_min: float, tolerance: floa
                 marks.append(Mark(VIOLATION, f"{names[i]}-{names[j]} {dist[k]:.3f} m at {t[k]:.2f} s",
                                   float(mid[0]), float(mid[1]),
                                   float(t[k]), float(dist[k]), "m", f"{names[i]}-{names[j]}", panel,
-                                  (*map(float, xy[k, i]), *map(float, xy[k, j]))))
+                                  (*map(float, xy[k, i, :2]), *map(float, xy[k, j, :2]))))
     return marks
 
 
@@ -198,12 +199,16 @@ def marks_frame(marks: Sequence[Mark]) -> pd.DataFrame:
 
 
 def with_marks(data: pd.DataFrame, marks: Sequence[Mark]) -> pd.DataFrame:
-    """The figure's plotted data followed by one row per drawn mark (data rows have an empty ``mark``)."""
+    """The figure's plotted data followed by one row per drawn mark (data rows have an empty ``mark``).
+
+    A column the data already have (e.g. ``panel``) keeps the data's values in the data rows.
+    """
     frame = marks_frame(marks)
     if frame.empty:
         out = data.copy()
         for column in MARK_COLUMNS:
-            out[column] = np.nan if column.startswith("mark_") and column not in ("mark_unit", "mark_label") else ""
+            if column not in out.columns:
+                out[column] = np.nan if column.startswith("mark_") and column not in ("mark_unit", "mark_label") else ""
         return out
     return pd.concat([data, frame], ignore_index=True)
 

@@ -56,6 +56,17 @@ CENTRE = ("Panel (b) draws the target's whole path, from the same start as (a); 
           "the end of take-off (t = 8 s, diamonds), when tracking starts: the target has then driven 0.8 m "
           "(0.1 m/s for 8 s), which is where the centre's curve begins.")
 
+EXPERIMENT_NOTE = ("Simulated, not the experiment: the double-integrator simulation of Eq. 3.114 with the law of "
+                   "Eq. 3.116-3.118 (the gains of the MATLAB scenarios, chosen), with the experiment's UAV count and "
+                   "duration, a 4-s take-off to 0.5 m and a chosen target plan and ground starts; the Crazyflie "
+                   "experiment (low-level position control, flow-deck state estimation, 5-Hz filtered logs) is not "
+                   "reproduced (uav.experiment_* are not-computational).")
+ONE_UAV = ("With one UAV there is no potential term: the UAV converges to the target raised to the flight altitude, "
+           "which is the 'specific distance' it keeps.")
+CENTRE_EXP = ("Panel (b) draws the centre of the flying UAVs from the end of take-off (t = 4 s, diamonds). A centre "
+              "that does not end within the 2-cm reconvergence tolerance, and a pair of UAVs closer than the 0.1-m "
+              "safety distance, would be marked (the legend lists the marks drawn).")
+
 STUDY = Study(
     id="uav",
     section="3.6",
@@ -79,6 +90,26 @@ STUDY = Study(
                    "(b) Target and Center of UAV Formation.", ("gazebo_2",), figures.fig_3_60,
                    note="Gazebo is not run: the double-integrator simulation with the Gazebo scenario's UAV count, "
                         "failure time and duration. " + START + " " + CENTRE + " " + FAILURE),
+        FigureSpec("fig_3_58_sim", "Simulated counterpart of Fig. 3.58 (in the dissertation an experiment figure with "
+                   "the caption of Fig. 3.61): Scenario 1: One UAV Tracking the Ground Mobile Target. Total Duration: 20 "
+                   "seconds. (a) Positions of the target and the UAV against time; (b) the UAV's distance to the target.",
+                   ("exp_one_uav",), figures.fig_3_58_sim, note=EXPERIMENT_NOTE + " " + ONE_UAV),
+        FigureSpec("fig_3_61_sim", "Simulated counterpart of Fig. 3.61 (an experiment in the dissertation): Scenario 1: "
+                   "One UAV Tracking the Ground Mobile Target. Total Duration: 20 Seconds. The start and end points of "
+                   "the UAV and the target are pointed out.", ("exp_one_uav",), figures.fig_3_61_sim,
+                   note=EXPERIMENT_NOTE + " " + ONE_UAV + " " + START),
+        FigureSpec("fig_3_62_sim", "Simulated counterpart of Fig. 3.62 (an experiment in the dissertation): Robot "
+                   "Trajectories During an Experimental Trial (Duration: 30 s) of Scenario 1. (a) Target and UAV "
+                   "trajectories; (b) Target and Center of the UAVs.", ("exp_1",), figures.fig_3_62_sim,
+                   note=EXPERIMENT_NOTE + " Three UAVs, 30 s. " + START + " " + CENTRE_EXP),
+        FigureSpec("fig_3_63_sim", "Simulated counterpart of Fig. 3.63 (an experiment in the dissertation): Robot "
+                   "trajectories during an experimental trial (duration: 40 s) of Scenario 2. The position at which one "
+                   "UAV fails is indicated by a small black circle. (a) Target and UAV trajectories; (b) Target and "
+                   "Center of the UAVs; (c, added) distance of the centre from the target.", ("exp_2",),
+                   figures.fig_3_63_sim,
+                   note=EXPERIMENT_NOTE + " Four UAVs, 40 s; UAV 2 lands at t = 15 s (the results text; the set-up text "
+                        "says after 30 s, errata). " + START + " " + FAILURE + " The black arrows of the text point at "
+                        "it. " + CENTRE_EXP),
         FigureSpec("fig_3_lyapunov", "Not in the dissertation: H of Eq. 3.122 (left) and the centroid error of "
                    "Eq. 3.129 (right) over the four scenarios; H falls on every failure-free interval and drops "
                    "when a failed UAV leaves the sum.", figures.SCENARIOS, figures.fig_3_lyapunov,

@@ -6,6 +6,8 @@ of exactly what it plots.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
@@ -13,7 +15,23 @@ from matplotlib.markers import MarkerStyle
 from matplotlib.transforms import Affine2D
 
 from mamp.repro.results import SimulationResult
-from mamp.repro.style import PALETTE, new_figure
+from mamp.repro.style import (
+    MARK_STYLE,
+    NOT_REACHED,
+    PALETTE,
+    VIOLATION,
+    Mark,
+    data_limits,
+    draw_marks,
+    equal_span_limits,
+    freeze_layout,
+    goal_misses,
+    mark_legend_handles,
+    new_figure,
+    pair_violations,
+    place_labels,
+    with_marks,
+)
 
 SCENARIOS = ("matlab_1", "matlab_2", "gazebo_1", "gazebo_2")
 # centroid errors below 1e-11 m are integration rounding (rtol 1e-11 on metre-sized states): drawn at this floor
@@ -196,3 +214,245 @@ def fig_3_failure_sweep(results) -> tuple[Figure, pd.DataFrame]:
         ax.set_xlim(*_padded(float(table["failures"].min()) - 0.2, float(table["failures"].max()) + 0.2))
         ax.legend(fontsize=8, loc="lower right")
     return fig, table
+
+
+# --------------------------------------------------------------------------- simulated counterparts of the experiments
+#
+# Figs 3.58 and 3.61-3.63 are Crazyflie experiments in the dissertation. The figures below draw the
+# double-integrator simulation with the experiments' UAV counts, durations and failure time
+# (scenarios exp_one_uav, exp_1, exp_2); they mark what the data flag: a pair of UAVs closer than
+# the safety distance, a centre (or a lone UAV) that does not end within the reconvergence tolerance
+# of the target, and the UAV failure with the caption's small black circle.
+
+EXPERIMENT = "Simulated counterpart of an experiment, not the experiment"
+
+
+def _lifted_target(result: SimulationResult) -> np.ndarray:
+    """The target raised to the flight altitude (what e_i is measured from, errata), (T, 3)."""
+    target = np.array(result.arrays["target_pos"], float)
+    target[:, 2] += _altitude(result)
+    return target
+
+
+def _altitude(result: SimulationResult) -> float:
+    """Flight altitude above the target (the scenario's ``altitude_m``)."""
+    return float(result.metrics["altitude_m"])
+
+
+def experiment_marks(result: SimulationResult, panel: str = "") -> list[Mark]:
+    """What went wrong, from the saved arrays: pairs closer than the safety distance (3-D, flying or
+    failed) and a centre of the flying UAVs ending farther than the reconvergence tolerance from the
+    raised target (a lone UAV is its own centre)."""
+    a, m = result.arrays, result.metrics
+    pos = np.asarray(a["pos"], float)
+    marks = pair_violations(a["t"], pos, SAFETY_DISTANCE_M, names=[f"UAV {i + 1}" for i in range(pos.shape[1])],
+                            panel=panel) if pos.shape[1] > 1 else []
+    centre, target = np.asarray(a["centroid"][-1], float), _lifted_target(result)[-1]
+    misses = goal_misses(centre[None, :2], target[None, :2], m["reconvergence_tolerance_m"], float(a["t"][-1]),
+                         names=["centre" if pos.shape[1] > 1 else "UAV 1"], panel=panel)
+    return marks + [dataclasses.replace(mk, label=f"{mk.who} {mk.value:.2f} m from the target at the end")
+                    for mk in misses]
+
+
+def _mark_handles(result: SimulationResult, marks: list[Mark]) -> list:
+    """Legend entries of the marks drawn, in the words of this study (safety distance, target)."""
+    tol = 100 * result.metrics["reconvergence_tolerance_m"]
+    words = {VIOLATION: f"UAVs closer than {SAFETY_DISTANCE_M:g} m (worst sample; label: distance, time)",
+             NOT_REACHED: f"ends farther than {tol:g} cm from the target (dotted: to it)"}
+    handles = mark_legend_handles({mk.kind for mk in marks})
+    for handle in handles:
+        kind = next(k for k in words if handle.get_marker() == MARK_STYLE[k]["marker"])
+        handle.set_label(words[kind])
+    return handles
+
+
+def _start_end_labels(ax, result: SimulationResult) -> list[tuple[tuple[float, float], str]]:
+    """Where each agent starts and ends (Fig. 3.61's "start and end points ... are pointed out")."""
+    a = result.arrays
+    target, pos = a["target_pos"], a["pos"]
+    anchors = [((float(target[0, 0]), float(target[0, 1])), "target start"),
+               ((float(target[-1, 0]), float(target[-1, 1])), "target end")]
+    for i in range(pos.shape[1]):
+        anchors.append(((float(pos[0, i, 0]), float(pos[0, i, 1])), f"UAV {i + 1} start"))
+        anchors.append(((float(pos[-1, i, 0]), float(pos[-1, i, 1])), f"UAV {i + 1} end"))
+    return anchors
+
+
+def _limits_from_paths(ax, frames: list[pd.DataFrame], xcol: str = "x_m", ycol: str = "y_m") -> None:
+    """Equal-aspect x-y limits spanning every plotted point, with the shared margin."""
+    x = np.concatenate([f[xcol].to_numpy(float) for f in frames])
+    y = np.concatenate([f[ycol].to_numpy(float) for f in frames])
+    (x0, x1, y0, y1), = equal_span_limits([(*data_limits(x, margin=MARGIN), *data_limits(y, margin=MARGIN))])
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal", adjustable="box")
+
+
+def fig_3_58_sim(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 3.58 (one UAV, 20 s) simulated: (a) positions against time, (b) the UAV's distance to the target."""
+    r = results["exp_one_uav"]
+    a, m = r.arrays, r.metrics
+    t, uav, target = a["t"], a["pos"][:, 0, :], a["target_pos"]
+    fig, (ax_p, ax_d) = new_figure(ncols=2, figsize=(11.5, 4.2))
+    colour = PALETTE[1]
+    ax_p.plot(t, target[:, 0], color="k", lw=1.8, label="target x")
+    ax_p.plot(t, target[:, 1], color="k", lw=1.8, ls="--", label="target y")
+    ax_p.plot(t, uav[:, 0], color=colour, lw=1.2, label="UAV x")
+    ax_p.plot(t, uav[:, 1], color=colour, lw=1.2, ls="--", label="UAV y")
+    ax_p.plot(t, uav[:, 2], color=PALETTE[2], lw=1.2, ls="-.", label="UAV altitude z")
+    horizontal = np.linalg.norm(uav[:, :2] - target[:, :2], axis=1)
+    distance = np.linalg.norm(uav - target, axis=1)
+    h = _altitude(r)
+    ax_d.plot(t, distance, color=PALETTE[0], lw=1.4, label="distance UAV - target (3-D)")
+    ax_d.plot(t, horizontal, color=PALETTE[3], lw=1.2, ls="--", label="horizontal distance (x-y)")
+    ax_d.axhline(h, color="0.4", ls=":", lw=1.1, label=f"flight altitude {h:g} m above the target (the distance kept)")
+    for ax in (ax_p, ax_d):
+        ax.axvline(m["takeoff_s"], color="0.6", lw=0.9, ls="-.", label=f"take-off ends ({m['takeoff_s']:g} s)")
+        ax.set_xlabel("time t [s]")
+        ax.set_xlim(float(t[0]), float(t[-1]))
+    ax_p.set_ylabel("position [m]")
+    ax_d.set_ylabel("distance [m]")
+    ax_p.set_ylim(*data_limits(target[:, :2], uav, margin=MARGIN))
+    ax_d.set_ylim(*data_limits(distance, horizontal, [0.0, h], margin=MARGIN))
+    ax_p.set_title("(a) target and UAV positions", fontsize=9)
+    ax_d.set_title("(b) how far the UAV is from the target", fontsize=9)
+    marks = experiment_marks(r, panel="b")
+    for mark in marks:            # in (b) a miss is drawn at the end time and the final horizontal distance
+        if mark.kind == NOT_REACHED:
+            ax_d.plot([float(t[-1])], [mark.value], zorder=6, **MARK_STYLE[NOT_REACHED])
+    if marks:
+        ax_d.legend(handles=[*ax_d.get_legend_handles_labels()[0], *_mark_handles(r, marks)],
+                    fontsize=7, loc="upper right")
+    else:
+        ax_d.legend(fontsize=7, loc="upper right")
+    ax_p.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    data = pd.concat([pd.DataFrame({"panel": "a", "t_s": t, "target_x_m": target[:, 0], "target_y_m": target[:, 1],
+                                    "uav_x_m": uav[:, 0], "uav_y_m": uav[:, 1], "uav_z_m": uav[:, 2]}),
+                      pd.DataFrame({"panel": "b", "t_s": t, "distance_m": distance, "horizontal_distance_m": horizontal})],
+                     ignore_index=True)
+    marks = [Mark(x.kind, x.label, float(t[-1]), x.value, x.t_s, x.value, x.unit, x.who, x.panel) for x in marks]
+    return fig, with_marks(data, marks)
+
+
+def _figure_legend(fig: Figure, extra: list, ncol: int = 3) -> None:
+    """One legend under the panels for every labelled series of every panel (and the marks), each label once."""
+    seen: dict[str, object] = {}
+    for ax in fig.axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(label, handle)
+        if ax.get_legend() is not None:
+            ax.get_legend().remove()
+    for handle in extra:
+        seen.setdefault(handle.get_label(), handle)
+    fig.legend(handles=list(seen.values()), labels=list(seen), loc="outside lower center", ncol=ncol, fontsize=7)
+
+
+def _paths_panel(ax, result: SimulationResult, panel: str, labels: bool = False,
+                 legend: bool = True) -> tuple[pd.DataFrame, list[Mark]]:
+    """Target and UAV paths in the x-y plane (Figs 3.61-3.63 (a)), marks and limits from the data."""
+    data = _xy_panel(ax, result)
+    data["panel"] = panel
+    marks = [mk for mk in experiment_marks(result, panel) if mk.kind == VIOLATION]
+    pending = draw_marks(ax, marks)
+    frames = [data, pd.DataFrame({"x_m": [mk.x for mk in marks], "y_m": [mk.y for mk in marks]})]
+    _limits_from_paths(ax, frames)
+    if legend:
+        handles = ax.get_legend_handles_labels()[0] + _mark_handles(result, marks)
+        ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    if labels:
+        ax.plot(*result.arrays["target_pos"][-1, :2], "o", color="k", ms=5, zorder=5)   # the target's end
+        pending += _start_end_labels(ax, result)
+    ax._pending_labels = pending
+    return data, marks
+
+
+def _centre_panel(ax, result: SimulationResult, panel: str) -> tuple[pd.DataFrame, list[Mark]]:
+    """Target and centre of the flying UAVs (Figs 3.62b, 3.63b); a centre ending off the target is marked."""
+    data = _centroid_panel(ax, result)
+    data["panel"] = panel
+    marks = [mk for mk in experiment_marks(result, panel) if mk.kind == NOT_REACHED]
+    pending = draw_marks(ax, marks)
+    frames = [data.rename(columns={"target_x_m": "x_m", "target_y_m": "y_m"}),
+              data.rename(columns={"centroid_x_m": "x_m", "centroid_y_m": "y_m"})[["x_m", "y_m"]]]
+    _limits_from_paths(ax, frames)
+    ax._pending_labels = pending
+    return data, marks
+
+
+def _place_pending(fig: Figure) -> None:
+    """Label the marks (and start/end points) once the layout is frozen, so no two labels overprint."""
+    freeze_layout(fig)
+    for ax in fig.axes:
+        pending = getattr(ax, "_pending_labels", [])
+        if pending:
+            place_labels(ax, [p for p, _ in pending], [text for _, text in pending], fontsize=7)
+
+
+def fig_3_61_sim(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 3.61 (one UAV, 20 s) simulated: the x-y paths with the start and end points labelled."""
+    r = results["exp_one_uav"]
+    fig, ax = new_figure(figsize=(7.6, 5.0))
+    data, marks = _paths_panel(ax, r, "", labels=True)
+    miss = [mk for mk in experiment_marks(r) if mk.kind == NOT_REACHED]
+    pending = ax._pending_labels + draw_marks(ax, miss)
+    if miss:
+        handles = ax.get_legend_handles_labels()[0] + _mark_handles(r, miss)
+        ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax._pending_labels = pending
+    _place_pending(fig)
+    return fig, with_marks(data, marks + miss)
+
+
+def fig_3_62_sim(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 3.62 (three UAVs, 30 s) simulated: (a) target and UAV paths, (b) target and centre."""
+    r = results["exp_1"]
+    fig, (ax_a, ax_b) = new_figure(ncols=2, figsize=(10.5, 6.0))
+    paths, marks_a = _paths_panel(ax_a, r, "a", legend=False)
+    centre, marks_b = _centre_panel(ax_b, r, "b")
+    ax_a.set_title("(a) target and UAV trajectories", fontsize=9)
+    ax_b.set_title("(b) target and centre of the UAVs", fontsize=9)
+    _figure_legend(fig, _mark_handles(r, marks_a + marks_b))
+    _place_pending(fig)
+    return fig, with_marks(pd.concat([paths, centre], ignore_index=True), marks_a + marks_b)
+
+
+def _failure_arrow(ax, x: float, y: float) -> None:
+    """Sec. 3.6.3: the failure "is indicated in Fig. 3.63 with black arrows": an arrow onto the circle at (x, y)."""
+    ax.annotate("", (x, y), xytext=(-28, 22), textcoords="offset points", zorder=8,
+                arrowprops={"arrowstyle": "-|>", "color": "k", "lw": 1.2, "shrinkB": 6})
+
+
+def fig_3_63_sim(results) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 3.63 (four UAVs, 40 s, one fails) simulated: (a) paths, (b) centre, (c) centre-target distance."""
+    r = results["exp_2"]
+    a, m = r.arrays, r.metrics
+    fig, (ax_a, ax_b, ax_c) = new_figure(ncols=3, figsize=(15.0, 6.0))
+    paths, marks_a = _paths_panel(ax_a, r, "a", legend=False)
+    centre, marks_b = _centre_panel(ax_b, r, "b")
+    t, err = a["t"], a["centroid_error"]
+    for k, t_f in enumerate(a["failure_times"]):
+        _failure_arrow(ax_a, *a["failure_positions"][k, :2])
+        _failure_arrow(ax_b, *a["centroid"][int(np.argmin(np.abs(t - t_f))), :2])
+    keep = t >= m["takeoff_s"]
+    ax_c.plot(t[keep], err[keep], color=PALETTE[1], lw=1.3, label="centre of the flying UAVs to the target")
+    tol = m["reconvergence_tolerance_m"]
+    ax_c.axhline(tol, color="0.4", ls=":", lw=1.1, label=f"reconvergence tolerance {100 * tol:g} cm")
+    for k, t_f in enumerate(a["failure_times"]):
+        ax_c.axvline(t_f, color="k", ls="--", lw=1.0,
+                     label=f"UAV {a['failure_uavs'][k]} fails (t = {t_f:g} s); back within {100 * tol:g} cm "
+                           f"after {a['reconvergence_times'][k]:.1f} s")
+    ax_c.set_yscale("log")
+    ax_c.set_box_aspect(1.0)                 # as tall as the equal-aspect panels (a) and (b)
+    positive = err[keep][err[keep] > 0]
+    ax_c.set_ylim(*(10 ** np.array(data_limits(np.log10(np.append(positive, tol)), margin=MARGIN))))
+    ax_c.set_xlim(float(t[keep][0]), float(t[-1]))
+    ax_c.set_xlabel("time t [s]")
+    ax_c.set_ylabel("distance centre - target [m] (log)")
+
+    ax_a.set_title("(a) target and UAV trajectories", fontsize=9)
+    ax_b.set_title("(b) target and centre of the flying UAVs", fontsize=9)
+    ax_c.set_title("(c) distance of the centre from the target (added)", fontsize=9)
+    _figure_legend(fig, _mark_handles(r, marks_a + marks_b), ncol=4)
+    _place_pending(fig)
+    distance = pd.DataFrame({"panel": "c", "t_s": t[keep], "centroid_error_m": err[keep]})
+    return fig, with_marks(pd.concat([paths, centre, distance], ignore_index=True), marks_a + marks_b)

@@ -117,7 +117,7 @@ class TrackingSettings:
     takeoff_s: float                  # length of the take-off phase (chosen)
     altitude_m: float                 # flight altitude above the target (chosen)
     gravity_mps2: float               # free fall of a failed UAV (chosen: 9.81)
-    initial_positions_m: tuple[tuple[float, float], ...]  # on the ground (chosen, "arbitrary")
+    initial_positions_m: tuple[tuple[float, float], ...]  # on the ground (chosen, "arbitrary"); one UAV: Fig. 3.61
     target: TargetProfile
     failures: tuple[Failure, ...]
     sample_dt_s: float                # output sampling step
@@ -132,8 +132,8 @@ class TrackingSettings:
         if self.takeoff_s >= self.duration_s:
             raise ParameterError(f"takeoff_s = {self.takeoff_s} must be shorter than duration_s = {self.duration_s}")
         positions = np.asarray(self.initial_positions_m, dtype=float)
-        if positions.ndim != 2 or positions.shape[1] != 2 or positions.shape[0] < 2:
-            raise ParameterError(f"initial_positions_m must list at least two [x, y] points, got shape {positions.shape}")
+        if positions.ndim != 2 or positions.shape[1] != 2 or positions.shape[0] < 1:
+            raise ParameterError(f"initial_positions_m must list at least one [x, y] point, got shape {positions.shape}")
         n = positions.shape[0]
         for i in range(n):
             for j in range(i + 1, n):

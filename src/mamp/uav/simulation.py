@@ -202,7 +202,8 @@ def _interval_checks(settings: TrackingSettings, interval: dict) -> dict[str, fl
     predicted = centroid_closed_form(c[0], c_dot[0], t - t[0], settings)
     # Eq. (3.122) as printed (kinetic term without m): differs from H when m != 1
     printed = h - 0.5 * (g.m - 1.0) * np.sum(e_dot**2, axis=(1, 2))
-    bound = distance_lower_bound(h0, len(interval["alive"]), g)
+    # a lone UAV has no pair: no distance and no bound (Fig. 3.61 flies one UAV)
+    bound = distance_lower_bound(h0, len(interval["alive"]), g) if len(interval["alive"]) > 1 else float("nan")
     return {
         "t0": float(t[0]), "t1": float(t[-1]), "H0": float(h0), "increase_rel": increase, "balance_rel": balance,
         "printed_increase_rel": float(max(np.max(np.diff(printed)), 0.0)) / printed[0],
@@ -210,6 +211,12 @@ def _interval_checks(settings: TrackingSettings, interval: dict) -> dict[str, fl
         "bound": bound, "min_dist": float(np.min(interval["dist"])),
         "H": h, "centroid_err": np.linalg.norm(c, axis=1), "centroid_pred": np.linalg.norm(predicted, axis=1), "t": t,
     }
+
+
+def _defined(value: float) -> float | None:
+    """A distance metric, or None where it is undefined (no pair of UAVs: the value is inf or NaN)."""
+    value = float(value)
+    return value if np.isfinite(value) else None
 
 
 def _result(settings: TrackingSettings, target: GroundTarget, grid: np.ndarray, pos: np.ndarray, vel: np.ndarray,
@@ -235,7 +242,7 @@ def _result(settings: TrackingSettings, target: GroundTarget, grid: np.ndarray, 
     alive = np.nonzero(active[-1])[0]
     sub = all_dist[final][:, alive][:, :, alive]
     off = ~np.eye(alive.size, dtype=bool)
-    drift = np.abs(sub[:, off] - sub[-1][off][None, :])
+    drift = np.abs(sub[:, off] - sub[-1][off][None, :]) if alive.size > 1 else np.full(1, np.nan)
     failure_times = np.array([f.time_s for f in settings.failures])
     ends = list(failure_times[1:]) + [settings.duration_s]
     reconv, reconv_pred = [], []
@@ -250,23 +257,24 @@ def _result(settings: TrackingSettings, target: GroundTarget, grid: np.ndarray, 
                                          settings.reconvergence_tolerance_m)
     converged = grid >= settings.takeoff_s + initial_convergence - EPS
     margins = np.array([enclosure_margin(pos[k, active[k], :2], tpos[k, :2]) for k in np.nonzero(converged)[0]])
+    paired = [c for c in checks if np.isfinite(c["bound"])]
     metrics = {
         "n_uavs": n, "n_failures": len(settings.failures), "n_flying_at_end": int(active[-1].sum()),
         "law": settings.law, "m": g.m, "k1": g.k1, "lam": g.lam, "k2": g.k2, "a": g.a,
-        "duration_s": settings.duration_s, "takeoff_s": settings.takeoff_s,
+        "duration_s": settings.duration_s, "takeoff_s": settings.takeoff_s, "altitude_m": settings.altitude_m,
         "velocity_error_final_mps": float(np.nanmax(vel_err[final])),
         "velocity_error_at_takeoff_end_mps": float(np.nanmax(vel_err[np.argmax(tracking)])),
-        "distance_drift_final_m": float(np.max(drift)),
+        "distance_drift_final_m": _defined(np.max(drift)),
         "centroid_error_final_m": float(np.max(centroid_err[final])),
         "centroid_error_xy_final_m": float(np.max(centroid_err_xy[final])),
-        "min_distance_m": float(np.min(all_dist)),
-        "min_distance_active_m": float(np.min(active_dist)),
-        "min_distance_time_s": float(grid[int(np.argmin(np.min(all_dist, axis=(1, 2))))]),
-        "formation_min_distance_final_m": float(np.min(active_dist[-1])),
-        "min_distance_tracking_m": float(min(c["min_dist"] for c in checks)),
-        "min_distance_after_first_failure_m": float(min(c["min_dist"] for c in checks[1:])) if checks[1:] else None,
-        "distance_bound_m": float(min(c["bound"] for c in checks)),
-        "distance_bound_holds": bool(all(c["min_dist"] >= c["bound"] for c in checks)),
+        "min_distance_m": _defined(np.min(all_dist)),
+        "min_distance_active_m": _defined(np.min(active_dist)),
+        "min_distance_time_s": float(grid[int(np.argmin(np.min(all_dist, axis=(1, 2))))]) if n > 1 else None,
+        "formation_min_distance_final_m": _defined(np.min(active_dist[-1])),
+        "min_distance_tracking_m": _defined(min(c["min_dist"] for c in checks)),
+        "min_distance_after_first_failure_m": _defined(min(c["min_dist"] for c in checks[1:])) if checks[1:] else None,
+        "distance_bound_m": float(min(c["bound"] for c in paired)) if paired else None,
+        "distance_bound_holds": bool(all(c["min_dist"] >= c["bound"] for c in paired)) if paired else None,
         "H_max_increase_rel": float(max(c["increase_rel"] for c in checks)),
         "H_balance_max_rel": float(max(c["balance_rel"] for c in checks)),
         "H_printed_max_increase_rel": float(max(c["printed_increase_rel"] for c in checks)),
