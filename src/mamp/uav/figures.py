@@ -356,12 +356,13 @@ def _paths_panel(ax, result: SimulationResult, panel: str, labels: bool = False,
     pending = draw_marks(ax, marks)
     frames = [data, pd.DataFrame({"x_m": [mk.x for mk in marks], "y_m": [mk.y for mk in marks]})]
     _limits_from_paths(ax, frames)
+    if labels:
+        ax.plot(*result.arrays["target_pos"][-1, :2], "o", mfc="none", mec="k", mew=1.4, ms=10, zorder=4,
+                label="target end (ring)")
+        pending += _start_end_labels(ax, result)
     if legend:
         handles = ax.get_legend_handles_labels()[0] + _mark_handles(result, marks)
         ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    if labels:
-        ax.plot(*result.arrays["target_pos"][-1, :2], "o", color="k", ms=5, zorder=5)   # the target's end
-        pending += _start_end_labels(ax, result)
     ax._pending_labels = pending
     return data, marks
 
@@ -391,7 +392,7 @@ def _place_pending(fig: Figure) -> None:
 def fig_3_61_sim(results) -> tuple[Figure, pd.DataFrame]:
     """Fig. 3.61 (one UAV, 20 s) simulated: the x-y paths with the start and end points labelled."""
     r = results["exp_one_uav"]
-    fig, ax = new_figure(figsize=(7.6, 5.0))
+    fig, ax = new_figure(figsize=(8.2, 5.0))
     data, marks = _paths_panel(ax, r, "", labels=True)
     miss = [mk for mk in experiment_marks(r) if mk.kind == NOT_REACHED]
     pending = ax._pending_labels + draw_marks(ax, miss)
