@@ -207,7 +207,7 @@
   issue: >-
       The experimental set-up says Scenario 1 has three UAVs and that in Scenario 2 a UAV lands "after 30 s", while Fig. 3.61 shows one UAV (20 s), Fig. 3.62 three (30 s), and the results text and Fig. 3.63 have the UAV land at t = 15 s of a 40-s trial.
   reading: >-
-      Physical experiments, not reproduced: listed as not-computational claims (uav.experiment_*) with every stated number, both failure times recorded.
+      Physical experiments, not reproduced: listed as not-computational claims (uav.experiment_*) with every stated number, both failure times recorded. Their simulated counterparts (figures fig_3_58_sim, fig_3_61_sim to fig_3_63_sim; scenarios exp_one_uav, exp_1, exp_2) fly one, three and four UAVs for 20, 30 and 40 s and fail UAV 2 at t = 15 s, the time of the text that describes Fig. 3.63; take-off (4 s to 0.5 m), ground starts and target plans are chosen. Fig. 3.58 has the caption of Fig. 3.61 and no description; its counterpart draws the same one-UAV run against time.
 - study: quaternion
   where: Eq. 3.42
   issue: >-
