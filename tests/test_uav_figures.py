@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from mamp.repro.config import apply_overrides, load_config, scenario_params
+from mamp.repro.style import heading_marker
 from mamp.studies import get_study
 from mamp.uav import figures
 
@@ -30,7 +31,7 @@ def _inside(ax, x, y) -> bool:
 
 @pytest.mark.parametrize("theta", [0.0, np.pi / 2, -2.0])
 def test_the_start_marker_points_along_the_heading(theta):
-    tip = figures._heading_marker(theta).get_user_transform().transform([(1.0, 0.0)])[0]
+    tip = heading_marker(theta).get_user_transform().transform([(1.0, 0.0)])[0]
     assert tip == pytest.approx([np.cos(theta), np.sin(theta)], abs=1e-12)
 
 

@@ -14,7 +14,7 @@ from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 
 from mamp.repro.results import SimulationResult
-from mamp.repro.style import PALETTE, new_figure
+from mamp.repro.style import PALETTE, new_figure, place_clear_labels
 
 CM = 100.0
 PAPER_ASU_RMSE_CM = 0.024  # Fig. 2.9's caption: "The Average RMSE of Tracking is 0.024 cm"
@@ -31,57 +31,6 @@ def _polyline_samples(polyline: np.ndarray, step: float) -> np.ndarray:
         count = max(int(np.ceil(np.linalg.norm(b - a) / step)), 1)
         out.append(a + (b - a) * np.linspace(0, 1, count + 1)[1:, None])
     return np.vstack(out)
-
-
-def _label_box(centre: np.ndarray, half: np.ndarray, count: int = 5) -> np.ndarray:
-    """Sample points of the rectangle around ``centre`` with half-sizes ``half`` (its outline and middle line)."""
-    u = np.linspace(-1, 1, count)
-    edge = np.concatenate([np.stack([u, np.full(count, s)], 1) for s in (-1, 0, 1)]
-                          + [np.stack([np.full(count, s), u], 1) for s in (-1, 1)])
-    return centre + edge * half
-
-
-def place_time_labels(ax, anchors: np.ndarray, texts: list[str], obstacles: np.ndarray, fontsize: float = 7) -> list:
-    """Label each anchor with its text where the label keeps clear of the drawing, with a thin leader line.
-
-    For every anchor, candidate positions on two rings around it (16 directions) are scored by the
-    distance of the label's box to ``obstacles`` (points sampled along everything drawn) and to the
-    labels placed before; the clearest wins. Sizes come from the axes' scale after layout, so the
-    axis limits must be final. Returns the annotations.
-    """
-    fig = ax.figure
-    fig.canvas.draw()
-    to_px = ax.transData.transform
-    px_per_unit = np.abs(to_px((1.0, 1.0)) - to_px((0.0, 0.0)))
-    pt = fig.dpi / 72.0
-    height = fontsize * pt / px_per_unit[1]
-    radii = (2.2 * height, 3.6 * height)
-    angles = np.radians(np.arange(0, 360, 22.5))
-    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-    placed: list[np.ndarray] = []
-    annotations = []
-    for anchor, text in zip(np.asarray(anchors, float), texts):
-        half = np.array([0.5 * 0.62 * fontsize * len(text) * pt / px_per_unit[0] + 0.3 * height, 0.75 * height])
-        best, best_score = None, -np.inf
-        for ring, radius in enumerate(radii):
-            for angle in angles:
-                centre = anchor + radius * np.array([np.cos(angle), np.sin(angle)]) * np.array([1.0 + half[0] / radius, 1.0])
-                box = _label_box(centre, half)
-                if box[:, 0].min() < x0 or box[:, 0].max() > x1 or box[:, 1].min() < y0 or box[:, 1].max() > y1:
-                    continue
-                others = np.vstack([obstacles] + placed) if placed else obstacles
-                clearance = np.min(np.linalg.norm(box[:, None, :] - others[None, :, :], axis=2))
-                score = clearance - 0.25 * height * ring   # prefer the inner ring at equal clearance
-                if score > best_score:
-                    best, best_score = centre, score
-        if best is None:
-            best = anchor + np.array([half[0], half[1]])
-        placed.append(_label_box(best, half, count=9))
-        annotations.append(ax.annotate(text, anchor, xytext=best, textcoords="data", ha="center", va="center",
-                                       fontsize=fontsize, color="0.3", zorder=6,
-                                       arrowprops={"arrowstyle": "-", "color": "0.55", "lw": 0.6, "shrinkA": 0,
-                                                   "shrinkB": 1}))
-    return annotations
 
 
 def link_lengths(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
@@ -183,7 +132,7 @@ def configuration_snapshots(result: SimulationResult) -> tuple[Figure, pd.DataFr
     ax.legend(fontsize=8, loc="upper left")
     drawn = [joints[i, :, :2] for i in index]
     obstacles = np.vstack([_polyline_samples(line, 0.02) for line in drawn] + [target[None, :2], np.zeros((1, 2))])
-    place_time_labels(ax, np.array(labelled), texts, obstacles)
+    place_clear_labels(ax, np.array(labelled), texts, obstacles)
     return fig, pd.DataFrame(rows)
 
 
@@ -225,7 +174,7 @@ def fig_2_9(results) -> tuple[Figure, pd.DataFrame]:
     ax.legend(fontsize=8, loc="lower right")
     drawn = [a[f"outline_{name}"] * CM for name in ("A", "S", "U")] + [j[:, :2] for j in snapshots]
     obstacles = np.vstack([_polyline_samples(line, 0.05) for line in drawn] + [tip[::5, :2], points[:, :2]])
-    place_time_labels(ax, snapshots[:, -1, :2], [f"{time:.0f} s" for time in a["snapshot_times"]], obstacles)
+    place_clear_labels(ax, snapshots[:, -1, :2], [f"{time:.0f} s" for time in a["snapshot_times"]], obstacles)
     data = pd.DataFrame({"t_s": a["t"], "tip_x_cm": tip[:, 0], "tip_y_cm": tip[:, 1], "target_index": a["target_index"]})
     return fig, data
 

@@ -8,7 +8,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from mamp.omni.simulation import CONTROLLERS
-from mamp.repro.style import PALETTE, new_figure
+from mamp.repro.style import PALETTE, new_figure, top_limit
 
 TITLES = {"classical": "(a) classical (Eq. 3.9)", "hinf_eq_3_20": "(b) H-infinity, Eq. 3.20 gain",
           "hinf_own": "(c) H-infinity, our LMI gain"}
@@ -38,11 +38,6 @@ MARGIN = 0.05  # fraction of the data range added above the data (limits from th
 INSET_RATIO = 2.5  # an inset zooms on the steady state when the transient peak exceeds 2.5 x its top
 
 
-def _top(values, margin: float = MARGIN) -> float:
-    """Upper axis limit from the data: their maximum plus ``margin`` of it (a norm starts at 0)."""
-    return float(np.nanmax(values)) * (1.0 + margin)
-
-
 def error_norms(result) -> tuple:
     """Figs 3.4 / 3.6: ||e|| [m] and ||e'|| [m/s] over 50 s, dashed at their maxima over each run's window (shaded).
 
@@ -55,10 +50,10 @@ def error_norms(result) -> tuple:
     fig, axes = new_figure(ncols=3, figsize=(12, 4.4), sharey=True)
     series = {name: (a[f"{name}_pose_error_{signal}"], a[f"{name}_twist_error_{signal}"]) for name in CONTROLLERS}
     t = a["t"]
-    top = _top([np.nanmax(v) for pair in series.values() for v in pair])
+    top = top_limit([np.nanmax(v) for pair in series.values() for v in pair])
     steady_from = min(m[f"{name}_window_start_s"] for name in CONTROLLERS)
     steady = t >= steady_from
-    steady_top = _top([np.nanmax(v[steady]) for pair in series.values() for v in pair]
+    steady_top = top_limit([np.nanmax(v[steady]) for pair in series.values() for v in pair]
                       + [m[f"{name}_{q}_max"] for name in CONTROLLERS for q in ("pose", "twist")])
     inset = top > INSET_RATIO * steady_top
     frames = []
@@ -181,14 +176,14 @@ def experiment_error_norms(result, duration_s: float) -> tuple:
     series = {name: (a[f"{name}_pose_error_{signal}"][keep], a[f"{name}_twist_error_{signal}"][keep])
               for name in EXPERIMENT_CONTROLLERS}
     stated = EXPERIMENT_MAXIMA[reference]
-    top = _top([np.nanmax(v) for pair in series.values() for v in pair] + [v for pair in stated.values() for v in pair])
+    top = top_limit([np.nanmax(v) for pair in series.values() for v in pair] + [v for pair in stated.values() for v in pair])
     frames = []
     for ax, name in zip(axes, EXPERIMENT_CONTROLLERS):
         pose, twist = series[name]
         pose_stated, twist_stated = stated[name]
         ax.set_label(f"panel {name}")
         targets = [ax]
-        detail_top = _top([np.nanmax(pose[later]), np.nanmax(twist[later]), pose_stated, twist_stated])
+        detail_top = top_limit([np.nanmax(pose[later]), np.nanmax(twist[later]), pose_stated, twist_stated])
         if later.any() and top > INSET_RATIO * detail_top:
             ix = ax.inset_axes([0.36, 0.34, 0.62, 0.56])
             ix.set_label(f"inset {name}")

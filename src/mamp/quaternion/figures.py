@@ -13,7 +13,7 @@ from matplotlib.patches import Circle
 
 from mamp.quaternion.fields import AttractiveRepulsive, NavigationFunction, Obstacles
 from mamp.repro.results import SimulationResult
-from mamp.repro.style import PALETTE, new_figure
+from mamp.repro.style import PALETTE, new_figure, padded_limits
 
 MARGIN = 0.04  # fraction of the data range added on each side of a data-driven axis limit
 GREEN = "#2ca02c"
@@ -21,12 +21,6 @@ DARK_GREEN = "#006400"
 YELLOW = "#d4a017"
 # the caption's yellow dashes for scenario 1; scenario 2 in purple dash-dots, so the two can be told apart
 SCENARIO_STYLES = ((YELLOW, "--"), ("#9467bd", "-."))
-
-
-def _padded(low: float, high: float, margin: float = MARGIN) -> tuple[float, float]:
-    """Axis limits from the data range, widened by ``margin`` of it on each side."""
-    pad = margin * (high - low) if high > low else max(abs(high), 1.0) * margin
-    return low - pad, high + pad
 
 
 def runs_of(result: SimulationResult) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -61,9 +55,9 @@ def portrait_panel(ax, result: SimulationResult, title: str) -> pd.DataFrame:
     ax.set_xlabel(r"$\rho$ [m]")
     ax.set_ylabel(r"$\beta / \pi$")
     ax.set_title(title)
-    ax.set_xlim(*_padded(0.0, float(np.nanmax(rho))))
+    ax.set_xlim(*padded_limits(0.0, float(np.nanmax(rho)), MARGIN))
     shown = np.concatenate([beta.ravel() / np.pi, orders])
-    ax.set_ylim(*_padded(float(np.nanmin(shown)), float(np.nanmax(shown))))
+    ax.set_ylim(*padded_limits(float(np.nanmin(shown)), float(np.nanmax(shown)), MARGIN))
     k_index = np.repeat(np.arange(rho.shape[1])[None, :], rho.shape[0], axis=0)
     return pd.DataFrame({"trajectory": k_index.ravel(), "t_s": np.repeat(a["t"], rho.shape[1]),
                          "rho_m": rho.ravel(), "beta_rad": beta.ravel()})

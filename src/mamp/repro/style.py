@@ -23,6 +23,8 @@ import pandas as pd  # noqa: E402
 from matplotlib.colors import to_rgba  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.markers import MarkerStyle  # noqa: E402
+from matplotlib.transforms import Affine2D  # noqa: E402
 
 from mamp.repro import paths  # noqa: E402
 
@@ -398,6 +400,86 @@ def mark_legend_handles(kinds: Sequence[str]) -> list[Line2D]:
     """Legend proxies for the mark kinds used (in ``MARK_KINDS`` order)."""
     return [Line2D([], [], label=MARK_LEGEND[k], **{**MARK_STYLE[k], **SEGMENT_STYLE.get(k, {})})
             for k in MARK_KINDS if k in kinds and k != NOTE]
+
+
+# --------------------------------------------------------------------------- shared drawing helpers
+#
+# Small helpers that several studies' figures use (moved here from them unchanged).
+
+def padded_limits(low: float, high: float, margin: float = 0.05) -> tuple[float, float]:
+    """Axis limits from the data range, widened by ``margin`` of it on each side (a zero range by
+    ``margin`` times max(|high|, 1))."""
+    pad = margin * (high - low) if high > low else max(abs(high), 1.0) * margin
+    return low - pad, high + pad
+
+
+def top_limit(values, margin: float = 0.05) -> float:
+    """Upper axis limit from the data: their maximum plus ``margin`` of it (for a norm or a distance, from 0)."""
+    return float(np.nanmax(values)) * (1.0 + margin)
+
+
+def heading_marker(theta_rad: float) -> MarkerStyle:
+    """A triangle pointing along the heading ``theta_rad`` (0 = +x, pi/2 = +y)."""
+    return MarkerStyle(">", transform=Affine2D().rotate_deg(float(np.degrees(theta_rad))))
+
+
+def failure_circle(ax, x: float, y: float, label: str) -> None:
+    """The small black circle where an agent fails (Figs 3.57, 3.60, 3.63), filled white with a dot at the exact
+    position and drawn on top, so that it stands out on a black path."""
+    ax.plot(x, y, "o", mfc="white", mec="k", ms=9, mew=2.0, zorder=6, label=label)
+    ax.plot(x, y, "o", color="k", ms=2.5, zorder=7)
+
+
+def _label_box(centre: np.ndarray, half: np.ndarray, count: int = 5) -> np.ndarray:
+    """Sample points of the rectangle around ``centre`` with half-sizes ``half`` (its outline and middle line)."""
+    u = np.linspace(-1, 1, count)
+    edge = np.concatenate([np.stack([u, np.full(count, s)], 1) for s in (-1, 0, 1)]
+                          + [np.stack([np.full(count, s), u], 1) for s in (-1, 1)])
+    return centre + edge * half
+
+
+def place_clear_labels(ax, anchors: np.ndarray, texts: list[str], obstacles: np.ndarray, fontsize: float = 7) -> list:
+    """Label each anchor with its text where the label keeps clear of the drawing (data units), with a leader line.
+
+    For every anchor, candidate positions on two rings around it (16 directions) are scored by the
+    distance of the label's box to ``obstacles`` (points sampled along everything drawn) and to the
+    labels placed before; the clearest wins. Sizes come from the axes' scale after layout, so the
+    axis limits must be final. Returns the annotations.
+    """
+    fig = ax.figure
+    fig.canvas.draw()
+    to_px = ax.transData.transform
+    px_per_unit = np.abs(to_px((1.0, 1.0)) - to_px((0.0, 0.0)))
+    pt = fig.dpi / 72.0
+    height = fontsize * pt / px_per_unit[1]
+    radii = (2.2 * height, 3.6 * height)
+    angles = np.radians(np.arange(0, 360, 22.5))
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    placed: list[np.ndarray] = []
+    annotations = []
+    for anchor, text in zip(np.asarray(anchors, float), texts):
+        half = np.array([0.5 * 0.62 * fontsize * len(text) * pt / px_per_unit[0] + 0.3 * height, 0.75 * height])
+        best, best_score = None, -np.inf
+        for ring, radius in enumerate(radii):
+            for angle in angles:
+                centre = anchor + radius * np.array([np.cos(angle), np.sin(angle)]) * np.array([1.0 + half[0] / radius, 1.0])
+                box = _label_box(centre, half)
+                if box[:, 0].min() < x0 or box[:, 0].max() > x1 or box[:, 1].min() < y0 or box[:, 1].max() > y1:
+                    continue
+                others = np.vstack([obstacles] + placed) if placed else obstacles
+                clearance = np.min(np.linalg.norm(box[:, None, :] - others[None, :, :], axis=2))
+                score = clearance - 0.25 * height * ring   # prefer the inner ring at equal clearance
+                if score > best_score:
+                    best, best_score = centre, score
+        if best is None:
+            best = anchor + np.array([half[0], half[1]])
+        placed.append(_label_box(best, half, count=9))
+        annotations.append(ax.annotate(text, anchor, xytext=best, textcoords="data", ha="center", va="center",
+                                       fontsize=fontsize, color="0.3", zorder=6,
+                                       arrowprops={"arrowstyle": "-", "color": "0.55", "lw": 0.6, "shrinkA": 0,
+                                                   "shrinkB": 1}))
+    return annotations
+
 
 
 # --------------------------------------------------------------------------- audits (for tests)

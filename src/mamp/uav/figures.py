@@ -11,8 +11,6 @@ import dataclasses
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
-from matplotlib.markers import MarkerStyle
-from matplotlib.transforms import Affine2D
 
 from mamp.repro.results import SimulationResult
 from mamp.repro.style import (
@@ -24,10 +22,13 @@ from mamp.repro.style import (
     data_limits,
     draw_marks,
     equal_span_limits,
+    failure_circle,
     freeze_layout,
     goal_misses,
+    heading_marker,
     mark_legend_handles,
     new_figure,
+    padded_limits,
     pair_violations,
     place_labels,
     with_marks,
@@ -42,28 +43,11 @@ SAFETY_DISTANCE_M = 0.1  # the safety distance chosen in the claims (about a Cra
 MARGIN = 0.05  # fraction of the data range added on each side of a data-driven axis limit
 
 
-def _padded(low: float, high: float, margin: float = MARGIN) -> tuple[float, float]:
-    """Axis limits from the data range, widened by ``margin`` of it on each side."""
-    pad = margin * (high - low) if high > low else max(abs(high), 1.0) * margin
-    return low - pad, high + pad
-
-
-def _heading_marker(theta_rad: float) -> MarkerStyle:
-    """A triangle pointing along the heading ``theta_rad`` (0 = +x, pi/2 = +y)."""
-    return MarkerStyle(">", transform=Affine2D().rotate_deg(float(np.degrees(theta_rad))))
-
-
 def _target_start(ax, result: SimulationResult) -> None:
     """The target's start: a black triangle pointing where the target leaves (its initial heading)."""
     start = result.arrays["target_pos"][0, :2]
-    ax.plot(*start, color="k", ls="none", marker=_heading_marker(result.arrays["target_theta"][0]), ms=9, zorder=5,
+    ax.plot(*start, color="k", ls="none", marker=heading_marker(result.arrays["target_theta"][0]), ms=9, zorder=5,
             label="target start (pointing along its heading)")
-
-
-def _failure_circle(ax, x: float, y: float, label: str) -> None:
-    """The caption's small black circle, filled white and drawn on top so it stands out on the black target path."""
-    ax.plot(x, y, "o", mfc="white", mec="k", ms=9, mew=2.0, zorder=6, label=label)
-    ax.plot(x, y, "o", color="k", ms=2.5, zorder=7)
 
 
 def _xy_panel(ax, result: SimulationResult) -> pd.DataFrame:
@@ -82,7 +66,7 @@ def _xy_panel(ax, result: SimulationResult) -> pd.DataFrame:
         frames.append(pd.DataFrame({"agent": f"uav_{i + 1}", "t_s": t, "x_m": pos[:, i, 0], "y_m": pos[:, i, 1]}))
     for i, k in failed.items():
         x, y = result.arrays["failure_positions"][k, :2]
-        _failure_circle(ax, x, y, f"UAV {i + 1} fails (t = {result.arrays['failure_times'][k]:g} s)")
+        failure_circle(ax, x, y, f"UAV {i + 1} fails (t = {result.arrays['failure_times'][k]:g} s)")
     ax.plot([], [], "s", color="0.4", mfc="none", ms=5, label="start (ground)")
     ax.plot([], [], "o", color="0.4", ms=5, label="end")
     ax.set_xlabel("x [m]")
@@ -106,7 +90,7 @@ def _centroid_panel(ax, result: SimulationResult) -> pd.DataFrame:
     ax.plot(*c[first, :2], "D", color=PALETTE[1], mfc="white", ms=6, zorder=6, label=f"centre at t = {takeoff:g} s")
     for k, t_f in enumerate(result.arrays["failure_times"]):
         at = int(np.argmin(np.abs(t - t_f)))
-        _failure_circle(ax, *c[at, :2], f"failure, back within {result.metrics['reconvergence_tolerance_m'] * 100:g} cm "
+        failure_circle(ax, *c[at, :2], f"failure, back within {result.metrics['reconvergence_tolerance_m'] * 100:g} cm "
                                         f"after {result.arrays['reconvergence_times'][k]:.1f} s")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
@@ -207,11 +191,11 @@ def fig_3_failure_sweep(results) -> tuple[Figure, pd.DataFrame]:
     ax_d.set_xlabel("number of failed UAVs")
     ax_d.set_ylabel("minimum pairwise distance [m]")
     # from 0 (a time and a distance) to the data's maximum plus the margin, so no point sits on the edge
-    ax_r.set_ylim(0.0, _padded(0.0, float(table["reconvergence_max_s"].max()))[1])
-    ax_d.set_ylim(0.0, _padded(0.0, float(max(table["min_distance_m"].max(), SAFETY_DISTANCE_M)))[1])
+    ax_r.set_ylim(0.0, padded_limits(0.0, float(table["reconvergence_max_s"].max()), MARGIN)[1])
+    ax_d.set_ylim(0.0, padded_limits(0.0, float(max(table["min_distance_m"].max(), SAFETY_DISTANCE_M)), MARGIN)[1])
     for ax in (ax_r, ax_d):
         ax.set_xticks(sorted(set(table["failures"])))
-        ax.set_xlim(*_padded(float(table["failures"].min()) - 0.2, float(table["failures"].max()) + 0.2))
+        ax.set_xlim(*padded_limits(float(table["failures"].min()) - 0.2, float(table["failures"].max()) + 0.2, MARGIN))
         ax.legend(fontsize=8, loc="lower right")
     return fig, table
 
