@@ -863,9 +863,10 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     cross_obs_dist:
       <<: *cross
       constraint: distance       # Sec. 3.3's distance constraints instead of CBCs
-    cross_obs_dcbc01:            # on demand (not in the default pipeline: CPU budget)
-      <<: *cross
-      form: discrete             # alternative: discrete-time CBC, beta = 0.1 per step
+    # on demand (CPU budget): the discrete form on Intersection Cross and Lane Merging, a = 0.1 m:
+    #   mamp run nmpc_cbf cross_obs_cbc01 --set form=discrete --outdir /tmp/cbf
+    #   mamp run nmpc_cbf merge_obs_cbc01 --set form=discrete --outdir /tmp/cbf
+    #   mamp run nmpc_cbf change_obs_cbc01 --set offset_a_m=0.1 --outdir /tmp/cbf
     cross_free_cbc01:
       <<: *cross
       obstacles: []              # Sec. 3.4.3: the same scenario without obstacles
@@ -885,9 +886,6 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     merge_obs_dist:
       <<: *merge
       constraint: distance
-    merge_obs_dcbc01:            # on demand (not in the default pipeline: CPU budget)
-      <<: *merge
-      form: discrete
     merge_free_cbc01:
       <<: *merge
       obstacles: []
@@ -916,9 +914,6 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     change_obs_cbc01_a002:       # the offset a (not given): swept on Lane Changing with obstacles, beta = 0.1
       <<: *change
       offset_a_m: 0.02           # chosen
-    change_obs_cbc01_a010:       # on demand (not in the default pipeline: CPU budget)
-      <<: *change
-      offset_a_m: 0.1            # chosen
     change_obs_cbc01_a015:
       <<: *change
       offset_a_m: 0.15           # chosen (the largest a whose starts keep clear of obstacle 3)

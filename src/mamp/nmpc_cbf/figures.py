@@ -41,14 +41,14 @@ VARIANTS = {  # suffix -> legend label, line style
 }
 PRIMARY = "obs_cbc01"
 # the variants run by default per scenario (CPU budget): the discrete form on Lane Changing only; the
-# scenarios cross_obs_dcbc01 and merge_obs_dcbc01 are in the config and run on demand
+# the discrete form on cross and merge runs on demand (mamp run ... --set form=discrete; see the config)
 VARIANTS_OF = {"cross": ("free_cbc01", "obs_cbc01", "obs_cbc02", "obs_dist"),
                "merge": ("free_cbc01", "obs_cbc01", "obs_cbc02", "obs_dist"),
                "change": ("free_cbc01", "obs_cbc01", "obs_cbc02", "obs_dcbc01", "obs_dist")}
 VARIANT_COLOURS = {"free_cbc01": "#7f7f7f", "obs_cbc01": "#1f77b4", "obs_cbc02": "#ff7f0e",
                    "obs_dcbc01": "#2ca02c", "obs_dist": "#d62728"}
 A_SWEEP = ("change_obs_cbc01_a002", "change_obs_cbc01", "change_obs_cbc01_a015")   # a = 0.02, 0.05, 0.15 m
-# (change_obs_cbc01_a010, a = 0.1 m, is in the config and runs on demand: CPU budget)
+# (a = 0.1 m runs on demand: mamp run nmpc_cbf change_obs_cbc01 --set offset_a_m=0.1; CPU budget)
 LIMIT_MARGIN = 0.04              # axis limits: the data's span plus 4 % on each side (chosen)
 TIME_DOTS_S = 2.0                # dots on the desired trajectories every 2 s (when a robot should be where)
 CLEARANCE_FLOOR_M = -0.02        # clearance axes start here: a violation shows below the 0 line
