@@ -248,6 +248,54 @@ uav:                             # Sec. 3.6, UAVs tracking a ground robot, robus
       min_failure_gap_s: 8.0     # chosen: failures at least 8 s apart
       start_box_m: 3.0           # ground positions uniform in [-3, 3]^2 m (chosen)
       min_start_distance_m: 0.8  # chosen
+    # Simulated counterparts of the Crazyflie experiments (Figs 3.58, 3.61-3.63): the same double integrator
+    # and gains as matlab_1, with the experiments' UAV counts, durations and failure time; the experiments
+    # themselves are not reproduced (uav.experiment_* are not-computational). A few seconds of CPU each.
+    exp_one_uav: &exp            # Figs 3.58 and 3.61: one UAV tracks the target on a circle, 20 s
+      <<: *matlab
+      duration_s: 20.0           # Fig. 3.61 caption: "Total Duration: 20 Seconds"
+      takeoff_s: 4.0             # chosen: a short take-off in a 20-s trial (the UAV is still settling when tracking starts)
+      altitude_m: 0.5            # chosen: the text's "near-ground altitude" of the Crazyflies
+      sample_dt_s: 0.05          # Sec. 3.6.3: positions "collected at 20 Hz"
+      initial_positions_m:       # chosen: a lab-sized start on the ground
+        - [-0.6, -0.5]
+      target:                    # chosen: "the circular trajectory of the target robot" (Fig. 3.61 text)
+        start: [0.0, 0.0, 90.0]
+        speed_mps: 0.1           # chosen: a Turtlebot3 Burger's speed (at most 0.22 m/s)
+        segments:
+          - [1.0, 19.098593171027442]  # a circle of radius 0.3 m (omega = v / r = 1/3 rad/s), held to the end
+    exp_1:                       # Fig. 3.62: three UAVs, 30 s
+      <<: *exp
+      duration_s: 30.0           # Fig. 3.62 caption: "Duration: 30 s"
+      initial_positions_m:       # chosen
+        - [-0.8, -0.6]
+        - [0.8, -0.5]
+        - [0.0, 0.9]
+      target:                    # chosen: "curved trajectories ... by setting arbitrary linear and angular velocities"
+        start: [0.0, 0.0, 90.0]
+        speed_mps: 0.1
+        segments:
+          - [8.0, 0.0]           # straight
+          - [12.0, 15.0]         # a left turn of 180 deg
+          - [1.0, -5.0]          # a gentle right turn to the end
+    exp_2:                       # Fig. 3.63: four UAVs, 40 s, one lands at 15 s
+      <<: *exp
+      duration_s: 40.0           # Fig. 3.63 caption: "duration: 40 s"
+      initial_positions_m:       # chosen
+        - [-0.8, -0.6]
+        - [0.8, -0.5]
+        - [0.0, 0.9]
+        - [-0.9, 0.6]
+      target:                    # chosen: a straight, one circle of radius 0.4 m, a straight
+        start: [0.0, 0.0, 90.0]
+        speed_mps: 0.1
+        segments:
+          - [8.0, 0.0]
+          - [25.132741228718345, 14.32394487827058]  # omega = 0.25 rad/s for one full turn
+          - [1.0, 0.0]
+      failures:
+        - {uav: 2, time_s: 15.0} # Sec. 3.6.3 results: "At t = 15 s, one UAV stops tracking and lands" (the set-up
+                                 # text says "after 30 s": errata); which UAV: chosen
 quaternion:                      # Sec. 3.2, quaternion-based stabilization of a nonholonomic robot
   scenarios:
     portrait_negative: &portrait # Fig. 3.13a: reduced system (3.32)-(3.33), k_w < k_v < 0
@@ -734,6 +782,36 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s
       cpu_fraction: 1.0          # chosen: tuned CPU cap = Ts (a step must at least finish within its sample)
       configurations: [tuned, rti]   # tuned IPOPT (first: success_fraction) and the real-time iteration with HPIPM
+    # ---- distributed NMPC (beyond the dissertation; mamp.nmpc.distributed, docs/distributed-nmpc.md) ----
+    distributed_random: &distributed   # the scale study's random swaps, each robot solving its own NLP
+      kind: distributed
+      base:
+        <<: *pose
+        ts_s: 0.2                # as the scale study (the centralized reference of the comparison)
+        horizon: 25              # as the scale study: a 5-s horizon
+        solver: tuned            # unused (robot_solver below)
+        prediction: exact        # chosen: the safety argument needs the prediction model to be the plant
+        max_duration_s: 30.0     # replaced by the sweep's cap below
+      layout: random             # the scale study's generator: jittered circle, antipodal goals
+      robot_counts: [2, 6, 12]   # chosen: the default sweep (CPU budget: about 0.5 CPU-min per layout, measured)
+      full_sweep: false          # true: the longer campaign below (about 15 CPU-min per layout)
+      full_robot_counts: [2, 4, 6, 8, 12, 16, 24]   # the issue's sweep
+      seeds: [1, 2, 3]           # the issue: at least 3 seeds per m
+      radius_m: 1.5              # as the scale study
+      max_duration_s: 30.0       # chosen: 3 m at 0.22 m/s takes 14 s; room for detours
+      coordination: jacobi       # chosen by measurement (docs/distributed-nmpc.md): one parallel round, latency = slowest robot
+      rounds: 1                  # chosen: more rounds oscillate in head-on pairs (tests) and multiply the latency
+      max_neighbours: 8          # chosen: slots per robot NLP (the commit test checks every robot anyway)
+      robot_solver: fatrop       # chosen by measurement (docs/distributed-nmpc.md): the engine's FATROP, 3x faster than tuned IPOPT per robot
+      robot_max_iter: 50         # chosen: FATROP has no CPU cap; 50 iterations bound a solve (a capped solve falls back, safely)
+      cpu_fraction: 0.25         # robot_solver tuned only: each solve capped at Ts/4 CPU
+      stall_window_s: 2.0        # chosen: a robot that gained < 1 cm towards its goal over 2 s ...
+      stall_hold_s: 2.0          # ... aims to its right for 2 s ...
+      detour_m: 0.5              # ... at a waypoint 0.5 m to its right (StallDetour)
+      target_max_robots: 12      # the issue: the targets hold at every m <= 12
+    distributed_circle:          # circle swaps: evenly spaced starts (a seeded rotation), antipodal goals
+      <<: *distributed
+      layout: circle
 
 nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barrier conditions, trajectory tracking
   scenarios:
@@ -785,9 +863,10 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     cross_obs_dist:
       <<: *cross
       constraint: distance       # Sec. 3.3's distance constraints instead of CBCs
-    cross_obs_dcbc01:            # on demand (not in the default pipeline: CPU budget)
-      <<: *cross
-      form: discrete             # alternative: discrete-time CBC, beta = 0.1 per step
+    # on demand (CPU budget): the discrete form on Intersection Cross and Lane Merging, a = 0.1 m:
+    #   mamp run nmpc_cbf cross_obs_cbc01 --set form=discrete --outdir /tmp/cbf
+    #   mamp run nmpc_cbf merge_obs_cbc01 --set form=discrete --outdir /tmp/cbf
+    #   mamp run nmpc_cbf change_obs_cbc01 --set offset_a_m=0.1 --outdir /tmp/cbf
     cross_free_cbc01:
       <<: *cross
       obstacles: []              # Sec. 3.4.3: the same scenario without obstacles
@@ -807,9 +886,6 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     merge_obs_dist:
       <<: *merge
       constraint: distance
-    merge_obs_dcbc01:            # on demand (not in the default pipeline: CPU budget)
-      <<: *merge
-      form: discrete
     merge_free_cbc01:
       <<: *merge
       obstacles: []
@@ -838,9 +914,6 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     change_obs_cbc01_a002:       # the offset a (not given): swept on Lane Changing with obstacles, beta = 0.1
       <<: *change
       offset_a_m: 0.02           # chosen
-    change_obs_cbc01_a010:       # on demand (not in the default pipeline: CPU budget)
-      <<: *change
-      offset_a_m: 0.1            # chosen
     change_obs_cbc01_a015:
       <<: *change
       offset_a_m: 0.15           # chosen (the largest a whose starts keep clear of obstacle 3)

@@ -41,7 +41,8 @@ SUMMARY = (
     "(feedforward PD on s_i = e_i + Lambda e_i' plus the gradient of V = r + a/r). The MATLAB scenarios "
     "(3 UAVs; 5 UAVs with a failure at 20 s) and the Gazebo scenarios (3 UAVs; 4 UAVs with a failure at "
     "30 s) are run with the same double-integrator simulation: Gazebo and the Crazyflie experiments are not "
-    "reproducible here. A failed UAV falls to the ground and leaves the others' potential. The closed loop "
+    "reproducible here; the experiments' scenarios (one UAV for 20 s, three for 30 s, four for 40 s with a failure at 15 s) "
+    "are drawn as simulated counterparts of Figs 3.58 and 3.61-3.63. A failed UAV falls to the ground and leaves the others' potential. The closed loop "
     "is integrated with DOP853 at rtol 1e-11, so H of Eq. 3.122 is checked against Eq. 3.123 on the "
     "trajectory, and the centroid against its exact linear dynamics (Eq. 3.128). Gains, mass, a, start "
     "positions and the target's plan are not given and are chosen (m = 1 as in the analysis; errata). The "
@@ -55,6 +56,17 @@ FAILURE = ("The failure is the caption's small black circle, filled white with a
 CENTRE = ("Panel (b) draws the target's whole path, from the same start as (a); the centre of the UAVs is drawn from "
           "the end of take-off (t = 8 s, diamonds), when tracking starts: the target has then driven 0.8 m "
           "(0.1 m/s for 8 s), which is where the centre's curve begins.")
+
+EXPERIMENT_NOTE = ("Simulated, not the experiment: the double-integrator simulation of Eq. 3.114 with the law of "
+                   "Eq. 3.116-3.118 (the gains of the MATLAB scenarios, chosen), with the experiment's UAV count and "
+                   "duration, a 4-s take-off to 0.5 m and a chosen target plan and ground starts; the Crazyflie "
+                   "experiment (low-level position control, flow-deck state estimation, 5-Hz filtered logs) is not "
+                   "reproduced (uav.experiment_* are not-computational).")
+ONE_UAV = ("With one UAV there is no potential term: the UAV converges to the target raised to the flight altitude, "
+           "which is the 'specific distance' it keeps.")
+CENTRE_EXP = ("Panel (b) draws the centre of the flying UAVs from the end of take-off (t = 4 s, diamonds). A centre "
+              "that does not end within the 2-cm reconvergence tolerance, and a pair of UAVs closer than the 0.1-m "
+              "safety distance, would be marked (the legend lists the marks drawn).")
 
 STUDY = Study(
     id="uav",
@@ -79,6 +91,26 @@ STUDY = Study(
                    "(b) Target and Center of UAV Formation.", ("gazebo_2",), figures.fig_3_60,
                    note="Gazebo is not run: the double-integrator simulation with the Gazebo scenario's UAV count, "
                         "failure time and duration. " + START + " " + CENTRE + " " + FAILURE),
+        FigureSpec("fig_3_58_sim", "Simulated counterpart of Fig. 3.58 (in the dissertation an experiment figure with "
+                   "the caption of Fig. 3.61): Scenario 1: One UAV Tracking the Ground Mobile Target. Total Duration: 20 "
+                   "seconds. (a) Positions of the target and the UAV against time; (b) the UAV's distance to the target.",
+                   ("exp_one_uav",), figures.fig_3_58_sim, note=EXPERIMENT_NOTE + " " + ONE_UAV),
+        FigureSpec("fig_3_61_sim", "Simulated counterpart of Fig. 3.61 (an experiment in the dissertation): Scenario 1: "
+                   "One UAV Tracking the Ground Mobile Target. Total Duration: 20 Seconds. The start and end points of "
+                   "the UAV and the target are pointed out.", ("exp_one_uav",), figures.fig_3_61_sim,
+                   note=EXPERIMENT_NOTE + " " + ONE_UAV + " " + START),
+        FigureSpec("fig_3_62_sim", "Simulated counterpart of Fig. 3.62 (an experiment in the dissertation): Robot "
+                   "Trajectories During an Experimental Trial (Duration: 30 s) of Scenario 1. (a) Target and UAV "
+                   "trajectories; (b) Target and Center of the UAVs.", ("exp_1",), figures.fig_3_62_sim,
+                   note=EXPERIMENT_NOTE + " Three UAVs, 30 s. " + START + " " + CENTRE_EXP),
+        FigureSpec("fig_3_63_sim", "Simulated counterpart of Fig. 3.63 (an experiment in the dissertation): Robot "
+                   "trajectories during an experimental trial (duration: 40 s) of Scenario 2. The position at which one "
+                   "UAV fails is indicated by a small black circle. (a) Target and UAV trajectories; (b) Target and "
+                   "Center of the UAVs; (c, added) distance of the centre from the target.", ("exp_2",),
+                   figures.fig_3_63_sim,
+                   note=EXPERIMENT_NOTE + " Four UAVs, 40 s; UAV 2 lands at t = 15 s (the results text; the set-up text "
+                        "says after 30 s, errata). " + START + " " + FAILURE + " The black arrows of the text point at "
+                        "it. " + CENTRE_EXP),
         FigureSpec("fig_3_lyapunov", "Not in the dissertation: H of Eq. 3.122 (left) and the centroid error of "
                    "Eq. 3.129 (right) over the four scenarios; H falls on every failure-free interval and drops "
                    "when a failed UAV leaves the sum.", figures.SCENARIOS, figures.fig_3_lyapunov,
