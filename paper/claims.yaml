@@ -5952,6 +5952,11 @@
     max: 1.01
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+  known_failure:
+    reason: 'One Gauss-Newton QP per sample is an approximate step: where the four (or six) robots negotiate the centre the real-time iteration lags the converged plan and the closed loop pays for it; a second QP per sample (sqp2) brings the same run within 1 % (nmpc_pose.sqp2_cost_sc1_sim), so the gap is the iteration budget of the RTI. Expected from the mechanism: above the band, at most 10 % above the reference.'
+    evidence: tests/test_nmpc_structured.py::test_the_real_time_iterations_cost_gap_is_its_iteration_budget
+    expected: {min: 1.01, max: 1.1}
+
 - id: nmpc_pose.sqp2_no_failures_sc1_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -6164,6 +6169,11 @@
     max: 1.01
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+  known_failure:
+    reason: 'One Gauss-Newton QP per sample is an approximate step: where the four (or six) robots negotiate the centre the real-time iteration lags the converged plan and the closed loop pays for it; a second QP per sample (sqp2) brings the same run within 1 % (nmpc_pose.sqp2_cost_sc3_sim), so the gap is the iteration budget of the RTI. Expected from the mechanism: above the band, at most 10 % above the reference.'
+    evidence: tests/test_nmpc_structured.py::test_the_real_time_iterations_cost_gap_is_its_iteration_budget
+    expected: {min: 1.01, max: 1.1}
+
 - id: nmpc_pose.sqp2_no_failures_sc3_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -6230,6 +6240,11 @@
     min: 1.0
   band_reason: The same predicate as nmpc_pose.scale_success, fixed before the run.
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+  known_failure:
+    reason: 'The real-time iteration has no failed step in any case (the robust step rescues the QPs a measured pair makes infeasible), but two mechanisms of Eq. 3.69 itself remain, as in nmpc_pose.scale_success: at Ts = 0.2 s the exact plant ends up to about 2.5 cm per pair closer than the Euler prediction (pairs at 0.279-0.289 m for d_min = 0.3 m, beyond the 1-cm tolerance), and without terminal cost robots stop at lateral-offset equilibria (m = 8 and 12: 0.11-0.15 m from a goal). Expected: some cases fail, at most half succeed.'
+    evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_misses_the_exact_plant_by_more_than_the_band_at_ts_0_35
+    expected: {min: 0.0, max: 0.5}
+
 - id: nmpc_pose.scale_rti_median
   study: nmpc_pose
   where: issue target (engine real time at scale)

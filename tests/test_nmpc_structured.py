@@ -156,3 +156,17 @@ def test_a_failed_real_time_step_is_rescued_by_soft_rows_and_counted():
     assert runs[1e5].success and runs[1e5].status.startswith("Rescued_Soft") and runs[1e5].max_slack > 0
     with pytest.raises(ParameterError, match="rescue_soft_weight needs a constraint piece"):
         NmpcController(spec(2, constraints=()), rti_config(rescue_soft_weight=1e5))
+
+
+def test_the_real_time_iterations_cost_gap_is_its_iteration_budget():
+    """Evidence for nmpc_pose.rti_cost_*: on Scenario 1's first 150 steps (where the robots negotiate the
+    centre), one Gauss-Newton QP per sample costs more than 1 % above the reference's closed loop, and a
+    second QP per sample (sqp2) closes most of the gap: the gap is the RTI's budget, not the transcription."""
+    import yaml
+    from mamp.nmpc_pose.settings import pose_from_params
+    from mamp.nmpc_pose.simulation import closed_loop_cost, run_pose
+    with open("workflow/config/config.yaml") as f:
+        s = pose_from_params(yaml.safe_load(f)["nmpc_pose"]["scenarios"]["sc1_sim"])
+    cost = {c: closed_loop_cost(s, run_pose(s, solver=c, max_steps=150)) for c in ("reference", "rti", "sqp2")}
+    rti, sqp2 = cost["rti"] / cost["reference"] - 1, cost["sqp2"] / cost["reference"] - 1
+    assert rti > 0.01 and abs(sqp2) < 0.01 and rti > 5 * abs(sqp2)
