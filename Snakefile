@@ -25,6 +25,9 @@ for study_id in STUDY_MODULES:
     include: f"workflow/rules/{study_id}.smk"
 
 
+include: "workflow/rules/campaigns.smk"
+
+
 include: "workflow/rules/claims.smk"
 
 
@@ -34,5 +37,6 @@ rule all:
         ALL_FIGURES,
         ALL_TABLES,
         ALL_BENCHMARKS,
+        ALL_CAMPAIGNS,
         "tables/claims.csv",
         "paper/report.html",

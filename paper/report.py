@@ -132,6 +132,31 @@ if PENDING_STUDIES:
     ))
 
 # %% [markdown]
+# ## Robustness campaigns
+# Beyond the dissertation, which shows each method on a few hand-picked starts: many seeded runs of one
+# study's method on random problems (`campaigns` in `workflow/config/config.yaml`; run i of every variant uses
+# seed + i, so the variants meet the same problems). Success rates carry the Wilson 95 % interval; a run that
+# raised or exceeded its time limit counts as a failed run (a non-success), never as a pipeline error. These
+# are the small campaigns of `snakemake all`; `--config campaign=full` runs the full ones (meant for a cluster,
+# see the README).
+
+# %%
+from mamp.repro.campaign import campaign_cpu_seconds, campaign_from_config
+from mamp.repro.config import load_config
+
+_config = load_config()
+for _name in _config["campaigns"]:
+    _c = campaign_from_config(_config, _name)
+    _cpu = campaign_cpu_seconds(paths.results_dir(), _name, _config["campaign"])
+    display(Markdown(f"### `{_name}` (study `{_c.study}`): {_c.title}\n\n{_c.runs} runs per variant, seeds "
+                     f"{_c.seed} to {_c.seed + _c.runs - 1}; {_cpu:.0f} CPU-seconds of runs on this machine."))
+    _md = paths.table_file(f"campaigns/{_name}", "md")
+    display(Markdown(_md.read_text() if _md.is_file() else f"`{_md}` missing"))
+    display(HTML(R.figure_html(f"campaigns/{_name}", "Rates per run with Wilson 95 % intervals (bars) and the "
+                               "empirical CDF of each distribution over the completed runs, by variant. Full table: "
+                               f"tables/campaigns/{_name}.csv, every run: tables/campaigns/{_name}_runs.csv.")))
+
+# %% [markdown]
 # ## Errata: ambiguities and the readings chosen
 
 # %%

@@ -205,6 +205,70 @@ def cmd_check(args: argparse.Namespace) -> int:
     return 1 if problems else 0
 
 
+def _campaign(args: argparse.Namespace):
+    from mamp.repro.campaign import campaign_from_config, check_campaign
+
+    config = json.loads(args.config_json) if args.config_json else load_config(args.config)
+    size = args.size or config.get("campaign", "small")
+    campaign = campaign_from_config(config, args.name, size)
+    check_campaign(campaign)
+    return campaign, size
+
+
+def cmd_campaign_batch(args: argparse.Namespace) -> int:
+    """One batch of a campaign: every run's record (a failed run is a record, not an error)."""
+    from mamp.repro.campaign import batch_path, batch_spec, run_batch, write_batch
+
+    if args.spec_json:
+        spec, size = json.loads(args.spec_json), args.size or "small"
+    else:
+        campaign, size = _campaign(args)
+        spec = batch_spec(campaign, args.variant, args.index)
+    if (spec["campaign"], spec["variant"], spec["batch"]) != (args.name, args.variant, args.index):
+        raise MampError(f"--spec-json is batch {spec['batch']} of {spec['campaign']}/{spec['variant']}, not "
+                        f"{args.index} of {args.name}/{args.variant}")
+    out = args.out or batch_path(paths.results_dir(), args.name, size, args.variant, args.index)
+    payload = run_batch(spec)
+    write_batch({**payload, "size": size}, out)
+    failed = [r for r in payload["runs"] if r["status"] != "ok"]
+    print(f"{out}: {len(payload['runs'])} runs, {len(failed)} failed")
+    for record in failed:
+        print(f"  seed {record['seed']}: {record['status']}: {record['error']}")
+    return 0
+
+
+def cmd_campaign_aggregate(args: argparse.Namespace) -> int:
+    """The campaign's runs table, summary table (rates with Wilson intervals) and ECDF figure."""
+    from mamp.repro.campaign import aggregate, campaign_figure, compact_summary, get_runner, read_batches, run_table
+    from mamp.repro.style import save_figure
+
+    campaign, size = _campaign(args)
+    runner = get_runner(campaign.study, campaign.runner)
+    variants = list(campaign.variants)
+    runs = run_table(read_batches(args.batches), runner, variants)
+    expected = campaign.runs * len(variants)
+    if len(runs) != expected:
+        raise MampError(f"campaign {campaign.name}: {len(runs)} run records in the batches, expected {expected}")
+    summary = aggregate(runs, runner, variants)
+    summary.insert(1, "size", size)
+    name = f"campaigns/{campaign.name}"
+    root = args.root
+    runs_path = paths.table_file(f"{name}_runs", "csv", root)
+    runs_path.parent.mkdir(parents=True, exist_ok=True)
+    runs.to_csv(runs_path, index=False, float_format="%.10g")
+    save_table(summary, paths.table_file(name, "csv", root), paths.table_file(name, "md", root), campaign.title)
+    paths.table_file(name, "md", root).write_text(  # the md: the compact reading of the csv
+        f"**{campaign.title}** ({size} campaign)\n\n" + compact_summary(summary, runner).to_markdown(index=False) + "\n")
+    fig, data = campaign_figure(runs, summary, runner, variants, campaign.title)
+    for path in [runs_path, paths.table_file(name, "csv", root), *save_figure(fig, data, name, root)]:
+        print(path)
+    rate = runner.success
+    for _, row in summary.iterrows():
+        print(f"  {row['variant']}: {rate} {row[rate + '_count']}/{row['runs']} = {row[rate + '_rate']:.3f} "
+              f"[{row[rate + '_ci_low']:.3f}, {row[rate + '_ci_high']:.3f}], failed runs {row['errors'] + row['timeouts']}")
+    return 0
+
+
 def cmd_report(args: argparse.Namespace) -> int:
     from mamp.repro.report import render_report
 
@@ -241,6 +305,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("name")
     p.add_argument("--root", type=Path, help="project root for the outputs")
     p.set_defaults(func=cmd_bench)
+    for name, func, helptext in (("campaign-batch", cmd_campaign_batch, "run one batch of a campaign's seeds"),
+                                 ("campaign-aggregate", cmd_campaign_aggregate,
+                                  "aggregate a campaign's batches into tables/ and figures/campaigns/")):
+        p = sub.add_parser(name, help=helptext)
+        p.add_argument("name", help="campaign name (campaigns.<name> in the config)")
+        if name == "campaign-batch":
+            p.add_argument("variant")
+            p.add_argument("index", type=int, help="batch number, from 0")
+            p.add_argument("--out", type=Path, help="batch file (default results/campaigns/<name>/<size>/...)")
+            p.add_argument("--spec-json", help="the batch's specification (seeds, parameters) as the workflow "
+                                               "passes it, instead of the config")
+        else:
+            p.add_argument("--batches", type=Path, nargs="+", required=True, help="every batch file")
+            p.add_argument("--root", type=Path, help="where tables/ and figures/ go (default this project)")
+        p.add_argument("--size", choices=("small", "full"), help="campaign size (default: the config's campaign)")
+        p.add_argument("--config", type=Path, help="config file (default workflow/config/config.yaml)")
+        p.add_argument("--config-json", help="the validated config (campaign, campaigns) as JSON instead")
+        p.set_defaults(func=func)
     p = sub.add_parser("claims", help="evaluate paper/claims.yaml into tables/claims.{csv,md}; claims on runs "
                                       "with other parameters than registered, or not run, are not-applicable")
     p.add_argument("--results", type=Path, help="results root holding <study>/<scenario>/ (default results/)")

@@ -734,3 +734,110 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s
       cpu_fraction: 1.0          # chosen: tuned CPU cap = Ts (a step must at least finish within its sample)
       configurations: [tuned, rti]   # tuned IPOPT (first: success_fraction) and the real-time iteration with HPIPM
+# Robustness campaigns (beyond the dissertation): many seeded runs of one study's campaign run
+# function (mamp.<study>.campaign.RUNNERS), one Snakemake job per batch of runs, aggregated into
+# tables/campaigns/<name>.{csv,md} (success rates with Wilson 95 % intervals, value quantiles) and
+# figures/campaigns/<name>.{pdf,png,csv} (rates and ECDFs). Run i of every variant uses seed + i.
+# A run that raises or exceeds timeout_s is recorded as a failed run, never a pipeline error.
+campaign: small                  # small: the default, in `snakemake all` (CPU budget: under 2 CPU-minutes for all
+                                 # campaigns together); full: `--config campaign=full`, meant for a cluster
+campaigns:
+  quaternion_free:               # Sec. 3.2, Eq. 3.29-3.30 (Fig. 3.14) from random poses without obstacles
+    study: quaternion
+    runner: random_pose
+    title: "Eq. (3.29)-(3.30) from random initial poses without obstacles: convergence and time to 1 mm"
+    seed: 100000                 # chosen
+    runs: {small: 200, full: 20000}  # per variant
+    batch: {small: 200, full: 1000}  # runs per job (a run takes ~0.02 s here)
+    runtime_min: {small: 5, full: 30}  # SLURM time limit of one batch job [min]
+    timeout_s: 60.0              # chosen: a run is ~1000x faster
+    params:
+      k_v: -0.1                  # overridden by each variant
+      k_w: -0.5
+      rho_min_m: 0.5             # chosen: rho0 uniform in [0.5, 4] m (the span of Fig. 3.14's starts)
+      rho_max_m: 4.0
+      duration_s: 200.0          # as fig_3_14: 19 / |k_v| after beta has settled
+      samples: 2001
+      rho_tolerance_m: 1.0e-3    # as fig_3_14: converged when rho(T) < 1 mm
+      integrator: {rtol: 1.0e-10, atol: 1.0e-12}
+    variants:
+      negative: {k_v: -0.1, k_w: -0.5}   # Fig. 3.14 caption, cases 1-6
+      positive: {k_v: 0.1, k_w: 0.5}     # Fig. 3.14 caption, cases 7-12
+  quaternion_obstacles:          # Sec. 3.2, Eq. 3.44 (Fig. 3.15) among random obstacle fields
+    study: quaternion
+    runner: obstacle_field
+    title: "Eq. (3.44) among random obstacle fields, both fields and both readings of alpha: reached the goal without collision"
+    seed: 200000                 # chosen; a seed draws the same obstacles and start for every variant
+    runs: {small: 100, full: 10000}  # per variant
+    batch: {small: 100, full: 500}   # a run takes ~0.05 s here (most end early, at the goal or in contact)
+    runtime_min: {small: 5, full: 30}
+    timeout_s: 120.0             # chosen: a navigation-function run to 2000 s takes under 1 s here
+    params:
+      field_type: navigation     # overridden by each variant
+      reading: polar
+      k_v: -0.5                  # as fig_3_15_nav (chosen there: k_v of Fig. 3.16a)
+      k_w: -1.0                  # Theorem 3.2.7: k_w = 2 k_v
+      count_min: 3               # chosen: 3 to 9 obstacles (Fig. 3.15 shows 9)
+      count_max: 9
+      radius_min_m: 0.2          # chosen: radii of the Fig. 3.15 and 3.18 layouts (0.2 to 0.5 m)
+      radius_max_m: 0.5
+      gap_m: 0.1                 # chosen: obstacles, boundary and goal at least 0.1 m apart
+      goal_clearance_m: 0.5      # chosen: no obstacle within 0.5 m of the goal
+      domain_radius_m: 4.5       # Sec. 3.2.2: circular environment of radius 4.5 m (the navigation function's boundary)
+      start_radius_m: 4.3        # as the sweeps (random_radius_m)
+      start_margin_m: 0.1        # as the sweeps (random_margin_m)
+      kappa: 6.0                 # as fig_3_15_nav (chosen)
+      attraction: 1.0            # as fig_3_15_art (chosen)
+      repulsion: 0.02            # as fig_3_15_art (chosen)
+      influence_m: 0.5           # as fig_3_15_art (chosen)
+      duration_s: 2000.0         # as fig_3_15_nav; the attractive-repulsive variants use 200 s (fig_3_15_art)
+      samples: 4001
+      rho_tolerance_m: 1.0e-3    # as fig_3_15_nav
+      contact_m: 1.0e-3          # as fig_3_15_nav: clearance <= 1 mm is a collision
+      path_tolerance: 1.0e-6     # chosen: rho |sin beta|^p within 1e-6 (relative) of its start value = the obstacle-free path
+      integrator: {rtol: 1.0e-10, atol: 1.0e-12}
+    variants:
+      nav_polar: {field_type: navigation, reading: polar}
+      nav_gradient: {field_type: navigation, reading: gradient}
+      art_polar: {field_type: attractive_repulsive, reading: polar, duration_s: 200.0}
+      art_gradient: {field_type: attractive_repulsive, reading: gradient, duration_s: 200.0}
+  uav_failures:                  # Sec. 3.6, Eq. 3.116 through random UAV failures (Figs 3.57, 3.60)
+    study: uav
+    runner: random_failures
+    title: "UAVs tracking the target through 1 to N-2 random failures: every reconvergence and no collision"
+    seed: 300000                 # chosen
+    runs: {small: 8, full: 2000}     # per variant
+    batch: {small: 8, full: 50}      # a run takes ~1-2 s here
+    runtime_min: {small: 5, full: 30}
+    timeout_s: 300.0             # chosen: a run takes ~1-2 s here
+    params:                      # the failure_sweep scenario's base run (matlab_1 with its looser integrator)
+      law: dissertation
+      gains: {m: 1.0, k1: 1.0, lam: 1.0, k2: 1.0, a: 1.0}   # as matlab_1 (chosen there)
+      duration_s: 70.0           # as failure_sweep
+      takeoff_s: 8.0
+      altitude_m: 1.0
+      gravity_mps2: 9.81
+      initial_positions_m: [[0.0, 0.0], [1.0, 0.0]]   # unused: drawn per seed in start_box_m
+      target:                    # as matlab_1
+        start: [0.0, 0.0, 0.0]
+        speed_mps: 0.2
+        segments:
+          - [12.0, 0.0]
+          - [15.707963267948966, 22.918311805232928]
+          - [15.0, -6.0]
+          - [1.0, 0.0]
+      failures: []               # unused: drawn per seed
+      sample_dt_s: 0.05          # as failure_sweep
+      reconvergence_tolerance_m: 0.02
+      settle_window_s: 5.0
+      integrator: {rtol: 1.0e-9, atol: 1.0e-10}   # as failure_sweep
+      failure_window_s: [15.0, 50.0]   # as failure_sweep
+      min_failure_gap_s: 8.0
+      start_box_m: 3.0
+      min_start_distance_m: 0.8
+      n_uavs: 5                  # overridden by each variant
+      collision_distance_m: 0.1  # chosen: flying UAVs closer than 0.1 m (a Crazyflie's span) collide
+    variants:
+      n4: {n_uavs: 4}
+      n5: {n_uavs: 5}
+      n6: {n_uavs: 6}

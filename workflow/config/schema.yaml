@@ -2,8 +2,15 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus, omni, uav, quaternion, octopus, nmpc_pose]
+required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, campaign, campaigns]
 properties:
+  campaign:
+    description: Size of every robustness campaign (small in `snakemake all`; full with --config campaign=full).
+    enum: [small, full]
+  campaigns:
+    description: Robustness campaigns by name; a campaign's params are validated by its study's runner before any job.
+    type: object
+    additionalProperties: {$ref: "#/$defs/campaign"}
   consensus:
     description: Sec. 2.1, consensus control of a planar soft robot.
     type: object
@@ -142,6 +149,32 @@ properties:
               then: {$ref: "#/$defs/nmpc_pose_scale"}
 
 $defs:
+  campaign:
+    type: object
+    additionalProperties: false
+    required: [study, runner, title, seed, runs, batch, runtime_min, timeout_s, params, variants]
+    properties:
+      study: {type: string}
+      runner: {type: string}
+      title: {type: string}
+      seed: {type: integer, minimum: 0}
+      runs: {$ref: "#/$defs/campaign_sizes"}
+      batch: {$ref: "#/$defs/campaign_sizes"}
+      runtime_min: {$ref: "#/$defs/campaign_sizes"}
+      timeout_s: {type: number, exclusiveMinimum: 0}
+      params: {type: object}
+      variants:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9_]+$"}
+        additionalProperties: {type: object}
+  campaign_sizes:
+    type: object
+    additionalProperties: false
+    required: [small, full]
+    properties:
+      small: {type: integer, minimum: 1}
+      full: {type: integer, minimum: 1}
   positive: {type: number, exclusiveMinimum: 0}
   point: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
   integrator:

@@ -42,6 +42,7 @@ rule report:
         ALL_FIGURES,
         ALL_TABLES,
         ALL_BENCHMARKS,
+        ALL_CAMPAIGNS,
         "tables/claims.csv",
         "paper/report.py",
         "paper/errata.yaml",

@@ -1,0 +1,94 @@
+# Robustness campaigns (config: campaign, campaigns; code: mamp.repro.campaign and each study's
+# campaign module): one job per batch of seeded runs, then one aggregation job per campaign.
+#   snakemake --cores 2 campaigns                      the small campaigns (also part of `all`)
+#   snakemake --cores 2 campaigns --config campaign=full   the full ones (meant for a cluster)
+# A run that fails is a record in its batch file, never a failed job; a killed campaign
+# restarted reruns only the batches whose files are missing.
+from mamp.repro.campaign import batch_spec, campaign_from_config, check_campaign
+
+CAMPAIGN_SIZE = config["campaign"]
+CAMPAIGNS = {name: campaign_from_config(config, name, CAMPAIGN_SIZE) for name in config["campaigns"]}
+for _campaign in CAMPAIGNS.values():
+    check_campaign(_campaign)  # every variant's parameters, before any job runs
+
+
+def campaign_batch_files(name):
+    c = CAMPAIGNS[name]
+    return [f"results/campaigns/{name}/{CAMPAIGN_SIZE}/{variant}/batch_{index:04d}.json"
+            for variant in c.variants for index in range(c.batches())]
+
+
+def campaign_outputs(name):
+    return (table_files(f"campaigns/{name}") + [f"tables/campaigns/{name}_runs.csv"]
+            + figure_files(f"campaigns/{name}"))
+
+
+def campaign_batch_spec(wildcards):
+    return json.dumps(batch_spec(CAMPAIGNS[wildcards.campaign], wildcards.variant, int(wildcards.index)),
+                      sort_keys=True)
+
+
+def campaign_config_json(wildcards):
+    # not sorted: the order of the variants is the order of the tables and figures
+    return json.dumps({"campaign": CAMPAIGN_SIZE, "campaigns": {wildcards.campaign: config["campaigns"][wildcards.campaign]}})
+
+
+ALL_CAMPAIGNS = [f for name in CAMPAIGNS for f in campaign_outputs(name)]
+
+
+wildcard_constraints:
+    campaign="|".join(CAMPAIGNS) or "^$",
+    size="small|full",
+    index="[0-9]{4}",
+
+
+rule campaign_batch:
+    message:
+        "Campaign {wildcards.campaign} ({wildcards.size}): {wildcards.variant}, batch {wildcards.index}"
+    input:
+        lambda wc: study_sources(CAMPAIGNS[wc.campaign].study),
+        "src/mamp/repro/campaign.py",
+    output:
+        "results/campaigns/{campaign}/{size}/{variant}/batch_{index}.json",
+    params:
+        spec=campaign_batch_spec,  # the batch's seeds and parameters: a change reruns this batch only
+    threads: 1
+    resources:
+        runtime=lambda wc: CAMPAIGNS[wc.campaign].runtime_min,
+        mem_mb=1000,
+    log:
+        "logs/campaigns/{campaign}/{size}/{variant}/batch_{index}.log",
+    shell:
+        "{PY} -m mamp campaign-batch {wildcards.campaign} {wildcards.variant} {wildcards.index} "
+        "--size {wildcards.size} --spec-json {params.spec:q} --out {output} > {log} 2>&1"
+
+
+rule campaign_aggregate:
+    message:
+        "Aggregating campaign {wildcards.campaign}"
+    input:
+        batches=lambda wc: campaign_batch_files(wc.campaign),
+        code=["src/mamp/repro/campaign.py", "src/mamp/repro/style.py"],
+    output:
+        csv="tables/campaigns/{campaign}.csv",
+        md="tables/campaigns/{campaign}.md",
+        runs="tables/campaigns/{campaign}_runs.csv",
+        pdf="figures/campaigns/{campaign}.pdf",
+        png="figures/campaigns/{campaign}.png",
+        data="figures/campaigns/{campaign}.csv",
+    params:
+        config=campaign_config_json,
+    threads: 1
+    resources:
+        runtime=10,
+        mem_mb=2000,
+    log:
+        "logs/campaigns/{campaign}/aggregate.log",
+    shell:
+        "{PY} -m mamp campaign-aggregate {wildcards.campaign} --size " + CAMPAIGN_SIZE
+        + " --config-json {params.config:q} --batches {input.batches} > {log} 2>&1"
+
+
+rule campaigns:
+    input:
+        ALL_CAMPAIGNS,
