@@ -35,6 +35,7 @@ from mamp.repro.errors import ConfigError, MampError
 SIZES = ("small", "full")
 STATUSES = ("ok", "error", "timeout")
 RESULTS_SUBDIR = "campaigns"
+LINESTYLES = ("-", "--", "-.", ":")  # ECDFs of variants that coincide stay visible
 
 
 @dataclass(frozen=True)
@@ -357,7 +358,7 @@ def campaign_figure(runs: pd.DataFrame, summary: pd.DataFrame, runner: Runner, v
         ok = runs[(runs["variant"] == variant) & (runs["status"] == "ok")]
         for p, key in enumerate(runner.plotted, start=1):
             values, cdf = ecdf(pd.to_numeric(ok[key], errors="coerce").to_numpy(dtype=float))
-            axes[p].step(values, cdf, where="post", color=colour, label=label)
+            axes[p].step(values, cdf, where="post", color=colour, label=label, ls=LINESTYLES[j % len(LINESTYLES)])
             rows += [{"panel": key, "variant": variant, "quantity": key, "x": v, "y": c} for v, c in zip(values, cdf)]
     axes[0].set_xticks(np.arange(len(rate_keys)), [k.replace("_", " ") for k in rate_keys], rotation=20, ha="right")
     axes[0].set_ylim(0.0, 1.05)
@@ -371,8 +372,7 @@ def campaign_figure(runs: pd.DataFrame, summary: pd.DataFrame, runner: Runner, v
         axes[p].set_title(f"ECDF of {quantity_label(key, unit).split(' [')[0]}", fontsize=9)
     handles, labels = axes[0].get_legend_handles_labels()
     fig.suptitle(title, fontsize=9)
-    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.94), ncol=min(len(variants), 4), fontsize=7)
-    fig.tight_layout(rect=(0, 0, 1, 0.84))
+    fig.legend(handles, labels, loc="outside lower center", ncol=min(len(variants), 4), fontsize=7)
     return fig, pd.DataFrame(rows)
 
 
