@@ -4,36 +4,7 @@
 #   snakemake --cores 2 campaigns --config campaign=full   the full ones (meant for a cluster)
 # A run that fails is a record in its batch file, never a failed job; a killed campaign
 # restarted reruns only the batches whose files are missing.
-from mamp.repro.campaign import batch_spec, campaign_from_config, check_campaign
-
-CAMPAIGN_SIZE = config["campaign"]
-CAMPAIGNS = {name: campaign_from_config(config, name, CAMPAIGN_SIZE) for name in config["campaigns"]}
-for _campaign in CAMPAIGNS.values():
-    check_campaign(_campaign)  # every variant's parameters, before any job runs
-
-
-def campaign_batch_files(name):
-    c = CAMPAIGNS[name]
-    return [f"results/campaigns/{name}/{CAMPAIGN_SIZE}/{variant}/batch_{index:04d}.json"
-            for variant in c.variants for index in range(c.batches())]
-
-
-def campaign_outputs(name):
-    return (table_files(f"campaigns/{name}") + [f"tables/campaigns/{name}_runs.csv"]
-            + figure_files(f"campaigns/{name}"))
-
-
-def campaign_batch_spec(wildcards):
-    return json.dumps(batch_spec(CAMPAIGNS[wildcards.campaign], wildcards.variant, int(wildcards.index)),
-                      sort_keys=True)
-
-
-def campaign_config_json(wildcards):
-    # not sorted: the order of the variants is the order of the tables and figures
-    return json.dumps({"campaign": CAMPAIGN_SIZE, "campaigns": {wildcards.campaign: config["campaigns"][wildcards.campaign]}})
-
-
-ALL_CAMPAIGNS = [f for name in CAMPAIGNS for f in campaign_outputs(name)]
+# The campaigns, their batch files and outputs: CAMPAIGNS, campaign_* and ALL_CAMPAIGNS in common.smk.
 
 
 wildcard_constraints:
@@ -56,6 +27,8 @@ rule campaign_batch:
     resources:
         runtime=lambda wc: CAMPAIGNS[wc.campaign].runtime_min,
         mem_mb=1000,
+    conda:
+        CONDA_ENV
     log:
         "logs/campaigns/{campaign}/{size}/{variant}/batch_{index}.log",
     shell:
@@ -82,11 +55,13 @@ rule campaign_aggregate:
     resources:
         runtime=10,
         mem_mb=2000,
+    conda:
+        CONDA_ENV
     log:
         "logs/campaigns/{campaign}/aggregate.log",
     shell:
-        "{PY} -m mamp campaign-aggregate {wildcards.campaign} --size " + CAMPAIGN_SIZE
-        + " --config-json {params.config:q} --batches {input.batches} > {log} 2>&1"
+        "{PY} -m mamp campaign-aggregate {wildcards.campaign} --config-json {params.config:q} "
+        "--batches {input.batches} > {log} 2>&1"
 
 
 rule campaigns:

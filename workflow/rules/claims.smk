@@ -5,21 +5,19 @@ from mamp.repro.claims import load_claims
 REPORT_TIMEOUT = 900  # seconds for the whole report; each cell also has a 600 s limit
 
 
-def claim_metric_files():
-    refs = {(c.study, scenario) for c in load_claims() for scenario, _ in c.references()}
-    return sorted(f"results/{study}/{scenario}/metrics.json" for study, scenario in refs)
-
-
 rule claims:
     message:
         "Checking every claim against its band"
     input:
-        claim_metric_files(),
+        # every metrics.json a claim reads
+        sorted({f"results/{c.study}/{s}/metrics.json" for c in load_claims() for s, _ in c.references()}),
         "paper/claims.yaml",
         "src/mamp/repro/claims.py",
     output:
         csv="tables/claims.csv",
         md="tables/claims.md",
+    conda:
+        CONDA_ENV
     log:
         "logs/claims.log",
     shell:
@@ -31,8 +29,12 @@ rule check:
         "Failing if any claim failed"
     input:
         "tables/claims.csv",
-    shell:
-        "{PY} -m mamp check --table {input}"
+    conda:
+        CONDA_ENV
+    log:
+        "logs/check.log",
+    shell:  # shown on the terminal too: the failing claims are what the user runs this for
+        "{PY} -m mamp check --table {input} 2>&1 | tee {log}"
 
 
 rule report:
@@ -50,7 +52,11 @@ rule report:
         [str(p) for study in all_studies() for p in (SRC / study.id).glob("observations.py")],
     output:
         "paper/report.html",
+    conda:
+        CONDA_ENV
+    params:
+        timeout=REPORT_TIMEOUT,
     log:
         "logs/report.log",
     shell:
-        "timeout {REPORT_TIMEOUT} {PY} -m mamp report > {log} 2>&1"
+        "timeout {params.timeout} {PY} -m mamp report > {log} 2>&1"

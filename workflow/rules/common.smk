@@ -1,13 +1,26 @@
 # Generic rules: simulate a scenario, draw a figure, build a table. Studies declare their
 # scenarios (config), figures and tables (mamp.<study>.STUDY); their rule files name the
 # targets. Every rule calls the command line `python -m mamp`, as a user would.
+# Lint (mixed rules and functions): this file is where the generic rules live beside the input
+# functions they share with every study's rule file (docs/architecture.md); the other rule files
+# hold rules only.
 import json
 from pathlib import Path
 
+from snakemake.settings.types import DeploymentMethod
+
+from mamp.repro.campaign import batch_spec, campaign_from_config, check_campaign
 from mamp.studies import (STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table, get_study,
                           scenario_threads)
 
-PY = sys.executable
+# The software environment of every rule: locally the interpreter running Snakemake (.venv); with
+# --software-deployment-method conda (the SLURM profile) the `python` of workflow/envs/mamp.yaml.
+# Lint: the shell commands use this global PY. Passing it as a param would make it a rerun trigger,
+# so moving between .venv and a cluster's conda environment would rerun every job; it is not an input.
+CONDA_ENV = "../envs/mamp.yaml"  # relative to this folder (workflow/rules)
+# (in the conda environment the package is imported from this project's src/; .venv has it installed)
+PY = (f"PYTHONPATH={Path('src').resolve()} python"
+      if DeploymentMethod.CONDA in workflow.deployment_settings.deployment_method else sys.executable)
 SRC = Path("src/mamp")
 RESULT_FILES = ("data.npz", "metrics.json", "trajectory.csv", "provenance.json")
 SIMULATION_SUPPORT = [str(SRC / "repro" / f) for f in ("results.py", "provenance.py", "config.py", "errors.py",
@@ -57,6 +70,38 @@ ALL_TABLES = [f for study in all_studies() for spec in study.tables for f in tab
 ALL_BENCHMARKS = [f for study in all_studies() for spec in study.benchmarks for f in table_files(spec.name)]
 
 
+
+# ---- robustness campaigns (config: campaign, campaigns; rules: campaigns.smk)
+CAMPAIGN_SIZE = config["campaign"]
+CAMPAIGNS = {name: campaign_from_config(config, name, CAMPAIGN_SIZE) for name in config["campaigns"]}
+for _campaign in CAMPAIGNS.values():
+    check_campaign(_campaign)  # every variant's parameters, before any job runs
+
+
+def campaign_batch_files(name):
+    c = CAMPAIGNS[name]
+    return [f"results/campaigns/{name}/{CAMPAIGN_SIZE}/{variant}/batch_{index:04d}.json"
+            for variant in c.variants for index in range(c.batches())]
+
+
+def campaign_outputs(name):
+    return (table_files(f"campaigns/{name}") + [f"tables/campaigns/{name}_runs.csv"]
+            + figure_files(f"campaigns/{name}"))
+
+
+def campaign_batch_spec(wildcards):
+    return json.dumps(batch_spec(CAMPAIGNS[wildcards.campaign], wildcards.variant, int(wildcards.index)),
+                      sort_keys=True)
+
+
+def campaign_config_json(wildcards):
+    # not sorted: the order of the variants is the order of the tables and figures
+    return json.dumps({"campaign": CAMPAIGN_SIZE, "campaigns": {wildcards.campaign: config["campaigns"][wildcards.campaign]}})
+
+
+ALL_CAMPAIGNS = [f for name in CAMPAIGNS for f in campaign_outputs(name)]
+
+
 wildcard_constraints:
     study="|".join(STUDY_MODULES),
     scenario="[A-Za-z0-9_]+",
@@ -77,6 +122,8 @@ rule simulate:
         # are honoured); a change of them reruns this scenario only, a new commit does not
         spec=lambda wc: json.dumps(config[wc.study]["scenarios"][wc.scenario], sort_keys=True),
     threads: simulation_threads
+    conda:
+        CONDA_ENV
     log:
         "logs/{study}/{scenario}.log",
     shell:
@@ -94,6 +141,8 @@ rule figure:
         csv="figures/{name}.csv",
     wildcard_constraints:
         name="fig_[A-Za-z0-9_]+",
+    conda:
+        CONDA_ENV
     log:
         "logs/figures/{name}.log",
     shell:
@@ -110,6 +159,8 @@ rule table:
         md="tables/{name}.md",
     wildcard_constraints:
         name="table_[A-Za-z0-9_]+",
+    conda:
+        CONDA_ENV
     log:
         "logs/tables/{name}.log",
     shell:
@@ -126,6 +177,8 @@ rule benchmark:
         md="tables/{name}.md",
     wildcard_constraints:
         name="bench_[A-Za-z0-9_]+",
+    conda:
+        CONDA_ENV
     log:
         "logs/benchmarks/{name}.log",
     threads: workflow.cores  # a benchmark claims the whole machine: nothing runs beside it
