@@ -38,5 +38,6 @@ rule all:
         ALL_TABLES,
         ALL_BENCHMARKS,
         ALL_CAMPAIGNS,
+        EXTRA_OUTPUTS,
         "tables/claims.csv",
         "paper/report.html",

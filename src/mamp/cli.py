@@ -21,13 +21,14 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from mamp.repro import paths
+from mamp.repro import paths, progress
 from mamp.repro.config import apply_overrides, load_config, parse_yaml, scenario_params, validate_scenario
 from mamp.repro.errors import MampError, ResultsError
-from mamp.repro.provenance import provenance_record, run_applicability
+from mamp.repro.provenance import elapsed_seconds, format_duration, provenance_record, run_applicability
 from mamp.repro.results import SimulationResult, load_result, save_result, save_table
 from mamp.studies import all_studies, find_benchmark, find_figure, find_table, get_study
 
@@ -47,13 +48,16 @@ def parse_overrides(items: Sequence[str]) -> dict[str, object]:
 
 
 def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], config_path: Path | None,
-                 outdir: Path | None, params_json: str | None = None) -> tuple[SimulationResult, list[Path]]:
+                 outdir: Path | None, params_json: str | None = None, progress_interval_s: float = 10.0
+                 ) -> tuple[SimulationResult, list[Path]]:
     """Simulate one scenario and save it to ``<outdir>/<study>/<scenario>/``; returns the result and the files.
 
     The parameters come from the validated config file, or verbatim from ``params_json``
     (the workflow passes the scenario's entry of its own, already validated, config); after
     the overrides they are validated against the scenario's schema, so a wrong type is an
-    error naming its key. ``outdir`` is a results root (default ``results/``).
+    error naming its key. ``outdir`` is a results root (default ``results/``). A long simulation reports
+    its progress on stderr every ``progress_interval_s`` seconds (:mod:`mamp.repro.progress`), and the
+    wall time of the simulation is recorded in the provenance (``elapsed_s``).
     """
     if params_json is not None:
         base = json.loads(params_json)
@@ -67,9 +71,12 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     kind = params.get("kind")
     if kind not in study.kinds:
         raise MampError(f"scenario {scenario!r} has kind {kind!r}; study {study_id!r} knows {sorted(study.kinds)}")
-    result = study.kinds[kind](params)
+    start = time.perf_counter()
+    with progress.reporting(f"{study_id}/{scenario}", interval_s=progress_interval_s):
+        result = study.kinds[kind](params)
     record = provenance_record(study_id, scenario, params)
     record["overrides"] = overrides
+    record["elapsed_s"] = round(time.perf_counter() - start, 3)  # wall time of the simulation: `mamp list` shows it
     result = SimulationResult(result.arrays, result.metrics, result.trajectory, record)
     folder = (outdir or paths.results_dir()) / study_id / scenario
     return result, save_result(result, folder)
@@ -98,12 +105,25 @@ def output_root(args: argparse.Namespace) -> Path | None:
     return args.root if args.root is not None else args.results
 
 
+def expected_run_time(results_root: Path, study_id: str, scenario: str, applies) -> str:
+    """The wall time of the scenario's last run in ``results_root`` (its provenance), or ``unknown``;
+    ``(other parameters)`` when that run does not match the registered scenario."""
+    folder = results_root / study_id / scenario
+    seconds = elapsed_seconds(folder)
+    if seconds is None:
+        return "unknown"
+    return format_duration(seconds) + (" (other parameters)" if applies(study_id, scenario) else "")
+
+
 def cmd_list(args: argparse.Namespace) -> int:
     config = load_config(args.config)
+    root = args.results or paths.results_dir()
+    applies = run_applicability(root, config)
     for study in all_studies():
         print(f"{study.id}  (Sec. {study.section}) {study.title}")
         for name, params in config.get(study.id, {}).get("scenarios", {}).items():
-            print(f"  scenario  {name:<20} kind={params['kind']}")
+            kind = f"kind={params['kind']}"
+            print(f"  scenario  {name:<20} {kind:<16} last run {expected_run_time(root, study.id, name, applies)}")
         for spec in study.figures:
             print(f"  figure    {spec.name:<20} from {', '.join(spec.scenarios)}")
         for spec in study.tables:
@@ -115,7 +135,7 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     result, written = run_scenario(args.study, args.scenario, parse_overrides(args.set), args.config, args.outdir,
-                                   args.params_json)
+                                   args.params_json, args.progress_interval)
     print(f"{args.study}/{args.scenario}: wrote")
     for path in written:
         print(f"  {path}")
@@ -279,8 +299,11 @@ def cmd_report(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="mamp", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("list", help="list studies, scenarios, figures and tables")
+    p = sub.add_parser("list", help="list studies, scenarios (with the wall time of their last run), figures "
+                                    "and tables")
     p.add_argument("--config", type=Path, help="config file (default workflow/config/config.yaml)")
+    p.add_argument("--results", type=Path, help="results root whose provenance gives the run times "
+                                                "(default results/)")
     p.set_defaults(func=cmd_list)
     p = sub.add_parser("run", help="simulate one scenario and save its results")
     p.add_argument("study")
@@ -292,6 +315,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="results root: writes <outdir>/<study>/<scenario>/ (default results/), which "
                         "'figure', 'table' and 'claims' read with --results <outdir>")
     p.add_argument("--params-json", help="the scenario's parameters as JSON instead of the config file")
+    p.add_argument("--progress-interval", type=float, default=10.0, metavar="SECONDS",
+                   help="a long simulation reports its progress (steps done, time left) on stderr at most this "
+                        "often (default 10; 0: every step)")
     p.set_defaults(func=cmd_run)
     for name, func, helptext in (("figure", cmd_figure, "draw one figure from saved results"),
                                  ("table", cmd_table, "build one table from saved results")):

@@ -45,6 +45,7 @@ rule report:
         ALL_TABLES,
         ALL_BENCHMARKS,
         ALL_CAMPAIGNS,
+        EXTRA_OUTPUTS,
         "tables/claims.csv",
         "paper/report.py",
         "paper/errata.yaml",
