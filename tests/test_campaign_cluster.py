@@ -29,7 +29,7 @@ def test_conda_environment_pins_exactly_the_lock(root):
     env = yaml.safe_load((root / "workflow/envs/mamp.yaml").read_text())
     pip = next(item["pip"] for item in env["dependencies"] if isinstance(item, dict))
     pins = dict(p.split("==") for p in pip if "==" in p)
-    assert pins == lock_pins(root)
+    assert pins == lock_pins(root), "run python workflow/envs/make_env.py after changing environment.lock"
     assert "python=3.11" in env["dependencies"]
 
 

@@ -1,7 +1,8 @@
 # The software environment of every rule on a cluster (`--software-deployment-method conda`, set by
-# workflow/profiles/slurm): Python 3.11 and exactly the pins of environment.lock (tests/test_campaign_cluster.py
-# checks they agree). Locally the rules run in .venv (the Makefile builds it from environment.lock).
-# The package itself is imported from the project's src/ (the Snakefile puts it on PYTHONPATH).
+# workflow/profiles/slurm): Python 3.11 and exactly the pins of environment.lock, written by
+# workflow/envs/make_env.py (tests/test_campaign_cluster.py checks they agree). Locally the rules run
+# in .venv (the Makefile builds it from environment.lock). The package itself is imported from the
+# project's src/ (common.smk puts it on PYTHONPATH in this environment).
 name: mamp
 channels:
   - conda-forge
@@ -11,10 +12,12 @@ dependencies:
   - pip
   - pip:
       - --extra-index-url https://download.pytorch.org/whl/cpu   # torch's CPU build (environment.lock's torch)
+      - alabaster==1.0.0
       - annotated-types==0.8.0
       - argparse-dataclass==2.0.0
       - asttokens==3.0.2
       - attrs==26.1.0
+      - babel==2.19.0
       - beautifulsoup4==4.15.0
       - bleach==6.4.0
       - casadi==3.8.2
@@ -46,6 +49,7 @@ dependencies:
       - humanfriendly==10.0
       - hypothesis==6.170.29
       - idna==3.22
+      - imagesize==2.0.1
       - immutables==0.21
       - iniconfig==2.3.1
       - ipykernel==7.4.0
@@ -69,12 +73,14 @@ dependencies:
       - mdurl==0.1.2
       - mistune==3.4.0
       - mpmath==1.3.0
+      - myst-parser==5.2.0
       - nbclient==0.11.0
       - nbconvert==7.17.2
       - nbformat==5.11.1
       - nest-asyncio2==1.7.4
       - networkx==3.6.1
       - numpy==2.4.6
+      - numpydoc==1.11.0
       - osqp==1.1.3
       - packaging==25.0
       - pandas==3.1.2
@@ -101,6 +107,7 @@ dependencies:
       - qdldl==0.1.9.post1
       - referencing==0.37.0
       - requests==2.34.2
+      - roman-numerals==4.1.0
       - rpds-py==2026.9.1
       - scipy==1.17.1
       - scs==3.3.1
@@ -116,9 +123,17 @@ dependencies:
       - snakemake-interface-report-plugins==1.3.0
       - snakemake-interface-scheduler-plugins==2.0.2
       - snakemake-interface-storage-plugins==4.4.1
+      - snowballstemmer==3.2.1
       - sortedcontainers==2.4.0
       - soupsieve==4.1.4
       - sparsediffpy==0.6.1
+      - Sphinx==9.0.4
+      - sphinxcontrib-applehelp==2.0.0
+      - sphinxcontrib-devhelp==2.0.0
+      - sphinxcontrib-htmlhelp==2.1.0
+      - sphinxcontrib-jsmath==2.0.0
+      - sphinxcontrib-qthelp==2.0.0
+      - sphinxcontrib-serializinghtml==2.0.0
       - SQLAlchemy==2.0.59
       - sqlmodel==0.0.37
       - stack-data==0.6.3
