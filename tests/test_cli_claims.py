@@ -110,6 +110,8 @@ def test_every_registered_scenario_hashes_alike_on_the_workflow_route():
 
     ours, snakemakes = load_config(), load_configfile(str(paths.config_file()))
     for study, section in ours.items():
+        if study in ("campaign", "campaigns"):  # not studies: the campaigns' size and definitions
+            continue
         for scenario in section["scenarios"]:
             registered = scenario_params(ours, study, scenario)
             via_rule = json.loads(json.dumps(snakemakes[study]["scenarios"][scenario], sort_keys=True))

@@ -1034,3 +1034,28 @@ campaigns:
       n4: {n_uavs: 4}
       n5: {n_uavs: 5}
       n6: {n_uavs: 6}
+  nmpc_swaps:                    # Sec. 3.3, the NMPC engine on random swaps, per solver configuration
+    study: nmpc_pose
+    runner: random_swap
+    title: "NMPC pose stabilization on random swaps (m = 2 to 4) per solver configuration: all goals, no failed step, no collision between samples"
+    seed: 400000                 # chosen
+    runs: {small: 4, full: 500}  # per variant (small: CPU budget; a run takes 0.3-3 s here)
+    batch: {small: 4, full: 10}
+    runtime_min: {small: 10, full: 60}
+    timeout_s: 600.0             # chosen: a run takes 0.3-3 s here (m <= 4)
+    params:
+      base:                      # the scale study's base (nmpc_pose.scenarios.scale.base)
+        <<: *pose
+        ts_s: 0.2
+        horizon: 25
+        solver: tuned            # overridden by each variant
+        max_duration_s: 30.0     # replaced by max_duration_s below
+      robot_counts: [2, 3, 4]    # chosen: m drawn per seed (the scale study goes to 12; a full campaign can too)
+      radius_m: 1.5              # as the scale study
+      max_duration_s: 24.0       # as the scale study
+      cpu_fraction: 1.0          # as the scale study: tuned CPU cap = Ts
+      collision_tolerance_m: 0.01   # as the scale study's success test: distance >= d_min - 1 cm
+    variants:
+      reference: {base: {solver: reference}}   # IPOPT with Algorithm 1's options
+      tuned: {base: {solver: tuned}}
+      rti: {base: {solver: rti}}               # the real-time iteration with HPIPM

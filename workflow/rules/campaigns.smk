@@ -18,6 +18,7 @@ rule campaign_batch:
         "Campaign {wildcards.campaign} ({wildcards.size}): {wildcards.variant}, batch {wildcards.index}"
     input:
         lambda wc: study_sources(CAMPAIGNS[wc.campaign].study),
+        lambda wc: f"src/mamp/{CAMPAIGNS[wc.campaign].study}/campaign.py",
         "src/mamp/repro/campaign.py",
     output:
         "results/campaigns/{campaign}/{size}/{variant}/batch_{index}.json",

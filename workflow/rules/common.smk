@@ -27,11 +27,12 @@ SIMULATION_SUPPORT = [str(SRC / "repro" / f) for f in ("results.py", "provenance
                                                          "params.py")]
 SHARED_PACKAGES = ("robots", "nmpc")  # models and engines several studies use
 REPORT_ONLY = ("figures.py", "observations.py")  # their changes redraw, they do not resimulate
+CAMPAIGN_ONLY = ("campaign.py",)  # a study's campaign runners: inputs of its campaign batches, not of its scenarios
 
 
 def study_sources(study):
     """Source files whose change must rerun a study's simulations (not its plotting or report code)."""
-    files = sorted(str(p) for p in (SRC / study).rglob("*.py") if p.name not in REPORT_ONLY)
+    files = sorted(str(p) for p in (SRC / study).rglob("*.py") if p.name not in REPORT_ONLY + CAMPAIGN_ONLY)
     shared = sorted(str(p) for package in SHARED_PACKAGES for p in (SRC / package).rglob("*.py"))
     return files + shared + SIMULATION_SUPPORT
 
