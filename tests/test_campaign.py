@@ -191,3 +191,10 @@ def test_cli_batch_records_failed_runs_and_exits_zero(tmp_path, capsys):
     assert [r["seed"] for r in payload["runs"]] == [5, 6]
     assert {r["status"] for r in payload["runs"]} == {"timeout"}
     assert "2 runs, 2 failed" in capsys.readouterr().out
+
+
+def test_nmpc_campaign_rejects_a_single_robot_swap():
+    params = json.loads(json.dumps(CONFIG["campaigns"]["nmpc_swaps"]["params"]))
+    params["robot_counts"] = [1, 2]
+    with pytest.raises(ParameterError, match="robot_counts must list robot counts >= 2"):
+        C.get_runner("nmpc_pose", "random_swap").check(params)
