@@ -5,7 +5,7 @@ theta0 uniform): convergence and the time to reach the tolerance. ``obstacle_fie
 with a navigation function or the attractive-repulsive field, in the polar or gradient reading
 of alpha, among a random field of circular obstacles from a random start: convergence,
 collisions, minimum clearance and whether the path is the obstacle-free one (the invariant
-rho |sin beta|^p of the obstacle-free law, Sec. 3.2 finding). A seed draws the same pose and
+``rho |sin beta|^p`` of the obstacle-free law, Sec. 3.2 finding). A seed draws the same pose and
 obstacles for every variant, so fields and readings are compared on the same problems.
 Parameters come from ``campaigns.<name>.params`` (workflow/config/config.yaml).
 """
