@@ -14,6 +14,11 @@ def _m(value) -> str:
     return "n/a" if value is None else f"{value:.3f} m"
 
 
+def _s(value) -> str:
+    """A time, or 'never' when the run did not get there (the metric is None)."""
+    return "never" if value is None else f"{value:.1f} s"
+
+
 def observations(results_dir: Path) -> str:
     base = results_dir / "nmpc_lbf"
     lines = ["**Observations beyond the claims.**", ""]
@@ -21,7 +26,7 @@ def observations(results_dir: Path) -> str:
         m = load_metrics(base / name)
         line = (f"- {name} ({m['hidden']}, Np = {m['horizon']}, label {m['label']}, {m['sampling']} sampling): "
                 f"{'all reached' if m['all_reached'] else 'NOT all reached'} (largest final distance "
-                f"{m['max_final_distance_m']:.3f} m, time to goal {m['time_to_goal_s']:.1f} s); min clearance "
+                f"{_m(m['max_final_distance_m'])}, time to goal {_s(m['time_to_goal_s'])}); min clearance "
                 f"{_m(m['min_clearance_m'])} (at the samples {_m(m['min_clearance_at_samples_m'])}); CBC min "
                 f"{m['cbc_learned_min']:.2g} ({m['cbc_learned_violations']} steps below -1e-6, {m['failures']} failed "
                 f"solves); sigma_h median {m['sigma_h_median_m']:.3f} m, RMS median {m['rmse_h_median_m']:.3f} m; "
@@ -31,7 +36,7 @@ def observations(results_dir: Path) -> str:
                 f"{1e3 * m['train_median_s']:.0f} ms, solve {1e3 * m['solve_median_s']:.0f} ms).")
         if "true_all_reached" in m:
             line += (f" Baseline (true barrier, told the obstacles): {'reached' if m['true_all_reached'] else 'NOT reached'}"
-                     f" (final {m['true_max_final_distance_m']:.3f} m, time {m['true_time_to_goal_s']:.1f} s), "
+                     f" (final {_m(m['true_max_final_distance_m'])}, time {_s(m['true_time_to_goal_s'])}), "
                      f"min clearance {_m(m['true_min_clearance_m'])}.")
         lines.append(line)
     for name in ANIMATED:
