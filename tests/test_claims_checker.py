@@ -263,3 +263,11 @@ def test_repaired_by_links_a_literal_row_to_its_repair_and_must_name_a_claim(tmp
     bad.write_text(base.replace("{target}", "s.nowhere"))
     with pytest.raises(ClaimError, match="repaired_by names no other claim"):
         load_claims(bad)
+
+
+def test_the_claims_table_keeps_the_repair_links():
+    """The report reads repaired_by from the claims table: the column must survive claims_table()."""
+    from mamp.repro.claims import COLUMNS, load_claims
+    assert "repaired_by" in COLUMNS
+    linked = [c for c in load_claims() if c.repaired_by]
+    assert linked, "the registry links literal rows to their repairs"

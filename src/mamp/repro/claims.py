@@ -72,7 +72,7 @@ NOT_APPLICABLE = "not-applicable"  # a run it reads was made with other paramete
 ALL_STATUSES = (*STATUSES, "holds", "met", "error", NOT_APPLICABLE)
 COLUMNS = ("id", "study", "kind", "where", "statement", "paper", "reproduced", "unit", "band", "status", "note",
            "metric", "band_reason", "known_failure", "evidence", "expected", "explained", "machine_dependent",
-           "alternatives", "error", "not_applicable")
+           "alternatives", "error", "not_applicable", "repaired_by")
 REQUIRED = ("id", "study", "where", "statement", "paper", "unit", "kind", "note")
 OPTIONAL = ("metric", "band", "band_reason", "known_failure", "machine_dependent", "alternatives", "repaired_by")
 REFERENCE = re.compile(r"\{([A-Za-z0-9_.\-]+):([A-Za-z0-9_.\-]+)\}")
