@@ -5952,6 +5952,7 @@
     max: 1.01
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+  repaired_by: [nmpc_pose.sqp2_cost_sc1_sim]
   known_failure:
     reason: 'One Gauss-Newton QP per sample is an approximate step: where the four (or six) robots negotiate the centre the real-time iteration lags the converged plan and the closed loop pays for it; a second QP per sample (sqp2) brings the same run within 1 % (nmpc_pose.sqp2_cost_sc1_sim), so the gap is the iteration budget of the RTI. Expected from the mechanism: above the band, at most 10 % above the reference.'
     evidence: tests/test_nmpc_structured.py::test_the_real_time_iterations_cost_gap_is_its_iteration_budget
@@ -6169,6 +6170,7 @@
     max: 1.01
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+  repaired_by: [nmpc_pose.sqp2_cost_sc3_sim]
   known_failure:
     reason: 'One Gauss-Newton QP per sample is an approximate step: where the four (or six) robots negotiate the centre the real-time iteration lags the converged plan and the closed loop pays for it; a second QP per sample (sqp2) brings the same run within 1 % (nmpc_pose.sqp2_cost_sc3_sim), so the gap is the iteration budget of the RTI. Expected from the mechanism: above the band, at most 10 % above the reference.'
     evidence: tests/test_nmpc_structured.py::test_the_real_time_iterations_cost_gap_is_its_iteration_budget
