@@ -16,7 +16,7 @@ import numpy as np
 from mamp.nmpc.barriers import check_beta
 from mamp.nmpc_cbf.trajectories import LanePath, desired_all, start_states
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
-from mamp.repro.params import from_params
+from mamp.repro.params import from_params, weight_diagonal
 
 LAYOUTS = ("intersection_cross", "lane_merging", "lane_changing")
 CONSTRAINTS = ("cbc", "distance")      # Eq. 3.86/3.88 CBCs, or the plain distance constraint of Sec. 3.3 (Eq. 3.68)
@@ -24,15 +24,6 @@ FORMS = ("continuous", "discrete")
 PLANTS = ("exact", "rk4")
 PREDICTIONS = ("euler", "exact")
 SOLVERS = ("reference", "tuned")
-
-
-def _diag(name: str, value: Any, size: int, strict: bool) -> tuple[float, ...]:
-    values = tuple(float(v) for v in value)
-    if len(values) != size:
-        raise ParameterError(f"{name} needs {size} entries, got {len(values)}")
-    if any(v < 0 for v in values) or (strict and any(v <= 0 for v in values)):
-        raise ParameterError(f"{name} must be {'positive' if strict else 'non-negative'}, got {list(values)}")
-    return values
 
 
 def _path(value: Any) -> LanePath:
@@ -112,8 +103,8 @@ class TrackSettings:
             raise ParameterError(f"hold_s must be >= 0, got {self.hold_s}")
         require_int_at_least("horizon", self.horizon, 1)
         require_int_at_least("substeps", self.substeps, 1)
-        object.__setattr__(self, "q_diag", _diag("q_diag", self.q_diag, 3, False))
-        object.__setattr__(self, "r_diag", _diag("r_diag", self.r_diag, 2, True))
+        object.__setattr__(self, "q_diag", weight_diagonal("q_diag", self.q_diag, 3, False))
+        object.__setattr__(self, "r_diag", weight_diagonal("r_diag", self.r_diag, 2, True))
         if not 0 <= float(self.v_min_mps) < float(self.v_max_mps):
             raise ParameterError(f"v_min_mps must be in [0, v_max_mps) (no reversing, Sec. 3.4.3), got {self.v_min_mps}")
         for name, value, allowed in (("constraint", self.constraint, CONSTRAINTS), ("form", self.form, FORMS),

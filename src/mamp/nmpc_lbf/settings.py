@@ -17,7 +17,7 @@ import numpy as np
 from mamp.nmpc.barriers import FORMS, check_beta
 from mamp.nmpc.learned import DTYPES, LABELS, SAMPLINGS, MlpLayout, SamplingSpec
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
-from mamp.repro.params import from_params
+from mamp.repro.params import from_params, weight_diagonal
 from mamp.robots.lidar import LidarSpec
 
 PLANTS = ("exact", "rk4")
@@ -28,15 +28,6 @@ def _poses(name: str, value: Any) -> tuple[tuple[float, float, float], ...]:
     if array.ndim != 2 or array.shape[1] != 3 or array.shape[0] < 1 or not np.all(np.isfinite(array)):
         raise ParameterError(f"{name} must be a list of finite [x, y, theta] poses, got shape {array.shape}")
     return tuple(tuple(float(v) for v in row) for row in array)
-
-
-def _diag(name: str, value: Any, size: int, strict: bool) -> tuple[float, ...]:
-    values = tuple(float(v) for v in value)
-    if len(values) != size:
-        raise ParameterError(f"{name} needs {size} entries, got {len(values)}")
-    if any(v < 0 for v in values) or (strict and any(v <= 0 for v in values)):
-        raise ParameterError(f"{name} must be {'positive' if strict else 'non-negative'}, got {list(values)}")
-    return values
 
 
 @dataclass(frozen=True)
@@ -99,8 +90,8 @@ class LbfSettings:
         if self.cbc_form not in FORMS:
             raise ParameterError(f"cbc_form must be one of {FORMS}, got {self.cbc_form!r}")
         check_beta(self.beta, self.cbc_form)
-        object.__setattr__(self, "q_diag", _diag("q_diag", self.q_diag, 3, False))
-        object.__setattr__(self, "r_diag", _diag("r_diag", self.r_diag, 2, True))
+        object.__setattr__(self, "q_diag", weight_diagonal("q_diag", self.q_diag, 3, False))
+        object.__setattr__(self, "r_diag", weight_diagonal("r_diag", self.r_diag, 2, True))
         for name in ("v_max_mps", "w_max_radps", "xy_bound_m", "offset_m", "robot_radius_m", "lidar_range_m",
                      "delta_m", "band_half_width_m", "learning_rate", "goal_tolerance_m", "max_duration_s"):
             require_positive(name, getattr(self, name))

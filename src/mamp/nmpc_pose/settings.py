@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
-from mamp.repro.params import from_params
+from mamp.repro.params import from_params, weight_diagonal
 
 SOLVERS = ("reference", "tuned", "rti", "sqp2")   # IPOPT (Algorithm 1), tuned IPOPT, RTI-HPIPM, 2 SQP steps
 PLANTS = ("exact", "rk4")
@@ -25,15 +25,6 @@ def _poses(name: str, value: Any) -> tuple[tuple[float, float, float], ...]:
     if array.ndim != 2 or array.shape[1] != 3 or array.shape[0] < 1:
         raise ParameterError(f"{name} must be a list of [x, y, theta] poses, got shape {array.shape}")
     return tuple(tuple(float(v) for v in row) for row in array)
-
-
-def _positive_diag(name: str, value: Any, size: int, strict: bool) -> tuple[float, ...]:
-    values = tuple(float(v) for v in value)
-    if len(values) != size:
-        raise ParameterError(f"{name} needs {size} entries, got {len(values)}")
-    if any(v < 0 for v in values) or (strict and any(v <= 0 for v in values)):
-        raise ParameterError(f"{name} must be {'positive' if strict else 'non-negative'}, got {list(values)}")
-    return values
 
 
 @dataclass(frozen=True)
@@ -73,8 +64,8 @@ class PoseSettings:
         object.__setattr__(self, "goals", goals)
         require_positive("ts_s", self.ts_s)
         require_int_at_least("horizon", self.horizon, 1)
-        object.__setattr__(self, "q_diag", _positive_diag("q_diag", self.q_diag, 3, False))
-        object.__setattr__(self, "r_diag", _positive_diag("r_diag", self.r_diag, 2, True))
+        object.__setattr__(self, "q_diag", weight_diagonal("q_diag", self.q_diag, 3, False))
+        object.__setattr__(self, "r_diag", weight_diagonal("r_diag", self.r_diag, 2, True))
         for name in ("v_max_mps", "w_max_radps", "xy_bound_m", "d_min_m", "max_duration_s", "stop_state_norm",
                      "goal_position_tolerance_m"):
             require_positive(name, getattr(self, name))
@@ -95,7 +86,7 @@ class PoseSettings:
         if 0 < self.stall_window_s < 2 * self.ts_s:
             raise ParameterError(f"stall_window_s must cover at least two samples (2 Ts = {2 * self.ts_s:g} s), "
                                  f"got {self.stall_window_s}")
-        noise = _positive_diag("odometry_noise_std", self.odometry_noise_std, 3, False)
+        noise = weight_diagonal("odometry_noise_std", self.odometry_noise_std, 3, False)
         object.__setattr__(self, "odometry_noise_std", noise)
         for name, poses in (("starts", starts), ("goals", goals)):
             p = np.array(poses)[:, :2]

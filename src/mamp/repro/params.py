@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from collections.abc import Mapping
 from typing import Any, TypeVar
 
-from mamp.repro.errors import ConfigError, require_positive
+from mamp.repro.errors import ConfigError, ParameterError, require_positive
 
 T = TypeVar("T")
 
@@ -38,3 +38,13 @@ class Integrator:
     def __post_init__(self) -> None:
         require_positive("integrator.rtol", self.rtol)
         require_positive("integrator.atol", self.atol)
+
+
+def weight_diagonal(name: str, value: Any, size: int, strict: bool) -> tuple[float, ...]:
+    """The ``size`` diagonal entries of a weight matrix, non-negative (``strict``: positive), else a ParameterError."""
+    values = tuple(float(v) for v in value)
+    if len(values) != size:
+        raise ParameterError(f"{name} needs {size} entries, got {len(values)}")
+    if any(v < 0 for v in values) or (strict and any(v <= 0 for v in values)):
+        raise ParameterError(f"{name} must be {'positive' if strict else 'non-negative'}, got {list(values)}")
+    return values
