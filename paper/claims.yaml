@@ -4010,32 +4010,36 @@
 - id: nmpc_pose.scale_success
   study: nmpc_pose
   where: 'Sec. 3.3.5 (limitations: scalability)'
-  statement: 'The same engine solves random swap problems for m = 2 to 12 robots: every robot reaches its goal without a failed
-    step.'
+  statement: 'The same engine solves swap problems (random swaps and swaps on a circle) for m = 2 to 12 robots: every robot
+    reaches its goal without a failed step and without a collision.'
   paper: limited by computation
-  unit: fraction of successful cases
+  unit: fraction of successful cases (m <= 12, both layouts, every seed run)
   kind: target
   machine_dependent: true
   metric: scale:success_fraction
   band:
     min: 1.0
-  band_reason: 'Not in the dissertation; predicate fixed before running: every case (each m, each seed) ends with all robots
-    within 0.1 m of their goals, no failed solve and no distance violation beyond 1 cm.'
-  note: 'Random swaps: starts on a circle, goals antipodal with a random rotation (seeded).'
-  repaired_by: [nmpc_pose.scale_rti_success]
+  band_reason: 'Not in the dissertation; predicate fixed before running: every case (each layout, m <= 12, each seed run)
+    ends with all robots within 0.1 m of their goals, no failed solve and no pair closer than d_min - 1 cm, recomputed from
+    the plant between samples (10 pieces per Ts).'
+  note: 'Tuned configuration (CPU cap Ts). Swaps: starts on a 1.5-m circle (random: jittered, seeded rotation; circle: evenly
+    spaced), goals antipodal. The default sweep runs tuned on 3 seeds up to m = 6 and on seed 1 at m = 8, 12 (budget).'
+  repaired_by: [nmpc_pose.scale_rti_exact_p50_success]
   known_failure:
-    reason: 'Three mechanisms shown elsewhere: warm-start infeasibility reports on feasible steps (m = 4, 8; as in sc3_sim),
-      the lateral offset equilibrium without terminal cost (m = 8 ends 0.107 m from a goal), and steps that need 13-18 IPOPT
-      iterations at about 10 ms each for m = 10, 12, which exceed the cap of Ts = 0.2 s on most steps.'
-    evidence: tests/test_nmpc_pose_theory.py::test_infeasible_report_in_sc3_sim_is_a_false_alarm_of_the_warm_start
-    expected: {min: 0.0, max: 0.34}
+    reason: 'Three mechanisms shown elsewhere: steps that need 13-18 IPOPT iterations at about 10 ms each for m >= 8 exceed
+      the CPU cap of Ts = 0.2 s (timeouts: every tuned case at m = 8 and 12 fails, 4 of the 22 judged cases of the default,
+      12 of 30 in the full sweep); the Euler prediction of Eq. 3.57 against the exact plant (1.25 cm per robot at Ts = 0.2 s,
+      up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets at d_min while turning); warm-start infeasibility
+      reports on feasible steps (as in sc3_sim). Expected: at least the m >= 8 cases fail, so at most 18 of 22 succeed.'
+    evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_breaks_the_band_at_the_scale_sweeps_ts_0_2_and_exact_prediction_closes_it
+    expected: {min: 0.0, max: 0.82}
 
 - id: nmpc_pose.scale_cost_grows
   study: nmpc_pose
   where: 'Sec. 3.3.5 (limitations: scalability)'
   statement: The per-step solve time grows with the number of robots.
   paper: grows with m
-  unit: median solve time ratio m = 12 / m = 2
+  unit: median solve time ratio m = 12 / m = 2 (median over the cases run at each m)
   kind: qualitative
   machine_dependent: true
   metric: scale:median_ratio_largest_smallest
@@ -6232,8 +6236,8 @@
 - id: nmpc_pose.scale_rti_success
   study: nmpc_pose
   where: issue target (engine real time at scale)
-  statement: 'Real-time iteration on the random swaps (m = 2 to 12): every case ends with all robots at their goals, no failed step,
-    pairs d_min apart (1-cm tolerance at the samples).'
+  statement: 'Real-time iteration on the swaps (random and on a circle, m = 2 to 12): every case ends with all robots at their
+    goals, no failed step, no collision between samples.'
   paper: all succeed
   unit: fraction of successful cases
   kind: target
@@ -6241,10 +6245,15 @@
   band:
     min: 1.0
   band_reason: The same predicate as nmpc_pose.scale_success, fixed before the run.
-  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+  note: Scale sweep (Ts = 0.2 s, Np = 25, swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+  repaired_by: [nmpc_pose.scale_rti_exact_p50_success]
   known_failure:
-    reason: 'The real-time iteration has no failed step in any case (the robust step rescues the QPs a measured pair makes infeasible), but two mechanisms of Eq. 3.69 itself remain, as in nmpc_pose.scale_success: at Ts = 0.2 s the exact plant ends up to about 2.5 cm per pair closer than the Euler prediction (pairs at 0.279-0.289 m for d_min = 0.3 m, beyond the 1-cm tolerance), and without terminal cost robots stop at lateral-offset equilibria (m = 8 and 12: 0.11-0.15 m from a goal). Expected: some cases fail, at most half succeed.'
-    evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_misses_the_exact_plant_by_more_than_the_band_at_ts_0_35
+    reason: 'The real-time iteration has no failed step (the robust step rescues the QPs a measured pair makes infeasible), but
+      two mechanisms of Eq. 3.69 itself remain, as in nmpc_pose.scale_success: at Ts = 0.2 s the exact plant ends up to about
+      2.5 cm per pair closer than the Euler prediction (measured before this sweep: pairs at 0.279-0.289 m for d_min = 0.3 m,
+      beyond the 1-cm tolerance, at every m >= 4), and without terminal cost robots stop at lateral-offset equilibria (m = 8
+      and 12: 0.11-0.15 m from a goal). Expected: the cases with m >= 4 fail, at most half succeed.'
+    evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_breaks_the_band_at_the_scale_sweeps_ts_0_2_and_exact_prediction_closes_it
     expected: {min: 0.0, max: 0.5}
 
 - id: nmpc_pose.scale_rti_median
@@ -6263,17 +6272,18 @@
 - id: nmpc_pose.scale_rti_p99
   study: nmpc_pose
   where: issue target (engine real time at scale)
-  statement: 'Real-time iteration, random swaps m <= 12: the 95th-percentile step is at most Ts / 2 for every m (the table keeps p95;
-    the issue''s p99 is not measured by this table).'
+  statement: 'Real-time iteration, swaps m <= 12: the 99th-percentile step is at most Ts / 2 for every m and layout.'
   paper: <= Ts/2
-  unit: largest p95 / Ts over m <= 12
+  unit: largest p99 / Ts over the cases with m <= 12
   kind: target
   machine_dependent: true
-  metric: scale:rti_p95_over_ts_max
+  metric: scale:rti_p99_over_ts_max
+  alternatives:
+    p95: scale:rti_p95_over_ts_max
   band:
     max: 0.5
-  band_reason: The issue's Ts / 2 bound, fixed before the run, on the p95 the table records.
-  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+  band_reason: The issue's target (p99 <= Ts / 2), fixed before the run (the earlier p95 reading is kept as an alternative).
+  note: Scale sweep (Ts = 0.2 s, Np = 25, swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
 - id: nmpc_pose.scale_rti_max
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -6287,6 +6297,221 @@
     max: 1.0
   band_reason: The issue's target, fixed before the run.
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+# ---- scale sweep (issue targets: both layouts, 3 seeds, m <= 12 judged; bands from the issue, before the run) ----
+- id: nmpc_pose.scale_tuned_median
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Tuned IPOPT (CPU cap Ts), swaps m <= 12: the median step is at most Ts / 10 for every m and layout.'
+  paper: <= Ts/10
+  unit: largest median / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:tuned_median_over_ts_max
+  band:
+    max: 0.1
+  band_reason: 'The issue''s target, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_tuned_p99
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Tuned IPOPT (CPU cap Ts), swaps m <= 12: the 99th-percentile step is at most Ts / 2 for every m and layout.'
+  paper: <= Ts/2
+  unit: largest p99 / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:tuned_p99_over_ts_max
+  band:
+    max: 0.5
+  band_reason: 'The issue''s target, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_tuned_max
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Tuned IPOPT (CPU cap Ts), swaps m <= 12: every step ends within its sample (max < Ts).'
+  paper: < Ts
+  unit: largest max / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:tuned_max_over_ts_max
+  band:
+    max: 1.0
+  band_reason: 'The issue''s target, fixed before the run (the band''s edge, max = Ts, is a step at the CPU cap).'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_tuned_collisions
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Tuned IPOPT (CPU cap Ts), swaps m <= 12: no case has a pair closer than d_min - 1 cm, recomputed from the plant between samples (10 pieces per Ts).'
+  paper: no collision
+  unit: cases with a collision (m <= 12)
+  kind: target
+  machine_dependent: true
+  metric: scale:tuned_collisions
+  band:
+    max: 0
+  band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance. Machine-dependent: timed-out steps change the trajectory.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_rti_collisions
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration (rti), swaps m <= 12: no case has a pair closer than d_min - 1 cm, recomputed from the plant between samples (10 pieces per Ts).'
+  paper: no collision
+  unit: cases with a collision (m <= 12)
+  kind: target
+  metric: scale:rti_collisions
+  band:
+    max: 0
+  band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+  repaired_by: [nmpc_pose.scale_rti_exact_p50_collisions]
+  known_failure:
+    reason: 'The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
+      from the Euler point per robot (v w Ts^2 / 2), up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets
+      at d_min while turning, which every swap with m >= 4 does in the centre (measured before this sweep: 0.279-0.289 m
+      for d_min = 0.3 m). The exact prediction removes it (rti_exact_p50).'
+    evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_breaks_the_band_at_the_scale_sweeps_ts_0_2_and_exact_prediction_closes_it
+    expected: {min: 1, max: 30}
+- id: nmpc_pose.scale_sqp2_median
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample (sqp2), swaps m <= 12: the median step is at most Ts / 10 for every m and layout.'
+  paper: <= Ts/10
+  unit: largest median / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:sqp2_median_over_ts_max
+  band:
+    max: 0.1
+  band_reason: 'The issue''s target, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_sqp2_p99
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample (sqp2), swaps m <= 12: the 99th-percentile step is at most Ts / 2 for every m and layout.'
+  paper: <= Ts/2
+  unit: largest p99 / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:sqp2_p99_over_ts_max
+  band:
+    max: 0.5
+  band_reason: 'The issue''s target, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_sqp2_max
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample (sqp2), swaps m <= 12: every step ends within its sample (max < Ts).'
+  paper: < Ts
+  unit: largest max / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:sqp2_max_over_ts_max
+  band:
+    max: 1.0
+  band_reason: 'The issue''s target, fixed before the run (the band''s edge, max = Ts, is a step at the CPU cap).'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_sqp2_success
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample (sqp2) on the swaps (random and on a circle, m = 2 to 12): every case ends with all robots within 0.1 m of their goals, no failed step, no collision between samples.'
+  paper: all succeed
+  unit: fraction of successful cases
+  kind: target
+  metric: scale:sqp2_success_fraction
+  band:
+    min: 1.0
+  band_reason: 'The predicate of nmpc_pose.scale_success, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+  repaired_by: [nmpc_pose.scale_rti_exact_p50_success]
+  known_failure:
+    reason: 'The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
+      from the Euler point per robot (v w Ts^2 / 2), up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets
+      at d_min while turning, which every swap with m >= 4 does in the centre (measured before this sweep: 0.279-0.289 m
+      for d_min = 0.3 m). Without terminal cost robots also stop at lateral-offset equilibria. Expected: the cases with m >= 4 fail, at most half succeed.'
+    evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_breaks_the_band_at_the_scale_sweeps_ts_0_2_and_exact_prediction_closes_it
+    expected: {min: 0.0, max: 0.5}
+- id: nmpc_pose.scale_sqp2_collisions
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample (sqp2), swaps m <= 12: no case has a pair closer than d_min - 1 cm, recomputed from the plant between samples (10 pieces per Ts).'
+  paper: no collision
+  unit: cases with a collision (m <= 12)
+  kind: target
+  metric: scale:sqp2_collisions
+  band:
+    max: 0
+  band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+  repaired_by: [nmpc_pose.scale_rti_exact_p50_collisions]
+  known_failure:
+    reason: 'The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
+      from the Euler point per robot (v w Ts^2 / 2), up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets
+      at d_min while turning, which every swap with m >= 4 does in the centre (measured before this sweep: 0.279-0.289 m
+      for d_min = 0.3 m). The exact prediction removes it (rti_exact_p50).'
+    evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_breaks_the_band_at_the_scale_sweeps_ts_0_2_and_exact_prediction_closes_it
+    expected: {min: 1, max: 30}
+- id: nmpc_pose.scale_rti_exact_p50_median
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration with the exact prediction model and the terminal cost P = 50 Q (rti_exact_p50, repair reading), swaps m <= 12: the median step is at most Ts / 10 for every m and layout.'
+  paper: <= Ts/10
+  unit: largest median / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:rti_exact_p50_median_over_ts_max
+  band:
+    max: 0.1
+  band_reason: 'The issue''s target, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_rti_exact_p50_p99
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration with the exact prediction model and the terminal cost P = 50 Q (rti_exact_p50, repair reading), swaps m <= 12: the 99th-percentile step is at most Ts / 2 for every m and layout.'
+  paper: <= Ts/2
+  unit: largest p99 / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:rti_exact_p50_p99_over_ts_max
+  band:
+    max: 0.5
+  band_reason: 'The issue''s target, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_rti_exact_p50_max
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration with the exact prediction model and the terminal cost P = 50 Q (rti_exact_p50, repair reading), swaps m <= 12: every step ends within its sample (max < Ts).'
+  paper: < Ts
+  unit: largest max / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:rti_exact_p50_max_over_ts_max
+  band:
+    max: 1.0
+  band_reason: 'The issue''s target, fixed before the run (the band''s edge, max = Ts, is a step at the CPU cap).'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_rti_exact_p50_success
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration with the exact prediction model and the terminal cost P = 50 Q (rti_exact_p50, repair reading) on the swaps (random and on a circle, m = 2 to 12): every case ends with all robots within 0.1 m of their goals, no failed step, no collision between samples.'
+  paper: all succeed
+  unit: fraction of successful cases
+  kind: target
+  metric: scale:rti_exact_p50_success_fraction
+  band:
+    min: 1.0
+  band_reason: 'The predicate of nmpc_pose.scale_success, fixed before the run. The reading is chosen before the run: exact prediction (no Euler-plant gap) and the terminal cost of the repair scenarios (P = 50 Q, chosen on m1).'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_rti_exact_p50_collisions
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Real-time iteration with the exact prediction model and the terminal cost P = 50 Q (rti_exact_p50, repair reading), swaps m <= 12: no case has a pair closer than d_min - 1 cm, recomputed from the plant between samples (10 pieces per Ts).'
+  paper: no collision
+  unit: cases with a collision (m <= 12)
+  kind: target
+  metric: scale:rti_exact_p50_collisions
+  band:
+    max: 0
+  band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
 - id: nmpc_pose.sc1_exp_margin.min_distance
   study: nmpc_pose
   where: repair reading (constraint tightened by the odometry noise margin); literal row nmpc_pose.sc1_exp.min_distance

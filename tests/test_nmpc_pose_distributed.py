@@ -72,16 +72,19 @@ def test_figure_and_table_against_the_centralized_cases():
         params = {**SCENARIOS[name], "robot_counts": [2], "seeds": [1, 2], "max_duration_s": 4.0,
                   "robot_solver": "reference", "base": {**SCENARIOS[name]["base"], "horizon": 10}}
         results[name] = simulate_distributed(distributed_from_params(params))
-    scale = {"m": np.array([2, 2, 4]), "seed": np.array([1, 1, 1]), "configuration": np.array(["tuned", "rti", "tuned"]),
-             "median_s": np.array([0.04, 0.002, 0.08]), "p95_s": np.zeros(3), "max_s": np.zeros(3),
-             "success": np.array([True, True, False])}
+    # the centralized cases per layout: the circle's medians are 3x the random ones (compared layout by layout)
+    scale = {"layout": np.array(["random"] * 3 + ["circle"] * 3), "m": np.array([2, 2, 4] * 2),
+             "seed": np.ones(6, dtype=int), "configuration": np.array(["tuned", "rti", "tuned"] * 2),
+             "median_s": np.array([0.04, 0.002, 0.08, 0.12, 0.006, 0.24]), "p95_s": np.zeros(6), "max_s": np.zeros(6),
+             "success": np.array([True, True, False] * 2)}
     results["scale"] = SimulationResult(scale, {"ts_s": 0.2})
     table = table_3_scale_distributed(results)
     for _, row in table.iterrows():
         a = results[f"distributed_{row['layout']}"].arrays
         median = float(np.median(a["latency_median_s"][a["m"] == row["m"]]))
-        assert row["centralized tuned / distributed median"] == pytest.approx(0.04 / median)
-        assert row["centralized rti / distributed median"] == pytest.approx(0.002 / median)
+        factor = 3.0 if row["layout"] == "circle" else 1.0
+        assert row["centralized tuned / distributed median"] == pytest.approx(factor * 0.04 / median)
+        assert row["centralized rti / distributed median"] == pytest.approx(factor * 0.002 / median)
         assert row["median / Ts"] == pytest.approx(median / 0.2)
     fig, data = fig_3_scale_distributed(results)
     fig.canvas.draw()

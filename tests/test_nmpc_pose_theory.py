@@ -6,12 +6,13 @@ solved at the pose where a run ends, the one-step error of the Euler prediction 
 the exact plant, the measured state the controller sees.
 """
 
+import casadi as ca
 import numpy as np
 import pytest
 
 from mamp.nmpc_pose.settings import pose_from_params
 from mamp.nmpc_pose.simulation import controller_for, nmpc_parameters, simulate_pose
-from mamp.nmpc import run_closed_loop
+from mamp.nmpc import PREDICTION_MODELS, run_closed_loop
 from mamp.repro.config import load_config
 from mamp.robots.unicycle import step_euler, step_exact
 
@@ -133,6 +134,23 @@ def test_euler_prediction_misses_the_exact_plant_by_more_than_the_band_at_ts_0_3
     fine = settings_for("sc1_sim")                          # Ts = 0.1 s: the band's case
     predicted, actual = converging_pair_step(fine, fine.d_min_m)
     assert actual > fine.d_min_m - 0.01
+
+
+def test_euler_prediction_breaks_the_band_at_the_scale_sweeps_ts_0_2_and_exact_prediction_closes_it():
+    """The scale sweep (Ts = 0.2 s, the Burger's bounds): a converging pair the Euler model places at d_min ends
+    more than the 1-cm collision tolerance inside it (v w Ts^2 / 2 = 1.25 cm per robot), while the exact
+    prediction model (the repair reading rti_exact_p50) predicts the plant's own step, so the same pair ends at
+    d_min to rounding."""
+    s = pose_from_params(SCENARIOS["scale"]["base"])
+    predicted, actual = converging_pair_step(s, s.d_min_m)
+    assert predicted == pytest.approx(s.d_min_m)
+    assert actual < s.d_min_m - 0.01
+    a, b = np.array([0.0, 0.0, 0.0]), np.array([0.0, s.d_min_m, 0.0])
+    ua, ub = np.array([s.v_max_mps, s.w_max_radps]), np.array([s.v_max_mps, -s.w_max_radps])
+    x, u = ca.SX.sym("x", 3), ca.SX.sym("u", 2)
+    model = ca.Function("model", [x, u], [PREDICTION_MODELS["exact"].step(x, u, s.ts_s)])
+    pa, pb = (np.asarray(model(x0, u0)).ravel()[:2] for x0, u0 in ((a, ua), (b, ub)))
+    assert np.linalg.norm(pa - pb) == pytest.approx(actual, abs=1e-9)
 
 
 def test_euler_prediction_alone_can_break_the_band_in_experiment_scenario_3():

@@ -768,7 +768,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
           <<: *sc2
         sc3_sim:
           <<: *sc3
-    scale:                       # beyond the dissertation: random swaps, m = 2 ... 12
+    scale:                       # beyond the dissertation (issue targets): swaps on a circle and random swaps, m = 2 ... 16
       kind: scale
       base:
         <<: *pose
@@ -776,12 +776,31 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
         horizon: 25              # chosen: a 5-s horizon
         solver: tuned
         max_duration_s: 30.0     # replaced by the sweep's cap below
-      robot_counts: [2, 4, 6, 8, 10, 12]
-      seeds: [1]                 # chosen: one random swap per m (CPU budget)
+      layouts: [random, circle]  # the issue: random swaps (jittered circle) and swaps on a circle (evenly spaced)
+      robot_counts: [2, 4, 6, 8, 12, 16]   # the issue's counts; m = 16 is reported only (targets at m <= 12)
+      seeds: [1, 2, 3]           # the issue: at least 3 seeds per m (the budget below reduces the default)
       radius_m: 1.5              # chosen: starts on a circle of radius 1.5 m
       max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s
       cpu_fraction: 1.0          # chosen: tuned CPU cap = Ts (a step must at least finish within its sample)
-      configurations: [tuned, rti]   # tuned IPOPT (first: success_fraction) and the real-time iteration with HPIPM
+      configurations: [tuned, rti, sqp2, rti_exact_p50]   # tuned first (the literal scale_success rows)
+      readings:                  # configurations beyond the solver names: a solver with the base run's model changed
+        rti_exact_p50:           # repair reading of scale_rti_success: exact prediction (no Euler-plant gap) and the
+          solver: rti            # terminal cost P = 50 Q of the repair scenarios (chosen 50 on m1: no goal offsets)
+          prediction: exact
+          terminal_weight: 50.0
+      # The pipeline's default (CPU budget): every layout and seed up to all_seeds_up_to_m, the first seed only
+      # above, nothing above up_to_m. Measured per case (one core, machine load 3-5, so inflated): rti, sqp2 and
+      # rti_exact_p50 take 1-6 s at m <= 8 and 15-80 s at m = 12 (IPOPT rescue steps of 4-8 s each for rti); tuned
+      # 2-10 s at m <= 8 and about 30 s at m = 12 (every step at the CPU cap Ts); m = 16: a 27-s cold first solve,
+      # then 0.2-0.5 s per step, about 65 s a case. The default runs 100 cases (wall time: docs/nmpc-engine.md);
+      # full_sweep: true runs the issue's whole grid (2 x 6 x 3 x 4 = 144 cases, about 60 CPU-min).
+      budget:
+        tuned: {all_seeds_up_to_m: 6, up_to_m: 12}
+        rti: {all_seeds_up_to_m: 8, up_to_m: 12}
+        sqp2: {all_seeds_up_to_m: 8, up_to_m: 12}
+        rti_exact_p50: {all_seeds_up_to_m: 8, up_to_m: 12}
+      full_sweep: false          # true: every (layout, m, seed, configuration) of the lists above
+      target_max_robots: 12      # the issue: the targets hold at every m <= 12; larger m are reported only
     # ---- distributed NMPC (beyond the dissertation; mamp.nmpc.distributed, docs/distributed-nmpc.md) ----
     distributed_random: &distributed   # the scale study's random swaps, each robot solving its own NLP
       kind: distributed

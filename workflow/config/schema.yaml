@@ -740,16 +740,39 @@ $defs:
   nmpc_pose_scale:
     type: object
     additionalProperties: false
-    required: [kind, base, robot_counts, seeds, radius_m, max_duration_s, cpu_fraction, configurations]
+    required: [kind, base, layouts, robot_counts, seeds, radius_m, max_duration_s, cpu_fraction, configurations,
+               readings, budget, full_sweep, target_max_robots]
     properties:
       kind: {const: scale}
-      configurations: {$ref: "#/$defs/nmpc_pose_configurations"}
+      configurations: {type: array, minItems: 1, uniqueItems: true, items: {type: string}}
       cpu_fraction: {$ref: "#/$defs/positive"}
       base: {$ref: "#/$defs/nmpc_pose_pose"}
+      layouts: {type: array, minItems: 1, uniqueItems: true, items: {enum: [random, circle]}}
       robot_counts: {type: array, minItems: 1, items: {type: integer, minimum: 2}}
       seeds: {type: array, minItems: 1, items: {type: integer}}
       radius_m: {$ref: "#/$defs/positive"}
       max_duration_s: {$ref: "#/$defs/positive"}
+      readings:
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [solver]
+          properties:
+            solver: {enum: [reference, tuned, rti, sqp2]}
+            prediction: {enum: [euler, exact]}
+            terminal_weight: {type: number, minimum: 0}
+      budget:
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [all_seeds_up_to_m, up_to_m]
+          properties:
+            all_seeds_up_to_m: {type: integer, minimum: 1}
+            up_to_m: {type: integer, minimum: 1}
+      full_sweep: {type: boolean}
+      target_max_robots: {type: integer, minimum: 1}
   nmpc_pose_distributed:
     type: object
     additionalProperties: false

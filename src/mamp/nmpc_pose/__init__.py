@@ -140,7 +140,10 @@ STUDY = Study(
         FigureSpec("fig_3_timing", "Not in the dissertation: per-step solve time, reference (Algorithm 1) versus "
                    "tuned configuration, with Ts / 2.", ("timing",), figures.fig_3_timing),
         FigureSpec("fig_3_scale", "Not in the dissertation: solve time per step against the number of robots on "
-                   "random swaps.", ("scale",), figures.fig_3_scale),
+                   "random swaps and swaps on a circle, every solver configuration (worst seed's median and p99, "
+                   "max), with Ts, Ts / 2 and Ts / 10.", ("scale",), figures.fig_3_scale,
+                   note="rti_exact_p50: the real-time iteration with the exact prediction model and the terminal "
+                        "cost P = 50 Q (the repair reading of scale_rti_success); m > 12 is reported only."),
         FigureSpec("fig_3_scale_distributed", "Not in the dissertation: step latency against the number of robots, "
                    "the centralized NMPC of Eq. (3.69) (scale study) against the distributed NMPC (one small NLP per "
                    "robot, neighbours' predicted trajectories as parameters), random and circle swaps.",
@@ -156,7 +159,9 @@ STUDY = Study(
         TableSpec("table_3_tuning", "Sec. 3.3.5, tuning Ts and N_P on Scenario 1 (simulation parameters): CPU time "
                   "per simulated second and per solve, IPOPT iterations, outcome", figures.TUNING,
                   figures.table_3_tuning),
-        TableSpec("table_3_scale", "Random swaps: solve time and success against m", ("scale",),
+        TableSpec("table_3_scale", "Swaps (random and on a circle) against m, per configuration: the worst seed's "
+                  "median, p99 and max solve time over Ts with each target met or missed by how much (ratio to its "
+                  "bound), success, collisions between samples and what explains a miss", ("scale",),
                   figures.table_3_scale),
         TableSpec("table_3_scale_distributed", "Distributed NMPC against m: step latency and its ratios to Ts, "
                   "reach and collisions between samples, and the ratio to the centralized median at the same m",

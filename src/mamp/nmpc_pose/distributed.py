@@ -21,14 +21,12 @@ from mamp.nmpc import PREDICTION_MODELS, OcpSpec, QuadraticCost, SolverConfig, p
 from mamp.nmpc.solver import fatrop_config
 from mamp.nmpc.distributed import COORDINATIONS, DistributedConfig, DistributedLog, DistributedNmpc, StallDetour, \
     run_distributed
-from mamp.nmpc_pose.settings import PoseSettings, pose_from_params
-from mamp.nmpc_pose.simulation import random_swap
+from mamp.nmpc_pose.settings import LAYOUTS, PoseSettings, pose_from_params
+from mamp.nmpc_pose.simulation import circle_swap, random_swap
 from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
 from mamp.repro.params import from_params
 from mamp.repro.results import SimulationResult
-from mamp.robots.unicycle import wrap_angle
 
-LAYOUTS = ("random", "circle")
 ROBOT_SOLVERS = ("reference", "tuned", "fatrop")
 SUBSTEPS = 10   # the plant re-integrated in 10 pieces per Ts for the distance between samples
 
@@ -88,13 +86,6 @@ def distributed_from_params(params: Mapping[str, Any]) -> DistributedScaleSettin
     if base is None:
         raise ConfigError("missing parameter(s) ['base'] for DistributedScaleSettings")
     return from_params(DistributedScaleSettings, {**params, "base": pose_from_params(base)})
-
-
-def circle_swap(m: int, radius: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """Starts evenly on a circle (a seeded rotation, no jitter), goals antipodal, headings towards the goal."""
-    angles = np.random.default_rng(seed).uniform(0, 2 * np.pi) + 2 * np.pi * np.arange(m) / m
-    starts = np.column_stack([radius * np.cos(angles), radius * np.sin(angles), wrap_angle(angles + np.pi)])
-    return starts, np.column_stack([-starts[:, 0], -starts[:, 1], starts[:, 2]])
 
 
 def robot_spec(s: PoseSettings) -> OcpSpec:

@@ -395,34 +395,101 @@ def fig_3_timing(results) -> tuple[Figure, pd.DataFrame]:
     return fig, pd.concat(frames, ignore_index=True)
 
 
-def fig_3_scale(results) -> tuple[Figure, pd.DataFrame]:
-    """Solve time against the number of robots on random swaps, per configuration (median and max per step)."""
+def _scale_cases(results) -> pd.DataFrame:
+    """The scale sweep's cases (one row per layout, m, seed, configuration)."""
     a = results["scale"].arrays
-    configuration = a["configuration"] if "configuration" in a else np.full(len(a["m"]), "tuned")
-    table = pd.DataFrame({"configuration": configuration,
-                          **{k: a[k] for k in ("m", "seed", "median_s", "p95_s", "max_s", "success")}})
-    fig, ax = new_figure()
-    for k, (name, part) in enumerate(table.groupby("configuration", sort=False)):
-        by_m = part.groupby("m")
-        ax.semilogy(by_m["median_s"].median().index, by_m["median_s"].median() * 1e3, "o-", color=_colour(k),
-                    label=f"{name}: median per step")
-        ax.semilogy(by_m["max_s"].max().index, by_m["max_s"].max() * 1e3, "^:", color=_colour(k),
-                    label=f"{name}: max per step")
-        failed = part[~part["success"].astype(bool)]
-        if len(failed):
-            ax.plot(failed["m"], failed["median_s"] * 1e3, "x", color=_colour(k), ms=10, mew=2,
-                    label=f"{name}: case not successful")
+    frame = pd.DataFrame({k: a[k] for k in a})
+    if "layout" not in frame:
+        frame["layout"] = "random"
+    return frame
+
+
+SCALE_LEVELS = ((1.0, "-", "Ts"), (0.5, "--", "Ts / 2 (p99 target)"), (0.1, ":", "Ts / 10 (median target)"))
+SCALE_SERIES = (("median_s", "o-", "median (worst seed)"), ("p99_s", "s--", "p99 (worst seed)"),
+                ("max_s", "^:", "max"))
+
+
+def fig_3_scale(results) -> tuple[Figure, pd.DataFrame]:
+    """Solve time per step against m (log axis), one panel per layout: every configuration's worst-seed median
+    and p99 and its max, with Ts, Ts / 2 and Ts / 10; a cross marks each unsuccessful case at its median."""
+    cases = _scale_cases(results)
     metrics = results["scale"].metrics
-    ts = metrics["ts_s"]
-    ax.axhline(ts * 1e3, color="k", ls="-", lw=1, label="Ts")
-    ax.axhline(ts / 10 * 1e3, color="k", ls="--", lw=1, label="Ts / 10")
-    ax.set_xlabel("number of robots m")
-    ax.set_ylabel("solve time per step [ms]")
-    cap = metrics.get("cpu_cap_s", ts / 2)
-    ax.set_title(f"random swaps, Ts = {ts:g} s (tuned: CPU cap {cap:g} s, timed-out steps sit at the cap)",
-                 fontsize=9)
-    ax.legend(fontsize=7)
-    return fig, table
+    ts = float(metrics["ts_s"])
+    layouts = list(dict.fromkeys(cases["layout"]))
+    configurations = list(dict.fromkeys(cases["configuration"]))
+    fig, axes = new_figure(ncols=len(layouts), figsize=(5.0 * len(layouts), 5.2), sharey=True)
+    axes = np.atleast_1d(axes)
+    colours = dict(zip(configurations, (PALETTE[0], PALETTE[2], PALETTE[3], PALETTE[4], PALETTE[5], PALETTE[9])))
+    rows = []
+    for ax, layout in zip(axes, layouts):
+        part = cases[cases["layout"] == layout]
+        for name in configurations:
+            by_m = part[part["configuration"] == name].groupby("m")
+            for key, style, label in SCALE_SERIES:
+                series = by_m[key].max() * 1e3
+                ax.semilogy(series.index, series.values, style, color=colours[name], ms=4, lw=1.2,
+                            label=f"{name}: {label}")
+                rows += [{"layout": layout, "configuration": name, "series": key, "m": int(m), "ms": float(v),
+                          "seeds": int(by_m.size()[m])} for m, v in series.items()]
+        bad = part[~part["success"].astype(bool)]
+        ax.plot(bad["m"], bad["median_s"] * 1e3, "x", color="k", ms=8, mew=1.6, ls="none",
+                label="case not successful (at its median)")
+        rows += [{"layout": layout, "configuration": c, "series": "not successful", "m": int(m), "ms": 1e3 * v,
+                  "seeds": 1} for c, m, v in zip(bad["configuration"], bad["m"], bad["median_s"])]
+        for fraction, style, label in SCALE_LEVELS:
+            ax.axhline(fraction * ts * 1e3, color="0.3", ls=style, lw=0.9, label=f"{label} = {fraction * ts * 1e3:g} ms")
+        ax.axvspan(metrics["target_max_robots"] + 0.5, max(part["m"].max(), metrics["target_max_robots"]) + 1,
+                   color="0.9", zorder=0, label=f"m > {metrics['target_max_robots']}: reported only")
+        ax.set_xlabel("number of robots m")
+        ax.set_title(f"{layout} swaps", fontsize=9)
+    axes[0].set_ylabel("solve time per step after the first [ms]")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.suptitle(f"Ts = {ts:g} s, Np = {int(results['scale'].metrics.get('horizon', 0)) or 25}; tuned: CPU cap "
+                 f"{metrics['cpu_cap_s']:g} s (timed-out steps sit at the cap). Not successful: a robot > "
+                 f"{metrics['goal_position_tolerance_m']:g} m off its goal, a failed step, or a pair closer than d_min - "
+                 f"{100 * metrics['collision_tolerance_m']:g} cm between samples", fontsize=8)
+    fig.legend(handles, labels, fontsize=7, loc="outside lower center", ncol=4)
+    return fig, pd.DataFrame(rows)
+
+
+def _verdict(ratio: float, bound: float, strict: bool = False) -> str:
+    """'met' or 'missed x<ratio / bound>' for a measured ratio to Ts against the target's bound."""
+    ok = ratio < bound if strict else ratio <= bound
+    return "met" if ok else f"missed x{ratio / bound:.3g}"
+
+
+def table_3_scale(results) -> pd.DataFrame:
+    """Per layout, m and configuration: the worst seed's median, p99 and max over Ts with the verdict of each
+    target (met, or missed by the ratio to its bound), success and collisions between samples over the seeds,
+    and what explains a miss (timed-out, rescued, failed steps; final offset; closest pair between samples)."""
+    cases = _scale_cases(results)
+    metrics = results["scale"].metrics
+    ts, judged_max = float(metrics["ts_s"]), int(metrics["target_max_robots"])
+    order = {name: i for i, name in enumerate(dict.fromkeys(cases["configuration"]))}
+    rows = []
+    for (layout, m, name), g in cases.groupby(["layout", "m", "configuration"], sort=False):
+        median, p99, worst = (float(g[k].max()) / ts for k in ("median_s", "p99_s", "max_s"))
+        judged = m <= judged_max
+        reported = "reported only"
+        rows.append({
+            "layout": layout, "m": int(m), "configuration": name, "seeds": int(len(g)),
+            "median [ms]": 1e3 * float(g["median_s"].max()), "p99 [ms]": 1e3 * float(g["p99_s"].max()),
+            "max [ms]": 1e3 * float(g["max_s"].max()),
+            "median / Ts": median, "median <= Ts/10": _verdict(median, 0.1) if judged else reported,
+            "p99 / Ts": p99, "p99 <= Ts/2": _verdict(p99, 0.5) if judged else reported,
+            "max / Ts": worst, "max < Ts": _verdict(worst, 1.0, strict=True) if judged else reported,
+            "successful (seeds)": f"{int(g['success'].sum())}/{len(g)}",
+            "all reached (seeds)": f"{int(g['all_reached'].sum())}/{len(g)}",
+            "max final pos. error [m]": float(g["max_final_position_error_m"].max()),
+            "collisions (seeds)": int(g["collision"].sum()),
+            "min distance between samples [m]": float(g["min_distance_continuous_m"].min()),
+            "failed steps (worst seed)": int(g["failures"].max()), "timeouts (sum)": int(g["timeouts"].sum()),
+            "rescued steps (sum)": int(g["rescued_steps"].sum()),
+            "first solve [ms] (max)": 1e3 * float(g["first_s"].max()),
+            "_order": (layout, int(m), order[name]),
+        })
+    frame = pd.DataFrame(rows).sort_values("_order", key=lambda c: c.map(lambda o: o)).drop(columns="_order")
+    return frame.reset_index(drop=True)
 
 
 TABLE_3_1 = ("sc1_sim", "sc2_sim", "sc3_sim", "sc1_exp", "sc2_exp", "sc3_exp")
@@ -472,14 +539,6 @@ def table_3_shooting(results) -> pd.DataFrame:
     return frame
 
 
-def table_3_scale(results) -> pd.DataFrame:
-    a = results["scale"].arrays
-    frame = pd.DataFrame({k: a[k] for k in a})
-    for key in ("median_s", "p95_s", "max_s", "first_s"):
-        frame[key.replace("_s", " [ms]")] = frame.pop(key) * 1e3
-    return frame
-
-
 def nmpc_timing_table() -> pd.DataFrame:
     """``tables/nmpc_timing.csv``: the timing scenario's table (from results/nmpc_pose/timing)."""
     return _timing_table(load_result(paths.scenario_dir("nmpc_pose", "timing"), trajectory=False))
@@ -491,11 +550,9 @@ DISTRIBUTED = ("distributed_random", "distributed_circle")
 
 
 def _centralized_cases(results) -> pd.DataFrame:
-    """The scale study's cases with their configuration (the scale study runs its base solver, tuned)."""
-    a = results["scale"].arrays
-    frame = pd.DataFrame({k: a[k] for k in ("m", "seed", "median_s", "p95_s", "max_s", "success")})
-    frame["configuration"] = a["configuration"] if "configuration" in a else "tuned"
-    return frame
+    """The scale study's cases with their layout and configuration."""
+    frame = _scale_cases(results)
+    return frame[["layout", "m", "seed", "configuration", "median_s", "p95_s", "max_s", "success"]]
 
 
 def _distributed_cases(results) -> pd.DataFrame:
@@ -552,11 +609,11 @@ def fig_3_scale_distributed(results) -> tuple[Figure, pd.DataFrame]:
 
 def table_3_scale_distributed(results) -> pd.DataFrame:
     """Per layout and m: latency (median over seeds of the per-case median, worst p99 and max), ratios to Ts,
-    outcome, and each centralized configuration's median at the same m over the distributed one (NaN where the
-    scale study has no case with that m)."""
+    outcome, and each centralized configuration's median at the same layout and m (median over its seeds) over the
+    distributed one (NaN where the scale study has no case with that layout and m)."""
     central, dist = _centralized_cases(results), _distributed_cases(results)
     ts = float(results[DISTRIBUTED[0]].metrics["ts_s"])
-    central_median = {c: g.groupby("m")["median_s"].median() for c, g in central.groupby("configuration")}
+    central_median = {c: g.groupby(["layout", "m"])["median_s"].median() for c, g in central.groupby("configuration")}
     rows = []
     for (layout, m), g in dist.groupby(["layout", "m"]):
         median = float(g["latency_median_s"].median())
@@ -575,7 +632,7 @@ def table_3_scale_distributed(results) -> pd.DataFrame:
             "fallback fraction (worst seed)": float(g["fallback_fraction"].max()),
             "detours": int(g["detours"].sum()),
             **{key: value for c, by_m in central_median.items() for key, value in (
-                (f"centralized {c} median [ms]", 1e3 * float(by_m.get(m, np.nan))),
-                (f"centralized {c} / distributed median", float(by_m.get(m, np.nan)) / median))},
+                (f"centralized {c} median [ms]", 1e3 * float(by_m.get((layout, m), np.nan))),
+                (f"centralized {c} / distributed median", float(by_m.get((layout, m), np.nan)) / median))},
         })
     return pd.DataFrame(rows)

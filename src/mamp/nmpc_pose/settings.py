@@ -6,6 +6,8 @@ Poses are ``[x, y, theta]`` in m, m, rad; each config value names where it comes
 
 from __future__ import annotations
 
+import dataclasses
+import itertools
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -140,9 +142,20 @@ class TimingSettings:
         require_positive("mu_init", self.mu_init)
 
 
+LAYOUTS = ("random", "circle")   # random: jittered circle (random_swap); circle: evenly spaced (circle_swap)
+READING_KEYS = ("solver", "prediction", "terminal_weight")   # what a named reading may change in the base run
+BUDGET_KEYS = ("all_seeds_up_to_m", "up_to_m")
+
+
 @dataclass(frozen=True)
 class ScaleSettings:
-    """Random swaps: starts on a circle, goals antipodal, m robots; solve time against m."""
+    """Swaps on a circle of m robots, goals antipodal; solve time, success and collisions against m.
+
+    ``configurations`` names solver configurations (:data:`SOLVERS`) or ``readings`` (a solver with the base
+    run's prediction model and terminal weight replaced: a repair reading). The default sweep is reduced per
+    configuration by ``budget`` (``{name: {all_seeds_up_to_m, up_to_m}}``: seeds after the first only while
+    m <= all_seeds_up_to_m, no case above up_to_m); ``full_sweep`` runs every (layout, m, seed, configuration).
+    """
 
     base: PoseSettings               # Ts, Np, weights, bounds, tolerances (its starts/goals are ignored)
     robot_counts: tuple
@@ -151,18 +164,71 @@ class ScaleSettings:
     max_duration_s: float
     cpu_fraction: float = 1.0        # tuned: max_cpu_time = cpu_fraction * Ts
     configurations: tuple = ("tuned",)   # solver configurations swept (the first gives success_fraction)
+    layouts: tuple = ("random",)
+    readings: Mapping = dataclasses.field(default_factory=dict)
+    budget: Mapping = dataclasses.field(default_factory=dict)
+    full_sweep: bool = False
+    target_max_robots: int = 12      # the targets are judged on the cases with m <= this
 
     def __post_init__(self) -> None:
-        _configurations(self.configurations)
+        readings = {str(k): dict(v) for k, v in dict(self.readings).items()}
+        for name, reading in readings.items():
+            if name in SOLVERS:
+                raise ParameterError(f"readings: {name!r} is a solver name; a reading needs a name of its own")
+            extra = sorted(set(reading) - set(READING_KEYS))
+            if extra or "solver" not in reading:
+                raise ParameterError(f"readings.{name} must give solver and may give {READING_KEYS[1:]}, "
+                                     f"got {sorted(reading)}")
+        object.__setattr__(self, "readings", readings)
+        names = tuple(self.configurations)
+        unknown = [n for n in names if n not in SOLVERS and n not in readings]
+        if not names or unknown or len(set(names)) != len(names):
+            raise ParameterError(f"configurations must be distinct names from {SOLVERS} or the readings "
+                                 f"{sorted(readings)}, got {list(names)}")
+        object.__setattr__(self, "configurations", names)
+        for name in readings:
+            self.run_settings(name, self.base)   # a reading's values are checked by PoseSettings now
+        budget = {str(k): dict(v) for k, v in dict(self.budget).items()}
+        for name, limits in budget.items():
+            if name not in names:
+                raise ParameterError(f"budget names {name!r}, which is not among the configurations {list(names)}")
+            if sorted(limits) != sorted(BUDGET_KEYS):
+                raise ParameterError(f"budget.{name} needs exactly {BUDGET_KEYS}, got {sorted(limits)}")
+            for key in BUDGET_KEYS:
+                require_int_at_least(f"budget.{name}.{key}", limits[key], 1)
+        object.__setattr__(self, "budget", budget)
         require_positive("cpu_fraction", self.cpu_fraction)
+        for name in ("robot_counts", "seeds", "layouts"):
+            object.__setattr__(self, name, tuple(getattr(self, name)))
         if not self.robot_counts:
             raise ParameterError("robot_counts must list at least one robot count")
         for m in self.robot_counts:
             require_int_at_least("robot_counts", m, 2)
         if not self.seeds:
             raise ParameterError("seeds must list at least one seed")
+        if not self.layouts or any(layout not in LAYOUTS for layout in self.layouts) \
+                or len(set(self.layouts)) != len(self.layouts):
+            raise ParameterError(f"layouts must be distinct names from {LAYOUTS}, got {list(self.layouts)}")
+        require_int_at_least("target_max_robots", self.target_max_robots, 1)
         require_positive("radius_m", self.radius_m)
         require_positive("max_duration_s", self.max_duration_s)
+
+    def run_settings(self, configuration: str, run: PoseSettings) -> PoseSettings:
+        """``run`` with the configuration's solver (and a reading's prediction model and terminal weight)."""
+        reading = self.readings.get(configuration, {"solver": configuration})
+        return dataclasses.replace(run, **reading)
+
+    def cases(self) -> list[tuple[str, int, int, str]]:
+        """Every (layout, m, seed, configuration) the sweep runs, in run order (the budget unless full_sweep)."""
+        out = []
+        for layout, m, seed, name in itertools.product(self.layouts, self.robot_counts, self.seeds,
+                                                       self.configurations):
+            limits = self.budget.get(name)
+            if not self.full_sweep and limits is not None and (
+                    m > limits["up_to_m"] or (seed != self.seeds[0] and m > limits["all_seeds_up_to_m"])):
+                continue
+            out.append((layout, m, seed, name))
+        return out
 
 
 def _configurations(value: Any) -> tuple[str, ...]:
@@ -209,4 +275,8 @@ def scale_from_params(params: Mapping[str, Any]) -> ScaleSettings:
     return from_params(ScaleSettings, {**params, "base": pose_from_params(base),
                                        "robot_counts": tuple(params.get("robot_counts", ())),
                                        "configurations": tuple(params.get("configurations", ("tuned",))),
-                                       "seeds": tuple(params.get("seeds", ()))})
+                                       "seeds": tuple(params.get("seeds", ())),
+                                       "layouts": tuple(params.get("layouts", ("random",))),
+                                       "readings": params.get("readings", {}), "budget": params.get("budget", {}),
+                                       "full_sweep": params.get("full_sweep", False),
+                                       "target_max_robots": params.get("target_max_robots", 12)})

@@ -8,7 +8,6 @@ No file I/O.
 from __future__ import annotations
 
 import dataclasses
-import itertools
 
 import numpy as np
 import pandas as pd
@@ -348,43 +347,87 @@ def random_swap(m: int, radius: float, seed: int) -> tuple[np.ndarray, np.ndarra
     return starts, goals
 
 
+def circle_swap(m: int, radius: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Starts evenly on a circle (a seeded rotation, no jitter), goals antipodal, headings towards the goal."""
+    angles = np.random.default_rng(seed).uniform(0, 2 * np.pi) + 2 * np.pi * np.arange(m) / m
+    starts = np.column_stack([radius * np.cos(angles), radius * np.sin(angles), wrap_angle(angles + np.pi)])
+    return starts, np.column_stack([-starts[:, 0], -starts[:, 1], starts[:, 2]])
+
+
+SWAP_LAYOUTS = {"random": random_swap, "circle": circle_swap}
+COLLISION_TOLERANCE_M = 0.01   # a pair closer than d_min - 1 cm between samples is a collision (the study's
+                               # min-distance tolerance: Euler prediction vs exact plant, 6 mm per pair at Ts = 0.1 s)
+
+
+def scale_case(s: PoseSettings, log: ClosedLoopLog) -> dict:
+    """One swap's row: solve-time percentiles over the steps after the first (the offline cold start) and their
+    ratios to Ts, the outcome, and the distance of every pair recomputed from the plant between samples."""
+    metrics, _ = pose_metrics(s, log)
+    ts = s.ts_s
+    after = log.solve_time_s[1:] if log.solve_time_s.size > 1 else log.solve_time_s
+    between = metrics["min_pairwise_distance_continuous_m"]   # the plant re-integrated in 10 pieces per Ts
+    collision = bool(between < s.d_min_m - COLLISION_TOLERANCE_M)
+    median, p99, worst = float(np.median(after)), float(np.percentile(after, 99)), float(after.max())
+    return {"median_s": median, "p95_s": float(np.percentile(after, 95)), "p99_s": p99, "max_s": worst,
+            "first_s": metrics["solve_time_first_s"], "median_over_ts": median / ts, "p99_over_ts": p99 / ts,
+            "max_over_ts": worst / ts, "failures": metrics["failures"], "all_reached": metrics["all_reached"],
+            "max_final_position_error_m": metrics["max_final_position_error_m"],
+            "min_distance_m": metrics["min_pairwise_distance_m"], "min_distance_continuous_m": between,
+            "collision": collision, "success": bool(metrics["all_reached"] and metrics["failures"] == 0
+                                                   and not collision),
+            "time_to_goal_s": metrics["time_to_goal_s"],
+            "timeouts": int(np.sum(log.status == "Maximum_CpuTime_Exceeded")),
+            "infeasible": int(np.sum(log.status == "Infeasible_Problem_Detected")),
+            "rescued_steps": int(sum(str(x).startswith("Rescued_Soft") for x in log.status)),
+            "iterations_median": float(np.median(log.iterations[1:])),
+            "steps_over_half_ts": int(np.sum(after > ts / 2)), "steps": int(log.solve_time_s.size),
+            "variables": (5 * s.horizon + 3) * s.n_robots, "distance_rows": s.horizon * s.n_robots * (s.n_robots - 1) // 2}
+
+
+def _scale_targets(part: pd.DataFrame, prefix: str) -> dict:
+    """The issue's targets over a set of cases: the worst case of each ratio, the success fraction, collisions."""
+    return {f"{prefix}cases": int(len(part)), f"{prefix}success_fraction": float(part["success"].mean()),
+            f"{prefix}median_over_ts_max": float(part["median_over_ts"].max()),
+            f"{prefix}p95_over_ts_max": float((part["p95_s"] / part["ts_s"]).max()),
+            f"{prefix}p99_over_ts_max": float(part["p99_over_ts"].max()),
+            f"{prefix}max_over_ts_max": float(part["max_over_ts"].max()),
+            f"{prefix}collisions": int(part["collision"].sum()),
+            f"{prefix}all_reached_fraction": float(part["all_reached"].mean()),
+            f"{prefix}failed_steps_max": int(part["failures"].max()),
+            f"{prefix}max_final_position_error_m": float(part["max_final_position_error_m"].max()),
+            f"{prefix}min_distance_continuous_m": float(part["min_distance_continuous_m"].min())}
+
+
 def simulate_scale(settings: ScaleSettings) -> SimulationResult:
-    """The engine on random swaps with m robots: per-step solve time and success against m."""
+    """The engine on swaps of m robots (random and circle layouts, several seeds), every configuration:
+    per-step solve time against Ts, success and collisions between samples. The targets are judged over the
+    cases with m <= target_max_robots (worst case of each ratio, never a sum); larger m are reported only."""
     rows = []
-    for m, seed, configuration in progress.each("runs", list(itertools.product(
-            settings.robot_counts, settings.seeds, settings.configurations))):
-        starts, goals = random_swap(m, settings.radius_m, seed)
-        s = dataclasses.replace(settings.base, starts=tuple(map(tuple, starts)), goals=tuple(map(tuple, goals)),
-                                max_duration_s=settings.max_duration_s, seed=seed, solver=configuration)
+    for layout, m, seed, configuration in progress.each("runs", settings.cases()):
+        starts, goals = SWAP_LAYOUTS[layout](m, settings.radius_m, seed)
+        run = dataclasses.replace(settings.base, starts=tuple(map(tuple, starts)), goals=tuple(map(tuple, goals)),
+                                  max_duration_s=settings.max_duration_s, seed=seed)
+        s = settings.run_settings(configuration, run)
         log = run_pose(s, cpu_fraction=settings.cpu_fraction)
-        metrics, _ = pose_metrics(s, log)
-        ok = (metrics["all_reached"] and metrics["failures"] == 0
-              and metrics["min_pairwise_distance_m"] >= s.d_min_m - 0.01)
-        rows.append({"m": m, "seed": seed, "configuration": configuration,
-                     "median_s": metrics["solve_time_median_s"],
-                     "p95_s": metrics["solve_time_p95_s"], "max_s": metrics["solve_time_max_s"],
-                     "first_s": metrics["solve_time_first_s"], "failures": metrics["failures"],
-                     "all_reached": metrics["all_reached"], "min_distance_m": metrics["min_pairwise_distance_m"],
-                     "min_distance_continuous_m": metrics["min_pairwise_distance_continuous_m"],
-                     "time_to_goal_s": metrics["time_to_goal_s"], "success": ok,
-                     "timeouts": int(np.sum(log.status == "Maximum_CpuTime_Exceeded")),
-                     "infeasible": int(np.sum(log.status == "Infeasible_Problem_Detected")),
-                     "iterations_median": float(np.median(log.iterations[1:])),
-                     "max_final_position_error_m": metrics["max_final_position_error_m"],
-                     "steps_over_half_ts": int(np.sum(log.solve_time_s[1:] > s.ts_s / 2)),
-                     "variables": (5 * s.horizon + 3) * m, "distance_rows": s.horizon * m * (m - 1) // 2})
+        rows.append({"layout": layout, "m": m, "seed": seed, "configuration": configuration, "ts_s": s.ts_s,
+                     **scale_case(s, log)})
     table = pd.DataFrame(rows)
-    first = table[table["configuration"] == settings.configurations[0]]
-    by_m = first.groupby("m")["median_s"].median()
-    metrics = {"cases": len(first), "success_fraction": float(first["success"].mean()),
-               "median_ratio_largest_smallest": float(by_m.iloc[-1] / by_m.iloc[0]),
-               "largest_m": int(by_m.index[-1]), "ts_s": settings.base.ts_s,
-               "cpu_cap_s": settings.cpu_fraction * settings.base.ts_s}
     ts = settings.base.ts_s
-    for configuration, part in table.groupby("configuration"):
-        at_most_12 = part[part["m"] <= 12]
-        metrics[f"{configuration}_success_fraction"] = float(part["success"].mean())
-        metrics[f"{configuration}_median_over_ts_max"] = float(at_most_12["median_s"].max() / ts)
-        metrics[f"{configuration}_p95_over_ts_max"] = float(at_most_12["p95_s"].max() / ts)
-        metrics[f"{configuration}_max_over_ts_max"] = float(at_most_12["max_s"].max() / ts)
+    judged = table[table["m"] <= settings.target_max_robots]
+    first = judged[judged["configuration"] == settings.configurations[0]]
+    by_m = first.groupby("m")["median_s"].median()
+    metrics = {"cases": int(len(table)), "ts_s": ts, "cpu_cap_s": settings.cpu_fraction * ts,
+               "target_max_robots": settings.target_max_robots, "full_sweep": settings.full_sweep,
+               "d_min_m": settings.base.d_min_m, "goal_position_tolerance_m": settings.base.goal_position_tolerance_m,
+               "collision_tolerance_m": COLLISION_TOLERANCE_M, "largest_m": int(table["m"].max()),
+               "success_fraction": float(first["success"].mean()),   # the first configuration (literal rows)
+               "median_ratio_largest_smallest": float(by_m.iloc[-1] / by_m.iloc[0]),
+               "largest_judged_m": int(by_m.index[-1])}
+    for configuration, part in judged.groupby("configuration"):
+        metrics.update(_scale_targets(part, f"{configuration}_"))
+        for layout, sub in part.groupby("layout"):
+            metrics.update(_scale_targets(sub, f"{configuration}_{layout}_"))
+    for (configuration, m), part in table.groupby(["configuration", "m"]):
+        metrics[f"{configuration}_m{m}_median_s"] = float(part["median_s"].median())
+        metrics[f"{configuration}_m{m}_success_fraction"] = float(part["success"].mean())
     return SimulationResult({c: table[c].to_numpy() for c in table.columns}, metrics)
