@@ -4064,7 +4064,7 @@
   band:
     max: 0.1
   band_reason: 'The issue''s target (median <= Ts/10 at every m <= 12), written before the run; the worst case over m and seeds (never a sum).'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
 
 - id: nmpc_pose.distributed_random_latency_p99
   study: nmpc_pose
@@ -4080,7 +4080,7 @@
   band:
     max: 0.5
   band_reason: 'The issue''s target (p99 <= Ts/2 at every m <= 12), written before the run; the worst case over m and seeds.'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
 
 - id: nmpc_pose.distributed_random_latency_max
   study: nmpc_pose
@@ -4096,7 +4096,7 @@
   band:
     max: 0.999
   band_reason: 'The issue''s target (max < Ts, strictly: 0.999), written before the run; the worst step of every case with m <= 12.'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
 
 - id: nmpc_pose.distributed_random_reached
   study: nmpc_pose
@@ -4110,7 +4110,7 @@
   band:
     min: 1.0
   band_reason: 'The issue''s target (every robot within the stop tolerance), written before the run; the tolerance is the study''s goal_position_tolerance_m. Machine-dependent: each robot''s solve is capped in CPU time, so which steps fall back depends on the machine.'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first. The loop ends when every robot''s own ||x_i - x_ref,i|| < delta = 0.05 (Algorithm 1 per robot) or at 30 s.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first. The loop ends when every robot''s own ||x_i - x_ref,i|| < delta = 0.05 (Algorithm 1 per robot) or at 30 s.'
 
 - id: nmpc_pose.distributed_random_no_collision
   study: nmpc_pose
@@ -4123,7 +4123,7 @@
   band:
     equals: 0
   band_reason: 'The safety argument of mamp.nmpc.distributed (prediction = plant, shifted plans as fallback, commit test, between-samples separation D) guarantees it whatever the timing, so it is not machine-dependent; written before the run.'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), random swaps (the scale study''s jittered circle, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
 
 - id: nmpc_pose.distributed_circle_latency_median
   study: nmpc_pose
@@ -4139,7 +4139,7 @@
   band:
     max: 0.1
   band_reason: 'The issue''s target (median <= Ts/10 at every m <= 12), written before the run; the worst case over m and seeds (never a sum).'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
 
 - id: nmpc_pose.distributed_circle_latency_p99
   study: nmpc_pose
@@ -4155,7 +4155,7 @@
   band:
     max: 0.5
   band_reason: 'The issue''s target (p99 <= Ts/2 at every m <= 12), written before the run; the worst case over m and seeds.'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
 
 - id: nmpc_pose.distributed_circle_latency_max
   study: nmpc_pose
@@ -4171,7 +4171,7 @@
   band:
     max: 0.999
   band_reason: 'The issue''s target (max < Ts, strictly: 0.999), written before the run; the worst step of every case with m <= 12.'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
 
 - id: nmpc_pose.distributed_circle_reached
   study: nmpc_pose
@@ -4185,7 +4185,7 @@
   band:
     min: 1.0
   band_reason: 'The issue''s target (every robot within the stop tolerance), written before the run; the tolerance is the study''s goal_position_tolerance_m. Machine-dependent: each robot''s solve is capped in CPU time, so which steps fall back depends on the machine.'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first. The loop ends when every robot''s own ||x_i - x_ref,i|| < delta = 0.05 (Algorithm 1 per robot) or at 30 s.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first. The loop ends when every robot''s own ||x_i - x_ref,i|| < delta = 0.05 (Algorithm 1 per robot) or at 30 s.'
 
 - id: nmpc_pose.distributed_circle_no_collision
   study: nmpc_pose
@@ -4198,7 +4198,7 @@
   band:
     equals: 0
   band_reason: 'The safety argument of mamp.nmpc.distributed (prediction = plant, shifted plans as fallback, commit test, between-samples separation D) guarantees it whatever the timing, so it is not machine-dependent; written before the run.'
-  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 by default (the full sweep adds 4, 8, 16, 24; the claim judges m <= 12), 3 seeds each; one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
+  note: 'Distributed NMPC (mamp.nmpc.distributed, docs/distributed-nmpc.md), circle swaps (evenly spaced starts, antipodal goals), m = 2, 6, 12 with 3 seeds each and m = 16, 24 with seed 1 by default (the full sweep: m = 2 ... 24, 3 seeds each; the targets judge m <= 12); one Jacobi round, latency = the slowest robot''s solve (every robot on its own computer), steps after the first.'
 
 - id: nmpc_pose.experiments
   study: nmpc_pose

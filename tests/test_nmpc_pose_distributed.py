@@ -19,6 +19,14 @@ def test_the_distributed_scenarios_build_and_judge_m_up_to_12(name):
     assert s.base.prediction == "exact" and s.base.plant == "exact"      # what the safety argument needs
 
 
+def test_the_default_adds_the_reported_counts_with_the_first_seed_and_the_full_sweep_every_seed():
+    s = distributed_from_params(SCENARIOS["distributed_random"])
+    assert s.sweep() == [(m, s.seeds) for m in s.robot_counts] + [(m, s.seeds[:1]) for m in s.reported_robot_counts]
+    assert set(s.reported_robot_counts) == {16, 24}
+    full = distributed_from_params({**SCENARIOS["distributed_random"], "full_sweep": True})
+    assert full.sweep() == [(m, s.seeds) for m in s.full_robot_counts]
+
+
 def test_circle_swap_is_evenly_spaced_and_antipodal():
     starts, goals = circle_swap(6, 1.5, 3)
     np.testing.assert_allclose(np.linalg.norm(starts[:, :2], axis=1), 1.5)
@@ -29,6 +37,7 @@ def test_circle_swap_is_evenly_spaced_and_antipodal():
 
 def test_a_small_sweep_keeps_d_min_recomputed_from_its_trajectory():
     params = {**SCENARIOS["distributed_circle"], "robot_counts": [3], "seeds": [1], "max_duration_s": 8.0,
+              "reported_robot_counts": [],
               "robot_solver": "reference", "base": {**SCENARIOS["distributed_circle"]["base"], "horizon": 12}}
     result = simulate_distributed(distributed_from_params(params))
     traj = result.trajectory
@@ -50,6 +59,8 @@ def test_a_small_sweep_keeps_d_min_recomputed_from_its_trajectory():
     ({"detour_m": 0.0}, "detour_m must be a positive"),
     ({"robot_solver": "snopt"}, "robot_solver must be one of"),
     ({"robot_max_iter": 0}, "robot_max_iter must be an integer >= 1"),
+    ({"reported_robot_counts": [12]}, "reported_robot_counts must be above target_max_robots"),
+    ({"reported_robot_counts": [16], "robot_counts": [2, 16]}, "reported_robot_counts must be above"),
 ])
 def test_bad_settings_are_rejected_by_name(change, message):
     with pytest.raises(ParameterError, match=message):
@@ -69,7 +80,7 @@ def test_figure_and_table_against_the_centralized_cases():
     from mamp.repro.style import hidden_lines, legend_gaps
     results = {}
     for name in NAMES:
-        params = {**SCENARIOS[name], "robot_counts": [2], "seeds": [1, 2], "max_duration_s": 4.0,
+        params = {**SCENARIOS[name], "robot_counts": [2], "seeds": [1, 2], "max_duration_s": 4.0, "reported_robot_counts": [],
                   "robot_solver": "reference", "base": {**SCENARIOS[name]["base"], "horizon": 10}}
         results[name] = simulate_distributed(distributed_from_params(params))
     # the centralized cases per layout: the circle's medians are 3x the random ones (compared layout by layout)

@@ -776,7 +776,8 @@ $defs:
   nmpc_pose_distributed:
     type: object
     additionalProperties: false
-    required: [kind, base, layout, robot_counts, full_sweep, full_robot_counts, seeds, radius_m, max_duration_s,
+    required: [kind, base, layout, robot_counts, full_sweep, full_robot_counts, reported_robot_counts, seeds, radius_m,
+               max_duration_s,
                coordination, rounds, max_neighbours, robot_solver, robot_max_iter, cpu_fraction, stall_window_s,
                stall_hold_s, detour_m, target_max_robots]
     properties:
@@ -786,6 +787,7 @@ $defs:
       robot_counts: {type: array, minItems: 1, items: {type: integer, minimum: 1}}
       full_sweep: {type: boolean}
       full_robot_counts: {type: array, minItems: 1, items: {type: integer, minimum: 1}}
+      reported_robot_counts: {type: array, items: {type: integer, minimum: 1}}
       seeds: {type: array, minItems: 1, items: {type: integer}}
       radius_m: {$ref: "#/$defs/positive"}
       max_duration_s: {$ref: "#/$defs/positive"}

@@ -40,6 +40,7 @@ class DistributedScaleSettings:
     robot_counts: tuple              # the default sweep
     full_sweep: bool                 # True: run full_robot_counts instead (the longer campaign)
     full_robot_counts: tuple
+    reported_robot_counts: tuple     # the default sweep also runs these with the first seed only (reported, not judged)
     seeds: tuple
     radius_m: float                  # starts on a circle of this radius, goals antipodal
     max_duration_s: float
@@ -61,8 +62,13 @@ class DistributedScaleSettings:
             object.__setattr__(self, name, tuple(getattr(self, name)))
             if not getattr(self, name):
                 raise ParameterError(f"{name} must list at least one value")
-        for m in (*self.robot_counts, *self.full_robot_counts):
+        object.__setattr__(self, "reported_robot_counts", tuple(self.reported_robot_counts))
+        for m in (*self.robot_counts, *self.full_robot_counts, *self.reported_robot_counts):
             require_int_at_least("robot_counts", m, 1)
+        overlap = sorted(set(self.reported_robot_counts) & set(self.robot_counts))
+        if overlap or any(m <= self.target_max_robots for m in self.reported_robot_counts):
+            raise ParameterError(f"reported_robot_counts must be above target_max_robots = {self.target_max_robots} "
+                                 f"and not in robot_counts, got {list(self.reported_robot_counts)}")
         if self.coordination not in COORDINATIONS:
             raise ParameterError(f"coordination must be one of {COORDINATIONS}, got {self.coordination!r}")
         require_int_at_least("rounds", self.rounds, 1)
@@ -77,6 +83,14 @@ class DistributedScaleSettings:
     @property
     def counts(self) -> tuple:
         return self.full_robot_counts if self.full_sweep else self.robot_counts
+
+    def sweep(self) -> list[tuple[int, tuple]]:
+        """(m, seeds) in run order: the full sweep, or the default counts with every seed and the reported
+        counts with the first seed only."""
+        runs = [(m, self.seeds) for m in self.counts]
+        if not self.full_sweep:
+            runs += [(m, self.seeds[:1]) for m in self.reported_robot_counts]
+        return runs
 
 
 def distributed_from_params(params: Mapping[str, Any]) -> DistributedScaleSettings:
@@ -182,9 +196,9 @@ def simulate_distributed(settings: DistributedScaleSettings) -> SimulationResult
     """Every (m, seed) swap of the layout; the targets judged over the cases with m <= target_max_robots."""
     layout = random_swap if settings.layout == "random" else circle_swap
     rows, trajectories = [], []
-    for m in settings.counts:
+    for m, seeds in settings.sweep():
         controller = controller_for(settings, m)
-        for seed in settings.seeds:
+        for seed in seeds:
             starts, goals = layout(m, settings.radius_m, seed)
             log, detour = run_case(settings, controller, starts, goals)
             rows.append(case_row(settings, m, seed, log, detour, goals))
