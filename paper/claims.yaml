@@ -4024,7 +4024,7 @@
     the plant between samples (10 pieces per Ts).'
   note: 'Tuned configuration (CPU cap Ts). Swaps: starts on a 1.5-m circle (random: jittered, seeded rotation; circle: evenly
     spaced), goals antipodal. The default sweep runs tuned on 3 seeds up to m = 6 and on seed 1 at m = 8, 12 (budget).'
-  repaired_by: [nmpc_pose.scale_rti_exact_p50_success]
+  repaired_by: [nmpc_pose.scale_rti_exact_p50_success, nmpc_pose.scale_sqp2_exact_p50_success]
   known_failure:
     reason: 'Three mechanisms shown elsewhere: steps that need 13-18 IPOPT iterations at about 10 ms each for m >= 8 exceed
       the CPU cap of Ts = 0.2 s (timeouts: every tuned case at m = 8 and 12 fails, 4 of the 22 judged cases of the default,
@@ -6246,7 +6246,7 @@
     min: 1.0
   band_reason: The same predicate as nmpc_pose.scale_success, fixed before the run.
   note: Scale sweep (Ts = 0.2 s, Np = 25, swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
-  repaired_by: [nmpc_pose.scale_rti_exact_p50_success]
+  repaired_by: [nmpc_pose.scale_rti_exact_p50_success, nmpc_pose.scale_sqp2_exact_p50_success]
   known_failure:
     reason: 'The real-time iteration has no failed step (the robust step rescues the QPs a measured pair makes infeasible), but
       two mechanisms of Eq. 3.69 itself remain, as in nmpc_pose.scale_success: at Ts = 0.2 s the exact plant ends up to about
@@ -6362,7 +6362,7 @@
     max: 0
   band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
-  repaired_by: [nmpc_pose.scale_rti_exact_p50_collisions]
+  repaired_by: [nmpc_pose.scale_rti_exact_p50_collisions, nmpc_pose.scale_sqp2_exact_p50_collisions]
   known_failure:
     reason: 'The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
       from the Euler point per robot (v w Ts^2 / 2), up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets
@@ -6421,7 +6421,7 @@
     min: 1.0
   band_reason: 'The predicate of nmpc_pose.scale_success, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
-  repaired_by: [nmpc_pose.scale_rti_exact_p50_success]
+  repaired_by: [nmpc_pose.scale_sqp2_exact_p50_success]
   known_failure:
     reason: 'The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
       from the Euler point per robot (v w Ts^2 / 2), up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets
@@ -6441,7 +6441,7 @@
     max: 0
   band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
-  repaired_by: [nmpc_pose.scale_rti_exact_p50_collisions]
+  repaired_by: [nmpc_pose.scale_sqp2_exact_p50_collisions]
   known_failure:
     reason: 'The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
       from the Euler point per robot (v w Ts^2 / 2), up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets
@@ -6500,6 +6500,16 @@
     min: 1.0
   band_reason: 'The predicate of nmpc_pose.scale_success, fixed before the run. The reading is chosen before the run: exact prediction (no Euler-plant gap) and the terminal cost of the repair scenarios (P = 50 Q, chosen on m1).'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+  repaired_by: [nmpc_pose.scale_sqp2_exact_p50_success]
+  known_failure:
+    reason: 'Found in the first run of this reading (circle m = 4, seeds 1-2: pairs 1.4 cm inside d_min; circle m = 6,
+      seed 3: robots 0.47 m from their goals at 24 s): the exact prediction closes the Euler-plant gap, but one real-time
+      iteration (one Gauss-Newton QP step per sample, shortened by the line search) satisfies the model rows only to first
+      order, so the applied input takes the plant up to 2-4 cm away from the plan''s own X(1), which keeps d_min; and one
+      step per sample converges slowly in the symmetric circle swaps, so some robots are still moving at the time cap.
+      IPOPT on the same reading (same model, same terminal cost) keeps d_min and reaches every goal on both cases. Expected: a few cases fail, at most half.'
+    evidence: tests/test_nmpc_pose_theory.py::test_one_real_time_iteration_is_feasible_to_first_order_only_where_ipopt_keeps_d_min
+    expected: {min: 0.5, max: 0.99}
 - id: nmpc_pose.scale_rti_exact_p50_collisions
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -6508,6 +6518,79 @@
   unit: cases with a collision (m <= 12)
   kind: target
   metric: scale:rti_exact_p50_collisions
+  band:
+    max: 0
+  band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+  repaired_by: [nmpc_pose.scale_sqp2_exact_p50_collisions]
+  known_failure:
+    reason: 'Found in the first run of this reading (circle m = 4, seeds 1-2: pairs 1.4 cm inside d_min; circle m = 6,
+      seed 3: robots 0.47 m from their goals at 24 s): the exact prediction closes the Euler-plant gap, but one real-time
+      iteration (one Gauss-Newton QP step per sample, shortened by the line search) satisfies the model rows only to first
+      order, so the applied input takes the plant up to 2-4 cm away from the plan''s own X(1), which keeps d_min; and one
+      step per sample converges slowly in the symmetric circle swaps, so some robots are still moving at the time cap.
+      IPOPT on the same reading (same model, same terminal cost) keeps d_min and reaches every goal on both cases. Expected: a few cases, at most half of the 26 judged ones.'
+    evidence: tests/test_nmpc_pose_theory.py::test_one_real_time_iteration_is_feasible_to_first_order_only_where_ipopt_keeps_d_min
+    expected: {min: 1, max: 13}
+- id: nmpc_pose.scale_sqp2_exact_p50_median
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample with the exact prediction model and the terminal cost P = 50 Q (sqp2_exact_p50, repair reading), swaps m <= 12: the median step is at most Ts / 10 for every m and layout.'
+  paper: <= Ts/10
+  unit: largest median / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:sqp2_exact_p50_median_over_ts_max
+  band:
+    max: 0.1
+  band_reason: 'The issue''s target, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_sqp2_exact_p50_p99
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample with the exact prediction model and the terminal cost P = 50 Q (sqp2_exact_p50, repair reading), swaps m <= 12: the 99th-percentile step is at most Ts / 2 for every m and layout.'
+  paper: <= Ts/2
+  unit: largest p99 / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:sqp2_exact_p50_p99_over_ts_max
+  band:
+    max: 0.5
+  band_reason: 'The issue''s target, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_sqp2_exact_p50_max
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample with the exact prediction model and the terminal cost P = 50 Q (sqp2_exact_p50, repair reading), swaps m <= 12: every step ends within its sample (max < Ts).'
+  paper: < Ts
+  unit: largest max / Ts over the cases with m <= 12
+  kind: target
+  machine_dependent: true
+  metric: scale:sqp2_exact_p50_max_over_ts_max
+  band:
+    max: 1.0
+  band_reason: 'The issue''s target, fixed before the run.'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_sqp2_exact_p50_success
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample with the exact prediction model and the terminal cost P = 50 Q (sqp2_exact_p50, repair reading) on the swaps (random and on a circle, m = 2 to 12): every case ends with all robots within 0.1 m of their goals, no failed step, no collision between samples.'
+  paper: all succeed
+  unit: fraction of successful cases
+  kind: target
+  metric: scale:sqp2_exact_p50_success_fraction
+  band:
+    min: 1.0
+  band_reason: 'The predicate of nmpc_pose.scale_success, fixed before the run (written after the first run of rti_exact_p50, before any run of this reading).'
+  note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+- id: nmpc_pose.scale_sqp2_exact_p50_collisions
+  study: nmpc_pose
+  where: issue target (engine real time at scale)
+  statement: 'Two SQP steps per sample with the exact prediction model and the terminal cost P = 50 Q (sqp2_exact_p50, repair reading), swaps m <= 12: no case has a pair closer than d_min - 1 cm, recomputed from the plant between samples (10 pieces per Ts).'
+  paper: no collision
+  unit: cases with a collision (m <= 12)
+  kind: target
+  metric: scale:sqp2_exact_p50_collisions
   band:
     max: 0
   band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance.'

@@ -6,6 +6,8 @@ solved at the pose where a run ends, the one-step error of the Euler prediction 
 the exact plant, the measured state the controller sees.
 """
 
+import dataclasses
+
 import casadi as ca
 import numpy as np
 import pytest
@@ -382,3 +384,47 @@ def test_scenario_1_with_np_25_ends_at_a_fixed_point_off_the_goals_that_a_longer
             assert np.abs(best[3][:, 0]).max() < 1e-3
         else:
             assert best[0] < stay * (1 - 1e-3)      # strictly cheaper, well beyond the solver's tolerance
+
+
+# ---------------------------------------------------------------- scale sweep: the real-time iteration's repair reading
+
+def scale_case(layout: str, m: int, seed: int, configuration: str, **changes):
+    """One case of the scale sweep as the sweep builds it (its layout, seed and configuration)."""
+    from mamp.nmpc_pose.settings import scale_from_params
+    from mamp.nmpc_pose.simulation import SWAP_LAYOUTS
+    sweep = scale_from_params(SCENARIOS["scale"])
+    starts, goals = SWAP_LAYOUTS[layout](m, sweep.radius_m, seed)
+    run = dataclasses.replace(sweep.base, starts=tuple(map(tuple, starts)), goals=tuple(map(tuple, goals)),
+                              max_duration_s=sweep.max_duration_s, seed=seed)
+    return dataclasses.replace(sweep.run_settings(configuration, run), **changes)
+
+
+def test_one_real_time_iteration_is_feasible_to_first_order_only_where_ipopt_keeps_d_min():
+    """rti_exact_p50 on the circle swap m = 4, seed 1: the exact prediction model is the plant, yet the plant pair
+    ends more than 1 cm inside d_min. One Gauss-Newton step per sample satisfies the model rows only to first
+    order: the plan's X(1) keeps d_min, the plant lands centimetres from it. IPOPT solving the same problem (same
+    model and terminal cost, tuned options, no CPU cap that could bind) keeps d_min to rounding, and its plan's
+    X(1) is the plant's next state. On circle m = 6, seed 3 the one-step iteration is still moving robots at the
+    time cap while IPOPT has every robot within 5 cm of its goal."""
+    from mamp.nmpc import pairwise_min_distance
+    from mamp.nmpc_pose.simulation import run_pose
+    s = scale_case("circle", 4, 1, "rti_exact_p50")
+    assert (s.solver, s.prediction, s.terminal_weight) == ("rti", "exact", 50.0)
+    log = run_pose(s)
+    plant = np.array([pairwise_min_distance(x[None]) for x in log.states[1:]])
+    plan = np.array([pairwise_min_distance(x[None]) for x in log.predicted_next])
+    k = int(np.argmin(plant))
+    assert plant[k] < s.d_min_m - 0.01                          # the plant: a collision by the sweep's predicate
+    assert plan.min() >= s.d_min_m - 1e-3                       # the plan never leaves d_min ...
+    gap = np.linalg.norm(log.predicted_next[k, :, :2] - log.states[k + 1, :, :2], axis=1).max()
+    assert gap > 0.005                                          # ... the plant lands away from the plan's X(1)
+    ipopt = run_pose(dataclasses.replace(s, solver="tuned"), cpu_fraction=50.0)
+    assert pairwise_min_distance(ipopt.states) >= s.d_min_m - 1e-3
+    assert np.abs(ipopt.predicted_next - ipopt.states[1:]).max() < 1e-6
+    slow = scale_case("circle", 6, 3, "rti_exact_p50")
+    one_step = run_pose(slow)
+    goals = np.array(slow.goals)[:, :2]
+    assert np.linalg.norm(one_step.states[-1, :, :2] - goals, axis=1).max() > slow.goal_position_tolerance_m
+    assert np.linalg.norm(one_step.states[-1, :, :2] - one_step.states[-26, :, :2], axis=1).max() > 0.1   # still moving
+    converged = run_pose(dataclasses.replace(slow, solver="tuned"), cpu_fraction=50.0)
+    assert np.linalg.norm(converged.states[-1, :, :2] - goals, axis=1).max() < 0.05

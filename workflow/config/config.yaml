@@ -782,11 +782,15 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       radius_m: 1.5              # chosen: starts on a circle of radius 1.5 m
       max_duration_s: 24.0       # chosen: 3 m at 0.22 m/s takes 14 s
       cpu_fraction: 1.0          # chosen: tuned CPU cap = Ts (a step must at least finish within its sample)
-      configurations: [tuned, rti, sqp2, rti_exact_p50]   # tuned first (the literal scale_success rows)
+      configurations: [tuned, rti, sqp2, rti_exact_p50, sqp2_exact_p50]   # tuned first (the literal scale_success rows)
       readings:                  # configurations beyond the solver names: a solver with the base run's model changed
         rti_exact_p50:           # repair reading of scale_rti_success: exact prediction (no Euler-plant gap) and the
           solver: rti            # terminal cost P = 50 Q of the repair scenarios (chosen 50 on m1: no goal offsets)
           prediction: exact
+          terminal_weight: 50.0
+        sqp2_exact_p50:          # the same with two SQP steps per sample: added after the first run showed the one-step
+          solver: sqp2           # RTI's first-order feasibility (plant 1.4 cm inside d_min on circle m = 4) and slow
+          prediction: exact      # convergence (circle m = 6, seed 3); bands written before its first run
           terminal_weight: 50.0
       # The pipeline's default (CPU budget): every layout and seed up to all_seeds_up_to_m, the first seed only
       # above, nothing above up_to_m. Measured per case (one core, machine load 3-5, so inflated): rti, sqp2 and
@@ -799,6 +803,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
         rti: {all_seeds_up_to_m: 8, up_to_m: 12}
         sqp2: {all_seeds_up_to_m: 8, up_to_m: 12}
         rti_exact_p50: {all_seeds_up_to_m: 8, up_to_m: 12}
+        sqp2_exact_p50: {all_seeds_up_to_m: 8, up_to_m: 12}
       full_sweep: false          # true: every (layout, m, seed, configuration) of the lists above
       target_max_robots: 12      # the issue: the targets hold at every m <= 12; larger m are reported only
     # ---- distributed NMPC (beyond the dissertation; mamp.nmpc.distributed, docs/distributed-nmpc.md) ----

@@ -48,10 +48,7 @@ def observations(results_dir: Path) -> str:
                  "The experiment-condition Scenarios 1 and 3 (d_min = 0.4 m) can end in head-on pairs 0.4 m apart: a "
                  "local minimum of the NLP kept by the warm start, with a cheaper way out that IPOPT finds from a "
                  "straight-line guess (tests/test_nmpc_pose_theory.py).")
-    s = load_metrics(base / "scale")
-    lines.append(f"- scale: {s['cases']} random swaps up to m = {s['largest_m']}, success fraction "
-                 f"{s['success_fraction']:.2f}, median solve time ratio largest / smallest m "
-                 f"{s['median_ratio_largest_smallest']:.1f}.")
+    lines += scale_observations(load_metrics(base / "scale"))
     lines += distributed_observations(base)
     return "\n".join(lines) + "\n"
 
@@ -74,4 +71,23 @@ def distributed_observations(base: Path) -> list[str]:
             f"{d['all_all_reached_fraction']:.2f} of the cases (worst final error {d['all_max_final_position_error_m']:.3f} "
             f"m); {d['all_collisions']} collisions, min distance between samples "
             f"{d['all_min_distance_between_samples_m']:.4f} m for d_min = {d['d_min_m']:g} m.")
+    return lines
+
+
+def scale_observations(s: dict) -> list[str]:
+    """One line per configuration of the scale sweep: the worst judged case of each target, success, collisions."""
+    names = sorted({k[:-len("_median_over_ts_max")] for k in s if k.endswith("_median_over_ts_max")
+                    and f"{k[:-len('_median_over_ts_max')]}_cases" in s and "_random_" not in k and "_circle_" not in k
+                    and not k.startswith(("random_", "circle_"))})
+    lines = [f"- scale: {s['cases']} swaps (random and on a circle) up to m = {s['largest_m']}, judged at m <= "
+             f"{s['target_max_robots']}; median solve time ratio m = {s['largest_judged_m']} / smallest m (first "
+             f"configuration) {s['median_ratio_largest_smallest']:.1f}."]
+    for name in names:
+        lines.append(f"  - {name}: {s[f'{name}_cases']} judged cases; worst median / p99 / max over Ts "
+                     f"{s[f'{name}_median_over_ts_max']:.3f} / {s[f'{name}_p99_over_ts_max']:.3f} / "
+                     f"{s[f'{name}_max_over_ts_max']:.3f} (targets 0.1 / 0.5 / < 1); successful "
+                     f"{s[f'{name}_success_fraction']:.2f}, all reached {s[f'{name}_all_reached_fraction']:.2f} (worst "
+                     f"final error {s[f'{name}_max_final_position_error_m']:.3f} m), {s[f'{name}_collisions']} cases "
+                     f"with a pair closer than d_min - 1 cm between samples (closest "
+                     f"{s[f'{name}_min_distance_continuous_m']:.4f} m).")
     return lines
