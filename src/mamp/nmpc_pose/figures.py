@@ -438,14 +438,15 @@ def fig_3_scale(results) -> tuple[Figure, pd.DataFrame]:
                   "seeds": 1} for c, m, v in zip(bad["configuration"], bad["m"], bad["median_s"])]
         for fraction, style, label in SCALE_LEVELS:
             ax.axhline(fraction * ts * 1e3, color="0.3", ls=style, lw=0.9, label=f"{label} = {fraction * ts * 1e3:g} ms")
-        ax.axvspan(metrics["target_max_robots"] + 0.5, max(part["m"].max(), metrics["target_max_robots"]) + 1,
-                   color="0.9", zorder=0, label=f"m > {metrics['target_max_robots']}: reported only")
+        if part["m"].max() > metrics["target_max_robots"]:
+            ax.axvspan(metrics["target_max_robots"] + 0.5, part["m"].max() + 0.5, color="0.9", zorder=0,
+                       label=f"m > {metrics['target_max_robots']}: reported only")
         ax.set_xlabel("number of robots m")
         ax.set_title(f"{layout} swaps", fontsize=9)
     axes[0].set_ylabel("solve time per step after the first [ms]")
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.suptitle(f"Ts = {ts:g} s, Np = {int(results['scale'].metrics.get('horizon', 0)) or 25}; tuned: CPU cap "
-                 f"{metrics['cpu_cap_s']:g} s (timed-out steps sit at the cap). Not successful: a robot > "
+    fig.suptitle(f"Ts = {ts:g} s; tuned: CPU cap {metrics['cpu_cap_s']:g} s (timed-out steps sit at the cap); wall "
+                 f"time per step, the machine's load included.\nNot successful: a robot > "
                  f"{metrics['goal_position_tolerance_m']:g} m off its goal, a failed step, or a pair closer than d_min - "
                  f"{100 * metrics['collision_tolerance_m']:g} cm between samples", fontsize=8)
     fig.legend(handles, labels, fontsize=7, loc="outside lower center", ncol=4)
@@ -466,6 +467,7 @@ def table_3_scale(results) -> pd.DataFrame:
     metrics = results["scale"].metrics
     ts, judged_max = float(metrics["ts_s"]), int(metrics["target_max_robots"])
     order = {name: i for i, name in enumerate(dict.fromkeys(cases["configuration"]))}
+    layout_order = {name: i for i, name in enumerate(dict.fromkeys(cases["layout"]))}   # the run order
     rows = []
     for (layout, m, name), g in cases.groupby(["layout", "m", "configuration"], sort=False):
         median, p99, worst = (float(g[k].max()) / ts for k in ("median_s", "p99_s", "max_s"))
@@ -486,7 +488,7 @@ def table_3_scale(results) -> pd.DataFrame:
             "failed steps (worst seed)": int(g["failures"].max()), "timeouts (sum)": int(g["timeouts"].sum()),
             "rescued steps (sum)": int(g["rescued_steps"].sum()),
             "first solve [ms] (max)": 1e3 * float(g["first_s"].max()),
-            "_order": (layout, int(m), order[name]),
+            "_order": (layout_order[layout], int(m), order[name]),
         })
     frame = pd.DataFrame(rows).sort_values("_order", key=lambda c: c.map(lambda o: o)).drop(columns="_order")
     return frame.reset_index(drop=True)
