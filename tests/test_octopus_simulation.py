@@ -247,3 +247,47 @@ def test_tip_path_and_rmse_do_not_depend_on_the_arm():
         rel = a["tip"][inside] - start
         off = np.linalg.norm(rel - np.outer(rel @ chord, chord), axis=1)
         assert off.max() < 1e-6
+
+
+# --- one's own reference and closed loop (issue 17: the exports of mamp.octopus) ---
+
+def test_a_curve_of_ones_own_equal_to_a_builtin_reference_gives_the_builtin_run(line_run):
+    def own_line(t):
+        return reference("line", t)
+
+    own = simulate_tracking(short("line"), curve=own_line)
+    assert own.metrics["trajectory"] == "own_line"
+    assert {k: v for k, v in own.metrics.items() if k != "trajectory"} == \
+        {k: v for k, v in line_run.metrics.items() if k != "trajectory"}
+    np.testing.assert_array_equal(own.arrays["tip"], line_run.arrays["tip"])
+
+
+@pytest.mark.parametrize("curve, match", [
+    (lambda t: np.zeros((len(t), 2)), r"shape \(4, 3\)"),
+    (lambda t: np.full((len(t), 3), np.nan), "finite positions"),
+])
+def test_a_bad_curve_is_rejected_by_message(curve, match):
+    with pytest.raises(ParameterError, match=match):
+        simulate_tracking(short("line"), curve=curve)
+
+
+def test_moving_target_loop_with_a_fixed_target_is_the_regulator_and_feedforward_is_a_shift():
+    from mamp.octopus import closed_loop, moving_target_loop, vertical_arm
+
+    arm, y = vertical_arm(8)
+    target = np.array([0.3, -0.2, 4.8])
+    velocity = np.array([0.1, 0.2, -0.3])
+    regulator = closed_loop(arm, target, 20.0)(0.0, y)
+    np.testing.assert_array_equal(moving_target_loop(arm, lambda t: target, 20.0)(0.7, y), regulator)
+    shifted = closed_loop(arm, target + velocity / 20.0, 20.0)(0.0, y)
+    np.testing.assert_allclose(moving_target_loop(arm, lambda t: target, 20.0, lambda t: velocity)(0.7, y), shifted)
+
+
+def test_vertical_arm_defaults_are_sec_2_2_3_and_match_the_configured_initial_state():
+    from mamp.octopus import vertical_arm
+
+    arm, y = vertical_arm()
+    arm_cfg, y_cfg = initial_state(tracking_from_params(CONFIG["line"]))
+    np.testing.assert_array_equal(y, y_cfg)
+    assert arm.n == 20 and arm.alpha == pytest.approx(0.095 ** (1 / 20))
+    assert arm.tip(y)[:3, 3] == pytest.approx([0.0, 0.0, 5.0])

@@ -39,3 +39,48 @@ def test_nmpc_swap_reaches_the_goals_keeping_its_own_distance(d_min):
     assert summary["min_distance_sampled_m"] >= d_min - 1e-6          # Eq. (3.68) at every sample
     assert summary["min_distance_continuous_m"] >= 0.95 * d_min       # and nearly so between samples
     assert summary["max_speed_mps"] <= summary["v_max_mps"] + 1e-6
+
+
+def summary_of(name: str, *args: str) -> dict:
+    completed = run_example(ROOT / "examples" / name, "--json", *args)
+    assert completed.returncode == 0, completed.stderr[-3000:]
+    return json.loads(completed.stdout.strip().splitlines()[-1])
+
+
+def test_octopus_closed_loop_tracks_its_own_reference():
+    summary = summary_of("octopus_closed_loop.py")
+    lag = summary["predicted_lag_m"]                   # max |p_d'| / K
+    plain, forward = summary["without_feedforward"], summary["with_feedforward"]
+    for loop in (plain, forward):
+        assert loop["integrated"] and loop["initial_error_m"] > 0.2      # it starts off the reference
+        assert loop["collapse_margin_min"] > 0                           # no segment folded through its base
+    # Eq. (2.54) alone: a first-order loop lags a moving target by at most |p_d'| / K, and nearly that here
+    assert 0.9 * lag <= plain["settled_error_max_m"] <= lag
+    # with the feed-forward, E(t) = E(0) exp(-K t) (Eq. 2.56/2.60) along the moving reference
+    assert forward["deviation_from_exp_decay_max_m"] < 1e-5 * forward["initial_error_m"]
+    assert forward["settled_error_max_m"] < 1e-3 * lag
+    switching = summary["switching_eq_2_58"]          # the paper's tracker along the same curve
+    assert switching["trajectory"] == "wavy_circle_unit"
+    assert switching["all_points_reached"] and switching["points_reached"] == switching["n_points"]
+    assert switching["rmse_cm"] < 100 * switching["gamma_m"]
+    assert switching["closed_loop_max_rel_deviation"] < 1e-4             # Eq. (2.60) in every interval
+    assert switching["volume_max_rel_deviation"] < 1e-9                  # Eq. (2.44)
+
+
+def test_compare_readings_shows_the_errata_difference_of_the_alpha_readings():
+    summary = summary_of("compare_readings.py")
+    assert summary["scenario"] == "ellipse"
+    taper, per_segment = summary["rows"]
+    assert (taper["reading"], per_segment["reading"]) == ("arm_taper", "per_segment")
+    for row in (taper, per_segment):
+        assert row["total_length_m"] == pytest.approx(5.0)               # Sec. 2.2.3: 5 m
+    # errata: the taper's segments get longer from base to tip (1.2 cm to 1.06 m); per segment they are equal
+    assert taper["alpha_per_segment"] == pytest.approx(0.095 ** (1 / 20))
+    assert taper["base_segment_m"] == pytest.approx(0.012, abs=5e-4)
+    assert taper["tip_segment_m"] == pytest.approx(1.06, abs=5e-3)
+    assert per_segment["alpha_per_segment"] == 0.095
+    assert per_segment["base_segment_m"] == pytest.approx(0.25) == per_segment["tip_segment_m"]
+    # errata/claims: along the ellipse the flat base segment collapses under the taper; per segment it tracks
+    assert "segment 1 collapsed" in taper["singular"] and taper["points_reached"] < taper["n_points"]
+    assert per_segment["singular"] == "none" and per_segment["points_reached"] == per_segment["n_points"]
+    assert per_segment["rmse_cm"] < taper["rmse_cm"]

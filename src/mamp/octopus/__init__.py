@@ -7,7 +7,11 @@ pseudo-inverse regulator (Eq. 2.54) and the switching tracker (Eq. 2.58), along 
 references (Eq. 2.63-2.67); Table 2.1's controller timing.
 
 Entry points: :func:`joint_rates` (the O(N) controller step), :func:`joint_rates_dense`
-(the dense baseline), :func:`simulate_tracking` and ``STUDY``.
+(the dense baseline), :func:`simulate_tracking` (Eq. 2.58 along a built-in reference or any
+:data:`Curve`) and ``STUDY``. For one's own closed loop: :func:`vertical_arm` (an :class:`Arm`
+and its initial state), :func:`closed_loop` (the right-hand side of Eq. 2.54 for a fixed target)
+and :func:`moving_target_loop` (for a target that moves with time), integrated with
+:func:`scipy.integrate.solve_ivp`; ``Arm.tip(y)[:3, 3]`` is the tip position (Eq. 2.45).
 """
 
 from __future__ import annotations
@@ -18,12 +22,29 @@ from typing import Any
 from mamp.octopus import figures
 from mamp.octopus.controller import joint_rates, joint_rates_dense
 from mamp.octopus.observations import observations
-from mamp.octopus.settings import TimingSettings, from_params, sweep_from_params, tracking_from_params
-from mamp.octopus.simulation import simulate_sweep, simulate_timing, simulate_tracking
+from mamp.octopus.settings import TimingSettings, TrackingSettings, from_params, sweep_from_params, tracking_from_params
+from mamp.octopus.simulation import (
+    Arm,
+    Curve,
+    RightHandSide,
+    closed_loop,
+    collapse_margin,
+    initial_state,
+    moving_target_loop,
+    simulate_sweep,
+    simulate_timing,
+    simulate_tracking,
+    tracking_rmse,
+    vertical_arm,
+)
+from mamp.octopus.trajectories import REFERENCES, reference
 from mamp.repro.results import SimulationResult
 from mamp.repro.study import FigureSpec, Study, TableSpec
 
-__all__ = ["STUDY", "joint_rates", "joint_rates_dense", "simulate_tracking", "simulate_sweep", "simulate_timing"]
+__all__ = ["STUDY", "joint_rates", "joint_rates_dense", "simulate_tracking", "simulate_sweep", "simulate_timing",
+           "Arm", "Curve", "RightHandSide", "vertical_arm", "initial_state", "closed_loop", "moving_target_loop",
+           "collapse_margin",
+           "tracking_rmse", "reference", "REFERENCES", "TrackingSettings", "tracking_from_params"]
 
 
 def run_tracking(params: Mapping[str, Any]) -> SimulationResult:

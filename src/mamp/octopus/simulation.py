@@ -10,6 +10,7 @@ the base radius follows Eq. (2.44) and the leg lengths are recovered by Eq. (2.4
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 
 import numpy as np
 import pandas as pd
@@ -31,9 +32,16 @@ from mamp.octopus.model import (
 )
 from mamp.octopus.settings import SweepSettings, TimingSettings, TrackingSettings, with_segments
 from mamp.octopus.trajectories import reference, target_points
+
+Curve = Callable[[np.ndarray], np.ndarray]
+"""A reference curve: parameter values t in [0, 1] (shape (k,)) to tip positions in metres (shape (k, 3)),
+like the five of Eq. (2.63)-(2.67) in :mod:`mamp.octopus.trajectories`."""
+
+RightHandSide = Callable[[float, np.ndarray], np.ndarray]
+"""``f(t, y) -> dy/dt`` for :func:`scipy.integrate.solve_ivp`, on the state of :class:`Arm`."""
 from mamp.repro import progress
 from mamp.repro.bench import time_per_call
-from mamp.repro.errors import require_positive
+from mamp.repro.errors import ParameterError, require_positive
 from mamp.repro.results import SimulationResult
 
 CURVE_SAMPLES = 20001  # dense samples of the reference curve for the distance of the RMSE
@@ -51,7 +59,12 @@ def collapse_margin(p: np.ndarray, initial_axial: np.ndarray) -> float:
 
 @dataclasses.dataclass(frozen=True)
 class Arm:
-    """The fixed data of one arm: per-segment volumes s_i (N,) and the radius ratio alpha (Eq. 2.42)."""
+    """The fixed data of one arm: per-segment volumes s_i (N,) and the radius ratio alpha (Eq. 2.42).
+
+    The state ``y`` (7N,) stacks every segment's end-effector position ``p_i`` in its base frame (3N) and
+    its orientation as a unit quaternion ``q_i`` (4N); :meth:`unpack` splits it, :meth:`tip` gives the
+    tip's pose ``G T_N`` (4 x 4, Eq. 2.45).
+    """
 
     n: int
     alpha: float
@@ -59,6 +72,7 @@ class Arm:
     initial_axial: np.ndarray
 
     def unpack(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Positions p (N, 3), normalised quaternions q (N, 4) and rotations R (N, 3, 3) of the state."""
         p = y[: 3 * self.n].reshape(self.n, 3)
         q = y[3 * self.n:].reshape(self.n, 4)
         return p, q / np.linalg.norm(q, axis=1, keepdims=True), quaternion_to_matrix(q)
@@ -68,27 +82,62 @@ class Arm:
         return isovolumetric_radius(self.volumes, np.linalg.norm(p, axis=1), self.alpha)
 
     def tip(self, y: np.ndarray) -> np.ndarray:
+        """The tip's pose ``G T_N`` (4 x 4) by Eq. (2.45); its position is ``tip(y)[:3, 3]``."""
         p, _, R = self.unpack(y)
         return frames_from_base(p, R)[-1]
 
 
+def vertical_arm(n_segments: int = 20, base_radius_m: float = 0.25, initial_length_m: float = 5.0,
+                 alpha: float = 0.095, alpha_reading: str = "arm_taper") -> tuple[Arm, np.ndarray]:
+    """An arm standing vertical (Sec. 2.2.3's initial configuration) and its state vector.
+
+    The defaults are Sec. 2.2.3's (20 segments, 0.25 m base radius, 5 m, alpha = 0.095) under the
+    primary reading of alpha (``"arm_taper"``, errata; ``"per_segment"`` is the alternative). The
+    segment lengths follow from equal volumes by Eq. (2.43), the radii by Eq. (2.42).
+    """
+    lengths, _, alpha_value, volumes = initial_arm(n_segments, base_radius_m, initial_length_m, alpha, alpha_reading)
+    p = np.column_stack([np.zeros(n_segments), np.zeros(n_segments), lengths])
+    q = np.tile([1.0, 0.0, 0.0, 0.0], (n_segments, 1))
+    return Arm(n_segments, alpha_value, volumes, lengths), np.concatenate([p.ravel(), q.ravel()])
+
+
 def initial_state(settings: TrackingSettings) -> tuple[Arm, np.ndarray]:
     """The vertical initial configuration (Sec. 2.2.3) as a state vector, under the settings' alpha reading."""
-    lengths, _, alpha, volumes = initial_arm(settings.n_segments, settings.base_radius_m, settings.initial_length_m,
-                                             settings.alpha, settings.alpha_reading)
-    n = settings.n_segments
-    p = np.column_stack([np.zeros(n), np.zeros(n), lengths])
-    q = np.tile([1.0, 0.0, 0.0, 0.0], (n, 1))
-    return Arm(n, alpha, volumes, lengths), np.concatenate([p.ravel(), q.ravel()])
+    return vertical_arm(settings.n_segments, settings.base_radius_m, settings.initial_length_m, settings.alpha,
+                        settings.alpha_reading)
 
 
-def closed_loop(arm: Arm, target: np.ndarray, gain: float):
-    """Right-hand side: poses driven by the twists of Eq. (2.54)'s leg rates (Eq. 2.47-2.48)."""
+def closed_loop(arm: Arm, target: np.ndarray, gain: float) -> RightHandSide:
+    """Right-hand side: poses driven by the twists of Eq. (2.54)'s leg rates (Eq. 2.47-2.48), fixed ``target``.
+
+    Each segment's twist ``xi_i = J_i Q_dot_i`` (Eq. 2.48) moves its pose; the base radii follow
+    Eq. (2.44). With ``target`` fixed the tip error obeys Eq. (2.56), ``E' = -K E``.
+    """
 
     def rhs(_t: float, y: np.ndarray) -> np.ndarray:
         p, q, R = arm.unpack(y)
         step = joint_rates(p, R, arm.radii(p), arm.alpha, target, gain)
         return np.concatenate([step.twists[:, :3].ravel(), quaternion_rate(q, step.twists[:, 3:]).ravel()])
+
+    return rhs
+
+
+def moving_target_loop(arm: Arm, path: Callable[[float], np.ndarray], gain: float,
+                       velocity: Callable[[float], np.ndarray] | None = None) -> RightHandSide:
+    """Right-hand side of Eq. (2.54) with a target ``path(t)`` (metres) that moves with time t (seconds).
+
+    Eq. (2.54)-(2.56) assume a fixed target (``p_d' = 0``). Without ``velocity`` the target is simply
+    updated at every evaluation, and the tip lags a moving target by about ``|p_d'| / K``. With
+    ``velocity(t) = p_d'(t)`` the leg rates get the feed-forward ``J_v^+ p_d'`` (not in the text):
+    ``Q_dot = J_v^+ (p_d' - K E)``, which :func:`joint_rates` computes as Eq. (2.54) about the shifted
+    target ``p_d + p_d' / K``, and then ``E' = -K E`` holds for the moving target too.
+    """
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        target = np.asarray(path(t), float)
+        if velocity is not None:
+            target = target + np.asarray(velocity(t), float) / gain
+        return closed_loop(arm, target, gain)(t, y)
 
     return rhs
 
@@ -152,14 +201,21 @@ def distance_to_polyline(samples: np.ndarray, vertices: np.ndarray) -> np.ndarra
     return np.linalg.norm(samples[:, None, :] - nearest, axis=2).min(axis=1)
 
 
-def tracking_rmse(tip_path: np.ndarray, name: str, points: np.ndarray, step: float) -> dict[str, float]:
+def curve_of(name_or_curve: str | Curve) -> Curve:
+    """The reference curve: one of the five by name (Eq. 2.63-2.67) or any :data:`Curve` as it is."""
+    if callable(name_or_curve):
+        return name_or_curve
+    return lambda t: reference(name_or_curve, t)
+
+
+def tracking_rmse(tip_path: np.ndarray, name: str | Curve, points: np.ndarray, step: float) -> dict[str, float]:
     """RMSE of the tip path against the reference, sampled uniformly in arc length along the path.
 
-    ``rmse_m`` (primary): distance to the exact curve of Eq. (2.63)-(2.67);
+    ``rmse_m`` (primary): distance to the exact curve of Eq. (2.63)-(2.67) (or the :data:`Curve` given);
     ``rmse_polyline_m``: distance to the polyline through the m points of P.
     """
     samples = arclength_resample(tip_path, step)
-    curve = reference(name, np.linspace(0.0, 1.0, CURVE_SAMPLES))
+    curve = np.asarray(curve_of(name)(np.linspace(0.0, 1.0, CURVE_SAMPLES)), float)
     d_curve, _ = cKDTree(curve).query(samples)
     d_poly = distance_to_polyline(samples, points)
     return {"rmse_m": float(np.sqrt(np.mean(d_curve**2))), "rmse_polyline_m": float(np.sqrt(np.mean(d_poly**2))),
@@ -194,11 +250,23 @@ def chord_rmse_percent(name: str, m: int, gamma: float, initial_length: float = 
     return 100 * tracking_rmse(path[1:], name, points, step)["rmse_m"] / initial_length
 
 
-def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
-    """Eq. (2.58): drive the tip into the gamma-ball of each point of P in turn (Figs 2.12-2.15)."""
+def simulate_tracking(settings: TrackingSettings, curve: Curve | None = None) -> SimulationResult:
+    """Eq. (2.58): drive the tip into the gamma-ball of each point of P in turn (Figs 2.12-2.15).
+
+    P (Eq. 2.57) holds the m points of the reference at t = 0, 1/(m-1), ..., 1: the settings'
+    ``trajectory`` (Eq. 2.63-2.67), or ``curve``, any :data:`Curve` of one's own, when given (the
+    metrics' ``trajectory`` is then the curve's ``__name__``). Each interval is integrated until the
+    tip enters the ball (dwell time Eq. 2.62), a segment collapses, or ``max_dwell_factor`` x T_i.
+    """
     gain, gamma = settings.gain, settings.gamma_m
     arm, y = initial_state(settings)
-    points = target_points(settings.trajectory, settings.n_points)
+    if curve is None:
+        points = target_points(settings.trajectory, settings.n_points)
+    else:
+        points = np.asarray(curve(np.linspace(0.0, 1.0, settings.n_points)), float)
+        if points.shape != (settings.n_points, 3) or not np.all(np.isfinite(points)):
+            raise ParameterError(f"curve must map t of shape ({settings.n_points},) to finite positions of shape "
+                                 f"({settings.n_points}, 3), got {points.shape}")
     t_now = 0.0
     switch_times, dwell, dwell_predicted = [0.0], [], []
     failures, singular = 0, ""
@@ -262,12 +330,14 @@ def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
     sample_index.append(len(dwell) - 1 if dwell else 0)
     return _tracking_result(settings, arm, points, np.concatenate(sample_t), np.hstack(sample_y),
                             np.array(sample_index), np.array(switch_times), np.array(dwell), np.array(dwell_predicted),
-                            failures, singular, loop_dev)
+                            failures, singular, loop_dev, curve)
 
 
 def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t: np.ndarray, Y: np.ndarray,
                      target_index: np.ndarray, switch_times: np.ndarray, dwell: np.ndarray, dwell_predicted: np.ndarray,
-                     failures: int, singular: str, loop_dev: float) -> SimulationResult:
+                     failures: int, singular: str, loop_dev: float, curve: Curve | None = None) -> SimulationResult:
+    name = settings.trajectory if curve is None else getattr(curve, "__name__", "custom")
+    shape = curve_of(settings.trajectory if curve is None else curve)
     n, count = arm.n, len(t)
     origins = np.empty((count, n + 1, 3))
     normals = np.empty((count, 3))
@@ -292,7 +362,7 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
     reached = len(dwell) == len(points) and not singular
     tracking = t >= switch_times[1] if len(switch_times) > 1 else np.zeros(count, bool)
     path = tip[tracking] if tracking.sum() >= 2 else tip
-    rmse = tracking_rmse(path, settings.trajectory, points, settings.rmse_step_m)
+    rmse = tracking_rmse(path, shape, points, settings.rmse_step_m)
     valid = dwell_predicted > 0
     snapshot_times = np.linspace(0.0, t[-1], settings.snapshot_count)
     snapshot_index = np.array([int(np.argmin(np.abs(t - s))) for s in snapshot_times])
@@ -307,7 +377,7 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
             continue
     initial = settings.initial_length_m
     metrics = {
-        "trajectory": settings.trajectory,
+        "trajectory": name,
         "n_segments": n,
         "alpha_reading": settings.alpha_reading,
         "alpha": arm.alpha,
@@ -351,7 +421,7 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
         "twist": twists, "bending_deg": bending, "total_length": total, "legs": legs,
         "snapshot_index": snapshot_index, "snapshot_origins": origins[snapshot_index],
         "snapshot_radii": radii[snapshot_index], "state": Y.T,
-        "reference": reference(settings.trajectory, np.linspace(0.0, 1.0, 400)),
+        "reference": np.asarray(shape(np.linspace(0.0, 1.0, 400)), float),
     }
     rows = pd.DataFrame({
         "t": np.repeat(t, n), "agent": np.tile([f"segment_{i + 1}" for i in range(n)], count),
