@@ -51,6 +51,7 @@ from mamp.repro.claims import (
     machine_dependent_failures,
     unexplained_failures,
 )
+from mamp.repro.config import load_config
 from mamp.repro.provenance import git_revision, package_versions
 from mamp.studies import all_studies
 
@@ -62,6 +63,8 @@ versions = package_versions()
 display(Markdown(
     f"Git revision `{git_revision()}`; " + ", ".join(f"{k} {v}" for k, v in versions.items())
 ))
+studies = sorted(all_studies(), key=lambda s: tuple(int(x) for x in s.section.split(".")))
+display(HTML(R.toc_html(studies, [f"campaigns/{name}" for name in load_config()["campaigns"]])))
 
 # %% [markdown]
 # ## Scorecard
@@ -109,18 +112,19 @@ display(HTML(R.kind_counts_html(claims, "target")))
 
 # %%
 def show_study(study):
-    display(Markdown(f"## Sec. {study.section}: {study.title}\n\n{study.summary}"))
+    display(HTML(R.study_heading_html(study)))
+    display(Markdown(study.summary))
     display(HTML(R.study_figures_html(study, claims=claims)))
     for spec in study.tables + study.benchmarks:
         display(Markdown(f"**{spec.name}**: {spec.title}"))
         display(HTML(R.table_html(spec.name)))
     display(Markdown("### Claims"))
-    display(HTML(R.study_claims_html(claims, study.id)))
+    display(HTML(R.study_claims_html(claims, study.id, study.figures)))
     if study.observations is not None:
         display(Markdown(study.observations(paths.results_dir())))
 
 
-for study in sorted(all_studies(), key=lambda s: tuple(int(x) for x in s.section.split("."))):
+for study in studies:
     show_study(study)
 
 from mamp.studies import PENDING_STUDIES
@@ -132,7 +136,8 @@ if PENDING_STUDIES:
     ))
 
 # %% [markdown]
-# ## Robustness campaigns
+# <h2 id="campaigns">Robustness campaigns</h2>
+#
 # Beyond the dissertation, which shows each method on a few hand-picked starts: many seeded runs of one
 # study's method on random problems (`campaigns` in `workflow/config/config.yaml`; run i of every variant uses
 # seed + i, so the variants meet the same problems). Success rates carry the Wilson 95 % interval; a run that
@@ -142,7 +147,6 @@ if PENDING_STUDIES:
 
 # %%
 from mamp.repro.campaign import campaign_cpu_seconds, campaign_from_config
-from mamp.repro.config import load_config
 
 _config = load_config()
 for _name in _config["campaigns"]:

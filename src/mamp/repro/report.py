@@ -10,6 +10,7 @@ from __future__ import annotations
 import base64
 import html
 import re
+from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
@@ -25,7 +26,7 @@ from mamp.repro.claims import (
     status_counts,
 )
 from mamp.repro.config import load_yaml
-from mamp.repro.study import Study
+from mamp.repro.study import FigureSpec, Study
 
 STATUS_COLOURS = {"reproduced": "#d9f2d9", "qualitative": "#fff3c4", "failed": "#f8d0d0",
                   "failed (explained)": "#f3c6e0", "failed (machine-dependent)": "#dcd0f0",
@@ -33,11 +34,45 @@ STATUS_COLOURS = {"reproduced": "#d9f2d9", "qualitative": "#fff3c4", "failed": "
                   "not-applicable": "#cfd8dc"}  # a run with other parameters than registered, or none
 
 
+def anchor(kind: str, name: str) -> str:
+    """The HTML id of a study (``kind="study"``) or a figure (``kind="fig"``) in the report: ``study-consensus``,
+    ``fig-fig_2_12``, ``fig-campaigns-quat_random`` (characters other than letters, digits, _ and - become -)."""
+    return f"{kind}-" + re.sub(r"[^A-Za-z0-9_-]", "-", name)
+
+
+def toc_html(studies: Sequence[Study], extra_figures: Sequence[str] = ()) -> str:
+    """The table of contents: the scorecard, one entry per study with one per figure, the campaigns' figures
+    (``extra_figures``) and the errata; every link points at an id the report defines."""
+    items = ["<li><a href='#scorecard'>Scorecard</a></li>"]
+    for study in studies:
+        figures = "".join(f"<li><a href='#{anchor('fig', spec.name)}'>{html.escape(spec.name)}</a></li>"
+                          for spec in study.figures)
+        items.append(f"<li><a href='#{anchor('study', study.id)}'>Sec. {html.escape(study.section)}: "
+                     f"{html.escape(study.title)}</a> (<code>{html.escape(study.id)}</code>)"
+                     + (f"<ul class='toc-figures'>{figures}</ul>" if figures else "") + "</li>")
+    if extra_figures:
+        figures = "".join(f"<li><a href='#{anchor('fig', name)}'>{html.escape(name)}</a></li>" for name in extra_figures)
+        items.append(f"<li><a href='#campaigns'>Robustness campaigns</a><ul class='toc-figures'>{figures}</ul></li>")
+    items.append("<li><a href='#errata'>Errata: ambiguities and the readings chosen</a></li>")
+    return f"<nav id='toc'><h2>Contents</h2><ul>{''.join(items)}</ul></nav>"
+
+
+def study_heading_html(study: Study) -> str:
+    """The study's section heading, with the id the table of contents links to."""
+    return f"<h2 id='{anchor('study', study.id)}'>Sec. {html.escape(study.section)}: {html.escape(study.title)}</h2>"
+
+
+def claim_figures(metric: str, figures: Sequence[FigureSpec]) -> list[str]:
+    """The figures drawn from a scenario the claim's metric reads (the figures a claim is about)."""
+    read = {scenario for scenario, _ in expression_references(metric)} if metric else set()
+    return [spec.name for spec in figures if read & set(spec.scenarios)]
+
+
 def claims_frame(root: Path | None = None) -> pd.DataFrame:
     return pd.read_csv(paths.table_file("claims", "csv", root), keep_default_na=False)
 
 
-def counts_html(counts: pd.DataFrame) -> str:
+def counts_html(counts: pd.DataFrame, table_id: str = "") -> str:
     header = "".join(f"<th>{s}</th>" for s in counts.columns)
     rows = "".join(
         f"<tr><td><b>{study}</b></td>" + "".join(
@@ -45,12 +80,13 @@ def counts_html(counts: pd.DataFrame) -> str:
             for s in counts.columns) + "</tr>"
         for study in counts.index
     )
-    return f"<table class='score'><tr><th>study</th>{header}</tr>{rows}</table>"
+    ident = f" id='{table_id}'" if table_id else ""
+    return f"<table class='score'{ident}><tr><th>study</th>{header}</tr>{rows}</table>"
 
 
 def scorecard_html(table: pd.DataFrame) -> str:
-    """Dissertation values and statements only, by study and status."""
-    return counts_html(status_counts(table))
+    """Dissertation values and statements only, by study and status (the table of contents' ``#scorecard``)."""
+    return counts_html(status_counts(table), "scorecard")
 
 
 def kind_counts_html(table: pd.DataFrame, kind: str) -> str:
@@ -81,9 +117,11 @@ def _status_cell(row: pd.Series, statuses: dict[str, str] | None = None) -> str:
     return f"<td style='background:{STATUS_COLOURS.get(label, 'white')}'><b>{label}</b>{extra}</td>"
 
 
-def claims_html(table: pd.DataFrame, study: str, commits: dict[str, tuple[str, str]] | None = None) -> str:
+def claims_html(table: pd.DataFrame, study: str, commits: dict[str, tuple[str, str]] | None = None,
+                figures: Sequence[FigureSpec] = ()) -> str:
     """One study's claims: statement, paper value, reproduced value (primary reading), the other readings'
-    spread, band with its reason and the commit that wrote it, status."""
+    spread, band with its reason and the commit that wrote it, status; a link to each of ``figures`` drawn
+    from a scenario the claim reads."""
     commits = band_commits() if commits is None else commits
     statuses = dict(zip(table["id"], table["status"]))
     rows = []
@@ -97,8 +135,12 @@ def claims_html(table: pd.DataFrame, study: str, commits: dict[str, tuple[str, s
         spread = f"<br><small><i>other readings:</i> {html.escape(alternatives)}</small>" if alternatives else ""
         commit, date = commits.get(row["id"], ("", ""))
         written = f"<br><small>band written in <code>{commit}</code> {date}</small>" if commit else ""
+        shown = claim_figures(str(row.get("metric", "")), figures)
+        links = ("<br><small>figure: " + ", ".join(f"<a class='claim-figure' href='#{anchor('fig', name)}'>"
+                                                   f"{html.escape(name)}</a>" for name in shown) + "</small>"
+                 if shown else "")
         rows.append(
-            f"<tr><td><code>{html.escape(row['id'])}</code><br><small>{html.escape(row['where'])}</small></td>"
+            f"<tr><td><code>{html.escape(row['id'])}</code><br><small>{html.escape(row['where'])}</small>{links}</td>"
             f"<td>{html.escape(row['statement'])}</td><td>{html.escape(str(row['paper']))}</td>"
             f"<td>{html.escape(str(reproduced))}{spread}</td><td>{html.escape(str(row['unit']))}</td>"
             f"<td>{html.escape(row['band'])}<br><small>{html.escape(row['band_reason'])}</small>{written}</td>"
@@ -110,13 +152,14 @@ def claims_html(table: pd.DataFrame, study: str, commits: dict[str, tuple[str, s
     return f"<table class='claims'><tr>{head}</tr>{''.join(rows)}</table>"
 
 
-def study_claims_html(table: pd.DataFrame, study: str) -> str:
-    """A study's dissertation claims, then its identities and its targets, each in its own table."""
+def study_claims_html(table: pd.DataFrame, study: str, figures: Sequence[FigureSpec] = ()) -> str:
+    """A study's dissertation claims, then its identities and its targets, each in its own table (claims link
+    to the ``figures`` of their runs)."""
     commits = band_commits()
     parts = [("Claims of the dissertation", dissertation_claims(table)),
              ("Identities of the implementation (sanity checks, not reproductions)", claims_of_kind(table, "identity")),
              ("Project targets (beyond the dissertation; not in the scorecard)", claims_of_kind(table, "target"))]
-    return "".join(f"<h4>{title}</h4>" + claims_html(rows, study, commits)
+    return "".join(f"<h4>{title}</h4>" + claims_html(rows, study, commits, figures)
                    for title, rows in parts if (rows["study"] == study).any() or title.startswith("Claims"))
 
 
@@ -158,7 +201,7 @@ def figure_html(name: str, caption: str, note: str = "", root: Path | None = Non
     extra = f"<br><i>Reproduction note:</i> {html.escape(note)}" if note else ""
     numbered = re.fullmatch(r"fig_(\d+)_(\d+)", name)
     title = f"Fig. {numbered[1]}.{numbered[2]}</b> (dissertation caption)" if numbered else f"{name}</b>"
-    return (f"<figure><img src='data:image/png;base64,{encoded}' style='max-width:760px;width:100%'>"
+    return (f"<figure id='{anchor('fig', name)}'><img src='data:image/png;base64,{encoded}' style='max-width:760px;width:100%'>"
             f"<figcaption><b>{title}: {html.escape(caption)}{extra}{failures}</figcaption></figure>")
 
 
@@ -184,7 +227,8 @@ def errata_html(root: Path | None = None) -> str:
         f"<td>{html.escape(e['issue'])}</td><td>{html.escape(e['reading'])}</td></tr>"
         for e in entries
     )
-    return f"<table class='claims'><tr><th>study</th><th>where</th><th>ambiguity</th><th>reading chosen</th></tr>{rows}</table>"
+    return (f"<table class='claims' id='errata'><tr><th>study</th><th>where</th><th>ambiguity</th>"
+            f"<th>reading chosen</th></tr>{rows}</table>")
 
 
 CSS = """<style>
