@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= all
 
-.PHONY: reproduce test check report docs venv clean
+.PHONY: reproduce test check report docs venv clean check-install
 
 reproduce: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all
@@ -37,3 +37,7 @@ $(STAMP): environment.lock pyproject.toml
 
 clean:
 	rm -rf results logs .snakemake build/docs docs/studies docs/api figures/*.pdf figures/*.png figures/*.csv tables/*.csv tables/*.md paper/report.html
+
+# `pip install .` (no lock) into a fresh virtual environment: every module imports, an example runs (network; minutes)
+check-install:
+	tools/check_install.sh

@@ -42,7 +42,7 @@ def site(tmp_path_factory) -> Path:
 
 
 def test_the_site_builds_with_warnings_as_errors_and_has_every_page(site):
-    for page in ("index", "quickstart", "what-if", "architecture", "nmpc-engine", "contributing",
+    for page in ("index", "quickstart", "what-if", "examples", "architecture", "nmpc-engine", "contributing",
                  "studies/index", "api/index", "api/nmpc", "api/robots", "api/repro"):
         assert (site / f"{page}.html").is_file(), page
     for study_id in [*STUDY_MODULES, *PENDING_STUDIES]:
