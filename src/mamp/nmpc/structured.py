@@ -173,7 +173,7 @@ class GaussNewtonSqp:
         g = t.nlp["g"][go]
         hess = ca.hessian(t.nlp["f"], w)[0][wo, wo]
         self._linearize = ca.Function("linearize", [w, p], [hess, ca.gradient(t.nlp["f"], w)[wo],
-                                                             ca.jacobian(g, w)[:, wo], g])
+                                                             ca.jacobian(g, w)[:, wo], g, t.nlp["f"]])
         self._objective = ca.Function("objective", [w, p], [t.nlp["f"]])
         self._merit_terms = ca.Function("merit_terms", [w, p], [t.nlp["f"], g])
         h_sp = self._linearize.sparsity_out(0) + ca.Sparsity.diag(w.shape[0])
@@ -213,7 +213,7 @@ class GaussNewtonSqp:
         for _ in range(self.max_iter):
             if iters and self.max_cpu_time_s is not None and time.process_time() - cpu_start >= self.max_cpu_time_s:
                 break                                            # no time for another QP: keep the last iterate
-            hess, grad, jac, gval = self._linearize(w, p)
+            hess, grad, jac, gval, f_here = self._linearize(w, p)
             gval = np.asarray(gval).ravel()
             d_lo, d_hi = self._finite(lbw - w, w)[wo], self._finite(ubw - w, w)[wo]
             a_lo, a_hi = self._finite(lbg - gval, gval), self._finite(ubg - gval, gval)
@@ -227,7 +227,8 @@ class GaussNewtonSqp:
             step[wo] = np.asarray(sol["x"]).ravel()
             lam_x[wo], lam_a = np.asarray(sol["lam_x"]).ravel(), np.asarray(sol["lam_a"]).ravel()
             self._penalty = max(self._penalty, 2.0 * float(np.max(np.abs(lam_a), initial=0.0)))
-            alpha = self._line_search(w, step, p, lbg, ubg, float(np.asarray(grad).ravel() @ step[wo]))
+            merit_here = (float(f_here), self._violation(gval, lbg, ubg))   # the merit at w, from the linearization
+            alpha = self._line_search(w, step, p, lbg, ubg, float(np.asarray(grad).ravel() @ step[wo]), merit_here)
             step = alpha * step
             w = w + step
             if np.max(np.abs(step)) <= self.tol:
@@ -250,17 +251,19 @@ class GaussNewtonSqp:
         return float(np.sum(np.maximum(lbg - g, 0.0)) + np.sum(np.maximum(g - ubg, 0.0)))
 
     def _line_search(self, w: np.ndarray, step: np.ndarray, p: Any, lbg: np.ndarray, ubg: np.ndarray,
-                     slope_f: float) -> float:
+                     slope_f: float, at_w: tuple[float, float]) -> float:
         """Backtracking on the exact L1 merit ``f + nu * violation`` (Armijo, halving, at most 10 times).
 
         The QP step is a descent direction of the merit for a penalty ``nu`` above the QP's multipliers;
         the bounds hold along the whole step (the QP's box is the bounds' box), so only rows are penalized.
+        ``at_w``: the cost and the violation at ``w`` (already evaluated with the linearization).
         """
         def merit(x: np.ndarray) -> tuple[float, float]:
             f, g = self._merit_terms(x, p)
             v = self._violation(np.asarray(g).ravel(), lbg, ubg)
             return float(f) + self._penalty * v, v
-        phi0, v0 = merit(w)
+        v0 = at_w[1]
+        phi0 = at_w[0] + self._penalty * v0
         slope = slope_f - self._penalty * v0        # directional derivative of the merit along the step
         alpha = 1.0
         for _ in range(10):
