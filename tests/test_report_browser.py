@@ -50,7 +50,10 @@ PROBE = """<script>
 
 CHROMIUM_FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                  "--virtual-time-budget=10000", "--dump-dom")
+                  "--virtual-time-budget=10000", "--dump-dom",
+                  # offline, as a reader of the self-contained file may be: the CDN scripts nbconvert links
+                  # (MathJax, require.js) fail at once instead of holding the page's load event on the network
+                  "--host-resolver-rules=MAP * ~NOTFOUND")
 
 
 def _installed() -> str | None:
