@@ -99,7 +99,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         loop = summary[name]
         print(f"{name:>20}: error {loop['initial_error_m']:.3f} m at t = 0, at most "
               f"{loop['settled_error_max_m'] * 100:.4f} cm after 10/K; |E - E0 exp(-Kt)| <= "
-              f"{loop['deviation_from_exp_decay_max_m'] * 100:.4f} cm; no segment collapsed: {loop['collapse_margin_min'] > 0}")
+              f"{loop['deviation_from_exp_decay_max_m'] * 100:.4f} cm; "
+              f"no segment collapsed: {loop['collapse_margin_min'] > 0}")
     sw = summary["switching_eq_2_58"]
     print(f"{'switching (Eq. 2.58)':>20}: {sw['points_reached']} of {sw['n_points']} points reached, "
           f"RMSE {sw['rmse_cm']:.3f} cm (gamma = {sw['gamma_m'] * 100:g} cm), "
