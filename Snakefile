@@ -2,6 +2,7 @@
 #   snakemake all        everything, then the report   (snakemake -n fig_2_6: one figure's jobs)
 #   snakemake check      every claim against its band; fails when any claim failed
 import sys
+from pathlib import Path
 
 from snakemake.utils import min_version, validate
 
@@ -19,10 +20,16 @@ validate(config, "workflow/config/schema.yaml")
 include: "workflow/rules/common.smk"
 
 
-# one rule file per study, named by its id (src/mamp/studies.py lists the studies)
+# a study's own rules, if it has any beyond its declared figures and tables (animations, a benchmark built from
+# saved runs), are in workflow/rules/<study id>.smk; most studies have none (src/mamp/studies.py lists the studies)
 for study_id in STUDY_MODULES:
+    if (Path(workflow.basedir) / "workflow" / "rules" / f"{study_id}.smk").is_file():
 
-    include: f"workflow/rules/{study_id}.smk"
+        include: f"workflow/rules/{study_id}.smk"
+
+
+# the named targets of every study's figures, tables and benchmarks, and of the study (after its own rules)
+include: "workflow/rules/targets.smk"
 
 
 include: "workflow/rules/campaigns.smk"

@@ -15,7 +15,7 @@ import pytest
 from mamp.repro import paths
 from mamp.repro.claims import evaluate, load_claims, results_lookup
 from mamp.repro.config import load_config
-from mamp.studies import all_studies
+from mamp.studies import STUDY_MODULES, all_studies
 
 CLAIMS = load_claims()
 FIGURES = [spec.name for study in all_studies() for spec in study.figures]
@@ -129,6 +129,14 @@ def test_every_figure_and_table_has_a_named_target(root):
     benchmarks = [spec.name for study in all_studies() for spec in study.benchmarks]
     for name in FIGURES + TABLES + benchmarks + [study.id for study in all_studies()] + ["all", "check", "report", "claims"]:
         assert name in rules, f"no rule named {name}"
+
+
+def test_every_rule_file_is_shared_or_a_study_s(root):
+    """The Snakefile includes workflow/rules/<id>.smk only for a registered study id: a misnamed file would be
+    silently left out, so every other file there is one of the shared ones."""
+    shared = {"common.smk", "targets.smk", "campaigns.smk", "claims.smk"}
+    for path in (root / "workflow" / "rules").glob("*.smk"):
+        assert path.name in shared or path.stem in STUDY_MODULES, f"{path.name} is neither shared nor a study's"
 
 
 def test_dry_run_of_one_figure_shows_only_its_jobs(root):

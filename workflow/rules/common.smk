@@ -1,9 +1,9 @@
 # Generic rules: simulate a scenario, draw a figure, build a table. Studies declare their
-# scenarios (config), figures and tables (mamp.<study>.STUDY); their rule files name the
-# targets. Every rule calls the command line `python -m mamp`, as a user would.
+# scenarios (config), figures and tables (mamp.<study>.STUDY); targets.smk names the targets
+# from those declarations. Every rule calls the command line `python -m mamp`, as a user would.
 # Lint (mixed rules and functions): this file is where the generic rules live beside the input
-# functions they share with every study's rule file (docs/architecture.md); the other rule files
-# hold rules only.
+# functions they share with the targets and the studies' own rule files (docs/architecture.md); the
+# other rule files hold rules only.
 import json
 from pathlib import Path
 
@@ -70,6 +70,9 @@ ALL_FIGURES = [f for study in all_studies() for spec in study.figures for f in f
 ALL_TABLES = [f for study in all_studies() for spec in study.tables for f in table_files(spec.name)]
 ALL_BENCHMARKS = [f for study in all_studies() for spec in study.benchmarks for f in table_files(spec.name)]
 EXTRA_OUTPUTS = []  # a study's rule file may add outputs beyond figures and tables (animations): built by `all`, read by the report
+# a study's rule file may add outputs to its study target (`snakemake <study>`, targets.smk) beyond its declared
+# figures, tables and benchmarks: its animations, a run that no figure reads
+STUDY_EXTRAS = {study_id: [] for study_id in STUDY_MODULES}
 
 
 

@@ -1,60 +1,16 @@
-# Sec. 3.4: centralized NMPC with control barrier conditions, trajectory tracking (study "nmpc_cbf").
-# Scenarios: workflow/config/config.yaml (nmpc_cbf.scenarios); figures and tables: mamp.nmpc_cbf.STUDY.
+# Sec. 3.4: centralized NMPC with control barrier conditions, trajectory tracking (study "nmpc_cbf"): what
+# is not in mamp.nmpc_cbf.STUDY's generic targets (targets.smk).
 # The timing table tables/nmpc_cbf_timing.{csv,md} (beside Sec. 3.3's tables/nmpc_timing) is built by the rule
 # nmpc_cbf_timing from the saved runs; the animations figures/anim_nmpc_cbf_<layout>.gif by anim_nmpc_cbf_<layout>
-# (they join `all` and the report's inputs through EXTRA_OUTPUTS, common.smk).
+# (they join `all` and the report's inputs through EXTRA_OUTPUTS, and the target nmpc_cbf through STUDY_EXTRAS,
+# common.smk).
+
 from mamp.nmpc_cbf.figures import LAYOUTS as CBF_LAYOUTS, PRIMARY as CBF_PRIMARY, track_runs as cbf_track_runs
 
 CBF_ANIMATIONS = [f"figures/anim_nmpc_cbf_{layout}.gif" for layout in CBF_LAYOUTS]
 EXTRA_OUTPUTS.extend(CBF_ANIMATIONS)
+STUDY_EXTRAS["nmpc_cbf"].extend(CBF_ANIMATIONS)
 
-rule fig_3_45:
-    input:
-        figure_files("fig_3_45"),
-
-rule fig_3_46:
-    input:
-        figure_files("fig_3_46"),
-
-rule fig_3_47:
-    input:
-        figure_files("fig_3_47"),
-
-rule fig_3_cbf_cross_paths:
-    input:
-        figure_files("fig_3_cbf_cross_paths"),
-
-rule fig_3_cbf_merge_paths:
-    input:
-        figure_files("fig_3_cbf_merge_paths"),
-
-rule fig_3_cbf_change_paths:
-    input:
-        figure_files("fig_3_cbf_change_paths"),
-
-rule fig_3_cbf_cross_signals:
-    input:
-        figure_files("fig_3_cbf_cross_signals"),
-
-rule fig_3_cbf_merge_signals:
-    input:
-        figure_files("fig_3_cbf_merge_signals"),
-
-rule fig_3_cbf_change_signals:
-    input:
-        figure_files("fig_3_cbf_change_signals"),
-
-rule fig_3_cbf_a_sweep:
-    input:
-        figure_files("fig_3_cbf_a_sweep"),
-
-rule table_3_cbf_runs:
-    input:
-        table_files("table_3_cbf_runs"),
-
-rule table_3_cbf_a_sweep:
-    input:
-        table_files("table_3_cbf_a_sweep"),
 
 rule nmpc_cbf_timing:
     message:
@@ -101,9 +57,3 @@ rule anim_nmpc_cbf_merge:
 rule anim_nmpc_cbf_change:
     input:
         "figures/anim_nmpc_cbf_change.gif",
-
-
-rule nmpc_cbf:
-    input:
-        study_outputs("nmpc_cbf"),
-        CBF_ANIMATIONS,

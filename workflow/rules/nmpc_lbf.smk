@@ -1,50 +1,11 @@
-# Sec. 3.5: decentralized NMPC with a learned barrier function (study "nmpc_lbf").
-# Scenarios: workflow/config/config.yaml (nmpc_lbf.scenarios); figures: mamp.nmpc_lbf.STUDY.
+# Sec. 3.5: decentralized NMPC with a learned barrier function (study "nmpc_lbf"): what is not in
+# mamp.nmpc_lbf.STUDY's generic targets (targets.smk).
 # The speed table tables/lbf_timing.{csv,md} is built by the rule lbf_timing from the saved runs; the
 # animations of scenarios 2 and 3 by the rule lbf_animations (figures/anim_nmpc_lbf_<scenario>.gif).
 
 LBF_ANIMATIONS = ["figures/anim_nmpc_lbf_sc2.gif", "figures/anim_nmpc_lbf_sc3.gif"]
 EXTRA_OUTPUTS.extend(LBF_ANIMATIONS)  # built by `all`, read by the report (common.smk)
-
-
-rule fig_3_49:
-    input:
-        figure_files("fig_3_49"),
-
-
-rule fig_3_51:
-    input:
-        figure_files("fig_3_51"),
-
-
-rule fig_3_52:
-    input:
-        figure_files("fig_3_52"),
-
-
-rule fig_3_53:
-    input:
-        figure_files("fig_3_53"),
-
-
-rule fig_3_54:
-    input:
-        figure_files("fig_3_54"),
-
-
-rule fig_3_lbf_field:
-    input:
-        figure_files("fig_3_lbf_field"),
-
-
-rule fig_3_lbf_dynamic:
-    input:
-        figure_files("fig_3_lbf_dynamic"),
-
-
-rule fig_3_lbf_error:
-    input:
-        figure_files("fig_3_lbf_error"),
+STUDY_EXTRAS["nmpc_lbf"].extend(LBF_ANIMATIONS)  # and by the target nmpc_lbf
 
 
 rule lbf_timing:
@@ -80,10 +41,4 @@ rule anim_nmpc_lbf:
 
 rule lbf_animations:
     input:
-        LBF_ANIMATIONS,
-
-
-rule nmpc_lbf:
-    input:
-        study_outputs("nmpc_lbf"),
         LBF_ANIMATIONS,
