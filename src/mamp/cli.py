@@ -7,6 +7,7 @@
     python -m mamp claims --results /tmp/k05             # -> /tmp/k05/tables/claims.{csv,md}
     python -m mamp figure fig_2_6 && python -m mamp claims && python -m mamp check
     python -m mamp report
+    python -m mamp new-study formation --title "Formation control" --section 4.1
 
 A results root holds ``<root>/<study>/<scenario>/`` (data.npz, metrics.json, trajectory.csv,
 provenance.json); ``results/`` is the registered one. ``run --outdir`` writes one, ``figure``,
@@ -289,6 +290,15 @@ def cmd_campaign_aggregate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_new_study(args: argparse.Namespace) -> int:
+    from mamp.repro.newstudy import new_study, next_steps
+
+    for path in new_study(args.study, args.title, args.section, args.root):
+        print(path)
+    print(next_steps(args.study, args.section))
+    return 0
+
+
 def cmd_report(args: argparse.Namespace) -> int:
     from mamp.repro.report import render_report
 
@@ -358,6 +368,13 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("check", help="exit 1 when any claim failed")
     p.add_argument("--table", type=Path, help="claims table (default tables/claims.csv)")
     p.set_defaults(func=cmd_check)
+    p = sub.add_parser("new-study", help="write a new study from the template (package, config and schema, "
+                                         "claims, tests) and register it; its targets come from its STUDY")
+    p.add_argument("study", help="the study id (lower case, digits and _): src/mamp/<id>/, snakemake <id>")
+    p.add_argument("--title", required=True, help="the dissertation section's title")
+    p.add_argument("--section", required=True, help="the dissertation's section number, such as 4.2")
+    p.add_argument("--root", type=Path, help="project root to write into (default: this project)")
+    p.set_defaults(func=cmd_new_study)
     p = sub.add_parser("report", help="execute paper/report.py and render paper/report.html")
     p.add_argument("--timeout", type=int, default=600, help="seconds allowed per notebook cell")
     p.set_defaults(func=cmd_report)
