@@ -33,7 +33,7 @@ SHARED_API = {   # package -> title of its API page
     "mamp.robots": "Robot models",
     "mamp.repro": "Pipeline machinery",
 }
-REPRO_API = ("study", "results", "provenance", "progress", "config", "claims")   # the machinery a study author uses
+REPRO_API = ("study", "results", "provenance", "progress", "config", "claims", "newstudy")   # the machinery a study author uses
 KIND_ORDER = ("quantitative", "qualitative", "not-computational", "identity", "target")
 
 RunTime = Callable[[str, str], float | None]
