@@ -796,7 +796,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       # above, nothing above up_to_m. Measured per case (one core, machine load 3-5, so inflated): rti, sqp2 and
       # rti_exact_p50 take 1-6 s at m <= 8 and 15-80 s at m = 12 (IPOPT rescue steps of 4-8 s each for rti); tuned
       # 2-10 s at m <= 8 and about 30 s at m = 12 (every step at the CPU cap Ts); m = 16: a 27-s cold first solve,
-      # then 0.2-0.5 s per step, about 65 s a case. The default runs 126 cases: 476 s wall measured at a load
+      # then 0.2-0.5 s per step, about 65 s a case. The default runs 126 cases: 435-476 s wall measured at a load
       # average of 1-4 on 2 cores (docs/nmpc-engine.md), twice the 4-min aim, most of it in the m = 12 cases;
       # full_sweep: true runs the issue's whole grid (2 x 6 x 3 x 5 = 180 cases, over an hour of CPU).
       budget:

@@ -573,10 +573,11 @@ def fig_3_scale_distributed(results) -> tuple[Figure, pd.DataFrame]:
     ts = float(results[DISTRIBUTED[0]].metrics["ts_s"])
     fig, ax = new_figure(figsize=(6.4, 5.6))
     rows = []
-    central_colours = iter((PALETTE[0], PALETTE[7], PALETTE[5], PALETTE[9]))   # never the failure mark's red
-    for config, group in central.groupby("configuration"):
+    central_colours = (PALETTE[0], PALETTE[7], PALETTE[5], PALETTE[9], PALETTE[8], PALETTE[6])   # never the mark's red
+    for k, (config, group) in enumerate(central.groupby("configuration", sort=False)):
         by_m = group.groupby("m")["median_s"].median() * 1e3
-        ax.semilogy(by_m.index, by_m.values, "o-", color=next(central_colours), label=f"centralized {config}: median")
+        ax.semilogy(by_m.index, by_m.values, "o-", color=central_colours[k % len(central_colours)],
+                    label=f"centralized {config}: median")
         rows += [{"series": f"centralized {config} median", "m": m, "ms": v} for m, v in by_m.items()]
     for layout, group in dist.groupby("layout"):
         c = {"random": PALETTE[2], "circle": PALETTE[4]}[layout]
