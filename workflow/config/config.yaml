@@ -821,7 +821,7 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
       robot_counts: [2, 6, 12]   # chosen: the default sweep (CPU budget: about 0.5 CPU-min per layout, measured)
       full_sweep: false          # true: the longer campaign below (about 15 CPU-min per layout)
       full_robot_counts: [2, 4, 6, 8, 12, 16, 24]   # the issue's sweep
-      reported_robot_counts: [16, 24]   # the default also runs these with seed 1 only (reported, not judged; about 0.5 CPU-min per layout, from the full sweep's times)
+      reported_robot_counts: [16, 24]   # the default also runs these with seed 1 only (reported, not judged); measured: the whole default 56-61 s wall per layout at a load of 1-2
       seeds: [1, 2, 3]           # the issue: at least 3 seeds per m
       radius_m: 1.5              # as the scale study
       max_duration_s: 30.0       # chosen: 3 m at 0.22 m/s takes 14 s; room for detours
