@@ -195,3 +195,15 @@ def test_figure_has_every_configuration_and_the_ts_levels():
     assert {20.0, 100.0, 200.0} <= set(levels)
     labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert any(t.startswith("Ts = ") for t in labels) and any("not successful" in t for t in labels)
+
+
+def test_a_sweep_of_large_m_only_is_reported_with_nan_targets():
+    """A what-if run above target_max_robots: the cases are kept, the judged metrics are NaN (never a crash)."""
+    s = settings(robot_counts=[3], seeds=[1], layouts=["circle"], max_duration_s=2.0, configurations=["rti"],
+                 budget={}, target_max_robots=2, base={**SCALE["base"], "horizon": 6})
+    result = simulate_scale(s)
+    assert list(result.arrays["m"]) == [3]
+    assert np.isnan(result.metrics["success_fraction"]) and np.isnan(result.metrics["median_ratio_largest_smallest"])
+    assert "rti_success_fraction" not in result.metrics
+    table = table_3_scale({"scale": result})
+    assert table["median <= Ts/10"].tolist() == ["reported only"]

@@ -416,13 +416,14 @@ def simulate_scale(settings: ScaleSettings) -> SimulationResult:
     judged = table[table["m"] <= settings.target_max_robots]
     first = judged[judged["configuration"] == settings.configurations[0]]
     by_m = first.groupby("m")["median_s"].median()
+    nan = float("nan")   # a sweep with no judged case of the first configuration (a what-if run of large m only)
     metrics = {"cases": int(len(table)), "ts_s": ts, "cpu_cap_s": settings.cpu_fraction * ts,
                "target_max_robots": settings.target_max_robots, "full_sweep": settings.full_sweep,
                "d_min_m": settings.base.d_min_m, "goal_position_tolerance_m": settings.base.goal_position_tolerance_m,
                "collision_tolerance_m": COLLISION_TOLERANCE_M, "largest_m": int(table["m"].max()),
-               "success_fraction": float(first["success"].mean()),   # the first configuration (literal rows)
-               "median_ratio_largest_smallest": float(by_m.iloc[-1] / by_m.iloc[0]),
-               "largest_judged_m": int(by_m.index[-1])}
+               "success_fraction": float(first["success"].mean()) if len(first) else nan,   # the literal rows
+               "median_ratio_largest_smallest": float(by_m.iloc[-1] / by_m.iloc[0]) if len(by_m) else nan,
+               "largest_judged_m": int(by_m.index[-1]) if len(by_m) else -1}
     for configuration, part in judged.groupby("configuration"):
         metrics.update(_scale_targets(part, f"{configuration}_"))
         for layout, sub in part.groupby("layout"):
