@@ -1120,28 +1120,102 @@ campaigns:
       n4: {n_uavs: 4}
       n5: {n_uavs: 5}
       n6: {n_uavs: 6}
-  nmpc_swaps:                    # Sec. 3.3, the NMPC engine on random swaps, per solver configuration
+  nmpc_swaps:                    # Sec. 3.3, campaign (a): the NMPC engine on random swap and crossing problems, per solver configuration
     study: nmpc_pose
     runner: random_swap
-    title: "NMPC pose stabilization on random swaps (m = 2 to 4) per solver configuration: all goals, no failed step, no collision between samples"
-    seed: 400000                 # chosen
-    runs: {small: 4, full: 500}  # per variant (small: CPU budget; a run takes 0.3-3 s here)
-    batch: {small: 4, full: 10}
-    runtime_min: {small: 10, full: 60}
-    timeout_s: 600.0             # chosen: a run takes 0.3-3 s here (m <= 4)
+    title: "NMPC pose stabilization on random swaps and crossings, every solver configuration: all goals, no failed step, no collision between samples"
+    seed: 400000                 # chosen; a seed draws the same m and layout for every solver configuration
+    runs: {small: 3, full: 500}  # per variant (small: CPU budget, about 30 CPU-s in all, measured; a run takes 0.3-3 s here for m <= 4)
+    batch: {small: 3, full: 5}   # full: m up to 12, a run takes up to a few minutes with reference IPOPT
+    runtime_min: {small: 10, full: 120}
+    timeout_s: 1800.0            # chosen: a run is 0.3-3 s here for m <= 4; m = 12 with reference IPOPT takes minutes
     params:
       base:                      # the scale study's base (nmpc_pose.scenarios.scale.base)
         <<: *pose
         ts_s: 0.2
         horizon: 25
         solver: tuned            # overridden by each variant
+        prediction: exact        # chosen (as distributed_random): the sampled Eq. 3.68 then holds on the plant; with
+                                 # Eq. 3.57's Euler model the plant dips 2 cm below d_min on crossings (probed, seed 400000)
         max_duration_s: 30.0     # replaced by max_duration_s below
-      robot_counts: [2, 3, 4]    # chosen: m drawn per seed (the scale study goes to 12; a full campaign can too)
-      radius_m: 1.5              # as the scale study
-      max_duration_s: 24.0       # as the scale study
+      layout: swap               # overridden by each variant: swap (the scale study's) or crossing (one-way lines)
+      robot_counts: {small: [2, 3, 4], full: [2, 4, 6, 8, 10, 12]}   # m drawn per seed (the issue: m = 2 to 12)
+      radius_m: 1.5              # swap: as the scale study; crossing: replaced per variant
+      spacing_m: 0.5             # crossing: robots queued 0.5 m apart on a line (chosen: > d_min + jitter)
+      jitter_m: 0.1              # crossing: start distances jittered by U(0, 0.1) m (chosen)
+      max_duration_s: 24.0       # as the scale study (3 m at 0.22 m/s takes 14 s)
       cpu_fraction: 1.0          # as the scale study: tuned CPU cap = Ts
       collision_tolerance_m: 0.01   # as the scale study's success test: distance >= d_min - 1 cm
+      stall_window_s: 3.0        # chosen: deadlock/stall = every robot within 5 cm over 3 s while one is away from its goal
+      stall_motion_m: 0.05       # as nmpc_pose's stall_motion_m
+    variants:                    # every solver configuration of the engine (nmpc_pose.simulation.solver_config) x layout
+      reference_swap: {base: {solver: reference}, layout: swap}   # IPOPT with Algorithm 1's options
+      tuned_swap: {base: {solver: tuned}, layout: swap}           # tuned IPOPT, CPU cap Ts
+      rti_swap: {base: {solver: rti}, layout: swap}               # the real-time iteration with HPIPM
+      sqp2_swap: {base: {solver: sqp2}, layout: swap}             # two Gauss-Newton SQP steps per sample
+      reference_crossing: {base: {solver: reference}, layout: crossing, radius_m: 1.0}   # crossing: queues start 1 m from the intersection
+      tuned_crossing: {base: {solver: tuned}, layout: crossing, radius_m: 1.0}
+      rti_crossing: {base: {solver: rti}, layout: crossing, radius_m: 1.0}
+      sqp2_crossing: {base: {solver: sqp2}, layout: crossing, radius_m: 1.0}
+  cbf_fields:                    # Sec. 3.4, campaign (d): the NMPC of Eq. 3.93 through random obstacle fields, per safety constraint
+    study: nmpc_cbf
+    runner: obstacle_field
+    title: "NMPC with barrier conditions (Eq. 3.93) through random obstacle fields: end of path reached, no collision between samples"
+    seed: 500000                 # chosen; a seed draws the same field for every variant
+    runs: {small: 5, full: 5000}  # per variant (small: CPU budget, a run takes about 2-2.5 s here, about 35 CPU-s in all)
+    batch: {small: 5, full: 50}
+    runtime_min: {small: 10, full: 60}
+    timeout_s: 600.0             # chosen: a run takes about 2.5 s here
+    params:
+      base:                      # the study's Intersection Cross settings (Sec. 3.4.3: Ts, N_P, Q, R, bounds, beta; radius, a chosen there)
+        <<: *cross
+        path_duration_s: 16.0    # chosen: 1.6 m of desired motion at 0.1 m/s
+        hold_s: 4.0              # chosen: the desired end pose held 4 s (room to catch up after a detour)
+        constraint: cbc          # overridden by each variant
+      origin_m: [-0.9, 0.0]      # chosen: the axle's lane starts here, along heading_rad, at speed_mps
+      heading_rad: 0.0
+      speed_mps: 0.1             # as the study's lanes
+      field:                     # chosen: 2 to 5 circles within 0.25 m of the path, radii 0.08-0.2 m (the study's are 0.15 m)
+        count_min: 2
+        count_max: 5
+        radius_min_m: 0.08
+        radius_max_m: 0.2
+        half_width_m: 0.25
+        end_clearance_m: 0.3     # > robot_radius_m = 0.16: the start and the path's end stay free
+        gap_m: 0.35              # > 2 robot_radius_m: the robot fits between two circles
+        attempts: 200
+      collision_tolerance_m: 0.002   # as the study's no_collision claims (Euler-to-plant mismatch at the samples, < 2 mm)
     variants:
-      reference: {base: {solver: reference}}   # IPOPT with Algorithm 1's options
-      tuned: {base: {solver: tuned}}
-      rti: {base: {solver: rti}}               # the real-time iteration with HPIPM
+      cbc: {base: {constraint: cbc, form: continuous, beta: 0.1}}    # Eq. 3.84, 3.88 (Sec. 3.4.3: beta = 0.1)
+      dcbc: {base: {constraint: cbc, form: discrete, beta: 0.1}}     # the discrete form h(k+1) - h(k) + beta h(k) >= 0 (alternative)
+      distance: {base: {constraint: distance}}                       # Sec. 3.3's distance constraint instead of a CBC
+  lbf_fields:                    # Sec. 3.5, campaign (d): NMPC-LBF through random obstacle fields, learned against true barrier
+    study: nmpc_lbf
+    runner: obstacle_field
+    title: "NMPC-LBF (learned barrier) and the true-barrier NMPC through random obstacle fields: goal reached, no collision between samples"
+    seed: 600000                 # chosen; a seed draws the same field for every variant
+    runs: {small: 3, full: 2000}  # per variant (small: CPU budget; a learned run trains the network every step,
+                                  # 70-120 ms a step: about 15-25 s a run here, a true-barrier run 1-3 s)
+    batch: {small: 3, full: 10}
+    runtime_min: {small: 15, full: 120}
+    timeout_s: 900.0             # chosen: a learned run takes 15-30 s here
+    params:
+      base:                      # the study's Scenario 1 settings (Sec. 3.5.2: Ts, N_p, Q, R, beta, LiDAR, network, training)
+        <<: *lbf
+        max_duration_s: 12.0     # chosen: 1.2 m at 0.2 m/s takes 6 s; room for detours (CPU budget)
+      barrier: learned           # overridden by each variant
+      start: [-0.6, 0.0, 0.0]    # chosen: facing the goal
+      goal: [0.6, 0.0, 0.0]      # chosen: heading along the approach (as the study's goals)
+      field:                     # chosen: 1 to 4 circles within 0.25 m of the line, radii 0.1-0.2 m (the study's: 0.12-0.2 m)
+        count_min: 1
+        count_max: 4
+        radius_min_m: 0.1
+        radius_max_m: 0.2
+        half_width_m: 0.25
+        end_clearance_m: 0.3     # > robot_radius_m = 0.105: the start and the goal stay free
+        gap_m: 0.3               # > 2 robot_radius_m: the robot fits between two circles
+        attempts: 200
+      collision_tolerance_m: 0.002   # chosen, as the nmpc_cbf campaign: a collision is an overlap of more than 2 mm
+    variants:
+      learned: {barrier: learned}    # NMPC-LBF: the barrier learned online from the LiDAR (Eq. 3.98-3.101)
+      true_barrier: {barrier: true_barrier}   # the same NMPC with the true barrier of Eq. 3.89 (the study's baseline)

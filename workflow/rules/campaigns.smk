@@ -20,6 +20,7 @@ rule campaign_batch:
         lambda wc: study_sources(CAMPAIGNS[wc.campaign].study),
         lambda wc: f"src/mamp/{CAMPAIGNS[wc.campaign].study}/campaign.py",
         "src/mamp/repro/campaign.py",
+        "src/mamp/repro/obstacle_fields.py",
     output:
         "results/campaigns/{campaign}/{size}/{variant}/batch_{index}.json",
     params:

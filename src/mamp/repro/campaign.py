@@ -100,8 +100,19 @@ def merge(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
+def sized(value: Any, size: str) -> Any:
+    """``value`` with every mapping whose keys are exactly ``small`` and ``full`` replaced by its entry at
+    ``size`` (recursively): a parameter may differ between the small and the full campaign, as ``runs`` does."""
+    if isinstance(value, Mapping):
+        if set(value) == set(SIZES):
+            return sized(value[size], size)
+        return {key: sized(item, size) for key, item in value.items()}
+    return value
+
+
 def campaign_from_config(config: Mapping[str, Any], name: str, size: str | None = None) -> Campaign:
-    """The campaign ``name`` at ``size`` (default: the config's ``campaign`` key)."""
+    """The campaign ``name`` at ``size`` (default: the config's ``campaign`` key); per-size parameters
+    (``{small: ..., full: ...}``, :func:`sized`) resolved at that size."""
     size = size or config.get("campaign", "small")
     if size not in SIZES:
         raise ConfigError(f"campaign size must be one of {SIZES}, got {size!r}")
@@ -112,7 +123,8 @@ def campaign_from_config(config: Mapping[str, Any], name: str, size: str | None 
     return Campaign(name=name, study=entry["study"], runner=entry["runner"], title=entry["title"],
                     seed=int(entry["seed"]), runs=int(entry["runs"][size]), batch=int(entry["batch"][size]),
                     runtime_min=int(entry["runtime_min"][size]),
-                    timeout_s=float(entry["timeout_s"]), params=entry["params"], variants=entry["variants"])
+                    timeout_s=float(entry["timeout_s"]), params=sized(entry["params"], size),
+                    variants={key: sized(value, size) for key, value in entry["variants"].items()})
 
 
 def get_runner(study: str, name: str) -> Runner:
