@@ -6691,3 +6691,95 @@
   unit: physical experiments
   note: 'Physical experiments: listed, not reproduced.'
   kind: not-computational
+
+# ---------------------------------------------------------------- robustness campaigns (issue 14; beyond the dissertation)
+# metric campaign.<name>:<variant>.<column>: the campaign's aggregate (tables/campaigns/<name>.csv), written to
+# results/campaigns/<name>/metrics.json; the bands hold at either campaign size (small in `snakemake all`).
+
+- id: nmpc_pose.campaign_swaps.no_collision
+  study: nmpc_pose
+  where: 'issue 14, campaign (a) (Sec. 3.3, Eq. 3.68)'
+  statement: 'On random swaps and crossings, with the reference, rti and sqp2 solver configurations, no run collides between
+    samples: the distance of the plant''s exact arcs never falls below d_min - 1 cm.'
+  paper: issue target
+  unit: colliding runs (largest count over the six variants)
+  kind: target
+  metric: 'max({campaign.nmpc_swaps:reference_swap.collided_count}, {campaign.nmpc_swaps:rti_swap.collided_count},
+    {campaign.nmpc_swaps:sqp2_swap.collided_count}, {campaign.nmpc_swaps:reference_crossing.collided_count},
+    {campaign.nmpc_swaps:rti_crossing.collided_count}, {campaign.nmpc_swaps:sqp2_crossing.collided_count})'
+  band: {max: 0}
+  band_reason: 'Written before the campaign ran. The campaign predicts with the exact unicycle (prediction: exact), so Eq. 3.68
+    on the plan holds on the plant at the samples whenever a step solves (the reference NLP exactly; rti and sqp2 up to the
+    linearization of one or two Gauss-Newton QPs, whose violation is of order (v Ts)^2 w / d_min, about 1-2 mm here; a failed
+    QP falls to the robust IPOPT step). Between samples the relative motion of two robots covers at most 2 v_max Ts = 8.8 cm,
+    and a chord of that length dips at most d - sqrt(d^2 - (v_max Ts)^2) = 3.2 mm inside a circle of radius d = 0.3 m (plus
+    the arcs'' bending, under 1 mm at w_max Ts = 0.57 rad). Both stay under the 1-cm tolerance, so every variant must record
+    zero collisions.'
+  note: 'With Eq. 3.57''s Euler prediction (the scale study''s setting) the plant dips about 2 cm below d_min on crossings
+    (probed on seed 400000 before choosing the exact prediction); the tuned variants have their own claim (CPU cap).'
+
+- id: nmpc_pose.campaign_swaps.no_collision_tuned
+  study: nmpc_pose
+  where: 'issue 14, campaign (a) (Sec. 3.3, Eq. 3.68)'
+  statement: 'On random swaps and crossings, with the tuned solver configuration (IPOPT, CPU cap Ts), no run collides
+    between samples.'
+  paper: issue target
+  unit: colliding runs (largest count over the two tuned variants)
+  kind: target
+  machine_dependent: true
+  metric: 'max({campaign.nmpc_swaps:tuned_swap.collided_count}, {campaign.nmpc_swaps:tuned_crossing.collided_count})'
+  band: {max: 0}
+  band_reason: 'Written before the campaign ran. As nmpc_pose.campaign_swaps.no_collision, for every step that solves within
+    its CPU cap; a step cut by the cap applies the engine''s fallback, which the sampled constraint does not cover, and how
+    often the cap cuts depends on the machine (machine-dependent).'
+  note: 'Machine-dependent: the CPU cap of the tuned configuration is Ts.'
+
+- id: nmpc_pose.campaign_swaps.rti_within_ts
+  study: nmpc_pose
+  where: 'issue 14, campaign (a): solve-time distribution against Ts'
+  statement: 'The real-time iteration (rti) solves every step of every run within Ts.'
+  paper: issue target
+  unit: largest solve time / Ts over the rti runs
+  kind: target
+  machine_dependent: true
+  metric: 'max({campaign.nmpc_swaps:rti_swap.solve_max_over_ts_max}, {campaign.nmpc_swaps:rti_crossing.solve_max_over_ts_max})'
+  band: {max: 1.0}
+  band_reason: 'Written before the campaign ran. The point of the real-time iteration is one QP per sample; a step slower than
+    Ts could not run in real time. Measured wall time (machine-dependent); the scale study measures the same for m up to 12.'
+  note: 'Machine-dependent. The per-run maximum of solve time / Ts, then the largest over the runs.'
+
+- id: nmpc_cbf.campaign_fields.no_collision
+  study: nmpc_cbf
+  where: 'issue 14, campaign (d) (Sec. 3.4, Eq. 3.88, 3.93)'
+  statement: 'Through random obstacle fields, the NMPC with the continuous CBC, the discrete CBC and the distance constraint
+    never collides: the smallest clearance, recomputed from the plant between samples, stays above -2 mm.'
+  paper: issue target
+  unit: m (smallest clearance over every run of the three variants)
+  kind: target
+  metric: 'min({campaign.cbf_fields:cbc.min_clearance_m_min}, {campaign.cbf_fields:dcbc.min_clearance_m_min},
+    {campaign.cbf_fields:distance.min_clearance_m_min})'
+  band: {min: -0.002}
+  band_reason: 'Written before the campaign ran, from the method''s guarantee: every variant imposes a hard constraint that
+    keeps h >= 0 on the Euler prediction at the samples (the CBCs by forward invariance of h >= 0 under h(k+1) >= (1 - beta
+    Ts) h(k), the distance constraint directly), and the exact plant differs from one Euler step by at most (v w + a w^2)
+    Ts^2 / 2 = 0.5 mm, the between-sample dip under 0.1 mm: the 2-mm band of the study''s no_collision claims. A step whose
+    solve fails applies the fallback, which this does not cover: such runs show in the any_failed_step rate.'
+  note: 'Completed runs only (a run that errs or times out counts in the failed-runs column of tables/campaigns/cbf_fields.md).'
+
+- id: nmpc_lbf.campaign_fields.true_barrier_no_collision
+  study: nmpc_lbf
+  where: 'issue 14, campaign (d) (Sec. 3.5, Eq. 3.89)'
+  statement: 'Through random obstacle fields, the NMPC with the true barrier of the obstacles never collides: the smallest
+    clearance, recomputed on the truth between samples, stays above -2 mm.'
+  paper: issue target
+  unit: m (smallest clearance over the true-barrier runs)
+  kind: target
+  metric: campaign.lbf_fields:true_barrier.min_clearance_m_min
+  band: {min: -0.002}
+  band_reason: 'Written before the campaign ran. The true-barrier CBC (Eq. 3.89 in 3.98) is a hard constraint on the Euler
+    prediction of the static circles it is told: forward invariance of h >= 0 at the samples up to the Euler-to-plant
+    mismatch (v w + a w^2) Ts^2 / 2 < 0.4 mm at the input bounds (a = 0.15 m, w_max = 0.75 rad/s, Ts = 0.05 s), and a
+    between-sample dip far below 1 mm: 2 mm as the cbf campaign. No band is set for the learned barrier: its guarantee
+    (Proposition 1) holds only where the learned barrier is within sigma_h of the true one, which the campaign measures
+    rather than assumes.'
+  note: 'Completed runs only. The learned variant''s collisions and clearances are in tables/campaigns/lbf_fields.md.'

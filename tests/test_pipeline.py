@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 
 from mamp.repro import paths
-from mamp.repro.claims import evaluate, load_claims, results_lookup
+from mamp.repro.claims import CAMPAIGN_PREFIX, evaluate, load_claims, results_lookup
 from mamp.repro.config import load_config
 from mamp.studies import all_studies
 
@@ -142,6 +142,10 @@ def test_every_claim_names_a_configured_scenario():
     config = load_config()
     for claim in CLAIMS:
         for scenario, _ in claim.references():
+            if scenario.startswith(CAMPAIGN_PREFIX):  # a campaign's aggregate: a campaign of the claim's study
+                campaign = config["campaigns"].get(scenario[len(CAMPAIGN_PREFIX):], {})
+                assert campaign.get("study") == claim.study, f"{claim.id} reads unknown campaign {scenario}"
+                continue
             assert scenario in config[claim.study]["scenarios"], f"{claim.id} reads unknown scenario {scenario}"
 
 

@@ -259,7 +259,8 @@ def cmd_campaign_batch(args: argparse.Namespace) -> int:
 
 def cmd_campaign_aggregate(args: argparse.Namespace) -> int:
     """The campaign's runs table, summary table (rates with Wilson intervals) and ECDF figure."""
-    from mamp.repro.campaign import aggregate, campaign_figure, compact_summary, get_runner, read_batches, run_table
+    from mamp.repro.campaign import (aggregate, campaign_figure, campaign_folder, compact_summary, get_runner,
+                                     read_batches, run_table, write_campaign_metrics)
     from mamp.repro.style import save_figure
 
     campaign, size = _campaign(args)
@@ -280,7 +281,10 @@ def cmd_campaign_aggregate(args: argparse.Namespace) -> int:
     paths.table_file(name, "md", root).write_text(  # the md: the compact reading of the csv
         f"**{campaign.title}** ({size} campaign)\n\n" + compact_summary(summary, runner).to_markdown(index=False) + "\n")
     fig, data = campaign_figure(runs, summary, runner, variants, campaign.title)
-    for path in [runs_path, paths.table_file(name, "csv", root), *save_figure(fig, data, name, root)]:
+    config = json.loads(args.config_json) if args.config_json else load_config(args.config)
+    claim_files = write_campaign_metrics(summary, size, config["campaigns"][campaign.name],
+                                         campaign_folder(paths.results_dir(root), campaign.name))
+    for path in [runs_path, paths.table_file(name, "csv", root), *save_figure(fig, data, name, root), *claim_files]:
         print(path)
     rate = runner.success
     for _, row in summary.iterrows():

@@ -51,6 +51,8 @@ rule campaign_aggregate:
         pdf="figures/campaigns/{campaign}.pdf",
         png="figures/campaigns/{campaign}.png",
         data="figures/campaigns/{campaign}.csv",
+        metrics="results/campaigns/{campaign}/metrics.json",  # the claims' campaign.<name> metrics
+        provenance="results/campaigns/{campaign}/provenance.json",
     params:
         config=campaign_config_json,
     threads: 1

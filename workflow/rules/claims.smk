@@ -1,6 +1,6 @@
 # Claims and report: evaluate paper/claims.yaml against the saved metrics, fail loudly on
 # a failed claim (check), and render paper/report.html.
-from mamp.repro.claims import load_claims
+from mamp.repro.claims import load_claims, metrics_folder
 
 REPORT_TIMEOUT = 900  # seconds for the whole report; each cell also has a 600 s limit
 
@@ -10,7 +10,8 @@ rule claims:
         "Checking every claim against its band"
     input:
         # every metrics.json a claim reads
-        sorted({f"results/{c.study}/{s}/metrics.json" for c in load_claims() for s, _ in c.references()}),
+        sorted({f"{metrics_folder(Path('results'), c.study, s)}/metrics.json" for c in load_claims()
+                for s, _ in c.references()}),
         "paper/claims.yaml",
         "src/mamp/repro/claims.py",
     output:

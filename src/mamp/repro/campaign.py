@@ -334,6 +334,37 @@ def compact_summary(summary: pd.DataFrame, runner: Runner) -> pd.DataFrame:
     return out
 
 
+CLAIM_PREFIX = "campaign."  # a claim's scenario ``campaign.<name>`` reads the campaign's aggregate metrics
+
+
+def campaign_folder(results_root: Path, name: str) -> Path:
+    """``results/campaigns/<name>/``: the aggregate's ``metrics.json`` and ``provenance.json`` (claims read them)."""
+    return results_root / RESULTS_SUBDIR / name
+
+
+def summary_metrics(summary: pd.DataFrame, size: str) -> dict[str, Any]:
+    """The summary as flat claim metrics ``<variant>.<column>`` (numbers; NaN as None), with the size."""
+    metrics: dict[str, Any] = {"size": size}
+    for _, row in summary.iterrows():
+        for column, value in row.items():
+            if column not in ("variant", "size"):
+                metrics[f"{row['variant']}.{column}"] = plain(value)
+    return metrics
+
+
+def write_campaign_metrics(summary: pd.DataFrame, size: str, entry: Mapping[str, Any], folder: Path) -> list[Path]:
+    """``metrics.json`` (:func:`summary_metrics`) and ``provenance.json`` whose ``params_hash`` is that of the
+    campaign's config entry (both sizes: a claim's band is written for the campaign, whichever size ran)."""
+    from mamp.repro.config import params_hash
+
+    folder.mkdir(parents=True, exist_ok=True)
+    metrics, provenance = folder / "metrics.json", folder / "provenance.json"
+    metrics.write_text(json.dumps(summary_metrics(summary, size), indent=1, sort_keys=True, allow_nan=False) + "\n")
+    provenance.write_text(json.dumps({"params_hash": params_hash(entry), "params": dict(entry), "size": size},
+                                     indent=1, sort_keys=True, default=str) + "\n")
+    return [metrics, provenance]
+
+
 def ecdf(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Sorted finite values and their empirical CDF ``i / n`` (i = 1..n)."""
     values = np.sort(values[np.isfinite(values)])

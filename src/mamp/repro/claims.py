@@ -316,6 +316,17 @@ def metric_value(claim: Claim, lookup: MetricLookup) -> Any:
     return expression_value(claim.metric, claim.study, lookup, claim.id)
 
 
+CAMPAIGN_PREFIX = "campaign."   # scenario ``campaign.<name>``: the aggregate of campaign <name> (mamp.repro.campaign)
+
+
+def metrics_folder(results_root: Path, study: str, scenario: str) -> Path:
+    """Where a reference's ``metrics.json`` is: ``<results>/<study>/<scenario>/``, or for a scenario
+    ``campaign.<name>`` the campaign's aggregate, ``<results>/campaigns/<name>/``."""
+    if scenario.startswith(CAMPAIGN_PREFIX):
+        return results_root / "campaigns" / scenario[len(CAMPAIGN_PREFIX):]
+    return results_root / study / scenario
+
+
 def results_lookup(results_root: Path | None = None) -> MetricLookup:
     """Read metrics from ``<results>/<study>/<scenario>/metrics.json`` (cached per scenario)."""
     cache: dict[tuple[str, str], dict[str, Any]] = {}
@@ -323,10 +334,10 @@ def results_lookup(results_root: Path | None = None) -> MetricLookup:
 
     def lookup(study: str, scenario: str, key: str) -> Any:
         if (study, scenario) not in cache:
-            cache[(study, scenario)] = load_metrics(base / study / scenario)
+            cache[(study, scenario)] = load_metrics(metrics_folder(base, study, scenario))
         metrics = cache[(study, scenario)]
         if key not in metrics:
-            raise KeyError(f"{study}/{scenario}/metrics.json has no {key!r}")
+            raise KeyError(f"{metrics_folder(Path(), study, scenario)}/metrics.json has no {key!r}")
         return metrics[key]
 
     return lookup

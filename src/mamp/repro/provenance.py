@@ -152,6 +152,13 @@ def run_applicability(results_root: Path | None = None,
     cache: dict[tuple[str, str], str] = {}
 
     def reason(study: str, scenario: str) -> str:
+        if (study, scenario) not in cache and scenario.startswith("campaign."):   # mamp.repro.claims.CAMPAIGN_PREFIX
+            name = scenario[len("campaign."):]
+            entry = registered_config.get("campaigns", {}).get(name)
+            if entry is None or entry.get("study") != study:
+                cache[(study, scenario)] = f"{name} is not a campaign of study {study} in the registered config"
+            else:
+                cache[(study, scenario)] = applicability_reason(base / "campaigns" / name, entry)
         if (study, scenario) not in cache:
             scenarios = registered_config.get(study, {}).get("scenarios", {})
             if scenario not in scenarios:
