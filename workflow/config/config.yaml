@@ -1175,14 +1175,15 @@ campaigns:
       origin_m: [-0.9, 0.0]      # chosen: the axle's lane starts here, along heading_rad, at speed_mps
       heading_rad: 0.0
       speed_mps: 0.1             # as the study's lanes
-      field:                     # chosen: 2 to 5 circles within 0.25 m of the path, radii 0.08-0.2 m (the study's are 0.15 m)
+      field:                     # chosen: 2 to 5 circles within 0.3 m of the path, radii 0.08-0.2 m (the study's are 0.15 m);
+                                 # on a 1.6-m path the gaps leave room for 2-3 (the count is recorded per run)
         count_min: 2
         count_max: 5
         radius_min_m: 0.08
         radius_max_m: 0.2
-        half_width_m: 0.25
+        half_width_m: 0.3
         end_clearance_m: 0.3     # > robot_radius_m = 0.16: the start and the path's end stay free
-        gap_m: 0.35              # > 2 robot_radius_m: the robot fits between two circles
+        gap_m: 0.33              # > 2 robot_radius_m: the robot fits between two circles
         attempts: 200
       collision_tolerance_m: 0.002   # as the study's no_collision claims (Euler-to-plant mismatch at the samples, < 2 mm)
     variants:
@@ -1202,18 +1203,19 @@ campaigns:
     params:
       base:                      # the study's Scenario 1 settings (Sec. 3.5.2: Ts, N_p, Q, R, beta, LiDAR, network, training)
         <<: *lbf
-        max_duration_s: 12.0     # chosen: 1.2 m at 0.2 m/s takes 6 s; room for detours (CPU budget)
+        max_duration_s: 16.0     # chosen: the true-barrier NMPC needs 13-15 s (its last 20 cm are slow, probed), NMPC-LBF about 6 s
       barrier: learned           # overridden by each variant
       start: [-0.6, 0.0, 0.0]    # chosen: facing the goal
       goal: [0.6, 0.0, 0.0]      # chosen: heading along the approach (as the study's goals)
-      field:                     # chosen: 1 to 4 circles within 0.25 m of the line, radii 0.1-0.2 m (the study's: 0.12-0.2 m)
+      field:                     # chosen: 1 to 4 circles within 0.3 m of the line, radii 0.1-0.2 m (the study's: 0.12-0.2 m);
+                                 # on a 1.2-m line the gaps leave room for 1-3 (the count is recorded per run)
         count_min: 1
         count_max: 4
         radius_min_m: 0.1
         radius_max_m: 0.2
-        half_width_m: 0.25
-        end_clearance_m: 0.3     # > robot_radius_m = 0.105: the start and the goal stay free
-        gap_m: 0.3               # > 2 robot_radius_m: the robot fits between two circles
+        half_width_m: 0.3
+        end_clearance_m: 0.25    # > robot_radius_m = 0.105: the start and the goal stay free
+        gap_m: 0.22              # > 2 robot_radius_m: the robot fits between two circles
         attempts: 200
       collision_tolerance_m: 0.002   # chosen, as the nmpc_cbf campaign: a collision is an overlap of more than 2 mm
     variants:

@@ -9,8 +9,8 @@ analogue of Eq. 3.68). Recorded per run, recomputed from the exact plant between
 
 - success: the robot ends within ``end_tolerance_m`` of its path's end with no collision and no failed step;
 - collided: the smallest clearance (distance minus radii) below ``-collision_tolerance_m``;
-- the smallest clearance, between samples and at the samples, the number of circles and how many cut the
-  path, failed and fallback steps, the largest tracking error and the solve times against Ts.
+- the smallest clearance, between samples and at the samples, the number of circles and how many block the
+  straight path of the robot's disc, failed and fallback steps, the largest tracking error and the solve times against Ts.
 
 The same seed draws the same field for every variant.
 """
@@ -73,7 +73,7 @@ def run_obstacle_field(params: Mapping[str, Any], seed: int) -> dict[str, Any]:
     solve = np.asarray(log.solve_time_s[1:], dtype=float) / s.ts_s
     return {"success": reached and not collided and failed == 0, "reached_end": reached, "collided": collided,
             "any_failed_step": failed > 0, "obstacles": len(s.obstacles),
-            "path_cuts": segment_cuts(np.array(s.obstacles), start, end), "failed_steps": failed,
+            "path_blocks": segment_cuts(np.array(s.obstacles), start, end, s.robot_radius_m), "failed_steps": failed,
             "fallback_steps": int(metrics["fallback_steps"]),
             "min_clearance_m": metrics["min_clearance_m"],
             "min_clearance_samples_m": metrics.get("min_obstacle_clearance_samples_m", float("inf")),
@@ -90,7 +90,7 @@ RUNNERS = {
     "obstacle_field": Runner(
         run=run_obstacle_field, success="success", rates=("reached_end", "collided", "any_failed_step"),
         values=("min_clearance_m", "min_clearance_samples_m", "max_end_distance_m", "max_tracking_error_m",
-                "obstacles", "path_cuts", "failed_steps", "fallback_steps", "solve_p95_over_ts", "solve_max_over_ts"),
+                "obstacles", "path_blocks", "failed_steps", "fallback_steps", "solve_p95_over_ts", "solve_max_over_ts"),
         check=check_obstacle_field,
         units={"min_clearance_m": "m", "min_clearance_samples_m": "m", "max_end_distance_m": "m",
                "max_tracking_error_m": "m"},

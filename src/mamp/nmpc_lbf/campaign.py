@@ -66,7 +66,7 @@ def run_obstacle_field(params: Mapping[str, Any], seed: int) -> dict[str, Any]:
     obstacles = np.asarray(s.obstacle_array, dtype=float).reshape(-1, 5)[:, :3]
     return {"success": reached and not collided, "reached": reached, "collided": collided,
             "any_failed_step": failed > 0, "obstacles": len(obstacles),
-            "path_cuts": segment_cuts(obstacles, s.starts[0], s.goals[0]),
+            "path_blocks": segment_cuts(obstacles, s.starts[0], s.goals[0], s.robot_radius_m),
             "min_clearance_m": clearance, "min_clearance_samples_m": metrics["min_clearance_at_samples_m"],
             "time_to_goal_s": metrics["time_to_goal_s"], "max_final_distance_m": metrics["max_final_distance_m"],
             "failed_steps": failed, "fallback_steps": int(metrics["fallback_steps"]), "steps": int(metrics["steps"])}
@@ -80,7 +80,7 @@ RUNNERS = {
     "obstacle_field": Runner(
         run=run_obstacle_field, success="success", rates=("reached", "collided", "any_failed_step"),
         values=("min_clearance_m", "min_clearance_samples_m", "time_to_goal_s", "max_final_distance_m", "obstacles",
-                "path_cuts", "failed_steps", "fallback_steps", "steps"),
+                "path_blocks", "failed_steps", "fallback_steps", "steps"),
         check=check_obstacle_field,
         units={"min_clearance_m": "m", "min_clearance_samples_m": "m", "time_to_goal_s": "s",
                "max_final_distance_m": "m"},

@@ -71,12 +71,13 @@ def corridor_obstacles(rng: np.random.Generator, start, goal, field: CorridorFie
     return np.array(kept, dtype=float).reshape(-1, 3)
 
 
-def segment_cuts(obstacles: np.ndarray, start, goal) -> int:
-    """How many circles the straight segment from ``start`` to ``goal`` enters (closest approach below r)."""
+def segment_cuts(obstacles: np.ndarray, start, goal, margin: float = 0.0) -> int:
+    """How many circles the straight segment from ``start`` to ``goal`` comes closer to than ``r + margin``
+    (with ``margin`` the robot's radius: the circles that block the straight path of the robot's disc)."""
     a, b = np.asarray(start, dtype=float)[:2], np.asarray(goal, dtype=float)[:2]
     d = b - a
     count = 0
     for x, y, r in np.asarray(obstacles, dtype=float).reshape(-1, 3):
         s = np.clip(np.dot(np.array([x, y]) - a, d) / np.dot(d, d), 0.0, 1.0)
-        count += int(np.linalg.norm(a + s * d - np.array([x, y])) < r)
+        count += int(np.linalg.norm(a + s * d - np.array([x, y])) < r + margin)
     return count
