@@ -198,3 +198,129 @@ def test_nmpc_campaign_rejects_a_single_robot_swap():
     params["robot_counts"] = [1, 2]
     with pytest.raises(ParameterError, match="robot_counts must list robot counts >= 2"):
         C.get_runner("nmpc_pose", "random_swap").check(params)
+
+
+def test_per_size_parameters_resolve_at_the_campaign_size():
+    entry = json.loads(json.dumps(CONFIG["campaigns"]["nmpc_swaps"]))
+    assert entry["params"]["robot_counts"] == {"small": [2, 3, 4], "full": [2, 4, 6, 8, 10, 12]}
+    small = C.campaign_from_config(CONFIG, "nmpc_swaps", "small")
+    full = C.campaign_from_config(CONFIG, "nmpc_swaps", "full")
+    assert small.variant_params("rti_crossing")["robot_counts"] == [2, 3, 4]
+    assert full.variant_params("rti_crossing")["robot_counts"] == [2, 4, 6, 8, 10, 12]
+    assert C.sized({"a": {"small": 1, "full": 2}, "b": {"small": 1}}, "full") == {"a": 2, "b": {"small": 1}}
+
+
+def test_nmpc_campaign_covers_every_solver_configuration_on_both_layouts():
+    from mamp.nmpc_pose.campaign import LAYOUTS
+
+    c = C.campaign_from_config(CONFIG, "nmpc_swaps")
+    pairs = {(c.variant_params(v)["base"]["solver"], c.variant_params(v)["layout"]) for v in c.variants}
+    assert pairs == {(solver, layout) for solver in ("reference", "tuned", "rti", "sqp2") for layout in LAYOUTS}
+
+
+def _cross(a, b):
+    """The z component of the cross product of planar vectors."""
+    a, b = np.asarray(a), np.asarray(b)
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+@given(st.integers(2, 12), st.integers(0, 2**31))
+def test_crossing_problems_start_and_end_apart_on_one_way_lines(m, seed):
+    from mamp.nmpc_pose.campaign import crossing
+
+    radius, spacing, jitter, d_min = 1.0, 0.5, 0.1, 0.3
+    starts, goals = crossing(m, radius, spacing, jitter, seed)
+    for poses in (starts, goals):
+        gaps = np.linalg.norm(poses[:, None, :2] - poses[None, :, :2], axis=2)[np.triu_indices(m, 1)]
+        assert gaps.min() >= min(spacing - jitter, radius * math.sin(math.pi / 4)) - 1e-9 > d_min
+    travel = goals[:, :2] - starts[:, :2]
+    heading = np.column_stack([np.cos(starts[:, 2]), np.sin(starts[:, 2])])
+    assert np.allclose(_cross(heading, travel), 0.0, atol=1e-9)            # each robot drives along its line
+    assert (np.einsum("ij,ij->i", heading, travel) > 0).all()                # forwards, through the origin
+    assert np.allclose(_cross(starts[:, :2], goals[:, :2]), 0.0, atol=1e-9)
+    assert np.allclose(starts[:, 2], goals[:, 2])
+
+
+def test_a_stall_is_a_window_without_motion_away_from_the_goal():
+    from mamp.nmpc_pose.campaign import stalled_samples
+
+    goals = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    states = np.zeros((10, 2, 3))
+    states[:, 1, :2] = goals[1, :2]                     # robot 2 sits at its goal, robot 1 stands still away
+    states[:5, 0, 0] = np.linspace(0.0, 0.4, 5)         # robot 1 moves for 4 samples, then stops at x = 0.4
+    states[5:, 0, 0] = 0.4
+    stalled = stalled_samples(states, goals, window=3, motion=0.05, tolerance=0.1)
+    assert stalled.tolist() == [False] * 7 + [True] * 3
+    states[:, 0, :2] = goals[0, :2]                     # at the goal: never stalled
+    assert not stalled_samples(states, goals, 3, 0.05, 0.1).any()
+
+
+@given(st.integers(0, 2**31))
+def test_corridor_fields_keep_their_gaps_and_leave_the_ends_free(seed):
+    from mamp.repro.obstacle_fields import CorridorField, corridor_obstacles
+
+    field = CorridorField(2, 5, 0.08, 0.2, 0.3, 0.3, 0.33)
+    start, goal = np.array([-0.85, 0.0]), np.array([0.75, 0.2])
+    obstacles = corridor_obstacles(np.random.default_rng(seed), start, goal, field)
+    assert len(obstacles) <= 5
+    direction = (goal - start) / np.linalg.norm(goal - start)
+    for i, (x, y, r) in enumerate(obstacles):
+        centre = np.array([x, y])
+        assert field.radius_min_m <= r <= field.radius_max_m
+        assert min(np.linalg.norm(centre - start), np.linalg.norm(centre - goal)) - r >= field.end_clearance_m
+        assert abs(_cross(direction, centre - start)) <= field.half_width_m + 1e-12
+        for x2, y2, r2 in obstacles[i + 1:]:
+            assert math.hypot(x - x2, y - y2) >= r + r2 + field.gap_m
+
+
+def test_a_corridor_field_rejects_an_empty_count_range():
+    from mamp.repro.obstacle_fields import CorridorField
+
+    with pytest.raises(ParameterError, match="count_min, count_max"):
+        CorridorField(3, 2, 0.1, 0.2, 0.3, 0.3, 0.3)
+
+
+def test_segment_cuts_counts_circles_within_the_margin():
+    from mamp.repro.obstacle_fields import segment_cuts
+
+    circles = np.array([[0.0, 0.1, 0.05], [0.5, -0.2, 0.1], [2.0, 0.0, 0.5]])  # 5 cm off, 10 cm off, beyond the end
+    assert segment_cuts(circles, (-1.0, 0.0), (1.0, 0.0)) == 0
+    assert segment_cuts(circles, (-1.0, 0.0), (1.0, 0.0), margin=0.06) == 1
+    assert segment_cuts(circles, (-1.0, 0.0), (1.0, 0.0), margin=0.11) == 2
+    assert segment_cuts(circles, (-1.0, 0.0), (1.0, 0.0), margin=0.51) == 3
+
+
+def test_barrier_campaigns_reject_a_field_that_overlaps_the_start():
+    for study, name in (("nmpc_cbf", "cbf_fields"), ("nmpc_lbf", "lbf_fields")):
+        params = json.loads(json.dumps(C.campaign_from_config(CONFIG, name).variant_params(
+            next(iter(CONFIG["campaigns"][name]["variants"])))))
+        params["field"]["end_clearance_m"] = 0.05
+        with pytest.raises(ParameterError, match="end_clearance_m"):
+            C.get_runner(study, "obstacle_field").check(params)
+
+
+def test_the_lbf_campaign_names_its_barriers_without_a_yaml_boolean():
+    params = C.campaign_from_config(CONFIG, "lbf_fields").variant_params("learned")
+    with pytest.raises(ParameterError, match="barrier must be one of"):
+        C.get_runner("nmpc_lbf", "obstacle_field").check({**params, "barrier": True})
+
+
+def test_claims_read_a_campaign_aggregate_and_its_applicability(tmp_path):
+    """A claim's campaign.<name> reference reads results/campaigns/<name>/metrics.json; it applies while the
+    campaign's config entry is the registered one (either size), and not once the entry changes."""
+    from mamp.repro.claims import results_lookup
+    from mamp.repro.provenance import run_applicability
+
+    runs = pd.DataFrame([{"variant": "a", "seed": s, "status": "ok", "error": "", "ok_flag": s % 2 == 0, "x": float(s)}
+                         for s in range(4)])
+    summary = C.aggregate(runs, _runner(None), ["a"])
+    entry = {"study": "quaternion", "runs": {"small": 4, "full": 8}, "params": {"k": 1.0}}
+    C.write_campaign_metrics(summary, "small", entry, C.campaign_folder(tmp_path, "probe"))
+    lookup = results_lookup(tmp_path)
+    assert lookup("quaternion", "campaign.probe", "a.ok_flag_count") == 2
+    assert lookup("quaternion", "campaign.probe", "a.x_max") == 3.0
+    config = {"campaigns": {"probe": entry}}
+    assert run_applicability(tmp_path, config)("quaternion", "campaign.probe") == ""
+    assert "not a campaign of study uav" in run_applicability(tmp_path, config)("uav", "campaign.probe")
+    changed = {"campaigns": {"probe": {**entry, "params": {"k": 2.0}}}}
+    assert "other parameters" in run_applicability(tmp_path, changed)("quaternion", "campaign.probe")

@@ -51,12 +51,12 @@ def field_settings(params: Mapping[str, Any], seed: int | None = None) -> tuple[
             "speed_mps": float(params["speed_mps"]), "changes": []}
     base = {k: v for k, v in params["base"].items() if k != "kind"}
     free = track_from_params({**base, "paths": [path], "start_lateral_m": [0.0], "obstacles": []})
-    if seed is None:
-        return free, field, tolerance
-    start, end = path_ends(free)
     if field.end_clearance_m <= free.robot_radius_m:
         raise ParameterError(f"field.end_clearance_m ({field.end_clearance_m}) must exceed robot_radius_m "
                              f"({free.robot_radius_m}): a circle would overlap the start or the path's end")
+    if seed is None:
+        return free, field, tolerance
+    start, end = path_ends(free)
     obstacles = corridor_obstacles(np.random.default_rng([seed, 7]), start, end, field)
     return track_from_params({**base, "paths": [path], "start_lateral_m": [0.0], "obstacles": obstacles.tolist()}), \
         field, tolerance
