@@ -3,7 +3,9 @@
 ``paper/claims.yaml`` lists the claims. Each computational claim names a metric, either
 ``<scenario>:<key>`` of its study's ``metrics.json`` or an arithmetic expression of such
 references in braces (``{slow:t} / {fast:t}``, ``max({a:e}, {b:e})``), and a band written
-before the result was seen.
+before the result was seen. A scenario ``campaign.<name>`` reads the aggregate of the robustness
+campaign ``<name>`` of the claim's study (``results/campaigns/<name>/metrics.json``, keys
+``<variant>.<column>`` of ``tables/campaigns/<name>.csv``; :mod:`mamp.repro.campaign`).
 
 Kinds, and the status a claim inside its band gets:
 
