@@ -1195,9 +1195,9 @@ campaigns:
     runner: obstacle_field
     title: "NMPC-LBF (learned barrier) and the true-barrier NMPC through random obstacle fields: goal reached, no collision between samples"
     seed: 600000                 # chosen; a seed draws the same field for every variant
-    runs: {small: 3, full: 2000}  # per variant (small: CPU budget; a learned run trains the network every step,
-                                  # 70-120 ms a step: about 15-25 s a run here, a true-barrier run 1-3 s)
-    batch: {small: 3, full: 10}
+    runs: {small: 2, full: 2000}  # per variant (small: CPU budget, about 70 CPU-s; a learned run trains the network
+                                  # every step, 70-120 ms a step: 25-35 s a run here, a true-barrier run 3-5 s; 3 runs took 110 CPU-s)
+    batch: {small: 2, full: 10}
     runtime_min: {small: 15, full: 120}
     timeout_s: 900.0             # chosen: a learned run takes 15-30 s here
     params:
