@@ -95,5 +95,6 @@ RUNNERS = {
         units={"min_clearance_m": "m", "min_clearance_samples_m": "m", "max_end_distance_m": "m",
                "max_tracking_error_m": "m"},
         plotted=("min_clearance_m", "max_end_distance_m"),
+        limits={"min_clearance_m": (0.0, "contact (clearance 0)")},
         description="NMPC with barrier conditions (Eq. 3.93) through random obstacle fields, per safety constraint"),
 }

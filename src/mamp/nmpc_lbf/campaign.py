@@ -85,5 +85,6 @@ RUNNERS = {
         units={"min_clearance_m": "m", "min_clearance_samples_m": "m", "time_to_goal_s": "s",
                "max_final_distance_m": "m"},
         plotted=("min_clearance_m", "time_to_goal_s"),
+        limits={"min_clearance_m": (0.0, "contact (clearance 0)")},
         description="NMPC-LBF and the true-barrier NMPC through random obstacle fields"),
 }

@@ -146,5 +146,6 @@ RUNNERS = {
         check=check_random_swap, units={"time_to_goal_s": "s", "min_distance_continuous_m": "m",
                                         "min_distance_samples_m": "m"},
         plotted=("time_to_goal_s", "min_distance_continuous_m", "solve_p95_over_ts"),
+        limits={"solve_p95_over_ts": (1.0, "solve time = Ts")},
         description="NMPC pose stabilization on random swap and crossing problems, per solver configuration"),
 }

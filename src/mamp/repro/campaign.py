@@ -23,7 +23,7 @@ import signal
 import time
 from collections.abc import Callable, Mapping, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -57,6 +57,7 @@ class Runner:
     units: Mapping[str, str]
     plotted: tuple[str, ...]  # the values drawn as ECDFs (one panel each)
     description: str = ""
+    limits: Mapping[str, tuple[float, str]] = field(default_factory=dict)  # plotted value -> (x, label) marked on its ECDF
 
 
 @dataclass(frozen=True)
@@ -413,6 +414,11 @@ def campaign_figure(runs: pd.DataFrame, summary: pd.DataFrame, runner: Runner, v
         axes[p].set_ylabel("fraction of completed runs <= x")
         axes[p].set_ylim(0.0, 1.02)
         axes[p].set_title(f"ECDF of {quantity_label(key, unit).split(' [')[0]}", fontsize=9)
+        if key in runner.limits:
+            x, text = runner.limits[key]
+            axes[p].axvline(x, color="k", lw=0.9, ls=":")
+            axes[p].annotate(text, (x, 0.03), xytext=(3, 0), textcoords="offset points", fontsize=7, rotation=90,
+                             va="bottom")
     handles, labels = axes[0].get_legend_handles_labels()
     fig.suptitle(title, fontsize=9)
     fig.legend(handles, labels, loc="outside lower center", ncol=min(len(variants), 4), fontsize=7)
