@@ -1018,8 +1018,9 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
 # tables/campaigns/<name>.{csv,md} (success rates with Wilson 95 % intervals, value quantiles) and
 # figures/campaigns/<name>.{pdf,png,csv} (rates and ECDFs). Run i of every variant uses seed + i.
 # A run that raises or exceeds timeout_s is recorded as a failed run, never a pipeline error.
-campaign: small                  # small: the default, in `snakemake all` (CPU budget: under 2 CPU-minutes for all
-                                 # campaigns together); full: `--config campaign=full`, meant for a cluster
+campaign: small                  # small: the default, in `snakemake all` (CPU budget: about 3 CPU-minutes for all
+                                 # campaigns together; measured here: nmpc_swaps 25 s, cbf_fields 35 s, lbf_fields 60 s,
+                                 # the others about a minute); full: `--config campaign=full`, meant for a cluster
 campaigns:
   quaternion_free:               # Sec. 3.2, Eq. 3.29-3.30 (Fig. 3.14) from random poses without obstacles
     study: quaternion
