@@ -6766,6 +6766,21 @@
     solve fails applies the fallback, which this does not cover: such runs show in the any_failed_step rate.'
   note: 'Completed runs only (a run that errs or times out counts in the failed-runs column of tables/campaigns/cbf_fields.md).'
 
+- id: nmpc_cbf.campaign_fields.no_collision_beta02
+  study: nmpc_cbf
+  where: 'issue 14, campaign (d) (Sec. 3.4, Eq. 3.88, 3.93)'
+  statement: 'Through random obstacle fields, the NMPC with the continuous CBC at beta = 0.2 never collides: the smallest
+    clearance, recomputed from the plant between samples, stays above -2 mm.'
+  paper: issue target
+  unit: m (smallest clearance over the cbc02 runs)
+  kind: target
+  metric: campaign.cbf_fields:cbc02.min_clearance_m_min
+  band: {min: -0.002}
+  band_reason: 'Written before the cbc02 variant ran (added after the three variants of nmpc_cbf.campaign_fields.no_collision
+    had run): the same guarantee and the same 2-mm band; a larger beta lets the robot approach faster, (1 - beta Ts) stays
+    in (0, 1), and the Euler-to-plant mismatch bound does not depend on beta.'
+  note: 'Completed runs only.'
+
 - id: nmpc_lbf.campaign_fields.true_barrier_no_collision
   study: nmpc_lbf
   where: 'issue 14, campaign (d) (Sec. 3.5, Eq. 3.89)'

@@ -1019,7 +1019,7 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
 # figures/campaigns/<name>.{pdf,png,csv} (rates and ECDFs). Run i of every variant uses seed + i.
 # A run that raises or exceeds timeout_s is recorded as a failed run, never a pipeline error.
 campaign: small                  # small: the default, in `snakemake all` (CPU budget: about 3 CPU-minutes for all
-                                 # campaigns together; measured here: nmpc_swaps 25 s, cbf_fields 35 s, lbf_fields 60 s,
+                                 # campaigns together; measured here: nmpc_swaps 25 s, cbf_fields 35 s (3 variants), lbf_fields 60 s,
                                  # the other three about a minute from their per-run times); full: `--config campaign=full`, for a cluster
 campaigns:
   quaternion_free:               # Sec. 3.2, Eq. 3.29-3.30 (Fig. 3.14) from random poses without obstacles
@@ -1163,7 +1163,7 @@ campaigns:
     runner: obstacle_field
     title: "NMPC with barrier conditions (Eq. 3.93) through random obstacle fields: end of path reached, no collision between samples"
     seed: 500000                 # chosen; a seed draws the same field for every variant
-    runs: {small: 5, full: 5000}  # per variant (small: CPU budget, a run takes about 2-2.5 s here, about 35 CPU-s in all)
+    runs: {small: 5, full: 5000}  # per variant (small: CPU budget, a run takes about 2-2.5 s here, about 45 CPU-s in all)
     batch: {small: 5, full: 50}
     runtime_min: {small: 10, full: 60}
     timeout_s: 600.0             # chosen: a run takes about 2.5 s here
@@ -1189,6 +1189,7 @@ campaigns:
       collision_tolerance_m: 0.002   # as the study's no_collision claims (Euler-to-plant mismatch at the samples, < 2 mm)
     variants:
       cbc: {base: {constraint: cbc, form: continuous, beta: 0.1}}    # Eq. 3.84, 3.88 (Sec. 3.4.3: beta = 0.1)
+      cbc02: {base: {constraint: cbc, form: continuous, beta: 0.2}}  # Sec. 3.4.3: the upper end of beta in [0.1, 0.2]
       dcbc: {base: {constraint: cbc, form: discrete, beta: 0.1}}     # the discrete form h(k+1) - h(k) + beta h(k) >= 0 (alternative)
       distance: {base: {constraint: distance}}                       # Sec. 3.3's distance constraint instead of a CBC
   lbf_fields:                    # Sec. 3.5, campaign (d): NMPC-LBF through random obstacle fields, learned against true barrier
