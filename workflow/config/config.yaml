@@ -1019,7 +1019,7 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
 # figures/campaigns/<name>.{pdf,png,csv} (rates and ECDFs). Run i of every variant uses seed + i.
 # A run that raises or exceeds timeout_s is recorded as a failed run, never a pipeline error.
 campaign: small                  # small: the default, in `snakemake all` (CPU budget: about 3 CPU-minutes for all
-                                 # campaigns together; measured here: nmpc_swaps 25 s, cbf_fields 35 s (3 variants), lbf_fields 60 s,
+                                 # campaigns together; measured here: nmpc_swaps 25 s, cbf_fields 45 s, lbf_fields 60 s,
                                  # the other three about a minute from their per-run times); full: `--config campaign=full`, for a cluster
 campaigns:
   quaternion_free:               # Sec. 3.2, Eq. 3.29-3.30 (Fig. 3.14) from random poses without obstacles
