@@ -10,7 +10,8 @@ analogue of Eq. 3.68). Recorded per run, recomputed from the exact plant between
 - success: the robot ends within ``end_tolerance_m`` of its path's end with no collision and no failed step;
 - collided: the smallest clearance (distance minus radii) below ``-collision_tolerance_m``;
 - the smallest clearance, between samples and at the samples, the number of circles and how many block the
-  straight path of the robot's disc, failed and fallback steps, the largest tracking error and the solve times against Ts.
+  straight path of the robot's disc, failed and fallback steps, the largest tracking error and the solve times
+  against Ts.
 
 The same seed draws the same field for every variant.
 """

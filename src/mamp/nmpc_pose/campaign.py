@@ -95,8 +95,9 @@ def settings_from(params: Mapping[str, Any]):
     if not 0.0 <= jitter < spacing - base.d_min_m:
         raise ParameterError(f"jitter_m must lie in [0, spacing_m - d_min_m) = [0, {spacing - base.d_min_m:g}), "
                              f"got {jitter}")
-    return dict(base=base, layout=params["layout"], counts=counts, radius=require_positive("radius_m", params["radius_m"]),
-                spacing=spacing, jitter=jitter, duration=require_positive("max_duration_s", params["max_duration_s"]),
+    return dict(base=base, layout=params["layout"], counts=counts,
+                radius=require_positive("radius_m", params["radius_m"]), spacing=spacing, jitter=jitter,
+                duration=require_positive("max_duration_s", params["max_duration_s"]),
                 cpu_fraction=require_positive("cpu_fraction", params["cpu_fraction"]),
                 tolerance=float(params["collision_tolerance_m"]),
                 stall_window=require_positive("stall_window_s", params["stall_window_s"]),

@@ -57,7 +57,7 @@ class Runner:
     units: Mapping[str, str]
     plotted: tuple[str, ...]  # the values drawn as ECDFs (one panel each)
     description: str = ""
-    limits: Mapping[str, tuple[float, str]] = field(default_factory=dict)  # plotted value -> (x, label) marked on its ECDF
+    limits: Mapping[str, tuple[float, str]] = field(default_factory=dict)  # plotted value -> (x, label) on its ECDF
 
 
 @dataclass(frozen=True)
