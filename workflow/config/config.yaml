@@ -1019,8 +1019,9 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
 # figures/campaigns/<name>.{pdf,png,csv} (rates and ECDFs). Run i of every variant uses seed + i.
 # A run that raises or exceeds timeout_s is recorded as a failed run, never a pipeline error.
 campaign: small                  # small: the default, in `snakemake all` (CPU budget: about 3 CPU-minutes for all
-                                 # campaigns together; measured here: nmpc_swaps 25 s, cbf_fields 45 s, lbf_fields 60 s,
-                                 # the other three about a minute from their per-run times); full: `--config campaign=full`, for a cluster
+                                 # campaigns together; measured here: quaternion_free 7 s, quaternion_obstacles 20 s,
+                                 # uav_failures 11 s, nmpc_swaps 22 s, cbf_fields 45 s, lbf_fields 59 s: 2.7 CPU-minutes);
+                                 # full: `--config campaign=full`, meant for a cluster
 campaigns:
   quaternion_free:               # Sec. 3.2, Eq. 3.29-3.30 (Fig. 3.14) from random poses without obstacles
     study: quaternion
