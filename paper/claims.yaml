@@ -1,9 +1,15 @@
 # Every checkable statement the dissertation makes about a computation.
 # Each band was written before the reproduced number was seen; band_reason says why it
-# is that wide. metric: <scenario>:<key> of results/<study>/<scenario>/metrics.json, or
-# an arithmetic expression of {<scenario>:<key>} references.
-# kind: quantitative (reproduced/failed), qualitative (a predicate stands in for a number
-# the paper does not pin down), not-computational (a physical experiment, never faked).
+# is that wide. metric: <scenario>:<key> of results/<study>/<scenario>/metrics.json,
+# campaign.<name>:<variant>.<column> of a campaign's aggregate, or an arithmetic expression
+# of {<scenario>:<key>} references.
+# kind: quantitative (a number the dissertation states: reproduced/failed), qualitative (a
+# statement checked as a predicate that can fail), identity (true by construction of our
+# code: holds/failed), target (a project or issue target beyond the text: met/failed),
+# not-computational (a physical experiment, listed, never faked). Optional: alternatives
+# (other readings, shown, never used to pass), known_failure (reason, evidence test,
+# expected range), repaired_by (the claims of a documented reading that repairs this one),
+# machine_dependent (a measured time: reported, never gating). CONTRIBUTING.md, "Claims".
 
 # ---------------------------------------------------------------- Sec. 2.1 consensus
 - id: consensus.lambda2
