@@ -20,6 +20,7 @@ rule campaign_batch:
         lambda wc: study_sources(CAMPAIGNS[wc.campaign].study),
         lambda wc: f"src/mamp/{CAMPAIGNS[wc.campaign].study}/campaign.py",
         "src/mamp/repro/campaign.py",
+        "src/mamp/repro/obstacle_fields.py",
     output:
         "results/campaigns/{campaign}/{size}/{variant}/batch_{index}.json",
     params:
@@ -50,6 +51,8 @@ rule campaign_aggregate:
         pdf="figures/campaigns/{campaign}.pdf",
         png="figures/campaigns/{campaign}.png",
         data="figures/campaigns/{campaign}.csv",
+        metrics="results/campaigns/{campaign}/metrics.json",  # the claims' campaign.<name> metrics
+        provenance="results/campaigns/{campaign}/provenance.json",
     params:
         config=campaign_config_json,
     threads: 1

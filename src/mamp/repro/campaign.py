@@ -23,7 +23,7 @@ import signal
 import time
 from collections.abc import Callable, Mapping, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -57,6 +57,7 @@ class Runner:
     units: Mapping[str, str]
     plotted: tuple[str, ...]  # the values drawn as ECDFs (one panel each)
     description: str = ""
+    limits: Mapping[str, tuple[float, str]] = field(default_factory=dict)  # plotted value -> (x, label) on its ECDF
 
 
 @dataclass(frozen=True)
@@ -100,8 +101,19 @@ def merge(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
+def sized(value: Any, size: str) -> Any:
+    """``value`` with every mapping whose keys are exactly ``small`` and ``full`` replaced by its entry at
+    ``size`` (recursively): a parameter may differ between the small and the full campaign, as ``runs`` does."""
+    if isinstance(value, Mapping):
+        if set(value) == set(SIZES):
+            return sized(value[size], size)
+        return {key: sized(item, size) for key, item in value.items()}
+    return value
+
+
 def campaign_from_config(config: Mapping[str, Any], name: str, size: str | None = None) -> Campaign:
-    """The campaign ``name`` at ``size`` (default: the config's ``campaign`` key)."""
+    """The campaign ``name`` at ``size`` (default: the config's ``campaign`` key); per-size parameters
+    (``{small: ..., full: ...}``, :func:`sized`) resolved at that size."""
     size = size or config.get("campaign", "small")
     if size not in SIZES:
         raise ConfigError(f"campaign size must be one of {SIZES}, got {size!r}")
@@ -112,7 +124,8 @@ def campaign_from_config(config: Mapping[str, Any], name: str, size: str | None 
     return Campaign(name=name, study=entry["study"], runner=entry["runner"], title=entry["title"],
                     seed=int(entry["seed"]), runs=int(entry["runs"][size]), batch=int(entry["batch"][size]),
                     runtime_min=int(entry["runtime_min"][size]),
-                    timeout_s=float(entry["timeout_s"]), params=entry["params"], variants=entry["variants"])
+                    timeout_s=float(entry["timeout_s"]), params=sized(entry["params"], size),
+                    variants={key: sized(value, size) for key, value in entry["variants"].items()})
 
 
 def get_runner(study: str, name: str) -> Runner:
@@ -322,6 +335,37 @@ def compact_summary(summary: pd.DataFrame, runner: Runner) -> pd.DataFrame:
     return out
 
 
+CLAIM_PREFIX = "campaign."  # a claim's scenario ``campaign.<name>`` reads the campaign's aggregate metrics
+
+
+def campaign_folder(results_root: Path, name: str) -> Path:
+    """``results/campaigns/<name>/``: the aggregate's ``metrics.json`` and ``provenance.json`` (claims read them)."""
+    return results_root / RESULTS_SUBDIR / name
+
+
+def summary_metrics(summary: pd.DataFrame, size: str) -> dict[str, Any]:
+    """The summary as flat claim metrics ``<variant>.<column>`` (numbers; NaN as None), with the size."""
+    metrics: dict[str, Any] = {"size": size}
+    for _, row in summary.iterrows():
+        for column, value in row.items():
+            if column not in ("variant", "size"):
+                metrics[f"{row['variant']}.{column}"] = plain(value)
+    return metrics
+
+
+def write_campaign_metrics(summary: pd.DataFrame, size: str, entry: Mapping[str, Any], folder: Path) -> list[Path]:
+    """``metrics.json`` (:func:`summary_metrics`) and ``provenance.json`` whose ``params_hash`` is that of the
+    campaign's config entry (both sizes: a claim's band is written for the campaign, whichever size ran)."""
+    from mamp.repro.config import params_hash
+
+    folder.mkdir(parents=True, exist_ok=True)
+    metrics, provenance = folder / "metrics.json", folder / "provenance.json"
+    metrics.write_text(json.dumps(summary_metrics(summary, size), indent=1, sort_keys=True, allow_nan=False) + "\n")
+    provenance.write_text(json.dumps({"params_hash": params_hash(entry), "params": dict(entry), "size": size},
+                                     indent=1, sort_keys=True, default=str) + "\n")
+    return [metrics, provenance]
+
+
 def ecdf(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Sorted finite values and their empirical CDF ``i / n`` (i = 1..n)."""
     values = np.sort(values[np.isfinite(values)])
@@ -370,6 +414,11 @@ def campaign_figure(runs: pd.DataFrame, summary: pd.DataFrame, runner: Runner, v
         axes[p].set_ylabel("fraction of completed runs <= x")
         axes[p].set_ylim(0.0, 1.02)
         axes[p].set_title(f"ECDF of {quantity_label(key, unit).split(' [')[0]}", fontsize=9)
+        if key in runner.limits:
+            x, text = runner.limits[key]
+            axes[p].axvline(x, color="k", lw=0.9, ls=":")
+            axes[p].annotate(text, (x, 0.03), xytext=(3, 0), textcoords="offset points", fontsize=7, rotation=90,
+                             va="bottom")
     handles, labels = axes[0].get_legend_handles_labels()
     fig.suptitle(title, fontsize=9)
     fig.legend(handles, labels, loc="outside lower center", ncol=min(len(variants), 4), fontsize=7)
