@@ -207,3 +207,22 @@ def test_a_sweep_of_large_m_only_is_reported_with_nan_targets():
     assert "rti_success_fraction" not in result.metrics
     table = table_3_scale({"scale": result})
     assert table["median <= Ts/10"].tolist() == ["reported only"]
+
+
+def test_timing_verdicts_judge_each_target_of_scenarios_1_to_3_against_its_bound():
+    """Issue 11's Scenario 1-3 targets on the timing table: no failed step, median <= Ts/20, speed-up >= 3
+    against the reference, closed-loop cost within 1 % of it; the reference row is the baseline, not judged."""
+    from mamp.nmpc_pose.figures import timing_verdicts
+    table = pd.DataFrame({
+        "scenario": ["sc1_sim"] * 3, "configuration": ["reference", "fast", "slow"],
+        "failures (sum over repeats)": [0, 0, 4], "median / Ts": [0.2, 0.05, 0.1],
+        "median speed-up vs reference": [1.0, 4.0, 1.5], "closed-loop cost / reference": [1.0, 1.01, 1.046]})
+    v = timing_verdicts(table).set_index("configuration")
+    assert (v.loc["reference", ["no failed step", "median <= Ts/20", "all targets"]] == "-").all()
+    assert (v.loc["fast", ["no failed step", "median <= Ts/20", "speed-up >= 3", "cost within 1 %",
+                           "all targets"]] == "met").all()                     # each bound is inclusive
+    assert v.loc["slow", "no failed step"] == "missed (4 failed)"
+    assert v.loc["slow", "median <= Ts/20"] == "missed x2"
+    assert v.loc["slow", "speed-up >= 3"] == "missed x2"
+    assert v.loc["slow", "cost within 1 %"] == "missed (+4.60 %)"
+    assert v.loc["slow", "all targets"] == "missed"

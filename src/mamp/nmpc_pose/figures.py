@@ -541,9 +541,34 @@ def table_3_shooting(results) -> pd.DataFrame:
     return frame
 
 
+TIMING_TARGETS = (   # issue 11's targets for Scenarios 1-3, judged per configuration against the reference
+    ("no failed step", "failures (sum over repeats)", lambda v: v == 0, lambda v: f"missed ({v:g} failed)"),
+    ("median <= Ts/20", "median / Ts", lambda v: v <= 0.05, lambda v: f"missed x{v / 0.05:.3g}"),
+    ("speed-up >= 3", "median speed-up vs reference", lambda v: v >= 3.0, lambda v: f"missed x{3.0 / v:.3g}"),
+    ("cost within 1 %", "closed-loop cost / reference", lambda v: abs(v - 1.0) <= 0.01 + 1e-12,   # inclusive
+     lambda v: f"missed ({100 * (v - 1):+.2f} %)"),
+)
+
+
+def timing_verdicts(table: pd.DataFrame) -> pd.DataFrame:
+    """The timing table with one column per target of Scenarios 1-3: 'met' or by how much it is missed
+    ('-' on the reference rows: the baseline is not judged against itself); 'all targets' says whether
+    one configuration meets every one."""
+    out = table.copy()
+    baseline = out["configuration"] == "reference"
+    for label, column, ok, missed in TIMING_TARGETS:
+        out[label] = ["-" if base else ("met" if ok(float(v)) else missed(float(v)))
+                      for base, v in zip(baseline, out[column])]
+    labels = [t[0] for t in TIMING_TARGETS]
+    out["all targets"] = ["-" if base else ("met" if all(out.loc[i, c] == "met" for c in labels) else "missed")
+                          for i, base in zip(out.index, baseline)]
+    return out
+
+
 def nmpc_timing_table() -> pd.DataFrame:
-    """``tables/nmpc_timing.csv``: the timing scenario's table (from results/nmpc_pose/timing)."""
-    return _timing_table(load_result(paths.scenario_dir("nmpc_pose", "timing"), trajectory=False))
+    """``tables/nmpc_timing.csv``: the timing scenario's table (from results/nmpc_pose/timing) with the
+    verdict of each target of Scenarios 1-3 (:func:`timing_verdicts`)."""
+    return timing_verdicts(_timing_table(load_result(paths.scenario_dir("nmpc_pose", "timing"), trajectory=False)))
 
 
 # ---- distributed NMPC against the centralized one (beyond the dissertation; mamp.nmpc.distributed) ----
