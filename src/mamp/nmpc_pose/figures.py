@@ -543,8 +543,8 @@ def table_3_shooting(results) -> pd.DataFrame:
 
 TIMING_TARGETS = (   # issue 11's targets for Scenarios 1-3, judged per configuration against the reference
     ("no failed step", "failures (sum over repeats)", lambda v: v == 0, lambda v: f"missed ({v:g} failed)"),
-    ("median <= Ts/20", "median / Ts", lambda v: v <= 0.05, lambda v: f"missed x{v / 0.05:.3g}"),
-    ("speed-up >= 3", "median speed-up vs reference", lambda v: v >= 3.0, lambda v: f"missed x{3.0 / v:.3g}"),
+    ("median <= Ts/20", "median / Ts", lambda v: v <= 0.05, lambda v: f"missed x{v / 0.05:.4g}"),
+    ("speed-up >= 3", "median speed-up vs reference", lambda v: v >= 3.0, lambda v: f"missed x{3.0 / v:.4g}"),
     ("cost within 1 %", "closed-loop cost / reference", lambda v: abs(v - 1.0) <= 0.01 + 1e-12,   # inclusive
      lambda v: f"missed ({100 * (v - 1):+.2f} %)"),
 )
