@@ -164,6 +164,15 @@ class RunLog:
     extra: dict = field(default_factory=dict)
 
 
+def mark_arrivals(states: np.ndarray, goals: np.ndarray, tolerance: float, t: float, done: np.ndarray,
+                  reached_at: np.ndarray) -> None:
+    """Algorithm 6's while test per robot: a robot not yet done whose position is within ``tolerance`` of its
+    goal is done from time ``t`` on (``done`` and ``reached_at`` are updated in place)."""
+    newly = ~done & (np.linalg.norm(states[:, :2] - goals[:, :2], axis=1) < tolerance)
+    reached_at[newly] = t
+    done |= newly
+
+
 def _empty(K: int, m: int, fill=np.nan, dtype=float) -> np.ndarray:
     return np.full((K, m), fill, dtype=dtype)
 
@@ -195,10 +204,7 @@ def run_learned(s: LbfSettings) -> tuple[RunLog, dict]:
     k_end = 0
     for k in range(K):
         t = k * s.ts_s
-        dist = np.linalg.norm(x[:, :2] - goals[:, :2], axis=1)
-        newly = ~done & (dist < s.goal_tolerance_m)          # Algorithm 6's while test, per robot
-        reached_at[newly] = t
-        done |= newly
+        mark_arrivals(x, goals, s.goal_tolerance_m, t, done, reached_at)   # Algorithm 6's while test
         if done.all():
             break
         u = np.zeros((m, 2))
@@ -227,9 +233,7 @@ def run_learned(s: LbfSettings) -> tuple[RunLog, dict]:
         states.append(x.copy())
         k_end = k + 1
     else:
-        dist = np.linalg.norm(x[:, :2] - goals[:, :2], axis=1)
-        newly = ~done & (dist < s.goal_tolerance_m)
-        reached_at[newly] = k_end * s.ts_s
+        mark_arrivals(x, goals, s.goal_tolerance_m, k_end * s.ts_s, done, reached_at)
     n = len(inputs)
     log = RunLog(np.arange(len(states)) * s.ts_s, np.stack(states),
                  np.stack(inputs) if n else np.zeros((0, m, 2)), active[:n], reached_at, success[:n], fallback[:n],
@@ -268,10 +272,7 @@ def run_baseline(s: LbfSettings) -> RunLog:
     k_end = 0
     for k in range(K):
         t = k * s.ts_s
-        dist = np.linalg.norm(x[:, :2] - goals[:, :2], axis=1)
-        newly = ~done & (dist < s.goal_tolerance_m)
-        reached_at[newly] = t
-        done |= newly
+        mark_arrivals(x, goals, s.goal_tolerance_m, t, done, reached_at)
         if done.all():
             break
         u = np.zeros((m, 2))
@@ -291,9 +292,7 @@ def run_baseline(s: LbfSettings) -> RunLog:
         states.append(x.copy())
         k_end = k + 1
     else:
-        dist = np.linalg.norm(x[:, :2] - goals[:, :2], axis=1)
-        newly = ~done & (dist < s.goal_tolerance_m)
-        reached_at[newly] = k_end * s.ts_s
+        mark_arrivals(x, goals, s.goal_tolerance_m, k_end * s.ts_s, done, reached_at)
     n = len(inputs)
     nan = np.full((n, m), np.nan)
     return RunLog(np.arange(len(states)) * s.ts_s, np.stack(states), np.stack(inputs) if n else np.zeros((0, m, 2)),
