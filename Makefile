@@ -6,6 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= all
+TEST_WORKERS ?= auto
 
 .PHONY: reproduce test check report docs venv clean check-install
 
@@ -13,8 +14,11 @@ reproduce: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all
 	$(BIN)/snakemake --cores 1 check
 
+# The pipeline first, on its own (its timing jobs claim the whole machine), then the tests on every core
+# (pytest-xdist, one worker per file; the claim tests find the results up to date).
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(BIN)/snakemake --cores $(CORES) all
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile
 
 check: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) check

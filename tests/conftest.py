@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import subprocess
 import sys
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
@@ -22,14 +25,40 @@ def root() -> Path:
     return ROOT
 
 
+@contextlib.contextmanager
+def repository_lock(root: Path) -> Iterator[None]:
+    """One Snakemake run in this repository at a time: pytest-xdist workers share its .snakemake/ lock."""
+    path = root / ".snakemake" / "pytest-workers.lock"
+    path.parent.mkdir(exist_ok=True)
+    with open(path, "w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+def snakemake_in_repository(root: Path, *args: str) -> subprocess.CompletedProcess:
+    """``snakemake <args>`` in the repository, waiting for any other worker's run there to end."""
+    with repository_lock(root):
+        return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=root, capture_output=True, text=True)
+
+
+@pytest.fixture(scope="session")
+def repo_snakemake(root: Path) -> Callable[..., subprocess.CompletedProcess]:
+    """Run Snakemake in the repository (serialized across pytest-xdist workers)."""
+    return lambda *args: snakemake_in_repository(root, *args)
+
+
 @pytest.fixture(scope="session")
 def pipeline(root: Path) -> Path:
     """Run ``snakemake all`` (up-to-date outputs are kept, stale ones rebuilt) and return the root.
 
-    The claim tests then read freshly produced results; a failing pipeline fails them.
+    The claim tests then read freshly produced results; a failing pipeline fails them. ``make test``
+    runs the pipeline before pytest, alone (its timing jobs claim the machine), so here it finds
+    every output up to date; under pytest-xdist each worker checks that, one after the other.
     """
-    command = [sys.executable, "-m", "snakemake", "--cores", "all", "all"]
-    completed = subprocess.run(command, cwd=root, capture_output=True, text=True)
+    completed = snakemake_in_repository(root, "--cores", "all", "all")
     if completed.returncode != 0:
         pytest.fail("snakemake all failed:\n" + completed.stdout[-3000:] + completed.stderr[-3000:])
     return root

@@ -1,8 +1,6 @@
 """The schema rejects misspelled keys and wrong types before anything runs."""
 
 import copy
-import subprocess
-import sys
 
 import pytest
 import yaml
@@ -48,15 +46,12 @@ def test_schema_errors_name_the_key(config, schema, path, value, pattern):
         validate(broken, str(paths.schema_file()))
 
 
-def test_snakemake_refuses_a_misspelled_config_before_running(tmp_path, root, config):
+def test_snakemake_refuses_a_misspelled_config_before_running(tmp_path, repo_snakemake, config):
     broken = copy.deepcopy(config)
     broken["consensus"]["scenarios"]["regulation_fast"]["gian"] = 1.0
     bad = tmp_path / "bad.yaml"
     bad.write_text(yaml.safe_dump(broken))
-    completed = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "fig_2_5", "--configfile", str(bad)],
-        cwd=root, capture_output=True, text=True,
-    )
+    completed = repo_snakemake("-n", "fig_2_5", "--configfile", str(bad))
     assert completed.returncode != 0
     assert "gian" in completed.stdout + completed.stderr
 

@@ -13,8 +13,6 @@ the claim reads (``known_failure`` in paper/claims.yaml names these tests):
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -109,12 +107,11 @@ def chord_rmse_cm(name: str, m: int = M, gamma: float = GAMMA) -> float:
 
 
 @pytest.fixture(scope="module")
-def saved_runs() -> dict[str, dict]:
+def saved_runs(repo_snakemake) -> dict[str, dict]:
     """The five tracking runs and the segment sweep of the study, from results/octopus (built if missing/stale)."""
     scenarios = REFERENCES + ("segment_sweep",)
     targets = [f"results/octopus/{s}/{f}" for s in scenarios for f in ("metrics.json", "data.npz", "trajectory.csv")]
-    done = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", *targets], cwd=ROOT,
-                          capture_output=True, text=True)
+    done = repo_snakemake("--cores", "1", *targets)
     if done.returncode != 0:
         pytest.fail("snakemake could not build the octopus runs:\n" + done.stdout[-2000:] + done.stderr[-2000:])
     runs = {}

@@ -50,9 +50,8 @@ def test_known_failures_name_an_existing_test(root, claim):
 
 
 @pytest.mark.pipeline
-def test_snakemake_check_passes(pipeline):
-    completed = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "check"], cwd=pipeline,
-                               capture_output=True, text=True)
+def test_snakemake_check_passes(pipeline, repo_snakemake):
+    completed = repo_snakemake("--cores", "1", "check")
     assert completed.returncode == 0, completed.stdout[-2000:] + completed.stderr[-2000:]
 
 

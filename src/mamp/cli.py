@@ -146,7 +146,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_figure(args: argparse.Namespace) -> int:
-    study, spec = find_figure(args.name)
+    study, spec = find_figure(args.name, args.study)
     fig, data = spec.draw(load_scenarios(study.id, spec.scenarios, args.results))
     from mamp.repro.style import save_figure
 
@@ -156,7 +156,7 @@ def cmd_figure(args: argparse.Namespace) -> int:
 
 
 def cmd_table(args: argparse.Namespace) -> int:
-    study, spec = find_table(args.name)
+    study, spec = find_table(args.name, args.study)
     frame = spec.build(load_scenarios(study.id, spec.scenarios, args.results))
     root = output_root(args)
     csv_path, md_path = paths.table_file(spec.name, "csv", root), paths.table_file(spec.name, "md", root)
@@ -167,7 +167,7 @@ def cmd_table(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    _, spec = find_benchmark(args.name)
+    _, spec = find_benchmark(args.name, args.study)
     frame = spec.run()
     csv_path, md_path = paths.table_file(spec.name, "csv", args.root), paths.table_file(spec.name, "md", args.root)
     save_table(frame, csv_path, md_path, spec.title)
@@ -337,12 +337,14 @@ def build_parser() -> argparse.ArgumentParser:
                                  ("table", cmd_table, "build one table from saved results")):
         p = sub.add_parser(name, help=helptext)
         p.add_argument("name")
+        p.add_argument("--study", help="the study declaring it (imports only that study; default: search all)")
         p.add_argument("--results", type=Path, help="results root holding <study>/<scenario>/ (default results/)")
         p.add_argument("--root", type=Path, help="where figures/ and tables/ go (default: beside --results "
                                                  "when it is given, else this project)")
         p.set_defaults(func=func)
     p = sub.add_parser("bench", help="run one benchmark and write its table")
     p.add_argument("name")
+    p.add_argument("--study", help="the study declaring it (imports only that study; default: search all)")
     p.add_argument("--root", type=Path, help="project root for the outputs")
     p.set_defaults(func=cmd_bench)
     for name, func, helptext in (("campaign-batch", cmd_campaign_batch, "run one batch of a campaign's seeds"),

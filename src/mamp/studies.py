@@ -43,22 +43,29 @@ def all_studies() -> list[Study]:
     return [get_study(study_id) for study_id in STUDY_MODULES]
 
 
-def _find(kind: str, name: str):
-    """The study that declares ``name`` among its ``kind`` (figures, tables, benchmarks) and the spec."""
-    for study in all_studies():
+def _find(kind: str, name: str, study_id: str | None = None):
+    """The study that declares ``name`` among its ``kind`` (figures, tables, benchmarks) and the spec.
+
+    With ``study_id`` only that study is imported (the workflow passes it: a job then loads one
+    study's modules, not all eight); without it every study is searched.
+    """
+    studies = [get_study(study_id)] if study_id is not None else all_studies()
+    for study in studies:
         for spec in getattr(study, kind):
             if spec.name == name:
                 return study, spec
+    if study_id is not None:
+        raise KeyError(f"study {study_id!r} declares no {kind[:-1]} {name!r}")
     raise KeyError(f"no study declares {kind[:-1]} {name!r}")
 
 
-def find_figure(name: str) -> tuple[Study, FigureSpec]:
-    return _find("figures", name)
+def find_figure(name: str, study_id: str | None = None) -> tuple[Study, FigureSpec]:
+    return _find("figures", name, study_id)
 
 
-def find_table(name: str) -> tuple[Study, TableSpec]:
-    return _find("tables", name)
+def find_table(name: str, study_id: str | None = None) -> tuple[Study, TableSpec]:
+    return _find("tables", name, study_id)
 
 
-def find_benchmark(name: str) -> tuple[Study, BenchmarkSpec]:
-    return _find("benchmarks", name)
+def find_benchmark(name: str, study_id: str | None = None) -> tuple[Study, BenchmarkSpec]:
+    return _find("benchmarks", name, study_id)

@@ -37,6 +37,7 @@ dependencies:
       - defusedxml==0.7.1
       - docutils==0.22.4
       - dpath==2.2.0
+      - execnet==2.1.2
       - executing==2.3.0
       - fastjsonschema==2.22.3
       - filelock==4.4.1
@@ -101,6 +102,7 @@ dependencies:
       - Pygments==2.21.0
       - pyparsing==3.3.3
       - pytest==9.2.0
+      - pytest-xdist==3.9.0
       - python-dateutil==4.0.0
       - PyYAML==6.0.4
       - pyzmq==27.3.0

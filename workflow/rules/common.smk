@@ -150,8 +150,10 @@ rule figure:
         CONDA_ENV
     log:
         "logs/figures/{name}.log",
+    params:
+        study=lambda wc: find_figure(wc.name)[0].id,  # the job imports only this study
     shell:
-        "{PY} -m mamp figure {wildcards.name} > {log} 2>&1"
+        "{PY} -m mamp figure {wildcards.name} --study {params.study} > {log} 2>&1"
 
 
 rule table:
@@ -168,8 +170,10 @@ rule table:
         CONDA_ENV
     log:
         "logs/tables/{name}.log",
+    params:
+        study=lambda wc: find_table(wc.name)[0].id,  # the job imports only this study
     shell:
-        "{PY} -m mamp table {wildcards.name} > {log} 2>&1"
+        "{PY} -m mamp table {wildcards.name} --study {params.study} > {log} 2>&1"
 
 
 rule benchmark:
@@ -187,5 +191,7 @@ rule benchmark:
     log:
         "logs/benchmarks/{name}.log",
     threads: workflow.cores  # a benchmark claims the whole machine: nothing runs beside it
+    params:
+        study=lambda wc: find_benchmark(wc.name)[0].id,  # the job imports only this study
     shell:
-        "{PY} -m mamp bench {wildcards.name} > {log} 2>&1"
+        "{PY} -m mamp bench {wildcards.name} --study {params.study} > {log} 2>&1"

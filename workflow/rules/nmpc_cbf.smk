@@ -24,7 +24,7 @@ rule nmpc_cbf_timing:
     log:
         "logs/benchmarks/nmpc_cbf_timing.log",
     shell:
-        "{PY} -m mamp bench nmpc_cbf_timing > {log} 2>&1"
+        "{PY} -m mamp bench nmpc_cbf_timing --study nmpc_cbf > {log} 2>&1"
 
 
 rule anim_nmpc_cbf:

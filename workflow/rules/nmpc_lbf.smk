@@ -20,7 +20,7 @@ rule lbf_timing:
     log:
         "logs/benchmarks/lbf_timing.log",
     shell:
-        "{PY} -m mamp bench lbf_timing > {log} 2>&1"
+        "{PY} -m mamp bench lbf_timing --study nmpc_lbf > {log} 2>&1"
 
 
 rule anim_nmpc_lbf:

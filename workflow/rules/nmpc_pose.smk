@@ -14,6 +14,6 @@ rule nmpc_timing:
     log:
         "logs/benchmarks/nmpc_timing.log",
     shell:
-        "{PY} -m mamp bench nmpc_timing > {log} 2>&1"
+        "{PY} -m mamp bench nmpc_timing --study nmpc_pose > {log} 2>&1"
 
 

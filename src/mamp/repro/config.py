@@ -23,7 +23,10 @@ from mamp.repro import paths
 from mamp.repro.errors import ConfigError
 
 
-class Yaml12Loader(yaml.SafeLoader):
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's parser when PyYAML has it (5x faster)
+
+
+class Yaml12Loader(_SafeLoader):
     """PyYAML's safe loader with the scalars of YAML 1.2's core schema.
 
     PyYAML resolves plain scalars by YAML 1.1, where ``5e-1`` and ``1e-8`` are strings
@@ -51,14 +54,14 @@ def _core_schema_resolvers() -> dict[str | None, list[tuple[str, re.Pattern[str]
     return resolvers
 
 
-def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:
+def _construct_int(loader: _SafeLoader, node: yaml.ScalarNode) -> int:
     text = loader.construct_scalar(node)
     if text.startswith("0o"):
         return int(text[2:], 8)
     return int(text, 0) if text.startswith("0x") else int(text, 10)
 
 
-def _construct_float(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> float:
+def _construct_float(loader: _SafeLoader, node: yaml.ScalarNode) -> float:
     text = loader.construct_scalar(node).lower()
     if text.endswith(".inf"):
         return -math.inf if text.startswith("-") else math.inf
