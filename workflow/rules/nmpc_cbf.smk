@@ -21,6 +21,8 @@ rule nmpc_cbf_timing:
     output:
         csv="tables/nmpc_cbf_timing.csv",
         md="tables/nmpc_cbf_timing.md",
+    conda:
+        CONDA_ENV
     log:
         "logs/benchmarks/nmpc_cbf_timing.log",
     shell:
@@ -38,6 +40,8 @@ rule anim_nmpc_cbf:
         "figures/anim_nmpc_cbf_{layout}.gif",
     wildcard_constraints:
         layout="|".join(CBF_LAYOUTS),
+    conda:
+        CONDA_ENV
     log:
         "logs/figures/anim_nmpc_cbf_{layout}.log",
     shell:

@@ -17,6 +17,8 @@ rule lbf_timing:
     output:
         csv="tables/lbf_timing.csv",
         md="tables/lbf_timing.md",
+    conda:
+        CONDA_ENV
     log:
         "logs/benchmarks/lbf_timing.log",
     shell:
@@ -33,6 +35,8 @@ rule anim_nmpc_lbf:
         "figures/anim_nmpc_lbf_{scenario}.gif",
     wildcard_constraints:
         scenario="sc2|sc3",
+    conda:
+        CONDA_ENV
     log:
         "logs/figures/anim_nmpc_lbf_{scenario}.log",
     shell:

@@ -11,6 +11,8 @@ rule nmpc_timing:
     output:
         csv="tables/nmpc_timing.csv",
         md="tables/nmpc_timing.md",
+    conda:
+        CONDA_ENV
     log:
         "logs/benchmarks/nmpc_timing.log",
     shell:
