@@ -18,7 +18,7 @@ reproduce: $(STAMP)
 # (pytest-xdist, one worker per file; the claim tests find the results up to date).
 test: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all
-	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --durations=15
 
 check: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) check
