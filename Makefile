@@ -7,29 +7,24 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= all
 TEST_WORKERS ?= auto
-# Snakemake's default rate limit (100 jobs/1s) re-runs its job selection every second while a job
-# runs: with a timing job holding both cores that is a quarter of the idle core spent resetting the
-# params and statting the inputs of every waiting job (py-spy). Job completions still wake the
-# scheduler at once; the limit below never binds here and re-evaluates every 10 minutes.
-SNAKEMAKE := $(BIN)/snakemake --max-jobs-per-timespan 10000/10m
 
 .PHONY: reproduce test check report docs venv clean check-install
 
 reproduce: $(STAMP)
-	$(SNAKEMAKE) --cores $(CORES) all
-	$(SNAKEMAKE) --cores 1 check
+	$(BIN)/snakemake --cores $(CORES) all
+	$(BIN)/snakemake --cores 1 check
 
 # The pipeline first, on its own (its timing jobs claim the whole machine), then the tests on every core
 # (pytest-xdist, one worker per file; the claim tests find the results up to date).
 test: $(STAMP)
-	$(SNAKEMAKE) --cores $(CORES) all
+	$(BIN)/snakemake --cores $(CORES) all
 	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --durations=15
 
 check: $(STAMP)
-	$(SNAKEMAKE) --cores $(CORES) check
+	$(BIN)/snakemake --cores $(CORES) check
 
 report: $(STAMP)
-	$(SNAKEMAKE) --cores $(CORES) report
+	$(BIN)/snakemake --cores $(CORES) report
 
 # the documentation site: build/docs/index.html (warnings are errors, as in tests/test_docs.py)
 docs: $(STAMP)

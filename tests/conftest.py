@@ -57,9 +57,8 @@ def pipeline(root: Path) -> Path:
     The claim tests then read freshly produced results; a failing pipeline fails them. ``make test``
     runs the pipeline before pytest, alone (its timing jobs claim the machine), so here it finds
     every output up to date; under pytest-xdist each worker checks that, one after the other.
-    The rate limit is the Makefile's (it keeps Snakemake from re-selecting jobs every second).
     """
-    completed = snakemake_in_repository(root, "--cores", "all", "--max-jobs-per-timespan", "10000/10m", "all")
+    completed = snakemake_in_repository(root, "--cores", "all", "all")
     if completed.returncode != 0:
         pytest.fail("snakemake all failed:\n" + completed.stdout[-3000:] + completed.stderr[-3000:])
     return root
