@@ -90,3 +90,20 @@ def test_check_refuses_a_table_from_an_older_checker(tmp_path, capsys):
 def test_module_entry_point_runs():
     completed = subprocess.run([sys.executable, "-m", "mamp", "--help"], capture_output=True, text=True)
     assert completed.returncode == 0 and "run" in completed.stdout
+
+
+def test_a_figure_found_in_its_named_study_is_the_one_found_by_searching_all():
+    from mamp.studies import find_benchmark, find_figure, find_table
+
+    assert find_figure("fig_2_4", "consensus") == find_figure("fig_2_4")
+    assert find_table("table_3_scale", "nmpc_pose") == find_table("table_3_scale")
+    assert find_benchmark("nmpc_timing", "nmpc_pose") == find_benchmark("nmpc_timing")
+
+
+def test_a_figure_asked_of_the_wrong_study_is_an_error_naming_both(capsys):
+    from mamp.cli import main
+
+    assert main(["figure", "fig_2_4", "--study", "omni"]) == 2
+    assert "study 'omni' declares no figure 'fig_2_4'" in capsys.readouterr().err
+    assert main(["figure", "fig_2_4", "--study", "nonesuch"]) == 2
+    assert "unknown study 'nonesuch'" in capsys.readouterr().err
