@@ -30,12 +30,9 @@ def repository_lock(root: Path) -> Iterator[None]:
     """One Snakemake run in this repository at a time: pytest-xdist workers share its .snakemake/ lock."""
     path = root / ".snakemake" / "pytest-workers.lock"
     path.parent.mkdir(exist_ok=True)
-    with open(path, "w") as handle:
+    with open(path, "w") as handle:   # closing the file releases the lock
         fcntl.flock(handle, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(handle, fcntl.LOCK_UN)
+        yield
 
 
 def snakemake_in_repository(root: Path, *args: str) -> subprocess.CompletedProcess:
