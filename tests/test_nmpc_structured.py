@@ -138,6 +138,8 @@ def test_timing_scenarios_claim_the_whole_machine():
     assert scenario_threads("nmpc_pose", {"kind": "scale"}, 8) == 8
     assert scenario_threads("nmpc_pose", {"kind": "pose"}, 2) == 1
     assert scenario_threads("octopus", {"kind": "timing"}, 2) == 2
+    assert scenario_threads("nmpc_pose", {"kind": "pose"}, 2, read_as_time=True) == 2  # a claim reads its time
+    assert scenario_threads("nmpc_lbf", {"kind": "lbf"}, 2) == 2   # every run feeds the speed table
     rules = open("workflow/rules/common.smk").read()
     assert "threads: simulation_threads" in rules and "threads: workflow.cores" in rules
 

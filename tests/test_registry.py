@@ -71,3 +71,49 @@ def test_every_quantitative_claim_with_a_number_is_in_the_stated_list(study):
     missing = [c.id for c in CLAIMS if c.study == study and c.kind == "quantitative" and is_number(c.paper)
                and c.id not in listed]
     assert not missing, f"{study}: quantitative claims with a number but no entry in paper/stated: {missing}"
+
+
+# ---------------------------------------------------------------- measured times are measured alone
+MEASURED = [c for c in CLAIMS if c.machine_dependent]
+
+
+@pytest.mark.parametrize("claim", MEASURED, ids=lambda c: c.id)
+def test_every_measured_time_comes_from_a_job_that_has_the_machine_to_itself(claim):
+    """A machine-dependent claim (a measured time) reads runs whose jobs claim every core: a scenario through
+    the workflow's simulation threads, a campaign through a timed runner (its batches claim every core)."""
+    from mamp.repro.campaign import campaign_from_config, campaign_threads
+    from mamp.repro.claims import CAMPAIGN_PREFIX, machine_dependent_scenarios
+    from mamp.repro.config import load_config
+    from mamp.studies import scenario_threads
+
+    config, timed = load_config(), machine_dependent_scenarios(CLAIMS)
+    for scenario, _ in claim.references():
+        if scenario.startswith(CAMPAIGN_PREFIX):
+            campaign = campaign_from_config(config, scenario[len(CAMPAIGN_PREFIX):])
+            assert campaign_threads(campaign, 8) == 8, f"{claim.id}: campaign {campaign.name}'s runner is not timed"
+        else:
+            params = config[claim.study]["scenarios"][scenario]
+            assert scenario_threads(claim.study, params, 8, read_as_time=(claim.study, scenario) in timed) == 8
+
+
+def test_measured_scenarios_are_the_runs_machine_dependent_claims_read():
+    from mamp.repro.claims import machine_dependent_scenarios
+
+    found = machine_dependent_scenarios(CLAIMS)
+    assert ("nmpc_pose", "sc1_ts005") in found          # a CPU-time ratio of Sec. 3.3.5 (a 'pose' run)
+    assert ("octopus", "timing") in found
+    assert not any(scenario.startswith("campaign.") for _, scenario in found)
+    assert not any(study == "consensus" for study, _ in found)  # no claim of Sec. 2.1 is a measured time
+    rules = (paths.project_root() / "workflow" / "rules" / "common.smk").read_text()
+    assert "read_as_time=(wildcards.study, wildcards.scenario) in TIMED_BY_CLAIMS" in rules
+
+
+def test_campaign_runners_that_record_solve_times_are_timed():
+    """A runner whose records hold solve time / Ts measures time: its batches must claim the machine."""
+    from mamp.repro.campaign import get_runner
+    from mamp.repro.config import load_config
+
+    for name, entry in load_config()["campaigns"].items():
+        runner = get_runner(entry["study"], entry["runner"])
+        if any("solve" in value for value in runner.values):
+            assert runner.timed, f"campaign {name}: runner {entry['runner']} records solve times but is not timed"

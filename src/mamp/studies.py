@@ -34,9 +34,11 @@ def get_study(study_id: str) -> Study:
     return importlib.import_module(modules[study_id]).STUDY
 
 
-def scenario_threads(study_id: str, scenario: dict, cores: int) -> int:
-    """Cores a scenario's job claims: all of them when its kind measures time (``Study.timed_kinds``), else one."""
-    return cores if scenario.get("kind") in get_study(study_id).timed_kinds else 1
+def scenario_threads(study_id: str, scenario: dict, cores: int, read_as_time: bool = False) -> int:
+    """Cores a scenario's job claims: all of them when its kind measures time (``Study.timed_kinds``) or a
+    machine-dependent claim reads it (``read_as_time``, :func:`mamp.repro.claims.machine_dependent_scenarios`),
+    else one."""
+    return cores if read_as_time or scenario.get("kind") in get_study(study_id).timed_kinds else 1
 
 
 def all_studies() -> list[Study]:

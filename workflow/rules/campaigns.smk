@@ -25,7 +25,7 @@ rule campaign_batch:
         "results/campaigns/{campaign}/{size}/{variant}/batch_{index}.json",
     params:
         spec=campaign_batch_spec,  # the batch's seeds and parameters: a change reruns this batch only
-    threads: 1
+    threads: lambda wc: campaign_threads(CAMPAIGNS[wc.campaign], workflow.cores)  # all cores when its runs are timed
     resources:
         runtime=lambda wc: CAMPAIGNS[wc.campaign].runtime_min,
         mem_mb=1000,

@@ -9,7 +9,8 @@ from pathlib import Path
 
 from snakemake.settings.types import DeploymentMethod
 
-from mamp.repro.campaign import batch_spec, campaign_from_config, check_campaign
+from mamp.repro.campaign import batch_spec, campaign_from_config, campaign_threads, check_campaign
+from mamp.repro.claims import load_claims, machine_dependent_scenarios
 from mamp.studies import (STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table, get_study,
                           scenario_threads)
 
@@ -37,9 +38,14 @@ def study_sources(study):
     return files + shared + SIMULATION_SUPPORT
 
 
+TIMED_BY_CLAIMS = machine_dependent_scenarios(load_claims())  # runs a measured time (a claim) is read from
+
+
 def simulation_threads(wildcards):
-    """Scenarios that measure time run alone: they claim every core, so nothing runs beside them."""
-    return scenario_threads(wildcards.study, config[wildcards.study]["scenarios"][wildcards.scenario], workflow.cores)
+    """Scenarios that measure time run alone: they claim every core, so nothing runs beside them. These are
+    the scenarios of a study's timed kinds and every run a machine-dependent claim reads."""
+    return scenario_threads(wildcards.study, config[wildcards.study]["scenarios"][wildcards.scenario], workflow.cores,
+                            read_as_time=(wildcards.study, wildcards.scenario) in TIMED_BY_CLAIMS)
 
 
 def result_files(study, scenario):

@@ -97,5 +97,6 @@ RUNNERS = {
                "max_tracking_error_m": "m"},
         plotted=("min_clearance_m", "max_end_distance_m"),
         limits={"min_clearance_m": (0.0, "contact (clearance 0)")},
-        description="NMPC with barrier conditions (Eq. 3.93) through random obstacle fields, per safety constraint"),
+        description="NMPC with barrier conditions (Eq. 3.93) through random obstacle fields, per safety constraint",
+        timed=True),  # solve time / Ts is recorded: a batch claims the whole machine
 }

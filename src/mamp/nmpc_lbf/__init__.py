@@ -52,6 +52,7 @@ STUDY = Study(
     summary=SUMMARY,
     observations=observations,
     kinds={"lbf": run_lbf},
+    timed_kinds=("lbf",),      # every run feeds the per-step speed table (tables/lbf_timing) and its claims
     figures=(
         FigureSpec("fig_3_49", "An Illustration of Ground-Truth BF, h(x), and Approximation of BF by the DeepNN, "
                    "h_hat(x), on a Single Ray of LiDAR Along with a 2D Visualization of Safe and Unsafe Samples and a "

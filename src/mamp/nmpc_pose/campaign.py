@@ -148,5 +148,6 @@ RUNNERS = {
                                         "min_distance_samples_m": "m"},
         plotted=("time_to_goal_s", "min_distance_continuous_m", "solve_p95_over_ts"),
         limits={"solve_p95_over_ts": (1.0, "solve time = Ts")},
-        description="NMPC pose stabilization on random swap and crossing problems, per solver configuration"),
+        description="NMPC pose stabilization on random swap and crossing problems, per solver configuration",
+        timed=True),  # solve time / Ts is recorded: a batch claims the whole machine
 }

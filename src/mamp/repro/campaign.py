@@ -47,6 +47,8 @@ class Runner:
     (with a Wilson interval), ``values`` the numeric keys aggregated as distributions (median,
     quartiles, extremes; NaN entries are left out and counted); ``check(params)`` validates the
     parameters before any job runs (it raises a ParameterError or ConfigError naming the key).
+    ``timed`` marks a runner whose records measure time (solve time against Ts): its batch jobs
+    claim the whole machine, as the scenarios of a study's ``timed_kinds`` do.
     """
 
     run: Callable[[Mapping[str, Any], int], Mapping[str, Any]]
@@ -58,6 +60,7 @@ class Runner:
     plotted: tuple[str, ...]  # the values drawn as ECDFs (one panel each)
     description: str = ""
     limits: Mapping[str, tuple[float, str]] = field(default_factory=dict)  # plotted value -> (x, label) on its ECDF
+    timed: bool = False
 
 
 @dataclass(frozen=True)
@@ -156,6 +159,11 @@ def check_campaign(campaign: Campaign) -> None:
             runner.check(campaign.variant_params(variant))
         except MampError as error:
             raise ConfigError(f"campaign {campaign.name}, variant {variant}: {error}") from None
+
+
+def campaign_threads(campaign: Campaign, cores: int) -> int:
+    """Cores a batch job of ``campaign`` claims: all of them when its runner measures time, else one."""
+    return cores if get_runner(campaign.study, campaign.runner).timed else 1
 
 
 class RunTimeout(Exception):

@@ -53,7 +53,7 @@ import numbers
 import operator
 import re
 import subprocess
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
@@ -327,6 +327,17 @@ def metrics_folder(results_root: Path, study: str, scenario: str) -> Path:
     if scenario.startswith(CAMPAIGN_PREFIX):
         return results_root / "campaigns" / scenario[len(CAMPAIGN_PREFIX):]
     return results_root / study / scenario
+
+
+def machine_dependent_scenarios(claims: Sequence[Claim]) -> frozenset[tuple[str, str]]:
+    """The ``(study, scenario)`` runs a machine-dependent claim (a measured time) reads.
+
+    The workflow runs each with the machine to itself, as the scenarios of a study's ``timed_kinds``.
+    Campaign aggregates (``campaign.<name>``) are left out: their batches claim the machine when their
+    runner is ``timed`` (:func:`mamp.repro.campaign.campaign_threads`).
+    """
+    return frozenset((claim.study, scenario) for claim in claims if claim.machine_dependent
+                     for scenario, _ in claim.references() if not scenario.startswith(CAMPAIGN_PREFIX))
 
 
 def results_lookup(results_root: Path | None = None) -> MetricLookup:

@@ -7,7 +7,7 @@
 # Without accounting (no slurmdbd) add --slurm-status-command squeue (tests/cluster/ does so).
 executor: slurm
 jobs: 200                        # jobs in the queue at once
-cores: 4                         # what a timing job (benchmarks, timed scenarios: "all cores") asks for on its node
+cores: 4                         # what a timing job (benchmarks, timed scenarios and campaign batches: "all cores") asks for on its node
 software-deployment-method: conda
 conda-frontend: conda
 rerun-incomplete: true           # a job killed with its node is rerun, not an error
