@@ -15,9 +15,11 @@ reproduce: $(STAMP)
 	$(BIN)/snakemake --cores 1 check
 
 # The pipeline first, on its own (its timing jobs claim the whole machine), then the tests on every core
-# (pytest-xdist, one worker per file; the claim tests find the results up to date).
+# (pytest-xdist, one worker per file; the claim tests find the results up to date). Between the two, where
+# the pipeline's wall time went (tools/pipeline_time.py), for the log of CI.
 test: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all
+	$(BIN)/python tools/pipeline_time.py --latest --top 10
 	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --durations=15
 
 check: $(STAMP)

@@ -51,3 +51,19 @@ def test_the_report_gives_wall_time_job_seconds_and_the_longest_job_first():
     assert "3 jobs, wall 14 s, 18 job-seconds" in text
     assert "1: 10, 2: 4" in text
     assert text.splitlines()[-1].strip() == "10 s  Simulating nmpc_pose/scale"
+
+
+def test_latest_takes_the_newest_log_even_when_it_ran_nothing(tmp_path):
+    """After an up-to-date `snakemake all` (as in `make test`), --latest reports that run, not an older one."""
+    import os
+
+    logs = tmp_path / ".snakemake" / "log"
+    logs.mkdir(parents=True)
+    older, newer = logs / "a.snakemake.log", logs / "b.snakemake.log"
+    older.write_text("\n".join(LOG))
+    newer.write_text("Building DAG of jobs...\nNothing to be done (all requested files are present and up to date).\n")
+    os.utime(older, (1, 1))
+    assert pipeline_time.newest_log(tmp_path) == older
+    assert pipeline_time.newest_log(tmp_path, ran_jobs=False) == newer
+    jobs = pipeline_time.read_jobs(newer.read_text().splitlines())
+    assert pipeline_time.report(jobs, 5) == "no finished jobs in the log"

@@ -2,6 +2,7 @@
 
     python tools/pipeline_time.py                 # the newest log that ran jobs
     python tools/pipeline_time.py LOG --top 20
+    python tools/pipeline_time.py --latest        # the last run, even if it ran nothing
 
 Prints the wall time, how long 0, 1, 2, ... jobs ran at once (on 2 cores the timing jobs run
 alone, so the time with one job running is mostly theirs), the job-seconds per rule and per
@@ -69,12 +70,13 @@ def concurrency(jobs: list[Job]) -> dict[int, float]:
     return dict(sorted(spent.items()))
 
 
-def newest_log(root: Path) -> Path:
+def newest_log(root: Path, ran_jobs: bool = True) -> Path:
+    """The newest Snakemake log under ``root``; with ``ran_jobs``, the newest one that ran a job."""
     logs = sorted((root / ".snakemake" / "log").glob("*.snakemake.log"), key=lambda p: p.stat().st_mtime)
     for path in reversed(logs):
-        if "Finished jobid" in path.read_text(errors="replace"):
+        if not ran_jobs or "Finished jobid" in path.read_text(errors="replace"):
             return path
-    raise SystemExit(f"no Snakemake log that ran a job under {root / '.snakemake' / 'log'}")
+    raise SystemExit(f"no Snakemake log{' that ran a job' if ran_jobs else ''} under {root / '.snakemake' / 'log'}")
 
 
 def report(jobs: list[Job], top: int) -> str:
@@ -98,8 +100,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("log", nargs="?", type=Path, help="a Snakemake log (default: the newest that ran jobs)")
     parser.add_argument("--top", type=int, default=15, help="how many of the longest jobs to list")
+    parser.add_argument("--latest", action="store_true",
+                        help="the newest log even if it ran no job (after `snakemake all`, as `make test` does)")
     args = parser.parse_args(argv)
-    path = args.log or newest_log(Path(__file__).resolve().parents[1])
+    path = args.log or newest_log(Path(__file__).resolve().parents[1], ran_jobs=not args.latest)
     print(path)
     print(report(read_jobs(path.read_text(errors="replace").splitlines()), args.top))
     return 0

@@ -153,7 +153,8 @@ STUDY = Study(
     ),
     tables=(
         TableSpec("table_3_1", "Table 3.1: sampling time and prediction horizon per scenario (as used), with the "
-                  "measured outcomes", figures.TABLE_3_1, figures.table_3_1),
+                  "measured outcomes (solve times measured alone: tables/nmpc_timing)", figures.TABLE_3_1,
+                  figures.table_3_1),
         TableSpec("table_3_shooting", "Multiple versus single shooting on the same closed-loop steps",
                   ("shooting",), figures.table_3_shooting),
         TableSpec("table_3_tuning", "Sec. 3.3.5, tuning Ts and N_P on Scenario 1 (simulation parameters): CPU time "

@@ -498,7 +498,8 @@ TABLE_3_1 = ("sc1_sim", "sc2_sim", "sc3_sim", "sc1_exp", "sc2_exp", "sc3_exp")
 
 
 def table_3_1(results) -> pd.DataFrame:
-    """Table 3.1 with the parameters as used and the measured outcomes."""
+    """Table 3.1 with the parameters as used and the measured outcomes. No solve times: these runs share the
+    machine in the workflow; the times measured alone are tables/nmpc_timing (the same scenarios, timed)."""
     rows = []
     for name in TABLE_3_1:
         m = results[name].metrics
@@ -507,9 +508,7 @@ def table_3_1(results) -> pd.DataFrame:
             "v_max [m/s]": m["v_max_mps"], "w_max [rad/s]": m["w_max_radps"], "all reached": m["all_reached"],
             "time to goal [s]": m["time_to_goal_s"], "max final pos. error [m]": m["max_final_position_error_m"],
             "final ||X - X_ref||": m["final_state_error_norm"], "stop test met": m["stop_test_met"],
-            "min distance [m]": m["min_pairwise_distance_m"], "solve median [ms]": 1e3 * m["solve_time_median_s"],
-            "solve p95 [ms]": 1e3 * m["solve_time_p95_s"], "solve max [ms]": 1e3 * m["solve_time_max_s"],
-            "first solve [ms]": 1e3 * m["solve_time_first_s"], "failures": m["failures"], "steps": m["steps"],
+            "min distance [m]": m["min_pairwise_distance_m"], "failures": m["failures"], "steps": m["steps"],
         })
     return pd.DataFrame(rows)
 

@@ -24,15 +24,15 @@ def observations(results_dir: Path) -> str:
             f"{m['max_final_position_error_m']:.3f} m, final ||X - X_ref|| = {m['final_state_error_norm']:.3f}, "
             f"stop test {'met' if m['stop_test_met'] else 'not met'}); min distance "
             f"{_m(m['min_pairwise_distance_m'])} (between samples {_m(m['min_pairwise_distance_continuous_m'])}) "
-            f"for d_min = {m['d_min_m']:g} m; solve median {1e3 * m['solve_time_median_s']:.1f} ms, max "
-            f"{1e3 * m['solve_time_max_s']:.1f} ms (Ts = {m['ts_s']:g} s){failed}.")
+            f"for d_min = {m['d_min_m']:g} m (Ts = {m['ts_s']:g} s){failed}.")
     t = load_metrics(base / "timing")
     configurations = [c for c in ("reference", "tuned", "rti", "sqp2") if f"sc1_sim_{c}_median_s" in t]
     for name in ("sc1_sim", "sc2_sim", "sc3_sim"):
         parts = [f"{c} {1e3 * t[f'{name}_{c}_median_s']:.1f} ms (x{t[f'{name}_{c}_median_speedup']:.2f}, max / Ts "
                  f"{t[f'{name}_{c}_max_over_ts']:.2f}, {t[f'{name}_{c}_failures']} failed, cost "
                  f"x{t[f'{name}_{c}_cost_ratio']:.4f})" for c in configurations]
-        lines.append(f"- timing {name} (median per step, speed-up and closed-loop cost against the reference): "
+        lines.append(f"- timing {name} (measured alone; median per step, speed-up and closed-loop cost against the "
+                     "reference): "
                      + "; ".join(parts) + ".")
     sh = load_metrics(base / "shooting")
     lines.append(f"- shooting: median single / multiple = {sh['m2_median_ratio']:.1f} (m = 2) and "
