@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 CORES ?= all
 TEST_WORKERS ?= auto
 
-.PHONY: reproduce test check report docs venv clean check-install
+.PHONY: reproduce test test-all check report docs venv clean check-install
 
 reproduce: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all
@@ -17,7 +17,16 @@ reproduce: $(STAMP)
 # The pipeline first, on its own (its timing jobs claim the whole machine), then the tests on every core
 # (pytest-xdist, one worker per file; the claim tests find the results up to date). Between the two, where
 # the pipeline's wall time went (tools/pipeline_time.py), for the log of CI.
+# `make test` builds tier quick (workflow/config/config.yaml: tiers): every study but Secs. 3.3-3.5, every
+# campaign, claims and report, under 20 min on a fresh clone of 2 cores; the claims of the studies it leaves
+# out are not-in-tier and the tests of their saved results are skipped, with the reason shown.
+# `make test-all` builds every study (tier all, as `make reproduce`) and runs every test; CI runs both.
 test: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) all --config tier=quick
+	$(BIN)/python tools/pipeline_time.py --latest --top 10
+	MAMP_TIER=quick $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --durations=15
+
+test-all: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all
 	$(BIN)/python tools/pipeline_time.py --latest --top 10
 	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --durations=15

@@ -1,5 +1,6 @@
 # mamp: regenerate every figure and table of the dissertation, check every claim.
 #   snakemake all        everything, then the report   (snakemake -n fig_2_6: one figure's jobs)
+#   snakemake all --config tier=quick   the studies of tier quick only (make test; config: tiers)
 #   snakemake check      every claim against its band; fails when any claim failed
 import sys
 from pathlib import Path
@@ -41,10 +42,7 @@ include: "workflow/rules/claims.smk"
 rule all:
     default_target: True
     input:
-        ALL_FIGURES,
-        ALL_TABLES,
-        ALL_BENCHMARKS,
+        TIER_OUTPUTS,
         ALL_CAMPAIGNS,
-        EXTRA_OUTPUTS,
         "tables/claims.csv",
         "paper/report.html",

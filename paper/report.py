@@ -49,22 +49,32 @@ from mamp.repro.claims import (
     errors,
     failed_claims,
     machine_dependent_failures,
+    not_in_tier,
     unexplained_failures,
 )
 from mamp.repro.config import load_config
 from mamp.repro.provenance import git_revision, package_versions
-from mamp.studies import all_studies
+from mamp.studies import all_studies, tier_studies
 
 root = paths.project_root()
 os.chdir(root)
 claims = R.claims_frame()
+tier = os.environ.get(R.TIER_VARIABLE, "all")   # the tier the pipeline built (`mamp report --tier`)
+built = tier_studies(load_config(), tier)
 display(HTML(R.CSS))
 versions = package_versions()
 display(Markdown(
     f"Git revision `{git_revision()}`; " + ", ".join(f"{k} {v}" for k, v in versions.items())
 ))
 studies = sorted(all_studies(), key=lambda s: tuple(int(x) for x in s.section.split(".")))
-display(HTML(R.toc_html(studies, [f"campaigns/{name}" for name in load_config()["campaigns"]])))
+left_out = [s.id for s in studies if s.id not in built]
+display(HTML(R.toc_html(studies, [f"campaigns/{name}" for name in load_config()["campaigns"]], left_out)))
+if left_out:
+    display(Markdown(
+        f"**This report covers tier `{tier}`**: the studies {', '.join(f'`{s}`' for s in left_out)} were not built, "
+        f"so their {len(not_in_tier(claims))} claims are **not-in-tier** (not judged: neither reproduced nor failed) "
+        "and their figures and tables are not shown. `snakemake all` (`make test-all`, `make reproduce`) builds "
+        "every study. The campaigns are in every tier."))
 
 # %% [markdown]
 # ## Scorecard
@@ -124,8 +134,16 @@ def show_study(study):
         display(Markdown(study.observations(paths.results_dir())))
 
 
+def show_left_out(study):
+    display(HTML(R.study_heading_html(study)))
+    display(Markdown(study.summary))
+    left = not_in_tier(claims)
+    display(Markdown(f"*Not built in tier `{tier}`*: {int((left['study'] == study.id).sum())} claims not judged; "
+                     "`snakemake all` builds this study's runs, figures and tables."))
+
+
 for study in studies:
-    show_study(study)
+    show_study(study) if study.id in built else show_left_out(study)
 
 from mamp.studies import PENDING_STUDIES
 

@@ -295,6 +295,7 @@ def test_saved_snapshots_mark_every_failure_the_metrics_flag(pipeline, name):
 
 
 @pytest.mark.pipeline
+@pytest.mark.study("nmpc_pose")
 def test_saved_fig_3_31_marks_the_stalls(pipeline):
     spec = STUDY.figure("fig_3_31")
     results = _saved(spec.scenarios)
@@ -306,6 +307,7 @@ def test_saved_fig_3_31_marks_the_stalls(pipeline):
 
 
 @pytest.mark.pipeline
+@pytest.mark.study("nmpc_pose")
 def test_saved_fig_3_42_plateau_and_small(pipeline):
     spec = STUDY.figure("fig_3_42")
     results = _saved(spec.scenarios)

@@ -19,6 +19,7 @@ from mamp.studies import STUDY_MODULES, all_studies
 
 CLAIMS = load_claims()
 FIGURES = [spec.name for study in all_studies() for spec in study.figures]
+
 TABLES = [spec.name for study in all_studies() for spec in study.tables]
 
 
@@ -114,11 +115,12 @@ def test_asu_tip_path_stays_near_the_points_recomputed_from_the_csv(pipeline):
 
 
 @pytest.mark.pipeline
-def test_report_has_scorecard_figures_claims_and_errata(pipeline):
+def test_report_has_scorecard_figures_claims_and_errata(pipeline, built_studies):
     html = (pipeline / "paper" / "report.html").read_text()
     for needle in ("Scorecard", "Errata", "consensus.lambda2", "reading chosen"):
         assert needle in html
-    assert html.count("data:image/png;base64") >= len(FIGURES)
+    drawn = [spec.name for study in all_studies() if study.id in built_studies for spec in study.figures]
+    assert html.count("data:image/png;base64") >= len(drawn)
     assert "Traceback" not in html
 
 

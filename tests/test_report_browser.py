@@ -115,12 +115,12 @@ def problems(check: dict, studies: list[str], figures: list[str]) -> list[str]:
 
 
 @pytest.mark.pipeline
-def test_report_renders_in_a_headless_browser(pipeline, chromium, tmp_path):
+def test_report_renders_in_a_headless_browser(pipeline, built_studies, chromium, tmp_path):
     from mamp.repro.config import load_config
     from mamp.studies import all_studies
 
     studies = all_studies()
-    figures = [spec.name for study in studies for spec in study.figures]
+    figures = [spec.name for study in studies if study.id in built_studies for spec in study.figures]
     figures += [f"campaigns/{name}" for name in load_config(pipeline / "workflow" / "config" / "config.yaml")
                 ["campaigns"]]
     check = browser_check(chromium, pipeline / "paper" / "report.html", tmp_path)

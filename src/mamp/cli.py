@@ -185,7 +185,10 @@ def cmd_claims(args: argparse.Namespace) -> int:
         write_claims_table,
     )
 
-    table = claims_table(load_claims(), results_lookup(args.results), run_applicability(args.results))
+    from mamp.studies import tier_studies
+
+    tier = (args.tier, tier_studies(load_config(), args.tier))
+    table = claims_table(load_claims(), results_lookup(args.results), run_applicability(args.results), tier)
     for path in write_claims_table(table, output_root(args)):
         print(path)
     print("Dissertation claims:\n" + status_counts(table).to_string())
@@ -197,7 +200,7 @@ def cmd_claims(args: argparse.Namespace) -> int:
 def cmd_check(args: argparse.Namespace) -> int:
     import pandas as pd
 
-    from mamp.repro.claims import failed_claims, gating_problems, machine_dependent_failures
+    from mamp.repro.claims import failed_claims, gating_problems, machine_dependent_failures, not_in_tier
 
     table_path = args.table or paths.table_file("claims", "csv")
     if not table_path.is_file():
@@ -220,6 +223,11 @@ def cmd_check(args: argparse.Namespace) -> int:
     for _, row in timed.iterrows():
         print(f"  failed (machine-dependent, not gating): {row['id']}: measured {row['reproduced']} outside "
               f"{row['band']}" + (f"; {row['known_failure']}" if row["known_failure"] else ""))
+    left_out = not_in_tier(table)
+    if len(left_out):
+        print(f"  not judged (not-in-tier, not gating): {len(left_out)} claims of the studies "
+              + ", ".join(dict.fromkeys(left_out["study"])) + f": {left_out['not_applicable'].iloc[0].split(' (')[0]} "
+              "(snakemake all builds every study)")
     problems = gating_problems(table)
     for line in problems:
         print(line, file=sys.stderr)
@@ -306,7 +314,7 @@ def cmd_new_study(args: argparse.Namespace) -> int:
 def cmd_report(args: argparse.Namespace) -> int:
     from mamp.repro.report import render_report
 
-    print(render_report(timeout=args.timeout))
+    print(render_report(timeout=args.timeout, tier=args.tier))
     return 0
 
 
@@ -370,6 +378,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--results", type=Path, help="results root holding <study>/<scenario>/ (default results/)")
     p.add_argument("--root", type=Path, help="where tables/ goes (default: beside --results when it is given, "
                                              "else this project)")
+    p.add_argument("--tier", default="all", help="the tier the pipeline built (config: tiers): claims of the "
+                                                 "studies it left out are not-in-tier (default all)")
     p.set_defaults(func=cmd_claims)
     p = sub.add_parser("check", help="exit 1 when any claim failed")
     p.add_argument("--table", type=Path, help="claims table (default tables/claims.csv)")
@@ -383,6 +393,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_new_study)
     p = sub.add_parser("report", help="execute paper/report.py and render paper/report.html")
     p.add_argument("--timeout", type=int, default=600, help="seconds allowed per notebook cell")
+    p.add_argument("--tier", default="all", help="the tier the pipeline built (config: tiers): the studies it "
+                                                 "left out are listed, not drawn (default all)")
     p.set_defaults(func=cmd_report)
     return parser
 

@@ -7,6 +7,8 @@ one line here (see CONTRIBUTING.md).
 from __future__ import annotations
 
 import importlib
+from collections.abc import Mapping
+from typing import Any
 
 from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 
@@ -43,6 +45,25 @@ def scenario_threads(study_id: str, scenario: dict, cores: int, read_as_time: bo
 
 def all_studies() -> list[Study]:
     return [get_study(study_id) for study_id in STUDY_MODULES]
+
+
+ALL_TIER = "all"  # the tier of every study (`snakemake all`, `make reproduce`, `make test-all`)
+
+
+def tier_studies(config: Mapping[str, Any], tier: str | None = None) -> tuple[str, ...]:
+    """The studies a tier builds, in the dissertation's order: every study for ``"all"``, else the list
+    ``config["tiers"][tier]``. ``tier`` defaults to ``config["tier"]`` (``--config tier=quick``). Campaigns
+    are not part of a tier: every tier builds them (their size is ``config["campaign"]``)."""
+    tier = config.get("tier", ALL_TIER) if tier is None else tier
+    if tier == ALL_TIER:
+        return tuple(STUDY_MODULES)
+    tiers = config.get("tiers", {})
+    if tier not in tiers:
+        raise KeyError(f"unknown tier {tier!r}; known: {[ALL_TIER, *tiers]}")
+    unknown = [s for s in tiers[tier] if s not in STUDY_MODULES]
+    if unknown:
+        raise KeyError(f"tier {tier!r} names unknown studies {unknown}; known: {list(STUDY_MODULES)}")
+    return tuple(s for s in STUDY_MODULES if s in tiers[tier])
 
 
 def _find(kind: str, name: str, study_id: str | None = None):

@@ -1039,6 +1039,18 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
       band_half_width_m: 0.3     # chosen: the band's half width around each return (the script's is not stated in the issue)
       baseline: false            # the baseline is Scenario 1's
 
+# Tiers: which studies `snakemake all` builds. `all` (the default) builds every study; `--config tier=quick`
+# (what `make test` runs) builds only the studies listed there. Every tier builds the campaigns, the claims
+# table and the report; claims of a study outside the tier are `not-in-tier` (not judged, listed by the check
+# and the report), never reproduced or failed. `make test-all` and `make reproduce` build tier all.
+tier: all
+tiers:
+  quick:                         # make test: under 20 min on a fresh clone of a 2-core machine. Leaves out Secs.
+                                 # 3.3-3.5 (nmpc_pose, nmpc_cbf, nmpc_lbf): about 2,000 job-seconds of NMPC runs,
+                                 # most of them timed and so run with the machine to themselves (measured on the
+                                 # clean clone of 2d91cce: 1,700 s with one job running); their campaigns stay
+    [consensus, octopus, omni, quaternion, uav]
+
 # Robustness campaigns (beyond the dissertation): many seeded runs of one study's campaign run
 # function (mamp.<study>.campaign.RUNNERS), one Snakemake job per batch of runs, aggregated into
 # tables/campaigns/<name>.{csv,md} (success rates with Wilson 95 % intervals, value quantiles) and

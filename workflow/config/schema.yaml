@@ -2,8 +2,19 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_cbf, nmpc_lbf, campaign, campaigns]
+required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_cbf, nmpc_lbf, tier, tiers, campaign, campaigns]
 properties:
+  tier:
+    description: Which studies `snakemake all` builds, `all` or a name of `tiers` (make test passes --config tier=quick).
+    type: string
+  tiers:
+    description: Tier name -> the studies it builds (campaigns, claims and report are in every tier).
+    type: object
+    additionalProperties:
+      type: array
+      minItems: 1
+      uniqueItems: true
+      items: {type: string}   # study ids: mamp.studies.tier_studies checks them
   campaign:
     description: Size of every robustness campaign (small in `snakemake all`; full with --config campaign=full).
     enum: [small, full]

@@ -1,6 +1,6 @@
 # Claims and report: evaluate paper/claims.yaml against the saved metrics, fail loudly on
 # a failed claim (check), and render paper/report.html.
-from mamp.repro.claims import load_claims, metrics_folder
+from mamp.repro.claims import CAMPAIGN_PREFIX, load_claims, metrics_folder
 
 REPORT_TIMEOUT = 900  # seconds for the whole report; each cell also has a 600 s limit
 
@@ -9,9 +9,9 @@ rule claims:
     message:
         "Checking every claim against its band"
     input:
-        # every metrics.json a claim reads
+        # every metrics.json a claim reads: of the tier's studies, and the campaigns' (in every tier)
         sorted({f"{metrics_folder(Path('results'), c.study, s)}/metrics.json" for c in load_claims()
-                for s, _ in c.references()}),
+                for s, _ in c.references() if c.study in TIER_STUDIES or s.startswith(CAMPAIGN_PREFIX)}),
         "paper/claims.yaml",
         "src/mamp/repro/claims.py",
     output:
@@ -19,10 +19,12 @@ rule claims:
         md="tables/claims.md",
     conda:
         CONDA_ENV
+    params:
+        tier=TIER,  # claims of the studies it leaves out are not-in-tier
     log:
         "logs/claims.log",
     shell:
-        "{PY} -m mamp claims > {log} 2>&1"
+        "{PY} -m mamp claims --tier {params.tier} > {log} 2>&1"
 
 
 rule check:
@@ -42,11 +44,8 @@ rule report:
     message:
         "Rendering paper/report.html"
     input:
-        ALL_FIGURES,
-        ALL_TABLES,
-        ALL_BENCHMARKS,
+        TIER_OUTPUTS,
         ALL_CAMPAIGNS,
-        EXTRA_OUTPUTS,
         "tables/claims.csv",
         "paper/report.py",
         "paper/errata.yaml",
@@ -58,7 +57,8 @@ rule report:
         CONDA_ENV
     params:
         timeout=REPORT_TIMEOUT,
+        tier=TIER,  # the studies it leaves out are listed, not drawn
     log:
         "logs/report.log",
     shell:
-        "timeout {params.timeout} {PY} -m mamp report > {log} 2>&1"
+        "timeout {params.timeout} {PY} -m mamp report --tier {params.tier} > {log} 2>&1"

@@ -12,7 +12,7 @@ from snakemake.settings.types import DeploymentMethod
 from mamp.repro.campaign import batch_spec, campaign_from_config, campaign_threads, check_campaign
 from mamp.repro.claims import load_claims, machine_dependent_scenarios
 from mamp.studies import (STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table, get_study,
-                          scenario_threads)
+                          scenario_threads, tier_studies)
 
 # The software environment of every rule: locally the interpreter running Snakemake (.venv); with
 # --software-deployment-method conda (the SLURM profile) the `python` of workflow/envs/mamp.yaml.
@@ -72,12 +72,13 @@ def study_outputs(study_id):
             + [f for spec in study.tables + study.benchmarks for f in table_files(spec.name)])
 
 
-ALL_FIGURES = [f for study in all_studies() for spec in study.figures for f in figure_files(spec.name)]
-ALL_TABLES = [f for study in all_studies() for spec in study.tables for f in table_files(spec.name)]
-ALL_BENCHMARKS = [f for study in all_studies() for spec in study.benchmarks for f in table_files(spec.name)]
-EXTRA_OUTPUTS = []  # a study's rule file may add outputs beyond figures and tables (animations): built by `all`, read by the report
+# The tier: which studies `all` and the report build (config: tier, tiers; `make test` runs tier quick). Claims
+# of the studies it leaves out are not-in-tier; the campaigns are in every tier.
+TIER = config["tier"]
+TIER_STUDIES = tier_studies(config)
 # a study's rule file may add outputs to its study target (`snakemake <study>`, targets.smk) beyond its declared
-# figures, tables and benchmarks: its animations, a run that no figure reads
+# figures, tables and benchmarks: its animations, a run that no figure reads. They join `all` and the report's
+# inputs when the tier builds the study (TIER_OUTPUTS, targets.smk).
 STUDY_EXTRAS = {study_id: [] for study_id in STUDY_MODULES}
 
 

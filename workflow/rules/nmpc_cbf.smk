@@ -2,13 +2,11 @@
 # is not in mamp.nmpc_cbf.STUDY's generic targets (targets.smk).
 # The timing table tables/nmpc_cbf_timing.{csv,md} (beside Sec. 3.3's tables/nmpc_timing) is built by the rule
 # nmpc_cbf_timing from the saved runs; the animations figures/anim_nmpc_cbf_<layout>.gif by anim_nmpc_cbf_<layout>
-# (they join `all` and the report's inputs through EXTRA_OUTPUTS, and the target nmpc_cbf through STUDY_EXTRAS,
-# common.smk).
+# (they join the target nmpc_cbf, and `all` and the report's inputs, through STUDY_EXTRAS, common.smk).
 
 from mamp.nmpc_cbf.figures import LAYOUTS as CBF_LAYOUTS, PRIMARY as CBF_PRIMARY, track_runs as cbf_track_runs
 
 CBF_ANIMATIONS = [f"figures/anim_nmpc_cbf_{layout}.gif" for layout in CBF_LAYOUTS]
-EXTRA_OUTPUTS.extend(CBF_ANIMATIONS)
 STUDY_EXTRAS["nmpc_cbf"].extend(CBF_ANIMATIONS)
 
 

@@ -4,8 +4,7 @@
 # animations of scenarios 2 and 3 by the rule lbf_animations (figures/anim_nmpc_lbf_<scenario>.gif).
 
 LBF_ANIMATIONS = ["figures/anim_nmpc_lbf_sc2.gif", "figures/anim_nmpc_lbf_sc3.gif"]
-EXTRA_OUTPUTS.extend(LBF_ANIMATIONS)  # built by `all`, read by the report (common.smk)
-STUDY_EXTRAS["nmpc_lbf"].extend(LBF_ANIMATIONS)  # and by the target nmpc_lbf
+STUDY_EXTRAS["nmpc_lbf"].extend(LBF_ANIMATIONS)  # built by the target nmpc_lbf and `all`, read by the report (common.smk)
 
 
 rule lbf_timing:

@@ -25,3 +25,7 @@ for _study in all_studies():
         input:
             study_outputs(_study.id),
             STUDY_EXTRAS[_study.id],
+
+
+# what `all` and the report build: every output of the tier's studies (all of them unless --config tier=...)
+TIER_OUTPUTS = [f for study_id in TIER_STUDIES for f in study_outputs(study_id) + STUDY_EXTRAS[study_id]]

@@ -29,6 +29,12 @@ the claim is not judged (never reproduced, never failed) and the check stops on 
 reason is in the column ``not_applicable``; :func:`mamp.repro.provenance.run_applicability`
 tells which runs apply.
 
+A claim is ``not-in-tier`` when it reads runs of a study that the run of the pipeline left out
+(``snakemake all --config tier=quick``, :func:`mamp.studies.tier_studies`): it is not judged, never
+reproduced or failed, and it does not stop the check, which lists how many there are; the column
+``not_applicable`` names the tier. Claims on a campaign aggregate are judged in every tier (every tier
+builds the campaigns), and tier ``all`` leaves nothing out.
+
 A claim may carry ``known_failure: {reason, evidence, expected}``: the project has shown
 *why* the statement does not hold (``evidence`` names the test that demonstrates the
 mechanism) and ``expected`` pins the range the failing metric must lie in, written from
@@ -53,7 +59,7 @@ import numbers
 import operator
 import re
 import subprocess
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
@@ -71,7 +77,8 @@ DISSERTATION_KINDS = ("quantitative", "qualitative", "not-computational")  # wha
 PASSING = {"quantitative": "reproduced", "qualitative": "qualitative", "identity": "holds", "target": "met"}
 STATUSES = ("reproduced", "qualitative", "failed", "not-computational")  # the scorecard's statuses
 NOT_APPLICABLE = "not-applicable"  # a run it reads was made with other parameters, or is missing
-ALL_STATUSES = (*STATUSES, "holds", "met", "error", NOT_APPLICABLE)
+NOT_IN_TIER = "not-in-tier"  # its study's runs are not in the tier this pipeline run built (not judged, not gating)
+ALL_STATUSES = (*STATUSES, "holds", "met", "error", NOT_APPLICABLE, NOT_IN_TIER)
 COLUMNS = ("id", "study", "kind", "where", "statement", "paper", "reproduced", "unit", "band", "status", "note",
            "metric", "band_reason", "known_failure", "evidence", "expected", "explained", "machine_dependent",
            "alternatives", "error", "not_applicable", "repaired_by")
@@ -181,6 +188,11 @@ class Claim:
         for expression in ([self.metric] if self.metric else []) + list(self.alternatives.values()):
             found += expression_references(expression)
         return found
+
+
+def reads_study_runs(claim: Claim) -> bool:
+    """Whether a claim reads runs of its study's scenarios (not only campaign aggregates, which every tier builds)."""
+    return any(not scenario.startswith(CAMPAIGN_PREFIX) for scenario, _ in claim.references())
 
 
 def expression_references(expression: str) -> list[tuple[str, str]]:
@@ -295,6 +307,7 @@ def _arithmetic(node: ast.AST, names: Mapping[str, Any]) -> Any:
 
 MetricLookup = Callable[[str, str, str], Any]
 Applicability = Callable[[str, str], str]  # (study, scenario) -> "" when its run applies, else why not
+Tier = tuple[str, Collection[str]]  # a tier's name and the studies it builds (mamp.studies.tier_studies)
 
 
 def expression_value(expression: str, study: str, lookup: MetricLookup, claim_id: str) -> Any:
@@ -385,8 +398,10 @@ def _not_applicable(study: str, expressions: list[str], applies: Applicability |
     return "; ".join(reason for scenario in scenarios if (reason := applies(study, scenario)))
 
 
-def evaluate(claim: Claim, lookup: MetricLookup, applies: Applicability | None = None) -> dict[str, Any]:
-    """One row of the claims table; with ``applies``, a claim on a run that does not apply is not judged."""
+def evaluate(claim: Claim, lookup: MetricLookup, applies: Applicability | None = None,
+             tier: Tier | None = None) -> dict[str, Any]:
+    """One row of the claims table; with ``applies``, a claim on a run that does not apply is not judged; with
+    ``tier`` (its name and the studies it built), neither is a claim on runs of a study the tier left out."""
     row = {
         "id": claim.id, "study": claim.study, "kind": claim.kind, "where": claim.where,
         "statement": claim.statement, "paper": claim.paper, "unit": claim.unit, "note": claim.note,
@@ -400,6 +415,9 @@ def evaluate(claim: Claim, lookup: MetricLookup, applies: Applicability | None =
         return {**row, "reproduced": "", "status": "not-computational"}
     assert claim.band is not None
     assert claim.metric is not None
+    if tier is not None and claim.study not in tier[1] and reads_study_runs(claim):
+        return {**row, "reproduced": "", "status": NOT_IN_TIER,
+                "not_applicable": f"not in tier {tier[0]} (snakemake all builds study {claim.study})"}
     reason = _not_applicable(claim.study, [claim.metric], applies)
     if reason:
         return {**row, "reproduced": "", "status": NOT_APPLICABLE, "not_applicable": reason}
@@ -417,8 +435,9 @@ def evaluate(claim: Claim, lookup: MetricLookup, applies: Applicability | None =
     return {**row, "reproduced": value, "status": status, "explained": explained}
 
 
-def claims_table(claims: list[Claim], lookup: MetricLookup, applies: Applicability | None = None) -> pd.DataFrame:
-    return pd.DataFrame([evaluate(claim, lookup, applies) for claim in claims], columns=list(COLUMNS))
+def claims_table(claims: list[Claim], lookup: MetricLookup, applies: Applicability | None = None,
+                 tier: Tier | None = None) -> pd.DataFrame:
+    return pd.DataFrame([evaluate(claim, lookup, applies, tier) for claim in claims], columns=list(COLUMNS))
 
 
 def write_claims_table(table: pd.DataFrame, root: Path | None = None) -> tuple[Path, Path]:
@@ -476,9 +495,9 @@ def status_counts(table: pd.DataFrame) -> pd.DataFrame:
     """Dissertation claims by study and status (the report's scorecard); identities and targets are not counted."""
     claims = dissertation_claims(table)
     columns = [*STATUSES[:3], "failed (explained)", "failed (machine-dependent)", STATUSES[3], "error",
-               NOT_APPLICABLE]
+               NOT_APPLICABLE, NOT_IN_TIER]
     counts = pd.crosstab(claims["study"], scorecard_label(claims)).reindex(columns=columns, fill_value=0)
-    counts = counts.drop(columns=[c for c in ("error", NOT_APPLICABLE) if not counts[c].any()])
+    counts = counts.drop(columns=[c for c in ("error", NOT_APPLICABLE, NOT_IN_TIER) if not counts[c].any()])
     counts.loc["all"] = counts.sum()
     return counts
 
@@ -486,10 +505,10 @@ def status_counts(table: pd.DataFrame) -> pd.DataFrame:
 def kind_counts(table: pd.DataFrame, kind: str) -> pd.DataFrame:
     """Identities or targets by study and status."""
     rows = claims_of_kind(table, kind)
-    columns = [PASSING[kind], "failed", "failed (explained)", "failed (machine-dependent)", "error", NOT_APPLICABLE]
+    columns = [PASSING[kind], "failed", "failed (explained)", "failed (machine-dependent)", "error", NOT_APPLICABLE,
+               NOT_IN_TIER]
     counts = pd.crosstab(rows["study"], scorecard_label(rows)).reindex(columns=columns, fill_value=0)
-    if not counts[NOT_APPLICABLE].any():
-        counts = counts.drop(columns=NOT_APPLICABLE)
+    counts = counts.drop(columns=[c for c in (NOT_APPLICABLE, NOT_IN_TIER) if not counts[c].any()])
     counts.loc["all"] = counts.sum()
     return counts
 
@@ -502,6 +521,11 @@ def errors(table: pd.DataFrame) -> pd.DataFrame:
 def not_applicable(table: pd.DataFrame) -> pd.DataFrame:
     """Claims not judged because a run they read has other parameters than registered, or is missing."""
     return table[table["status"] == NOT_APPLICABLE]
+
+
+def not_in_tier(table: pd.DataFrame) -> pd.DataFrame:
+    """Claims not judged because the pipeline run's tier left their study out: listed, never gating."""
+    return table[table["status"] == NOT_IN_TIER]
 
 
 def unexplained_failures(table: pd.DataFrame) -> pd.DataFrame:

@@ -31,7 +31,8 @@ from mamp.repro.study import FigureSpec, Study
 STATUS_COLOURS = {"reproduced": "#d9f2d9", "qualitative": "#fff3c4", "failed": "#f8d0d0",
                   "failed (explained)": "#f3c6e0", "failed (machine-dependent)": "#dcd0f0",
                   "not-computational": "#e4e4e4", "holds": "#d9ecf2", "met": "#d9ecf2", "error": "#ff9c9c",
-                  "not-applicable": "#cfd8dc"}  # a run with other parameters than registered, or none
+                  "not-applicable": "#cfd8dc",  # a run with other parameters than registered, or none
+                  "not-in-tier": "#f4f4f4"}  # its study is not in the tier the pipeline built
 
 
 def anchor(kind: str, name: str) -> str:
@@ -40,13 +41,14 @@ def anchor(kind: str, name: str) -> str:
     return f"{kind}-" + re.sub(r"[^A-Za-z0-9_-]", "-", name)
 
 
-def toc_html(studies: Sequence[Study], extra_figures: Sequence[str] = ()) -> str:
+def toc_html(studies: Sequence[Study], extra_figures: Sequence[str] = (), left_out: Sequence[str] = ()) -> str:
     """The table of contents: the scorecard, one entry per study with one per figure, the campaigns' figures
-    (``extra_figures``) and the errata; every link points at an id the report defines."""
+    (``extra_figures``) and the errata; every link points at an id the report defines. A study of ``left_out``
+    (not in the tier the pipeline built) has its entry, without figures."""
     items = ["<li><a href='#scorecard'>Scorecard</a></li>"]
     for study in studies:
         figures = "".join(f"<li><a href='#{anchor('fig', spec.name)}'>{html.escape(spec.name)}</a></li>"
-                          for spec in study.figures)
+                          for spec in study.figures if study.id not in left_out)
         items.append(f"<li><a href='#{anchor('study', study.id)}'>Sec. {html.escape(study.section)}: "
                      f"{html.escape(study.title)}</a> (<code>{html.escape(study.id)}</code>)"
                      + (f"<ul class='toc-figures'>{figures}</ul>" if figures else "") + "</li>")
@@ -240,8 +242,14 @@ figure { margin: 1em 0 2em 0; } figcaption { font-size: 0.9em; color: #333; }
 </style>"""
 
 
-def render_report(timeout: int = 600, root: Path | None = None) -> Path:
-    """Execute ``paper/report.py`` from the project root and write ``paper/report.html``."""
+TIER_VARIABLE = "MAMP_TIER"  # the tier the pipeline built, for paper/report.py (its kernel inherits it)
+
+
+def render_report(timeout: int = 600, root: Path | None = None, tier: str = "all") -> Path:
+    """Execute ``paper/report.py`` from the project root and write ``paper/report.html``; ``tier`` is the tier
+    the pipeline built (:func:`mamp.studies.tier_studies`): the report draws only its studies."""
+    import os
+
     import jupytext
     import nbformat
     from nbclient import NotebookClient
@@ -250,8 +258,16 @@ def render_report(timeout: int = 600, root: Path | None = None) -> Path:
     root = root or paths.project_root()
     notebook = jupytext.read(paths.paper_dir(root) / "report.py")
     notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-    NotebookClient(notebook, timeout=timeout, kernel_name="python3",
-                   resources={"metadata": {"path": str(root)}}).execute()
+    previous = os.environ.get(TIER_VARIABLE)
+    os.environ[TIER_VARIABLE] = tier
+    try:
+        NotebookClient(notebook, timeout=timeout, kernel_name="python3",
+                       resources={"metadata": {"path": str(root)}}).execute()
+    finally:
+        if previous is None:
+            os.environ.pop(TIER_VARIABLE)
+        else:
+            os.environ[TIER_VARIABLE] = previous
     exporter = HTMLExporter(exclude_input=True, exclude_input_prompt=True, exclude_output_prompt=True)
     body, _ = exporter.from_notebook_node(nbformat.from_dict(notebook))
     out = paths.paper_dir(root) / "report.html"
