@@ -143,7 +143,10 @@ def show_left_out(study):
 
 
 for study in studies:
-    show_study(study) if study.id in built else show_left_out(study)
+    if study.id in built:
+        show_study(study)
+    else:
+        show_left_out(study)
 
 from mamp.studies import PENDING_STUDIES
 

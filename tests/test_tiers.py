@@ -49,7 +49,7 @@ def test_a_claim_outside_the_tier_is_not_judged_and_does_not_gate():
     failing = claim(paper=1.0)                                       # reads run:value of study x; 5 is outside
     row = evaluate(failing, lookup_from({"run": {"value": 5.0}}), tier=QUICK)
     assert row["status"] == NOT_IN_TIER and row["reproduced"] == ""
-    assert "not in tier quick" in row["not_applicable"] and "study x" in row["not_applicable"]
+    assert row["not_applicable"] == "not in tier quick (snakemake all builds every study)"
     table = pd.DataFrame([row])
     assert gating_problems(table) == [] and len(not_in_tier(table)) == 1
     assert status_counts(table).loc["x", NOT_IN_TIER] == 1

@@ -226,8 +226,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     left_out = not_in_tier(table)
     if len(left_out):
         print(f"  not judged (not-in-tier, not gating): {len(left_out)} claims of the studies "
-              + ", ".join(dict.fromkeys(left_out["study"])) + f": {left_out['not_applicable'].iloc[0].split(' (')[0]} "
-              "(snakemake all builds every study)")
+              + ", ".join(dict.fromkeys(left_out["study"])) + f": {left_out['not_applicable'].iloc[0]}")
     problems = gating_problems(table)
     for line in problems:
         print(line, file=sys.stderr)

@@ -417,7 +417,7 @@ def evaluate(claim: Claim, lookup: MetricLookup, applies: Applicability | None =
     assert claim.metric is not None
     if tier is not None and claim.study not in tier[1] and reads_study_runs(claim):
         return {**row, "reproduced": "", "status": NOT_IN_TIER,
-                "not_applicable": f"not in tier {tier[0]} (snakemake all builds study {claim.study})"}
+                "not_applicable": f"not in tier {tier[0]} (snakemake all builds every study)"}
     reason = _not_applicable(claim.study, [claim.metric], applies)
     if reason:
         return {**row, "reproduced": "", "status": NOT_APPLICABLE, "not_applicable": reason}
