@@ -86,7 +86,7 @@ def study_a_test_reads(item) -> str | None:
     """The study whose saved results a test reads: its file's (``test_<study>...``), its ``study`` marker's, or
     the study of its ``claim`` (one that reads its study's runs) or of the figure or table its ``name`` is."""
     from mamp.repro.claims import Claim, reads_study_runs
-    from mamp.studies import STUDY_MODULES, find_figure, find_table
+    from mamp.studies import PENDING_STUDIES, STUDY_MODULES, find_figure, find_table
 
     if (marker := item.get_closest_marker("study")) is not None:
         return marker.args[0]
@@ -99,7 +99,7 @@ def study_a_test_reads(item) -> str | None:
                 return find(name)[0].id
             except KeyError:
                 pass
-    return next((s for s in sorted(STUDY_MODULES, key=len, reverse=True)
+    return next((s for s in sorted({**STUDY_MODULES, **PENDING_STUDIES}, key=len, reverse=True)
                  if item.fspath.basename.startswith(f"test_{s}")), None)
 
 
@@ -115,10 +115,11 @@ def pytest_collection_modifyitems(config, items):
 
     built = tier_studies()
     for item in items:
-        study = next((s for s in PENDING_STUDIES if item.fspath.basename.startswith(f"test_{s}")), None)
-        if study and "pipeline" in getattr(item, "fixturenames", ()):
+        if "pipeline" not in getattr(item, "fixturenames", ()) or (study := study_a_test_reads(item)) is None:
+            continue
+        if study in PENDING_STUDIES:
             item.add_marker(pytest.mark.skip(
                 reason=f"pending study {study} is not in the pipeline yet (paper/pending/README.md)"))
-        elif "pipeline" in getattr(item, "fixturenames", ()) and (study := study_a_test_reads(item)) not in (None, *built):
+        elif study not in built:
             item.add_marker(pytest.mark.skip(
                 reason=f"{study} is not in tier {TIER} (MAMP_TIER): make test-all builds its results"))

@@ -19,7 +19,6 @@ from mamp.studies import STUDY_MODULES, all_studies
 
 CLAIMS = load_claims()
 FIGURES = [spec.name for study in all_studies() for spec in study.figures]
-
 TABLES = [spec.name for study in all_studies() for spec in study.tables]
 
 
