@@ -241,7 +241,11 @@ def test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle():
     a near obstacle (labels < 0 within delta of it) alternate with empty rays (labels near d_max - delta). Trained
     as configured (36 rays, S = 50, 500 + 20 full-batch epochs), the network's value at the robot and one step
     towards an obstacle 0.1 m away (inside the unsafe band) is positive, while the truth on that ray is negative:
-    the CBC at X(0) and X(1) allows approaching, so the plan does not hold the robot off the surface."""
+    the CBC at X(0) and X(1) allows approaching, so the plan does not hold the robot off the surface.
+
+    The predicate is the sign the CBC reads (learned > 0 where the truth is < -0.09), for five initialisations:
+    the value itself moves with the CPU's kernels (seed 0: 0.174 at X(1) with AVX2 kernels, above 0.2 with
+    AVX-512), its sign does not (seeds 0-4: 0.17 to 1.0 at X(1) on AVX2)."""
     p = SCENARIOS["sc2"]
     s = lbf_from_params(p)
     c = controller_settings(s)
@@ -249,14 +253,15 @@ def test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle():
     sc = scan(np.zeros(3), c.lidar, centre, radius)
     from mamp.nmpc.learned import BarrierLearner, training_set
     x, h = training_set(sc, c.sampling)
-    learner = BarrierLearner(c.layout, c.learning_rate, c.batch_size, seed=0, dtype=c.dtype)
-    learner.fit(x, h, c.initial_epochs + c.epochs_per_step)
     step = s.v_max_mps * s.ts_s                         # X(1) at full speed: 1 cm towards the obstacle
     towards = np.array([[1e-6, 0.0], [step, 0.0]])
-    learned, _ = learner.value_and_gradient(towards)
     truth = label_field(towards, np.zeros(3), centre, radius, c.lidar.range_m, c.delta_m)
     assert np.all(truth < -0.09)                        # Eq. 3.101 on the obstacle's ray: unsafe
-    assert np.all(learned > 0.2)                        # the learned barrier at X(0) and X(1): safe
+    for seed in range(5):
+        learner = BarrierLearner(c.layout, c.learning_rate, c.batch_size, seed=seed, dtype=c.dtype)
+        learner.fit(x, h, c.initial_epochs + c.epochs_per_step)
+        learned, _ = learner.value_and_gradient(towards)
+        assert np.all(learned > 0.0), (seed, learned)   # the learned barrier at X(0) and X(1): safe
 
 
 def test_the_configured_network_cannot_fit_eq_3_101_to_delta_over_2_rms():
