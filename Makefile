@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 CORES ?= all
 TEST_WORKERS ?= auto
 
-.PHONY: reproduce test test-all check report docs venv clean check-install
+.PHONY: reproduce test test-all sensitivity check report docs venv clean check-install
 
 reproduce: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all
@@ -30,6 +30,16 @@ test-all: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all
 	$(BIN)/python tools/pipeline_time.py --latest --top 10
 	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --durations=15
+
+# Sensitivity to the machine, the full sweep: every run of the tier under every numeric personality (config
+# sensitivity.sets.full) into results/sensitivity/<name>/, then the tables, the claims and the report; `all` itself
+# builds the quick set (two personalities, the runs whose claims moved most). Tier quick by default: with
+# SENSITIVITY_TIER=all the NMPC studies' timed runs come seven times over (hours on 2 cores).
+SENSITIVITY_TIER ?= quick
+sensitivity: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) all --config tier=$(SENSITIVITY_TIER) sensitivity_set=full
+	$(BIN)/python tools/pipeline_time.py --latest --top 10
+	$(BIN)/snakemake --cores 1 check --config tier=$(SENSITIVITY_TIER) sensitivity_set=full
 
 check: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) check

@@ -2,6 +2,7 @@
 #   snakemake all        everything, then the report   (snakemake -n fig_2_6: one figure's jobs)
 #   snakemake all --config tier=quick   the studies of tier quick only (make test; config: tiers)
 #   snakemake check      every claim against its band; fails when any claim failed
+#   snakemake sensitivity  the runs of a set under each numeric personality, compared (config sensitivity)
 import sys
 from pathlib import Path
 
@@ -36,6 +37,10 @@ include: "workflow/rules/targets.smk"
 include: "workflow/rules/campaigns.smk"
 
 
+# numeric personalities: the runs of the set sensitivity_set under each (the report reads its tables)
+include: "workflow/rules/sensitivity.smk"
+
+
 include: "workflow/rules/claims.smk"
 
 
@@ -45,4 +50,5 @@ rule all:
         TIER_OUTPUTS,
         ALL_CAMPAIGNS,
         "tables/claims.csv",
+        SENSITIVITY_TABLES,
         "paper/report.html",

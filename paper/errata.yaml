@@ -208,6 +208,12 @@
       The experimental set-up says Scenario 1 has three UAVs and that in Scenario 2 a UAV lands "after 30 s", while Fig. 3.61 shows one UAV (20 s), Fig. 3.62 three (30 s), and the results text and Fig. 3.63 have the UAV land at t = 15 s of a 40-s trial.
   reading: >-
       Physical experiments, not reproduced: listed as not-computational claims (uav.experiment_*) with every stated number, both failure times recorded. Their simulated counterparts (figures fig_3_58_sim, fig_3_61_sim to fig_3_63_sim; scenarios exp_one_uav, exp_1, exp_2) fly one, three and four UAVs for 20, 30 and 40 s and fail UAV 2 at t = 15 s, the time of the text that describes Fig. 3.63; take-off (4 s to 0.5 m), ground starts and target plans are chosen. Fig. 3.58 has the caption of Fig. 3.61 and no description; its counterpart draws the same one-UAV run against time.
+- study: uav
+  where: Sec. 3.6.2-3.6.3, Eq. 3.114-3.119
+  issue: >-
+      Eq. 3.116 acts in R^3 (K1 = k1 I3, K2 = k2 I3), while the text says the UAVs "take off simultaneously to fly at a constant altitude above the WMR", and the author's script commands one altitude z_des to every Crazyflie. In R^3 the level formation of four or more UAVs is a saddle of Eq. 3.119 (linearized at the level square of Eq. 3.127: one real eigenvalue +0.925/s, its mode alternating the UAVs up and down; the level pentagon has a double +1.42/s; the triangle of three only neutral rotations), so integrating every z on its own amplifies rounding into a tetrahedron (z 0.68 and 1.32 m in MATLAB scenario 2), or not, depending on the CPU's BLAS kernel (issue 25).
+  reading: >-
+      The UAVs start level and z_i = z for all i is invariant under Eq. 3.119 (h_i has no z-component there), so the exact solution stays level; we integrate it on that plane, with one common altitude and vertical velocity (config altitude_mode: level; its metrics agree to 3e-13 across the OpenBLAS Haswell, Sandybridge and Prescott kernels and numpy's baseline). altitude_mode: free integrates each z in R^3 and shows the saddle (tests/test_uav_model.py, tests/test_uav_simulation.py).
 - study: quaternion
   where: Eq. 3.42
   issue: >-

@@ -182,6 +182,35 @@ for _name in _config["campaigns"]:
                                f"tables/campaigns/{_name}.csv, every run: tables/campaigns/{_name}_runs.csv.")))
 
 # %% [markdown]
+# <h2 id="sensitivity">Sensitivity to the machine</h2>
+#
+# The same runs under other numeric personalities of this machine (config `sensitivity`): OpenBLAS kernels
+# (`OPENBLAS_CORETYPE`), numpy's SIMD paths (`NPY_DISABLE_CPU_FEATURES`), torch's kernels
+# (`ATEN_CPU_CAPABILITY`), thread counts, and a 1e-12 relative perturbation of the initial state. A claim whose
+# outcome changes with them would pass on one CPU and fail on another; measured times move by nature and are
+# listed apart. `snakemake sensitivity --config sensitivity_set=full` (`make sensitivity`) sweeps every run.
+
+# %%
+import pandas as pd
+
+_path = paths.table_file("sensitivity_claims", "csv")
+if not _path.is_file():
+    display(Markdown(f"`{_path}` missing: run `snakemake sensitivity`."))
+else:
+    _spread = pd.read_csv(_path)
+    _moved = _spread[_spread["status_changed"].astype(bool)] if len(_spread) else _spread
+    _timed = _moved[_moved["machine_dependent"].astype(bool)] if len(_moved) else _moved
+    _depends = _moved[~_moved["machine_dependent"].astype(bool)] if len(_moved) else _moved
+    display(Markdown(
+        "**Claims whose outcome depends on the machine:** "
+        + (", ".join(f"`{i}`" for i in _depends["id"]) if len(_depends) else "none")
+        + (f". Measured times whose outcome moved (machine-dependent by nature): "
+           + ", ".join(f"`{i}`" for i in _timed["id"]) if len(_timed) else "") + "."))
+    for _name in ("sensitivity_claims", "sensitivity_trajectories"):
+        _md = paths.table_file(_name, "md")
+        display(Markdown(_md.read_text() if _md.is_file() else f"`{_md}` missing"))
+
+# %% [markdown]
 # ## Errata: ambiguities and the readings chosen
 
 # %%

@@ -135,3 +135,120 @@ def test_target_drives_a_circle_of_radius_v_over_omega_and_is_continuous():
         before = target.kinematics(t - 1e-9)
         after = target.kinematics(t)
         assert np.allclose(before[0], after[0], atol=1e-9) and np.allclose(before[1], after[1], atol=1e-9)
+
+
+# --- The level formation in R^3: Eq. (3.119) linearized at the planar equilibria of Eq. (3.127) -------------------
+# A route independent of the scenario runs: the law alone (model.control), a target at rest, central differences.
+
+GOAL = np.array([0.3, -0.2, 1.0])  # the target raised to the flight altitude (a target at rest: x_t' = x_t'' = 0)
+JACOBIAN_STEP = 1e-6               # central differences: truncation ~1e-13, rounding <~1e-10 in the entries
+
+
+def gains_of(scenario: str) -> Gains:
+    from mamp.repro.config import load_config, scenario_params
+    from mamp.uav.settings import gains_from
+
+    params = scenario_params(load_config(), "uav", scenario)
+    return gains_from(params["law"], params["gains"])
+
+
+def closed_loop(state: np.ndarray, gains: Gains) -> np.ndarray:
+    """Eq. (3.119) as a first-order system ``(x, x')' = (x', u / m)`` for the target at rest (Eq. 3.116, x_t'' = 0)."""
+    n = state.size // 6
+    x, v = state[:3 * n].reshape(n, 3), state[3 * n:].reshape(n, 3)
+    return np.concatenate([v.ravel(), (control(x - GOAL, v, x, np.zeros(3), gains) / gains.m).ravel()])
+
+
+def planar_equilibrium(n: int, gains: Gains) -> np.ndarray:
+    """Eq. (3.127) in the plane z = GOAL_z: ``K1 e_i + K2 h_i = 0``, solved by Levenberg-Marquardt from a
+    slightly irregular n-gon (the solution is unique up to a rotation about the vertical)."""
+    from scipy.optimize import root
+
+    angles = 2 * np.pi * np.arange(n) / n + 0.05 * np.sin(1.7 * np.arange(n))
+    start = 0.7 * np.column_stack([np.cos(angles), np.sin(angles)])
+
+    def lift(q: np.ndarray) -> np.ndarray:
+        return np.column_stack([q.reshape(n, 2) + GOAL[:2], np.full(n, GOAL[2])])
+
+    def residual(q: np.ndarray) -> np.ndarray:
+        p = lift(q)
+        return (gains.k1 * (p - GOAL) + gains.k2 * potential_gradient_sum(p, gains.a))[:, :2].ravel()
+
+    solution = root(residual, start.ravel(), method="lm", options={"xtol": 1e-15, "ftol": 1e-15})
+    p = lift(solution.x)
+    assert np.max(np.abs(gains.k1 * (p - GOAL) + gains.k2 * potential_gradient_sum(p, gains.a))) < 1e-12
+    return p
+
+
+def jacobian(p: np.ndarray, gains: Gains) -> np.ndarray:
+    """d(closed loop)/d(x, x') at rest at positions p (6n x 6n), by central differences."""
+    x0 = np.concatenate([p.ravel(), np.zeros(p.size)])
+    columns = []
+    for j in range(x0.size):
+        dx = np.zeros_like(x0)
+        dx[j] = JACOBIAN_STEP
+        columns.append((closed_loop(x0 + dx, gains) - closed_loop(x0 - dx, gains)) / (2 * JACOBIAN_STEP))
+    return np.column_stack(columns)
+
+
+def rotations(p: np.ndarray) -> np.ndarray:
+    """The three rigid rotations about the centre, ``(omega x (x_i - c), 0)`` (columns, 6n x 3): equilibria of
+    Eq. (3.127) are invariant under them (V depends on distances, e_i on the offset from the centre only)."""
+    arm = p - p.mean(axis=0)
+    return np.column_stack([np.concatenate([np.cross(w, arm).ravel(), np.zeros(p.size)]) for w in np.eye(3)])
+
+
+def z_rows(n: int) -> np.ndarray:
+    """Indices of the z-components of the positions and of the velocities in the state."""
+    return np.concatenate([3 * np.arange(n) + 2, 3 * n + 3 * np.arange(n) + 2])
+
+
+@pytest.mark.parametrize("scenario", ["matlab_2", "script_circle"])
+def test_level_square_of_four_uavs_is_a_saddle_out_of_the_plane(scenario):
+    """The level formation of four UAVs (a square, Eq. 3.127) is unstable in R^3: Eq. (3.119) linearized there
+    has one real eigenvalue > 0, its eigenvector is purely vertical and alternates around the square (the
+    mode that tips the square into a tetrahedron); in the plane only the neutral rotation is left.
+
+    Closed form of that eigenvalue: for z = (1, -1, 1, -1) the vertical stiffness is ``k1 + 4 k2 w(s)``
+    with ``w(r) = (1 - a / r^2) / r`` (Eq. 3.118) at the side s, negative because the square's sides are
+    shorter than sqrt(a); ``m mu^2 + k1 lam mu + k1 + 4 k2 w(s) = 0`` gives the growth rate mu.
+    """
+    gains = gains_of(scenario)
+    p = planar_equilibrium(4, gains)
+    d = np.linalg.norm(p[:, None] - p[None], axis=-1)[np.triu_indices(4, 1)]
+    side = np.sort(d)[0]
+    assert np.allclose(np.sort(d), [side] * 4 + [side * np.sqrt(2)] * 2, rtol=1e-9)   # a square
+    jac = jacobian(p, gains)
+    assert np.max(np.abs(jac @ rotations(p))) < 1e-8
+    values, vectors = np.linalg.eig(jac)
+    unstable = np.nonzero(values.real > 1e-9)[0]
+    assert unstable.size == 1
+    mu = values[unstable[0]]
+    assert abs(mu.imag) < 1e-9 and mu.real > 0.1
+    stiffness = gains.k1 + 4 * gains.k2 * (1 - gains.a / side**2) / side
+    predicted = (-gains.k1 * gains.lam + np.sqrt((gains.k1 * gains.lam) ** 2 - 4 * gains.m * stiffness)) / (2 * gains.m)
+    assert mu.real == pytest.approx(predicted, rel=1e-6)
+    v = np.real(vectors[:, unstable[0]])
+    v = v / np.max(np.abs(v))
+    assert np.max(np.abs(np.delete(v, z_rows(4)))) < 1e-9                    # no x-y component: out of the plane
+    z = v[3 * np.arange(4) + 2]
+    order = np.argsort(np.arctan2(*(p[:, :2] - GOAL[:2]).T[::-1]))           # around the square
+    assert np.allclose(np.abs(z), np.abs(z[0]), rtol=1e-6) and np.all(z[order] * np.roll(z[order], 1) < 0)
+    if scenario == "matlab_2":
+        assert mu.real == pytest.approx(0.92527, abs=1e-5)
+
+
+@pytest.mark.parametrize("scenario", ["matlab_2", "script_circle"])
+def test_level_triangle_of_three_uavs_has_only_neutral_rotations(scenario):
+    """The level equilateral triangle (Eq. 3.127, N = 3) is not a saddle: no eigenvalue of the linearized
+    Eq. (3.119) has a real part > 1e-9, and the three at zero are the rigid rotations (tilting the triangle
+    is another equilibrium: its vertical stiffness ``k1 + 3 k2 w(s)`` is exactly 0 by Eq. 3.127)."""
+    gains = gains_of(scenario)
+    p = planar_equilibrium(3, gains)
+    jac = jacobian(p, gains)
+    values = np.linalg.eigvals(jac)
+    assert np.max(values.real) < 1e-9
+    assert np.sum(np.abs(values) < 1e-9) == 3
+    assert np.max(np.abs(jac @ rotations(p))) < 1e-8
+    side = np.linalg.norm(p[0] - p[1])
+    assert gains.k1 + 3 * gains.k2 * (1 - gains.a / side**2) / side == pytest.approx(0.0, abs=1e-12)

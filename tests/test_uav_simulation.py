@@ -1,5 +1,7 @@
 """Sec. 3.6 closed loop: safety, Lyapunov decrease, centroid and failures, from the trajectories."""
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -8,7 +10,7 @@ from mamp.repro.config import load_config, scenario_params
 from mamp.repro.results import save_result
 from mamp.uav import run_tracking
 from mamp.uav.settings import tracking_from_params
-from mamp.uav.simulation import centroid_closed_form
+from mamp.uav.simulation import centroid_closed_form, pack_state, propagate, unpack_states
 
 
 @pytest.fixture(scope="module")
@@ -57,6 +59,11 @@ def test_failed_uav_falls_to_the_ground_and_the_rest_keep_altitude(failure_run):
     assert np.allclose(late["z"], 0.0)
     assert late["x"].nunique() == 1 and late["y"].nunique() == 1
     flying = table[(table["agent"] != failed) & (table["agent"] != "target") & (table["t"] > 40.0)]
+    # altitude_mode level: one common altitude for the flying UAVs (not a rounding outcome: a single state),
+    # approaching the altitude as the vertical row of Eq. 3.128, |z - h| <~ 1.2 exp(-k1 lam t / 2m) ~ 2e-9 m at
+    # 40 s for the chosen gains; 1e-6 m leaves a wide margin and is far below a formation leaving the plane
+    # (the free 3-D integration ends 0.32 m above and below: test_free_altitudes_leave_the_plane_...)
+    assert flying.groupby("t")["z"].nunique().eq(1).all()
     assert np.allclose(flying["z"], params["altitude_m"], atol=1e-6)
     assert result.metrics["n_flying_at_end"] == 4
 
@@ -107,7 +114,14 @@ def test_centroid_jumps_by_the_removed_uav_share(failure_run):
 
 
 def test_velocity_errors_and_distances_settle(failure_run):
-    """Eq. (3.124)-(3.125) and (3.129) at the end of the run."""
+    """Eq. (3.124)-(3.125) and (3.129) at the end of the run.
+
+    On the level plane (altitude_mode level) the four flying UAVs converge to the square of Eq. 3.127, stable
+    in the plane: what is left over the last 5 s is the transient of the target's last turn-rate change
+    (42.7 s), about 1e-8 m/s and 5e-9 m here, on every CPU (the runs agree to ~3e-13 between CPU kernels,
+    the integrator's tolerance level); 1e-6 is that transient with a margin of 100, and far below the
+    2e-4 m/s of the 3-D integration tipping into a tetrahedron.
+    """
     _, result, _ = failure_run
     m = result.metrics
     assert m["velocity_error_final_mps"] < 1e-6
@@ -211,3 +225,84 @@ def test_target_inside_the_converged_formation_recomputed_from_the_csv(failure_r
         checked += 1
     assert checked > 5
     assert result.metrics["target_enclosure_margin_m"] > 0
+
+
+def flying_state(result, t: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """Time, positions and velocities of the flying UAVs at the first sample after t."""
+    a = result.arrays
+    k = int(np.nonzero(a["t"] > t + 1e-9)[0][0])
+    flying = a["active"][k]
+    return float(a["t"][k]), a["pos"][k][flying].copy(), a["vel"][k][flying].copy()
+
+
+def test_level_mode_keeps_every_flying_uav_at_the_altitude(failure_run):
+    """altitude_mode level: all flying UAVs share one altitude at every sample, within 1e-9 m of altitude_m
+    over the last 5 s (the vertical centroid mode of Eq. 3.128 has decayed to ~1e-12 m by then)."""
+    params, result, _ = failure_run
+    assert params["altitude_mode"] == "level"
+    a = result.arrays
+    tracking = a["t"] >= params["takeoff_s"]
+    z = np.where(a["active"], a["pos"][:, :, 2], np.nan)[tracking]
+    assert np.all(np.nanmax(z, axis=1) == np.nanmin(z, axis=1))
+    final = a["t"][tracking] >= params["duration_s"] - params["settle_window_s"]
+    assert np.nanmax(np.abs(z[final] - params["altitude_m"])) < 1e-9
+
+
+def test_free_altitudes_leave_the_plane_from_a_1e_9_m_perturbation(failure_run):
+    """The saddle of Eq. (3.119) in R^3 (tests/test_uav_model.py) in the run: from the level state of the four
+    flying UAVs just after the failure, raise one UAV by 1e-9 m and integrate every z (altitude_mode free).
+    The perturbation grows at the linearized rate (0.925/s, from 1e-9 m to 0.1 m in ~20 s) and the formation
+    leaves the plane by more than 0.1 m at the end of matlab_2; the level integration from the same
+    unperturbed state stays level and reproduces the run."""
+    params, result, _ = failure_run
+    settings = tracking_from_params(params)
+    t0, pos, vel = flying_state(result, params["failures"][0]["time_s"])
+    end = params["duration_s"]
+    level_pos, _ = propagate(settings, t0, end, pos, vel)
+    assert np.ptp(level_pos[:, 2]) == 0.0
+    assert np.allclose(level_pos, result.arrays["pos"][-1][result.arrays["active"][-1]], atol=1e-9)
+    free = dataclasses.replace(settings, altitude_mode="free")
+    pos[0, 2] += 1e-9
+    free_pos, _ = propagate(free, t0, end, pos, vel)
+    assert np.ptp(free_pos[:, 2]) > 0.1
+    # growth of the z spread over [t0 + 6, t0 + 16] s, once the formation has reconverged in the plane and the
+    # spread is the unstable mode's (still linear: 1e-7 to 1e-3 m): the eigenvalue of the square, 0.92527/s
+    early, _ = propagate(free, t0, t0 + 6.0, pos, vel)
+    late, _ = propagate(free, t0, t0 + 16.0, pos, vel)
+    assert np.log(np.ptp(late[:, 2]) / np.ptp(early[:, 2])) / 10.0 == pytest.approx(0.925, abs=0.01)
+    with pytest.raises(ValueError, match="altitude_mode level needs every UAV at one altitude"):
+        propagate(settings, t0, end, pos, vel)
+
+
+def test_level_and_free_agree_where_the_plane_is_not_a_saddle(config):
+    """Three UAVs (the triangle has only neutral tilts, tests/test_uav_model.py): the level and the free 3-D
+    integration are the same solution, to the integrator's tolerance (rtol 1e-11: 1e-9 m leaves a margin)."""
+    params = scenario_params(config, "uav", "matlab_1")
+    params["duration_s"] = 30.0
+    level = run_tracking(params).arrays["pos"]
+    free = run_tracking({**params, "altitude_mode": "free"}).arrays["pos"]
+    assert np.max(np.abs(level - free)) < 1e-9
+
+
+def test_state_layouts_round_trip():
+    """pack_state / unpack_states: free keeps every z, level one common z and z' (Eq. 3.114's state)."""
+    rng = np.random.default_rng(3)
+    pos, vel = rng.normal(size=(4, 3)), rng.normal(size=(4, 3))
+    y = pack_state(pos, vel, 0.5, "free")
+    back = unpack_states(y, 4, "free")
+    assert np.array_equal(back[0], pos) and np.array_equal(back[1], vel) and back[2] == 0.5
+    pos[:, 2], vel[:, 2] = 1.25, -0.5
+    y = pack_state(pos, vel, 0.5, "level")
+    assert y.size == 4 * 4 + 3
+    back = unpack_states(np.stack([y, y]), 4, "level")
+    assert np.array_equal(back[0][1], pos) and np.array_equal(back[1][1], vel) and np.all(back[2] == 0.5)
+    pos[2, 2] += 1e-15
+    with pytest.raises(ValueError, match="one altitude"):
+        pack_state(pos, vel, 0.5, "level")
+
+
+def test_unknown_altitude_mode_is_rejected(config):
+    from mamp.repro.errors import ParameterError
+
+    with pytest.raises(ParameterError, match="altitude_mode must be one of"):
+        tracking_from_params({**scenario_params(config, "uav", "matlab_1"), "altitude_mode": "planar"})

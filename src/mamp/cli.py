@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from collections.abc import Sequence
@@ -49,7 +50,8 @@ def parse_overrides(items: Sequence[str]) -> dict[str, object]:
 
 
 def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], config_path: Path | None,
-                 outdir: Path | None, params_json: str | None = None, progress_interval_s: float = 10.0
+                 outdir: Path | None, params_json: str | None = None, progress_interval_s: float = 10.0,
+                 personality: str | None = None, perturb_initial: float = 0.0
                  ) -> tuple[SimulationResult, list[Path]]:
     """Simulate one scenario and save it to ``<outdir>/<study>/<scenario>/``; returns the result and the files.
 
@@ -59,7 +61,16 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     error naming its key. ``outdir`` is a results root (default ``results/``). A long simulation reports
     its progress on stderr every ``progress_interval_s`` seconds (:mod:`mamp.repro.progress`), and the
     wall time of the simulation is recorded in the provenance (``elapsed_s``).
+
+    The kernels and threads the run used are recorded too (``numeric``). Under a numeric ``personality``
+    (:mod:`mamp.repro.sensitivity`, set in the environment) the run stops with an error when a setting did
+    not take effect; ``perturb_initial`` > 0 multiplies every float of the study's initial state
+    (``Study.initial_state``) by ``1 + perturb_initial u``, u uniform in [-1, 1], seeded by the scenario. The
+    provenance keeps the registered parameters and records the perturbation beside them.
     """
+    from mamp.repro.sensitivity import (PersonalityError, numeric_environment, perturb_initial_state,
+                                        personality_problems)
+
     if params_json is not None:
         base = json.loads(params_json)
         if not isinstance(base, dict):
@@ -72,12 +83,27 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     kind = params.get("kind")
     if kind not in study.kinds:
         raise MampError(f"scenario {scenario!r} has kind {kind!r}; study {study_id!r} knows {sorted(study.kinds)}")
+    simulated = params
+    if perturb_initial:
+        if not study.initial_state:
+            raise MampError(f"study {study_id!r} declares no initial state (Study.initial_state) to perturb")
+        simulated = perturb_initial_state(params, study.initial_state, perturb_initial, f"{study_id}/{scenario}")
+    if personality is not None:  # checked before the run: a personality that did nothing would look robust
+        problems = personality_problems(os.environ, numeric_environment())
+        if problems:
+            raise PersonalityError(f"personality {personality!r}: " + "; ".join(problems))
     start = time.perf_counter()
     with progress.reporting(f"{study_id}/{scenario}", interval_s=progress_interval_s):
-        result = study.kinds[kind](params)
+        result = study.kinds[kind](simulated)
+    elapsed = time.perf_counter() - start
     record = provenance_record(study_id, scenario, params)
     record["overrides"] = overrides
-    record["elapsed_s"] = round(time.perf_counter() - start, 3)  # wall time of the simulation: `mamp list` shows it
+    record["numeric"] = {**numeric_environment(), "personality": personality,
+                         "perturb_initial": {"relative": perturb_initial, "keys": list(study.initial_state)}
+                         if perturb_initial else None}
+    if personality is not None and (problems := personality_problems(os.environ, record["numeric"])):
+        raise PersonalityError(f"personality {personality!r} after the run: " + "; ".join(problems))
+    record["elapsed_s"] = round(elapsed, 3)  # wall time of the simulation: `mamp list` shows it
     result = SimulationResult(result.arrays, result.metrics, result.trajectory, record)
     folder = (outdir or paths.results_dir()) / study_id / scenario
     return result, save_result(result, folder)
@@ -136,7 +162,7 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     result, written = run_scenario(args.study, args.scenario, parse_overrides(args.set), args.config, args.outdir,
-                                   args.params_json, args.progress_interval)
+                                   args.params_json, args.progress_interval, args.personality, args.perturb_initial)
     print(f"{args.study}/{args.scenario}: wrote")
     for path in written:
         print(f"  {path}")
@@ -194,6 +220,33 @@ def cmd_claims(args: argparse.Namespace) -> int:
     print("Dissertation claims:\n" + status_counts(table).to_string())
     for kind in ("identity", "target"):
         print(f"{kind.capitalize()} claims:\n" + kind_counts(table, kind).to_string())
+    return 0
+
+
+def cmd_sensitivity(args: argparse.Namespace) -> int:
+    from mamp.repro.claims import claims_table, load_claims, results_lookup
+    from mamp.repro.sensitivity import REFERENCE, sensitivity_plan, write_sensitivity_tables
+    from mamp.studies import tier_studies
+
+    config = load_config(args.config)
+    studies = tier_studies(config, args.tier)
+    plan = sensitivity_plan(config, studies, args.set)
+    reference = args.results or paths.results_dir()
+    roots = {p.name: reference / "sensitivity" / p.name for p in plan.personalities}
+    claims = load_claims()
+    tier = (args.tier, studies)
+    tables = {name: claims_table(claims, results_lookup(root), run_applicability(root), tier)
+              for name, root in {REFERENCE: reference, **roots}.items()}
+    written, changed = write_sensitivity_tables(plan, tables, reference, roots, args.root)
+    for path in written:
+        print(path)
+    if changed.empty:
+        print(f"sensitivity ({plan.name}): no claim's outcome depends on the personality "
+              f"({', '.join(roots)}; measured times aside)")
+    else:
+        print(f"sensitivity ({plan.name}): {len(changed)} claims change their outcome with the personality:")
+        for claim_id in changed["id"]:
+            print(f"  {claim_id}")
     return 0
 
 
@@ -339,6 +392,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--progress-interval", type=float, default=10.0, metavar="SECONDS",
                    help="a long simulation reports its progress (steps done, time left) on stderr at most this "
                         "often (default 10; 0: every step)")
+    p.add_argument("--personality", metavar="NAME",
+                   help="the numeric personality this run is under (config sensitivity.personalities; its variables "
+                        "are set in the environment): recorded, and an error when a setting did not take effect")
+    p.add_argument("--perturb-initial", type=float, default=0.0, metavar="RELATIVE",
+                   help="multiply every float of the study's initial state by 1 + RELATIVE u, u uniform in [-1, 1] "
+                        "(seeded by the scenario; default 0: none)")
     p.set_defaults(func=cmd_run)
     for name, func, helptext in (("figure", cmd_figure, "draw one figure from saved results"),
                                  ("table", cmd_table, "build one table from saved results")):
@@ -380,6 +439,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--tier", default="all", help="the tier the pipeline built (config: tiers): claims of the "
                                                  "studies it left out are not-in-tier (default all)")
     p.set_defaults(func=cmd_claims)
+    p = sub.add_parser("sensitivity", help="compare the claims and trajectories of the runs under each numeric "
+                       "personality (results/sensitivity/<name>/) with the registered runs -> "
+                       "tables/sensitivity_{claims,trajectories}.{csv,md}")
+    p.add_argument("--set", help="the set of personalities and runs (config sensitivity.sets; default "
+                                 "sensitivity_set)")
+    p.add_argument("--tier", default="all", help="the tier the pipeline built (default all)")
+    p.add_argument("--config", type=Path, help="config file (default workflow/config/config.yaml)")
+    p.add_argument("--results", type=Path, help="the registered results root (default results/); the "
+                                                "personalities' roots are <results>/sensitivity/<name>/")
+    p.add_argument("--root", type=Path, help="where tables/ goes (default this project)")
+    p.set_defaults(func=cmd_sensitivity)
+
     p = sub.add_parser("check", help="exit 1 when any claim failed")
     p.add_argument("--table", type=Path, help="claims table (default tables/claims.csv)")
     p.set_defaults(func=cmd_check)

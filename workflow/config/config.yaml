@@ -170,6 +170,10 @@ uav:                             # Sec. 3.6, UAVs tracking a ground robot, robus
       duration_s: 60.0           # Sec. 3.6.3: 60 s
       takeoff_s: 8.0             # chosen: "take off simultaneously ... before starting the tracking task"
       altitude_m: 1.0            # chosen: constant flight altitude above the target
+      altitude_mode: level       # Sec. 3.6.3: the UAVs "take off simultaneously to fly at a constant altitude above
+                                 # the WMR": the exact solution of Eq. 3.119 on its invariant plane (one common altitude;
+                                 # every scenario below inherits it). "free" integrates each z in R^3, where the level
+                                 # formation of 4+ UAVs is a saddle and rounding tips it over (CPU-dependent; demonstration)
       gravity_mps2: 9.81         # chosen: a failed UAV "drops to the ground"
       initial_positions_m:       # chosen: "arbitrary initial configurations on the ground"
         - [-1.5, -2.0]
@@ -1051,6 +1055,45 @@ tiers:
                                  # clean clone of 2d91cce: 1,700 s with one job running); their campaigns stay
     [consensus, octopus, omni, quaternion, uav]
 
+# Numeric personalities (mamp.repro.sensitivity): one machine emulating other CPUs' arithmetic. `snakemake
+# sensitivity` reruns the runs of a set under each of its personalities into results/sensitivity/<name>/ and
+# writes tables/sensitivity_{claims,trajectories}.{csv,md}: per claim its value and outcome under each, the
+# spread and whether the outcome changed; per run the largest deviation of its trajectory. `all` builds the set
+# `sensitivity_set` names (quick: the CI check of make test); make sensitivity builds `full`. Each run checks
+# that its settings took effect (numpy 2.4 ignores NPY_DISABLE_CPU_FEATURES=AVX2,FMA3: its group is X86_V3).
+sensitivity_set: quick
+sensitivity:
+  relative_perturbation: 1.0e-12   # issue 25: every float of the initial state times 1 + 1e-12 u, u in [-1, 1]
+  personalities:
+    sandybridge:
+      env: {OPENBLAS_CORETYPE: Sandybridge}
+      about: OpenBLAS's AVX kernels without FMA (the default here is Haswell, AVX2 + FMA)
+    prescott:
+      env: {OPENBLAS_CORETYPE: Prescott}
+      about: OpenBLAS's SSE kernels (the lock's build runs this core type with its Katmai kernels)
+    numpy_baseline:
+      env: {NPY_DISABLE_CPU_FEATURES: X86_V3}
+      about: numpy's SIMD paths down to its x86-64-v2 baseline (no AVX2, no FMA3)
+    torch_default:
+      env: {ATEN_CPU_CAPABILITY: default}
+      about: torch's kernels without vectorization
+    threads_2:
+      env: {OPENBLAS_NUM_THREADS: 2, OMP_NUM_THREADS: 2, MKL_NUM_THREADS: 2}
+      about: two BLAS and OpenMP threads (the pipeline's untimed jobs run one)
+    perturbed:
+      perturb: true
+      about: the initial state of every scenario (Study.initial_state) perturbed by 1e-12 relative
+    generic:
+      env: {OPENBLAS_CORETYPE: Prescott, NPY_DISABLE_CPU_FEATURES: X86_V3, ATEN_CPU_CAPABILITY: default}
+      about: an x86-64 without AVX in every library at once
+  sets:
+    quick:                         # make test: the runs whose claims moved most in the full sweep, two personalities
+      personalities: [sandybridge, generic]
+      runs: [omni/lmi, uav/matlab_2, uav/gazebo_2, consensus/asu]
+    full:                          # make sensitivity: every run of the tier under every personality
+      personalities: [sandybridge, prescott, numpy_baseline, torch_default, threads_2, perturbed, generic]
+      runs: tier
+
 # Robustness campaigns (beyond the dissertation): many seeded runs of one study's campaign run
 # function (mamp.<study>.campaign.RUNNERS), one Snakemake job per batch of runs, aggregated into
 # tables/campaigns/<name>.{csv,md} (success rates with Wilson 95 % intervals, value quantiles) and
@@ -1135,6 +1178,7 @@ campaigns:
       duration_s: 70.0           # as failure_sweep
       takeoff_s: 8.0
       altitude_m: 1.0
+      altitude_mode: level       # as matlab_1: the exact solution on the invariant plane
       gravity_mps2: 9.81
       initial_positions_m: [[0.0, 0.0], [1.0, 0.0]]   # unused: drawn per seed in start_box_m
       target:                    # as matlab_1

@@ -2,7 +2,8 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_cbf, nmpc_lbf, tier, tiers, campaign, campaigns]
+required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_cbf, nmpc_lbf, tier, tiers, campaign, campaigns,
+           sensitivity_set, sensitivity]
 properties:
   tier:
     description: Which studies `snakemake all` builds, `all` or a name of `tiers` (make test passes --config tier=quick).
@@ -15,6 +16,49 @@ properties:
       minItems: 1
       uniqueItems: true
       items: {type: string}   # study ids: mamp.studies.tier_studies checks them
+  sensitivity_set:
+    description: The set of numeric personalities and runs `snakemake sensitivity` (and `all`) builds (sensitivity.sets).
+    type: string
+  sensitivity:
+    description: Numeric personalities (mamp.repro.sensitivity) and the sets of runs compared under them.
+    type: object
+    additionalProperties: false
+    required: [relative_perturbation, personalities, sets]
+    properties:
+      relative_perturbation: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+      personalities:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [about]
+          properties:
+            env:
+              type: object
+              additionalProperties: false
+              properties:
+                OPENBLAS_CORETYPE: {type: string}
+                NPY_DISABLE_CPU_FEATURES: {type: string}
+                ATEN_CPU_CAPABILITY: {type: string}
+                OPENBLAS_NUM_THREADS: {type: integer, minimum: 1}
+                OMP_NUM_THREADS: {type: integer, minimum: 1}
+                MKL_NUM_THREADS: {type: integer, minimum: 1}
+            perturb: {type: boolean}
+            about: {type: string}
+      sets:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [personalities, runs]
+          properties:
+            personalities: {type: array, minItems: 1, uniqueItems: true, items: {type: string}}
+            runs:
+              oneOf:
+                - {const: tier}
+                - {type: array, minItems: 1, uniqueItems: true, items: {type: string, pattern: "^[a-z0-9_]+/[A-Za-z0-9_]+$"}}
   campaign:
     description: Size of every robustness campaign (small in `snakemake all`; full with --config campaign=full).
     enum: [small, full]
@@ -499,6 +543,10 @@ $defs:
     duration_s: {$ref: "#/$defs/positive"}
     takeoff_s: {$ref: "#/$defs/positive"}
     altitude_m: {$ref: "#/$defs/positive"}
+    altitude_mode:
+      enum: [level, free]
+      description: "level: the exact solution of Eq. 3.119 on its invariant plane (one common altitude and vertical
+        velocity); free: each UAV's z integrated by Eq. 3.116 in R^3 (the level formation of 4+ UAVs is a saddle there)"
     gravity_mps2: {$ref: "#/$defs/positive"}
     initial_positions_m: {type: array, minItems: 1, items: {$ref: "#/$defs/point"}}
     target: {$ref: "#/$defs/uav_target"}
@@ -518,14 +566,14 @@ $defs:
   uav_tracking:
     type: object
     additionalProperties: false
-    required: [kind, law, gains, duration_s, takeoff_s, altitude_m, gravity_mps2, initial_positions_m, target,
-               failures, sample_dt_s, reconvergence_tolerance_m, settle_window_s, integrator]
+    required: [kind, law, gains, duration_s, takeoff_s, altitude_m, altitude_mode, gravity_mps2, initial_positions_m,
+               target, failures, sample_dt_s, reconvergence_tolerance_m, settle_window_s, integrator]
     properties: *uav_tracking_fields
   uav_failure_sweep:
     type: object
     additionalProperties: false
-    required: [kind, law, gains, duration_s, takeoff_s, altitude_m, gravity_mps2, initial_positions_m, target,
-               failures, sample_dt_s, reconvergence_tolerance_m, settle_window_s, integrator, n_uavs, seeds,
+    required: [kind, law, gains, duration_s, takeoff_s, altitude_m, altitude_mode, gravity_mps2, initial_positions_m,
+               target, failures, sample_dt_s, reconvergence_tolerance_m, settle_window_s, integrator, n_uavs, seeds,
                failure_window_s, min_failure_gap_s, start_box_m, min_start_distance_m]
     properties:
       <<: *uav_tracking_fields

@@ -47,6 +47,7 @@ rule report:
         TIER_OUTPUTS,
         ALL_CAMPAIGNS,
         "tables/claims.csv",
+        SENSITIVITY_TABLES,
         "paper/report.py",
         "paper/errata.yaml",
         "src/mamp/repro/report.py",

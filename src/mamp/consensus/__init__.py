@@ -135,6 +135,7 @@ STUDY = Study(
         BenchmarkSpec("bench_2_controller", "Time per evaluation of Eq. (2.3) for the whole robot",
                       lambda: _controller_benchmark()),
     ),
+    initial_state=('initial_lengths_m', 'initial_directions_deg', 'initial_bend_deg'),  # perturbed under a numeric personality
 )
 
 

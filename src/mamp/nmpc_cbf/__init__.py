@@ -98,4 +98,5 @@ STUDY = Study(
                       "to Ts (from results/nmpc_cbf; beside tables/nmpc_timing of Sec. 3.3)",
                       figures.nmpc_cbf_timing_table),
     ),
+    initial_state=('start_lateral_m',),  # perturbed under a numeric personality
 )

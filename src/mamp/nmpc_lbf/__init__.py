@@ -86,4 +86,5 @@ STUDY = Study(
         BenchmarkSpec("lbf_timing", "NMPC-LBF per-step time: LiDAR and sampling, training, NLP solve, against Ts "
                       "(from results/nmpc_lbf)", figures.lbf_timing_table),
     ),
+    initial_state=('starts',),  # perturbed under a numeric personality
 )

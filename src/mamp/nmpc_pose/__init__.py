@@ -172,4 +172,5 @@ STUDY = Study(
         BenchmarkSpec("nmpc_timing", "NMPC solve time per step: reference (Algorithm 1) versus tuned configuration "
                       "(from results/nmpc_pose/timing)", figures.nmpc_timing_table),
     ),
+    initial_state=('starts',),  # perturbed under a numeric personality
 )

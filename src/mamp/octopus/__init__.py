@@ -126,4 +126,5 @@ STUDY = Study(
                   "every segment, equal segments), and the tapers 0.358 = 0.95^20, 0.7 and 1 = no taper",
                   ("alpha_readings",), figures.table_2_alpha_readings),
     ),
+    initial_state=('initial_length_m',),  # perturbed under a numeric personality
 )

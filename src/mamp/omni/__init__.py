@@ -102,4 +102,5 @@ STUDY = Study(
                   figures.table_3_lmi),
         TableSpec("table_3_readings", "Maxima over one cycle in every reading", ("readings",), figures.table_3_readings),
     ),
+    initial_state=('initial_states',),  # perturbed under a numeric personality
 )

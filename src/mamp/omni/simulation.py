@@ -234,6 +234,9 @@ def gain_entries(k_hinf: np.ndarray) -> dict[str, float]:
     for i, j in GAIN_ENTRIES.values():
         printed_zero[i, j] = False
     entries["k_zero_entries_max_abs"] = float(np.abs(k_hinf[printed_zero]).max())  # the 12 entries Eq. 3.20 prints as 0
+    # the same, relative to the largest printed-nonzero entry: where a problem has no minimizer (the literal
+    # LMI), the gain's size is wherever the solver stopped, and only the ratio is a property of the design
+    entries["k_zero_entries_max_rel"] = entries["k_zero_entries_max_abs"] / float(np.abs(k_hinf[~printed_zero]).max())
     return entries
 
 

@@ -116,6 +116,7 @@ STUDY = Study(
         BenchmarkSpec("bench_3_quaternion_controller", "Time per evaluation of Eq. (3.29)-(3.30) and Eq. (3.44)",
                       lambda: _controller_benchmark()),
     ),
+    initial_state=('starts', 'rho0_m', 'beta0_over_pi'),  # perturbed under a numeric personality
 )
 
 

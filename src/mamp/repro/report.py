@@ -55,6 +55,7 @@ def toc_html(studies: Sequence[Study], extra_figures: Sequence[str] = (), left_o
     if extra_figures:
         figures = "".join(f"<li><a href='#{anchor('fig', name)}'>{html.escape(name)}</a></li>" for name in extra_figures)
         items.append(f"<li><a href='#campaigns'>Robustness campaigns</a><ul class='toc-figures'>{figures}</ul></li>")
+    items.append("<li><a href='#sensitivity'>Sensitivity to the machine</a></li>")
     items.append("<li><a href='#errata'>Errata: ambiguities and the readings chosen</a></li>")
     return f"<nav id='toc'><h2>Contents</h2><ul>{''.join(items)}</ul></nav>"
 

@@ -65,6 +65,8 @@ class Study:
     summary: str = ""  # the report's introduction to the study (Markdown)
     observations: Callable[[Path], str] | None = None  # results folder -> Markdown, beyond the claims
     timed_kinds: tuple[str, ...] = ()  # scenario kinds that measure time: their jobs claim the whole machine
+    # scenario parameters that are the initial state: a numeric personality may perturb them (mamp.repro.sensitivity)
+    initial_state: tuple[str, ...] = ()
 
     def figure(self, name: str) -> FigureSpec:
         return _by_name(self.figures, name, "figure", self.id)

@@ -127,4 +127,5 @@ STUDY = Study(
         TableSpec("table_3_failure_sweep", "Failure sweep: reconvergence time and minimum distance",
                   ("failure_sweep",), figures.table_3_failure_sweep),
     ),
+    initial_state=('initial_positions_m',),  # perturbed under a numeric personality
 )

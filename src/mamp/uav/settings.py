@@ -17,6 +17,9 @@ from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least,
 from mamp.repro.params import Integrator
 
 LAWS = ("dissertation", "script")
+# How the altitudes are integrated (TrackingSettings.altitude_mode): "level", the exact solution of Eq. (3.119)
+# on its invariant plane (one common altitude); "free", every UAV's z by Eq. (3.116) in R^3.
+ALTITUDE_MODES = ("level", "free")
 
 
 def _reject_unknown(cls: type, given: Mapping[str, Any]) -> None:
@@ -124,8 +127,16 @@ class TrackingSettings:
     reconvergence_tolerance_m: float  # centroid error that counts as reconverged (chosen)
     settle_window_s: float            # window at the end for the convergence metrics
     integrator: Integrator
+    # "level" (every registered scenario): the UAVs "take off simultaneously to fly at a constant altitude above the WMR" (Sec. 3.6.3),
+    # and z_i = z for all i is invariant under Eq. (3.119) (h_i has no z-component there, Eq. 3.118), so the exact
+    # solution from the common start is integrated on that plane: one altitude, one vertical velocity. "free": each
+    # UAV's z integrated by Eq. (3.116) in R^3, where the level formation of 4 or more UAVs is a saddle and rounding
+    # alone tips it out of the plane (chosen; kept to demonstrate that, not for the claims).
+    altitude_mode: str
 
     def __post_init__(self) -> None:
+        if self.altitude_mode not in ALTITUDE_MODES:
+            raise ParameterError(f"altitude_mode must be one of {list(ALTITUDE_MODES)}, got {self.altitude_mode!r}")
         for name in ("duration_s", "takeoff_s", "altitude_m", "gravity_mps2", "sample_dt_s",
                      "reconvergence_tolerance_m", "settle_window_s"):
             object.__setattr__(self, name, require_positive(name, getattr(self, name)))

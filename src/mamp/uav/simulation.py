@@ -7,11 +7,22 @@ The dissipated energy ``D = int sum_i e_i' Lambda K1 e_i' dt`` is integrated alo
 so ``H(t) + D(t) = H(t0)`` is checked too. A failed UAV is no longer controlled: it falls
 under gravity to the ground, keeping its horizontal velocity until it lands, and drops
 out of the others' potential (Sec. 3.6.3).
+
+Altitudes (``altitude_mode``): the UAVs take off together, so they share z and z'; the plane
+z_i = z is invariant under Eq. (3.119) (z_i - z_j = 0 makes h_i's z-component vanish,
+Eq. 3.118), and the exact solution stays level. ``level`` integrates that solution: per UAV
+the x-y position and velocity, plus one common altitude and vertical velocity whose
+acceleration is the mean of the law's z-accelerations (Eq. 3.128's centroid row in z).
+``free`` integrates every UAV's z (Eq. 3.116 in R^3); there the level formation of four or
+more UAVs is a saddle (an out-of-plane mode grows, tests/test_uav_model.py), so rounding that
+differs between array positions (SIMD lanes, BLAS kernels: CPU-dependent) tips it out of the
+plane. The outputs have the same shape in both modes (positions (T, N, 3)).
 """
 
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 
 import numpy as np
 import pandas as pd
@@ -26,34 +37,116 @@ from mamp.uav.settings import Failure, SweepSettings, TrackingSettings
 EPS = 1e-9
 
 
-def _takeoff_rhs(n: int, settings: TrackingSettings):
-    """Take-off: a vertical PD to the altitude with K1 and Lambda of Eq. (3.116); x-y held (chosen)."""
-    g, h = settings.gains, settings.altitude_m
+Accel = Callable[[float, np.ndarray, np.ndarray], tuple[np.ndarray, float]]
 
-    def rhs(_t: float, y: np.ndarray) -> np.ndarray:
-        vel = y[3 * n:6 * n].reshape(n, 3)
-        acc = np.zeros((n, 3))
-        z, vz = y[2:3 * n:3], vel[:, 2]
-        acc[:, 2] = (-g.k1 * ((z - h) + g.lam * vz)) / g.m
-        return np.concatenate([vel.ravel(), acc.ravel(), [0.0]])
+
+def pack_state(pos: np.ndarray, vel: np.ndarray, dissipated: float, mode: str) -> np.ndarray:
+    """The integrated state of the double integrators of Eq. (3.114) and the dissipated energy D.
+
+    ``free``: ``[x_i (k, 3), x_i' (k, 3), D]``. ``level``: ``[x-y of x_i (k, 2), of x_i' (k, 2), z, z', D]``
+    with one common altitude z and vertical velocity z' -- the invariant plane of Eq. (3.119), so
+    the UAVs must share them (else ValueError).
+    """
+    if mode == "free":
+        return np.concatenate([pos.ravel(), vel.ravel(), [dissipated]])
+    if np.ptp(pos[:, 2]) != 0.0 or np.ptp(vel[:, 2]) != 0.0:
+        raise ValueError("altitude_mode level needs every UAV at one altitude and vertical velocity, got "
+                         f"z = {pos[:, 2].tolist()}, z' = {vel[:, 2].tolist()}")
+    return np.concatenate([pos[:, :2].ravel(), vel[:, :2].ravel(), [pos[0, 2], vel[0, 2], dissipated]])
+
+
+def unpack_states(y: np.ndarray, k: int, mode: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Inverse of :func:`pack_state` on one state (S,) or a series (T, S): positions and velocities
+    (..., k, 3) and D (...). In ``level`` every UAV gets the common z and z'."""
+    y = np.asarray(y, dtype=float)
+    lead = y.shape[:-1]
+    if mode == "free":
+        return y[..., :3 * k].reshape(*lead, k, 3), y[..., 3 * k:6 * k].reshape(*lead, k, 3), y[..., -1]
+
+    def lift(xy: np.ndarray, z: np.ndarray) -> np.ndarray:
+        return np.concatenate([xy.reshape(*lead, k, 2), np.broadcast_to(z[..., None, None], (*lead, k, 1))], axis=-1)
+
+    return lift(y[..., :2 * k], y[..., 4 * k]), lift(y[..., 2 * k:4 * k], y[..., 4 * k + 1]), y[..., 4 * k + 2]
+
+
+def pack_rate(vel: np.ndarray, acc: np.ndarray, dissipation: float, mode: str) -> np.ndarray:
+    """d/dt of :func:`pack_state` from the velocities and accelerations (k, 3) and dD/dt.
+
+    ``level``: the common vertical acceleration is the mean of the UAVs' z-accelerations under
+    the full law, which is the z-row of the centroid equation (Eq. 3.128, as sum_i h_i = 0); on
+    the plane all of them are equal, and one value leaves rounding no way to split the altitudes.
+    """
+    if mode == "free":
+        return np.concatenate([vel.ravel(), acc.ravel(), [dissipation]])
+    return np.concatenate([vel[:, :2].ravel(), acc[:, :2].ravel(), [vel[0, 2], float(np.mean(acc[:, 2])), dissipation]])
+
+
+def _rhs(accel: Accel, k: int, mode: str) -> Callable[[float, np.ndarray], np.ndarray]:
+    """The ODE right-hand side of ``accel`` (t, x, x' -> x'', dD/dt) in the state layout of ``mode``."""
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        pos, vel, _ = unpack_states(y, k, mode)
+        acc, dissipation = accel(t, pos, vel)
+        return pack_rate(vel, acc, dissipation, mode)
 
     return rhs
 
 
-def _tracking_rhs(n: int, settings: TrackingSettings, target: GroundTarget, segment: int):
+def _takeoff_accel(settings: TrackingSettings) -> Accel:
+    """Take-off: a vertical PD to the altitude with K1 and Lambda of Eq. (3.116); x-y held (chosen)."""
+    g, h = settings.gains, settings.altitude_m
+
+    def accel(_t: float, pos: np.ndarray, vel: np.ndarray) -> tuple[np.ndarray, float]:
+        acc = np.zeros(pos.shape)
+        acc[:, 2] = (-g.k1 * ((pos[:, 2] - h) + g.lam * vel[:, 2])) / g.m
+        return acc, 0.0
+
+    return accel
+
+
+def _tracking_accel(settings: TrackingSettings, target: GroundTarget, segment: int) -> Accel:
     """Eq. (3.114) closed by Eq. (3.116) (that is Eq. 3.119), plus dD/dt = sum e' Lambda K1 e'."""
     g = settings.gains
     lift = np.array([0.0, 0.0, settings.altitude_m])
 
-    def rhs(t: float, y: np.ndarray) -> np.ndarray:
-        pos = y[:3 * n].reshape(n, 3)
-        vel = y[3 * n:6 * n].reshape(n, 3)
+    def accel(t: float, pos: np.ndarray, vel: np.ndarray) -> tuple[np.ndarray, float]:
         p_t, v_t, a_t, _ = target.kinematics(t, segment)
         e, e_dot = pos - (p_t + lift), vel - v_t
-        acc = control(e, e_dot, pos, a_t, g) / g.m
-        return np.concatenate([vel.ravel(), acc.ravel(), [g.lam * g.k1 * float(np.sum(e_dot**2))]])
+        return control(e, e_dot, pos, a_t, g) / g.m, g.lam * g.k1 * float(np.sum(e_dot**2))
 
-    return rhs
+    return accel
+
+
+def _solve(settings: TrackingSettings, target: GroundTarget, k: int, t0: float, t1: float, y: np.ndarray,
+           t_eval: np.ndarray):
+    """DOP853 on [t0, t1] (no breakpoint inside): take-off before ``takeoff_s``, tracking after."""
+    mode = settings.altitude_mode
+    tracking = t0 >= settings.takeoff_s - EPS
+    accel = _tracking_accel(settings, target, target.segment(t0)) if tracking else _takeoff_accel(settings)
+    sol = solve_ivp(_rhs(accel, k, mode), (t0, t1), y, method="DOP853", t_eval=t_eval,
+                    rtol=settings.integrator.rtol, atol=settings.integrator.atol)
+    if not sol.success:
+        raise RuntimeError(f"integration failed on [{t0}, {t1}] s: {sol.message}")
+    return sol
+
+
+def propagate(settings: TrackingSettings, t0: float, t1: float, pos: np.ndarray,
+              vel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The flying UAVs at ``pos``, ``vel`` (k, 3) at time t0 carried to t1 by Eq. (3.119) (tracking phase,
+    no failure in between; stopping at the target's turn-rate changes), in ``settings.altitude_mode``.
+
+    For what-if runs from a given state, such as a perturbed one (``level`` needs a level state).
+    """
+    if t0 < settings.takeoff_s - EPS or t1 <= t0:
+        raise ValueError(f"propagate needs takeoff_s <= t0 < t1, got t0 = {t0}, t1 = {t1}")
+    target = GroundTarget(settings.target)
+    k, mode = len(pos), settings.altitude_mode
+    y = pack_state(np.asarray(pos, dtype=float), np.asarray(vel, dtype=float), 0.0, mode)
+    breaks = sorted({t0, t1, *[b for b in target.breakpoints(t1) if t0 < b < t1]})
+    for a, b in zip(breaks[:-1], breaks[1:]):
+        y = _solve(settings, target, k, a, b, y, np.array([a, b])).y[:, -1]
+    p, v, _ = unpack_states(y, k, mode)
+    return p.copy(), v.copy()
 
 
 def _fall(p0: np.ndarray, v0: np.ndarray, tau: np.ndarray, gravity: float) -> np.ndarray:
@@ -129,7 +222,8 @@ def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
     active = np.ones((grid.size, n), dtype=bool)
     ground = np.array([[x, y, 0.0] for x, y in settings.initial_positions_m])
     alive = list(range(n))
-    y = np.concatenate([ground.ravel(), np.zeros(3 * n), [0.0]])
+    mode = settings.altitude_mode
+    y = pack_state(ground, np.zeros((n, 3)), 0.0, mode)
     fail_at = {f.time_s: f.uav - 1 for f in settings.failures}
     failed: dict[int, tuple[float, np.ndarray, np.ndarray]] = {}
     # per failure-free tracking interval: samples of t, H, D, e, e_dot (for Eq. 3.123 and 3.129)
@@ -139,17 +233,11 @@ def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
     for t0, t1 in zip(breaks[:-1], breaks[1:]):
         k = len(alive)
         tracking = t0 >= settings.takeoff_s - EPS
-        rhs = _tracking_rhs(k, settings, target, target.segment(t0)) if tracking else _takeoff_rhs(k, settings)
         inside = np.nonzero((grid > t0 + EPS) & (grid < t1 - EPS))[0]
         t_eval = np.concatenate([[t0], grid[inside], [t1]])
-        sol = solve_ivp(rhs, (t0, t1), y, method="DOP853", t_eval=t_eval,
-                        rtol=settings.integrator.rtol, atol=settings.integrator.atol)
-        if not sol.success:
-            raise RuntimeError(f"integration failed on [{t0}, {t1}] s: {sol.message}")
+        sol = _solve(settings, target, k, t0, t1, y, t_eval)
         nfev += sol.nfev
-        states = sol.y.T
-        p = states[:, :3 * k].reshape(-1, k, 3)
-        v = states[:, 3 * k:6 * k].reshape(-1, k, 3)
+        p, v, dissipated = unpack_states(sol.y.T, k, mode)
         on_grid = np.concatenate([[np.isclose(grid, t0).any()], np.ones(inside.size, bool), [np.isclose(grid, t1).any()]])
         where = np.concatenate([[np.argmin(np.abs(grid - t0))], inside, [np.argmin(np.abs(grid - t1))]])
         pos[np.ix_(where[on_grid], alive)] = p[on_grid]
@@ -163,7 +251,7 @@ def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
                 e, e_dot = p[j] - (p_t + lift), v[j] - v_t
                 current["t"].append(t)
                 current["H"].append(lyapunov(e, e_dot, p[j], g))
-                current["D"].append(states[j, -1])
+                current["D"].append(dissipated[j])
                 current["e"].append(e)
                 current["e_dot"].append(e_dot)
                 current["dist"].append(pair_vectors(p[j])[1].min())
@@ -171,12 +259,11 @@ def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
         if t1 in fail_at:
             uav = fail_at[t1]
             slot = alive.index(uav)
-            pk = y[:3 * k].reshape(k, 3)
-            vk = y[3 * k:6 * k].reshape(k, 3)
+            pk, vk, d = unpack_states(y, k, mode)
             failed[uav] = (t1, pk[slot].copy(), vk[slot].copy())
             alive.pop(slot)
             keep = [s for s in range(k) if s != slot]
-            y = np.concatenate([pk[keep].ravel(), vk[keep].ravel(), [y[-1]]])
+            y = pack_state(pk[keep], vk[keep], float(d), mode)
     for uav, (t_f, p_f, v_f) in failed.items():
         after = grid > t_f + EPS
         pos[after, uav] = _fall(p_f, v_f, grid[after] - t_f, settings.gravity_mps2)
