@@ -11,6 +11,7 @@ from snakemake.settings.types import DeploymentMethod
 
 from mamp.repro.campaign import batch_spec, campaign_from_config, campaign_threads, check_campaign
 from mamp.repro.claims import load_claims, machine_dependent_scenarios
+from mamp.repro.sensitivity import sensitivity_plan
 from mamp.studies import (STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table, get_study,
                           scenario_threads, tier_studies)
 
@@ -81,6 +82,18 @@ TIER_STUDIES = tier_studies(config)
 # inputs when the tier builds the study (TIER_OUTPUTS, targets.smk).
 STUDY_EXTRAS = {study_id: [] for study_id in STUDY_MODULES}
 
+
+
+# ---- numeric personalities (config: sensitivity, sensitivity_set; rules: sensitivity.smk)
+SENSITIVITY = sensitivity_plan(config, TIER_STUDIES)
+PERSONALITIES = {p.name: p for p in SENSITIVITY.personalities}
+SENSITIVITY_ROOT = "results/sensitivity"
+SENSITIVITY_TABLES = [f"tables/sensitivity_{part}.{suffix}" for part in ("claims", "trajectories")
+                      for suffix in ("csv", "md")]
+
+
+def personality_run_files(name, study, scenario):
+    return [f"{SENSITIVITY_ROOT}/{name}/{study}/{scenario}/{f}" for f in RESULT_FILES]
 
 
 # ---- robustness campaigns (config: campaign, campaigns; rules: campaigns.smk)

@@ -5,17 +5,7 @@
 # runs of results/:
 #   snakemake sensitivity                                   the set sensitivity_set names (quick: in `all`)
 #   snakemake sensitivity --config sensitivity_set=full     every run of the tier under every personality
-from mamp.repro.sensitivity import sensitivity_plan
-
-SENSITIVITY = sensitivity_plan(config, TIER_STUDIES)
-PERSONALITIES = {p.name: p for p in SENSITIVITY.personalities}
-SENSITIVITY_ROOT = "results/sensitivity"
-SENSITIVITY_TABLES = [f"tables/sensitivity_{part}.{suffix}" for part in ("claims", "trajectories")
-                      for suffix in ("csv", "md")]
-
-
-def personality_run_files(name, study, scenario):
-    return [f"{SENSITIVITY_ROOT}/{name}/{study}/{scenario}/{f}" for f in RESULT_FILES]
+# (SENSITIVITY, PERSONALITIES and personality_run_files are in common.smk, beside the other input functions)
 
 
 rule simulate_personality:

@@ -331,7 +331,7 @@ def write_sensitivity_tables(plan: SensitivityPlan, tables: Mapping[str, pd.Data
     spread = claims_spread(tables)
     changed = machine_dependent_outcomes(spread)
     deviations = trajectory_deviations(reference_root, roots, plan.runs)
-    names = ", ".join(f"{p.name} ({p.about})" for p in plan.personalities)
+    names = "; ".join(f"`{p.name}`: {p.about}" for p in plan.personalities)
     header = (f"**Sensitivity to the machine** (set {plan.name}: {len(plan.runs)} runs under {len(roots)} "
               f"personalities beside the registered runs: {names})\n\n")
     written = []

@@ -23,6 +23,12 @@ set-resources:                   # per rule; campaign batches take their runtime
   simulate:
     mem_mb: 4000                 # the largest scenarios (octopus N = 1000, the NMPC scale sweep) hold big arrays
     runtime: 120
+  simulate_personality:          # the same runs as simulate, under a numeric personality (snakemake sensitivity)
+    mem_mb: 4000
+    runtime: 120
+  sensitivity_tables:
+    mem_mb: 2000
+    runtime: 15
   benchmark:
     mem_mb: 4000
     runtime: 60
