@@ -1087,9 +1087,9 @@ sensitivity:
       env: {OPENBLAS_CORETYPE: Prescott, NPY_DISABLE_CPU_FEATURES: X86_V3, ATEN_CPU_CAPABILITY: default}
       about: an x86-64 without AVX in every library at once
   sets:
-    quick:                         # make test: the runs whose claims moved most in the full sweep, two personalities
-      personalities: [sandybridge, generic]
-      runs: [omni/lmi, uav/matlab_2, uav/gazebo_2, consensus/asu]
+    quick:                         # make test: two personalities on the runs whose claims moved most in the sweep of
+      personalities: [sandybridge, generic]   # issue 25 (the literal LMI's gains, the UAV formations after a failure,
+      runs: [omni/lmi, uav/matlab_2, uav/gazebo_2, consensus/regulation_fast, consensus/regulation_slow]  # closed forms)
     full:                          # make sensitivity: every run of the tier under every personality
       personalities: [sandybridge, prescott, numpy_baseline, torch_default, threads_2, perturbed, generic]
       runs: tier
