@@ -10,6 +10,7 @@ import sys
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -126,12 +127,22 @@ def test_numpy_s_silent_ignoring_of_feature_names_stops_a_personality_run(tmp_pa
 
     if not __cpu_features__.get("AVX2"):
         pytest.skip("this CPU has no AVX2: numpy dispatches nothing above its baseline")
-    out = subprocess.run([sys.executable, "-m", "mamp", "run", "omni", "lmi", "--outdir", str(tmp_path),
-                          "--personality", "numpy_avx2"], capture_output=True, text=True,
-                         env=_run_env(NPY_DISABLE_CPU_FEATURES="AVX2,FMA3"))
+    config = load_config()
+    config["sensitivity"]["personalities"]["numpy_avx2"] = {"env": {"NPY_DISABLE_CPU_FEATURES": "AVX2,FMA3"},
+                                                             "about": "the feature names of numpy 1.x"}
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(config))
+    run = [sys.executable, "-m", "mamp", "run", "omni", "lmi", "--outdir", str(tmp_path), "--config", str(path),
+           "--personality", "numpy_avx2"]
+    out = subprocess.run(run, capture_output=True, text=True, env=_run_env(NPY_DISABLE_CPU_FEATURES="AVX2,FMA3"))
     assert out.returncode == 2
     assert "numpy still dispatches" in out.stderr and "X86_V3" in out.stderr
     assert not (tmp_path / "omni").exists()
+    # the personality's settings must be in the environment: a run that forgot them is refused
+    out = subprocess.run(run, capture_output=True, text=True, env=_run_env(NPY_DISABLE_CPU_FEATURES="X86_V3"))
+    assert out.returncode == 2 and "needs {'NPY_DISABLE_CPU_FEATURES': 'AVX2,FMA3'}" in out.stderr
+    out = subprocess.run(run[:-1] + ["nobody"], capture_output=True, text=True, env=_run_env())
+    assert out.returncode == 2 and "unknown personality 'nobody'" in out.stderr
 
 
 def test_a_personality_run_records_the_kernels_it_ran_on(tmp_path):

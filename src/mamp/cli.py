@@ -49,6 +49,22 @@ def parse_overrides(items: Sequence[str]) -> dict[str, object]:
     return overrides
 
 
+def personality_settings(name: str, config_path: Path | None) -> dict[str, str]:
+    """The environment settings of the configured personality ``name``, which must be those of this process
+    (``snakemake sensitivity`` sets them); the user's other variables are recorded, not checked."""
+    from mamp.repro.sensitivity import PersonalityError, personalities_from_config
+
+    known = personalities_from_config(load_config(config_path)["sensitivity"])
+    if name not in known:
+        raise PersonalityError(f"unknown personality {name!r}; config sensitivity.personalities has {sorted(known)}")
+    settings = dict(known[name].env)
+    unset = {key: value for key, value in settings.items() if os.environ.get(key) != value}
+    if unset:
+        raise PersonalityError(f"personality {name!r} needs {unset} in the environment, which has "
+                               f"{ {key: os.environ.get(key) for key in unset} } (snakemake sensitivity sets them)")
+    return settings
+
+
 def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], config_path: Path | None,
                  outdir: Path | None, params_json: str | None = None, progress_interval_s: float = 10.0,
                  personality: str | None = None, perturb_initial: float = 0.0
@@ -68,8 +84,7 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     (``Study.initial_state``) by ``1 + perturb_initial u``, u uniform in [-1, 1], seeded by the scenario. The
     provenance keeps the registered parameters and records the perturbation beside them.
     """
-    from mamp.repro.sensitivity import (PersonalityError, numeric_environment, perturb_initial_state,
-                                        personality_problems)
+    from mamp.repro.sensitivity import PersonalityError, numeric_environment, perturb_initial_state, personality_problems
 
     if params_json is not None:
         base = json.loads(params_json)
@@ -88,8 +103,9 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
         if not study.initial_state:
             raise MampError(f"study {study_id!r} declares no initial state (Study.initial_state) to perturb")
         simulated = perturb_initial_state(params, study.initial_state, perturb_initial, f"{study_id}/{scenario}")
+    settings = personality_settings(personality, config_path) if personality is not None else {}
     if personality is not None:  # checked before the run: a personality that did nothing would look robust
-        problems = personality_problems(os.environ, numeric_environment())
+        problems = personality_problems(settings, numeric_environment())
         if problems:
             raise PersonalityError(f"personality {personality!r}: " + "; ".join(problems))
     start = time.perf_counter()
@@ -101,7 +117,7 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     record["numeric"] = {**numeric_environment(), "personality": personality,
                          "perturb_initial": {"relative": perturb_initial, "keys": list(study.initial_state)}
                          if perturb_initial else None}
-    if personality is not None and (problems := personality_problems(os.environ, record["numeric"])):
+    if personality is not None and (problems := personality_problems(settings, record["numeric"])):
         raise PersonalityError(f"personality {personality!r} after the run: " + "; ".join(problems))
     record["elapsed_s"] = round(elapsed, 3)  # wall time of the simulation: `mamp list` shows it
     result = SimulationResult(result.arrays, result.metrics, result.trajectory, record)
