@@ -110,7 +110,8 @@ def test_every_registered_scenario_hashes_alike_on_the_workflow_route():
 
     ours, snakemakes = load_config(), load_configfile(str(paths.config_file()))
     for study, section in ours.items():
-        if study in ("tier", "tiers", "campaign", "campaigns"):  # not studies: the tiers, the campaigns' size and definitions
+        if study in ("tier", "tiers", "campaign", "campaigns", "sensitivity_set", "sensitivity"):  # not studies: the
+            # tiers, the campaigns' size and definitions, the numeric personalities
             continue
         for scenario in section["scenarios"]:
             registered = scenario_params(ours, study, scenario)

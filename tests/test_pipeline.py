@@ -134,7 +134,7 @@ def test_every_figure_and_table_has_a_named_target(root):
 def test_every_rule_file_is_shared_or_a_study_s(root):
     """The Snakefile includes workflow/rules/<id>.smk only for a registered study id: a misnamed file would be
     silently left out, so every other file there is one of the shared ones."""
-    shared = {"common.smk", "targets.smk", "campaigns.smk", "claims.smk"}
+    shared = {"common.smk", "targets.smk", "campaigns.smk", "claims.smk", "sensitivity.smk"}
     for path in (root / "workflow" / "rules").glob("*.smk"):
         assert path.name in shared or path.stem in STUDY_MODULES, f"{path.name} is neither shared nor a study's"
 

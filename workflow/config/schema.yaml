@@ -2,8 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the mamp pipeline. Every key is required; unknown keys are errors.
 type: object
 additionalProperties: false
-required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_cbf, nmpc_lbf, tier, tiers, campaign, campaigns,
-           sensitivity_set, sensitivity]
+required: [consensus, omni, uav, quaternion, octopus, nmpc_pose, nmpc_cbf, nmpc_lbf, tier, tiers, campaign, campaigns, sensitivity_set, sensitivity]
 properties:
   tier:
     description: Which studies `snakemake all` builds, `all` or a name of `tiers` (make test passes --config tier=quick).
