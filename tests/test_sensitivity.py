@@ -152,7 +152,8 @@ def test_a_personality_run_records_the_kernels_it_ran_on(tmp_path):
     assert out.returncode == 0, out.stderr
     record = json.loads((tmp_path / "uav" / "exp_one_uav" / "provenance.json").read_text())
     numeric = record["numeric"]
-    assert numeric["personality"] == "sandybridge" and numeric["env"] == {"OPENBLAS_CORETYPE": "Sandybridge"}
+    # the personality's setting; the user's other variables (make test under another personality) are recorded too
+    assert numeric["personality"] == "sandybridge" and numeric["env"]["OPENBLAS_CORETYPE"] == "Sandybridge"
     assert set(numeric["openblas"].values()) == {"Sandybridge"}
     assert numeric["perturb_initial"] == {"relative": 1e-12, "keys": ["initial_positions_m"]}
     # the registered parameters stay in the provenance: the run is the registered scenario, perturbed
