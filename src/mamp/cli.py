@@ -103,10 +103,10 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
         if not study.initial_state:
             raise MampError(f"study {study_id!r} declares no initial state (Study.initial_state) to perturb")
         simulated = perturb_initial_state(params, study.initial_state, perturb_initial, f"{study_id}/{scenario}")
-    settings = personality_settings(personality, config_path) if personality is not None else {}
+    settings: dict[str, str] = {}
     if personality is not None:  # checked before the run: a personality that did nothing would look robust
-        problems = personality_problems(settings, numeric_environment())
-        if problems:
+        settings = personality_settings(personality, config_path)
+        if problems := personality_problems(settings, numeric_environment()):
             raise PersonalityError(f"personality {personality!r}: " + "; ".join(problems))
     start = time.perf_counter()
     with progress.reporting(f"{study_id}/{scenario}", interval_s=progress_interval_s):

@@ -334,7 +334,6 @@ def write_sensitivity_tables(plan: SensitivityPlan, tables: Mapping[str, pd.Data
     names = "; ".join(f"`{p.name}`: {p.about}" for p in plan.personalities)
     header = (f"**Sensitivity to the machine** (set {plan.name}: {len(plan.runs)} runs under {len(roots)} "
               f"personalities beside the registered runs: {names})\n\n")
-    written = []
     claims_csv, claims_md = paths.table_file("sensitivity_claims", "csv", root), paths.table_file(
         "sensitivity_claims", "md", root)
     claims_csv.parent.mkdir(parents=True, exist_ok=True)
@@ -356,5 +355,4 @@ def write_sensitivity_tables(plan: SensitivityPlan, tables: Mapping[str, pd.Data
     traj_md.write_text(header + ("No trajectories.\n" if deviations.empty else
                                  deviations.sort_values("relative_deviation", ascending=False)
                                  .to_markdown(index=False, floatfmt=".3g") + "\n"))
-    written += [claims_csv, claims_md, traj_csv, traj_md]
-    return written, changed
+    return [claims_csv, claims_md, traj_csv, traj_md], changed
