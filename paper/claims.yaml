@@ -54,11 +54,11 @@
   statement: K = 0.764 brings the tip into the gamma-ball faster than K = 0.0382.
   paper: faster
   unit: time ratio slow / fast
-  kind: qualitative
+  kind: identity
   metric: "{regulation_slow:gamma_entry_time_s} / {regulation_fast:gamma_entry_time_s}"
   band: {min: 1.0}
   band_reason: The paper gives no times; the predicate is that the ratio exceeds 1 (Eq. 2.37 predicts 0.764 / 0.0382 = 20 from the same start).
-  note: Same initial configuration and target for both gains (chosen; not given).
+  note: "Same initial configuration and target for both gains (chosen; not given). An identity since issue 26: the implemented closed loop gives E' = -K E (Eq. 2.24) from any start, so the entry time is -(1/K) log(gamma / ||E0||) (Eq. 2.37) and the ratio is 0.764 / 0.0382 = 20 by construction; it cannot fail unless the integration does, and the dwell claims already check Eq. 2.37."
 
 - id: consensus.consensus_rate_slow
   study: consensus
@@ -162,15 +162,46 @@
   statement: "For K < lambda2 the link lengths converge to their common value without overshoot (the text's contrast between K = 0.0382 < lambda2, where the links undergo similar changes, and K = 0.764 > lambda2, with overshoots), checked over K / lambda2 in [0.05, 0.95] and six starts."
   paper: 0
   unit: runs with K < lambda2 in which a link overshoots
-  kind: qualitative
+  kind: target
   metric: overshoot_sweep:overshooting_runs_below_lambda2
   band: {equals: 0}
   band_reason: "The statement is about the regime K < lambda2, not one gain or one start, so it is checked on every run of the sweep with K < lambda2 (5-segment robot, the Fig. 2.4 start and five seeded starts). Overshoot has its control meaning, the only basis the text gives: a link's length passes its final value p_d / N (on the side away from its start) by more than a numerical tolerance, 1e-6 of the final length (integration error is below 1e-9)."
-  note: tables/table_2_overshoot_region gives every run of the sweep (K / lambda2 from 0.05 to 5) and the region where the statement holds. Before issue 16 this was checked at K = 0.0382 from one start with a 5 % excursion threshold that had no stated basis.
+  note: tables/table_2_overshoot_region gives every run of the sweep (K / lambda2 from 0.05 to 5) and the region where the statement holds. Before issue 16 this was checked at K = 0.0382 from one start with a 5 % excursion threshold that had no stated basis. A target since issue 26, a generalisation the text does not make (it speaks of its two runs); the text's literal statement on its K = 0.0382 run is consensus.similar_length_changes_slow.
+  repaired_by: [consensus.similar_length_changes_slow]
   known_failure:
-    reason: 'The tip moves on the straight line of Eq. 2.35 from its start to p_d whatever K. For K much smaller than lambda2 the consensus keeps every chord near tip / N, so every length follows ||tip|| / N and passes below ||p_d|| / N whenever that straight path passes closer to the base than p_d: four of the six starts (the Fig. 2.4 start among them, by 2.2 % on every link) overshoot at every K < lambda2. The other two overshoot as K nears lambda2, where the forced modes of Eq. 2.28, weighted K / (lambda_j - K), grow on the leader link. So at least the 44 runs of the four dipping starts (4 x 11 gains below lambda2) overshoot, at most all 66.'
+    cause: reproduction
+    choice: reading
+    reason: 'Our reading of the text as a statement over every gain and start (the text speaks of its two runs). The tip moves on the straight line of Eq. 2.35 from its start to p_d whatever K. For K much smaller than lambda2 the consensus keeps every chord near tip / N, so every length follows ||tip|| / N and passes below ||p_d|| / N whenever that straight path passes closer to the base than p_d: four of the six starts (the Fig. 2.4 start among them, by 2.2 % on every link) overshoot at every K < lambda2. The other two overshoot as K nears lambda2, where the forced modes of Eq. 2.28, weighted K / (lambda_j - K), grow on the leader link. So at least the 44 runs of the four dipping starts (4 x 11 gains below lambda2) overshoot, at most all 66.'
     evidence: tests/test_consensus_overshoot.py::test_straight_tip_path_makes_the_links_pass_their_final_value_for_k_below_lambda2
     expected: {min: 44, max: 66}
+
+- id: consensus.similar_length_changes_slow
+  study: consensus
+  where: Sec. 2.1.4, Figs 2.4 and 2.7
+  statement: With K = 0.0382 < lambda2 the links of the robot undergo similar changes in their lengths as the tip gradually approaches the target.
+  paper: similar
+  unit: largest spread of the links' length changes / final length
+  kind: qualitative
+  metric: regulation_slow:length_change_spread_rel
+  band: {max: 0.05}
+  band_reason: "Written from the text before the metric was computed (issue 26; the per-link overshoots of this run, 2.2 % each, were known from the registry). The text contrasts this run's similar changes with the K = 0.764 run's disparities and two large overshoots, so one yardstick serves both: the changes L_i(t) - L_i(0) are similar when at no time two links differ by what the text calls large, 5 % of the final length p_d / N (errata: large_overshoot_threshold, the 5 % settling band). A spread above it is a disparity a reader of Fig. 2.4 would see."
+  note: "The literal statement on the run the text speaks of (the sweep of consensus.no_overshoot_below_lambda2 is a target). max over t of (max_i - min_i) of L_i(t) - L_i(0), over ||p_d|| / N. The orientations are left out (errata): from a bent start every link must turn by a different angle to reach Eq. 2.33's common direction."
+  readings:
+    target_ahead:
+      metric: regulation_slow_ahead:length_change_spread_rel
+      note: The same run from the start of issue 26, the target one link ahead of the tip along link 5 (errata; scenario regulation_slow_ahead), so the claims of the Fig. 2.4-2.8 runs are shown under both starts.
+      known_failure:
+        cause: undecided
+        settle: The start and target of Figs 2.4 and 2.7 (not given).
+        reason: 'The same two parts of Eq. (2.28) from the same bent arc (start transient 3.7 %, forced modes of a 1-cm E_0) give 6.3 %, above the 5 % yardstick and 6 times smaller than the K = 0.764 run from this start (38 %).'
+        evidence: tests/test_consensus_overshoot.py::test_length_change_spread_by_eq_2_28_is_the_start_transient_plus_the_forced_modes
+        expected: {min: 0.055, max: 0.072}
+  known_failure:
+    cause: undecided
+    settle: The start and target of Figs 2.4 and 2.7 (not given); the figure's five length curves would show the spread directly.
+    reason: 'By Eq. (2.28) the spread of the length changes has two parts, the decay of the start''s disagreement (our bent arc: 4.6 % of the final length by itself) and the forced modes, weighted K / (lambda_j - K) times E_0 on the leader, which our ||E_0|| of 3.2 final lengths makes as large again: 9.0 % in all, above the 5 % yardstick, though 5.6 times smaller than the K = 0.764 run''s 50 %, so the text''s contrast holds as a comparison. Whether the text''s own start kept it below 5 % depends on that start and target.'
+    evidence: tests/test_consensus_overshoot.py::test_length_change_spread_by_eq_2_28_is_the_start_transient_plus_the_forced_modes
+    expected: {min: 0.08, max: 0.1}
 
 - id: consensus.two_overshoots_above_lambda2
   study: consensus
@@ -184,8 +215,20 @@
   band_reason: "The count depends on the unknown initial configuration; the predicate is the text's count of two. Overshoot in its control meaning (the text gives no other basis): the length passes its final value, on the side away from its start, by more than the numerical tolerance 1e-6 of the final length; \"large\" has no stated threshold, so every overshoot above the tolerance counts."
   alternatives:
     excursion_over_5_percent: regulation_fast:excursion_count
-  note: "Same configuration and target as for K = 0.0382. The alternative is the former reading (the length leaves the range between its initial and final value by more than 5 % of the final length), reported, never used to pass."
+  note: "Same configuration and target as for K = 0.0382. The alternative is the former reading (the length leaves the range between its initial and final value by more than 5 % of the final length), reported, never used to pass. Since issue 26 the repair rows count only large overshoots, beyond the 5 % settling band of the final length (errata), on our start and on the start with the target ahead of link 5."
+  readings:
+    large_overshoots:
+      metric: regulation_fast:large_overshoot_count
+      note: Overshoot in its control meaning (passing p_d / N), counted when it exceeds 5 % of the final length, the conventional settling band (config large_overshoot_threshold; errata, issue 26). The 5 % is the project's first threshold (walking skeleton 5e14df4, 2026-12-12), kept; the excursion metric of excursion_over_5_percent (registered in f9a6d96, 2026-12-16) is not adopted, as it also counts links that come back from their own side.
+    target_ahead_large_overshoots:
+      metric: regulation_fast_ahead:large_overshoot_count
+      note: The large-overshoot count from the start of issue 26, the target one link ahead of the tip along link 5 (errata; scenario regulation_fast_ahead); threshold written before this run.
+    target_ahead:
+      metric: regulation_fast_ahead:overshoot_count
+      note: The registered reading (every overshoot above the 1e-6 tolerance) from the start of issue 26 (scenario regulation_fast_ahead), to show what the start alone changes.
   known_failure:
+    cause: reproduction
+    choice: threshold
     reason: 'Every link passes its final value: links 4 and 5, next to the leader (the only segment that sees E, Eq. 2.5), by far more than the 2.2 % dip of the straight tip path (Eq. 2.35), links 1 to 3, which follow the mean chord tip / N, by less than that dip but above the numerical tolerance. The text''s "two" are the two large ones; with no stated threshold for "large", the small ones count too, so three to five links overshoot.'
     evidence: tests/test_consensus_overshoot.py::test_fast_run_passes_final_value_on_every_link_by_eq_2_28
     expected: {min: 3, max: 5}
@@ -200,8 +243,14 @@
   metric: regulation_fast:largest_elongation_link
   band: {equals: 5}
   band_reason: "Written before the run. The text singles out the fifth link as the one that elongates; the predicate is that link 5 has the largest elongation of the five links, elongation being max over t of (length - initial length) / initial length, and that it is positive (the metric is 0 when no link grows beyond its initial length by more than 1e-6)."
-  note: Initial configuration and target are chosen (errata); the elongation of every link is in the metrics (elongation_link_i).
+  note: Initial configuration and target are chosen (errata); the elongation of every link is in the metrics (elongation_link_i). Since issue 26 the repair row runs the start of the text's mechanism, the target one link ahead of the tip along link 5.
+  readings:
+    target_ahead:
+      metric: regulation_fast_ahead:largest_elongation_link
+      note: The same start with the target one link length ahead of the tip along link 5, p_d = tip_0 + 1 cm P_5 / ||P_5|| (errata, issue 26; scenario regulation_fast_ahead), so that P_N . (p_d - tip_0) > 0 as the text's fifth-link elongation needs (Eq. 2.5).
   known_failure:
+    cause: reproduction
+    choice: start
     reason: 'Only segment N sees the error (Eq. 2.5), so for K > lambda2 the last link changes length first along P_N . (p_d - tip_0). From our chosen start the target lies behind the last link (that product is negative) and every link starts longer than p_d / N (1 cm against 0.82 cm), so no link ever grows beyond its initial length: link 5 contracts most instead. The same start with a target ahead of the last link makes link 5 elongate most, as the text says; the dissertation''s start is not given.'
     evidence: tests/test_consensus_overshoot.py::test_last_link_contracts_when_the_target_lies_behind_it_and_elongates_when_ahead
     expected: {equals: 0}
@@ -222,8 +271,20 @@
     spacing_1mm: asu_spacing:rmse_cm_at_0.1cm
     spacing_5mm: asu_spacing:rmse_cm_at_0.5cm
     spacing_10mm: asu_spacing:rmse_cm_at_1cm
-  note: "RMSE per letter of the tip path (arc-length samples) against the exact letter outline, averaged over A, S and U; transits between letters excluded. Before issue 16 this claim checked the bound RMSE <= 0.16 % of the length instead of the number. The alternatives are other readings of the RMSE and other spacings, reported beside the claim, never used to pass."
+  note: "RMSE per letter of the tip path (arc-length samples) against the exact letter outline, averaged over A, S and U; transits between letters excluded. Before issue 16 this claim checked the bound RMSE <= 0.16 % of the length instead of the number. The alternatives are other readings of the RMSE and other spacings, reported beside the claim, never used to pass. Since issue 26 the spacing is a reading picked by the rule (errata): the repair row gamma_sag."
+  readings:
+    gamma_sag:
+      metric: asu_gamma_sag:rmse_mean_cm
+      note: Spacing s = sqrt(8 R gamma) = 2.83 mm, the largest whose chords stay within gamma, the "acceptable tracking error" of Eq. 2.7's definition, on the tightest arc of our letters (R = 1 cm); corners kept as points (errata, issue 26; scenario asu_gamma_sag).
+      known_failure:
+        cause: undecided
+        settle: The number of points and the letters of Fig. 2.9 (its image, which we do not have, would give both).
+        reason: 'Under this reading the chords stay within gamma of the letters and the tip within gamma of the chords (Eq. 2.35), so no tip sample lies farther than 2 gamma = 0.02 cm from the letters, whatever their shape: the paper''s 0.024 cm is out of reach, and so is anything above 0.012 cm: the chord RMSE is 0.0036 cm and the tip''s offset from each chord falls linearly from at most gamma to 0 (RMS gamma / sqrt(3) = 0.0058 cm), 0.0094 cm at most together. The paper''s value says its chords left the acceptable tracking error, at a spacing of 5 to 10 mm for our letters; which spacing and letters it used is not given.'
+        evidence: tests/test_consensus_asu.py::test_gamma_sag_spacing_keeps_every_chord_within_gamma_so_the_rmse_stays_below_2_gamma
+        expected: {min: 0.0036, max: 0.0119}
   known_failure:
+    cause: reproduction
+    choice: reading
     reason: 'At the pre-registered 2-mm spacing the tip cuts the chords between the points of P (straight lines between gamma-balls, Eq. 2.35), so its RMSE against our letters is the chords'' sag on the 1-cm arcs of S and U (s^2 / 8R = 0.005 cm at most, about 0.002 cm averaged over the three letters by geometry alone) plus at most gamma = 0.01 cm of offset: 0.001-0.012 cm, below the factor-two band around 0.024 cm. The same geometry puts 0.024 cm between spacings of 5 and 10 mm for our letters; the dissertation gives neither its spacing nor its letters.'
     evidence: tests/test_consensus_asu.py::test_chord_sag_puts_the_2mm_rmse_far_below_the_paper_and_the_spacing_decides
     expected: {min: 0.001, max: 0.012}
@@ -238,8 +299,20 @@
   metric: asu:rmse_mean_percent_of_length
   band: {min: 0.08, max: 0.32}
   band_reason: "Written before the run. The same measurement as consensus.asu_rmse divided by the 15-cm initial length (0.024 / 15 = 0.16 %), so the same factor-of-two band for the same reasons (letters, spacing and RMSE definition not given)."
-  note: The text states "0.16 %" as the value of the error ("only 0.16 %"), not as a bound, so no separate bound claim.
+  note: The text states "0.16 %" as the value of the error ("only 0.16 %"), not as a bound, so no separate bound claim. Since issue 26 the spacing is a reading picked by the rule (errata), the repair row gamma_sag.
+  readings:
+    gamma_sag:
+      metric: asu_gamma_sag:rmse_mean_percent_of_length
+      note: The spacing read from gamma's definition, s = sqrt(8 R gamma) = 2.83 mm (as consensus.asu_rmse@gamma_sag; errata, issue 26; scenario asu_gamma_sag).
+      known_failure:
+        cause: undecided
+        settle: The number of points and the letters of Fig. 2.9.
+        reason: 'The same measurement as consensus.asu_rmse@gamma_sag over the 15-cm length: 0.0036-0.0119 cm is 0.024-0.079 %, below the band around 0.16 % (and 2 gamma = 0.13 % bounds every sample).'
+        evidence: tests/test_consensus_asu.py::test_gamma_sag_spacing_keeps_every_chord_within_gamma_so_the_rmse_stays_below_2_gamma
+        expected: {min: 0.024, max: 0.079}
   known_failure:
+    cause: reproduction
+    choice: reading
     reason: 'The same measurement as consensus.asu_rmse over the 15-cm length: the chord sag of the 2-mm spacing plus at most gamma gives 0.001-0.012 cm, that is 0.0067-0.08 % of 15 cm, below the factor-two band around 0.16 %.'
     evidence: tests/test_consensus_asu.py::test_chord_sag_puts_the_2mm_rmse_far_below_the_paper_and_the_spacing_decides
     expected: {min: 0.0067, max: 0.08}
@@ -274,11 +347,11 @@
   statement: Between two points the tip moves in a straight line from within gamma of the first to the second, so it never leaves a gamma-tube around the polyline through P.
   paper: within gamma = 1e-4 m
   unit: m
-  kind: qualitative
+  kind: identity
   metric: asu:max_deviation_polyline_m
   band: {max: 1.0001e-4}
   band_reason: The tip obeys E' = -K E (Eq. 2.34), a straight line to the target; gamma = 1e-4 m bounds the offset at each switch, plus 0.01 % for integration and resampling.
-  note: Distance of arc-length samples of the tip path to the polyline through the points of each letter. gamma is a parameter of the text, not a stated result, so the claim is Eq. 2.35's straight-line motion checked as a predicate (kind qualitative since issue 16).
+  note: Distance of arc-length samples of the tip path to the polyline through the points of each letter. gamma is a parameter of the text, not a stated result, so the claim is Eq. 2.35's straight-line motion checked as a predicate (kind qualitative since issue 16). An identity since issue 26, since E' = -K E (Eq. 2.34) makes the tip move on the straight line from its position at the switch to the next point, whatever the points, so the tube holds by construction of our closed loop.
 
 - id: consensus.rmse_grows_with_spacing
   study: consensus
@@ -339,8 +412,10 @@
   metric: circle:classical_pose_max
   band: {abs: 0.005}
   band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other readings of the grid (readings table; 64 readings since issue 26 added the on-trajectory window, those without a window left out); they are shown, never used to pass. The measured-error reading of Eq. 3.10-3.11 is judged in the reading row measured. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
   known_failure:
+    cause: undecided
+    settle: "Which cycle (and which error signal) the dashed line of Fig. 3.4a covers: the figure's data or the author's script. 0.62 m is the maximum of cycle 3 (0.619 m in our run, true errors), which both stated criteria count as the approach (settled: cycle 6; on-trajectory: cycle 4, its noise-free approach is above the 0.180-m pose-noise bound until after 18.85 s); after the approach the m = 1 kg readings from the origin give 0.36-0.56 m (true or measured, settled or on-trajectory window; reading row measured: 0.412 m)."
     reason: "The paper's 0.62 m is the maximum of cycle 3 (0.619 m in our run), still inside the classical transient: the slow classical loop (poles -0.125 +- 0.70j) drops the per-cycle maximum by 36 % to the next cycle. Past the transient (the settled window, cycle 6, from 37.7 s) the error is the steady state of the sinusoids of Eq. 3.19 (the reference drops out for M = I) plus what is left of the transient: closed form (phasors plus exp(A_cl t), no simulation) steady-state maximum 0.361 m, transient at most 0.030 m there, so 0.33-0.39 m."
     evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
     expected: {min: 0.33, max: 0.40}
@@ -390,6 +465,27 @@
     m2.5_mass_reference_measured_settled: readings:circle_classical_pose__m2.5_mass_reference_measured_settled
     m2.5_mass_reference_measured_second_cycle: readings:circle_classical_pose__m2.5_mass_reference_measured_second_cycle
     m2.5_mass_reference_measured_last_cycle: readings:circle_classical_pose__m2.5_mass_reference_measured_last_cycle
+    m1_printed_origin_true_on_trajectory: readings:circle_classical_pose__m1_printed_origin_true_on_trajectory
+    m1_printed_reference_true_on_trajectory: readings:circle_classical_pose__m1_printed_reference_true_on_trajectory
+    m1_printed_reference_measured_on_trajectory: readings:circle_classical_pose__m1_printed_reference_measured_on_trajectory
+    m1_mass_origin_true_on_trajectory: readings:circle_classical_pose__m1_mass_origin_true_on_trajectory
+    m1_mass_origin_measured_on_trajectory: readings:circle_classical_pose__m1_mass_origin_measured_on_trajectory
+    m1_mass_reference_true_on_trajectory: readings:circle_classical_pose__m1_mass_reference_true_on_trajectory
+    m1_mass_reference_measured_on_trajectory: readings:circle_classical_pose__m1_mass_reference_measured_on_trajectory
+    m2.5_printed_reference_true_on_trajectory: readings:circle_classical_pose__m2.5_printed_reference_true_on_trajectory
+    m2.5_printed_reference_measured_on_trajectory: readings:circle_classical_pose__m2.5_printed_reference_measured_on_trajectory
+    m2.5_mass_reference_true_on_trajectory: readings:circle_classical_pose__m2.5_mass_reference_true_on_trajectory
+    m2.5_mass_reference_measured_on_trajectory: readings:circle_classical_pose__m2.5_mass_reference_measured_on_trajectory
+  readings:
+    measured:
+      metric: "circle:classical_pose_max_measured_on_trajectory"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
+      known_failure:
+        cause: undecided
+        settle: "Which error signal and which cycle the author plotted (the data of Figs 3.4 and 3.6 or the author's script): at m = 1 kg the measured errors of Eq. 3.10-3.11 give none of the eight maxima within its band, the true errors two (the bowtie classical pair)."
+        reason: "Closed form (steady state of the sinusoids of Eq. 3.19 plus the noise n of the measured signal, plus the decaying transient; no simulation, no window code of mamp): on the trajectory from cycle 4 (25.1 s), maximum 0.412 m, between the steady-state maximum less and plus what is left of the approach (0.32-0.57 m); the paper's 0.62 m is the maximum of cycle 3 (0.619 m, true errors), which is still the approach by this criterion."
+        evidence: tests/test_omni_registry.py::test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise
+        expected: {min: 0.31, max: 0.58}
 
 - id: omni.circle_classical_twist
   study: omni
@@ -401,8 +497,10 @@
   metric: circle:classical_twist_max
   band: {abs: 0.005}
   band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other readings of the grid (readings table; 64 readings since issue 26 added the on-trajectory window, those without a window left out); they are shown, never used to pass. The measured-error reading of Eq. 3.10-3.11 is judged in the reading row measured. Two readings (m = 2.5 kg, mass feedforward, start at the origin, true or measured errors) have no settled window for the classical circle run (its transient still drops by more than 5 % per cycle at 50 s) and are left out of the alternatives."
   known_failure:
+    cause: undecided
+    settle: "The error signal and the cycle of Fig. 3.4a (the figure's data or the author's script): no reading of the 64 of the grid gives 0.27 m/s within the band (nearest 0.238 m/s, m = 2.5 kg, mass feedforward, true errors, last cycle); after the approach the m = 1 kg readings from the origin give 0.16-0.17 m/s with the true errors and 0.42-0.45 m/s with the measured ones (reading row measured: 0.450 m/s)."
     reason: "Past the transient (settled window from 37.7 s) the classical twist error is the steady state of the sinusoids of Eq. 3.19 (the reference drops out for M = I) plus what is left of the transient: closed form (phasors plus exp(A_cl t), no simulation) steady-state maximum 0.142 m/s, transient at most 0.022 m/s there, so 0.12-0.16 m/s; no post-transient cycle reaches the paper's 0.27 m/s (cycle 2, in the transient, has 0.57 m/s, cycle 3 0.21 m/s)."
     evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
     expected: {min: 0.11, max: 0.17}
@@ -452,6 +550,27 @@
     m2.5_mass_reference_measured_settled: readings:circle_classical_twist__m2.5_mass_reference_measured_settled
     m2.5_mass_reference_measured_second_cycle: readings:circle_classical_twist__m2.5_mass_reference_measured_second_cycle
     m2.5_mass_reference_measured_last_cycle: readings:circle_classical_twist__m2.5_mass_reference_measured_last_cycle
+    m1_printed_origin_true_on_trajectory: readings:circle_classical_twist__m1_printed_origin_true_on_trajectory
+    m1_printed_reference_true_on_trajectory: readings:circle_classical_twist__m1_printed_reference_true_on_trajectory
+    m1_printed_reference_measured_on_trajectory: readings:circle_classical_twist__m1_printed_reference_measured_on_trajectory
+    m1_mass_origin_true_on_trajectory: readings:circle_classical_twist__m1_mass_origin_true_on_trajectory
+    m1_mass_origin_measured_on_trajectory: readings:circle_classical_twist__m1_mass_origin_measured_on_trajectory
+    m1_mass_reference_true_on_trajectory: readings:circle_classical_twist__m1_mass_reference_true_on_trajectory
+    m1_mass_reference_measured_on_trajectory: readings:circle_classical_twist__m1_mass_reference_measured_on_trajectory
+    m2.5_printed_reference_true_on_trajectory: readings:circle_classical_twist__m2.5_printed_reference_true_on_trajectory
+    m2.5_printed_reference_measured_on_trajectory: readings:circle_classical_twist__m2.5_printed_reference_measured_on_trajectory
+    m2.5_mass_reference_true_on_trajectory: readings:circle_classical_twist__m2.5_mass_reference_true_on_trajectory
+    m2.5_mass_reference_measured_on_trajectory: readings:circle_classical_twist__m2.5_mass_reference_measured_on_trajectory
+  readings:
+    measured:
+      metric: "circle:classical_twist_max_measured_on_trajectory"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
+      known_failure:
+        cause: undecided
+        settle: "Which error signal and which cycle the author plotted (the data of Figs 3.4 and 3.6 or the author's script): at m = 1 kg the measured errors of Eq. 3.10-3.11 give none of the eight maxima within its band, the true errors two (the bowtie classical pair)."
+        reason: "Closed form (steady state of the sinusoids of Eq. 3.19 plus the noise n of the measured signal, plus the decaying transient; no simulation, no window code of mamp): on the trajectory from cycle 4 (25.1 s), maximum 0.450 m/s (0.34-0.58 m/s): the twist noise of Eq. 3.19 (0.25 sin 4t, 0.25 sin 2t) passes straight into the measured twist error, which the slow classical loop cannot follow."
+        evidence: tests/test_omni_registry.py::test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise
+        expected: {min: 0.33, max: 0.59}
 
 - id: omni.circle_hinf_eq_3_20_pose
   study: omni
@@ -463,8 +582,10 @@
   metric: circle:hinf_eq_3_20_pose_max
   band: {abs: 0.05}
   band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other readings of the grid (readings table; 64 readings since issue 26 added the on-trajectory window, those without a window left out); they are shown, never used to pass. The measured-error reading of Eq. 3.10-3.11 is judged in the reading row measured."
   known_failure:
+    cause: undecided
+    settle: "The robot's mass and inertia (not given) or the author's data: every reading of the 64 of the grid gives 0.15-0.35 m (nearest 0.152 m, m = 2.5 kg, mass feedforward, start on the reference, true errors, last cycle); for M = I the true error's floor is the pose noise passed by the fast loop (closed form 0.154-0.158 m), and the measured errors of Eq. 3.10-3.11 (reading row measured) give 0.237 m."
     reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.154-0.157 m in the settled window (from 18.85 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
     evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
     expected: {min: 0.154, max: 0.158}
@@ -516,6 +637,31 @@
     m2.5_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_settled
     m2.5_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_second_cycle
     m2.5_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_last_cycle
+    m1_printed_origin_true_on_trajectory: readings:circle_hinf_eq_3_20_pose__m1_printed_origin_true_on_trajectory
+    m1_printed_reference_true_on_trajectory: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_true_on_trajectory
+    m1_printed_reference_measured_on_trajectory: readings:circle_hinf_eq_3_20_pose__m1_printed_reference_measured_on_trajectory
+    m1_mass_origin_true_on_trajectory: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_true_on_trajectory
+    m1_mass_origin_measured_on_trajectory: readings:circle_hinf_eq_3_20_pose__m1_mass_origin_measured_on_trajectory
+    m1_mass_reference_true_on_trajectory: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_true_on_trajectory
+    m1_mass_reference_measured_on_trajectory: readings:circle_hinf_eq_3_20_pose__m1_mass_reference_measured_on_trajectory
+    m2.5_printed_origin_true_on_trajectory: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_true_on_trajectory
+    m2.5_printed_origin_measured_on_trajectory: readings:circle_hinf_eq_3_20_pose__m2.5_printed_origin_measured_on_trajectory
+    m2.5_printed_reference_true_on_trajectory: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_true_on_trajectory
+    m2.5_printed_reference_measured_on_trajectory: readings:circle_hinf_eq_3_20_pose__m2.5_printed_reference_measured_on_trajectory
+    m2.5_mass_origin_true_on_trajectory: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_true_on_trajectory
+    m2.5_mass_origin_measured_on_trajectory: readings:circle_hinf_eq_3_20_pose__m2.5_mass_origin_measured_on_trajectory
+    m2.5_mass_reference_true_on_trajectory: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_true_on_trajectory
+    m2.5_mass_reference_measured_on_trajectory: readings:circle_hinf_eq_3_20_pose__m2.5_mass_reference_measured_on_trajectory
+  readings:
+    measured:
+      metric: "circle:hinf_eq_3_20_pose_max_measured_on_trajectory"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
+      known_failure:
+        cause: undecided
+        settle: "The robot's mass, inertia and start (not given) or the author's data: every reading of the grid gives 0.15-0.35 m; at m = 1 kg the true errors give 0.156 m and the measured 0.237 m."
+        reason: "Closed form (steady state of the sinusoids of Eq. 3.19 plus the noise n of the measured signal, plus the decaying transient; no simulation, no window code of mamp): on the trajectory from cycle 2 (12.57 s), maximum 0.237 m (0.22-0.27 m): the fast Eq. 3.20 loop makes the true pose follow the measurement noise, and the measured error adds that noise again."
+        evidence: tests/test_omni_registry.py::test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise
+        expected: {min: 0.22, max: 0.27}
 
 - id: omni.circle_hinf_eq_3_20_twist
   study: omni
@@ -527,8 +673,10 @@
   metric: circle:hinf_eq_3_20_twist_max
   band: {abs: 0.05}
   band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other readings of the grid (readings table; 64 readings since issue 26 added the on-trajectory window, those without a window left out); they are shown, never used to pass. The measured-error reading of Eq. 3.10-3.11 is judged in the reading row measured."
   known_failure:
+    cause: undecided
+    settle: "The robot's mass and the feedforward (not given for this purpose) or the author's script: with the measured errors of Eq. 3.10-3.11 (reading row measured, m = 1 kg as in the primary reading, Eq. 3.12 holding for M = I) the maximum is 0.115 m/s; at m = 2.5 kg it is 0.202 m/s, inside the band, with the mass feedforward M x_r'' (not the printed Eq. 3.9/3.14) and 0.284 m/s with the printed one (alternatives); the true errors give 0.33-0.42 m/s in every reading."
     reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.391-0.392 m/s in the settled window (from 18.85 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
     evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
     expected: {min: 0.39, max: 0.393}
@@ -580,6 +728,31 @@
     m2.5_mass_reference_measured_settled: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_settled
     m2.5_mass_reference_measured_second_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_second_cycle
     m2.5_mass_reference_measured_last_cycle: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_last_cycle
+    m1_printed_origin_true_on_trajectory: readings:circle_hinf_eq_3_20_twist__m1_printed_origin_true_on_trajectory
+    m1_printed_reference_true_on_trajectory: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_true_on_trajectory
+    m1_printed_reference_measured_on_trajectory: readings:circle_hinf_eq_3_20_twist__m1_printed_reference_measured_on_trajectory
+    m1_mass_origin_true_on_trajectory: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_true_on_trajectory
+    m1_mass_origin_measured_on_trajectory: readings:circle_hinf_eq_3_20_twist__m1_mass_origin_measured_on_trajectory
+    m1_mass_reference_true_on_trajectory: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_true_on_trajectory
+    m1_mass_reference_measured_on_trajectory: readings:circle_hinf_eq_3_20_twist__m1_mass_reference_measured_on_trajectory
+    m2.5_printed_origin_true_on_trajectory: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_true_on_trajectory
+    m2.5_printed_origin_measured_on_trajectory: readings:circle_hinf_eq_3_20_twist__m2.5_printed_origin_measured_on_trajectory
+    m2.5_printed_reference_true_on_trajectory: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_true_on_trajectory
+    m2.5_printed_reference_measured_on_trajectory: readings:circle_hinf_eq_3_20_twist__m2.5_printed_reference_measured_on_trajectory
+    m2.5_mass_origin_true_on_trajectory: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_true_on_trajectory
+    m2.5_mass_origin_measured_on_trajectory: readings:circle_hinf_eq_3_20_twist__m2.5_mass_origin_measured_on_trajectory
+    m2.5_mass_reference_true_on_trajectory: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_true_on_trajectory
+    m2.5_mass_reference_measured_on_trajectory: readings:circle_hinf_eq_3_20_twist__m2.5_mass_reference_measured_on_trajectory
+  readings:
+    measured:
+      metric: "circle:hinf_eq_3_20_twist_max_measured_on_trajectory"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
+      known_failure:
+        cause: undecided
+        settle: "The robot's mass and the feedforward (not given for this purpose): with the measured errors the on-trajectory maximum is 0.115 m/s at m = 1 kg, 0.202 m/s (inside the band) at m = 2.5 kg with the mass feedforward M x_r'' that Eq. 3.9/3.14 do not print, 0.284 m/s at m = 2.5 kg with the printed one (alternatives)."
+        reason: "Closed form (steady state of the sinusoids of Eq. 3.19 plus the noise n of the measured signal, plus the decaying transient; no simulation, no window code of mamp): on the trajectory from cycle 2 (12.57 s), maximum 0.115 m/s (0.10-0.13 m/s): with m = 1 kg the fast loop makes the true twist follow the twist noise, so the measured twist error (true twist plus noise minus reference) is small, below the paper's 0.2 m/s."
+        evidence: tests/test_omni_registry.py::test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise
+        expected: {min: 0.1, max: 0.13}
 
 - id: omni.bowtie_classical_pose
   study: omni
@@ -591,7 +764,7 @@
   metric: bowtie:classical_pose_max
   band: {abs: 0.05}
   band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other readings of the grid (readings table; 64 readings since issue 26 added the on-trajectory window, those without a window left out); they are shown, never used to pass. The measured-error reading of Eq. 3.10-3.11 is judged in the reading row measured."
   alternatives:
     m1_printed_origin_true_second_cycle: readings:bowtie_classical_pose__m1_printed_origin_true_second_cycle
     m1_printed_origin_true_last_cycle: readings:bowtie_classical_pose__m1_printed_origin_true_last_cycle
@@ -640,6 +813,31 @@
     m2.5_mass_reference_measured_settled: readings:bowtie_classical_pose__m2.5_mass_reference_measured_settled
     m2.5_mass_reference_measured_second_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_measured_second_cycle
     m2.5_mass_reference_measured_last_cycle: readings:bowtie_classical_pose__m2.5_mass_reference_measured_last_cycle
+    m1_printed_origin_true_on_trajectory: readings:bowtie_classical_pose__m1_printed_origin_true_on_trajectory
+    m1_printed_reference_true_on_trajectory: readings:bowtie_classical_pose__m1_printed_reference_true_on_trajectory
+    m1_printed_reference_measured_on_trajectory: readings:bowtie_classical_pose__m1_printed_reference_measured_on_trajectory
+    m1_mass_origin_true_on_trajectory: readings:bowtie_classical_pose__m1_mass_origin_true_on_trajectory
+    m1_mass_origin_measured_on_trajectory: readings:bowtie_classical_pose__m1_mass_origin_measured_on_trajectory
+    m1_mass_reference_true_on_trajectory: readings:bowtie_classical_pose__m1_mass_reference_true_on_trajectory
+    m1_mass_reference_measured_on_trajectory: readings:bowtie_classical_pose__m1_mass_reference_measured_on_trajectory
+    m2.5_printed_origin_true_on_trajectory: readings:bowtie_classical_pose__m2.5_printed_origin_true_on_trajectory
+    m2.5_printed_origin_measured_on_trajectory: readings:bowtie_classical_pose__m2.5_printed_origin_measured_on_trajectory
+    m2.5_printed_reference_true_on_trajectory: readings:bowtie_classical_pose__m2.5_printed_reference_true_on_trajectory
+    m2.5_printed_reference_measured_on_trajectory: readings:bowtie_classical_pose__m2.5_printed_reference_measured_on_trajectory
+    m2.5_mass_origin_true_on_trajectory: readings:bowtie_classical_pose__m2.5_mass_origin_true_on_trajectory
+    m2.5_mass_origin_measured_on_trajectory: readings:bowtie_classical_pose__m2.5_mass_origin_measured_on_trajectory
+    m2.5_mass_reference_true_on_trajectory: readings:bowtie_classical_pose__m2.5_mass_reference_true_on_trajectory
+    m2.5_mass_reference_measured_on_trajectory: readings:bowtie_classical_pose__m2.5_mass_reference_measured_on_trajectory
+  readings:
+    measured:
+      metric: "bowtie:classical_pose_max_measured_on_trajectory"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
+      known_failure:
+        cause: undecided
+        settle: "Which error signal and which cycle the author plotted (the data of Figs 3.4 and 3.6 or the author's script): at m = 1 kg the measured errors of Eq. 3.10-3.11 give none of the eight maxima within its band, the true errors two (the bowtie classical pair)."
+        reason: "Closed form (steady state of the sinusoids of Eq. 3.19 plus the noise n of the measured signal, plus the decaying transient; no simulation, no window code of mamp): on the trajectory from cycle 2 (12.57 s), maximum 0.467 m (0.34-0.61 m): the pose noise of Eq. 3.19 (up to 0.18 m) adds to the classical loop's true error (0.376 m in this cycle), above the paper's 0.3 m that the true errors reproduce in the settled window (0.348 m)."
+        evidence: tests/test_omni_registry.py::test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise
+        expected: {min: 0.33, max: 0.62}
 
 - id: omni.bowtie_classical_twist
   study: omni
@@ -651,7 +849,7 @@
   metric: bowtie:classical_twist_max
   band: {abs: 0.005}
   band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other readings of the grid (readings table; 64 readings since issue 26 added the on-trajectory window, those without a window left out); they are shown, never used to pass. The measured-error reading of Eq. 3.10-3.11 is judged in the reading row measured."
   alternatives:
     m1_printed_origin_true_second_cycle: readings:bowtie_classical_twist__m1_printed_origin_true_second_cycle
     m1_printed_origin_true_last_cycle: readings:bowtie_classical_twist__m1_printed_origin_true_last_cycle
@@ -700,6 +898,31 @@
     m2.5_mass_reference_measured_settled: readings:bowtie_classical_twist__m2.5_mass_reference_measured_settled
     m2.5_mass_reference_measured_second_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_measured_second_cycle
     m2.5_mass_reference_measured_last_cycle: readings:bowtie_classical_twist__m2.5_mass_reference_measured_last_cycle
+    m1_printed_origin_true_on_trajectory: readings:bowtie_classical_twist__m1_printed_origin_true_on_trajectory
+    m1_printed_reference_true_on_trajectory: readings:bowtie_classical_twist__m1_printed_reference_true_on_trajectory
+    m1_printed_reference_measured_on_trajectory: readings:bowtie_classical_twist__m1_printed_reference_measured_on_trajectory
+    m1_mass_origin_true_on_trajectory: readings:bowtie_classical_twist__m1_mass_origin_true_on_trajectory
+    m1_mass_origin_measured_on_trajectory: readings:bowtie_classical_twist__m1_mass_origin_measured_on_trajectory
+    m1_mass_reference_true_on_trajectory: readings:bowtie_classical_twist__m1_mass_reference_true_on_trajectory
+    m1_mass_reference_measured_on_trajectory: readings:bowtie_classical_twist__m1_mass_reference_measured_on_trajectory
+    m2.5_printed_origin_true_on_trajectory: readings:bowtie_classical_twist__m2.5_printed_origin_true_on_trajectory
+    m2.5_printed_origin_measured_on_trajectory: readings:bowtie_classical_twist__m2.5_printed_origin_measured_on_trajectory
+    m2.5_printed_reference_true_on_trajectory: readings:bowtie_classical_twist__m2.5_printed_reference_true_on_trajectory
+    m2.5_printed_reference_measured_on_trajectory: readings:bowtie_classical_twist__m2.5_printed_reference_measured_on_trajectory
+    m2.5_mass_origin_true_on_trajectory: readings:bowtie_classical_twist__m2.5_mass_origin_true_on_trajectory
+    m2.5_mass_origin_measured_on_trajectory: readings:bowtie_classical_twist__m2.5_mass_origin_measured_on_trajectory
+    m2.5_mass_reference_true_on_trajectory: readings:bowtie_classical_twist__m2.5_mass_reference_true_on_trajectory
+    m2.5_mass_reference_measured_on_trajectory: readings:bowtie_classical_twist__m2.5_mass_reference_measured_on_trajectory
+  readings:
+    measured:
+      metric: "bowtie:classical_twist_max_measured_on_trajectory"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
+      known_failure:
+        cause: undecided
+        settle: "Which error signal and which cycle the author plotted (the data of Figs 3.4 and 3.6 or the author's script): at m = 1 kg the measured errors of Eq. 3.10-3.11 give none of the eight maxima within its band, the true errors two (the bowtie classical pair)."
+        reason: "Closed form (steady state of the sinusoids of Eq. 3.19 plus the noise n of the measured signal, plus the decaying transient; no simulation, no window code of mamp): on the trajectory from cycle 2 (12.57 s), maximum 0.477 m/s (0.27-0.54 m/s): the twist noise of Eq. 3.19 passes straight into the measured twist error of the slow classical loop, far above the paper's 0.18 m/s that the true errors reproduce in the settled window (0.177 m/s)."
+        evidence: tests/test_omni_registry.py::test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise
+        expected: {min: 0.26, max: 0.54}
 
 - id: omni.bowtie_hinf_eq_3_20_pose
   study: omni
@@ -711,8 +934,10 @@
   metric: bowtie:hinf_eq_3_20_pose_max
   band: {abs: 0.05}
   band_reason: "The paper prints one decimal and states no uncertainty: half a unit of the last digit (0.05). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other readings of the grid (readings table; 64 readings since issue 26 added the on-trajectory window, those without a window left out); they are shown, never used to pass. The measured-error reading of Eq. 3.10-3.11 is judged in the reading row measured."
   known_failure:
+    cause: undecided
+    settle: "The robot's mass and start (not given) or the author's data: at m = 1 kg the true errors give 0.17 m and the measured errors of Eq. 3.10-3.11 (reading row measured) 0.264 m; the nearest reading of the grid, 0.123 m (m = 2.5 kg, printed feedforward, start on the reference, true errors, last cycle), is inside the band, chosen by no rule."
     reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.171-0.177 m in the settled window (from 12.57 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
     evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
     expected: {min: 0.17, max: 0.178}
@@ -764,6 +989,31 @@
     m2.5_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_settled
     m2.5_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_second_cycle
     m2.5_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_last_cycle
+    m1_printed_origin_true_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m1_printed_origin_true_on_trajectory
+    m1_printed_reference_true_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_true_on_trajectory
+    m1_printed_reference_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m1_printed_reference_measured_on_trajectory
+    m1_mass_origin_true_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_true_on_trajectory
+    m1_mass_origin_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m1_mass_origin_measured_on_trajectory
+    m1_mass_reference_true_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_true_on_trajectory
+    m1_mass_reference_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m1_mass_reference_measured_on_trajectory
+    m2.5_printed_origin_true_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_true_on_trajectory
+    m2.5_printed_origin_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_origin_measured_on_trajectory
+    m2.5_printed_reference_true_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_true_on_trajectory
+    m2.5_printed_reference_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m2.5_printed_reference_measured_on_trajectory
+    m2.5_mass_origin_true_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_true_on_trajectory
+    m2.5_mass_origin_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_origin_measured_on_trajectory
+    m2.5_mass_reference_true_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_true_on_trajectory
+    m2.5_mass_reference_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_pose__m2.5_mass_reference_measured_on_trajectory
+  readings:
+    measured:
+      metric: "bowtie:hinf_eq_3_20_pose_max_measured_on_trajectory"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
+      known_failure:
+        cause: undecided
+        settle: "The robot's mass and start (not given) or the author's data: at m = 1 kg the true errors give 0.17 m and the measured 0.26 m; the nearest reading of the grid, 0.123 m (m = 2.5 kg, printed feedforward, start on the reference, true errors, last cycle), is inside the band."
+        reason: "Closed form (steady state of the sinusoids of Eq. 3.19 plus the noise n of the measured signal, plus the decaying transient; no simulation, no window code of mamp): on the trajectory from cycle 1 (6.28 s), maximum 0.264 m (0.21-0.31 m): as on the circle, the true pose follows the noise and the measured error adds it again."
+        evidence: tests/test_omni_registry.py::test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise
+        expected: {min: 0.2, max: 0.31}
 
 - id: omni.bowtie_hinf_eq_3_20_twist
   study: omni
@@ -775,8 +1025,10 @@
   metric: bowtie:hinf_eq_3_20_twist_max
   band: {abs: 0.005}
   band_reason: "The paper prints two decimals and states no uncertainty: half a unit of the last digit (0.005). The simulation is exact for inputs linear between 5-ms samples, so the band is the rounding only."
-  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other 47 readings of the grid (readings table); they are shown, never used to pass."
+  note: "Primary reading (errata, fixed before any run): m = 1 kg, printed feedforward, start at rest at the origin, true-state errors, the maximum over the first whole reference cycle after the per-cycle maxima of both error norms stop decreasing by more than 5 % (settled window, mamp.omni.windows). The alternatives are the other readings of the grid (readings table; 64 readings since issue 26 added the on-trajectory window, those without a window left out); they are shown, never used to pass. The measured-error reading of Eq. 3.10-3.11 is judged in the reading row measured."
   known_failure:
+    cause: undecided
+    settle: "The robot's mass and the feedforward (not given for this purpose) or the author's script: with the measured errors of Eq. 3.10-3.11 (reading row measured) 0.116 m/s at m = 1 kg, 0.204 m/s at m = 2.5 kg with the mass feedforward; the true errors give 0.32-0.39 m/s in every reading; no reading of the 64 of the grid is inside the band (nearest 0.210 m/s, m = 2.5 kg, mass feedforward, start on the reference, measured errors, last cycle)."
     reason: "With M = I and the printed feedforward the error obeys E' = (A - B_p G) E + B_p (-G n + d): the reference drops out, and past the transient the true error is the steady state of the sinusoids of Eq. 3.19. The Eq. 3.20 loop is fast (|T(jw)| about 1 at the noise's 2-4 rad/s), so the true state follows the measurement noise and the true errors are the noise's size on either reference: closed form (phasors plus the decaying transient, no simulation) 0.389-0.392 m/s in the settled window (from 12.57 s). The paper's value is below that floor; the measured-error readings come nearer (alternatives), so the paper probably plotted measured errors, while the primary reading, fixed beforehand, uses the true state (Eq. 3.6)."
     evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
     expected: {min: 0.388, max: 0.392}
@@ -828,6 +1080,31 @@
     m2.5_mass_reference_measured_settled: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_settled
     m2.5_mass_reference_measured_second_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_second_cycle
     m2.5_mass_reference_measured_last_cycle: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_last_cycle
+    m1_printed_origin_true_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m1_printed_origin_true_on_trajectory
+    m1_printed_reference_true_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_true_on_trajectory
+    m1_printed_reference_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m1_printed_reference_measured_on_trajectory
+    m1_mass_origin_true_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_true_on_trajectory
+    m1_mass_origin_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m1_mass_origin_measured_on_trajectory
+    m1_mass_reference_true_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_true_on_trajectory
+    m1_mass_reference_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m1_mass_reference_measured_on_trajectory
+    m2.5_printed_origin_true_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_true_on_trajectory
+    m2.5_printed_origin_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_origin_measured_on_trajectory
+    m2.5_printed_reference_true_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_true_on_trajectory
+    m2.5_printed_reference_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m2.5_printed_reference_measured_on_trajectory
+    m2.5_mass_origin_true_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_true_on_trajectory
+    m2.5_mass_origin_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_origin_measured_on_trajectory
+    m2.5_mass_reference_true_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_true_on_trajectory
+    m2.5_mass_reference_measured_on_trajectory: readings:bowtie_hinf_eq_3_20_twist__m2.5_mass_reference_measured_on_trajectory
+  readings:
+    measured:
+      metric: "bowtie:hinf_eq_3_20_twist_max_measured_on_trajectory"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
+      known_failure:
+        cause: undecided
+        settle: "The robot's mass and the feedforward (not given for this purpose): the measured on-trajectory maximum is 0.116 m/s at m = 1 kg and 0.204 m/s at m = 2.5 kg with the mass feedforward (alternatives); no reading of the grid is inside the band (nearest 0.210 m/s)."
+        reason: "Closed form (steady state of the sinusoids of Eq. 3.19 plus the noise n of the measured signal, plus the decaying transient; no simulation, no window code of mamp): on the trajectory from cycle 1 (6.28 s), maximum 0.116 m/s (0.10-0.14 m/s): at m = 1 kg the true twist follows the twist noise, so the measured twist error is small, below the paper's 0.22 m/s."
+        evidence: tests/test_omni_registry.py::test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise
+        expected: {min: 0.1, max: 0.14}
 
 - id: omni.hinf_lowers_max_pose_error
   study: omni
@@ -886,6 +1163,21 @@
     m2.5_mass_reference_measured_settled: readings:hinf_pose_advantage__m2.5_mass_reference_measured_settled
     m2.5_mass_reference_measured_second_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_measured_second_cycle
     m2.5_mass_reference_measured_last_cycle: readings:hinf_pose_advantage__m2.5_mass_reference_measured_last_cycle
+    m1_printed_origin_true_on_trajectory: readings:hinf_pose_advantage__m1_printed_origin_true_on_trajectory
+    m1_printed_reference_true_on_trajectory: readings:hinf_pose_advantage__m1_printed_reference_true_on_trajectory
+    m1_printed_reference_measured_on_trajectory: readings:hinf_pose_advantage__m1_printed_reference_measured_on_trajectory
+    m1_mass_origin_true_on_trajectory: readings:hinf_pose_advantage__m1_mass_origin_true_on_trajectory
+    m1_mass_origin_measured_on_trajectory: readings:hinf_pose_advantage__m1_mass_origin_measured_on_trajectory
+    m1_mass_reference_true_on_trajectory: readings:hinf_pose_advantage__m1_mass_reference_true_on_trajectory
+    m1_mass_reference_measured_on_trajectory: readings:hinf_pose_advantage__m1_mass_reference_measured_on_trajectory
+    m2.5_printed_reference_true_on_trajectory: readings:hinf_pose_advantage__m2.5_printed_reference_true_on_trajectory
+    m2.5_printed_reference_measured_on_trajectory: readings:hinf_pose_advantage__m2.5_printed_reference_measured_on_trajectory
+    m2.5_mass_reference_true_on_trajectory: readings:hinf_pose_advantage__m2.5_mass_reference_true_on_trajectory
+    m2.5_mass_reference_measured_on_trajectory: readings:hinf_pose_advantage__m2.5_mass_reference_measured_on_trajectory
+  readings:
+    measured:
+      metric: "readings:hinf_pose_advantage__m1_printed_origin_measured_on_trajectory"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
 
 - id: omni.circle_hinf_lowers_twist
   study: omni
@@ -899,9 +1191,15 @@
   band_reason: "The direction the text states (\"reduces\"); checked in the primary reading; any positive difference holds it."
   note: "The numbers themselves are the claims omni.circle_classical_twist and omni.circle_hinf_eq_3_20_twist."
   known_failure:
-    reason: "The Eq. 3.20 loop passes the twist and pose noise of Eq. 3.19 to the true twist (|T(jw)| about 1 at 2-4 rad/s), the slow classical loop filters it: closed form (phasors plus the decaying transient, no simulation) 0.12-0.16 m/s classical against 0.391-0.392 m/s H-infinity in their settled windows, a difference of -0.27 to -0.23 m/s. The paper's reduction would need measured-state errors (alternatives of the two maxima claims)."
+    cause: reproduction
+    choice: reading
+    reason: "The Eq. 3.20 loop passes the twist and pose noise of Eq. 3.19 to the true twist (|T(jw)| about 1 at 2-4 rad/s), the slow classical loop filters it: closed form (phasors plus the decaying transient, no simulation) 0.12-0.16 m/s classical against 0.391-0.392 m/s H-infinity in their settled windows, a difference of -0.27 to -0.23 m/s. The paper's reduction would need measured-state errors (alternatives of the two maxima claims). With the measured errors of Eq. 3.10-3.11, the reading the rule picks, the reduction holds (reading row measured: 0.450 -> 0.115 m/s on the circle's on-trajectory cycle; 0.415 -> 0.121 m/s in the settled windows)."
     evidence: tests/test_omni_registry.py::test_the_runs_maxima_are_the_closed_form_steady_state_plus_a_bounded_transient
     expected: {min: -0.28, max: -0.22}
+  readings:
+    measured:
+      metric: "{circle:classical_twist_max_measured_on_trajectory} - {circle:hinf_eq_3_20_twist_max_measured_on_trajectory}"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
 
 
 - id: omni.bowtie_hinf_raises_twist
@@ -915,6 +1213,16 @@
   band: {min: 1.0e-9}
   band_reason: "The direction the text states (\"slightly raises\"); checked in the primary reading; any positive difference holds it."
   note: "The numbers themselves are the claims omni.bowtie_classical_twist and omni.bowtie_hinf_eq_3_20_twist."
+  readings:
+    measured:
+      metric: "{bowtie:hinf_eq_3_20_twist_max_measured_on_trajectory} - {bowtie:classical_twist_max_measured_on_trajectory}"
+      note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
+      known_failure:
+        cause: undecided
+        settle: "Which error signal and which cycle the author plotted (the data of Figs 3.4 and 3.6 or the author's script): at m = 1 kg the measured errors of Eq. 3.10-3.11 give none of the eight maxima within its band, the true errors two (the bowtie classical pair)."
+        reason: "Closed form (steady state of the sinusoids of Eq. 3.19 plus the noise n of the measured signal, plus the decaying transient; no simulation, no window code of mamp): 0.116 m/s for Eq. 3.20 (0.10-0.14) against 0.477 m/s classical (0.27-0.54) on the bowtie's on-trajectory cycles, a difference of -0.36 m/s (-0.44 to -0.13): the measured twist error of the slow classical loop carries the twist noise, that of the fast Eq. 3.20 loop does not."
+        evidence: tests/test_omni_registry.py::test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise
+        expected: {min: -0.44, max: -0.13}
 
 - id: omni.eq_3_20_k_xx
   study: omni
@@ -928,13 +1236,25 @@
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the x pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
-    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    evidence: tests/test_omni_registry.py::test_the_literal_min_gamma_problem_has_no_minimizer
     expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_xx
     weighted_min_gamma: lmi:weighted_min_k_xx
     weighted_backed_off: lmi:weighted_backed_k_xx
+  readings:
+    author_eta:
+      metric: lmi:author_eta_k_xx
+      note: "The author's own code (issue 27): Hinf_holonomic_robot_trajTrack.m solves min gamma of the same bounded real lemma with Y >= eta I, eta = 0.1, a floor the text does not state, which gives the problem a minimizer; the script's plant is the planar part of Eq. 3.7-3.8 with m0 = 1 kg (our primary mass). Its x pose gain is its closed-loop value, not Eq. 3.20's."
+      known_failure:
+        cause: dissertation
+        route: author_code
+        reason: "With the script's floor Y >= 0.1 I the min-gamma problem has a minimizer at gamma = 1.146, whose x pose gain is about 4.19 (the pose/twist ratio is sqrt(1 + 2 m) = sqrt(3) at m = 1 kg, where Eq. 3.20's 12.33 / 5.01 = 2.46 would need m = 2.53 kg); a smaller floor raises both gains (about 1/eta), so no stated number of the script or the text gives Eq. 3.20."
+        evidence: tests/test_omni_registry.py::test_the_authors_lmi_script_gives_a_finite_gain_that_is_not_eq_3_20
+        expected: {min: 4.0, max: 4.4}
 
 - id: omni.eq_3_20_k_yy
   study: omni
@@ -948,13 +1268,25 @@
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the y pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
-    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    evidence: tests/test_omni_registry.py::test_the_literal_min_gamma_problem_has_no_minimizer
     expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_yy
     weighted_min_gamma: lmi:weighted_min_k_yy
     weighted_backed_off: lmi:weighted_backed_k_yy
+  readings:
+    author_eta:
+      metric: lmi:author_eta_k_yy
+      note: "The author's own code (issue 27): Hinf_holonomic_robot_trajTrack.m solves min gamma of the same bounded real lemma with Y >= eta I, eta = 0.1, a floor the text does not state, which gives the problem a minimizer; the script's plant is the planar part of Eq. 3.7-3.8 with m0 = 1 kg (our primary mass). Its y pose gain is its closed-loop value, not Eq. 3.20's."
+      known_failure:
+        cause: dissertation
+        route: author_code
+        reason: "With the script's floor Y >= 0.1 I the min-gamma problem has a minimizer at gamma = 1.146, whose y pose gain is about 4.19 (the pose/twist ratio is sqrt(1 + 2 m) = sqrt(3) at m = 1 kg, where Eq. 3.20's 12.33 / 5.01 = 2.46 would need m = 2.53 kg); a smaller floor raises both gains (about 1/eta), so no stated number of the script or the text gives Eq. 3.20."
+        evidence: tests/test_omni_registry.py::test_the_authors_lmi_script_gives_a_finite_gain_that_is_not_eq_3_20
+        expected: {min: 4.0, max: 4.4}
 
 - id: omni.eq_3_20_k_xxd
   study: omni
@@ -968,13 +1300,25 @@
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the x twist gain is at least sqrt(500 x 1 kg / 0.002) = 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
-    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    evidence: tests/test_omni_registry.py::test_the_literal_min_gamma_problem_has_no_minimizer
     expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_xxd
     weighted_min_gamma: lmi:weighted_min_k_xxd
     weighted_backed_off: lmi:weighted_backed_k_xxd
+  readings:
+    author_eta:
+      metric: lmi:author_eta_k_xxd
+      note: "The author's own code (issue 27): Hinf_holonomic_robot_trajTrack.m solves min gamma of the same bounded real lemma with Y >= eta I, eta = 0.1, a floor the text does not state, which gives the problem a minimizer; the script's plant is the planar part of Eq. 3.7-3.8 with m0 = 1 kg (our primary mass). Its x twist gain is its closed-loop value, not Eq. 3.20's."
+      known_failure:
+        cause: dissertation
+        route: author_code
+        reason: "With the script's floor Y >= 0.1 I the min-gamma problem has a minimizer at gamma = 1.146, whose x twist gain is about 7.26 (the pose/twist ratio is sqrt(1 + 2 m) = sqrt(3) at m = 1 kg, where Eq. 3.20's 12.33 / 5.01 = 2.46 would need m = 2.53 kg); a smaller floor raises both gains (about 1/eta), so no stated number of the script or the text gives Eq. 3.20."
+        evidence: tests/test_omni_registry.py::test_the_authors_lmi_script_gives_a_finite_gain_that_is_not_eq_3_20
+        expected: {min: 7.0, max: 7.5}
 
 - id: omni.eq_3_20_k_yyd
   study: omni
@@ -988,13 +1332,25 @@
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the y twist gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
-    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    evidence: tests/test_omni_registry.py::test_the_literal_min_gamma_problem_has_no_minimizer
     expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_yyd
     weighted_min_gamma: lmi:weighted_min_k_yyd
     weighted_backed_off: lmi:weighted_backed_k_yyd
+  readings:
+    author_eta:
+      metric: lmi:author_eta_k_yyd
+      note: "The author's own code (issue 27): Hinf_holonomic_robot_trajTrack.m solves min gamma of the same bounded real lemma with Y >= eta I, eta = 0.1, a floor the text does not state, which gives the problem a minimizer; the script's plant is the planar part of Eq. 3.7-3.8 with m0 = 1 kg (our primary mass). Its y twist gain is its closed-loop value, not Eq. 3.20's."
+      known_failure:
+        cause: dissertation
+        route: author_code
+        reason: "With the script's floor Y >= 0.1 I the min-gamma problem has a minimizer at gamma = 1.146, whose y twist gain is about 7.26 (the pose/twist ratio is sqrt(1 + 2 m) = sqrt(3) at m = 1 kg, where Eq. 3.20's 12.33 / 5.01 = 2.46 would need m = 2.53 kg); a smaller floor raises both gains (about 1/eta), so no stated number of the script or the text gives Eq. 3.20."
+        evidence: tests/test_omni_registry.py::test_the_authors_lmi_script_gives_a_finite_gain_that_is_not_eq_3_20
+        expected: {min: 7.0, max: 7.5}
 
 - id: omni.eq_3_20_k_pp
   study: omni
@@ -1008,8 +1364,10 @@
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the heading pose gain is at least 500; the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
-    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    evidence: tests/test_omni_registry.py::test_the_literal_min_gamma_problem_has_no_minimizer
     expected: {min: 500}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_pp
@@ -1028,8 +1386,10 @@
   band_reason: "Eq. 3.20 prints two decimals: half a unit of the last digit (0.005); no uncertainty is stated."
   note: "Primary LMI reading: Eq. 3.16 as the text states it, min gamma subject to the bounded real lemma with the realization of Eq. 3.7-3.8 (m = 1 kg, d = 0.1 m chosen; errata). K_Hinf = -K with u = K X. The alternatives are the other formulations of the LMI table; shown, never used to pass."
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: "Eq. 3.16 taken as stated (min gamma, channels of Eq. 3.7-3.8) has no minimizer: ||T|| >= 1 for every gain (D11 passes r to e) and gamma -> 1 needs unbounded gains. At s = 0, ||T|| >= a/2 + sqrt(1 + a^2/4) with a = 1/sigma_min(K_p), so sigma_min(K_p) >= gamma/(gamma^2 - 1); at w0 = sqrt(k_p/m_i) the entry u_i <- d_i of T has modulus sqrt(1 + k_p m_i/k_d^2), so k_d >= sqrt(k_p m_i/(gamma^2 - 1)). With gamma <= 1.001 (omni.literal_lmi_gamma_is_one) the heading twist gain is at least sqrt(500 x 0.005 kg m^2 / 0.002) = 35 (a weak bound at gamma = 1.001; at the solver's gamma - 1 of order 1e-7 it is of order 1e5); the solver stops where its margins (1e-7) let it. No other formulation of the LMI table gives Eq. 3.20 either (alternatives); Eq. 3.20 itself has ||T|| = 1.105 in these channels."
-    evidence: tests/test_omni_registry.py::test_literal_optimum_needs_large_pose_and_twist_gains
+    evidence: tests/test_omni_registry.py::test_the_literal_min_gamma_problem_has_no_minimizer
     expected: {min: 35}
   alternatives:
     literal_backed_off: lmi:literal_backed_k_ppd
@@ -1222,12 +1582,12 @@
   statement: 'MATLAB scenario 1 (3 UAVs, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: qualitative
+  kind: identity
   metric: matlab_1:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16).
+  note: 'Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123''s statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). Kind identity (issue 26): along a failure-free interval H'' of Eq. 3.123 is -sum e_i'' Lambda K1 e_i'' <= 0 for the implemented closed loop by construction, so the check verifies our integration of our law, not a statement that could fail for the dissertation''s method.'
 
 - id: uav.matlab_2.velocity_converges
   study: uav
@@ -1287,12 +1647,12 @@
   statement: 'MATLAB scenario 2 (5 UAVs, one fails at 20 s, 60 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: qualitative
+  kind: identity
   metric: matlab_2:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16).
+  note: 'Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123''s statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). Kind identity (issue 26): along a failure-free interval H'' of Eq. 3.123 is -sum e_i'' Lambda K1 e_i'' <= 0 for the implemented closed loop by construction, so the check verifies our integration of our law, not a statement that could fail for the dissertation''s method.'
 
 - id: uav.gazebo_1.velocity_converges
   study: uav
@@ -1352,12 +1712,12 @@
   statement: 'Gazebo-like scenario 1 (3 UAVs, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: qualitative
+  kind: identity
   metric: gazebo_1:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+  note: 'Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123''s statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario''s UAV count and times. Kind identity (issue 26): along a failure-free interval H'' of Eq. 3.123 is -sum e_i'' Lambda K1 e_i'' <= 0 for the implemented closed loop by construction, so the check verifies our integration of our law, not a statement that could fail for the dissertation''s method.'
 
 - id: uav.gazebo_2.velocity_converges
   study: uav
@@ -1417,12 +1777,12 @@
   statement: 'Gazebo-like scenario 2 (4 UAVs, one fails at 30 s, 100 s): H of Eq. 3.122 is non-increasing along each failure-free tracking interval.'
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: qualitative
+  kind: identity
   metric: gazebo_2:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact by Eq. 3.123 for the continuous-time closed loop. H is evaluated on the DOP853 solution (rtol 1e-11, atol 1e-12) every 0.02 s and at breakpoints; the allowed discretization error is 1e-8 H(t0), about 1000 times the solver tolerance, while a real increase would be of the order of H itself.
-  note: Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123's statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario's UAV count and times.
+  note: 'Tracking phase only (after take-off); H restarts on the remaining UAVs after a failure. Mass-weighted kinetic term (equal to Eq. 3.122 at m = 1). Eq. 3.123''s statement checked as a predicate; the 0 is not a number stated by the text (kind qualitative since issue 16). The Gazebo run is not reproducible here; this is the same double-integrator simulation with the Gazebo scenario''s UAV count and times. Kind identity (issue 26): along a failure-free interval H'' of Eq. 3.123 is -sum e_i'' Lambda K1 e_i'' <= 0 for the implemented closed loop by construction, so the check verifies our integration of our law, not a statement that could fail for the dissertation''s method.'
 
 - id: uav.lyapunov_balance
   study: uav
@@ -1430,12 +1790,12 @@
   statement: H(t) + int_t0^t sum_i e_i' Lambda K1 e_i' dt = H(t0) on every failure-free interval (H' equals Eq. 3.123, not just <= 0), in each of the four scenarios (the worst one is checked).
   paper: 0
   unit: max relative deviation (worst scenario)
-  kind: qualitative
+  kind: identity
   metric: 'max({matlab_1:H_balance_max_rel}, {matlab_2:H_balance_max_rel}, {gazebo_1:H_balance_max_rel}, {gazebo_2:H_balance_max_rel})'
   band:
     max: 1.0e-08
   band_reason: 'The dissipation integral is integrated with the state (rtol 1e-11); the identity is exact, so only integration error remains: 1e-8 per scenario, about 1000 times the tolerance.'
-  note: A tight check that the simulated dynamics are those of Eq. 3.121 with H of Eq. 3.122. Until issue 16 the four deviations were summed against 4e-8; the worst one is now held to the per-scenario 1e-8 the band_reason always gave.
+  note: 'A tight check that the simulated dynamics are those of Eq. 3.121 with H of Eq. 3.122. Until issue 16 the four deviations were summed against 4e-8; the worst one is now held to the per-scenario 1e-8 the band_reason always gave. Kind identity (issue 26): along a failure-free interval H'' of Eq. 3.123 is -sum e_i'' Lambda K1 e_i'' <= 0 for the implemented closed loop by construction, so the check verifies our integration of our law, not a statement that could fail for the dissertation''s method.'
 
 - id: uav.centroid_closed_form
   study: uav
@@ -1521,12 +1881,12 @@
   statement: With the script's values the mass-weighted H is non-increasing.
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: target
+  kind: identity
   metric: script_circle:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact for the continuous-time loop; allowed discretization error 1e-8 H(t0) with rtol 1e-11 (samples every 0.05 s).
-  note: Eq. 3.122 as printed (no mass) is also evaluated and reported in the observations. A project target (since issue 16), the author's script, not the dissertation's text.
+  note: 'Eq. 3.122 as printed (no mass) is also evaluated and reported in the observations. A project target (since issue 16), the author''s script, not the dissertation''s text. Kind identity (issue 26): along a failure-free interval H'' of Eq. 3.123 is -sum e_i'' Lambda K1 e_i'' <= 0 for the implemented closed loop by construction, so the check verifies our integration of our law, not a statement that could fail for the dissertation''s method.'
 
 - id: uav.sweep.all_reconverge
   study: uav
@@ -1560,12 +1920,52 @@
   statement: In every run of the sweep H is non-increasing on every failure-free interval.
   paper: 0
   unit: max increase of H between samples / H(t0)
-  kind: target
+  kind: identity
   metric: failure_sweep:H_max_increase_rel
   band:
     max: 1.0e-06
   band_reason: The sweep integrates at rtol 1e-9 (to keep the pipeline short); allowed discretization error 1e-6 H(t0), 1000 times the tolerance.
-  note: 27 runs. A project target (since issue 16), beyond the dissertation.
+  note: '27 runs. A project target (since issue 16), beyond the dissertation. Kind identity (issue 26): along a failure-free interval H'' of Eq. 3.123 is -sum e_i'' Lambda K1 e_i'' <= 0 for the implemented closed loop by construction, so the check verifies our integration of our law, not a statement that could fail for the dissertation''s method.'
+
+- id: uav.author_five.law_equals_eq_3_116
+  study: uav
+  where: Sec. 3.6, Eqs 3.116-3.118; the author's published script replayed (issue 27)
+  statement: "The script's law u = m x_t'' - k1 e - k2 e' - k3 grad V is Eq. 3.116-3.118 with K1 = k1, Lambda = k2 / k1, K2 = k3 (every pair kept, p = a)."
+  paper: 0
+  unit: N (largest |u_script - u_Eq.3.116| over 1000 random states of 5 UAVs)
+  kind: identity
+  metric: author_five_fail_one:law_max_abs_difference
+  band:
+    max: 1.0e-12
+  band_reason: Two arrangements of the same arithmetic on O(1) states; rounding leaves at most a few 1e-16, so 1e-12 tolerates any summation order and still fails on any real difference of a term.
+  note: Replay of myMovingTarget_tracking_tb3_fiveCF_failOne.py (mamp.uav.author). The script's own departures (p = sqrt(a), the first far pair dropped) are switched off for this comparison only; they are the script's defaults in the replay. The fact measured before the issue was filed was 9e-16.
+
+- id: uav.author_five_real_time.lag_closed_form
+  study: uav
+  where: Sec. 3.6, Eq. 3.114; the author's published script replayed (issue 27)
+  statement: The replay's centroid lag on the 0.25-m circle equals the exact steady state of the script's discrete loop (unit-mass Euler model, feedforward with m = 0.05, target read in real time).
+  paper: 1
+  unit: ratio replay / closed form
+  kind: identity
+  metric: "{author_five_real_time:centroid_lag_last_period_max_m} / {author_five_real_time:centroid_lag_closed_form_m}"
+  band:
+    min: 0.99999
+    max: 1.00001
+  band_reason: "The pair terms cancel in the centroid, so its error follows a linear recursion whose steady state on the circle is a phasor (mamp.uav.author.centroid_lag_closed_form); after 34 s the transient of the unit-mass loop (poles of s^2 + s + 1, decay 0.5 /s) is below 1e-7 of its start, so 1e-5 is generous. Written from that bound; the session's first replay printed both values before this claim was written (honesty note)."
+  note: The continuous loop's lag is (1 - m) w^2 R / |k1 - w^2 + i k2 w| = 0.0408 m (R = 0.25 m, w = 0.4 rad/s); the discrete one is 0.0396 m.
+
+- id: uav.author_five_real_time.four_cm_lag
+  study: uav
+  where: the author's published script replayed (issue 27), a measurement made before the issue was filed
+  statement: The script integrates x' += u dt (unit mass) while its feedforward uses m = 0.05, which leaves the formation about 4 cm behind the target.
+  paper: 0.04
+  unit: m (largest centroid-target distance over the last target period)
+  kind: target
+  metric: author_five_real_time:centroid_lag_last_period_max_m
+  band:
+    rel: 0.25
+  band_reason: The issue states one significant digit (4 cm), so +-25 % (3-5 cm). The band was written after the session's first replay had printed 0.0396 m (honesty note); the closed form of uav.author_five_real_time.lag_closed_form, independent of the replay, gives 0.0396 m too.
+  note: With the script's pacing (five 0.1-s sleeps per 0.05-s step, author_five_fail_one) the model covers 5 s while the ground robot drives 50 s; that run is reported in the observations, not judged (the text states nothing about it).
 
 - id: uav.experiment_one_uav
   study: uav
@@ -1787,9 +2187,15 @@
   band_reason: Layout and initial configurations are not given (chosen before any run by a rule independent of the obstacles); the predicate is the theorem's claim of no collision.
   note: Literal ("polar") reading of Eq. 3.44, k_v = -0.5, k_w = 2 k_v. Clearance recomputed from the trajectory in the tests.
   known_failure:
-    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. So 4 of the 7 runs collide."
+    cause: dissertation
+    route: closed_form
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. So 4 of the 7 runs collide. The author's published MATLAB code (ObstacleAvoidance_multiplestartpoints.m, reading row @author_script) runs another law: alpha the gradient's direction, omega = kq sin(theta - alpha) without mu / rho, kr = 2 and kq = 5 positive; from its four starts in its own arena it avoids every obstacle and converges. So the behaviour of Fig. 3.15a comes from that law, not from Eq. 3.44 as printed and proved (errata)."
     evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
     expected: {min: 4, max: 4}
+  readings:
+    author_script:
+      metric: author_nav:collisions
+      note: "The author's own code (issue 27): MatlabCodes/ObstacleAvoidance/ObstacleAvoidance_multiplestartpoints.m replayed (mamp.quaternion.author, scenario author_nav) with its arena (a 3-m disk, two circles and an ellipse), its navigation function (k = 4), its law and gains and its four starts; not Eq. 3.44 (module docstring). The text's 7 configurations are ours; the script's 4 are its own."
 
 - id: quaternion.fig_3_15_nav_converge
   study: quaternion
@@ -1805,9 +2211,15 @@
   band_reason: Initial configurations chosen; predicate from the theorem ("almost any initial position").
   note: A run ends at a collision, at rho = 1 mm, or after 2000 s.
   known_failure:
-    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. A colliding run ends at contact and the other 3 reach the origin, so 3 of the 7 runs (0.43) converge."
+    cause: dissertation
+    route: closed_form
+    reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. A colliding run ends at contact and the other 3 reach the origin, so 3 of the 7 runs (0.43) converge. The author's published MATLAB code (ObstacleAvoidance_multiplestartpoints.m, reading row @author_script) runs another law: alpha the gradient's direction, omega = kq sin(theta - alpha) without mu / rho, kr = 2 and kq = 5 positive; from its four starts in its own arena it avoids every obstacle and converges. So the behaviour of Fig. 3.15a comes from that law, not from Eq. 3.44 as printed and proved (errata)."
     evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
     expected: {min: 0.428, max: 0.429}
+  readings:
+    author_script:
+      metric: author_nav:converged_fraction
+      note: "The author's own code (issue 27): MatlabCodes/ObstacleAvoidance/ObstacleAvoidance_multiplestartpoints.m replayed (mamp.quaternion.author, scenario author_nav) with its arena (a 3-m disk, two circles and an ellipse), its navigation function (k = 4), its law and gains and its four starts; not Eq. 3.44 (module docstring). The text's 7 configurations are ours; the script's 4 are its own."
 
 - id: quaternion.fig_3_15_art_no_collision
   study: quaternion
@@ -1823,6 +2235,8 @@
   band_reason: Layout and starts chosen before any run; predicate from the theorem.
   note: Literal ("polar") reading of Eq. 3.44, k_w = 2 k_v.
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. So 4 of the 7 runs collide."
     evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
     expected: {min: 4, max: 4}
@@ -1841,6 +2255,8 @@
   band_reason: Starts chosen; predicate from the theorem.
   note: A run ends at a collision, at rho = 1 mm, or after 200 s.
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: "In the primary (polar) reading Eq. 3.44 scales v and omega by the same mu = ||grad phi||, so d rho / d beta is free of mu and the path is the obstacle-free path of Eq. 3.28, for k_w = 2 k_v the circle through the origin tangent to the initial heading; the field only sets the speed along it. A start collides exactly when that circle, followed from the start to the origin, crosses an obstacle (or the navigation function's boundary). From the start poses alone this is 4 of the 7 starts, with either field (the circles of the 4 enter an obstacle by 0.04-0.41 m, those of the other 3 keep 0.19-0.50 m of clearance, so the 1 mm contact threshold does not decide it). Reading alpha as the direction of grad phi (the alternative) bends the path only where grad phi is not radial and leaves collisions with both fields. A colliding run ends at contact and the other 3 reach the origin, so 3 of the 7 runs (0.43) converge."
     evidence: tests/test_quaternion_theory.py::test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle
     expected: {min: 0.428, max: 0.429}
@@ -2043,18 +2459,42 @@
   band:
     rel: 0.25
   band_reason: The caption's number, in the caption's unit (cm). The RMSE's definition is not given (sampling in time or in arc length, where the window starts, distance to the curve or to the 21 points), so 25 % is allowed for the definition; written before the run under the primary reading (issue 16), the same for all five captions.
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    distance_to_polyline_of_P: line:rmse_polyline_cm
+    distance_to_curve: line:rmse_curve_cm
     caption_unit_0.25_m: line:rmse_per_mean_segment_length
-    per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_line
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_line
+  readings:
+    taper:
+      metric: line_taper:rmse_cm
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: dissertation
+        route: closed_form
+        reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 0.683 cm from the line''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 0.60 cm, over 15 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0273 units against the caption''s 0.032 (alternative caption_unit_0.25_m).'
+        evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
+        expected:
+          min: 0.66
+          max: 0.7
+    taper_wln:
+      metric: line_taper_wln:rmse_cm
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: dissertation
+        route: closed_form
+        reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 0.683 cm from the line''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 0.60 cm, over 15 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0273 units against the caption''s 0.032 (alternative caption_unit_0.25_m).'
+        evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
+        expected:
+          min: 0.66
+          max: 0.7
   known_failure:
-    reason: 'Eq. 2.60 drives the tip along the straight chord to each of the m = 21 points and switches where it enters the gamma = 0.05 m ball, so the tip path, and with it the RMSE, is fixed by the reference, m and gamma alone (any arm that reaches the points runs the same path). That chord path is 0.683 cm from the line in RMS, 21 times the caption''s 0.032 cm: with gamma = 5 cm a sub-millimetre RMSE is not attainable. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the caption''s number is 0.8 cm, the chord path''s order (alternative caption_unit_0.25_m).'
-    evidence: tests/test_octopus_theory.py::test_saved_runs_rmse_recomputed_from_the_tip_path
+    cause: dissertation
+    route: closed_form
+    reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 0.683 cm from the line''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 0.60 cm, over 15 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0273 units against the caption''s 0.032 (alternative caption_unit_0.25_m).'
+    evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
     expected:
-      min: 0.649
-      max: 0.717
+      min: 0.66
+      max: 0.7
 
 - id: octopus.rmse_ellipse_cm
   study: octopus
@@ -2067,18 +2507,42 @@
   band:
     rel: 0.25
   band_reason: The caption's number, in the caption's unit (cm). The RMSE's definition is not given (sampling in time or in arc length, where the window starts, distance to the curve or to the 21 points), so 25 % is allowed for the definition; written before the run under the primary reading (issue 16), the same for all five captions.
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    distance_to_polyline_of_P: ellipse:rmse_polyline_cm
+    distance_to_curve: ellipse:rmse_curve_cm
     caption_unit_0.25_m: ellipse:rmse_per_mean_segment_length
-    per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_ellipse
+  readings:
+    taper:
+      metric: ellipse_taper:rmse_cm
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists. The RMSE is the start''s distance from the ellipse''s polyline (0.987 m).'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 97.0
+          max: 100.5
+    taper_wln:
+      metric: ellipse_taper_wln:rmse_cm
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: dissertation
+        route: closed_form
+        reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 1.101 cm from the ellipse''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 1.10 cm, over 20 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0440 units against the caption''s 0.044 (alternative caption_unit_0.25_m).'
+        evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
+        expected:
+          min: 1.07
+          max: 1.13
   known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    cause: dissertation
+    route: closed_form
+    reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 1.101 cm from the ellipse''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 1.10 cm, over 20 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0440 units against the caption''s 0.044 (alternative caption_unit_0.25_m).'
+    evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
     expected:
-      min: 98.0
-      max: 102.0
+      min: 1.07
+      max: 1.13
 
 - id: octopus.rmse_sinusoid_cm
   study: octopus
@@ -2091,18 +2555,42 @@
   band:
     rel: 0.25
   band_reason: The caption's number, in the caption's unit (cm). The RMSE's definition is not given (sampling in time or in arc length, where the window starts, distance to the curve or to the 21 points), so 25 % is allowed for the definition; written before the run under the primary reading (issue 16), the same for all five captions.
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    distance_to_polyline_of_P: sinusoid:rmse_polyline_cm
+    distance_to_curve: sinusoid:rmse_curve_cm
     caption_unit_0.25_m: sinusoid:rmse_per_mean_segment_length
-    per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_sinusoid
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_sinusoid
+  readings:
+    taper:
+      metric: sinusoid_taper:rmse_cm
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: dissertation
+        route: closed_form
+        reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 1.026 cm from the sinusoid''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 1.03 cm, over 16 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0410 units against the caption''s 0.049 (alternative caption_unit_0.25_m).'
+        evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
+        expected:
+          min: 1.0
+          max: 1.06
+    taper_wln:
+      metric: sinusoid_taper_wln:rmse_cm
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: dissertation
+        route: closed_form
+        reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 1.026 cm from the sinusoid''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 1.03 cm, over 16 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0410 units against the caption''s 0.049 (alternative caption_unit_0.25_m).'
+        evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
+        expected:
+          min: 1.0
+          max: 1.06
   known_failure:
-    reason: 'Eq. 2.60 drives the tip along the straight chord to each of the m = 21 points and switches where it enters the gamma = 0.05 m ball, so the tip path, and with it the RMSE, is fixed by the reference, m and gamma alone (any arm that reaches the points runs the same path). That chord path is 1.582 cm from the sinusoid in RMS, 32 times the caption''s 0.049 cm: with gamma = 5 cm a sub-millimetre RMSE is not attainable. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the caption''s number is 1.23 cm, the chord path''s order (alternative caption_unit_0.25_m).'
-    evidence: tests/test_octopus_theory.py::test_saved_runs_rmse_recomputed_from_the_tip_path
+    cause: dissertation
+    route: closed_form
+    reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 1.026 cm from the sinusoid''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 1.03 cm, over 16 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0410 units against the caption''s 0.049 (alternative caption_unit_0.25_m).'
+    evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
     expected:
-      min: 1.503
-      max: 1.661
+      min: 1.0
+      max: 1.06
 
 - id: octopus.rmse_reach_cm
   study: octopus
@@ -2115,18 +2603,42 @@
   band:
     rel: 0.25
   band_reason: The caption's number, in the caption's unit (cm). The RMSE's definition is not given (sampling in time or in arc length, where the window starts, distance to the curve or to the 21 points), so 25 % is allowed for the definition; written before the run under the primary reading (issue 16), the same for all five captions.
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    distance_to_polyline_of_P: reach:rmse_polyline_cm
+    distance_to_curve: reach:rmse_curve_cm
     caption_unit_0.25_m: reach:rmse_per_mean_segment_length
-    per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_reach
+  readings:
+    taper:
+      metric: reach_taper:rmse_cm
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists. The RMSE is the start''s distance from the reach''s polyline (0.731 m).'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 71.5
+          max: 74.5
+    taper_wln:
+      metric: reach_taper_wln:rmse_cm
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: dissertation
+        route: closed_form
+        reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 0.254 cm from the reach''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 0.25 cm, over 3 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0102 units against the caption''s 0.051 (alternative caption_unit_0.25_m).'
+        evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
+        expected:
+          min: 0.24
+          max: 0.27
   known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    cause: dissertation
+    route: closed_form
+    reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 0.254 cm from the reach''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 0.25 cm, over 3 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0102 units against the caption''s 0.051 (alternative caption_unit_0.25_m).'
+    evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
     expected:
-      min: 71.2
-      max: 75.2
+      min: 0.24
+      max: 0.27
 
 - id: octopus.rmse_fetch_cm
   study: octopus
@@ -2139,18 +2651,42 @@
   band:
     rel: 0.25
   band_reason: The caption's number, in the caption's unit (cm). The RMSE's definition is not given (sampling in time or in arc length, where the window starts, distance to the curve or to the 21 points), so 25 % is allowed for the definition; written before the run under the primary reading (issue 16), the same for all five captions.
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    distance_to_polyline_of_P: fetch:rmse_polyline_cm
+    distance_to_curve: fetch:rmse_curve_cm
     caption_unit_0.25_m: fetch:rmse_per_mean_segment_length
-    per_segment_alpha_0.095: alpha_readings:rmse_cm_per_segment_0.095_n20_fetch
     alpha_0.95_per_segment: alpha_readings:rmse_cm_arm_taper_0.358_n20_fetch
+  readings:
+    taper:
+      metric: fetch_taper:rmse_cm
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: dissertation
+        route: closed_form
+        reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 0.616 cm from the fetch''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 0.62 cm, over 8 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0246 units against the caption''s 0.057 (alternative caption_unit_0.25_m).'
+        evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
+        expected:
+          min: 0.6
+          max: 0.64
+    taper_wln:
+      metric: fetch_taper_wln:rmse_cm
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: dissertation
+        route: closed_form
+        reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 0.616 cm from the fetch''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 0.62 cm, over 8 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0246 units against the caption''s 0.057 (alternative caption_unit_0.25_m).'
+        evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
+        expected:
+          min: 0.6
+          max: 0.64
   known_failure:
-    reason: 'Eq. 2.60 drives the tip along the straight chord to each of the m = 21 points and switches where it enters the gamma = 0.05 m ball, so the tip path, and with it the RMSE, is fixed by the reference, m and gamma alone (any arm that reaches the points runs the same path). That chord path is 1.472 cm from the fetch in RMS, 26 times the caption''s 0.057 cm: with gamma = 5 cm a sub-millimetre RMSE is not attainable. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the caption''s number is 1.43 cm, the chord path''s order (alternative caption_unit_0.25_m).'
-    evidence: tests/test_octopus_theory.py::test_saved_runs_rmse_recomputed_from_the_tip_path
+    cause: dissertation
+    route: closed_form
+    reason: 'Eq. 2.58 switches when the tip enters the gamma = 5 cm ball of each point and Eq. 2.60 drives it along the straight chord, so the tip path is set by the reference, m and gamma alone (any arm that reaches the points runs it). In closed form the chord path is 0.616 cm from the fetch''s polyline of P (polyline = curve on the line: 0.672 cm integrated, 0.601 cm sampled in time, 0.683 cm sampled every 5 mm as here), and the tracking error over time never falls below gamma = 5 cm: every definition gives at least 0.62 cm, over 8 times the top of the band. Read in units of 0.25 m (5 m = 20 units, as the text''s 0.285 % = 0.057 / 20 suggests) the chord path is 0.0246 units against the caption''s 0.057 (alternative caption_unit_0.25_m).'
+    evidence: tests/test_octopus_theory.py::test_caption_cm_values_lie_below_the_chord_geometry_floor_under_every_rmse_definition
     expected:
-      min: 1.398
-      max: 1.546
+      min: 0.6
+      max: 0.64
 
 - id: octopus.rmse_line
   study: octopus
@@ -2163,10 +2699,17 @@
   band:
     max: 0.3
   band_reason: 'The text''s own bound: "average root-mean-square errors that are less than 0.3 % of the robot''s initial length" (Sec. 2.2). The captions'' numbers are separate claims (octopus.rmse_*_cm).'
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_line
+    distance_to_curve: line:rmse_curve_percent_of_length
     alpha_0.95_per_segment: alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_line
+  readings:
+    taper:
+      metric: line_taper:rmse_percent_of_length
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: line_taper_wln:rmse_percent_of_length
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.rmse_ellipse
   study: octopus
@@ -2179,16 +2722,25 @@
   band:
     max: 0.3
   band_reason: 'The text''s own bound: "average root-mean-square errors that are less than 0.3 % of the robot''s initial length" (Sec. 2.2). The captions'' numbers are separate claims (octopus.rmse_*_cm).'
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_ellipse
+    distance_to_curve: ellipse:rmse_curve_percent_of_length
     alpha_0.95_per_segment: alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_ellipse
-  known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 19.6
-      max: 20.4
+  readings:
+    taper:
+      metric: ellipse_taper:rmse_percent_of_length
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 19.4
+          max: 20.1
+    taper_wln:
+      metric: ellipse_taper_wln:rmse_percent_of_length
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.rmse_sinusoid
   study: octopus
@@ -2201,16 +2753,17 @@
   band:
     max: 0.3
   band_reason: 'The text''s own bound: "average root-mean-square errors that are less than 0.3 % of the robot''s initial length" (Sec. 2.2). The captions'' numbers are separate claims (octopus.rmse_*_cm).'
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_sinusoid
+    distance_to_curve: sinusoid:rmse_curve_percent_of_length
     alpha_0.95_per_segment: alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_sinusoid
-  known_failure:
-    reason: Eq. 2.60 drives the tip along the straight chord to each of the m = 21 points and switches where it enters the gamma = 0.05 m ball, so the tip path, and with it the RMSE, is fixed by the reference, m and gamma alone (every reading of alpha that reaches the points gives the same value). From the vertical start that chord path deviates from the sinusoid by 0.316 % of the length in RMS (geometry alone), above the text's 0.3 %.
-    evidence: tests/test_octopus_theory.py::test_chord_path_of_eq_2_60_puts_ellipse_and_sinusoid_above_the_text_bound
-    expected:
-      min: 0.3
-      max: 0.333
+  readings:
+    taper:
+      metric: sinusoid_taper:rmse_percent_of_length
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: sinusoid_taper_wln:rmse_percent_of_length
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.rmse_reach
   study: octopus
@@ -2223,16 +2776,25 @@
   band:
     max: 0.3
   band_reason: 'The text''s own bound: "average root-mean-square errors that are less than 0.3 % of the robot''s initial length" (Sec. 2.2). The captions'' numbers are separate claims (octopus.rmse_*_cm).'
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_reach
+    distance_to_curve: reach:rmse_curve_percent_of_length
     alpha_0.95_per_segment: alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_reach
-  known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 14.24
-      max: 15.04
+  readings:
+    taper:
+      metric: reach_taper:rmse_percent_of_length
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 14.3
+          max: 14.9
+    taper_wln:
+      metric: reach_taper_wln:rmse_percent_of_length
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.rmse_fetch
   study: octopus
@@ -2245,10 +2807,17 @@
   band:
     max: 0.3
   band_reason: 'The text''s own bound: "average root-mean-square errors that are less than 0.3 % of the robot''s initial length" (Sec. 2.2). The captions'' numbers are separate claims (octopus.rmse_*_cm).'
-  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_fetch
+    distance_to_curve: fetch:rmse_curve_percent_of_length
     alpha_0.95_per_segment: alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_fetch
+  readings:
+    taper:
+      metric: fetch_taper:rmse_percent_of_length
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: fetch_taper_wln:rmse_percent_of_length
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.rmse_max_percent
   study: octopus
@@ -2261,16 +2830,25 @@
   band:
     rel: 0.25
   band_reason: The text's number for the largest of the five RMSEs, as a number; 25 % for the unstated RMSE definition, as for the captions; written before the run (issue 16).
-  note: 'Largest of the five RMSEs in % of 5 m; RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the exact curve; gamma = 0.05 m; primary reading of alpha: whole-arm taper 0.095 (errata). A run that stops early (a segment collapses) is measured over the path it ran.'
+  note: 'Largest of the five RMSEs in % of 5 m; RMSE of the tip path from its entry into the ball of the start point to the end, sampled every 5 mm of arc length, distance to the polyline of the 21 points of P (primary reading of the reference, issue 26: Figs 2.12b-2.15c plot the 21 points; the curve is the alternative distance_to_curve); gamma = 0.05 m; primary reading of alpha: per segment, 0.095 in each of 20 identical segments (errata, issue 26). A run that stops early (a segment collapses) is measured over the path it ran.'
   alternatives:
-    per_segment_alpha_0.095: max({alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_line}, {alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_ellipse}, {alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_sinusoid}, {alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_reach}, {alpha_readings:rmse_percent_of_length_per_segment_0.095_n20_fetch})
+    distance_to_curve: max({line:rmse_curve_percent_of_length}, {ellipse:rmse_curve_percent_of_length}, {sinusoid:rmse_curve_percent_of_length}, {reach:rmse_curve_percent_of_length}, {fetch:rmse_curve_percent_of_length})
     alpha_0.95_per_segment: max({alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_line}, {alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_ellipse}, {alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_sinusoid}, {alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_reach}, {alpha_readings:rmse_percent_of_length_arm_taper_0.358_n20_fetch})
-  known_failure:
-    reason: 'The largest of the five is the ellipse run''s, which stops at the start: Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives). Without the collapse the largest would be the ellipse''s chord path, 0.400 % (per-segment alternative), still above 0.285 % + 25 %.'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 19.6
-      max: 20.4
+  readings:
+    taper:
+      metric: max({line_taper:rmse_percent_of_length}, {ellipse_taper:rmse_percent_of_length}, {sinusoid_taper:rmse_percent_of_length}, {reach_taper:rmse_percent_of_length}, {fetch_taper:rmse_percent_of_length})
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'The largest of the five is the ellipse run''s, which stops at the start: Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 19.4
+          max: 20.1
+    taper_wln:
+      metric: max({line_taper_wln:rmse_percent_of_length}, {ellipse_taper_wln:rmse_percent_of_length}, {sinusoid_taper_wln:rmse_percent_of_length}, {reach_taper_wln:rmse_percent_of_length}, {fetch_taper_wln:rmse_percent_of_length})
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.segment_lengths_increase
   study: octopus
@@ -2278,15 +2856,29 @@
   statement: Since the volume is shared equally and the radii decrease from base to tip, the lengths of the segments (Eq. 2.43) increase from the base (1st segment) to the tip (N-th segment).
   paper: increase from base to tip
   unit: smallest ratio ||p_(i+1)|| / ||p_i|| of the initial arm
-  kind: identity
+  kind: qualitative
   metric: min({line:length_ratio_min_initial}, {ellipse:length_ratio_min_initial}, {sinusoid:length_ratio_min_initial}, {reach:length_ratio_min_initial}, {fetch:length_ratio_min_initial})
   band:
     min: 1.001
-  band_reason: Lengths increase when every consecutive ratio exceeds 1; 1.001 separates a real increase from equal segments (ratio 1 to rounding). True by construction of the primary reading (chosen because it satisfies this sentence), hence an identity; the alternatives show which readings do not.
-  note: Initial arm of the five runs (N = 20). The same ratio along the runs is octopus.segment_lengths_increase_along_runs.
+  band_reason: Lengths increase when every consecutive ratio exceeds 1; 1.001 separates a real increase from equal segments (ratio 1 to rounding). Decided by the reading of alpha (a qualitative claim since issue 26, an identity of the taper reading before), equal segments under the per-segment primary and 1.265 under the taper by construction; band unchanged.
+  note: Initial arm of the five runs (N = 20), per-segment primary (errata, issue 26). The same ratio along the runs is octopus.segment_lengths_increase_along_runs.
   alternatives:
-    per_segment_alpha_0.095: min({alpha_readings:length_ratio_min_initial_per_segment_0.095_n20_line}, {alpha_readings:length_ratio_min_initial_per_segment_0.095_n20_ellipse}, {alpha_readings:length_ratio_min_initial_per_segment_0.095_n20_sinusoid}, {alpha_readings:length_ratio_min_initial_per_segment_0.095_n20_reach}, {alpha_readings:length_ratio_min_initial_per_segment_0.095_n20_fetch})
     alpha_0.95_per_segment: min({alpha_readings:length_ratio_min_initial_arm_taper_0.358_n20_line}, {alpha_readings:length_ratio_min_initial_arm_taper_0.358_n20_ellipse}, {alpha_readings:length_ratio_min_initial_arm_taper_0.358_n20_sinusoid}, {alpha_readings:length_ratio_min_initial_arm_taper_0.358_n20_reach}, {alpha_readings:length_ratio_min_initial_arm_taper_0.358_n20_fetch})
+  readings:
+    taper:
+      metric: min({line_taper:length_ratio_min_initial}, {ellipse_taper:length_ratio_min_initial}, {sinusoid_taper:length_ratio_min_initial}, {reach_taper:length_ratio_min_initial}, {fetch_taper:length_ratio_min_initial})
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: min({line_taper_wln:length_ratio_min_initial}, {ellipse_taper_wln:length_ratio_min_initial}, {sinusoid_taper_wln:length_ratio_min_initial}, {reach_taper_wln:length_ratio_min_initial}, {fetch_taper_wln:length_ratio_min_initial})
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+  known_failure:
+    cause: reproduction
+    choice: reading
+    reason: 'The per-segment primary (issue 26, by the rule) has 20 identical segments, so the initial lengths are equal (every ratio 1): the text''s remark that the lengths increase from base to tip holds only under the whole-arm taper (reading row taper, 1.265 by construction). The text contradicts itself here (errata); both readings are shown.'
+    evidence: tests/test_octopus_simulation.py::test_primary_reading_is_per_segment_alpha_with_identical_segments
+    expected:
+      min: 0.999
+      max: 1.001
 
 - id: octopus.segment_lengths_increase_along_runs
   study: octopus
@@ -2294,21 +2886,46 @@
   statement: The segments keep lengths that increase from base to tip while they keep their equal volumes throughout each simulation.
   paper: increase from base to tip
   unit: smallest ratio ||p_(i+1)|| / ||p_i|| over segments, samples and runs
-  kind: qualitative
+  kind: target
   metric: min({line:length_ratio_min}, {ellipse:length_ratio_min}, {sinusoid:length_ratio_min}, {reach:length_ratio_min}, {fetch:length_ratio_min})
   band:
     min: 1.001
   band_reason: The text's reason for the increase (radii decreasing from base to tip to keep equal volumes) holds at every time, so the ordering is checked at every stored sample of the five runs; 1.001 as for the initial arm; written before the run (issue 16).
   note: Worst (smallest) over the five runs; each run's value is its metric length_ratio_min.
   alternatives:
-    per_segment_alpha_0.095: min({alpha_readings:length_ratio_min_per_segment_0.095_n20_line}, {alpha_readings:length_ratio_min_per_segment_0.095_n20_ellipse}, {alpha_readings:length_ratio_min_per_segment_0.095_n20_sinusoid}, {alpha_readings:length_ratio_min_per_segment_0.095_n20_reach}, {alpha_readings:length_ratio_min_per_segment_0.095_n20_fetch})
     alpha_0.95_per_segment: min({alpha_readings:length_ratio_min_arm_taper_0.358_n20_line}, {alpha_readings:length_ratio_min_arm_taper_0.358_n20_ellipse}, {alpha_readings:length_ratio_min_arm_taper_0.358_n20_sinusoid}, {alpha_readings:length_ratio_min_arm_taper_0.358_n20_reach}, {alpha_readings:length_ratio_min_arm_taper_0.358_n20_fetch})
+  repaired_by: [octopus.segment_lengths_increase@taper]
+  readings:
+    taper:
+      metric: min({line_taper:length_ratio_min}, {ellipse_taper:length_ratio_min}, {sinusoid_taper:length_ratio_min}, {reach_taper:length_ratio_min}, {fetch_taper:length_ratio_min})
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'Nothing in the text: the order along the runs is our generalisation (a target); the text''s literal statement is on the initial arm.'
+        reason: 'The least-norm rates of Eq. 2.54 lengthen the flat base segments of the taper fastest, so the lengths equalize and the smallest ratio of consecutive lengths comes within 1 % of 1.'
+        evidence: tests/test_octopus_theory.py::test_the_flat_base_segments_elongate_most_and_the_length_order_is_lost
+        expected:
+          min: 0.99
+          max: 1.001
+    taper_wln:
+      metric: min({line_taper_wln:length_ratio_min}, {ellipse_taper_wln:length_ratio_min}, {sinusoid_taper_wln:length_ratio_min}, {reach_taper_wln:length_ratio_min}, {fetch_taper_wln:length_ratio_min})
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: undecided
+        settle: 'Nothing in the text: the order along the runs is our generalisation (a target); the text''s literal statement is on the initial arm.'
+        reason: 'The weighted least norm spares the flat base segments by lowering them less than Eq. 2.54 would, yet the reach and ellipse runs bring segment 1 to a few per cent of its neighbour''s length (ratio 0.03-0.05).'
+        evidence: tests/test_octopus_theory.py::test_the_flat_base_segments_elongate_most_and_the_length_order_is_lost
+        expected:
+          min: 0.02
+          max: 0.06
   known_failure:
-    reason: 'The least-norm rates of Eq. 2.54 lengthen the flattest segments fastest (a flat segment''s axial motion costs a leg rate of only about h / l per unit), so the short base segments grow most in relative terms (the first by 11-27 times on the line, sinusoid and fetch runs) and catch up with their neighbours: the lengths equalize, and the smallest ratio of consecutive lengths comes to within 1 % of 1 instead of staying at the initial 1.265.'
+    cause: reproduction
+    choice: reading
+    reason: 'Our generalisation (a target since issue 26): the text states the order of the initial lengths, not along the runs. The per-segment primary starts with equal lengths (ratio 1) and Eq. 2.54 moves them by under 0.4 %; the text''s literal sentence is octopus.segment_lengths_increase, which the taper satisfies.'
     evidence: tests/test_octopus_theory.py::test_the_flat_base_segments_elongate_most_and_the_length_order_is_lost
     expected:
       min: 0.99
-      max: 1.001
+      max: 1.0
 
 - id: octopus.volume_constant
   study: octopus
@@ -2322,6 +2939,13 @@
     max: 1.0e-12
   band_reason: The base radius follows Eq. 2.44 from the current length, so Eq. 2.43 returns s_i up to rounding (1e-16 per segment); true by construction of the model, a sanity check.
   note: max over time and segments of |s_i(t)/s_i - 1|, worst of the five references.
+  readings:
+    taper:
+      metric: max({line_taper:volume_max_rel_deviation}, {ellipse_taper:volume_max_rel_deviation}, {sinusoid_taper:volume_max_rel_deviation}, {reach_taper:volume_max_rel_deviation}, {fetch_taper:volume_max_rel_deviation})
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: max({line_taper_wln:volume_max_rel_deviation}, {ellipse_taper_wln:volume_max_rel_deviation}, {sinusoid_taper_wln:volume_max_rel_deviation}, {reach_taper_wln:volume_max_rel_deviation}, {fetch_taper_wln:volume_max_rel_deviation})
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.closed_loop_exponential
   study: octopus
@@ -2335,6 +2959,13 @@
     max: 1.0e-06
   band_reason: Exact by Eq. 2.54-2.56 whenever J_v J_v^T is invertible; the pose integration (DOP853, rtol 1e-10) adds only integration error, far below 1e-6.
   note: The tip is recomputed from the integrated segment poses by Eq. 2.45; the vector error, not only its norm, is compared. The poses move by the twists of the commanded leg rates; those rates are not the time derivative of the Eq. 2.40 leg lengths (Eq. 2.44 vs 2.48, errata), which leaves the tip unaffected.
+  readings:
+    taper:
+      metric: max({line_taper:closed_loop_max_rel_deviation}, {ellipse_taper:closed_loop_max_rel_deviation}, {sinusoid_taper:closed_loop_max_rel_deviation}, {reach_taper:closed_loop_max_rel_deviation}, {fetch_taper:closed_loop_max_rel_deviation})
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: max({line_taper_wln:closed_loop_max_rel_deviation}, {ellipse_taper_wln:closed_loop_max_rel_deviation}, {sinusoid_taper_wln:closed_loop_max_rel_deviation}, {reach_taper_wln:closed_loop_max_rel_deviation}, {fetch_taper_wln:closed_loop_max_rel_deviation})
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.dwell_time
   study: octopus
@@ -2348,6 +2979,13 @@
     max: 1.0e-06
   band_reason: Exact by Eq. 2.61; the switching event is located by the solver to far better than 1e-6.
   note: 'Switching by event detection on ||E|| = gamma. Over the runs that complete a switching interval: the ellipse and reach runs stop in their first interval (collapse, see their points claims), where no dwell time exists (their metric is null).'
+  readings:
+    taper:
+      metric: max({line_taper:dwell_max_rel_error}, {sinusoid_taper:dwell_max_rel_error}, {fetch_taper:dwell_max_rel_error})
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: max({line_taper_wln:dwell_max_rel_error}, {sinusoid_taper_wln:dwell_max_rel_error}, {fetch_taper_wln:dwell_max_rel_error})
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.line_all_points_reached
   study: octopus
@@ -2362,8 +3000,14 @@
   band_reason: Eq. 2.56 guarantees each switch while J_v has full row rank; a singular Jacobian or a collapsed segment stops a run and is reported. One claim per reference (issue 16).
   note: m = 21 points (Sec. 2.2.3).
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:points_reached_per_segment_0.095_n20_line
     alpha_0.95_per_segment: alpha_readings:points_reached_arm_taper_0.358_n20_line
+  readings:
+    taper:
+      metric: line_taper:points_reached
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: line_taper_wln:points_reached
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.ellipse_all_points_reached
   study: octopus
@@ -2378,14 +3022,22 @@
   band_reason: Eq. 2.56 guarantees each switch while J_v has full row rank; a singular Jacobian or a collapsed segment stops a run and is reported. One claim per reference (issue 16).
   note: m = 21 points (Sec. 2.2.3).
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:points_reached_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:points_reached_arm_taper_0.358_n20_ellipse
-  known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 0
-      max: 0
+  readings:
+    taper:
+      metric: ellipse_taper:points_reached
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0
+          max: 0
+    taper_wln:
+      metric: ellipse_taper_wln:points_reached
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.sinusoid_all_points_reached
   study: octopus
@@ -2400,8 +3052,14 @@
   band_reason: Eq. 2.56 guarantees each switch while J_v has full row rank; a singular Jacobian or a collapsed segment stops a run and is reported. One claim per reference (issue 16).
   note: m = 21 points (Sec. 2.2.3).
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:points_reached_per_segment_0.095_n20_sinusoid
     alpha_0.95_per_segment: alpha_readings:points_reached_arm_taper_0.358_n20_sinusoid
+  readings:
+    taper:
+      metric: sinusoid_taper:points_reached
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: sinusoid_taper_wln:points_reached
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.reach_all_points_reached
   study: octopus
@@ -2416,14 +3074,22 @@
   band_reason: Eq. 2.56 guarantees each switch while J_v has full row rank; a singular Jacobian or a collapsed segment stops a run and is reported. One claim per reference (issue 16).
   note: m = 21 points (Sec. 2.2.3).
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:points_reached_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:points_reached_arm_taper_0.358_n20_reach
-  known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 0
-      max: 0
+  readings:
+    taper:
+      metric: reach_taper:points_reached
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0
+          max: 0
+    taper_wln:
+      metric: reach_taper_wln:points_reached
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.fetch_all_points_reached
   study: octopus
@@ -2438,8 +3104,14 @@
   band_reason: Eq. 2.56 guarantees each switch while J_v has full row rank; a singular Jacobian or a collapsed segment stops a run and is reported. One claim per reference (issue 16).
   note: m = 21 points (Sec. 2.2.3).
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:points_reached_per_segment_0.095_n20_fetch
     alpha_0.95_per_segment: alpha_readings:points_reached_arm_taper_0.358_n20_fetch
+  readings:
+    taper:
+      metric: fetch_taper:points_reached
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: fetch_taper_wln:points_reached
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.line_bending
   study: octopus
@@ -2454,8 +3126,14 @@
   band_reason: The text names the motion but gives no magnitude. The angle between the base normal and the tip normal exceeds 10 deg at some time; decided before the first runs.
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:bending_max_deg_per_segment_0.095_n20_line
     alpha_0.95_per_segment: alpha_readings:bending_max_deg_arm_taper_0.358_n20_line
+  readings:
+    taper:
+      metric: line_taper:bending_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: line_taper_wln:bending_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.line_elongation
   study: octopus
@@ -2470,8 +3148,14 @@
   band_reason: The text names the motion but gives no magnitude. The total length (sum of the segment lengths ||p_i||) exceeds the initial 5 m by at least 1 % (5 cm) at some time; decided before the first runs.
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:elongation_fraction_per_segment_0.095_n20_line
     alpha_0.95_per_segment: alpha_readings:elongation_fraction_arm_taper_0.358_n20_line
+  readings:
+    taper:
+      metric: line_taper:elongation_fraction
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: line_taper_wln:elongation_fraction
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.line_twisting
   study: octopus
@@ -2486,8 +3170,58 @@
   band_reason: 'The text names twisting (torsion about a segment''s Z_a axis, Sec. 2.2.1) but gives no magnitude, and no figure shows torsion (the snapshots draw the backbone), so no physical threshold can be read from it; the reading the text supports is that the segments twist at all. The floor is numerical: DOP853 at rtol 1e-10 keeps the unit quaternions to about 1e-10, about 1e-8 deg of spurious torsion per step and 1e-5 deg over some 1e3 steps; 0.001 deg is 100 times above that, while a planar or symmetric motion (no torsion by symmetry) still fails. Replaces the earlier 1 deg, which had no basis (issue 16); written before the runs under the primary reading.'
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:twist_max_deg_per_segment_0.095_n20_line
     alpha_0.95_per_segment: alpha_readings:twist_max_deg_arm_taper_0.358_n20_line
+  readings:
+    taper:
+      metric: line_taper:twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: line_taper_wln:twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+
+- id: octopus.line_twisting_whole_arm
+  study: octopus
+  where: Sec. 2.2.3, Fig. 2.12a
+  statement: Tracking the line requires twisting, judged like bending, on the arm as a whole (issue 26).
+  paper: 'yes'
+  unit: deg
+  kind: qualitative
+  metric: line:total_twist_max_deg
+  band:
+    min: 10.0
+  band_reason: 'Written in issue 26 from the text, before any run under the per-segment primary and before looking at any run''s whole-arm torsion (metric total_twist_max_deg); the per-segment torsion maxima of the earlier taper runs (0.33 deg on the line, 1.07 deg on an earlier reach) were known. The text gives no magnitude; it says the robot "exhibits" twisting in the snapshots of Figs 2.12a-2.15a, as it exhibits bending there. So twisting is judged as bending is (octopus.line_bending, 10 deg pre-registered before the first runs): on the arm as a whole, the tip frame turned by at least 10 deg about the arm''s axis, i.e. the sum of the segments'' relative torsions (swing-twist decomposition about each segment''s Z_a) reaches 10 deg at some time. A torsion of tenths of a degree could not be seen in any snapshot. The older octopus.line_twisting (0.001 deg, set after results were seen, errata) is kept beside it unchanged.'
+  note: Measured along the whole run (approach included) from the integrated poses; the sum over the segments of their relative torsion, largest in magnitude over time.
+  readings:
+    taper:
+      metric: line_taper:total_twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The magnitude of twisting the text means for the line (its snapshots draw the backbone only); by the text''s words alone any torsion is twisting, and octopus.line_twisting (0.001 deg) holds under every reading.'
+        reason: 'The segments twist (above the 0.001-deg floor) but the arm as a whole turns by under 2 deg about its axis tracking the line (taper: 0.37 deg); the stated criterion is 10 deg.'
+        evidence: tests/test_octopus_theory.py::test_the_line_run_twists_little_under_every_reading
+        expected:
+          min: 0.3
+          max: 0.45
+    taper_wln:
+      metric: line_taper_wln:total_twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: undecided
+        settle: 'The magnitude of twisting the text means for the line (its snapshots draw the backbone only); by the text''s words alone any torsion is twisting, and octopus.line_twisting (0.001 deg) holds under every reading.'
+        reason: 'The segments twist (above the 0.001-deg floor) but the arm as a whole turns by under 2 deg about its axis tracking the line (taper, weighted least norm: 0.37 deg); the stated criterion is 10 deg.'
+        evidence: tests/test_octopus_theory.py::test_the_line_run_twists_little_under_every_reading
+        expected:
+          min: 0.3
+          max: 0.45
+  known_failure:
+    cause: undecided
+    settle: 'The magnitude of twisting the text means for the line (its snapshots draw the backbone only); by the text''s words alone any torsion is twisting, and octopus.line_twisting (0.001 deg) holds under every reading.'
+    reason: 'The segments twist (above the 0.001-deg floor) but the arm as a whole turns by under 2 deg about its axis tracking the line (per-segment: 1.56 deg); the stated criterion is 10 deg.'
+    evidence: tests/test_octopus_theory.py::test_the_line_run_twists_little_under_every_reading
+    expected:
+      min: 1.0
+      max: 2.0
 
 - id: octopus.ellipse_shortening
   study: octopus
@@ -2503,14 +3237,30 @@
   note: 'Measured along the whole run (approach included) from the integrated poses. Primary reading: the total length (pre-registered); the largest shortening of a single segment below its initial length is the alternative reading.'
   alternatives:
     largest_shortening_of_one_segment: ellipse:segment_shortening_max
-    per_segment_alpha_0.095: alpha_readings:shortening_fraction_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:shortening_fraction_arm_taper_0.358_n20_ellipse
+  readings:
+    taper:
+      metric: ellipse_taper:shortening_fraction
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists. The total length falls by segment 1''s 1.2 cm and part of segment 2''s: 0.24-0.54 % of 5 m.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0.0024
+          max: 0.0054
+    taper_wln:
+      metric: ellipse_taper_wln:shortening_fraction
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
   known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives). The total length falls by segment 1''s 1.2 cm and part of segment 2''s 1.5 cm: 0.24-0.54 % of 5 m.'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    cause: undecided
+    settle: 'The size of shortening the text means, or the author''s runs: with the text''s Eq. 2.54 neither reading of alpha shortens the arm by 1 % of 5 m (it reaches nearer points by bending); only the weighted least norm under the taper does, on the ellipse and the reach, whose first points lie below the start.'
+    reason: 'With Eq. 2.54 the total length never falls 1 % below 5 m on this run: the least-norm rates lengthen the arm and bring the tip toward the base by bending (per-segment arm).'
+    evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
     expected:
-      min: 0.0024
-      max: 0.0054
+      min: 0.001
+      max: 0.004
 
 - id: octopus.ellipse_twisting
   study: octopus
@@ -2525,14 +3275,50 @@
   band_reason: 'The text names twisting (torsion about a segment''s Z_a axis, Sec. 2.2.1) but gives no magnitude, and no figure shows torsion (the snapshots draw the backbone), so no physical threshold can be read from it; the reading the text supports is that the segments twist at all. The floor is numerical: DOP853 at rtol 1e-10 keeps the unit quaternions to about 1e-10, about 1e-8 deg of spurious torsion per step and 1e-5 deg over some 1e3 steps; 0.001 deg is 100 times above that, while a planar or symmetric motion (no torsion by symmetry) still fails. Replaces the earlier 1 deg, which had no basis (issue 16); written before the runs under the primary reading.'
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:twist_max_deg_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:twist_max_deg_arm_taper_0.358_n20_ellipse
-  known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 0.0
-      max: 0.001
+  readings:
+    taper:
+      metric: ellipse_taper:twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0
+          max: 0.001
+    taper_wln:
+      metric: ellipse_taper_wln:twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+
+- id: octopus.ellipse_twisting_whole_arm
+  study: octopus
+  where: Sec. 2.2.3, Fig. 2.13a
+  statement: Tracking the ellipse requires twisting, judged like bending, on the arm as a whole (issue 26).
+  paper: 'yes'
+  unit: deg
+  kind: qualitative
+  metric: ellipse:total_twist_max_deg
+  band:
+    min: 10.0
+  band_reason: 'Written in issue 26 from the text, before any run under the per-segment primary and before looking at any run''s whole-arm torsion (metric total_twist_max_deg); the per-segment torsion maxima of the earlier taper runs (0.33 deg on the line, 1.07 deg on an earlier reach) were known. The text gives no magnitude; it says the robot "exhibits" twisting in the snapshots of Figs 2.12a-2.15a, as it exhibits bending there. So twisting is judged as bending is (octopus.ellipse_bending, 10 deg pre-registered before the first runs): on the arm as a whole, the tip frame turned by at least 10 deg about the arm''s axis, i.e. the sum of the segments'' relative torsions (swing-twist decomposition about each segment''s Z_a) reaches 10 deg at some time. A torsion of tenths of a degree could not be seen in any snapshot. The older octopus.ellipse_twisting (0.001 deg, set after results were seen, errata) is kept beside it unchanged.'
+  note: Measured along the whole run (approach included) from the integrated poses; the sum over the segments of their relative torsion, largest in magnitude over time.
+  readings:
+    taper:
+      metric: ellipse_taper:total_twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0
+          max: 0.001
+    taper_wln:
+      metric: ellipse_taper_wln:total_twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.ellipse_bending
   study: octopus
@@ -2547,14 +3333,22 @@
   band_reason: The text names the motion but gives no magnitude. The angle between the base normal and the tip normal exceeds 10 deg at some time; decided before the first runs.
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:bending_max_deg_per_segment_0.095_n20_ellipse
     alpha_0.95_per_segment: alpha_readings:bending_max_deg_arm_taper_0.358_n20_ellipse
-  known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the ellipse, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (1.000 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 0.0
-      max: 1.0
+  readings:
+    taper:
+      metric: ellipse_taper:bending_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0
+          max: 1
+    taper_wln:
+      metric: ellipse_taper_wln:bending_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.sinusoid_bending
   study: octopus
@@ -2569,8 +3363,14 @@
   band_reason: The text names the motion but gives no magnitude. The angle between the base normal and the tip normal exceeds 10 deg at some time; decided before the first runs.
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:bending_max_deg_per_segment_0.095_n20_sinusoid
     alpha_0.95_per_segment: alpha_readings:bending_max_deg_arm_taper_0.358_n20_sinusoid
+  readings:
+    taper:
+      metric: sinusoid_taper:bending_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: sinusoid_taper_wln:bending_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.sinusoid_elongation
   study: octopus
@@ -2585,8 +3385,14 @@
   band_reason: The text names the motion but gives no magnitude. The total length (sum of the segment lengths ||p_i||) exceeds the initial 5 m by at least 1 % (5 cm) at some time; decided before the first runs.
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:elongation_fraction_per_segment_0.095_n20_sinusoid
     alpha_0.95_per_segment: alpha_readings:elongation_fraction_arm_taper_0.358_n20_sinusoid
+  readings:
+    taper:
+      metric: sinusoid_taper:elongation_fraction
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: sinusoid_taper_wln:elongation_fraction
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.sinusoid_shortening
   study: octopus
@@ -2602,13 +3408,37 @@
   note: 'Measured along the whole run (approach included) from the integrated poses. Primary reading: the total length (pre-registered); the largest shortening of a single segment below its initial length is the alternative reading.'
   alternatives:
     largest_shortening_of_one_segment: sinusoid:segment_shortening_max
-    per_segment_alpha_0.095: alpha_readings:shortening_fraction_per_segment_0.095_n20_sinusoid
     alpha_0.95_per_segment: alpha_readings:shortening_fraction_arm_taper_0.358_n20_sinusoid
+  readings:
+    taper:
+      metric: sinusoid_taper:shortening_fraction
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The size of shortening the text means, or the author''s runs: with the text''s Eq. 2.54 neither reading of alpha shortens the arm by 1 % of 5 m (it reaches nearer points by bending); only the weighted least norm under the taper does, on the ellipse and the reach, whose first points lie below the start.'
+        reason: 'With Eq. 2.54 the total length never falls 1 % below 5 m on this run: the least-norm rates lengthen the arm and bring the tip toward the base by bending (taper).'
+        evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
+        expected:
+          min: 0
+          max: 0.001
+    taper_wln:
+      metric: sinusoid_taper_wln:shortening_fraction
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: undecided
+        settle: 'The size of shortening the text means, or the author''s runs: with the text''s Eq. 2.54 neither reading of alpha shortens the arm by 1 % of 5 m (it reaches nearer points by bending); only the weighted least norm under the taper does, on the ellipse and the reach, whose first points lie below the start.'
+        reason: 'With Eq. 2.54 the total length never falls 1 % below 5 m on this run: the least-norm rates lengthen the arm and bring the tip toward the base by bending (taper, weighted least norm: on the sinusoid and the fetch it spends the redundancy the same way).'
+        evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
+        expected:
+          min: 0
+          max: 0.001
   known_failure:
-    reason: 'On the saved run no segment''s length ||p_i|| ever falls below its initial value and the total length never falls below 5 m (its largest fall from a running maximum stays under 1 % of 5 m): the least-norm rates of Eq. 2.54 lengthen the arm and bring the tip toward the base by bending, so neither reading of shortening (the total length, or one segment below its initial length) holds, and the metric stays 0.'
+    cause: undecided
+    settle: 'The size of shortening the text means, or the author''s runs: with the text''s Eq. 2.54 neither reading of alpha shortens the arm by 1 % of 5 m (it reaches nearer points by bending); only the weighted least norm under the taper does, on the ellipse and the reach, whose first points lie below the start.'
+    reason: 'With Eq. 2.54 the total length never falls 1 % below 5 m on this run: the least-norm rates lengthen the arm and bring the tip toward the base by bending (per-segment arm).'
     evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
     expected:
-      min: 0.0
+      min: 0
       max: 0.001
 
 - id: octopus.sinusoid_twisting
@@ -2624,8 +3454,34 @@
   band_reason: 'The text names twisting (torsion about a segment''s Z_a axis, Sec. 2.2.1) but gives no magnitude, and no figure shows torsion (the snapshots draw the backbone), so no physical threshold can be read from it; the reading the text supports is that the segments twist at all. The floor is numerical: DOP853 at rtol 1e-10 keeps the unit quaternions to about 1e-10, about 1e-8 deg of spurious torsion per step and 1e-5 deg over some 1e3 steps; 0.001 deg is 100 times above that, while a planar or symmetric motion (no torsion by symmetry) still fails. Replaces the earlier 1 deg, which had no basis (issue 16); written before the runs under the primary reading.'
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:twist_max_deg_per_segment_0.095_n20_sinusoid
     alpha_0.95_per_segment: alpha_readings:twist_max_deg_arm_taper_0.358_n20_sinusoid
+  readings:
+    taper:
+      metric: sinusoid_taper:twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: sinusoid_taper_wln:twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+
+- id: octopus.sinusoid_twisting_whole_arm
+  study: octopus
+  where: Sec. 2.2.3, Fig. 2.14a
+  statement: Tracking the sinusoid requires twisting, judged like bending, on the arm as a whole (issue 26).
+  paper: 'yes'
+  unit: deg
+  kind: qualitative
+  metric: sinusoid:total_twist_max_deg
+  band:
+    min: 10.0
+  band_reason: 'Written in issue 26 from the text, before any run under the per-segment primary and before looking at any run''s whole-arm torsion (metric total_twist_max_deg); the per-segment torsion maxima of the earlier taper runs (0.33 deg on the line, 1.07 deg on an earlier reach) were known. The text gives no magnitude; it says the robot "exhibits" twisting in the snapshots of Figs 2.12a-2.15a, as it exhibits bending there. So twisting is judged as bending is (octopus.sinusoid_bending, 10 deg pre-registered before the first runs): on the arm as a whole, the tip frame turned by at least 10 deg about the arm''s axis, i.e. the sum of the segments'' relative torsions (swing-twist decomposition about each segment''s Z_a) reaches 10 deg at some time. A torsion of tenths of a degree could not be seen in any snapshot. The older octopus.sinusoid_twisting (0.001 deg, set after results were seen, errata) is kept beside it unchanged.'
+  note: Measured along the whole run (approach included) from the integrated poses; the sum over the segments of their relative torsion, largest in magnitude over time.
+  readings:
+    taper:
+      metric: sinusoid_taper:total_twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: sinusoid_taper_wln:total_twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.reach_bending
   study: octopus
@@ -2640,14 +3496,22 @@
   band_reason: The text names the motion but gives no magnitude. The angle between the base normal and the tip normal exceeds 10 deg at some time; decided before the first runs.
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:bending_max_deg_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:bending_max_deg_arm_taper_0.358_n20_reach
-  known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 0.0
-      max: 1.0
+  readings:
+    taper:
+      metric: reach_taper:bending_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0
+          max: 1
+    taper_wln:
+      metric: reach_taper_wln:bending_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.reach_elongation
   study: octopus
@@ -2662,14 +3526,22 @@
   band_reason: The text names the motion but gives no magnitude. The total length (sum of the segment lengths ||p_i||) exceeds the initial 5 m by at least 1 % (5 cm) at some time; decided before the first runs.
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:elongation_fraction_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:elongation_fraction_arm_taper_0.358_n20_reach
-  known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 0.0
-      max: 0.001
+  readings:
+    taper:
+      metric: reach_taper:elongation_fraction
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0
+          max: 0.001
+    taper_wln:
+      metric: reach_taper_wln:elongation_fraction
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.reach_shortening
   study: octopus
@@ -2685,14 +3557,30 @@
   note: 'Measured along the whole run (approach included) from the integrated poses. Primary reading: the total length (pre-registered); the largest shortening of a single segment below its initial length is the alternative reading.'
   alternatives:
     largest_shortening_of_one_segment: reach:segment_shortening_max
-    per_segment_alpha_0.095: alpha_readings:shortening_fraction_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:shortening_fraction_arm_taper_0.358_n20_reach
+  readings:
+    taper:
+      metric: reach_taper:shortening_fraction
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists. The total length falls by segment 1''s 1.2 cm and part of segment 2''s: 0.24-0.54 % of 5 m.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0.0024
+          max: 0.0054
+    taper_wln:
+      metric: reach_taper_wln:shortening_fraction
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
   known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives). The total length falls by segment 1''s 1.2 cm and part of segment 2''s 1.5 cm: 0.24-0.54 % of 5 m.'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+    cause: undecided
+    settle: 'The size of shortening the text means, or the author''s runs: with the text''s Eq. 2.54 neither reading of alpha shortens the arm by 1 % of 5 m (it reaches nearer points by bending); only the weighted least norm under the taper does, on the ellipse and the reach, whose first points lie below the start.'
+    reason: 'With Eq. 2.54 the total length never falls 1 % below 5 m on this run: the least-norm rates lengthen the arm and bring the tip toward the base by bending (per-segment arm).'
+    evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
     expected:
-      min: 0.0024
-      max: 0.0054
+      min: 0.001
+      max: 0.004
 
 - id: octopus.reach_twisting
   study: octopus
@@ -2707,14 +3595,50 @@
   band_reason: 'The text names twisting (torsion about a segment''s Z_a axis, Sec. 2.2.1) but gives no magnitude, and no figure shows torsion (the snapshots draw the backbone), so no physical threshold can be read from it; the reading the text supports is that the segments twist at all. The floor is numerical: DOP853 at rtol 1e-10 keeps the unit quaternions to about 1e-10, about 1e-8 deg of spurious torsion per step and 1e-5 deg over some 1e3 steps; 0.001 deg is 100 times above that, while a planar or symmetric motion (no torsion by symmetry) still fails. Replaces the earlier 1 deg, which had no basis (issue 16); written before the runs under the primary reading.'
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:twist_max_deg_per_segment_0.095_n20_reach
     alpha_0.95_per_segment: alpha_readings:twist_max_deg_arm_taper_0.358_n20_reach
-  known_failure:
-    reason: 'Under the primary reading (whole-arm taper, lengths 1.2 cm at the base to 1.06 m at the tip) the base segment is flat, 1.2 cm tall and 25 cm wide: its axial motion costs a leg rate of only about h / l per unit, so toward the first point of the reach, which lies below the vertical start, the least-norm rates of Eq. 2.54 take about half of the tip''s initial velocity (14 of 28 m/s) from shortening segment 1, which flattens onto its base (Eq. 2.48 singular, the collapse event) within the first millisecond, long before the tip reaches the first gamma-ball (dwell 0.17 s). The run stops at the start: no point is reached, nothing bends or twists, the total length falls by about segment 1''s height, and the RMSE is the distance of the start (0, 0, 5) from the curve (0.732 m). The same happens at every N of the sweep and under the 0.95-per-segment taper; the per-segment reading (equal 0.25 m segments) reaches all points (alternatives).'
-    evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
-    expected:
-      min: 0.0
-      max: 0.001
+  readings:
+    taper:
+      metric: reach_taper:twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0
+          max: 0.001
+    taper_wln:
+      metric: reach_taper_wln:twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+
+- id: octopus.reach_twisting_whole_arm
+  study: octopus
+  where: Sec. 2.2.3, Fig. 2.15a
+  statement: Tracking the reach requires twisting, judged like bending, on the arm as a whole (issue 26).
+  paper: 'yes'
+  unit: deg
+  kind: qualitative
+  metric: reach:total_twist_max_deg
+  band:
+    min: 10.0
+  band_reason: 'Written in issue 26 from the text, before any run under the per-segment primary and before looking at any run''s whole-arm torsion (metric total_twist_max_deg); the per-segment torsion maxima of the earlier taper runs (0.33 deg on the line, 1.07 deg on an earlier reach) were known. The text gives no magnitude; it says the robot "exhibits" twisting in the snapshots of Figs 2.12a-2.15a, as it exhibits bending there. So twisting is judged as bending is (octopus.reach_bending, 10 deg pre-registered before the first runs): on the arm as a whole, the tip frame turned by at least 10 deg about the arm''s axis, i.e. the sum of the segments'' relative torsions (swing-twist decomposition about each segment''s Z_a) reaches 10 deg at some time. A torsion of tenths of a degree could not be seen in any snapshot. The older octopus.reach_twisting (0.001 deg, set after results were seen, errata) is kept beside it unchanged.'
+  note: Measured along the whole run (approach included) from the integrated poses; the sum over the segments of their relative torsion, largest in magnitude over time.
+  readings:
+    taper:
+      metric: reach_taper:total_twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_ellipse_and_reach_runs_stop_at_the_start_with_a_collapsed_base_segment
+        expected:
+          min: 0
+          max: 0.001
+    taper_wln:
+      metric: reach_taper_wln:total_twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.fetch_bending
   study: octopus
@@ -2729,8 +3653,14 @@
   band_reason: The text names the motion but gives no magnitude. The angle between the base normal and the tip normal exceeds 10 deg at some time; decided before the first runs.
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:bending_max_deg_per_segment_0.095_n20_fetch
     alpha_0.95_per_segment: alpha_readings:bending_max_deg_arm_taper_0.358_n20_fetch
+  readings:
+    taper:
+      metric: fetch_taper:bending_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: fetch_taper_wln:bending_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.fetch_elongation
   study: octopus
@@ -2745,8 +3675,14 @@
   band_reason: The text names the motion but gives no magnitude. The total length (sum of the segment lengths ||p_i||) exceeds the initial 5 m by at least 1 % (5 cm) at some time; decided before the first runs.
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:elongation_fraction_per_segment_0.095_n20_fetch
     alpha_0.95_per_segment: alpha_readings:elongation_fraction_arm_taper_0.358_n20_fetch
+  readings:
+    taper:
+      metric: fetch_taper:elongation_fraction
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: fetch_taper_wln:elongation_fraction
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.fetch_shortening
   study: octopus
@@ -2762,13 +3698,37 @@
   note: 'Measured along the whole run (approach included) from the integrated poses. Primary reading: the total length (pre-registered); the largest shortening of a single segment below its initial length is the alternative reading.'
   alternatives:
     largest_shortening_of_one_segment: fetch:segment_shortening_max
-    per_segment_alpha_0.095: alpha_readings:shortening_fraction_per_segment_0.095_n20_fetch
     alpha_0.95_per_segment: alpha_readings:shortening_fraction_arm_taper_0.358_n20_fetch
+  readings:
+    taper:
+      metric: fetch_taper:shortening_fraction
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The size of shortening the text means, or the author''s runs: with the text''s Eq. 2.54 neither reading of alpha shortens the arm by 1 % of 5 m (it reaches nearer points by bending); only the weighted least norm under the taper does, on the ellipse and the reach, whose first points lie below the start.'
+        reason: 'With Eq. 2.54 the total length never falls 1 % below 5 m on this run: the least-norm rates lengthen the arm and bring the tip toward the base by bending (taper).'
+        evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
+        expected:
+          min: 0
+          max: 0.001
+    taper_wln:
+      metric: fetch_taper_wln:shortening_fraction
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: undecided
+        settle: 'The size of shortening the text means, or the author''s runs: with the text''s Eq. 2.54 neither reading of alpha shortens the arm by 1 % of 5 m (it reaches nearer points by bending); only the weighted least norm under the taper does, on the ellipse and the reach, whose first points lie below the start.'
+        reason: 'With Eq. 2.54 the total length never falls 1 % below 5 m on this run: the least-norm rates lengthen the arm and bring the tip toward the base by bending (taper, weighted least norm: on the sinusoid and the fetch it spends the redundancy the same way).'
+        evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
+        expected:
+          min: 0
+          max: 0.001
   known_failure:
-    reason: 'On the saved run no segment''s length ||p_i|| ever falls below its initial value and the total length never falls below 5 m (its largest fall from a running maximum stays under 1 % of 5 m): the least-norm rates of Eq. 2.54 lengthen the arm and bring the tip toward the base by bending, so neither reading of shortening (the total length, or one segment below its initial length) holds, and the metric stays 0.'
+    cause: undecided
+    settle: 'The size of shortening the text means, or the author''s runs: with the text''s Eq. 2.54 neither reading of alpha shortens the arm by 1 % of 5 m (it reaches nearer points by bending); only the weighted least norm under the taper does, on the ellipse and the reach, whose first points lie below the start.'
+    reason: 'With Eq. 2.54 the total length never falls 1 % below 5 m on this run: the least-norm rates lengthen the arm and bring the tip toward the base by bending (per-segment arm).'
     evidence: tests/test_octopus_theory.py::test_no_segment_ever_shortens_on_the_runs_that_reach_every_point
     expected:
-      min: 0.0
+      min: 0
       max: 0.001
 
 - id: octopus.fetch_twisting
@@ -2784,8 +3744,34 @@
   band_reason: 'The text names twisting (torsion about a segment''s Z_a axis, Sec. 2.2.1) but gives no magnitude, and no figure shows torsion (the snapshots draw the backbone), so no physical threshold can be read from it; the reading the text supports is that the segments twist at all. The floor is numerical: DOP853 at rtol 1e-10 keeps the unit quaternions to about 1e-10, about 1e-8 deg of spurious torsion per step and 1e-5 deg over some 1e3 steps; 0.001 deg is 100 times above that, while a planar or symmetric motion (no torsion by symmetry) still fails. Replaces the earlier 1 deg, which had no basis (issue 16); written before the runs under the primary reading.'
   note: Measured along the whole run (approach included) from the integrated poses.
   alternatives:
-    per_segment_alpha_0.095: alpha_readings:twist_max_deg_per_segment_0.095_n20_fetch
     alpha_0.95_per_segment: alpha_readings:twist_max_deg_arm_taper_0.358_n20_fetch
+  readings:
+    taper:
+      metric: fetch_taper:twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: fetch_taper_wln:twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+
+- id: octopus.fetch_twisting_whole_arm
+  study: octopus
+  where: Sec. 2.2.3, Fig. 2.15a
+  statement: Tracking the fetch requires twisting, judged like bending, on the arm as a whole (issue 26).
+  paper: 'yes'
+  unit: deg
+  kind: qualitative
+  metric: fetch:total_twist_max_deg
+  band:
+    min: 10.0
+  band_reason: 'Written in issue 26 from the text, before any run under the per-segment primary and before looking at any run''s whole-arm torsion (metric total_twist_max_deg); the per-segment torsion maxima of the earlier taper runs (0.33 deg on the line, 1.07 deg on an earlier reach) were known. The text gives no magnitude; it says the robot "exhibits" twisting in the snapshots of Figs 2.12a-2.15a, as it exhibits bending there. So twisting is judged as bending is (octopus.fetch_bending, 10 deg pre-registered before the first runs): on the arm as a whole, the tip frame turned by at least 10 deg about the arm''s axis, i.e. the sum of the segments'' relative torsions (swing-twist decomposition about each segment''s Z_a) reaches 10 deg at some time. A torsion of tenths of a degree could not be seen in any snapshot. The older octopus.fetch_twisting (0.001 deg, set after results were seen, errata) is kept beside it unchanged.'
+  note: Measured along the whole run (approach included) from the integrated poses; the sum over the segments of their relative torsion, largest in magnitude over time.
+  readings:
+    taper:
+      metric: fetch_taper:total_twist_max_deg
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: fetch_taper_wln:total_twist_max_deg
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.segments_below_15_ineffective
   study: octopus
@@ -2799,13 +3785,38 @@
     min: 10
     max: 14
   band_reason: The text does not define effective. A run is effective when all 21 points are reached in time, J_v keeps full rank, no segment folds over its base (local p_z > 0) and the RMSE is within 0.3 % of the length (the text's bound); on the grid N = 5, 10, 15, 20, 30 the statement holds when N = 10 fails and N = 15 and above succeed, i.e. the largest ineffective N is 10. The same predicate as before issue 16 (smallest effective N in [11, 15]), now a number in every case.
-  note: 'Primary reading of alpha: whole-arm taper 0.095 (errata); per-segment alpha = 0.095^(1/N).'
+  note: 'Primary reading of alpha: per segment, 0.095 in each of N identical segments (errata, issue 26); the RMSE against the polyline of P.'
+  readings:
+    taper:
+      metric: segment_sweep_taper:largest_ineffective_n
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'The author''s arm dimensions or code: nothing in the text says the arm was tapered. Under the taper the text''s own method (Eq. 2.54) fails at once where the dissertation shows it working, which the rule of issue 26 counts against this reading, not against the text.'
+        reason: 'At every N of the grid the taper''s flat base segment collapses within milliseconds on the ellipse and the reach (first points below the start), so no N tracks all five references: Under the taper with plain Eq. 2.54 the base segment is flat (1.2 cm tall, 25 cm wide) and the least-norm rates take about half of the tip''s initial velocity from shortening it toward a first point below the start: it flattens onto its base within the first millisecond (collapse event, Eq. 2.48 singular) and the run stops at the start, no point reached, nothing bends or twists.'
+        evidence: tests/test_octopus_theory.py::test_flat_base_segment_collapses_long_before_the_first_ball_when_the_first_point_lies_below
+        expected:
+          min: 30
+          max: 30
+    taper_wln:
+      metric: segment_sweep_taper_wln:largest_ineffective_n
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: undecided
+        settle: 'Rerunning the taper_wln sweep at the tracking runs'' tolerance (rtol 1e-10): if every N then reaches all points, the misses are integration error of the stiff flat-segment arm, not the method.'
+        reason: 'With the weighted least norm no segment collapses, but under the sweep''s looser integration (rtol 1e-8, 4 samples per interval) the taper''s line at N = 5-20 and its reach at N = 10-20 miss a switch (13-20 of 21 points, no singular Jacobian), while the tracking runs at rtol 1e-10 reach all 21 at N = 20; the largest ineffective N is 20. The mechanism of the missed switches is not established.'
+        evidence: tests/test_octopus_simulation.py::test_weighted_least_norm_keeps_the_flat_base_segment_up_where_eq_2_54_collapses_it
+        expected:
+          min: 15
+          max: 30
   known_failure:
-    reason: At every N of the grid (5 to 30) the whole-arm taper leaves a flat base segment that collapses onto its base within milliseconds on the ellipse and the reach, whose first points lie below the start, so no N tracks all five references and the largest ineffective N is the grid's largest, 30. (Even without the collapse, the chord path of Eq. 2.60 keeps the ellipse at 0.400 % and the sinusoid at 0.316 % at every N, above the 0.3 % of the effectiveness test, so the sweep cannot show the text's threshold of 15 under Eq. 2.58.)
-    evidence: tests/test_octopus_theory.py::test_flat_base_segment_collapses_long_before_the_first_ball_when_the_first_point_lies_below
+    cause: undecided
+    settle: 'What the text calls effective (a joint range or leg-length limit, which it does not state) or the author''s runs below 15 segments.'
+    reason: 'Eq. 2.56 makes the tip path, the points reached and the RMSE independent of the arm while J_v keeps full row rank, and the per-segment arm keeps it at every N of the grid: every N from 5 to 30 reaches all 21 points of all five references with the same RMSE (0.051-0.220 % of 5 m against the polyline, below 0.3 %), so every N is effective and the largest ineffective N is 0. Nothing in Eq. 2.54-2.58 makes fewer than 15 segments ineffective.'
+    evidence: tests/test_octopus_simulation.py::test_tip_path_and_rmse_do_not_depend_on_the_arm
     expected:
-      min: 30
-      max: 30
+      min: 0
+      max: 0
 
 - id: octopus.table_2_1_n10
   study: octopus
@@ -2823,6 +3834,37 @@
   alternatives:
     o_n_least_norm_solve: timing:fast_shape_ms_at_10
     dense_absolute_ms: timing:dense_ms_at_10
+  readings:
+    taper:
+      metric: timing_taper:dense_shape_ms_at_10
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+        reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (taper timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+        evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+        expected:
+          min: 40.175
+          max: 400
+    taper_wln:
+      metric: timing_taper_wln:dense_shape_ms_at_10
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: undecided
+        settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+        reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (taper, weighted least norm); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+        evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+        expected:
+          min: 40.175
+          max: 400
+  known_failure:
+    cause: undecided
+    settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+    reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (per-segment timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+    evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+    expected:
+      min: 40.175
+      max: 400
 
 - id: octopus.table_2_1_n15
   study: octopus
@@ -2840,6 +3882,21 @@
   alternatives:
     o_n_least_norm_solve: timing:fast_shape_ms_at_15
     dense_absolute_ms: timing:dense_ms_at_15
+  readings:
+    taper:
+      metric: timing_taper:dense_shape_ms_at_15
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: timing_taper_wln:dense_shape_ms_at_15
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+  known_failure:
+    cause: undecided
+    settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+    reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (per-segment timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+    evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+    expected:
+      min: 96.85
+      max: 1000
 
 - id: octopus.table_2_1_n20
   study: octopus
@@ -2857,6 +3914,21 @@
   alternatives:
     o_n_least_norm_solve: timing:fast_shape_ms_at_20
     dense_absolute_ms: timing:dense_ms_at_20
+  readings:
+    taper:
+      metric: timing_taper:dense_shape_ms_at_20
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: timing_taper_wln:dense_shape_ms_at_20
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+  known_failure:
+    cause: undecided
+    settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+    reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (per-segment timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+    evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+    expected:
+      min: 113.963
+      max: 1000
 
 - id: octopus.table_2_1_n25
   study: octopus
@@ -2874,6 +3946,21 @@
   alternatives:
     o_n_least_norm_solve: timing:fast_shape_ms_at_25
     dense_absolute_ms: timing:dense_ms_at_25
+  readings:
+    taper:
+      metric: timing_taper:dense_shape_ms_at_25
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: timing_taper_wln:dense_shape_ms_at_25
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+  known_failure:
+    cause: undecided
+    settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+    reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (per-segment timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+    evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+    expected:
+      min: 0
+      max: 101.88
 
 - id: octopus.table_2_1_n30
   study: octopus
@@ -2891,6 +3978,37 @@
   alternatives:
     o_n_least_norm_solve: timing:fast_shape_ms_at_30
     dense_absolute_ms: timing:dense_ms_at_30
+  readings:
+    taper:
+      metric: timing_taper:dense_shape_ms_at_30
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+        reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (taper timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+        evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+        expected:
+          min: 0
+          max: 144.495
+    taper_wln:
+      metric: timing_taper_wln:dense_shape_ms_at_30
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: undecided
+        settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+        reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (taper, weighted least norm); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+        evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+        expected:
+          min: 0
+          max: 144.495
+  known_failure:
+    cause: undecided
+    settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+    reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (per-segment timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+    evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+    expected:
+      min: 0
+      max: 144.495
 
 - id: octopus.table_2_1_superlinear
   study: octopus
@@ -2907,6 +4025,37 @@
   note: 'Primary: the dense Eq. 2.50 + pinv step (the text''s method); alternative: the O(N) solve.'
   alternatives:
     o_n_least_norm_solve: timing:loglog_slope_fast_table_2_1
+  readings:
+    taper:
+      metric: timing_taper:loglog_slope_dense_table_2_1
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+        reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (taper timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+        evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+        expected:
+          min: -1
+          max: 1.1
+    taper_wln:
+      metric: timing_taper_wln:loglog_slope_dense_table_2_1
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+      known_failure:
+        cause: undecided
+        settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+        reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (taper, weighted least norm); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+        evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+        expected:
+          min: -1
+          max: 1.1
+  known_failure:
+    cause: undecided
+    settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+    reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (per-segment timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+    evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+    expected:
+      min: -1
+      max: 1.1
 
 - id: octopus.step_under_1ms_at_30
   study: octopus
@@ -2921,6 +4070,13 @@
     max: 1.0
   band_reason: A project speed target, not a number of the dissertation (Table 2.1's times are checked as shapes, octopus.table_2_1_n*); written before measuring.
   note: Frames from the tip (Eq. 2.52), segment Jacobians (Eq. 2.48) and the least-norm solve (Eq. 2.54); median of many steps on a shared machine.
+  readings:
+    taper:
+      metric: timing_taper:fast_ms_at_30
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: timing_taper_wln:fast_ms_at_30
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.step_linear_in_n
   study: octopus
@@ -2936,6 +4092,29 @@
     max: 1.2
   band_reason: 'The structured solve does O(N) work (plus a log N scan): exponent 1. The fixed per-call overhead (numpy dispatch, tens of microseconds) lowers it and cache effects raise it; 0.2 either side. A flat curve (exponent near 0, e.g. overhead only) and a quadratic one both fail; written before the run (issue 16).'
   note: Least-squares slope of log median time over N >= 100.
+  readings:
+    taper:
+      metric: timing_taper:loglog_slope_fast_n_ge_100
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+      known_failure:
+        cause: undecided
+        settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+        reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (taper timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+        evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+        expected:
+          min: 1.2
+          max: 3
+    taper_wln:
+      metric: timing_taper_wln:loglog_slope_fast_n_ge_100
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
+  known_failure:
+    cause: undecided
+    settle: 'A timing run with the machine to itself (the benchmark, not a shared run), repeated to show the spread of the medians; machine-dependent, so never gating.'
+    reason: 'Timing noise: the runs were timed on a shared 2-core machine while three other agents ran their own jobs, so the medians of one N move by tens of per cent between runs (per-segment timed states); the growth shape of Table 2.1 cannot be told apart from that noise here.'
+    evidence: tests/test_octopus_simulation.py::test_timing_run_compares_fast_and_dense_on_the_same_states
+    expected:
+      min: 1.2
+      max: 3
 
 - id: octopus.fast_equals_dense
   study: octopus
@@ -2949,6 +4128,13 @@
     max: 1.0e-09
   band_reason: Both compute J_v^+ E exactly; they differ by rounding only (a 3 x 3 solve against an SVD). An identity of our two implementations.
   note: Over every N of the timing run, up to 1000.
+  readings:
+    taper:
+      metric: timing_taper:agreement_max_rel
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: timing_taper_wln:agreement_max_rel
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 - id: octopus.faster_than_dense_at_1000
   study: octopus
@@ -2963,6 +4149,13 @@
     min: 1.0
   band_reason: Not in the dissertation; the predicate is that the structured solve beats the baseline in the same process.
   note: Same configuration and target for both.
+  readings:
+    taper:
+      metric: timing_taper:speedup_vs_dense_at_1000
+      note: 'The whole-arm taper (alpha = 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment, lengths 1.2 cm to 1.06 m; the primary of issue 16, errata) with plain Eq. 2.54; scenarios *_taper.'
+    taper_wln:
+      metric: timing_taper_wln:speedup_vs_dense_at_1000
+      note: 'The whole-arm taper with the weighted least-norm resolution, weights max(1, (h0 / h)^4) on a segment''s rates (h its height p_z, h0 the initial one): a documented alternative to Eq. 2.54, not in the text (errata; config redundancy: weighted_least_norm, controller.limit_weights); scenarios *_taper_wln.'
 
 # ---------------------------------------------------------------- Sec. 3.3 nmpc_pose
 
@@ -2988,7 +4181,9 @@
   note: chosen
   repaired_by: [nmpc_pose.m1_terminal.reached]
   known_failure:
-    reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
+    cause: reproduction
+    choice: layout
+    reason: 'Ours, the m = 1 layout (a sideways goal at +-pi/2) and N_P = 30 are ours (the videos give neither); the author''s one-robot script is not replayed. With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
       robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
       needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does,
       so the optimal first input is ~0. The run ends with robot 1 0.229 m off along x, where IPOPT finds no manoeuvre cheaper
@@ -3076,7 +4271,9 @@
   note: chosen
   repaired_by: [nmpc_pose.m3_terminal.reached]
   known_failure:
-    reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
+    cause: reproduction
+    choice: layout
+    reason: 'Ours, the m = 3 crossing and N_P = 30 are ours (the videos give neither); the author''s three-robot script is not replayed. With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
       robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
       needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does,
       so the optimal first input is ~0. The run ends with robot 2 0.253 m off along x, where IPOPT finds no manoeuvre cheaper
@@ -3180,7 +4377,27 @@
     terminal cost keeps an offset of a few cm.'
   note: 'goals of Fig. 3.26; the V start is chosen; d_min = 0.2 (chosen: goals 3 and 4 are only 0.25 m apart)'
   repaired_by: [nmpc_pose.sc2_sim_terminal.reached]
+  readings:
+    author_code:
+      metric: author_fifth_sc2:max_final_position_error_m
+      note: 'The author''s fifth_scenario.py logic on sc2_sim''s problem (Fig. 3.26 goals, our chosen V start, d_min 0.2; scenario
+        author_fifth_sc2). Band written before its run.'
+      known_failure:
+        cause: undecided
+        settle: 'As the parent: not our code''s (the author''s logic ends 0.127 m off, ours 0.131 m); the V start and the 0.1-m
+          tolerance are ours; settled by the start of the author''s Gazebo run of Scenario 2.'
+        reason: 'The author''s logic leaves robot 2 at rest at its goal heading (-1.57) 0.127 m to the side of its goal: the
+          lateral-offset equilibrium of Eq. 3.67 without terminal cost (the mechanism of our run). Its heading defect also
+          spins robot 3 (goal heading 3.14, next to +-pi) four full turns on the way.'
+        evidence: tests/test_nmpc_pose_theory.py::test_lateral_offset_at_the_goal_heading_is_an_equilibrium
+        expected: {min: 0.1, max: 0.35}
   known_failure:
+    cause: undecided
+    settle: 'The author''s fifth_scenario.py logic on the same problem (author_fifth_sc2) ends the same way (robot 2 at rest
+      0.127 m to the side of its goal, ours 0.131 m), so the failure is not our code''s; it is not shown to be the
+      dissertation''s while the start (the V, Fig. 3.26 gives none) and the 0.1-m tolerance are ours (a start or threshold
+      we chose cannot support dissertation): settled by the start of the author''s Gazebo run of Scenario 2 (not published;
+      the published 5-robot script has other goals).'
     reason: 'With Q = diag(1, 5, 0.1), R = diag(0.5, 0.05) and no terminal cost (Eq. 3.67, 3.79, as the issue mandates) a
       robot at its goal heading (+-pi/2) displaced sideways (along x, weight 1) is at an equilibrium of the NMPC: correcting
       needs a turn (heading and y errors, weights 0.1 and 5, R on w) that costs more over the horizon than the offset does,
@@ -3255,7 +4472,9 @@
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   repaired_by: [nmpc_pose.sc3_sim_exact_prediction.min_distance]
   known_failure:
-    reason: Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but
+    cause: reproduction
+    choice: threshold
+    reason: Ours, the 1-cm tolerance of the band is ours (written for Ts = 0.1 s); the exact plant stands in for Gazebo. Eq. 3.68 constrains Euler predictions (Eq. 3.57); the band's 3 mm per robot is v w Ts^2 / 2 at Ts = 0.1 s, but
       sc3_sim runs at Ts = 0.35 s (Table 3.1), where one exact step at the input bounds lands 3.7 cm from the Euler point
       per robot, up to 7 cm for a pair the plan places exactly at d_min. The run's first violation (-1.2 cm) follows a successful
       step; the largest (-4.5 cm) follows a fallback step (see nmpc_pose.sc3_sim.no_solver_failures). The same run with the
@@ -3315,7 +4534,9 @@
     script), odometry noise
   repaired_by: [nmpc_pose.sc1_exp_stall.reached]
   known_failure:
-    reason: With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1 and 2 on the bottom edge, each 0.9 m short
+    cause: reproduction
+    choice: solver
+    reason: Ours, a local minimum of our warm-started IPOPT (Algorithm 3) in the experiment conditions we simulate; the hardware scripts are not replayed. With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1 and 2 on the bottom edge, each 0.9 m short
       of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns the stalled plan;
       from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena is large enough
       (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect. The noise-free
@@ -3340,7 +4561,9 @@
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   repaired_by: [nmpc_pose.sc1_exp_margin.min_distance]
   known_failure:
-    reason: The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise of the experiment
+    cause: reproduction
+    choice: parameter
+    reason: Ours, the odometry noise (5 mm per coordinate) is our model of the hardware runs, and the 1-cm tolerance of the band is ours. The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise of the experiment
       runs (5 mm per coordinate) the plant is 1-2 cm inside d_min on steps whose plan holds the pair at exactly d_min (no
       fallback involved). The band's reason covers the Euler mismatch only (6 mm per pair at Ts = 0.1 s); the noise-free run
       stays within it (-1.7 mm).
@@ -3396,7 +4619,9 @@
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   repaired_by: [nmpc_pose.sc2_exp_margin.min_distance]
   known_failure:
-    reason: The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise (5 mm per coordinate)
+    cause: reproduction
+    choice: parameter
+    reason: Ours, the odometry noise (5 mm per coordinate) is our model of the hardware runs, and the 1-cm tolerance of the band is ours. The NMPC keeps the measured positions d_min apart (Algorithm 2, Eq. 3.68); with the odometry noise (5 mm per coordinate)
       the plant is 1.7 cm inside the plan's distance on a regular step, beyond the band's 6 mm of Euler mismatch per pair.
       The noise-free run breaks the band too (-1.8 cm), on fallback steps after false infeasibility reports (the mechanism
       of nmpc_pose.sc3_sim.no_solver_failures).
@@ -3436,7 +4661,9 @@
   note: goals of Fig. 3.29; Ts = 0.3, Np = 35, v in +-0.15, w in +-1.5, d_min = 0.4, odometry noise
   repaired_by: [nmpc_pose.sc3_exp_stall.reached]
   known_failure:
-    reason: 'With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1, 3 on y = -0.4 and 4, 6 on y = +0.4,
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a local minimum of our warm-started IPOPT (Algorithm 3) in the experiment conditions we simulate; the hardware scripts are not replayed. With d_min = 0.4 m the swap ends in head-on pairs 0.4 m apart (robots 1, 3 on y = -0.4 and 4, 6 on y = +0.4,
       each 0.9 m short of its goal). From rest (the shifted warm start of Algorithm 3 once they have stopped) IPOPT returns
       the stalled plan; from straight lines to the goals it finds a feasible plan that passes at a far lower cost. The arena
       is large enough (that plan keeps every pair at d_min); the stall is a local minimum of the non-convex NLP, not a defect.
@@ -3461,7 +4688,9 @@
   note: 'Plant: exact unicycle integration; prediction: Euler (Eq. 3.57).'
   repaired_by: [nmpc_pose.sc3_exp_margin.min_distance]
   known_failure:
-    reason: 'At Ts = 0.3 s with |v| <= 0.15 m/s, |w| <= 1.5 rad/s the exact plant can end 2 cm closer than the Euler prediction
+    cause: reproduction
+    choice: threshold
+    reason: 'Ours, the 1-cm tolerance of the band is ours (written for Ts = 0.1 s); the 5-mm odometry noise is our model of the hardware. At Ts = 0.3 s with |v| <= 0.15 m/s, |w| <= 1.5 rad/s the exact plant can end 2 cm closer than the Euler prediction
       for a converging pair, twice the band, before any noise; the odometry noise (5 mm per coordinate) and fallback steps
       after false infeasibility reports add to it (noise-free: -4.3 cm).'
     evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_alone_can_break_the_band_in_experiment_scenario_3
@@ -3522,7 +4751,9 @@
   note: Reference configuration (Algorithm 1 options, primal warm start of Algorithm 3).
   repaired_by: [nmpc_pose.sc3_sim_soft.no_solver_failures]
   known_failure:
-    reason: 'The 4 failures (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, false infeasibility reports of IPOPT from our shifted warm start (each such step solves from rest); at the hexagon script''s own Ts = 0.3 s our reference shows the same reports (5 in author_sixth, tests/test_nmpc_pose_author.py), while the script''s 14 failed solves all come from its own rows on X(0). The 4 failures (steps 8, 11, 12, 22), all Infeasible_Problem_Detected after the exact plant (Ts = 0.35 s) has
       put a pair 0.5-4 cm inside d_min. The problem is feasible at each of them (one step along the measured headings can
       open every pair beyond d_min, by 6.5 cm at step 8, and staying still then keeps all later rows); at step 8 IPOPT started
       from rest solves it. The report is a local infeasibility of IPOPT from the shifted warm start (Algorithm 3): the k =
@@ -3547,14 +4778,33 @@
     sample below delta, so the loop ends exactly when the smallest error over the run is at most 0.05.'
   note: The run stops at the stop test or at its time cap (30 s); the position tolerance decides 'reached'.
   repaired_by: [nmpc_pose.sc1_sim_terminal.plateau]
+  readings:
+    author_code:
+      metric: author_fourth:script_stop_norm_min
+      note: 'The author''s fourth_scenario.py replayed on the same problem (scenario author_fourth, src/mamp/nmpc_pose/author.py):
+        the norm its own while loop tests (measured heading 2 arcsin(qz)), smallest over the run. Band written before its run.'
+      known_failure:
+        cause: dissertation
+        route: author_code
+        reason: 'The author''s own script on the same problem, with its own delta = 0.05, never ends its while loop: its four
+          robots come to rest at their goal headings, each about 3 cm short and 4 cm to the side (the lateral-offset fixed
+          point of Eq. 3.67 without terminal cost), and the norm it tests stays at 0.10 (0.1003 smallest over 30 s).'
+        evidence: tests/test_nmpc_pose_author.py::test_the_scripts_loop_rests_off_the_goals_and_never_meets_its_stop_test
+        expected: {min: 0.05, max: 0.2}
   known_failure:
-    reason: 'Without a terminal cost the closed loop settles at a fixed point of the NMPC short of the goal poses: at the
+    cause: dissertation
+    route: author_code
+    reason: 'A second witness, the author''s fourth_scenario.py replayed on the same problem with its own delta (author_fourth),
+      never meets its stop test either (0.1003, reading author_code), and its logic rests off the goals (evidence test, no
+      saved run): delta is the author''s, not ours, so the failure is the method''s (Eq. 3.67 has no terminal cost; Theorem
+      3.3.7 claims asymptotic stability). Our own run (tests/test_nmpc_pose_theory.py::test_scenario_1_ends_at_a_fixed_point_of_the_nmpc_above_delta):
+      without a terminal cost the closed loop settles at a fixed point of the NMPC short of the goal poses: at the
       pose where the run ends the optimal first input is ~0 for every robot (the mechanism of the lateral-offset equilibria,
       here with offsets inside the 0.1-m tolerance, as nmpc_pose.sc1_sim.reached holds), so the state no longer changes and
       the error stays above delta; with four robots each within 0.1 m and their headings near the goals, the norm lies between
       delta and sqrt(4) x 0.1 = 0.2. The fixed point depends on the horizon: with N_P = 110 (sc1_np110) the same scenario
       meets the stop test at t = 16 s.'
-    evidence: tests/test_nmpc_pose_theory.py::test_scenario_1_ends_at_a_fixed_point_of_the_nmpc_above_delta
+    evidence: tests/test_nmpc_pose_author.py::test_the_scripts_loop_rests_off_the_goals_and_never_meets_its_stop_test
     expected: {min: 0.05, max: 0.2}
 
 - id: nmpc_pose.ts_smaller_raises_cost_0p05
@@ -3656,7 +4906,25 @@
     point. The NMPC without terminal cost keeps an offset of a few cm.'
   note: 'sc1_sim with horizon 25 (Table 3.1: 50); everything else as sc1_sim.'
   repaired_by: [nmpc_pose.sc1_np25_terminal.reached]
+  readings:
+    author_code:
+      metric: author_fourth_np25:max_final_position_error_m
+      note: 'The author''s fourth_scenario.py logic with N = 25, the only change (scenario author_fourth_np25): the same problem
+        as sc1_np25. Band written before its run.'
+      known_failure:
+        cause: undecided
+        settle: 'As the parent: the failure is not our code''s (the author''s logic rests 0.117 m off, ours 0.116 m), and the
+          0.1-m tolerance is ours; settled by a reach criterion from the text or the author''s logs of an N_P = 25 run.'
+        reason: 'The author''s logic with N = 25 leaves its four robots at rest at their goal headings, about 6.4 cm short and
+          9.6 cm to the side (0.117 m): the lateral-offset fixed point of Eq. 3.67 without terminal cost, as in our run.'
+        evidence: tests/test_nmpc_pose_author.py::test_the_scripts_loop_rests_off_the_goals_and_never_meets_its_stop_test
+        expected: {min: 0.1, max: 0.15}
   known_failure:
+    cause: undecided
+    settle: 'The author''s code shows the same failure on the same problem (author_fourth_np25, the fourth script with N = 25:
+      0.117 m, ours 0.116 m, both at rest at their goal headings), so it is not our code''s. It is not shown to be the
+      dissertation''s only because the 0.1-m tolerance is ours (a threshold we chose cannot support dissertation): settled
+      by a reach criterion the text gives (none is given for the simulations) or by the author''s Gazebo logs of an N_P = 25 run.'
     reason: 'Without a terminal cost a 25-step horizon leaves each robot at a fixed point of the NMPC off its goal: at its goal
       heading, where the Q-weighted position error (Q = diag(1, 5, 0.1), Eq. 3.79) has no component along the heading, so
       driving cannot lower the cost and the rest of the error needs a turn that costs more over 25 steps than the offset.
@@ -3808,8 +5076,15 @@
     with Np = 3 (far below the recommended 25) not every robot is within 0.1 m of its goal at the time cap (the largest final
     distance is at least 0.1 m).'
   note: Same layout and time cap as the resolved run; only Np differs.
+  readings:
+    no_offset:
+      metric: deadlock3_short_no_offset:max_final_position_error_m
+      note: 'The type-3 layout without our 2-cm offset (scenario deadlock3_short_no_offset, issue 27): robot 1''s path runs
+        straight through the parked robot 2; everything else as deadlock3_short. Band (inherited) written before its run.'
   known_failure:
-    reason: 'Sec. 3.3.5 says robots ''can become'' stuck. In this layout the 2-cm offset gives the contact normal a y component,
+    cause: reproduction
+    choice: layout
+    reason: 'Ours, our 2-cm offset of the type-3 layout (Fig. 3.42 gives no numbers) lets the parked robot give way; without it the Np = 3 run stalls (reading no_offset). Sec. 3.3.5 says robots ''can become'' stuck. In this layout the 2-cm offset gives the contact normal a y component,
       so robot 2 (parked facing +y) opens the gap by backing along its own heading while robot 1 advances: a descent direction
       needing no turn, which a 3-step horizon sees, so robot 2 gives way and both reach. Without the offset the same contact
       is a stall of the Np = 3 plan (the mechanism the claim expected).'
@@ -3862,7 +5137,9 @@
   note: Shared 2-core machine; timings measured in the same process for both configurations.
   repaired_by: [nmpc_pose.rti_median_sc1_sim]
   known_failure:
-    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our tuned configuration (CPU cap Ts/2); the author''s scripts run the reference options only (their CPU per step 0.98 times ours on author_fourth). Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
       next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs
       25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration)
       that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the
@@ -3885,7 +5162,9 @@
   note: Fallback (shifted previous plan) would be applied and counted.
   repaired_by: [nmpc_pose.rti_no_failures_sc1_sim, nmpc_pose.sqp2_no_failures_sc1_sim]
   known_failure:
-    reason: 'Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our tuned configuration under its CPU cap; not in the author''s scripts. Where the four robots negotiate the centre (k = 41-62) the problem changes its topology from one step to the
       next; even warm-started with shifted primal and dual values, IPOPT (tuned options, the reference''s tolerances) needs
       25-33 iterations there, and at the measured CPU cost of about 2 ms per iteration (tables/nmpc_timing.csv, CPU per iteration)
       that is 50-65 ms, above the cap Ts / 2 = 50 ms: those steps time out (counted as failures, the solve time sits at the
@@ -3982,7 +5261,9 @@
   note: Fallback (shifted previous plan) would be applied and counted.
   repaired_by: [nmpc_pose.rti_no_failures_sc3_sim, nmpc_pose.sqp2_no_failures_sc3_sim]
   known_failure:
-    reason: At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one
+    cause: reproduction
+    choice: solver
+    reason: Ours, a target of our tuned configuration under its CPU cap, on top of the warm-start false alarms; not in the author's scripts. At Ts = 0.35 s the warm-started IPOPT reports Infeasible_Problem_Detected on steps whose problem is feasible (one
       step can open every pair beyond d_min and IPOPT from rest solves it), as in the reference run; under the Ts/2 CPU cap
       the hard steps that follow also time out. The reference run has the same reports (12 failed steps summed over 3 repeats,
       4 steps in most repeats); the tuned run 15 (5). A retry from rest (SolverConfig.retry_from_rest) solves such a step,
@@ -4006,7 +5287,9 @@
   note: Same closed loop (same scenario, same steps cap) for both configurations.
   repaired_by: [nmpc_pose.rti_speedup_sc3_sim, nmpc_pose.sqp2_speedup_sc3_sim]
   known_failure:
-    reason: 'At Ts = 0.35 s the robots move up to 7.7 cm per step, so consecutive problems differ much: the warm-started tuned
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our tuned configuration against our reference; not in the author''s scripts. At Ts = 0.35 s the robots move up to 7.7 cm per step, so consecutive problems differ much: the warm-started tuned
       solver still needs a median 9 IPOPT iterations against the reference''s 15 (more than half), and each of its iterations
       solves the same KKT system plus the adaptive-mu oracle (3.3 against 2.5 ms CPU per iteration, tables/nmpc_timing.csv),
       so the median time drops by about 1.2x, not 2x.'
@@ -4032,7 +5315,9 @@
     spaced), goals antipodal. The default sweep runs tuned on 3 seeds up to m = 6 and on seed 1 at m = 8, 12 (budget).'
   repaired_by: [nmpc_pose.scale_rti_exact_p50_success, nmpc_pose.scale_sqp2_exact_p50_success]
   known_failure:
-    reason: 'Three mechanisms shown elsewhere: steps that need 13-18 IPOPT iterations at about 10 ms each for m >= 8 exceed
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our engine (tuned configuration, CPU cap Ts, Euler prediction against the exact plant) on swaps we designed; not in the author''s scripts. Three mechanisms shown elsewhere: steps that need 13-18 IPOPT iterations at about 10 ms each for m >= 8 exceed
       the CPU cap of Ts = 0.2 s (timeouts: every tuned case at m = 8 and 12 fails, 4 of the 22 judged cases of the default,
       12 of 30 in the full sweep); the Euler prediction of Eq. 3.57 against the exact plant (1.25 cm per robot at Ts = 0.2 s,
       up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets at d_min while turning); warm-start infeasibility
@@ -4237,6 +5522,200 @@
   kind: not-computational
   note: A proof, not a computation; the plateau claim shows the practical offset of the closed loop without terminal ingredients.
 
+# The author's Sec. 3.3 scripts replayed (issue 27; src/mamp/nmpc_pose/author.py, scenarios author_*). Targets: they
+# are about the author's scripts, not the dissertation's text. Bands written before the first run of any author_*
+# scenario; the hand replay behind issue 27 had measured 0.031 m, cost 3851.9 / 3846.7, stop test 0.1024 and
+# 8 / 15 / 13 failed solves (ours 0 / 5 / 0).
+
+- id: nmpc_pose.author_fourth.agrees_with_reference
+  study: nmpc_pose
+  where: the author's fourth_scenario.py (Scenario 1, Fig. 3.24), Table 3.1
+  statement: 'Replayed on Scenario 1, the author''s 4-robot script drives the robots along the paths of our reference configuration
+    (sc1_sim''s problem): the largest distance between the same robot in the two runs stays within the goal tolerance.'
+  paper: n/a (the author's script)
+  unit: m (largest position difference over the run)
+  kind: target
+  metric: author_fourth:max_position_difference_m
+  band: {max: 0.1}
+  band_reason: 'The NLPs differ only where the script''s distance rows sit on the fixed X(0) (inactive while every measured pair
+    is beyond d_min), by its shifted guess (a different start for IPOPT towards the same local optimum) and by applying failed
+    iterates; 0.1 m is the goal tolerance of every reach claim: within it the two runs cannot be told apart by any claim. The
+    hand replay measured 0.031 m; the band is not centred on it.'
+  note: Both runs in one process (compare_reference), same exact plant and Ts; a shorter run is held at its last pose.
+  known_failure:
+    cause: undecided
+    settle: 'Measured once after this run (diagnostic, not registered): with robot 1 started 5 cm off the square, the script
+      with every defect on stays within 0.011 m of ours over the whole run, reaches at the same time (15.0 s), costs 1.0006
+      times ours and spins no robot; so the gap on the exact square comes from the branch that rounding picks there (in the
+      script''s branch robot 4 passes +pi and spins). Settled by the numeric personalities on the exact square: if the
+      script''s runs spin a robot in every personality and ours never, the gap is the script''s heading defect (dissertation,
+      author_code); if the branches mix, the largest position difference is our ill-posed measure (reproduction, reading).'
+    reason: 'Two mechanisms, not yet separated. (1) Scenario 1 is a symmetric square: which of its mirror-image or competing
+      plans a solve picks is decided by rounding (measured: the replay''s first 2 s differ from ours by 6.7 cm with every
+      defect on, by 0 with the continuous heading, whose only difference is the last bit of the odometry heading; our own
+      reference with the starts perturbed by 1e-12 is 0.31 m from itself at t = 4.9 s). (2) The script''s heading defect:
+      robot 4 (goal heading 2.356) passes +pi at t = 11.4 s, is read 2 pi from its goal and turns a full turn (full_turns
+      = 1), reaching 1 s later; with the heading read continuously the whole replay stayed within 0.014 m of ours (one
+      diagnostic run, not registered). This run: 0.358 m (robot 4 at t = 14.2 s).'
+    evidence: tests/test_nmpc_pose_author.py::test_unwrapped_comparison_plans_a_full_turn_past_pi
+    expected: {min: 0.1, max: 0.6}
+
+- id: nmpc_pose.author_fourth.cost_ratio
+  study: nmpc_pose
+  where: the author's fourth_scenario.py, Eq. 3.67
+  statement: 'The replayed script''s closed-loop cost (Eq. 3.67 along the plant) equals our reference''s on Scenario 1 to within
+    1 %.'
+  paper: n/a (the author's script)
+  unit: closed-loop cost, script / ours
+  kind: target
+  metric: author_fourth:cost_ratio
+  band: {min: 0.99, max: 1.01}
+  band_reason: 'The same 1 % as the engine''s cost targets (rti_cost_*): a smaller gap is the solvers'' path, a larger one a different
+    closed loop. Heading errors are wrapped in both costs, so a spin is paid for its turning, not for a 2 pi label.'
+  note: Sum over the run of the stage cost of Eq. 3.67 with Q, R of Eq. 3.79.
+
+- id: nmpc_pose.author_fourth.same_time_to_goal
+  study: nmpc_pose
+  where: the author's fourth_scenario.py
+  statement: The replayed script and our reference bring every robot within the goal tolerance at the same time (Scenario 1).
+  paper: n/a (the author's script)
+  unit: s (absolute difference of the times to goal)
+  kind: target
+  metric: author_fourth:time_to_goal_difference_s
+  band: {max: 0.5}
+  band_reason: Five samples of Ts = 0.1 s; the robots cross the 0.1-m tolerance at about 0.2 m/s, so a few-cm difference in
+    the paths moves the crossing by at most a few samples.
+  note: Time to goal = first time after which every robot stays within 0.1 m of its goal position.
+  known_failure:
+    cause: undecided
+    settle: 'As nmpc_pose.author_fourth.agrees_with_reference: with robot 1 started 5 cm off the square (diagnostic, once)
+      both reach at 15.0 s; settled by the numeric personalities on the exact square (does the script''s branch always spin).'
+    reason: 'Two mechanisms, not yet separated. (1) Scenario 1 is a symmetric square: which of its mirror-image or competing
+      plans a solve picks is decided by rounding (measured: the replay''s first 2 s differ from ours by 6.7 cm with every
+      defect on, by 0 with the continuous heading, whose only difference is the last bit of the odometry heading; our own
+      reference with the starts perturbed by 1e-12 is 0.31 m from itself at t = 4.9 s). (2) The script''s heading defect:
+      robot 4 (goal heading 2.356) passes +pi at t = 11.4 s, is read 2 pi from its goal and turns a full turn (full_turns
+      = 1), reaching 1 s later; with the heading read continuously the whole replay stayed within 0.014 m of ours (one
+      diagnostic run, not registered). This run: 15.8 s against 14.8 s, robot 4 the last to arrive after its spin.'
+    evidence: tests/test_nmpc_pose_author.py::test_unwrapped_comparison_plans_a_full_turn_past_pi
+    expected: {min: 0.5, max: 3.0}
+
+- id: nmpc_pose.author_fourth.failed_solves
+  study: nmpc_pose
+  where: the author's fourth_scenario.py (distance rows on X[:, k], k = 0..N-1)
+  statement: 'The script''s rows on the fixed, measured X(0) make some of its solves infeasible on Scenario 1, where our reference
+    fails none.'
+  paper: n/a (the author's script)
+  unit: failed solves
+  kind: target
+  metric: author_fourth:failures
+  band: {min: 1, max: 30}
+  band_reason: 'Whenever the exact plant ends a pair inside d_min (mm-level Euler mismatch, Ts = 0.1 s), the next NLP has an
+    infeasible row at k = 0; how often that happens depends on the crossing, so only its existence is pinned (at least one), and
+    30 (10 % of the 300 steps) bounds a count that would mean a different closed loop.'
+  note: A failed solve is any IPOPT return without success; the script applies the iterate anyway (on_failure iterate).
+
+- id: nmpc_pose.author_fourth.failures_from_stage0_rows
+  study: nmpc_pose
+  where: the author's fourth_scenario.py
+  statement: Most of the script's failed solves on Scenario 1 start from a measured pair inside d_min (the infeasible k = 0 row).
+  paper: n/a (the author's script)
+  unit: fraction of failed solves with a measured pair inside d_min
+  kind: target
+  metric: '{author_fourth:failures_measured_inside_dmin} / max({author_fourth:failures}, 1)'
+  band: {min: 0.75}
+  band_reason: 'The mechanism explains a failure at once only when the measured pair is inside d_min; a failed step next to one
+    (started from an applied infeasible iterate) may fail for a neighbouring reason, so three quarters, not all, are pinned.'
+  note: A count of steps, both from the replay.
+
+- id: nmpc_pose.author_fourth.stop_test_not_met
+  study: nmpc_pose
+  where: the author's fourth_scenario.py (while LA.norm(x0 - xs) > 5e-2), Algorithm 1
+  statement: Replayed on Scenario 1, the author's script never meets its own stop test delta = 0.05.
+  paper: n/a (the author's script)
+  unit: the script's ||x0 - xs|| (measured heading), smallest over the run
+  kind: target
+  metric: author_fourth:script_stop_norm_min
+  band: {min: 0.05, max: 0.2}
+  band_reason: 'The fixed-point mechanism of nmpc_pose.sc1_plateau, written from it: without a terminal cost the loop settles
+    with each of the four robots within the 0.1-m tolerance but off its goal, so the norm lies between delta and sqrt(4) x 0.1.'
+  note: The norm the script's while loop tests, on the measured state (odometry heading 2 arcsin(qz)).
+
+- id: nmpc_pose.author_fifth.failed_solves
+  study: nmpc_pose
+  where: the author's fifth_scenario.py (5 robots)
+  statement: The 5-robot script's rows on the fixed X(0) make some of its solves infeasible.
+  paper: n/a (the author's script)
+  unit: failed solves
+  kind: target
+  metric: author_fifth:failures
+  band: {min: 1, max: 40}
+  band_reason: 'As for the 4-robot script: the existence is pinned, and 40 (over 10 % of the 300 steps) bounds a count that
+    would mean a different closed loop; five robots crossing one corridor meet d_min more often than four.'
+  note: A failed solve is any IPOPT return without success.
+
+- id: nmpc_pose.author_fifth.failures_from_stage0_rows
+  study: nmpc_pose
+  where: the author's fifth_scenario.py
+  statement: Most of the 5-robot script's failed solves start from a measured pair inside d_min.
+  paper: n/a (the author's script)
+  unit: fraction of failed solves with a measured pair inside d_min
+  kind: target
+  metric: '{author_fifth:failures_measured_inside_dmin} / max({author_fifth:failures}, 1)'
+  band: {min: 0.5}
+  band_reason: 'The same mechanism; our own reference fails some steps of this problem without the k = 0 rows (warm-start
+    infeasibility reports), so the script may share those too: half, not three quarters, are pinned.'
+  note: A count of steps, both from the replay.
+
+- id: nmpc_pose.author_sixth.failed_solves
+  study: nmpc_pose
+  where: the author's sixth_scenario.py (6 robots, Ts = 0.3 s)
+  statement: The hexagon script's rows on the fixed X(0) make some of its solves infeasible.
+  paper: n/a (the author's script)
+  unit: failed solves
+  kind: target
+  metric: author_sixth:failures
+  band: {min: 1, max: 40}
+  band_reason: 'At Ts = 0.3 s the exact plant ends converging pairs cm inside the Euler prediction, so infeasible k = 0 rows are
+    expected; 40 (a third of the 117 steps) bounds a count that would mean a different closed loop.'
+  note: A failed solve is any IPOPT return without success.
+
+- id: nmpc_pose.author_sixth.failures_from_stage0_rows
+  study: nmpc_pose
+  where: the author's sixth_scenario.py
+  statement: Most of the hexagon script's failed solves start from a measured pair inside d_min.
+  paper: n/a (the author's script)
+  unit: fraction of failed solves with a measured pair inside d_min
+  kind: target
+  metric: '{author_sixth:failures_measured_inside_dmin} / max({author_sixth:failures}, 1)'
+  band: {min: 0.75}
+  band_reason: As for the 4-robot script (a failed step next to an infeasible one may fail for a neighbouring reason).
+  note: A count of steps, both from the replay.
+
+- id: nmpc_pose.author_sixth.reference_no_failures
+  study: nmpc_pose
+  where: the author's sixth_scenario.py (Ts = 0.3 s; Table 3.1 has 0.35 s)
+  statement: 'At the hexagon script''s Ts = 0.3 s our reference configuration solves every step of the same problem (the false
+    infeasibility reports of sc3_sim belong to Ts = 0.35 s).'
+  paper: n/a (the author's script)
+  unit: failed solves of our reference on the script's problem
+  kind: target
+  metric: author_sixth:reference_failures
+  band: {max: 0}
+  band_reason: A predicate (any failed step fails it); written before the run from the hand replay's count.
+  note: compare_reference runs our configuration (kind pose) on the script's numbers.
+  repaired_by: [nmpc_pose.sc3_sim_soft.no_solver_failures]
+  known_failure:
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, the mechanism of sc3_sim at Ts = 0.35 s: 5 steps (k = 13-15, 26-27) end Infeasible_Problem_Detected after the
+      exact plant put a pair 0.5-2.6 cm inside d_min, yet each of them, solved afresh from rest, succeeds: a local
+      infeasibility of IPOPT from our shifted warm start, not an infeasible NLP (Eq. 3.69''s rows start at X(1)). The robust
+      step with soft rows is the engine''s repair of that report (sc3_sim_soft, the same hexagon at Ts = 0.35 s); the hand
+      replay behind issue 27 had counted 0 here.'
+    evidence: tests/test_nmpc_pose_author.py::test_our_reference_reports_on_the_hexagon_at_ts_0_3_are_false_alarms_of_the_warm_start
+    expected: {min: 1, max: 10}
+
 # ---------------------------------------------------------------- Sec. 3.4 nmpc_cbf
 
 # Claims of the nmpc_cbf study (Sec. 3.4, issue 12). Bands written and committed before the runs that measure them;
@@ -4307,6 +5786,8 @@
     max_over_run: cross_free_cbc01:max_tracking_error_m
     mean_over_run: cross_free_cbc01:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -4336,6 +5817,8 @@
     behind.'
   note: chosen tolerance
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -4415,6 +5898,8 @@
     max_over_run: cross_obs_cbc01:max_tracking_error_m
     mean_over_run: cross_obs_cbc01:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
       for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
       is at least 0.17 m over the last second: the obstacles and robots that start far away cannot be approached as closely
@@ -4442,6 +5927,8 @@
     behind.'
   note: chosen tolerance
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -4521,6 +6008,8 @@
     max_over_run: cross_obs_cbc02:max_tracking_error_m
     mean_over_run: cross_obs_cbc02:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -4550,6 +6039,8 @@
     behind.'
   note: chosen tolerance
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -4731,6 +6222,8 @@
     max_over_run: merge_free_cbc01:max_tracking_error_m
     mean_over_run: merge_free_cbc01:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -4760,6 +6253,8 @@
     behind.'
   note: chosen tolerance
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -4839,6 +6334,8 @@
     max_over_run: merge_obs_cbc01:max_tracking_error_m
     mean_over_run: merge_obs_cbc01:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
       for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
       is at least 0.58 m over the last second: the obstacles and robots that start far away cannot be approached as closely
@@ -4866,6 +6363,8 @@
     behind.'
   note: chosen tolerance
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
       for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
       is at least 0.58 m at the end of the run: the obstacles and robots that start far away cannot be approached as closely
@@ -4943,6 +6442,8 @@
     max_over_run: merge_obs_cbc02:max_tracking_error_m
     mean_over_run: merge_obs_cbc02:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.2 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
       for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
       is at least 0.16 m over the last second: the obstacles and robots that start far away cannot be approached as closely
@@ -4970,6 +6471,8 @@
     behind.'
   note: chosen tolerance
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.2 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
       for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
       is at least 0.13 m at the end of the run: the obstacles and robots that start far away cannot be approached as closely
@@ -5149,6 +6652,8 @@
     max_over_run: change_free_cbc01:max_tracking_error_m
     mean_over_run: change_free_cbc01:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -5245,6 +6750,8 @@
     max_over_run: change_obs_cbc01:max_tracking_error_m
     mean_over_run: change_obs_cbc01:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
       for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
       is at least 0.51 m over the last second: the obstacles and robots that start far away cannot be approached as closely
@@ -5272,6 +6779,8 @@
     behind.'
   note: chosen tolerance
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
       for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
       is at least 0.51 m at the end of the run: the obstacles and robots that start far away cannot be approached as closely
@@ -5349,6 +6858,8 @@
     max_over_run: change_obs_cbc02:max_tracking_error_m
     mean_over_run: change_obs_cbc02:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.2 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
       for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
       is at least 0.13 m over the last second: the obstacles and robots that start far away cannot be approached as closely
@@ -5376,6 +6887,8 @@
     behind.'
   note: chosen tolerance
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -5456,6 +6969,8 @@
     max_over_run: change_obs_dcbc01:max_tracking_error_m
     mean_over_run: change_obs_dcbc01:mean_tracking_error_m
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -5483,6 +6998,8 @@
     behind.'
   note: 'Alternative reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
   known_failure:
+    cause: undecided
+    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
     reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
       offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
       radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
@@ -5964,7 +7481,9 @@
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
   repaired_by: [nmpc_pose.sqp2_cost_sc1_sim]
   known_failure:
-    reason: 'One Gauss-Newton QP per sample is an approximate step: where the four (or six) robots negotiate the centre the real-time iteration lags the converged plan and the closed loop pays for it; a second QP per sample (sqp2) brings the same run within 1 % (nmpc_pose.sqp2_cost_sc1_sim), so the gap is the iteration budget of the RTI. Expected from the mechanism: above the band, at most 10 % above the reference.'
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our real-time iteration (one QP per sample); not in the author''s scripts. One Gauss-Newton QP per sample is an approximate step: where the four (or six) robots negotiate the centre the real-time iteration lags the converged plan and the closed loop pays for it; a second QP per sample (sqp2) brings the same run within 1 % (nmpc_pose.sqp2_cost_sc1_sim), so the gap is the iteration budget of the RTI. Expected from the mechanism: above the band, at most 10 % above the reference.'
     evidence: tests/test_nmpc_structured.py::test_the_real_time_iterations_cost_gap_is_its_iteration_budget
     expected: {min: 1.01, max: 1.1}
 
@@ -6182,7 +7701,9 @@
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
   repaired_by: [nmpc_pose.sqp2_cost_sc3_sim]
   known_failure:
-    reason: 'One Gauss-Newton QP per sample is an approximate step: where the four (or six) robots negotiate the centre the real-time iteration lags the converged plan and the closed loop pays for it; a second QP per sample (sqp2) brings the same run within 1 % (nmpc_pose.sqp2_cost_sc3_sim), so the gap is the iteration budget of the RTI. Expected from the mechanism: above the band, at most 10 % above the reference.'
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our real-time iteration (one QP per sample); not in the author''s scripts. One Gauss-Newton QP per sample is an approximate step: where the four (or six) robots negotiate the centre the real-time iteration lags the converged plan and the closed loop pays for it; a second QP per sample (sqp2) brings the same run within 1 % (nmpc_pose.sqp2_cost_sc3_sim), so the gap is the iteration budget of the RTI. Expected from the mechanism: above the band, at most 10 % above the reference.'
     evidence: tests/test_nmpc_structured.py::test_the_real_time_iterations_cost_gap_is_its_iteration_budget
     expected: {min: 1.01, max: 1.1}
 
@@ -6254,7 +7775,9 @@
   note: Scale sweep (Ts = 0.2 s, Np = 25, swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
   repaired_by: [nmpc_pose.scale_rti_exact_p50_success, nmpc_pose.scale_sqp2_exact_p50_success]
   known_failure:
-    reason: 'The real-time iteration has no failed step (the robust step rescues the QPs a measured pair makes infeasible), but
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our real-time iteration on swaps we designed; not in the author''s scripts. The real-time iteration has no failed step (the robust step rescues the QPs a measured pair makes infeasible), but
       two mechanisms of Eq. 3.69 itself remain, as in nmpc_pose.scale_success: at Ts = 0.2 s the exact plant ends up to about
       2.5 cm per pair closer than the Euler prediction (measured before this sweep: pairs at 0.279-0.289 m for d_min = 0.3 m,
       beyond the 1-cm tolerance, at every m >= 4), and without terminal cost robots stop at lateral-offset equilibria (m = 8
@@ -6370,7 +7893,9 @@
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
   repaired_by: [nmpc_pose.scale_rti_exact_p50_collisions, nmpc_pose.scale_sqp2_exact_p50_collisions]
   known_failure:
-    reason: 'The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our real-time iteration (first-order feasibility only) on swaps we designed; not in the author''s scripts. The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
       from the Euler point per robot (v w Ts^2 / 2), up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets
       at d_min while turning, which every swap with m >= 4 does in the centre (measured before this sweep: 0.279-0.289 m
       for d_min = 0.3 m). The exact prediction removes it (rti_exact_p50).'
@@ -6429,7 +7954,9 @@
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
   repaired_by: [nmpc_pose.scale_sqp2_exact_p50_success]
   known_failure:
-    reason: 'The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our two-QP SQP on swaps we designed; not in the author''s scripts. The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
       from the Euler point per robot (v w Ts^2 / 2), up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets
       at d_min while turning, which every swap with m >= 4 does in the centre (measured before this sweep: 0.279-0.289 m
       for d_min = 0.3 m). Without terminal cost robots also stop at lateral-offset equilibria. Expected: the cases with m >= 4 fail, at most half succeed.'
@@ -6449,7 +7976,9 @@
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
   repaired_by: [nmpc_pose.scale_sqp2_exact_p50_collisions]
   known_failure:
-    reason: 'The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our two-QP SQP on swaps we designed; not in the author''s scripts. The Euler prediction of Eq. 3.57 against the exact plant: at Ts = 0.2 s one step of the plant lands 1.25 cm
       from the Euler point per robot (v w Ts^2 / 2), up to 2.5 cm per pair, beyond the 1-cm tolerance wherever a pair meets
       at d_min while turning, which every swap with m >= 4 does in the centre (measured before this sweep: 0.279-0.289 m
       for d_min = 0.3 m). The exact prediction removes it (rti_exact_p50).'
@@ -6508,7 +8037,9 @@
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
   repaired_by: [nmpc_pose.scale_sqp2_exact_p50_success]
   known_failure:
-    reason: 'Found in the first run of this reading (circle m = 4, seeds 1-2: pairs 1.4 cm inside d_min; circle m = 6,
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our real-time iteration''s repair reading on swaps we designed; not in the author''s scripts. Found in the first run of this reading (circle m = 4, seeds 1-2: pairs 1.4 cm inside d_min; circle m = 6,
       seed 3: robots 0.47 m from their goals at 24 s): the exact prediction closes the Euler-plant gap, but one real-time
       iteration (one Gauss-Newton QP step per sample, shortened by the line search) satisfies the model rows only to first
       order, so the applied input takes the plant up to 2-4 cm away from the plan''s own X(1), which keeps d_min; and one
@@ -6530,7 +8061,9 @@
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
   repaired_by: [nmpc_pose.scale_sqp2_exact_p50_collisions]
   known_failure:
-    reason: 'Found in the first run of this reading (circle m = 4, seeds 1-2: pairs 1.4 cm inside d_min; circle m = 6,
+    cause: reproduction
+    choice: solver
+    reason: 'Ours, a target of our real-time iteration''s repair reading on swaps we designed; not in the author''s scripts. Found in the first run of this reading (circle m = 4, seeds 1-2: pairs 1.4 cm inside d_min; circle m = 6,
       seed 3: robots 0.47 m from their goals at 24 s): the exact prediction closes the Euler-plant gap, but one real-time
       iteration (one Gauss-Newton QP step per sample, shortened by the line search) satisfies the model rows only to first
       order, so the applied input takes the plant up to 2-4 cm away from the plan''s own X(1), which keeps d_min; and one
@@ -6662,7 +8195,7 @@
     0.2 m/s).'
   note: 'Layout of Sec. 3.2 (six obstacles, radius 0.2 m on a 1.2 m ring, as the quaternion study sets it); start chosen.'
   alternatives:
-    author_script: sc1_script:max_final_distance_m
+    sc1_script: sc1_script:max_final_distance_m
     true_barrier_baseline: sc1:true_max_final_distance_m
 
 - id: nmpc_lbf.sc1.no_collision
@@ -6678,7 +8211,7 @@
   band_reason: 'A collision is a negative clearance between the robot''s disc and a true obstacle circle; recomputed from the
     exact plant at 10 points per Ts, so a contact between samples counts.'
   alternatives:
-    author_script: sc1_script:min_clearance_m
+    sc1_script: sc1_script:min_clearance_m
     true_barrier_baseline: sc1:true_min_clearance_m
 
 - id: nmpc_lbf.sc1.cbc_learned
@@ -6696,7 +8229,7 @@
     constraint tolerance (1e-8 scale), so -1e-6 is the tolerance. A step whose solve fails applies the previous plan''s input,
     which need not satisfy the new network''s CBC: such a step fails the predicate.'
   alternatives:
-    author_script: sc1_script:cbc_learned_min
+    sc1_script: sc1_script:cbc_learned_min
 
 - id: nmpc_lbf.sc2.reached
   study: nmpc_lbf
@@ -6729,6 +8262,12 @@
   alternatives:
     true_barrier_baseline: sc2:true_min_clearance_m
   known_failure:
+    cause: undecided
+    settle: 'The replay of the author''s script on sc2 itself (scenario author_sc2: mamp.nmpc_lbf.author with sc2''s starts,
+      goals and obstacles, one script node per robot; not run in issue 27''s session, about 25 CPU-minutes with the exact
+      Hessian): a collision there is the method''s (cause dissertation, route author_code), none is ours. The sc1 replay
+      (author_sc1) cannot witness it: no collision there, and its barrier is negative everywhere (no safe label), a
+      mechanism of its own.'
     reason: 'Eq. 3.101''s labels are egocentric: all rays meet at the sensor, where the rays to a near obstacle (labels below 0 within delta of its surface) alternate with empty rays (labels near d_max - delta = 1.3 m). The network fits their average, so h_hat at the robot and one step ahead stays positive (about 1.2 in the run, 0.7 after a fresh training) while the truth on the obstacle''s ray is negative; the CBC at X(0) and X(1) then lets the robot approach, and a robot pushed inside the unsafe band (a narrow passage, another robot, a moving obstacle) can reach the surface. The baseline with the true barrier keeps its clearance in the same runs. Scenario 2: robot 1 passes over the obstacle at (0, 0.4) between the other robots.'
     evidence: tests/test_nmpc_lbf.py::test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle
     expected: {min: -0.225, max: 0.0}
@@ -6746,6 +8285,11 @@
   band_reason: 'As in scenario 1: a constraint at k = 0, kept to IPOPT''s tolerance by every solved step; a fallback step can
     violate it.'
   known_failure:
+    cause: undecided
+    settle: 'The replay on sc2 (author_sc2, not run): the script applies a failed solve''s iterate, not the previous plan, so
+      the failure is the method''s if the script''s applied inputs violate its CBC at its failed steps too, ours (the
+      fallback, choice solver) if they hold. The sc1 replay has no failed solve (author_sc1:failures), so it cannot
+      witness it.'
     reason: 'Four of the 1173 solves stop at the 100-iteration cap (Maximum_Iterations_Exceeded) and the engine applies
       the previous plan''s next input, which was planned for the previous network; the new network''s CBC at the new pose
       need not hold for it (the worst, -5.98, on robot 1 at step 179). On every solved step the CBC holds to -1e-8
@@ -6781,6 +8325,10 @@
   alternatives:
     true_barrier_baseline: sc3:true_min_clearance_m
   known_failure:
+    cause: undecided
+    settle: 'The replay of the author''s script on sc3 itself (scenario author_sc3, not run in issue 27''s session): a
+      collision there is the method''s (cause dissertation, route author_code), none is ours; the sc1 replay has no moving
+      obstacle and cannot witness it.'
     reason: 'Eq. 3.101''s labels are egocentric: all rays meet at the sensor, where the rays to a near obstacle (labels below 0 within delta of its surface) alternate with empty rays (labels near d_max - delta = 1.3 m). The network fits their average, so h_hat at the robot and one step ahead stays positive (about 1.2 in the run, 0.7 after a fresh training) while the truth on the obstacle''s ray is negative; the CBC at X(0) and X(1) then lets the robot approach, and a robot pushed inside the unsafe band (a narrow passage, another robot, a moving obstacle) can reach the surface. The baseline with the true barrier keeps its clearance in the same runs. Scenario 3: the crossing obstacle (0.1 m/s) pushes into the band; the CBC of a snapshot barrier has
       no term for the obstacle''s motion either.'
     evidence: tests/test_nmpc_lbf.py::test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle
@@ -6816,8 +8364,10 @@
     refutes it. The true barrier is Eq. 3.101''s label as a field of the plane (noise-free ray casting from the same
     sensor pose), sigma_h its largest error on 200 held-out points of the step, gradients by central differences.'
   alternatives:
-    author_script: sc1_script:prop1_counterexamples
+    sc1_script: sc1_script:prop1_counterexamples
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: 'Proposition 1 is not a valid sufficient condition (paper/errata.yaml): (3.107) bounds beta by the gradient
       error''s norm, which says nothing about the sign of e_grad^T f, so wherever the true barrier falls faster along f
       than the learned one (e_grad^T f < 0) the learned CBC can hold and the true one fail; a three-number counterexample
@@ -6838,6 +8388,8 @@
   band_reason: 'A valid implication has no counterexample among the points where its premise holds; evaluated with the same
     errors as the Proposition''s check.'
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: 'From beta |e_h| <= |e_grad^T f| it does not follow that e_grad^T f + beta e_h >= 0 (Eq. 3.112): it fails
       wherever e_grad^T f < -beta e_h, e.g. e_grad^T f < 0 and e_h > 0; the second inequality of Eq. 3.110 also reverses
       Cauchy-Schwarz (paper/errata.yaml). Expected: at least one point, at most every point where (3.107) holds.'
@@ -6856,6 +8408,8 @@
   band: {max: 0}
   band_reason: 'A sufficient condition has no counterexample (as nmpc_lbf.sc1.prop1_guarantee).'
   known_failure:
+    cause: dissertation
+    route: closed_form
     reason: 'As nmpc_lbf.sc1.prop1_guarantee: (3.107) does not control the sign of e_grad^T f, so the learned CBC can hold
       where the true one fails.'
     evidence: tests/test_nmpc_lbf.py::test_proposition_1_has_a_counterexample
@@ -6876,13 +8430,31 @@
     held-out point; the text gives no value (issue 13: report sigma_h per step).'
   alternatives:
     rmse_median: sc1:rmse_h_median_m
-    author_script: sc1_script:sigma_h_median_m
+    sc1_script: sc1_script:sigma_h_median_m
+  readings:
+    author_code:
+      metric: author_sc1:eq101_sigma_h_median_m
+      note: 'The author''s nmpc_lbf.py replayed on the same scenario (author_sc1, src/mamp/nmpc_lbf/author.py), its network
+        against the same field (Eq. 3.101, delta = 0.2 m) on 200 held-out points per step; against its own label as a field
+        (d_lidar - 0.15 - rho) it is author_sc1:sigma_h_median_m.'
+      known_failure:
+        cause: dissertation
+        route: author_code
+        reason: 'The author''s code fails it too, on the same problem: its labels lie in (-0.3, 0] only (its safe test is
+          never true), while the field rises to about d_max - delta off the returns and jumps across every shadow edge, so
+          its largest held-out error is of the order of a metre. Expected between delta and d_max.'
+        evidence: tests/test_nmpc_lbf_author.py::test_the_author_s_learned_barrier_is_far_from_the_true_one
+        expected: {min: 0.2, max: 1.5}
   known_failure:
+    cause: dissertation
+    route: author_code
     reason: 'Eq. 3.101''s field jumps across the edge of every obstacle''s shadow (from |d - d_obs| - delta to
       |d - d_max| - delta, 0.7 m at 0.3 m from the sensor for a 0.2-m obstacle 0.8 m away), so a continuous network''s
       largest error near the edge is at least half the jump, above delta; the held-out points land near the edges at
-      every step that sees an obstacle. Expected between delta and d_max.'
-    evidence: tests/test_nmpc_lbf.py::test_eq_3_101_jumps_across_an_obstacle_s_silhouette
+      every step that sees an obstacle. The author''s code, replayed on the same scenario (author_sc1), fails it too (reading
+      row author_code): its own label d_lidar - margin - rho jumps across the same edges, and its network is trained on
+      the band only. Expected between delta and d_max.'
+    evidence: tests/test_nmpc_lbf_author.py::test_the_author_s_learned_barrier_is_far_from_the_true_one
     expected: {min: 0.2, max: 1.5}
 
 - id: nmpc_lbf.sc1.rmse_h
@@ -6897,12 +8469,29 @@
   band: {max: 0.1}
   band_reason: 'Half the unsafe band''s half width (delta / 2 = 0.1 m): a typical error that leaves the zero level well
     inside the band (chosen).'
+  readings:
+    author_code:
+      metric: author_sc1:eq101_rmse_h_median_m
+      note: 'The author''s nmpc_lbf.py replayed on the same scenario (author_sc1), its network against Eq. 3.101''s field
+        (delta = 0.2 m) on the same kind of held-out points; against its own label field it is author_sc1:rmse_h_median_m.'
+      known_failure:
+        cause: dissertation
+        route: author_code
+        reason: 'The author''s code fails it too, on the same problem: trained on labels in (-0.3, 0] only, its network
+          cannot follow a field that rises to about d_max - delta and jumps at every shadow edge. Expected between delta / 2
+          and d_max.'
+        evidence: tests/test_nmpc_lbf_author.py::test_the_author_s_learned_barrier_is_far_from_the_true_one
+        expected: {min: 0.1, max: 1.5}
   known_failure:
+    cause: dissertation
+    route: author_code
     reason: 'Eq. 3.101''s field has a jump at every shadow edge and a kink at every return, finer than 36 rays resolve
       and sharper than the tanh network follows, so the held-out RMS error stays above delta / 2 even after the network
-      fits its own samples well (evidence: a network trained as configured on the start''s scan). Expected between
-      delta / 2 and 1.5 delta.'
-    evidence: tests/test_nmpc_lbf.py::test_the_configured_network_cannot_fit_eq_3_101_to_delta_over_2_rms
+      fits its own samples well (a network trained as configured on the start''s scan:
+      tests/test_nmpc_lbf.py::test_the_configured_network_cannot_fit_eq_3_101_to_delta_over_2_rms). The author''s code,
+      replayed on the same scenario (author_sc1, reading row author_code), fails it too. Expected between delta / 2 and
+      1.5 delta.'
+    evidence: tests/test_nmpc_lbf_author.py::test_the_author_s_learned_barrier_is_far_from_the_true_one
     expected: {min: 0.1, max: 0.3}
 
 - id: nmpc_lbf.sc1.baseline_reached
@@ -7005,6 +8594,161 @@
   unit: physical experiments
   note: 'Physical experiments: listed, not reproduced.'
   kind: not-computational
+
+# The author's Sec. 3.5 script replayed (issue 27; src/mamp/nmpc_lbf/author.py, scenario author_sc1: src/nmpc_lbf.py of
+# GitHub asalimil/NMPC-LBF on our sc1, every switch at the script's behaviour). Targets: they are about the author's
+# script, not the dissertation's text. Bands written before the first run of author_sc1, from the facts measured when
+# the script was replayed by hand (issue 27) and the precision they are stated to.
+
+- id: nmpc_lbf.author_sc1.no_safe_sample
+  study: nmpc_lbf
+  where: the author's nmpc_lbf.py, safe_boundary_unsafe_sample_creator (Algorithm 7, Eq. 3.101)
+  statement: 'The script''s safe-sample test "Ds < d - b and Ds > d + b" is never true: no sample of any scan is labelled
+    safe.'
+  paper: n/a (the author's script)
+  unit: samples that passed the safe test, over every scan of the run (the first training's included)
+  kind: target
+  metric: author_sc1:safe_samples
+  band: {min: 0, max: 0}
+  band_reason: 'With b = 0.15 > 0 no distance is below d - b and above d + b at once, so the count is 0 on every scan; exact.'
+  note: 'Switch safe_test (either_side: "or", the samples off the band; tests/test_nmpc_lbf_author.py).'
+
+- id: nmpc_lbf.author_sc1.labels_in_band
+  study: nmpc_lbf
+  where: the author's nmpc_lbf.py, safe_boundary_unsafe_sample_creator
+  statement: 'Every label the script trains on lies in (-0.3, 0]: only the unsafe branch d - b < Ds < d + b keeps samples,
+    labelled d - b - Ds.'
+  paper: n/a (the author's script)
+  unit: m (largest of the highest label and -0.3 minus the lowest label, over every scan of the run)
+  kind: target
+  metric: 'max({author_sc1:label_max}, -0.3 - {author_sc1:label_min})'
+  band: {max: 0.0}
+  band_reason: 'The fact as stated: labels in (-2b, 0] with b = 0.15 m, so the highest label is at most 0 and the lowest at
+    least -0.3; the metric is at most 0 exactly when both hold.'
+  note: 'A network with a tanh output trained on labels of one sign only: its zero level is not a learned boundary.'
+
+- id: nmpc_lbf.author_sc1.empty_rays
+  study: nmpc_lbf
+  where: the author's nmpc_lbf.py, callback_lidar (inf read as d_max = 1.5 m), on sc1's start
+  statement: '59 of the 72 rays of the first scan return nothing within d_max = 1.5 m.'
+  paper: n/a (the author's script)
+  unit: rays without a return in the first scan (of 72)
+  kind: target
+  metric: author_sc1:first_scan_empty_rays
+  band: {min: 59, max: 59}
+  band_reason: 'A count from noise-free ray casting at a fixed start, stated exactly (59 of 72): exact.'
+  note: 'Our simulated LiDAR (72 rays at 2 pi r / 72, range 1.5 m) at sc1''s start, where the script reads Gazebo''s scan.'
+  known_failure:
+    cause: undecided
+    settle: 'The hand replay''s start pose and sensor point. The same sensor reads 59 empty rays from (1.6, 0.45), 0.15 m
+      (sc1''s offset a) ahead of sc1''s start along its heading, where sc1''s offset point would put the LiDAR of a robot
+      whose axle is at sc1''s start: rerun author_sc1 from the hand replay''s pose, once it is known, to settle it.'
+    reason: 'From sc1''s start (1.75, 0.45), where the replay puts the script''s robot (its axle, its LiDAR), 9 of the 72
+      rays hit an obstacle within 1.5 m and 63 return nothing; the hand replay''s 59 is not reproduced from this start.
+      Expected: 63, a deterministic count.'
+    evidence: tests/test_nmpc_lbf_author.py::test_sc1_s_start_scan_has_63_empty_rays_and_59_from_0p15_m_ahead
+    expected: {min: 63, max: 63}
+
+- id: nmpc_lbf.author_sc1.unsafe_ring
+  study: nmpc_lbf
+  where: the author's nmpc_lbf.py, callback_lidar and the unsafe test
+  statement: 'The empty rays, read as returns at d_max, put a ring of unsafe labels at 1.35-1.5 m from the robot.'
+  paper: n/a (the author's script)
+  unit: m (smallest margin of the empty rays' samples inside [1.35, 1.5] m from the sensor, first scan)
+  kind: target
+  metric: 'min({author_sc1:ring_inner_m} - 1.35, 1.5 - {author_sc1:ring_outer_m})'
+  band: {min: 0.0}
+  band_reason: 'The fact as stated: the band of an empty ray is (d_max - b, d_max + b) cut at d_max, i.e. 1.35-1.5 m; every
+    such sample must lie within it.'
+  note: 'Switch empty_rays (dropped: no samples from an empty ray).'
+
+- id: nmpc_lbf.author_sc1.ray_directions
+  study: nmpc_lbf
+  where: the author's nmpc_lbf.py, Angles = np.linspace(0, 2*np.pi, num=numRays)
+  statement: 'The 72 ray angles of linspace(0, 2 pi, 72) count 0 and 2 pi twice: 71 directions.'
+  paper: n/a (the author's script)
+  unit: distinct ray directions the samples are placed along
+  kind: target
+  metric: author_sc1:ray_directions
+  band: {min: 71, max: 71}
+  band_reason: 'linspace includes both ends, and 0 and 2 pi are one direction: exactly 71.'
+  note: 'The sensor casts ray r at 2 pi r / 72 and the script places its samples at 2 pi r / 71 (up to 5 degrees off at r
+    = 71). Switch ray_angles (scan: the sensor''s own angles).'
+
+- id: nmpc_lbf.author_sc1.terminal_weight_zero
+  study: nmpc_lbf
+  where: the author's nmpc_lbf.py, "QF = np.zeros((3,3)); Q[0,0] = 5; Q[1,1] = 5; Q[2,2] = 0.05"
+  statement: 'The lines meant for the terminal weight overwrite Q, and the terminal weight stays 0.'
+  paper: n/a (the author's script)
+  unit: largest entry of the terminal weight QF the NLP uses
+  kind: target
+  metric: author_sc1:terminal_q_max
+  band: {min: 0.0, max: 0.0}
+  band_reason: 'QF is created as zeros and never written: exactly 0.'
+  note: 'Switch terminal_weight (fixed: Q = diag(2.5, 2.5, 0.05), QF = diag(5, 5, 0.05)).'
+
+- id: nmpc_lbf.author_sc1.stage_weight_overwritten
+  study: nmpc_lbf
+  where: the author's nmpc_lbf.py, the Q and QF lines
+  statement: 'The stage weight the NLP uses is the terminal line''s diag(5, 5, 0.05), not the Q line''s diag(2.5, 2.5, 0.05).'
+  paper: n/a (the author's script)
+  unit: position entry of the stage weight Q
+  kind: target
+  metric: author_sc1:stage_q_xy
+  band: {min: 5.0, max: 5.0}
+  band_reason: 'The second line writes Q[0,0] = 5 after the first wrote 2.5: exactly 5.'
+  note: 'Twice the Q line''s weight on the position, no terminal term: with R = diag(0.05, 0.05) the script drives harder
+    than the text''s R = diag(2, 0.5).'
+
+- id: nmpc_lbf.author_sc1.time_to_goal
+  study: nmpc_lbf
+  where: the author's nmpc_lbf.py on sc1 (issue 27's hand replay)
+  statement: 'Replayed on sc1, the script brings the robot within e_ref = 0.1 m of the goal in 9.1 s (ours, sc1: 9.6 s).'
+  paper: n/a (the author's script)
+  unit: s (first time the axle point is within 0.1 m of the goal position)
+  kind: target
+  metric: author_sc1:time_to_goal_s
+  band: {min: 9.05, max: 9.15}
+  band_reason: 'The fact is stated to 0.1 s, so half a unit either side; with T = 0.05 s that is the sample at 9.1 s and one
+    on each side. The replay is deterministic for its seed: a value outside is a difference from the hand replay (its
+    network start, a detail of the order of operations), not noise.'
+  note: 'Same metric as sc1''s time_to_goal_s (Algorithm 6''s e_ref on the position), on the point the script controls (the
+    axle); the script''s own stop test (3-vector, heading included) is script_stop_time_s. A goal never reached is reported
+    as the run''s duration (15 s, the cap), all_reached false.'
+  known_failure:
+    cause: undecided
+    settle: 'The hand replay''s start pose and heading convention (see nmpc_lbf.author_sc1.empty_rays: its scan matches a
+      sensor 0.15 m ahead of sc1''s start): a rerun of author_sc1 from that pose, and one with heading continuous, would
+      say whether the 9.1 s comes from the start or from the heading read as 2 arcsin(qz).'
+    reason: 'Replayed from sc1''s start with every switch at the script, the robot does not reach the goal within the 15-s
+      cap: sc1''s goal heading is pi, the edge of 2 arcsin(qz), so once the plant''s heading passes pi the script reads
+      -pi + e and its cost asks for a full turn (the robot turns 5.2 rad in all); after 5.1 s it crawls (|v| below 0.05
+      m/s) 1.2 m from the goal, its CBC capping the speed at beta h_hat / |grad h_hat| with a barrier re-learned about
+      the robot at every step (h_hat at the robot about 0.23, though every label is at most 0). Expected: the cap.'
+    evidence: tests/test_nmpc_lbf_author.py::test_the_script_s_heading_wraps_at_sc1_s_goal_heading
+    expected: {min: 15.0, max: 15.0}
+
+- id: nmpc_lbf.author_sc1.min_clearance
+  study: nmpc_lbf
+  where: the author's nmpc_lbf.py on sc1 (issue 27's hand replay)
+  statement: 'Replayed on sc1, the script''s robot comes within 0.064 m of an obstacle (ours, sc1: 0.134 m).'
+  paper: n/a (the author's script)
+  unit: m (smallest surface-to-surface clearance, disc of 0.105 m about the axle, between samples)
+  kind: target
+  metric: author_sc1:min_clearance_m
+  band: {min: 0.0635, max: 0.0645}
+  band_reason: 'The fact is stated to 1 mm (0.064 m), so half a unit either side; recomputed from the exact plant at 10
+    points per T as sc1''s.'
+  note: 'The script computes no clearance; the disc is sc1''s 0.105 m, about the point the script controls.'
+  known_failure:
+    cause: undecided
+    settle: 'As nmpc_lbf.author_sc1.time_to_goal: the replay from the hand replay''s start pose, which would pass the ring
+      where the hand replay''s robot passed it.'
+    reason: 'The replayed robot never passes the ring of obstacles (nmpc_lbf.author_sc1.time_to_goal): it stalls 1.2 m
+      from the goal, 0.16 m from the obstacle at (1.04, -0.6), so its smallest clearance is that of the stall, not of a
+      passage between two obstacles. Expected: above the hand replay''s 0.064 m and below the start''s 0.42 m.'
+    evidence: tests/test_nmpc_lbf_author.py::test_the_script_s_heading_wraps_at_sc1_s_goal_heading
+    expected: {min: 0.0645, max: 0.42}
 
 # ---------------------------------------------------------------- robustness campaigns (issue 14; beyond the dissertation)
 # metric campaign.<name>:<variant>.<column>: the campaign's aggregate (tables/campaigns/<name>.csv), written to

@@ -31,10 +31,17 @@
 #   its own table, not the scorecard.
 #
 # A failed claim whose mechanism the project has shown (a test demonstrates why the statement does not
-# hold, and the metric lies in the range that explanation predicts) is **failed (explained)**: still
-# failed, and required to stay so. A missing or non-finite metric is an **error** of the pipeline.
-# An ambiguous quantity has one primary reading, chosen from the text before its results were seen; the
-# other readings' spread is shown beside it and never used to pass.
+# hold, and the metric lies in the range that explanation predicts) is still failed, and required to stay
+# so; it says whose failure it is. **failed (dissertation)** is a [not-Re] finding: the statement fails under
+# every reasonable reading, shown by a route independent of the failing run (a closed form, another code
+# path, the author's own code). **failed (reproduction)** is ours: a reading, start, layout, threshold,
+# run length or solver we chose, with its repair beside it. **failed (undecided)**: the evidence does not
+# settle whose it is (the claim says what would). Only the first are the dissertation's failures. A
+# **plain failed** claim nobody has explained stops the check. A missing or non-finite metric is an
+# **error** of the pipeline. An ambiguous quantity has one primary reading, picked by the written rule of
+# `docs/architecture.md` (definitions, equations and figures outweigh a descriptive remark); another
+# documented reading or method runs as its own row `<claim>@<reading>` beside the claim, judged with the
+# same band and never counted in the scorecard, and other readings' values are shown as a spread.
 
 # %%
 import os
@@ -97,10 +104,13 @@ if len(timed):
         + ", ".join(f"`{i}`" for i in timed["id"])))
 if len(unexplained):
     display(Markdown("**Failed claims (unexplained):** " + ", ".join(f"`{i}`" for i in unexplained["id"])))
-if len(explained):
-    display(Markdown(
-        "**Failed claims the project explains** (the dissertation's statement does not hold; the reason and the "
-        "test that shows it are in the claims tables below): " + ", ".join(f"`{i}`" for i in explained["id"])))
+for _cause, _words in (("dissertation", "the dissertation's ([not-Re] findings, with independent evidence)"),
+                       ("reproduction", "ours (a choice of this project, repaired beside it)"),
+                       ("undecided", "undecided (what would settle each is in its claim)")):
+    _rows = explained[explained["cause"].astype(str) == _cause]
+    if len(_rows):
+        display(Markdown(f"**Failed claims whose cause is {_words}:** " + ", ".join(f"`{i}`" for i in _rows["id"])
+                         + " ([errata](#errata))."))
 if not len(failed):
     display(Markdown("No claim of the dissertation failed."))
 
@@ -212,6 +222,9 @@ else:
 
 # %% [markdown]
 # ## Errata: ambiguities and the readings chosen
+# The failures by whose they are first: the dissertation's ([not-Re] findings), then this project's open
+# work. Then every ambiguity of the text, with the reading chosen.
 
 # %%
+display(HTML(R.findings_html(claims)))
 display(HTML(R.errata_html()))

@@ -3,12 +3,14 @@
 import math
 
 import pytest
+import yaml
 from hypothesis import given
 from hypothesis import strategies as st
 
 from mamp.repro.claims import (
     Band,
     band_commits,
+    cause_counts,
     claim_from_entry,
     claims_table,
     errors,
@@ -18,6 +20,7 @@ from mamp.repro.claims import (
     load_claims,
     machine_dependent_failures,
     parse_band,
+    reading_counts,
     stale_known_failures,
     status_counts,
     unexplained_failures,
@@ -25,7 +28,8 @@ from mamp.repro.claims import (
 from mamp.repro.errors import ClaimError, ResultsError
 
 BASE = {"id": "x.y", "study": "x", "where": "Eq. 1", "statement": "s", "paper": 1.0, "unit": "m", "note": ""}
-KNOWN = {"reason": "the paper's law cannot avoid obstacles", "evidence": "t.py::test_x", "expected": {"min": 4, "max": 6}}
+KNOWN = {"reason": "the paper's law cannot avoid obstacles", "evidence": "t.py::test_x", "expected": {"min": 4, "max": 6},
+         "cause": "dissertation", "route": "closed_form"}
 
 
 def lookup_from(metrics):
@@ -153,6 +157,16 @@ def test_not_computational_claims_have_no_metric():
     ({"known_failure": {**KNOWN, "expected": {"min": 5, "max": 4}}}, "inverted"),
     ({"alternatives": ["run:other"]}, "alternatives"),
     ({"machine_dependent": "yes"}, "machine_dependent"),
+    ({"known_failure": {k: v for k, v in KNOWN.items() if k != "cause"}}, "cause must be one of"),
+    ({"known_failure": {**KNOWN, "cause": "paper"}}, "cause must be one of"),
+    ({"known_failure": {**KNOWN, "route": "a hunch"}}, "needs route: one of"),
+    ({"known_failure": {**KNOWN, "cause": "reproduction", "route": ""}}, "needs choice"),
+    ({"known_failure": {**KNOWN, "cause": "reproduction", "choice": "start"}}, "takes choice, not \\['route'\\]"),
+    ({"known_failure": {**KNOWN, "cause": "undecided", "route": ""}}, "needs settle"),
+    ({"known_failure": {**KNOWN, "whose": "ours"}}, "unknown fields \\['whose'\\]"),
+    ({"readings": {"Other": {"metric": "b:c", "note": "n"}}}, "lower case"),
+    ({"readings": {"other": {"metric": "b:c"}}}, "needs a metric and a note"),
+    ({"readings": {"other": {"metric": "b:c", "note": "n", "band": {"max": 9}}}}, "its band is the claim's"),
 ])
 def test_malformed_claims_are_rejected(change, pattern):
     with pytest.raises(ClaimError, match=pattern):
@@ -176,7 +190,9 @@ def test_known_failure_is_explained_only_inside_its_expected_range():
     assert list(table["status"]) == ["failed", "failed"]
     assert list(table["explained"]) == [True, False]
     assert list(unexplained_failures(table)["id"]) == ["x.p"]
-    assert status_counts(table).loc["x", "failed (explained)"] == 1
+    assert status_counts(table).loc["x", "failed (dissertation)"] == 1
+    assert cause_counts(table) == {"dissertation": 1, "reproduction": 0, "undecided": 0, "machine-dependent": 0,
+                                   "unexplained": 1}
     drifted = claims_table([known], lookup_from({"run": {"value": 9.0}}))
     assert drifted["status"].iloc[0] == "failed" and not drifted["explained"].iloc[0]
     assert list(unexplained_failures(drifted)["id"]) == ["x.k"]
@@ -187,7 +203,7 @@ def test_known_failure_is_explained_only_inside_its_expected_range():
 
 
 def test_a_known_failure_without_an_expected_range_is_never_explained():
-    unpinned = claim(id="x.u", known_failure={k: KNOWN[k] for k in ("reason", "evidence")})
+    unpinned = claim(id="x.u", known_failure={k: KNOWN[k] for k in ("reason", "evidence", "cause", "route")})
     table = claims_table([unpinned], lookup_from({"run": {"value": 5.0}}))
     assert list(unexplained_failures(table)["id"]) == ["x.u"]
     assert any("no expected range" in line for line in gating_problems(table))
@@ -230,8 +246,8 @@ def test_band_commits_name_a_commit_for_every_band_in_a_git_checkout(root):
     commits = band_commits()
     if not (root / ".git").exists():
         pytest.skip("not a git checkout: band commits cannot be read")
-    computational = [c.id for c in load_claims() if c.kind != "not-computational"]
-    assert set(computational) <= set(commits)
+    computational = [c.id for c in load_claims() if c.kind != "not-computational" and not c.reading_of]
+    assert set(computational) <= set(commits)   # a reading row's band is its claim's line
     assert all(len(h) == 10 or h == "uncommitted" for h, _ in commits.values())
 
 
@@ -271,3 +287,24 @@ def test_the_claims_table_keeps_the_repair_links():
     assert "repaired_by" in COLUMNS
     linked = [c for c in load_claims() if c.repaired_by]
     assert linked, "the registry links literal rows to their repairs"
+
+
+def test_a_reading_row_is_judged_with_its_claims_band_and_counted_apart(tmp_path):
+    """``readings`` give judged rows ``<id>@<name>`` with the parent's band; the parent is repaired by them; they
+    stop the check when they fail unexplained, and they are not in the dissertation's scorecard."""
+    ours = {**{k: v for k, v in KNOWN.items() if k != "route"}, "cause": "reproduction", "choice": "reading"}
+    path = tmp_path / "claims.yaml"
+    path.write_text(yaml.safe_dump([{**BASE, "id": "x.lit", "kind": "quantitative", "metric": "run:value",
+                                     "band": {"abs": 0.1}, "band_reason": "r", "note": "n", "known_failure": ours,
+                                     "readings": {"measured": {"metric": "fixed:value", "note": "Eq. 3.10 as written"},
+                                                  "bad": {"metric": "broken:value", "note": "n"}}}], sort_keys=False))
+    claims = load_claims(path)
+    assert [c.id for c in claims] == ["x.lit", "x.lit@measured", "x.lit@bad"]
+    parent, fixed, bad = claims
+    assert parent.repaired_by == ("x.lit@measured", "x.lit@bad") and parent.cause == "reproduction"
+    assert fixed.band == parent.band and fixed.reading_of == "x.lit" and not fixed.known_failure
+    table = claims_table(claims, lookup_from({"run": {"value": 5.0}, "fixed": {"value": 1.0}, "broken": {"value": 7.0}}))
+    assert list(table["status"]) == ["failed", "reproduced", "failed"]
+    assert status_counts(table).loc["all"].sum() == 1 and reading_counts(table).loc["x", "passes"] == 1
+    assert list(unexplained_failures(table)["id"]) == ["x.lit@bad"]
+    assert "repaired by x.lit@measured" in table["cause_detail"].iloc[0]

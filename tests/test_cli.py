@@ -72,7 +72,8 @@ def test_check_exits_nonzero_on_a_failed_claim_or_an_error(tmp_path, capsys):
 
 def test_check_accepts_a_pinned_known_failure_only(tmp_path, capsys):
     table = tmp_path / "claims.csv"
-    known = {"reason": "r", "evidence": "t.py::test_x", "expected": {"min": 4.0, "max": 6.0}}
+    known = {"reason": "r", "evidence": "t.py::test_x", "expected": {"min": 4.0, "max": 6.0}, "cause": "undecided",
+             "settle": "s"}
     _claims_csv(table, [5.0], known_failure=known)
     assert main(["check", "--table", str(table)]) == 0
     _claims_csv(table, [9.0], known_failure=known)
@@ -107,3 +108,23 @@ def test_a_figure_asked_of_the_wrong_study_is_an_error_naming_both(capsys):
     assert "study 'omni' declares no figure 'fig_2_4'" in capsys.readouterr().err
     assert main(["figure", "fig_2_4", "--study", "nonesuch"]) == 2
     assert "unknown study 'nonesuch'" in capsys.readouterr().err
+
+
+def test_a_misspelt_study_or_scenario_names_the_nearest_and_lists_only_studies(capsys):
+    from mamp.cli import main
+
+    assert main(["run", "octopous", "line"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown study 'octopous' (did you mean 'octopus'?)" in err
+    assert "'tiers'" not in err and "'campaign'" not in err and "'consensus'" in err   # studies, not config keys
+    assert main(["run", "octopus", "lien"]) == 2
+    assert "unknown scenario 'lien' of study 'octopus' (did you mean 'line'?)" in capsys.readouterr().err
+
+
+def test_claims_refuses_a_results_folder_that_does_not_exist(tmp_path, capsys):
+    from mamp.cli import main
+
+    missing = tmp_path / "nowhere"
+    assert main(["claims", "--results", str(missing)]) == 2
+    assert "is not a folder of results" in capsys.readouterr().err
+    assert not missing.exists()

@@ -161,3 +161,31 @@ def test_the_report_shows_not_applicable_claims(tmp_path):
               claim_from_entry({**BASE, "id": "x.t", "kind": "target", "metric": "b:value"})]
     table = claims_table(claims, lookup(tmp_path), run_applicability(tmp_path, CONFIG))
     assert "<th>not-applicable</th>" in scorecard_html(table) and "not-applicable" in kind_counts_html(table, "target")
+
+
+def test_the_report_and_the_check_count_failures_by_cause(tmp_path, capsys):
+    """The scorecard has a column per cause; the errata list only the dissertation's failures as [not-Re]
+    findings and the others as this project's open work; `mamp check` prints the count per cause."""
+    from mamp.repro.report import findings_html, scorecard_html
+
+    def known(cause, **field):
+        return {"cause": cause, "reason": "r", "evidence": "t.py::test_x", "expected": {"min": 4, "max": 6}, **field}
+
+    entries = [{**BASE, "id": "x.d", "metric": "a:value", "known_failure": known("dissertation", route="closed_form")},
+               {**BASE, "id": "x.o", "metric": "a:value", "known_failure": known("reproduction", choice="start",
+                                                                                  no_repair="none yet")},
+               {**BASE, "id": "x.u", "metric": "a:value", "known_failure": known("undecided", settle="the author's code")},
+               {**BASE, "id": "x.p", "metric": "b:value"}]
+    table = claims_table([claim_from_entry(e) for e in entries],
+                         lambda study, scenario, key: {"a": 5.0, "b": 1.0}[scenario])
+    counts = status_counts(table)
+    assert [counts.loc["x", f"failed ({c})"] for c in ("dissertation", "reproduction", "undecided")] == [1, 1, 1]
+    assert "<th>failed (dissertation)</th>" in scorecard_html(table)
+    findings = findings_html(table)
+    head, _, rest = findings.partition("Open work of this project")
+    assert "x.d" in head and "x.o" not in head and "x.u" not in head
+    assert "x.o" in rest and "x.u" in rest and "would settle it: the author" in rest
+    csv = tmp_path / "claims.csv"
+    table.to_csv(csv, index=False)
+    assert main(["check", "--table", str(csv)]) == 0
+    assert "failures by cause: 1 dissertation, 1 reproduction, 1 undecided" in capsys.readouterr().out

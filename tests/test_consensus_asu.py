@@ -55,3 +55,35 @@ def test_chord_sag_puts_the_2mm_rmse_far_below_the_paper_and_the_spacing_decides
     assert at_2mm + gamma_cm <= PAPER_RMSE_CM / 2 + 1e-9
     # the same letters reach the paper's value only at a spacing between 5 and 10 mm
     assert _chord_rmse_cm(asu, 0.005) < PAPER_RMSE_CM < _chord_rmse_cm(asu, 0.01)
+
+
+def test_gamma_sag_spacing_keeps_every_chord_within_gamma_so_the_rmse_stays_below_2_gamma():
+    """Evidence for consensus.asu_rmse@gamma_sag and consensus.asu_rmse_percent@gamma_sag (known failures).
+
+    The spacing read from gamma's definition (Eq. 2.7, "the acceptable tracking error") is
+    s = sqrt(8 R gamma) on the tightest arc: every chord between consecutive points of a letter then
+    stays within gamma of the letter (geometry, no controller), and as the tip stays within gamma of
+    the chords (Eq. 2.35), no tip sample is farther than 2 gamma = 0.02 cm from the letter, below
+    the paper's 0.024 cm whatever the letters. The offset from each chord falls linearly from at most
+    gamma to 0 (RMS gamma / sqrt(3)), so the chord RMSE plus that offset stays below the band's lower
+    edge, 0.012 cm.
+    """
+    params = scenario_params(load_config(), "consensus", "asu_gamma_sag")
+    gamma, radius = params["gamma_m"], params["letters"]["height_m"] / 4
+    assert params["spacing_m"] == pytest.approx(np.sqrt(8 * radius * gamma), rel=1e-12)
+    lt = params["letters"]
+    letters = asu_letters(np.array(lt["origin_m"]), lt["height_m"], lt["width_a_m"], lt["width_u_m"],
+                          lt["gap_m"], lt["crossbar_fraction"])
+    points, labels = target_points(letters, params["spacing_m"])
+    labels = np.array(labels)
+    for name, pieces in letters.items():
+        own = points[labels == name]
+        samples = np.vstack([a + np.linspace(0, 1, 200)[:, None] * (b - a) for a, b in zip(own[:-1], own[1:])])
+        distance, _ = cKDTree(dense_outline(pieces, 1e-6)).query(samples)
+        assert distance.max() <= gamma * (1 + 1e-3)                      # every chord within gamma
+    chord = _chord_rmse_cm(params, params["spacing_m"])
+    assert 0.0035 < chord < 0.0037
+    # the tip leaves each ball at most gamma off the chord and heads straight for the next point, so its offset
+    # from the chord falls linearly to 0 (Eq. 2.35): RMS at most gamma / sqrt(3), and RMSE <= chord + that
+    assert chord + 100 * gamma / np.sqrt(3) < PAPER_RMSE_CM / 2           # below the band's lower edge
+    assert 2 * 100 * gamma < PAPER_RMSE_CM                                # every sample within 2 gamma < 0.024 cm

@@ -18,6 +18,7 @@ from mamp.consensus.simulation import (
     elongations,
     excursions,
     largest_elongation_link,
+    length_change_spread,
     overshoot_sweep_starts,
     overshoots,
 )
@@ -225,3 +226,107 @@ def test_overshoot_sweep_rejects_bad_input_by_name(config, key, value, message):
 
     with pytest.raises(ParameterError, match=message):
         _small_sweep(config, **{key: value})
+
+
+def _regulation(config, scenario: str) -> tuple[RegulationSettings, np.ndarray, np.ndarray]:
+    settings = from_params(RegulationSettings, scenario_params(config, "consensus", scenario))
+    chords0 = global_chords(chain_from_lengths_and_directions(np.array(settings.initial_lengths_m),
+                                                              np.deg2rad(settings.initial_directions_deg)))
+    return settings, chords0, np.array([*settings.target_m, 0.0])
+
+
+def test_length_change_spread_is_zero_for_equal_changes_and_measures_the_largest_gap():
+    t = np.linspace(0, 5, 50)[:, None]
+    same = 1.0 + 0.3 * (1 - np.exp(-t)) * np.ones((1, 4))            # four links, identical changes
+    assert length_change_spread(same, 1.3) == pytest.approx(0.0, abs=1e-15)
+    starts = np.array([[1.0, 2.0, 0.5]])                              # different starts, same change: still 0
+    assert length_change_spread(starts + 0.2 * (1 - np.exp(-t)), 1.0) == pytest.approx(0.0, abs=1e-15)
+    apart = np.hstack([np.ones_like(t), 1.0 + 0.1 * np.sin(t)])       # gap peaks at 0.1 at t = pi / 2
+    assert length_change_spread(apart, 0.5) == pytest.approx(0.2, rel=1e-3)
+
+
+def test_length_change_spread_by_eq_2_28_is_the_start_transient_plus_the_forced_modes(config):
+    """Evidence for consensus.similar_length_changes_slow (and its target_ahead row), known failures.
+
+    Recomputed from the closed form of Eq. (2.28), not from the runs: the spread of the length
+    changes has the decay of the start's disagreement (the same start with E_0 = 0) and the forced
+    modes weighted K / (lambda_j - K) times E_0. From our bent arc, both parts together exceed the
+    5 % yardstick at K = 0.0382, while staying several times below the K = 0.764 run's spread, so
+    the text's contrast holds as a comparison; from a start whose chords agree (the straight robot
+    with the same tip, no start transient) the forced modes alone stay below 5 % (the start decides).
+    """
+    spreads = {}
+    for scenario in ("regulation_slow", "regulation_slow_ahead", "regulation_fast", "regulation_fast_ahead"):
+        settings, chords0, target = _regulation(config, scenario)
+        t = np.linspace(0.0, settings.duration_s, 40001)
+        final = float(np.linalg.norm(target)) / settings.n_segments
+        full = length_change_spread(_lengths_eq_2_28(chords0, target, settings.gain, t), final)
+        start_only = length_change_spread(_lengths_eq_2_28(chords0, chords0.sum(axis=0), settings.gain, t), final)
+        spreads[scenario] = full
+        assert start_only < full                                          # the forced modes add to it
+        if scenario.startswith("regulation_slow"):
+            assert 0.5 * full < start_only < 0.75 * full                  # ... about as much as the start transient
+            assert full > settings.large_overshoot_threshold              # above the 5 % yardstick
+    assert 0.08 <= spreads["regulation_slow"] <= 0.1
+    assert 0.055 <= spreads["regulation_slow_ahead"] <= 0.072
+    assert spreads["regulation_fast"] > 5 * spreads["regulation_slow"]
+    assert spreads["regulation_fast_ahead"] > 5 * spreads["regulation_slow_ahead"]
+    settings, chords0, target = _regulation(config, "regulation_slow_ahead")
+    straight = np.tile(chords0.sum(axis=0) / settings.n_segments, (settings.n_segments, 1))
+    t = np.linspace(0.0, settings.duration_s, 40001)
+    final = float(np.linalg.norm(target)) / settings.n_segments
+    assert length_change_spread(_lengths_eq_2_28(straight, straight.sum(axis=0), settings.gain, t), final) < 1e-12
+    straight_spread = length_change_spread(_lengths_eq_2_28(straight, target, settings.gain, t), final)
+    assert straight_spread < settings.large_overshoot_threshold < spreads["regulation_slow_ahead"]
+
+
+def test_target_ahead_is_one_link_beyond_the_tip_along_link_5(config):
+    for scenario in ("regulation_slow_ahead", "regulation_fast_ahead"):
+        settings, chords0, target = _regulation(config, scenario)
+        tip0 = chords0.sum(axis=0)
+        assert np.allclose(target, tip0 + 0.01 * chords0[-1] / np.linalg.norm(chords0[-1]), atol=1e-15)
+        assert chords0[-1] @ (target - tip0) > 0
+    reference, reference_chords, _ = _regulation(config, "regulation_fast")
+    ahead, ahead_chords, _ = _regulation(config, "regulation_fast_ahead")
+    assert np.allclose(reference_chords, ahead_chords) and reference.gain == ahead.gain   # only the target moved
+
+
+def test_initial_length_rates_match_eq_2_28_and_the_leader_sign_follows_p_n_dot_p_d_minus_tip(config):
+    """Eq. (2.19) at t = 0: d||Gp_i||/dt from theory.initial_length_rates equals the slope of Eq. (2.28)'s lengths.
+
+    The leader's rate carries K P_N . (p_d - tip_0) / ||P_N||: with the target ahead of link 5 and K = 0.764
+    it starts elongating, with our registered target it starts contracting.
+    """
+    from mamp.consensus.theory import initial_length_rates
+
+    lap = laplacian(chain_neighbours(5))
+    for scenario, sign in (("regulation_fast", -1), ("regulation_fast_ahead", 1)):
+        settings, chords0, target = _regulation(config, scenario)
+        rates = initial_length_rates(chords0, target, lap, settings.gain)
+        h = 1e-6
+        lengths = _lengths_eq_2_28(chords0, target, settings.gain, np.array([0.0, h]))
+        assert np.allclose(rates, (lengths[1] - lengths[0]) / h, rtol=1e-4, atol=1e-12)
+        unforced = initial_length_rates(chords0, chords0.sum(axis=0), lap, settings.gain)
+        u = chords0[-1] / np.linalg.norm(chords0[-1])
+        assert rates[-1] - unforced[-1] == pytest.approx(settings.gain * u @ (target - chords0.sum(axis=0)), rel=1e-12)
+        assert np.allclose(rates[:-1], unforced[:-1])                     # only segment N sees E (Eq. 2.5)
+        assert np.sign(rates[-1]) == sign
+
+
+def test_target_ahead_makes_link_5_elongate_most_and_two_links_overshoot_beyond_5_percent_by_eq_2_28(config):
+    settings, chords0, target = _regulation(config, "regulation_fast_ahead")
+    t = np.linspace(0.0, settings.duration_s, 60001)
+    lengths = _lengths_eq_2_28(chords0, target, settings.gain, t)
+    final = float(np.linalg.norm(target)) / settings.n_segments
+    assert largest_elongation_link(lengths, settings.overshoot_tolerance) == settings.n_segments
+    passed = overshoots(lengths, final)
+    assert np.flatnonzero(passed > settings.large_overshoot_threshold).tolist() == [3, 4]
+
+
+def test_regulation_rejects_a_non_positive_large_overshoot_threshold(config):
+    from mamp.repro.errors import ParameterError
+
+    params = scenario_params(config, "consensus", "regulation_fast_ahead")
+    params["large_overshoot_threshold"] = 0.0
+    with pytest.raises(ParameterError, match="large_overshoot_threshold"):
+        from_params(RegulationSettings, params)

@@ -268,6 +268,14 @@ def test_bad_input_is_named():
         controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(6)})
     with pytest.raises(ParameterError, match="needs shape"):
         controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(5), "d_min": 0.3})
+    with pytest.raises(ParameterError, match=r"unknown NMPC parameter\(s\) \['d_minimum'\]"):
+        controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(6), "d_min": 0.3, "d_minimum": 0.3})
+    goal = np.zeros(6)
+    goal[2] = np.nan
+    with pytest.raises(ParameterError, match="'x_ref' must be finite, got 1 NaN"):
+        controller.solve(np.zeros((2, 3)), {"x_ref": goal, "d_min": 0.3})
+    with pytest.raises(ParameterError, match="'x0' must be finite"):
+        controller.solve(np.full((2, 3), np.inf), {"x_ref": np.zeros(6), "d_min": 0.3})
 
 
 # --- Mechanisms behind the timing claims of Sec. 3.3 (iteration counts, deterministic; nothing is timed) ---

@@ -28,7 +28,7 @@ def quick(name="sc1", **changes):
     return lbf_from_params(params)
 
 
-@pytest.mark.parametrize("name", list(SCENARIOS))
+@pytest.mark.parametrize("name", [n for n, p in SCENARIOS.items() if p["kind"] == "lbf"])
 def test_every_scenario_builds_its_settings(name):
     s = lbf_from_params(SCENARIOS[name])
     assert s.n_robots == len(SCENARIOS[name]["goals"])
@@ -156,6 +156,7 @@ def test_a_stopped_robot_stays_where_it_stopped():
 
 # --------------------------------------------------------------------------- Proposition 1 (Sec. 3.5.4)
 
+@pytest.mark.evidence("closed_form")
 def test_condition_3_107_does_not_give_3_112():
     """The step (3.110)-(3.112) of the proof fails on plain numbers: (3.107) holds and (3.112) does not.
 
@@ -171,6 +172,7 @@ def test_condition_3_107_does_not_give_3_112():
 
 
 
+@pytest.mark.evidence("closed_form")
 def test_proposition_1_has_a_counterexample():
     """(3.107) and the learned CBC hold, |e_h| <= sigma_h, and the true CBC (3.98) fails: h = h_hat + e_h and
     grad h = grad h_hat + e_grad (Eq. 3.106), the robot moving with f towards the obstacle the network misses."""

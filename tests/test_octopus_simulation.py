@@ -81,12 +81,36 @@ def end_radii_from_legs(p: np.ndarray, R: np.ndarray, base_radius: np.ndarray, l
     return roots, residual.max(axis=2) < 1e-9
 
 
-def test_primary_reading_is_the_whole_arm_taper_with_lengths_increasing_from_base_to_tip():
-    """Primary reading (errata, issue 16): 0.095 is the tip / base radius of the arm; the segments share their
-    platforms at the start (r_a,i+1 = r_b,i = alpha r_a,i, Eq. 2.41), hold equal volumes (Eq. 2.43) and so have
-    lengths that increase from base to tip (Sec. 2.2.3), summing to 5 m; recomputed by hand from the saved run."""
+def test_primary_reading_is_per_segment_alpha_with_identical_segments():
+    """Primary reading (errata, issue 26, by the rule: Eq. 2.42's definition and Fig. 2.11's "identical
+    interconnected segments"): every one of the 20 segments has r_b,i / r_a,i = 0.095, base radius 0.25 m and
+    length 5 m / 20, so all have the same volume (Eq. 2.43); the main scenarios run Eq. (2.54) and measure the RMSE
+    against the polyline of P; recomputed by hand from a run's saved arrays."""
+    for name in ("line", "ellipse", "sinusoid", "reach", "fetch", "timing"):
+        assert (CONFIG[name]["alpha_reading"], CONFIG[name]["alpha"], CONFIG[name]["redundancy"]) == \
+            ("per_segment", 0.095, "least_norm"), name
     settings = tracking_from_params(CONFIG["line"])
+    assert (settings.n_segments, settings.rmse_reference) == (20, "polyline")
+    run = simulate_tracking(dataclasses.replace(settings, n_points=2, samples_per_interval=2))
+    a, m = run.arrays, run.metrics
+    assert m["alpha"] == 0.095 and m["alpha_reading"] == "per_segment"
+    np.testing.assert_allclose(a["radii"][0], 0.25, rtol=1e-12)
+    np.testing.assert_allclose(a["lengths"][0], 0.25, rtol=1e-12)
+    volumes = np.pi / 3 * a["lengths"][0] * a["radii"][0] ** 2 * (1 + 0.095 + 0.095**2)   # Eq. (2.43) by hand
+    np.testing.assert_allclose(a["initial_volumes"], volumes, rtol=1e-12)
+    assert m["length_ratio_min_initial"] == pytest.approx(1.0, abs=1e-12)
+
+
+def test_taper_reading_is_the_whole_arm_taper_with_lengths_increasing_from_base_to_tip():
+    """The taper reading (errata; primary in issue 16, a reading row since issue 26): 0.095 is the tip / base radius
+    of the arm; the segments share their platforms at the start (r_a,i+1 = r_b,i = alpha r_a,i, Eq. 2.41), hold
+    equal volumes (Eq. 2.43) and so have lengths that increase from base to tip (Sec. 2.2.3), summing to 5 m;
+    recomputed by hand from the saved run. The *_taper_wln scenarios differ only in the redundancy resolution."""
+    settings = tracking_from_params(CONFIG["line_taper"])
     assert (settings.alpha_reading, settings.alpha, settings.n_segments) == ("arm_taper", 0.095, 20)
+    assert settings.redundancy == "least_norm"
+    wln = tracking_from_params(CONFIG["line_taper_wln"])
+    assert dataclasses.replace(wln, redundancy="least_norm") == settings and wln.weight_exponent == 4.0
     run = simulate_tracking(dataclasses.replace(settings, n_points=2, samples_per_interval=2))
     a, m = run.arrays, run.metrics
     alpha = 0.095 ** (1 / 20)
@@ -158,7 +182,8 @@ def test_references_start_and_end_as_printed():
 
 @pytest.mark.parametrize("change, match", [
     ({"trajectory": "circle"}, "trajectory"), ({"alpha": 0.0}, "alpha"), ({"alpha": 1.2}, "alpha"),
-    ({"alpha_reading": "tip_over_base"}, "alpha_reading"),
+    ({"alpha_reading": "tip_over_base"}, "alpha_reading"), ({"redundancy": "damped"}, "redundancy"),
+    ({"rmse_reference": "points"}, "rmse_reference"), ({"weight_exponent": 0.0}, "weight_exponent"),
     ({"n_segments": 0}, "n_segments"), ({"base_radius_m": -0.25}, "base_radius"), ({"gain": 0.0}, "gain"),
     ({"initial_length_m": 0.0}, "initial_length"), ({"gamma_m": -0.05}, "gamma"),
 ])
@@ -174,10 +199,14 @@ def test_unknown_parameter_is_rejected():
 
 def test_sweep_params_carry_both_lists():
     sweep = sweep_from_params(CONFIG["segment_sweep"])
-    assert sweep.n_segments_list == (5, 10, 15, 20, 30) and sweep.readings == (("arm_taper", 0.095),)
-    assert sweep.tracking.alpha_reading == "arm_taper"
+    assert sweep.n_segments_list == (5, 10, 15, 20, 30) and sweep.readings == (("per_segment", 0.095),)
+    assert sweep.tracking.alpha_reading == "per_segment" and sweep.tracking.redundancy == "least_norm"
+    for name, redundancy in (("segment_sweep_taper", "least_norm"), ("segment_sweep_taper_wln", "weighted_least_norm")):
+        taper = sweep_from_params(CONFIG[name])
+        assert taper.readings == (("arm_taper", 0.095),) and taper.tracking.redundancy == redundancy
+        assert taper.n_segments_list == sweep.n_segments_list and taper.trajectories == sweep.trajectories
     readings = sweep_from_params(CONFIG["alpha_readings"]).readings
-    assert readings[0] == ("arm_taper", 0.095) and ("per_segment", 0.095) in readings
+    assert ("per_segment", 0.095) in readings and ("arm_taper", 0.095) in readings
 
 
 def test_largest_ineffective_n_is_a_number_in_every_case():
@@ -289,5 +318,39 @@ def test_vertical_arm_defaults_are_sec_2_2_3_and_match_the_configured_initial_st
     arm, y = vertical_arm()
     arm_cfg, y_cfg = initial_state(tracking_from_params(CONFIG["line"]))
     np.testing.assert_array_equal(y, y_cfg)
-    assert arm.n == 20 and arm.alpha == pytest.approx(0.095 ** (1 / 20))
+    assert arm.n == 20 and arm.alpha == 0.095                            # the per-segment primary (issue 26)
+    taper, y_taper = vertical_arm(alpha_reading="arm_taper")
+    np.testing.assert_array_equal(y_taper, initial_state(tracking_from_params(CONFIG["line_taper"]))[1])
+    assert taper.alpha == pytest.approx(0.095 ** (1 / 20))
     assert arm.tip(y)[:3, 3] == pytest.approx([0.0, 0.0, 5.0])
+
+
+# --- the weighted least-norm resolution in the closed loop (issue 26) ---
+
+def test_weighted_least_norm_keeps_the_flat_base_segment_up_where_eq_2_54_collapses_it():
+    """Under the whole-arm taper, plain Eq. (2.54) flattens segment 1 onto its base toward the ellipse's first point
+    (the collapse event); the weighted least norm (weights max(1, (h0 / h)^4)) reaches every point instead, with
+    E' = -K E intact (Eq. 2.56: the same switch times and tip path as the per-segment arm), and the segment that was
+    spared stays above the collapse threshold while it does lose height (the weights did act)."""
+    taper = short("ellipse_taper", n_points=3)
+    plain = simulate_tracking(taper)
+    assert "collapsed" in plain.metrics["singular"] and plain.metrics["points_reached"] == 0
+    weighted = simulate_tracking(dataclasses.replace(taper, redundancy="weighted_least_norm"))
+    m = weighted.metrics
+    assert m["all_points_reached"] and m["singular"] == "none" and m["redundancy"] == "weighted_least_norm"
+    assert m["closed_loop_max_rel_deviation"] < 1e-6 and m["dwell_max_rel_error"] < 1e-6
+    reference = simulate_tracking(short("ellipse", n_points=3))
+    np.testing.assert_allclose(weighted.arrays["switch_times"], reference.arrays["switch_times"], rtol=1e-7)
+    assert m["rmse_cm"] == pytest.approx(reference.metrics["rmse_cm"], rel=1e-6)
+    heights = weighted.arrays["state"][:, 2]                         # p_z of segment 1 over the run
+    assert 1e-3 * heights[0] < heights.min() < 0.9 * heights[0]
+
+
+def test_rmse_reference_selects_the_primary_and_both_are_reported(line_run):
+    """rmse_cm is the configured reference's (the polyline of P, primary); the curve's is rmse_curve_cm."""
+    curve = simulate_tracking(short("line", rmse_reference="curve"))
+    m, c = line_run.metrics, curve.metrics
+    assert m["rmse_reference"] == "polyline" and c["rmse_reference"] == "curve"
+    assert m["rmse_cm"] == m["rmse_polyline_cm"] and c["rmse_cm"] == c["rmse_curve_cm"]
+    assert m["rmse_curve_cm"] == c["rmse_curve_cm"] and m["rmse_polyline_cm"] == c["rmse_polyline_cm"]
+    assert m["rmse_percent_of_length"] == pytest.approx(m["rmse_polyline_cm"] / m["initial_length_m"])

@@ -204,3 +204,142 @@ def test_literal_optimum_needs_large_pose_and_twist_gains():
         assert k[i, i] >= 0.99 * optimum.gamma / g2 >= 500
         assert k[i, 3 + i] >= 0.99 * np.sqrt(k[i, i] * m_i / g2)
         assert k[i, 3 + i] >= 0.99 * np.sqrt(m_i * optimum.gamma) / g2 >= (500 if i < 2 else 35)
+
+
+@pytest.mark.evidence("closed_form")
+def test_the_literal_min_gamma_problem_has_no_minimizer():
+    """Eq. 3.16 as stated (min gamma in the channels of Eq. 3.7-3.8, D11 = [I 0 0; 0 0 0]) has no minimizer, so no
+    finite gain, Eq. 3.20's or any other, is "the" optimum (the omni.eq_3_20_k_* failures). No LMI solver and no
+    simulation: the DC value of T in closed form, and the norm by Hamiltonian bisection (a code path apart from the
+    solver that produced the failed entries).
+
+    (1) Every stabilizing gain has ||T|| >= sigma_max(T(0)) = a/2 + sqrt(1 + a^2/4) > 1, a = 1 / sigma_min(K_p): the
+        level 1 is never attained. (2) The gains K_c = [c I, c I] have ||T|| -> 1 as c grows: the infimum is 1.
+        (3) So a gain at level gamma needs sigma_min(K_p) >= gamma / (gamma^2 - 1), which grows without bound as
+        gamma -> 1: a minimizing sequence of gains diverges, and a solver stops wherever its margins let it.
+        (4) Eq. 3.20 sits at its DC bound 1.105, above gains that exist (1.0012 at c = 1000): not an optimum.
+    """
+    sys = tracking_realization(mass_matrix(1.0, 0.1))
+    assert np.linalg.svd(sys.d11, compute_uv=False)[0] == pytest.approx(1.0)   # T(j inf) = D11, whatever the gain
+    norms = []
+    for c in (10.0, 100.0, 1000.0, 10000.0):
+        k = np.hstack([c * np.eye(3), c * np.eye(3)])
+        bound = 1 / (2 * c) + np.sqrt(1 + 1 / (4 * c * c))          # (1) with a = 1 / c
+        assert sigma_max_dc(sys, k) == pytest.approx(bound, rel=1e-9) and bound > 1
+        a_cl, b, c_, d = lmi.closed_loop(sys, -k)
+        norm = lmi.hinf_norm_hamiltonian(a_cl, b, c_, d)
+        assert bound * (1 - 1e-9) <= norm < 1 + 1.2 / c               # (2) squeezed to 1 from above
+        norms.append(norm)
+    assert all(later < earlier for earlier, later in zip(norms, norms[1:]))
+    for gamma in (1.1, 1.01, 1.001, 1 + 1e-6):                         # (3) the gain a level needs
+        needed = gamma / (gamma**2 - 1)
+        assert dc_bound(np.hstack([needed * np.eye(3), np.eye(3)])) == pytest.approx(gamma, rel=1e-9)
+        assert dc_bound(np.hstack([0.999 * needed * np.eye(3), np.eye(3)])) > gamma
+    eq_3_20_level = dc_bound(EQ_3_20)                                  # (4)
+    assert eq_3_20_level == pytest.approx(1.105, abs=5e-4) and norms[2] < eq_3_20_level - 0.1
+
+
+def sigma_max_dc(sys, k_hinf: np.ndarray) -> float:
+    return float(np.linalg.svd(dc_gain(sys, k_hinf), compute_uv=False)[0])
+
+
+# ---------------------------------------------------------------- the measured-error reading (Eq. 3.10-3.11, issue 26)
+POSE_NOISE_BOUND = float(np.hypot(0.15, 0.1))                                 # ||n_pose|| <= 0.180 m, Eq. 3.19
+
+
+def eq_3_19_noise(t: np.ndarray) -> np.ndarray:
+    n = np.zeros((t.size, 6))
+    for i, amp, w in NOISE:
+        n[:, i] = amp * np.sin(w * t)
+    return n
+
+
+def on_trajectory_prediction(gain, reference: str, signal: str):
+    """The on-trajectory window and the maxima in it, by the closed form (no simulation, no window code of mamp).
+
+    The approach is exp(A_cl t) E(0) by one matrix exponential per sample; the robot is on the trajectory after its
+    last sample whose pose part exceeds 0.180 m; the window is the next whole cycle [k 2 pi, (k+1) 2 pi]. The error
+    is the steady state plus the transient (closed_form_error), plus the noise n for the measured signal (Eq. 3.11).
+    """
+    from scipy.linalg import expm
+
+    t = np.arange(0.0, 50.0 + 0.0025, 0.005)
+    steady, transient = closed_form_error(gain, reference, t)
+    if signal == "measured":
+        steady = steady + eq_3_19_noise(t)
+    a = np.zeros((6, 6))
+    a[:3, 3:] = np.eye(3)
+    bp = np.vstack([np.zeros((3, 3)), np.diag([1.0, 1.0, 1.0 / (0.5 * 0.01)])])
+    a_cl = a - bp @ gain
+    approach = np.array([expm(a_cl * s) @ -START[reference] for s in t])
+    last_above = t[np.flatnonzero(np.linalg.norm(approach[:, :3], axis=1) > POSE_NOISE_BOUND)[-1]]
+    k = int(np.floor(last_above / (2 * np.pi))) + 1
+    mask = (t >= k * 2 * np.pi - 1e-9) & (t <= (k + 1) * 2 * np.pi + 1e-9)
+    out = {"start": t[mask][0]}
+    total = steady + transient
+    for name, cols in (("pose", slice(0, 3)), ("twist", slice(3, 6))):
+        ss = np.linalg.norm(steady[mask, cols], axis=1).max()
+        rem = np.linalg.norm(transient[mask, cols], axis=1).max()
+        out[name] = (np.linalg.norm(total[mask, cols], axis=1).max(), ss - rem, ss + rem)
+    return out
+
+
+@pytest.mark.parametrize("signal", ["measured", "true"])
+@pytest.mark.parametrize(("reference", "controller", "gain"), [
+    ("circle", "classical", CLASSICAL), ("circle", "hinf_eq_3_20", EQ_3_20),
+    ("bowtie", "classical", CLASSICAL), ("bowtie", "hinf_eq_3_20", EQ_3_20)])
+def test_the_on_trajectory_maxima_are_the_closed_form_with_or_without_the_noise(primary_runs, reference, controller,
+                                                                                gain, signal):
+    """The readings rows "measured" (omni.*@measured): the run's maxima over the on-trajectory window equal the closed
+    form (steady state of Eq. 3.19's sinusoids, plus n for the measured errors, plus the decaying transient), and lie
+    within the transient's remainder of the steady-state maximum."""
+    run = primary_runs[reference].metrics
+    predicted = on_trajectory_prediction(gain, reference, signal)
+    assert run[f"{controller}_window_start_s_{signal}_on_trajectory"] == pytest.approx(predicted["start"], abs=0.006)
+    for quantity in ("pose", "twist"):
+        exact, low, high = predicted[quantity]
+        value = run[f"{controller}_{quantity}_max_{signal}_on_trajectory"]
+        assert value == pytest.approx(exact, rel=1e-4)
+        assert low <= value <= high
+
+
+def authors_script_gain(m0: float, eta: float) -> tuple[float, np.ndarray]:
+    """The author's Hinf_holonomic_robot_trajTrack.m, its LMI alone, written here from the script's matrices (not
+    through mamp.omni.lmi): a planar double integrator (B = I / m0), w = [r; d; n], z = [r - x; u], y = [r; x + n],
+    min gamma subject to Y >= eta I and the bounded real lemma; the gain is F = W Y^-1 (u = F e)."""
+    import cvxpy as cp
+
+    n, dof = 4, 2
+    a = np.zeros((n, n))
+    a[:dof, dof:] = np.eye(dof)
+    b = np.zeros((n, dof))
+    b[dof:, :] = np.eye(dof) / m0
+    bw = np.hstack([np.zeros((n, n)), b, np.zeros((n, n))])
+    c1 = np.vstack([-np.eye(n), np.zeros((dof, n))])
+    d12 = np.vstack([np.zeros((n, dof)), np.eye(dof)])
+    d11 = np.block([[np.eye(n), np.zeros((n, dof)), np.zeros((n, n))], [np.zeros((dof, n + dof + n))]])
+    y, w, gamma = cp.Variable((n, n), symmetric=True), cp.Variable((dof, n)), cp.Variable()
+    top = y @ a.T + a @ y + w.T @ b.T + b @ w
+    lmi_ = cp.bmat([[top, bw, y @ c1.T + w.T @ d12.T], [bw.T, -gamma * np.eye(10), d11.T],
+                    [c1 @ y + d12 @ w, d11, -gamma * np.eye(6)]])
+    cp.Problem(cp.Minimize(gamma), [y >> eta * np.eye(n), 0.5 * (lmi_ + lmi_.T) << 0]).solve(solver=cp.CLARABEL)
+    return float(gamma.value), w.value @ np.linalg.inv(y.value)
+
+
+@pytest.mark.evidence("author_code")
+def test_the_authors_lmi_script_gives_a_finite_gain_that_is_not_eq_3_20():
+    """The author's own code adds Y >= 0.1 I, which the text does not state: min gamma then has a minimizer, but
+    at the script's m0 = 1 kg its gains are 4.19 (pose) and 7.26 (twist), not Eq. 3.20's 5.01 and 12.33; the
+    pose/twist ratio is sqrt(1 + 2 m0) whatever the floor, and a smaller floor only scales both gains up."""
+    gamma, f = authors_script_gain(1.0, 0.1)
+    k = -f
+    assert gamma == pytest.approx(1.146, abs=2e-3)
+    assert 4.0 <= k[0, 0] <= 4.4 and 4.0 <= k[1, 1] <= 4.4              # the k_xx, k_yy rows' expected
+    assert 7.0 <= k[0, 2] <= 7.5 and 7.0 <= k[1, 3] <= 7.5              # the k_xxd, k_yyd rows' expected
+    assert abs(k[0, 0] - 5.01) > 0.5 and abs(k[0, 2] - 12.33) > 4.0
+    np.testing.assert_allclose(k[[0, 1], [1, 0]], 0.0, atol=1e-6)        # decoupled, as Eq. 3.20
+    for m0 in (0.5, 1.0, 2.5):
+        for eta in (0.03, 0.1):
+            _, f = authors_script_gain(m0, eta)
+            assert f[0, 2] / f[0, 0] == pytest.approx(np.sqrt(1 + 2 * m0), rel=1e-3)
+    assert -authors_script_gain(1.0, 0.03)[1][0, 0] > 2 * k[0, 0]        # a smaller floor, larger gains

@@ -3,6 +3,7 @@ version that follows CHANGELOG.md, LICENSE and CITATION.cff."""
 
 from __future__ import annotations
 
+import importlib
 import ast
 import functools
 import re
@@ -161,3 +162,21 @@ def test_citation_cites_the_package_and_the_dissertation():
     assert thesis["title"] == title and title.split(":")[0] in " ".join(mamp.__doc__.split())
     assert thesis["authors"] == [{"family-names": "Salimi Lafmejani"}]
     assert thesis["institution"]["name"] == "Arizona State University"
+
+
+def test_every_public_constraint_piece_of_the_engine_is_exported():
+    """A user reads `mamp.nmpc`'s exports: every piece class of its modules (a `build` or `expression` method) and
+    the error its bad input raises are there, and every name in `__all__` exists."""
+    import inspect
+    import pkgutil
+
+    import mamp.nmpc as engine
+
+    assert all(hasattr(engine, name) for name in engine.__all__)
+    pieces = set()
+    for module in pkgutil.iter_modules(engine.__path__):
+        mod = importlib.import_module(f"mamp.nmpc.{module.name}")
+        pieces |= {name for name, obj in vars(mod).items() if inspect.isclass(obj) and obj.__module__ == mod.__name__
+                   and not name.startswith("_") and (hasattr(obj, "build") or hasattr(obj, "expression"))}
+    assert pieces and pieces <= set(engine.__all__), sorted(pieces - set(engine.__all__))
+    assert "ParameterError" in engine.__all__ and issubclass(engine.ParameterError, ValueError)

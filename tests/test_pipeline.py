@@ -116,7 +116,9 @@ def test_asu_tip_path_stays_near_the_points_recomputed_from_the_csv(pipeline):
 @pytest.mark.pipeline
 def test_report_has_scorecard_figures_claims_and_errata(pipeline, built_studies):
     html = (pipeline / "paper" / "report.html").read_text()
-    for needle in ("Scorecard", "Errata", "consensus.lambda2", "reading chosen"):
+    assert "<title>mamp: results report" in html     # not nbconvert's "Notebook"
+    for needle in ("Scorecard", "Errata", "consensus.lambda2", "reading chosen", "[not-Re] findings",
+                   "Open work of this project", "failed (dissertation)"):
         assert needle in html
     drawn = [spec.name for study in all_studies() if study.id in built_studies for spec in study.figures]
     assert html.count("data:image/png;base64") >= len(drawn)

@@ -243,6 +243,7 @@ def fig_3_15_known_failure(claim_id: str) -> dict:
     return next(c for c in load_yaml(paths.claims_file()) if c["id"] == claim_id)["known_failure"]
 
 
+@pytest.mark.evidence("closed_form")
 def test_eq_3_44_collides_where_the_obstacle_free_circle_crosses_an_obstacle():
     """Evidence of quaternion.fig_3_15_{nav,art}_{no_collision,converge}, by geometry and on the configured runs.
 

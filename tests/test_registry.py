@@ -1,13 +1,14 @@
 """The claims registry as a whole: kinds that say what a claim is, pinned known failures, no sums that hide
 a bad term, and every number the dissertation states listed in paper/stated/ and checked by a claim."""
 
+import ast
 import math
 import re
 
 import pytest
 
 from mamp.repro import paths
-from mamp.repro.claims import REFERENCE, is_number, load_claims
+from mamp.repro.claims import REFERENCE, ROUTES, is_number, load_claims
 from mamp.repro.config import load_yaml
 
 CLAIMS = load_claims()
@@ -30,6 +31,60 @@ def test_every_known_failure_pins_the_range_of_its_metric(claim):
     assert claim.expected is not None, f"{claim.id}: known_failure needs expected: {{min, max}} from its reason"
 
 
+# Studies whose failures issue 26 reviewed: a failure that is ours has its repair beside it.
+REPAIRED_STUDIES = ("consensus", "octopus", "omni")
+
+
+def evidence_function(evidence: str) -> ast.FunctionDef:
+    """The test function ``tests/<file>.py::<name>`` names, parsed (not run)."""
+    path, _, name = evidence.partition("::")
+    tree = ast.parse((paths.project_root() / path).read_text())
+    found = [n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef) and n.name == name]
+    assert len(found) == 1, f"{evidence}: no single test function {name}"
+    return found[0]
+
+
+def evidence_routes(function: ast.FunctionDef) -> list[str]:
+    """The routes of the ``@pytest.mark.evidence(route)`` marks of a test function."""
+    routes = []
+    for decorator in function.decorator_list:
+        if (isinstance(decorator, ast.Call) and ast.unparse(decorator.func) == "pytest.mark.evidence"
+                and decorator.args and isinstance(decorator.args[0], ast.Constant)):
+            routes.append(decorator.args[0].value)
+    return routes
+
+
+@pytest.mark.parametrize("claim", [c for c in CLAIMS if c.cause == "dissertation"], ids=lambda c: c.id)
+def test_a_dissertation_failure_has_evidence_independent_of_the_failing_run(claim):
+    """A [not-Re] finding's evidence test takes its own route (marked with it) and never reads the saved runs."""
+    function = evidence_function(claim.evidence)
+    arguments = [a.arg for a in function.args.args]
+    assert "pipeline" not in arguments, f"{claim.id}: {claim.evidence} re-reads the saved runs (pipeline fixture)"
+    assert claim.route in ROUTES and evidence_routes(function) == [claim.route], (
+        f"{claim.id}: {claim.evidence} must carry @pytest.mark.evidence({claim.route!r}), has {evidence_routes(function)}")
+
+
+@pytest.mark.parametrize("claim", [c for c in CLAIMS if c.cause == "reproduction"], ids=lambda c: c.id)
+def test_a_failure_of_ours_names_its_repair(claim):
+    """A failure whose cause is ours has a repair beside it, or says why none exists yet (not in the reviewed studies)."""
+    assert claim.repaired_by or claim.no_repair, f"{claim.id}: cause reproduction needs a reading row, repaired_by or no_repair"
+    if claim.study in REPAIRED_STUDIES:
+        assert claim.repaired_by, f"{claim.id}: in {claim.study} a failure of ours has its repair claim beside it"
+
+
+@pytest.mark.parametrize("claim", [c for c in CLAIMS if c.known_failure], ids=lambda c: c.id)
+def test_every_known_failure_says_whose_it_is(claim):
+    assert claim.cause and claim.cause_detail(), f"{claim.id}: known_failure needs a cause and its field"
+    assert "Placeholder" not in claim.settle, f"{claim.id}: its cause is still a placeholder"
+
+
+@pytest.mark.parametrize("claim", [c for c in CLAIMS if c.reading_of], ids=lambda c: c.id)
+def test_a_reading_row_keeps_its_claims_statement_and_band(claim):
+    parent = BY_ID[claim.reading_of]
+    assert (claim.band, claim.statement, claim.kind, claim.paper) == (parent.band, parent.statement, parent.kind, parent.paper)
+    assert claim.id in parent.repaired_by and claim.id.startswith(parent.id + "@")
+
+
 @pytest.mark.parametrize("claim", [c for c in CLAIMS if c.metric], ids=lambda c: c.id)
 def test_no_claim_sums_the_same_quantity_over_scenarios(claim):
     """A sum of per-scenario errors or counts lets one bad term hide behind another: use max() or one claim each."""
@@ -41,9 +96,9 @@ def test_no_claim_sums_the_same_quantity_over_scenarios(claim):
 @pytest.mark.parametrize("claim", CLAIMS, ids=lambda c: c.id)
 def test_project_targets_are_not_counted_as_dissertation_claims(claim):
     """A row whose source is 'not reported', 'beyond the dissertation', an issue's target or an author's script
-    is a project target, not a value or statement of the dissertation."""
+    is a project target (or an identity of our implementation), not a value or statement of the dissertation."""
     if NOT_THE_DISSERTATION.search(f"{claim.where} | {claim.paper}"):
-        assert claim.kind == "target", f"{claim.id} ({claim.where}; paper {claim.paper!r}) is kind {claim.kind}"
+        assert claim.kind in ("target", "identity"), f"{claim.id} ({claim.where}; paper {claim.paper!r}) is kind {claim.kind}"
 
 
 def _matches(paper, value) -> bool:
@@ -69,7 +124,7 @@ def test_every_stated_number_has_a_claim_that_checks_it(study):
 def test_every_quantitative_claim_with_a_number_is_in_the_stated_list(study):
     listed = {i for entry in stated_entries(study) for i in entry.get("claims", [])}
     missing = [c.id for c in CLAIMS if c.study == study and c.kind == "quantitative" and is_number(c.paper)
-               and c.id not in listed]
+               and c.id not in listed and not c.reading_of]   # a reading row checks its claim's stated number
     assert not missing, f"{study}: quantitative claims with a number but no entry in paper/stated: {missing}"
 
 

@@ -105,15 +105,17 @@ def test_the_quick_tier_s_dry_run_has_every_campaign_and_no_run_of_the_studies_i
     assert "Checking every claim against its band" in out and "Rendering paper/report.html" in out
 
 
-def test_make_test_builds_and_tests_one_tier_and_ci_runs_both_commands_of_the_readme(root):
+def test_make_test_builds_and_tests_one_tier_and_ci_runs_the_readmes_test_command(root):
     """`make test`'s pipeline and its tests name the same tier (else the tests' fixture would build every study
-    beside the test workers), and CI runs the two test commands the README gives."""
+    beside the test workers), and CI runs the README's test command, `make test` (`make test-all` is past CI's
+    limit since session 10; .ci/run and the README say so)."""
     makefile = (root / "Makefile").read_text()
     recipe = makefile.split("\ntest: ")[1].split("\n\n")[0]
     tier = recipe.split("--config tier=")[1].split()[0]
     assert tier in CONFIG["tiers"] and f"MAMP_TIER={tier} " in recipe
     assert "--config tier" not in makefile.split("\ntest-all: ")[1].split("\n\n")[0]
     ci = [line.strip() for line in (root / ".ci" / "run").read_text().splitlines() if line.startswith("make")]
-    assert ci == ["make test", "make test-all"]
+    assert ci == ["make test"]
     readme = (root / "README.md").read_text()
     assert "make test " in readme and "make test-all " in readme
+    assert "`.ci/run` (CI) runs `make test`" in readme

@@ -64,6 +64,7 @@
   unit: m
   claims:
   - omni.circle_classical_pose
+  - omni.circle_classical_pose@measured
   - omni.hinf_lowers_max_pose_error
 - where: Sec. 3.1.3, Fig. 3.4
   quote: from 0.62 m for the classical controller to 0.1 m
@@ -71,6 +72,7 @@
   unit: m
   claims:
   - omni.circle_hinf_eq_3_20_pose
+  - omni.circle_hinf_eq_3_20_pose@measured
   - omni.hinf_lowers_max_pose_error
 - where: Sec. 3.1.3, Fig. 3.4
   quote: from $0.27 \mathrm{~m} / \mathrm{s}$ for the classical controller to $0.2 \mathrm{~m} / \mathrm{s}$
@@ -78,6 +80,7 @@
   unit: m/s
   claims:
   - omni.circle_classical_twist
+  - omni.circle_classical_twist@measured
   - omni.circle_hinf_lowers_twist
 - where: Sec. 3.1.3, Fig. 3.4
   quote: from $0.27 \mathrm{~m} / \mathrm{s}$ for the classical controller to $0.2 \mathrm{~m} / \mathrm{s}$
@@ -85,6 +88,7 @@
   unit: m/s
   claims:
   - omni.circle_hinf_eq_3_20_twist
+  - omni.circle_hinf_eq_3_20_twist@measured
   - omni.circle_hinf_lowers_twist
 - where: Sec. 3.1.3, Fig. 3.6 (the text cites Figs. 3.5a and 3.5b)
   quote: from 0.3 m to 0.1 m
@@ -92,6 +96,7 @@
   unit: m
   claims:
   - omni.bowtie_classical_pose
+  - omni.bowtie_classical_pose@measured
   - omni.hinf_lowers_max_pose_error
 - where: Sec. 3.1.3, Fig. 3.6 (the text cites Figs. 3.5a and 3.5b)
   quote: from 0.3 m to 0.1 m
@@ -99,6 +104,7 @@
   unit: m
   claims:
   - omni.bowtie_hinf_eq_3_20_pose
+  - omni.bowtie_hinf_eq_3_20_pose@measured
   - omni.hinf_lowers_max_pose_error
 - where: Sec. 3.1.3, Fig. 3.6 (the text cites Figs. 3.5a and 3.5b)
   quote: slightly raises $\|\dot{\mathbf{e}}\|_{2}^{\max }$ from 0.18
@@ -106,6 +112,7 @@
   unit: m/s
   claims:
   - omni.bowtie_classical_twist
+  - omni.bowtie_classical_twist@measured
   - omni.bowtie_hinf_raises_twist
 - where: Sec. 3.1.3, Fig. 3.6 (the text cites Figs. 3.5a and 3.5b)
   quote: to $0.22 \mathrm{~m} / \mathrm{s}$
@@ -113,6 +120,7 @@
   unit: m/s
   claims:
   - omni.bowtie_hinf_eq_3_20_twist
+  - omni.bowtie_hinf_eq_3_20_twist@measured
   - omni.bowtie_hinf_raises_twist
 - where: Sec. 3.1.4, Fig. 3.9 (experiment)
   quote: from 0.4 m for the classical controller to 0.11 m

@@ -222,6 +222,8 @@ def cmd_claims(args: argparse.Namespace) -> int:
         claims_table,
         kind_counts,
         load_claims,
+        reading_claims,
+        reading_counts,
         results_lookup,
         status_counts,
         write_claims_table,
@@ -229,6 +231,9 @@ def cmd_claims(args: argparse.Namespace) -> int:
 
     from mamp.studies import tier_studies
 
+    if args.results is not None and not args.results.is_dir():
+        raise ResultsError(f"--results {args.results} is not a folder of results (<study>/<scenario>/): nothing to "
+                           "evaluate, and no tables are written")
     tier = (args.tier, tier_studies(load_config(), args.tier))
     table = claims_table(load_claims(), results_lookup(args.results), run_applicability(args.results), tier)
     for path in write_claims_table(table, output_root(args)):
@@ -236,6 +241,8 @@ def cmd_claims(args: argparse.Namespace) -> int:
     print("Dissertation claims:\n" + status_counts(table).to_string())
     for kind in ("identity", "target"):
         print(f"{kind.capitalize()} claims:\n" + kind_counts(table, kind).to_string())
+    if len(reading_claims(table)):
+        print("Reading rows (repairs and other readings, beside their claims):\n" + reading_counts(table).to_string())
     return 0
 
 
@@ -269,7 +276,13 @@ def cmd_sensitivity(args: argparse.Namespace) -> int:
 def cmd_check(args: argparse.Namespace) -> int:
     import pandas as pd
 
-    from mamp.repro.claims import failed_claims, gating_problems, machine_dependent_failures, not_in_tier
+    from mamp.repro.claims import (
+        cause_counts,
+        failed_claims,
+        gating_problems,
+        machine_dependent_failures,
+        not_in_tier,
+    )
 
     table_path = args.table or paths.table_file("claims", "csv")
     if not table_path.is_file():
@@ -287,8 +300,12 @@ def cmd_check(args: argparse.Namespace) -> int:
     known = failed_claims(table)
     known = known[(known["explained"].astype(str) == "True") & ~known["id"].isin(timed["id"])]
     for _, row in known.iterrows():
-        print(f"  failed (explained): {row['id']}: reproduced {row['reproduced']} outside {row['band']}, "
-              f"inside the expected {row['expected']}; {row['known_failure']}")
+        cause = row.get("cause", "") or "no cause"
+        print(f"  failed ({cause}): {row['id']}: reproduced {row['reproduced']} outside {row['band']}, "
+              f"inside the expected {row['expected']}; {row.get('cause_detail', '')}")
+    by_cause = cause_counts(table)
+    print("failures by cause: " + ", ".join(f"{n} {cause}" for cause, n in by_cause.items())
+          + " (only 'dissertation' failures are the dissertation's: [not-Re] findings)")
     for _, row in timed.iterrows():
         print(f"  failed (machine-dependent, not gating): {row['id']}: measured {row['reproduced']} outside "
               f"{row['band']}" + (f"; {row['known_failure']}" if row["known_failure"] else ""))

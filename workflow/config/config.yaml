@@ -20,13 +20,20 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       snapshot_times_s: [0.0, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 400.0]  # grey configurations (Fig. 2.7)
       overshoot_tolerance: 1.0e-6  # chosen (numerical tolerance): a length passing its final value by more than 1e-6 of it overshoots (Sec. 2.1.4 "overshoot", control meaning)
       excursion_threshold: 0.05  # the former reading (excursion outside [initial, final] > 5 %, no stated basis): reported as an alternative only
+      large_overshoot_threshold: 0.05  # issue 26 (errata): Sec. 2.1.4 "large overshoots": an overshoot beyond the 5 % settling band of the final length is large
       rate_fit_window: [1.0e-8, 1.0e-4]  # fit the disagreement's log-slope where signal / initial value is in here (as rate_sweep)
       integrator: &tight {rtol: 1.0e-11, atol: 1.0e-14}
-    regulation_fast:             # Figs 2.5, 2.6, 2.8
+    regulation_fast: &regulation_fast  # Figs 2.5, 2.6, 2.8
       <<: *regulation
       gain: 0.764                # Sec. 2.1.4 / Fig. 2.5: K = 0.764 (= 2 lambda2)
       duration_s: 60.0           # chosen: lambda2 = 0.382 sets the slowest rate
       snapshot_times_s: [0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 60.0]  # Fig. 2.8
+    regulation_slow_ahead:       # issue 26 (errata): the Fig. 2.4 run with the target ahead of the last link
+      <<: *regulation
+      target_m: [0.02835640909808855, 0.04379385241571817]  # chosen: tip_0 + 1 cm along link 5 (the start's tip (2.836, 3.379) cm, link 5 at 90 deg)
+    regulation_fast_ahead:       # issue 26 (errata): the Fig. 2.5 / 2.8 run with the target ahead of the last link
+      <<: *regulation_fast
+      target_m: [0.02835640909808855, 0.04379385241571817]  # as regulation_slow_ahead
     asu: &asu                    # Fig. 2.9
       kind: tracking
       n_segments: 15             # Sec. 2.1.4: 15-segment robot
@@ -48,6 +55,9 @@ consensus:                       # Sec. 2.1, planar soft robot, consensus contro
       snapshot_count: 8          # grey configurations of Fig. 2.9
       max_dwell_factor: 3.0      # a switch later than 3 x Eq. 2.37's dwell time counts as a failure
       integrator: {rtol: 1.0e-10, atol: 1.0e-13}
+    asu_gamma_sag:               # issue 26 (errata): Fig. 2.9 with the spacing read from gamma's definition (Eq. 2.7)
+      <<: *asu
+      spacing_m: 0.0028284271247461905  # sqrt(8 R gamma): chord sag = gamma (the "acceptable tracking error", Eq. 2.7) on the tightest arc, R = height / 4 = 1 cm
     asu_spacing:                 # beyond the dissertation: RMSE versus point spacing
       <<: *asu
       kind: spacing_study
@@ -106,6 +116,8 @@ omni:                            # Sec. 3.1, H-infinity vs classical tracking, o
       control_weight: 0.1        # W_u of the weighted formulation (chosen)
       margin: 1.0e-7             # strictness margin of the LMIs
       p_floor: 1.0e-7            # P >= p_floor I in the min-gamma problems
+      author_p_floor: 0.1        # the author's MATLAB script (Hinf_holonomic_robot_trajTrack.m): Y >= eta I, eta = 0.1,
+                                 # a floor the text does not state; min gamma with it has a minimizer (issue 27)
   scenarios:
     circle: &omni_tracking       # Figs 3.3, 3.4
       kind: tracking
@@ -137,7 +149,12 @@ omni:                            # Sec. 3.1, H-infinity vs classical tracking, o
       feedforwards: [printed, mass]
       initial_states: [origin, reference]
       error_signals: ["true", measured]
-      windows: [settled, second_cycle, last_cycle]
+      windows: [settled, second_cycle, last_cycle, on_trajectory]
+                                 # on_trajectory (issue 26, stated before its runs): the first whole cycle [k T, (k+1) T]
+                                 # with k T >= t_on, t_on the time after which the noise- and disturbance-free approach
+                                 # exp(A_cl t) E(0) (the run's own gain and mass, E(0) = X(0) - X_r(0)) keeps its pose part
+                                 # at or below sqrt(0.15^2 + 0.1^2) = 0.180 m, the pose noise bound of Eq. 3.19
+                                 # (mamp.omni.windows; errata); the tracking scenarios report it too (*_on_trajectory keys)
       primary: {mass_kg: 1.0, feedforward: printed, initial_state: origin, error_signal: "true", window: settled}
       settle_fraction: 0.05      # as in the tracking scenarios
       paper_maxima:              # Sec. 3.1.3, the maxima over one cycle (m, m/s)
@@ -240,6 +257,29 @@ uav:                             # Sec. 3.6, UAVs tracking a ground robot, robus
         - [-1.5, -2.0]
         - [2.0, -1.0]
         - [-0.5, 2.5]
+    author_five_fail_one: &author_five  # issue 27: the author's myMovingTarget_tracking_tb3_fiveCF_failOne.py, replayed
+      kind: author_replay        # without ROS (mamp.uav.author); every value below is the script's
+      gains: {m: 0.05, k1: 1.0, k2: 1.0, k3: 0.02, a: 1.0}   # k1, k2, k3; a = 1.0; m = 0.050
+      dt_s: 0.05                 # dt = 0.05: the model's Euler step
+      t_final_s: 50.0            # t_final = 50.0: model-time and wall-time limit of the tracking loop
+      wall_s_per_step: 0.5       # five publications, each followed by rospy.sleep(0.1)
+      altitude_m: 1.0            # z_des = H / D = 50 / 50.0
+      initial_positions_m:       # x1_0 .. y5_0
+        - [0.5, -0.5]
+        - [0.0, -0.5]
+        - [-0.5, -0.5]
+        - [0.5, 0.0]
+        - [0.5, 0.5]
+      target_start: [0.0, -0.25, 0.0]   # X0 = (x0, y0, th0) added to the Turtlebot3's odometry
+      target_speed_mps: 0.1      # v_tb3 = 0.1
+      target_turn_radps: 0.4     # w_tb3 = v_tb3 / radius, radius = 0.25
+      integration: unit_mass     # x_dot += u dt; x += x_dot dt (the feedforward's m = 0.05 is not the model's mass)
+      potential_weight: sqrt_a   # p = numpy.sqrt(a) in (1 - p / d^2)
+      pair_drop: first_far_pair  # the if/elif chain: only the first pair farther than sqrt(p) loses its term
+      update_params: skipped     # called before it is defined in the script (NameError as published)
+    author_five_real_time:       # the same script with one switch: the loop paced at dt, so the target is read in real time
+      <<: *author_five
+      wall_s_per_step: 0.05
     failure_sweep:               # beyond the dissertation: 1 to N-2 UAVs fail at random times
       <<: *matlab
       kind: failure_sweep
@@ -461,6 +501,27 @@ quaternion:                      # Sec. 3.2, quaternion-based stabilization of a
         repulsion: 0.02          # chosen
         influence_m: 0.3         # chosen
       duration_s: 100.0
+    author_nav:                  # issue 27: the author's MATLAB ObstacleAvoidance_multiplestartpoints.m, replayed
+      kind: author_avoidance     # (mamp.quaternion.author); every value is the script's
+      arena_centre_m: [-1.5, 1.5]   # origin_arena
+      arena_radius_m: 3.0        # r_arena
+      circles:                   # origin1, r1; origin2, r2 (origin2 is in beta but not drawn)
+        - [-2.25, 3.0, 0.75]
+        - [0.0, 2.0, 0.5]
+      ellipses:                  # origin_ellipsoid, r_small, r_big
+        - [-2.5, 0.25, 1.25, 0.75]
+      k: 4                       # k = 4
+      kr: 2.0                    # kr = 2 (positive gains)
+      kq: 5.0                    # kq = 5
+      dt_s: 0.05                 # dt = 0.05
+      duration_s: 300.0          # while t < 300
+      starts:                    # X0, Y0, Th0 * pi / 4
+        - [-0.5, 3.5, 0.0]
+        - [-3.5, 2.5, -0.7853981633974483]
+        - [-2.0, -1.0, -0.7853981633974483]
+        - [-1.0, 2.0, -1.5707963267948966]
+      contact_m: 1.0e-3          # as fig_3_15_nav: clearance <= 1 mm is a collision
+      rho_tolerance_m: 1.0e-3    # as fig_3_15_nav: converged within 1 mm
 octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewart segments
   scenarios:
     line: &octopus_line          # Fig. 2.12
@@ -470,9 +531,9 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       base_radius_m: 0.25        # Sec. 2.2.3: radius of the base of the robot 0.25 m
       initial_length_m: 5.0      # Sec. 2.2.3: initial length 5 m, vertical initial configuration
       alpha: 0.095               # Sec. 2.2.3: "alpha in Eq. (2.42) ... initially set to 0.095"
-      alpha_reading: arm_taper   # errata (primary, from the text alone): 0.095 = tip / base radius of the arm, the
-                                 # segments share their platforms (Eq. 2.41), equal volumes, lengths by Eq. 2.43
-                                 # increase from base to tip (Sec. 2.2.3); alternatives in alpha_readings
+      alpha_reading: per_segment # errata (primary by the rule of issue 26): Eq. 2.42 defines alpha per segment,
+                                 # Fig. 2.11 shows "identical interconnected segments": r_b,i / r_a,i = 0.095 in
+                                 # each of N equal segments; the whole-arm taper is the *_taper scenarios
       gain: 20.0                 # Sec. 2.2.3: K = 20
       n_points: 21               # Sec. 2.2.3: m = 21 target points including start and end
       gamma_m: 0.05              # Sec. 2.2.3: gamma = 0.05 (read in m, errata)
@@ -480,6 +541,10 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       samples_per_interval: 16   # chosen: stored samples per switching interval
       snapshot_count: 7          # chosen: configurations drawn in Figs 2.12a-2.15a
       rmse_step_m: 0.005         # chosen: arc-length step of the RMSE samples (gamma / 10)
+      rmse_reference: polyline   # errata (issue 26): the RMSE against the polyline of the 21 points of P, which
+                                 # Figs 2.12b-2.15c plot ("colored dots"); "curve" (Eq. 2.63-2.67) is the alternative
+      redundancy: least_norm     # Eq. 2.54 (weighted_least_norm: the limit-aware alternative, *_taper_wln, errata)
+      weight_exponent: 4.0       # p of max(1, (h0 / h)^p), used only by weighted_least_norm (audit of issue 26)
       integrator: {rtol: 1.0e-10, atol: 1.0e-12}
     ellipse:                     # Fig. 2.13
       <<: *octopus_line
@@ -493,23 +558,46 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
     fetch:                       # Fig. 2.15
       <<: *octopus_line
       trajectory: fetch          # Eq. 2.67
-    segment_sweep:               # Sec. 2.2.3: "not effective ... lower than 15" segments
+    line_taper: &octopus_taper   # reading row "taper" (issue 26): the whole-arm taper with Eq. 2.54 (errata)
+      <<: *octopus_line
+      alpha_reading: arm_taper   # 0.095 = tip / base radius of the arm, alpha = 0.095^(1/N) per segment
+    ellipse_taper: {<<: *octopus_taper, trajectory: ellipse}
+    sinusoid_taper: {<<: *octopus_taper, trajectory: sinusoid}
+    reach_taper: {<<: *octopus_taper, trajectory: reach}
+    fetch_taper: {<<: *octopus_taper, trajectory: fetch}
+    line_taper_wln: &octopus_taper_wln  # reading row "taper_wln": the taper with the weighted least norm (errata)
+      <<: *octopus_taper
+      redundancy: weighted_least_norm  # not in the dissertation: weights max(1, (h0 / h)^4) on a segment's rates
+    ellipse_taper_wln: {<<: *octopus_taper_wln, trajectory: ellipse}
+    sinusoid_taper_wln: {<<: *octopus_taper_wln, trajectory: sinusoid}
+    reach_taper_wln: {<<: *octopus_taper_wln, trajectory: reach}
+    fetch_taper_wln: {<<: *octopus_taper_wln, trajectory: fetch}
+    segment_sweep: &octopus_sweep  # Sec. 2.2.3: "not effective ... lower than 15" segments
       <<: *octopus_line
       kind: sweep
       n_segments_list: [5, 10, 15, 20, 30]  # chosen grid around the paper's 15
       readings:                  # Sec. 2.2.3, the primary reading (errata)
-        - {alpha_reading: arm_taper, alpha: 0.095}
+        - {alpha_reading: per_segment, alpha: 0.095}
       trajectories: [line, ellipse, sinusoid, reach, fetch]
       effective_rmse_percent: 0.3  # Sec. 2.2.3: RMSE "less than 0.3 %" of the initial length
       samples_per_interval: 4    # chosen: only the metrics are kept
       integrator: {rtol: 1.0e-8, atol: 1.0e-10}
+    segment_sweep_taper:         # reading row "taper": the sweep under the whole-arm taper, Eq. 2.54
+      <<: *octopus_sweep
+      readings:
+        - {alpha_reading: arm_taper, alpha: 0.095}
+    segment_sweep_taper_wln:     # reading row "taper_wln": the taper with the weighted least norm (errata)
+      <<: *octopus_sweep
+      redundancy: weighted_least_norm
+      readings:
+        - {alpha_reading: arm_taper, alpha: 0.095}
     alpha_readings:              # beyond the dissertation: the spread over readings of alpha = 0.095 (errata)
       <<: *octopus_line
       kind: sweep
       n_segments_list: [20]      # Sec. 2.2.3
-      readings:
-        - {alpha_reading: arm_taper, alpha: 0.095}    # primary: tip / base radius of the whole arm (errata)
-        - {alpha_reading: per_segment, alpha: 0.095}  # alternative: Eq. 2.42 per segment, equal segments
+      readings:                  # (the first one's largest_ineffective_n is not used by any claim here)
+        - {alpha_reading: arm_taper, alpha: 0.095}    # reading row taper: tip / base radius of the whole arm
+        - {alpha_reading: per_segment, alpha: 0.095}  # the primary: Eq. 2.42 per segment, identical segments
         - {alpha_reading: arm_taper, alpha: 0.358}    # 0.95^20 (alpha = 0.95 per segment, a one-digit typo)
         - {alpha_reading: arm_taper, alpha: 0.7}      # chosen: a milder taper
         - {alpha_reading: arm_taper, alpha: 1.0}      # no taper
@@ -517,7 +605,7 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       effective_rmse_percent: 0.3  # Sec. 2.2.3
       samples_per_interval: 4    # chosen: only the metrics are kept
       integrator: {rtol: 1.0e-8, atol: 1.0e-10}
-    timing:                      # Table 2.1
+    timing: &octopus_timing      # Table 2.1
       kind: timing
       n_segments_list: [10, 15, 20, 25, 30, 100, 300, 1000]  # Table 2.1's N, extended to 1000
       repeats: 30                # chosen: timing samples per N
@@ -530,7 +618,15 @@ octopus:                         # Sec. 2.2, octopus-inspired arm of Gough-Stewa
       base_radius_m: 0.25        # Sec. 2.2.3
       initial_length_m: 5.0      # Sec. 2.2.3
       alpha: 0.095               # Sec. 2.2.3
-      alpha_reading: arm_taper   # errata (primary reading)
+      alpha_reading: per_segment # errata (primary reading, issue 26)
+      redundancy: least_norm     # Eq. 2.54
+      weight_exponent: 4.0       # used only by weighted_least_norm
+    timing_taper: &octopus_timing_taper  # reading row "taper": the timed states under the whole-arm taper
+      <<: *octopus_timing
+      alpha_reading: arm_taper
+    timing_taper_wln:            # reading row "taper_wln": fast and dense steps with the weighted least norm
+      <<: *octopus_timing_taper
+      redundancy: weighted_least_norm
 nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization of m unicycles
   scenarios:
     m1: &pose                    # m = 1 (videos only): a single-robot pose change (chosen layout)
@@ -749,6 +845,11 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
     deadlock3_short:
       <<: *dl3
       horizon: 3
+    deadlock3_short_no_offset:   # the repair reading of deadlock3_short_horizon_fails (issue 27): the type-3 layout
+      <<: *dl3                   # without our 2-cm offset, robot 1's path straight through the parked robot 2
+      starts: [[-1.0, 0.0, 0.0], [0.0, 0.0, 1.5708]]
+      goals: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.5708]]
+      horizon: 3                 # as deadlock3_short
     shooting:                    # multiple versus single shooting on the first closed-loop steps
       kind: shooting
       steps: 8                   # chosen: single shooting is slow; 8 steps keep the pipeline short
@@ -842,6 +943,57 @@ nmpc_pose:                       # Sec. 3.3, centralized NMPC pose stabilization
     distributed_circle:          # circle swaps: evenly spaced starts (a seeded rotation), antipodal goals
       <<: *distributed
       layout: circle
+    # ---- the author's Sec. 3.3 scripts replayed (issue 27; mamp.nmpc_pose.author, errata nmpc_pose-author-*) ----
+    # GitHub asalimil/Nonlinear-MPC-for-collision-free-and-deadlock-free-navigation-of-multiple-nonholonomic-
+    # mobile-robots, AllScripts/. Every number is the script's; the ROS I/O is the exact plant over the script's T.
+    # The four switches are the scripts' defects, default = what the script does (the line quoted):
+    author_fourth: &author4      # fourth_scenario.py: 4 robots, the square swap (= sc1_sim's problem)
+      <<: *sc1                   # x0, xs, T = 0.1, N = 50, dmin = 0.3, Q, R, bounds +-10, 0.22, 2.84: all the script's
+      kind: author
+      script: AllScripts/fourth_scenario.py
+      stop_state_norm: 0.05      # the script: while LA.norm(x0 - xs) > 5e-2
+      max_duration_s: 30.0       # chosen cap (the script loops until rospy shuts down), as sc1_sim
+      distance_stages: current   # script: d_ij from st = X[:, k], k = 0..N-1 (X(0) fixed, X(N) free); next: Eq. 3.69
+      heading: arcsin            # script: th = 2*np.arcsin(qz), compared unwrapped (x0 - xs); continuous: the plant's
+      on_failure: iterate        # script: u = sol['x'] applied whatever IPOPT's status; fallback: the engine's
+      guess: script              # script: X0 = [X0[1:], X0[N-1:N]] (X(0) guess = X(1)); measured: Algorithm 3 (ours)
+      compare_reference: true    # also run our reference configuration (kind pose) on the same problem
+    author_fifth:                # fifth_scenario.py: 5 robots from x = -1.5..-0.5 to the mirrored places
+      <<: *author4
+      script: AllScripts/fifth_scenario.py
+      starts: [[-0.5, 1.0, 0.0], [-1.0, 0.5, 0.0], [-1.5, 0.0, 0.0], [-1.0, -0.5, 0.0], [-0.5, -1.0, 0.0]]   # the script's x0
+      goals: [[0.5, -1.0, 0.0], [1.0, -0.5, 0.0], [1.5, 0.0, 0.0], [1.0, 0.5, 0.0], [0.5, 1.0, 0.0]]        # the script's xs (not Fig. 3.26's)
+      ts_s: 0.1                  # the script's T
+      horizon: 35                # the script's N
+      d_min_m: 0.3               # the script's dmin
+      stop_state_norm: 0.1       # the script: while LA.norm(x0 - xs) > 1e-1
+      max_duration_s: 30.0       # chosen cap
+    author_sixth:                # sixth_scenario.py: the hexagon swap (sc3_sim's layout), T = 0.3 (Table 3.1: 0.35)
+      <<: *author4
+      script: AllScripts/sixth_scenario.py
+      starts: [[0.866, 0.5, -2.618], [0.0, 1.0, -1.57], [-0.866, 0.5, -0.523], [-0.866, -0.5, 0.523], [0.0, -1.0, 1.57], [0.866, -0.5, 2.618]]   # the script's x0
+      goals: [[-0.866, -0.5, -2.618], [0.0, -1.0, -1.57], [0.866, -0.5, -0.523], [0.866, 0.5, 0.523], [0.0, 1.0, 1.57], [-0.866, 0.5, 2.618]]   # the script's xs
+      ts_s: 0.3                  # the script's T (Table 3.1: 0.35 s)
+      horizon: 35                # the script's N
+      d_min_m: 0.3               # the script's dmin
+      stop_state_norm: 0.1       # the script: while LA.norm(x0 - xs) > 1e-1
+      max_duration_s: 35.0       # chosen cap, as sc3_sim
+    # the author's logic on the problems of two undecided claims (the claims' own settings, the script's switches)
+    author_fourth_np25:          # fourth_scenario.py with N = 25: sc1_np25's problem (Sec. 3.3.5's lower end)
+      <<: *author4
+      horizon: 25                # sc1_np25 (the script: 50)
+      compare_reference: false   # our run of this problem is sc1_np25
+    author_fifth_sc2:            # fifth_scenario.py's logic on sc2_sim's problem (Fig. 3.26 goals, our V start)
+      <<: *author4
+      script: AllScripts/fifth_scenario.py
+      starts: [[-1.0, 0.5, 0.0], [0.0, -0.5, -1.5708], [0.5, 0.0, 3.14159], [1.0, 0.5, 0.785], [-0.5, 0.0, -0.785]]   # sc2_sim (chosen V)
+      goals: [[1.0, 0.5, 0.0], [0.0, 0.75, -1.57], [-0.5, -0.5, 3.14], [-0.5, -0.75, 0.785], [0.75, -0.75, -0.785]]   # Fig. 3.26, as sc2_sim
+      ts_s: 0.1                  # as sc2_sim (the script's T)
+      horizon: 35                # as sc2_sim (the script's N)
+      d_min_m: 0.2               # as sc2_sim (chosen: goals 3 and 4 are 0.25 m apart)
+      stop_state_norm: 0.1       # the script
+      max_duration_s: 30.0       # as sc2_sim
+      compare_reference: false   # our run of this problem is sc2_sim
 
 nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barrier conditions, trajectory tracking
   scenarios:
@@ -964,7 +1116,7 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
       kind: lbf
       starts: [[1.75, 0.45, 3.14159]]   # chosen: outside the ring, facing the goal side; the straight line to the goal passes 0.03 m from an obstacle
       goals: [[0.0, 0.0, 3.14159]]   # Fig. 3.51 caption: the goal at the origin; heading chosen along the approach (a reversed goal heading leaves the NMPC without terminal cost 0.2-0.4 m off the goal, as in Sec. 3.3)
-      obstacles:                 # [x, y, r, vx, vy]: the six-obstacle layout of Sec. 3.2 (Figs 3.18-3.19) as the quaternion study sets it (the text gives no coordinates): radius 0.2 m on a 1.2 m ring
+      obstacles: &lbf_sc1_obstacles   # [x, y, r, vx, vy]: the six-obstacle layout of Sec. 3.2 (Figs 3.18-3.19) as the quaternion study sets it (the text gives no coordinates): radius 0.2 m on a 1.2 m ring
         - [1.0392, 0.6, 0.2, 0.0, 0.0]
         - [0.0, 1.2, 0.2, 0.0, 0.0]
         - [-1.0392, 0.6, 0.2, 0.0, 0.0]
@@ -1029,7 +1181,7 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
         - [-1.3, 0.0, 0.15, 0.3, 0.0]    # chosen: from behind at 0.3 m/s > v_max = 0.2 m/s
       max_duration_s: 6.0        # chosen: the obstacle reaches the robot within about 5 s
       baseline: false            # chosen (CPU budget): the baseline's CBC, told the obstacle's velocity, is infeasible from the start and every step runs to the iteration cap (80 CPU-s); it is run by the campaign overlay
-    sc1_script:                  # Scenario 1 with the author's published NMPC-LBF script's choices (documented alternative)
+    sc1_script:                  # Scenario 1 with SOME of the author's script's choices (documented alternative). It is NOT the script (the script is author_sc1): its band is +-0.3 m where the script's is +-0.15 m; it keeps only rays with a return (the script also labels the last 0.15 m of every empty ray); and its affine output layer, R = diag(2, 0.5) (script 0.05, 0.05), beta = 0.2 (script 0.1), offset point a = 0.15 m (script: the axle, lc = 0) and quasi-Newton Hessian (script: exact) are ours
       <<: *lbf
       lidar_rays: 72             # the author's script
       horizon: 20                # the script: Np = 20
@@ -1040,8 +1192,55 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
       label: script              # the script: d_lidar - margin - d
       delta_m: 0.15              # the script's margin (in place of delta)
       sampling: band             # the script's safe-sample test is never true, so it learns from the band around returns only
-      band_half_width_m: 0.3     # chosen: the band's half width around each return (the script's is not stated in the issue)
+      band_half_width_m: 0.3     # chosen: the band's half width around each return (the script's is 0.15 m: author_sc1)
       baseline: false            # the baseline is Scenario 1's
+    author_sc1:                  # the author's src/nmpc_lbf.py (GitHub asalimil/NMPC-LBF) replayed on Scenario 1 (mamp.nmpc_lbf.author); every switch at the script's behaviour
+      kind: author
+      script: src/nmpc_lbf.py
+      starts: [[1.75, 0.45, 3.14159]]   # sc1's start (the script's x0 and first odometry pose; its own world is Gazebo's)
+      goals: [[0.0, 0.0, 3.14159]]      # sc1's goal (replaces the script's list of five goals)
+      obstacles: *lbf_sc1_obstacles     # sc1's six obstacles
+      robot_radius_m: 0.105      # sc1's disc, here about the axle point the script controls (the script computes no clearance)
+      ts_s: 0.05                 # script: T = 0.05
+      horizon: 20                # script: N = 20
+      cbc_steps: 10              # script: M = int(N/2), the CBC on k = 0..M-1
+      beta: 0.1                  # script: cbc = ... + 0.1*h
+      q_diag: [2.5, 2.5, 0.05]   # script: Q[0,0] = 2.5; Q[1,1] = 2.5; Q[2,2] = 0.05
+      qf_diag: [5.0, 5.0, 0.05]  # script: the line meant for QF (it writes Q[0,0] = 5; Q[1,1] = 5; Q[2,2] = 0.05)
+      r_diag: [0.05, 0.05]       # script: R[0,0] = 0.05; R[1,1] = 0.05
+      terminal_weight: as_published   # script: the QF line overwrites Q, so Q = diag(5, 5, 0.05) and QF = 0 (fixed: Q = q_diag, QF = qf_diag)
+      v_max_mps: 0.2             # script: v_max = 0.2
+      w_max_radps: 0.75          # script: omega_max = 0.75
+      xy_bound_m: 10.0           # script: |x|, |y| <= 10
+      theta_bound_rad: 6.283185307179586   # script: |theta| <= 2 pi
+      lidar_rays: 72             # script: numRays = 72
+      lidar_range_m: 1.5         # script: d_max = 1.5 (inf read as d_max)
+      margin_m: 0.15             # script: bound = 0.15
+      initial_samples: 200       # script: ns = 200 for the first training
+      n_samples: 50              # script: ns = 50 in the loop
+      safe_test: as_published    # script: Ds < d-b and Ds > d+b, never true (either_side: "or")
+      empty_rays: at_range       # script: an empty ray reads d_max, its band a ring of unsafe labels at 1.35-1.5 m (dropped: no samples)
+      ray_angles: linspace       # script: linspace(0, 2 pi, 72), 0 and 2 pi both (scan: the sensor's 2 pi r / 72)
+      hidden: [32, 32, 16, 8]    # script: Dense 32, 32, 16, 8 (tanh)
+      output: tanh               # script: Dense(units = 1, activation = 'tanh')
+      learning_rate: 0.01        # script: Adam(lr=0.01), loss mse
+      adam_epsilon: 1.0e-7       # Keras' default epsilon
+      initial_epochs: 5000       # script: fit(epochs=5000) before the loop
+      epochs_per_step: 30        # script: fit(epochs=30) each loop
+      dtype: float32             # Keras' default precision
+      ipopt_max_iter: 100        # script: max_iter 100 (acceptable_tol 1e-8, acceptable_obj_change_tol 1e-6)
+      hessian: exact             # script: no hessian_approximation option, IPOPT's exact Hessian
+      on_failure: iterate        # script: sol['x'] applied whatever IPOPT's status
+      guess: script              # script: X0 = [X(1..N), X(N-1)], u0 = [U(1..N-1), U(N-1)]
+      state_delay: previous      # script: x0 = Xr after the solve, so a solve starts from the previous loop's pose
+      heading: arcsin            # script: thr = 2*arcsin(qz) (wrapped to [-pi, pi] for q_w >= 0)
+      stop_tolerance: 0.1        # script: LA.norm(Xr - xs) < 0.1 (3-vector), then zero published
+      goal_tolerance_m: 0.1      # Algorithm 6's e_ref on the position: the time-to-goal metric, as sc1's
+      max_duration_s: 15.0       # chosen: the hand replay reached the goal in 9.1 s
+      seed: 0
+      substeps: 10               # as sc1: clearance recomputed 10 times per T
+      heldout_points: 200        # as sc1: held-out points per step (the learned barrier's error, Eq. 3.106)
+      delta_m: 0.2               # Sec. 3.5.2's delta, for the error against Eq. 3.101's field
 
 # Tiers: which studies `snakemake all` builds. `all` (the default) builds every study; `--config tier=quick`
 # (what `make test` runs) builds only the studies listed there. Every tier builds the campaigns, the claims

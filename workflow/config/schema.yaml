@@ -127,12 +127,14 @@ properties:
           type: object
           required: [kind]
           properties:
-            kind: {enum: [tracking, failure_sweep]}
+            kind: {enum: [tracking, failure_sweep, author_replay]}
           allOf:
             - if: {properties: {kind: {const: tracking}}}
               then: {$ref: "#/$defs/uav_tracking"}
             - if: {properties: {kind: {const: failure_sweep}}}
               then: {$ref: "#/$defs/uav_failure_sweep"}
+            - if: {properties: {kind: {const: author_replay}}}
+              then: {$ref: "#/$defs/uav_author_replay"}
 
   quaternion:
     description: Sec. 3.2, quaternion-based position stabilization of a nonholonomic robot.
@@ -147,8 +149,10 @@ properties:
           type: object
           required: [kind]
           properties:
-            kind: {enum: [portrait, position, avoidance]}
+            kind: {enum: [portrait, position, avoidance, author_avoidance]}
           allOf:
+            - if: {properties: {kind: {const: author_avoidance}}}
+              then: {$ref: "#/$defs/q_author_avoidance"}
             - if: {properties: {kind: {const: portrait}}}
               then: {$ref: "#/$defs/q_portrait"}
             - if: {properties: {kind: {const: position}}}
@@ -191,10 +195,12 @@ properties:
           type: object
           required: [kind]
           properties:
-            kind: {enum: [pose, shooting, timing, scale, distributed]}
+            kind: {enum: [pose, shooting, timing, scale, distributed, author]}
           allOf:
             - if: {properties: {kind: {const: pose}}}
               then: {$ref: "#/$defs/nmpc_pose_pose"}
+            - if: {properties: {kind: {const: author}}}
+              then: {$ref: "#/$defs/nmpc_pose_author"}
             - if: {properties: {kind: {const: shooting}}}
               then: {$ref: "#/$defs/nmpc_pose_shooting"}
             - if: {properties: {kind: {const: timing}}}
@@ -216,10 +222,12 @@ properties:
           type: object
           required: [kind]
           properties:
-            kind: {enum: [lbf]}
+            kind: {enum: [lbf, author]}
           allOf:
             - if: {properties: {kind: {const: lbf}}}
               then: {$ref: "#/$defs/nmpc_lbf_run"}
+            - if: {properties: {kind: {const: author}}}
+              then: {$ref: "#/$defs/nmpc_lbf_author"}
 
   nmpc_cbf:
     description: Sec. 3.4, centralized NMPC with control barrier conditions for trajectory tracking among obstacles.
@@ -286,7 +294,7 @@ $defs:
     additionalProperties: false
     required: [kind, n_segments, gain, gamma_m, duration_s, initial_lengths_m, initial_directions_deg,
                target_m, link_length_limits_m, samples, snapshot_times_s, overshoot_tolerance,
-               excursion_threshold, rate_fit_window, integrator]
+               excursion_threshold, large_overshoot_threshold, rate_fit_window, integrator]
     properties:
       kind: {const: regulation}
       n_segments: {type: integer, minimum: 1, description: number of segments N}
@@ -301,6 +309,7 @@ $defs:
       snapshot_times_s: {type: array, items: {type: number, minimum: 0}}
       overshoot_tolerance: {$ref: "#/$defs/positive", description: passage beyond the final length / final length that counts as overshoot}
       excursion_threshold: {$ref: "#/$defs/positive", description: former excursion reading, reported only}
+      large_overshoot_threshold: {$ref: "#/$defs/positive", description: an overshoot beyond this fraction of the final length is large (Sec. 2.1.4, issue 26)}
       rate_fit_window: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
       integrator: {$ref: "#/$defs/integrator"}
   letters:
@@ -419,13 +428,14 @@ $defs:
       design:
         type: object
         additionalProperties: false
-        required: [backoff_factor, error_weight, control_weight, margin, p_floor]
+        required: [backoff_factor, error_weight, control_weight, margin, p_floor, author_p_floor]
         properties:
           backoff_factor: {type: number, exclusiveMinimum: 1}
           error_weight: {$ref: "#/$defs/positive"}
           control_weight: {$ref: "#/$defs/positive"}
           margin: {$ref: "#/$defs/positive"}
           p_floor: {$ref: "#/$defs/positive"}
+          author_p_floor: {$ref: "#/$defs/positive", description: "the author's script's Y >= eta I (eta = 0.1)"}
   omni_reading:
     type: object
     additionalProperties: false
@@ -442,7 +452,7 @@ $defs:
     reference: {enum: [circle, bowtie]}
     reading: {$ref: "#/$defs/omni_reading"}
     error_signal: {enum: ["true", measured]}
-    window: {enum: [settled, second_cycle, last_cycle]}
+    window: {enum: [settled, second_cycle, last_cycle, on_trajectory]}
     settle_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
     duration_s: {$ref: "#/$defs/positive"}
     dt_s: {$ref: "#/$defs/positive"}
@@ -487,7 +497,7 @@ $defs:
       feedforwards: {type: array, items: {enum: [printed, mass]}, minItems: 1}
       initial_states: {type: array, items: {enum: [origin, reference]}, minItems: 1}
       error_signals: {type: array, items: {enum: ["true", measured]}, minItems: 1}
-      windows: {type: array, items: {enum: [settled, second_cycle, last_cycle]}, minItems: 1}
+      windows: {type: array, items: {enum: [settled, second_cycle, last_cycle, on_trajectory]}, minItems: 1}
       settle_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       primary:
         type: object
@@ -498,7 +508,7 @@ $defs:
           feedforward: {enum: [printed, mass]}
           initial_state: {enum: [origin, reference]}
           error_signal: {enum: ["true", measured]}
-          window: {enum: [settled, second_cycle, last_cycle]}
+          window: {enum: [settled, second_cycle, last_cycle, on_trajectory]}
       paper_maxima: {type: object, additionalProperties: {$ref: "#/$defs/positive"}}
       duration_s: {$ref: "#/$defs/positive"}
       dt_s: {$ref: "#/$defs/positive"}
@@ -582,6 +592,59 @@ $defs:
       min_failure_gap_s: {$ref: "#/$defs/positive"}
       start_box_m: {$ref: "#/$defs/positive"}
       min_start_distance_m: {$ref: "#/$defs/positive"}
+  uav_author_replay:
+    description: The author's tracking script replayed without ROS (mamp.uav.author); switches default to the script.
+    type: object
+    additionalProperties: false
+    required: [kind, gains, dt_s, t_final_s, wall_s_per_step, altitude_m, initial_positions_m, target_start,
+               target_speed_mps, target_turn_radps, integration, potential_weight, pair_drop, update_params]
+    properties:
+      kind: {const: author_replay}
+      gains:
+        type: object
+        additionalProperties: false
+        required: [m, k1, k2, k3, a]
+        properties:
+          m: {$ref: "#/$defs/positive"}
+          k1: {$ref: "#/$defs/positive"}
+          k2: {$ref: "#/$defs/positive"}
+          k3: {$ref: "#/$defs/positive"}
+          a: {$ref: "#/$defs/positive"}
+      dt_s: {$ref: "#/$defs/positive"}
+      t_final_s: {$ref: "#/$defs/positive"}
+      wall_s_per_step: {$ref: "#/$defs/positive"}
+      altitude_m: {$ref: "#/$defs/positive"}
+      initial_positions_m:
+        type: array
+        minItems: 2
+        items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+      target_start: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
+      target_speed_mps: {$ref: "#/$defs/positive"}
+      target_turn_radps: {type: number}
+      integration: {enum: [unit_mass, mass]}
+      potential_weight: {enum: [sqrt_a, a]}
+      pair_drop: {enum: [first_far_pair, none]}
+      update_params: {enum: [skipped]}
+  q_author_avoidance:
+    description: The author's ObstacleAvoidance_multiplestartpoints.m replayed (mamp.quaternion.author); the script's values.
+    type: object
+    additionalProperties: false
+    required: [kind, arena_centre_m, arena_radius_m, circles, ellipses, k, kr, kq, dt_s, duration_s, starts, contact_m,
+               rho_tolerance_m]
+    properties:
+      kind: {const: author_avoidance}
+      arena_centre_m: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+      arena_radius_m: {$ref: "#/$defs/positive"}
+      circles: {type: array, items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}}
+      ellipses: {type: array, items: {type: array, items: {type: number}, minItems: 4, maxItems: 4}}
+      k: {type: integer, minimum: 1}
+      kr: {$ref: "#/$defs/positive"}
+      kq: {$ref: "#/$defs/positive"}
+      dt_s: {$ref: "#/$defs/positive"}
+      duration_s: {$ref: "#/$defs/positive"}
+      starts: {type: array, minItems: 1, items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}}
+      contact_m: {$ref: "#/$defs/positive"}
+      rho_tolerance_m: {$ref: "#/$defs/positive"}
   q_portrait:
     type: object
     additionalProperties: false
@@ -675,6 +738,9 @@ $defs:
     samples_per_interval: {type: integer, minimum: 2}
     snapshot_count: {type: integer, minimum: 2}
     rmse_step_m: {$ref: "#/$defs/positive"}
+    rmse_reference: {enum: [polyline, curve], description: "RMSE against the polyline of the m points of P (primary, errata) or the curve of Eq. 2.63-2.67"}
+    redundancy: {$ref: "#/$defs/octopus_redundancy"}
+    weight_exponent: {$ref: "#/$defs/positive", description: "p of the weights max(1, (h0 / h)^p) of weighted_least_norm"}
     integrator: {$ref: "#/$defs/integrator"}
   octopus_tracking:
     type: object
@@ -723,6 +789,11 @@ $defs:
       initial_length_m: {$ref: "#/$defs/positive"}
       alpha: {type: number, exclusiveMinimum: 0, maximum: 1}
       alpha_reading: {$ref: "#/$defs/octopus_alpha_reading"}
+      redundancy: {$ref: "#/$defs/octopus_redundancy"}
+      weight_exponent: {$ref: "#/$defs/positive"}
+  octopus_redundancy:
+    enum: [least_norm, weighted_least_norm]
+    description: "redundancy resolution: least_norm is Eq. 2.54; weighted_least_norm the limit-aware alternative (errata, not in the dissertation)"
   octopus_alpha_reading:
     enum: [per_segment, arm_taper]
     description: "reading of alpha = 0.095 (errata): per_segment, r_b,i / r_a,i of every segment (primary); arm_taper, tip / base radius of the arm"
@@ -764,6 +835,45 @@ $defs:
       stall_window_s: {type: number, minimum: 0, description: "0: off; > 0: stall detector window [s]"}
       stall_motion_m: {$ref: "#/$defs/positive", description: "stall detector: no motion = within this distance [m]"}
       d_min_margin_m: {type: number, minimum: 0, description: "the NLP keeps measured positions d_min + margin apart [m]"}
+  nmpc_pose_author:
+    type: object
+    additionalProperties: false
+    required: [kind, script, distance_stages, heading, on_failure, guess, compare_reference, starts, goals, ts_s,
+               horizon, q_diag, r_diag, v_max_mps, w_max_radps, xy_bound_m, d_min_m, max_duration_s, stop_state_norm,
+               goal_position_tolerance_m, plant, odometry_noise_std, seed, solver, shooting, prediction,
+               terminal_weight, soft_distance_weight, stall_window_s, stall_motion_m, d_min_margin_m]
+    properties:
+      kind: {const: author}
+      script: {type: string, description: "the replayed file of the author's repository"}
+      distance_stages: {enum: [current, next], description: "current: the script's rows on X(0)..X(N-1); next: Eq. 3.69's X(1)..X(N)"}
+      heading: {enum: [arcsin, continuous], description: "arcsin: the script's 2 arcsin(qz) compared unwrapped; continuous: the plant's heading"}
+      on_failure: {enum: [iterate, fallback], description: "iterate: the script applies a failed solve's iterate; fallback: the engine's"}
+      guess: {enum: [script, measured], description: "script: shifted guess X(1..N), X(N-1); measured: Algorithm 3 as the engine"}
+      compare_reference: {type: boolean, description: "also run our reference configuration on the same problem"}
+      starts: {$ref: "#/$defs/nmpc_pose_pose/properties/starts"}
+      goals: {$ref: "#/$defs/nmpc_pose_pose/properties/goals"}
+      ts_s: {$ref: "#/$defs/nmpc_pose_pose/properties/ts_s"}
+      horizon: {$ref: "#/$defs/nmpc_pose_pose/properties/horizon"}
+      q_diag: {$ref: "#/$defs/nmpc_pose_pose/properties/q_diag"}
+      r_diag: {$ref: "#/$defs/nmpc_pose_pose/properties/r_diag"}
+      v_max_mps: {$ref: "#/$defs/positive"}
+      w_max_radps: {$ref: "#/$defs/positive"}
+      xy_bound_m: {$ref: "#/$defs/positive"}
+      d_min_m: {$ref: "#/$defs/positive"}
+      max_duration_s: {$ref: "#/$defs/positive"}
+      stop_state_norm: {$ref: "#/$defs/positive"}
+      goal_position_tolerance_m: {$ref: "#/$defs/positive"}
+      plant: {enum: [exact, rk4]}
+      odometry_noise_std: {$ref: "#/$defs/nmpc_pose_pose/properties/odometry_noise_std"}
+      seed: {type: integer}
+      solver: {const: reference, description: "the scripts' IPOPT options are Algorithm 1's"}
+      shooting: {const: multiple}
+      prediction: {const: euler}
+      terminal_weight: {const: 0.0}
+      soft_distance_weight: {const: 0.0}
+      stall_window_s: {const: 0.0}
+      stall_motion_m: {$ref: "#/$defs/positive"}
+      d_min_margin_m: {const: 0.0}
   nmpc_pose_solver:
     enum: [reference, tuned, rti, sqp2]
     description: "IPOPT with Algorithm 1's options, tuned IPOPT, Gauss-Newton SQP with HPIPM (1 or 2 QPs per sample)"
@@ -910,6 +1020,63 @@ $defs:
       tracking_tolerance_m: {type: number}
       settle_window_s: {type: number}
       end_tolerance_m: {type: number}
+  nmpc_lbf_author:
+    description: The author's nmpc_lbf.py replayed without ROS and Keras (mamp.nmpc_lbf.author); switches default to the script.
+    type: object
+    additionalProperties: false
+    required: [kind, script, starts, goals, obstacles, robot_radius_m, ts_s, horizon, cbc_steps, beta, q_diag, qf_diag,
+               r_diag, terminal_weight, v_max_mps, w_max_radps, xy_bound_m, theta_bound_rad, lidar_rays, lidar_range_m,
+               margin_m, initial_samples, n_samples, safe_test, empty_rays, ray_angles, hidden, output, learning_rate,
+               adam_epsilon, initial_epochs, epochs_per_step, dtype, ipopt_max_iter, hessian, on_failure, guess,
+               state_delay, heading, stop_tolerance, goal_tolerance_m, max_duration_s, seed, substeps, heldout_points,
+               delta_m]
+    properties:
+      kind: {const: author}
+      script: {type: string}
+      starts: {type: array, minItems: 1, items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}}
+      goals: {type: array, minItems: 1, items: {type: array, items: {type: number}, minItems: 3, maxItems: 3}}
+      obstacles: {type: array, items: {type: array, items: {type: number}, minItems: 5, maxItems: 5}}
+      robot_radius_m: {$ref: "#/$defs/positive"}
+      ts_s: {$ref: "#/$defs/positive"}
+      horizon: {type: integer, minimum: 1}
+      cbc_steps: {type: integer, minimum: 1}
+      beta: {$ref: "#/$defs/positive"}
+      q_diag: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3}
+      qf_diag: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3}
+      r_diag: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
+      terminal_weight: {enum: [as_published, fixed]}
+      v_max_mps: {$ref: "#/$defs/positive"}
+      w_max_radps: {$ref: "#/$defs/positive"}
+      xy_bound_m: {$ref: "#/$defs/positive"}
+      theta_bound_rad: {$ref: "#/$defs/positive"}
+      lidar_rays: {type: integer, minimum: 2}
+      lidar_range_m: {$ref: "#/$defs/positive"}
+      margin_m: {$ref: "#/$defs/positive"}
+      initial_samples: {type: integer, minimum: 2}
+      n_samples: {type: integer, minimum: 2}
+      safe_test: {enum: [as_published, either_side]}
+      empty_rays: {enum: [at_range, dropped]}
+      ray_angles: {enum: [linspace, scan]}
+      hidden: {type: array, minItems: 1, items: {type: integer, minimum: 1}}
+      output: {enum: [tanh, affine]}
+      learning_rate: {$ref: "#/$defs/positive"}
+      adam_epsilon: {$ref: "#/$defs/positive"}
+      initial_epochs: {type: integer, minimum: 0}
+      epochs_per_step: {type: integer, minimum: 1}
+      dtype: {enum: [float32, float64]}
+      ipopt_max_iter: {type: integer, minimum: 1}
+      hessian: {enum: [exact, limited-memory]}
+      on_failure: {enum: [iterate, fallback]}
+      guess: {enum: [script, measured]}
+      state_delay: {enum: [previous, current]}
+      heading: {enum: [arcsin, continuous]}
+      stop_tolerance: {$ref: "#/$defs/positive"}
+      goal_tolerance_m: {$ref: "#/$defs/positive"}
+      max_duration_s: {$ref: "#/$defs/positive"}
+      seed: {type: integer, minimum: 0}
+      substeps: {type: integer, minimum: 1}
+      heldout_points: {type: integer, minimum: 1}
+      delta_m: {$ref: "#/$defs/positive"}
   nmpc_lbf_run:
     type: object
     additionalProperties: false

@@ -67,6 +67,7 @@ class RegulationSettings:
     snapshot_times_s: tuple[float, ...]  # grey configurations of Figs 2.7-2.8
     overshoot_tolerance: float       # passage beyond the final length / final length that counts as overshoot
     excursion_threshold: float       # former reading (excursion outside [initial, final]), reported only
+    large_overshoot_threshold: float  # an overshoot beyond this fraction of the final length is "large" (Sec. 2.1.4)
     rate_fit_window: tuple[float, float]  # fit the disagreement's log-slope where signal / initial is in here
     integrator: Integrator
 
@@ -78,6 +79,7 @@ class RegulationSettings:
         require_int_at_least("samples", self.samples, 2)
         require_positive("overshoot_tolerance", self.overshoot_tolerance)
         require_positive("excursion_threshold", self.excursion_threshold)
+        require_positive("large_overshoot_threshold", self.large_overshoot_threshold)
         object.__setattr__(self, "rate_fit_window", _window("rate_fit_window", self.rate_fit_window))
         if len(self.initial_lengths_m) != n or len(self.initial_directions_deg) != n:
             raise ParameterError(

@@ -101,6 +101,16 @@ def elongations(lengths: np.ndarray) -> np.ndarray:
     return ((lengths - lengths[0]).clip(min=0.0).max(axis=0)) / lengths[0]
 
 
+def length_change_spread(lengths: np.ndarray, final_length: float) -> float:
+    """How differently the links change length: max over t of the spread of ``L_i(t) - L_i(0)``, over the final.
+
+    Sec. 2.1.4 says the links "undergo similar changes in their lengths" for K < lambda2;
+    0 when every link changes length by the same amount at every instant. ``lengths`` is (T, N).
+    """
+    change = lengths - lengths[0]
+    return float(np.max(change.max(axis=1) - change.min(axis=1))) / final_length
+
+
 def largest_elongation_link(lengths: np.ndarray, tolerance: float) -> int:
     """1-based index of the link that elongates most; 0 when none grows by more than ``tolerance``."""
     growth = elongations(lengths)
@@ -174,6 +184,10 @@ def simulate_regulation(settings: RegulationSettings) -> SimulationResult:
         "excursion_threshold": settings.excursion_threshold,
         "excursion_count": int(np.sum(excursion > settings.excursion_threshold)),
         "excursion_max_rel": float(excursion.max()),
+        "large_overshoot_threshold": settings.large_overshoot_threshold,
+        "large_overshoot_count": int(np.sum(overshoot > settings.large_overshoot_threshold)),
+        "length_change_spread_rel": length_change_spread(lengths, final_length),
+        "leader_initial_length_rate_mps": float(theory.initial_length_rates(chords[0], target3, lap, gain)[-1]),
         "largest_elongation_link": largest_elongation_link(lengths, settings.overshoot_tolerance),
         "max_link_length_m": float(lengths.max()),
         "final_link_length_m": final_length,

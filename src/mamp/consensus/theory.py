@@ -55,6 +55,20 @@ def consensus_solution(
     return out
 
 
+def initial_length_rates(chords0: np.ndarray, target: np.ndarray, laplacian: np.ndarray, gain: float) -> np.ndarray:
+    """Each link's rate of length change at t = 0, ``d||Gp_i||/dt = Gp_i . Gp_i' / ||Gp_i||``, by Eq. (2.19).
+
+    ``P' = -(L (x) I_3) P + B E`` with ``B`` loading only segment N with ``-K`` (Eq. 2.5, 2.18): the
+    leader's rate carries ``K P_N . (p_d - tip_0) / ||P_N||``, so a target ahead of the last link
+    (that product positive) starts it elongating when K dominates the consensus term.
+    """
+    gain = require_positive("gain K", gain)
+    chords0 = np.asarray(chords0, dtype=float)
+    rates = -laplacian @ chords0
+    rates[-1] -= gain * (chords0.sum(axis=0) - np.asarray(target, dtype=float))
+    return np.sum(chords0 * rates, axis=1) / np.linalg.norm(chords0, axis=1)
+
+
 def consensus_limit(target: np.ndarray, n_segments: int) -> np.ndarray:
     """``lim Gp_i = Gp_d / N`` for every segment, Eq. (2.33)."""
     return np.asarray(target, dtype=float) / n_segments

@@ -9,6 +9,10 @@
 - :mod:`mamp.nmpc.structured`: the stage layout, FATROP and a Gauss-Newton SQP / real-time iteration
   with HPIPM (structure-exploiting alternatives to IPOPT).
 - :mod:`mamp.nmpc.barriers`: control barrier conditions (Sec. 3.4), continuous or discrete form.
+- :mod:`mamp.nmpc.obstacle_distance`: the plain distance rows of Eq. 3.68 on circular obstacles
+  (:class:`ObstacleDistance`, interchangeable with :class:`ObstacleCbc`).
+
+Bad input raises :class:`ParameterError` (a ``ValueError``) naming the parameter.
 
 A new study plugs in by writing a piece: a class with ``parameters(n_agents, horizon)``
 (name -> shape) and ``expression(ctx)`` (a cost) or ``build(ctx)`` (constraint rows and
@@ -23,7 +27,9 @@ from mamp.nmpc.ocp import (
     EULER_UNICYCLE,
     EXACT_UNICYCLE,
     PREDICTION_MODELS,
+    Constraint,
     Context,
+    Cost,
     Dynamics,
     OcpSpec,
     PairwiseDistance,
@@ -36,12 +42,16 @@ from mamp.nmpc.ocp import (
     offset_unicycle,
     unicycle_rhs,
 )
+from mamp.nmpc.distributed import NeighbourDistance
+from mamp.nmpc.learned import LearnedBarrierCbc
+from mamp.nmpc.obstacle_distance import ObstacleDistance
 from mamp.nmpc.solver import (SOLVERS, NmpcController, SolverConfig, StallPolicy, StepSolution, fatrop_config,
                               reference_config, rti_config, tuned_config)
 from mamp.nmpc.structured import GaussNewtonSqp, StagedNlpSolver, stage_layout
+from mamp.repro.errors import ParameterError
 
 __all__ = ["SOLVERS", "StallPolicy", "fatrop_config", "rti_config", "GaussNewtonSqp", "StagedNlpSolver",
-           "stage_layout", "CBC_FORMS", "ObstacleCbc", "RobotRobotCbc", "barrier_condition", "cbc_row", "check_beta",
+           "stage_layout", "CBC_FORMS", "Constraint", "Cost", "LearnedBarrierCbc", "NeighbourDistance", "ObstacleCbc", "ObstacleDistance", "ParameterError", "RobotRobotCbc", "barrier_condition", "cbc_row", "check_beta",
            "offset_unicycle", "unicycle_rhs", "resolve_plant", "ClosedLoopLog", "Context", "Dynamics", "EULER_UNICYCLE", "EXACT_UNICYCLE", "NmpcController", "OcpSpec",
            "PREDICTION_MODELS", "exact_unicycle_step",
            "PairwiseDistance", "QuadraticCost", "SolverConfig", "StepSolution", "TerminalCost", "build",

@@ -52,6 +52,7 @@ def run_closed_loop(
     stop: Callable[[np.ndarray], bool] | None = None,
     noise_std: tuple[float, float, float] = (0.0, 0.0, 0.0),
     seed: int = 0,
+    measure: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> ClosedLoopLog:
     """Run the loop from the plant state ``x0`` (m, 3) for at most ``max_steps`` steps.
 
@@ -60,7 +61,9 @@ def run_closed_loop(
     solve (the while condition of Algorithm 1). ``plant`` is a name of
     :data:`mamp.robots.unicycle.STEPPERS` or a stepper ``step(state, control, dt)`` (for
     example :func:`mamp.robots.unicycle.offset_stepper`). The start is checked by every
-    constraint piece (nothing overlapping at X(0)) before the first solve.
+    constraint piece (nothing overlapping at X(0)) before the first solve. ``measure(state)`` maps the
+    (noisy) plant state (m, nx) to what the controller reads (Algorithm 2's measurement; default: the state
+    itself), for example the heading an odometry message's quaternion gives.
     """
     step = resolve_plant(plant)
     require_int_at_least("max_steps", max_steps, 1)
@@ -76,6 +79,8 @@ def run_closed_loop(
     stopped = False
     for k in range(max_steps):
         y = x + rng.normal(0.0, 1.0, x.shape) * noise if noise.any() else x.copy()   # Algorithm 2
+        if measure is not None:
+            y = np.asarray(measure(y), dtype=float)
         measured.append(y)
         if stop is not None and stop(y):
             stopped = True

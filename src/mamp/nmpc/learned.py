@@ -1,11 +1,16 @@
 """A barrier function learned online from LiDAR (Sec. 3.5.2): data, the tanh MLP, and the same MLP in CasADi.
 
 - Data (Algorithm 7): samples along every ray at ``d_{r,s} = d_max s / S`` (Eq. 3.100) labelled
-  ``h = |d_{r,s} - d_{r,lidar}| - delta`` (Eq. 3.101); or, as the author's published script does,
-  ``h = d_{r,lidar} - margin - d_{r,s}`` on the samples of the band around each return only.
+  ``h = |d_{r,s} - d_{r,lidar}| - delta`` (Eq. 3.101); or ``h = d_{r,lidar} - margin - d_{r,s}`` on the
+  samples of the band around each return only (``label="script"``, ``sampling="band"``).
+- The author's script's own sampling, test for test (:func:`script_training_set`, the replay
+  ``mamp.nmpc_lbf.author``): the grid ``linspace(0, d_max, S)``, the ray angles ``linspace(0, 2 pi, R)``
+  (or the scan's own), its two sample tests ``d < d_lidar - b and d > d_lidar + b`` (safe, never true)
+  and ``d_lidar - b < d < d_lidar + b`` (unsafe), an empty ray read as a return at d_max.
 - The network (Eq. 3.102): fully connected, tanh on every hidden node, 2 inputs (a position in the
   world frame); the output node is affine (Eq. 3.101's labels reach d_max - delta, beyond tanh's
-  range: see paper/errata.yaml). It is trained in torch (float64, one thread, seeded), incrementally:
+  range: see paper/errata.yaml) or, as Eq. 3.102 prints it and the author's script builds it, tanh
+  (``MlpLayout(output="tanh")``). It is trained in torch (float64, one thread, seeded), incrementally:
   the weights and the Adam moments are carried from one control step to the next.
 - The same network as a CasADi expression of a position and a weight vector (Eq. 3.102 forward,
   Eq. 3.103's gradient by CasADi's algorithmic differentiation): the weights are NLP parameters,
@@ -31,6 +36,10 @@ from mamp.robots.lidar import Scan, ray_distances
 LABELS = ("eq_3_101", "script")
 SAMPLINGS = ("full", "band")
 DTYPES = ("float64", "float32")   # the float32 of Keras, or float64
+OUTPUTS = ("affine", "tanh")      # the output node: affine (our reading) or tanh (Eq. 3.102 as printed, the script)
+RAY_ANGLES = ("scan", "linspace")   # where a ray's samples are placed: the scan's angles, or linspace(0, 2 pi, R)
+SAFE_TESTS = ("as_published", "either_side")   # the script's safe-sample test, and its repair
+EMPTY_RAYS = ("at_range", "dropped")           # an empty ray: a return at d_max (the script), or no samples
 
 
 # --------------------------------------------------------------------------- data (Eq. 3.100-3.101)
@@ -55,6 +64,75 @@ def label_eq_3_101(distances: np.ndarray, ranges: np.ndarray, delta: float) -> n
 def label_script(distances: np.ndarray, ranges: np.ndarray, margin: float) -> np.ndarray:
     """The author's script: ``d_{r,lidar} - margin - d_{r,s}`` (positive before the return, negative past it)."""
     return np.asarray(ranges)[:, None] - margin - np.asarray(distances)[None, :]
+
+
+def linspace_ray_angles(n_rays: int) -> np.ndarray:
+    """The author's script's ray angles ``linspace(0, 2 pi, R)``: R angles 2 pi r / (R - 1), r = 0..R-1.
+
+    The first and the last are the same direction (0 and 2 pi), so R angles give R - 1 directions, spaced
+    2 pi / (R - 1) instead of the 2 pi / R of Fig. 3.48 (Eq. 3.100's alpha_r = 2 pi r / R).
+    """
+    require_int_at_least("n_rays", n_rays, 2)
+    return np.linspace(0.0, 2 * np.pi, n_rays)
+
+
+@dataclass(frozen=True)
+class ScriptSamples:
+    """One scan through the script's sampler: the inputs (N, 2), labels (N,), and what each sample is."""
+
+    x: np.ndarray
+    h: np.ndarray
+    safe: np.ndarray          # (N,) the sample passed the safe test (else the unsafe one)
+    ray: np.ndarray           # (N,) index of its ray
+    distance: np.ndarray      # (N,) its distance from the sensor d_s
+
+
+def script_training_set(pose: np.ndarray, ranges: np.ndarray, scan_angles: np.ndarray, range_m: float,
+                        n_samples: int, margin: float, safe_test: str = "as_published",
+                        empty_rays: str = "at_range", ray_angles: str = "linspace") -> ScriptSamples:
+    """The author's script's version of Algorithm 7 (Eqs. 3.100-3.101), test for test.
+
+    Grid ``d_s = linspace(0, d_max, S)`` (Eq. 3.100 has d_max s / S, s = 1..S); ray r placed along
+    ``theta + A_r`` with ``A = linspace(0, 2 pi, R)`` (``ray_angles="linspace"``, the script) or the scan's
+    own angles (``"scan"``); label ``d_lidar - b - d_s`` (b: the margin, the script's ``bound``) on every
+    sample kept. Kept: the "safe" test ``d_s < d_lidar - b and d_s > d_lidar + b`` (``safe_test=
+    "as_published"``: no number passes both, so no sample is safe) or its repair ``d_s < d_lidar - b or
+    d_s > d_lidar + b`` (``"either_side"``: the samples off the band, before and beyond the return); and the
+    "unsafe" test ``d_lidar - b < d_s < d_lidar + b`` (strict, so every unsafe label lies in (-2b, 0)).
+    A ray without a return reads d_max (the script maps inf to d_max; ``empty_rays="at_range"``), so its
+    band [d_max - b, d_max] is a ring of unsafe labels at the edge of the range; ``"dropped"`` keeps no
+    sample of an empty ray.
+    """
+    for name, value, allowed in (("safe_test", safe_test, SAFE_TESTS), ("empty_rays", empty_rays, EMPTY_RAYS),
+                                 ("ray_angles", ray_angles, RAY_ANGLES)):
+        if value not in allowed:
+            raise ParameterError(f"{name} must be one of {allowed}, got {value!r}")
+    require_positive("range_m", range_m)
+    require_positive("margin", margin)
+    require_int_at_least("n_samples", n_samples, 2)
+    pose = np.asarray(pose, dtype=float).reshape(3)
+    d_lidar = np.minimum(np.asarray(ranges, dtype=float).reshape(-1), range_m)     # inf -> d_max
+    n_rays = d_lidar.size
+    angles = linspace_ray_angles(n_rays) if ray_angles == "linspace" else np.asarray(scan_angles, dtype=float)
+    if angles.shape != (n_rays,):
+        raise ParameterError(f"need one scan angle per range, got {angles.shape} for {n_rays} ranges")
+    ds = np.linspace(0.0, range_m, n_samples)
+    lo, hi = d_lidar[:, None] - margin, d_lidar[:, None] + margin
+    if safe_test == "as_published":
+        safe = (ds[None, :] < lo) & (ds[None, :] > hi)
+    else:
+        safe = (ds[None, :] < lo) | (ds[None, :] > hi)
+    unsafe = (ds[None, :] > lo) & (ds[None, :] < hi)
+    keep = safe | unsafe
+    if empty_rays == "dropped":
+        keep &= (d_lidar < range_m)[:, None]
+    world = pose[2] + angles
+    directions = np.column_stack([np.cos(world), np.sin(world)])
+    points = pose[:2] + directions[:, None, :] * ds[None, :, None]
+    labels = d_lidar[:, None] - margin - ds[None, :]
+    rays = np.broadcast_to(np.arange(n_rays)[:, None], keep.shape)
+    dist = np.broadcast_to(ds[None, :], keep.shape)
+    return ScriptSamples(points[keep], labels[keep], safe[keep], rays[keep], dist[keep])
 
 
 @dataclass(frozen=True)
@@ -132,8 +210,11 @@ class MlpLayout:
 
     hidden: tuple[int, ...]        # Sec. 3.5.2: (32, 32, 16, 16, 8); the script: (32, 32, 16, 8)
     n_inputs: int = 2
+    output: str = "affine"         # the output node: "affine" (our reading) or "tanh" (Eq. 3.102, the script)
 
     def __post_init__(self) -> None:
+        if self.output not in OUTPUTS:
+            raise ParameterError(f"output must be one of {OUTPUTS}, got {self.output!r}")
         object.__setattr__(self, "hidden", tuple(int(h) for h in self.hidden))
         if not self.hidden:
             raise ParameterError("hidden must list at least one hidden layer width")
@@ -159,7 +240,7 @@ class MlpLayout:
 
 
 def mlp_casadi(layout: MlpLayout, x, weights):
-    """Eq. (3.102) on CasADi symbols: ``A_l = tanh(W_l A_{l-1} + b_l)``, affine output.
+    """Eq. (3.102) on CasADi symbols: ``A_l = tanh(W_l A_{l-1} + b_l)``, affine (or tanh) output.
 
     The weight vector stacks, layer by layer, W_l row by row (torch's ``nn.Linear.weight``) then b_l.
     """
@@ -171,7 +252,7 @@ def mlp_casadi(layout: MlpLayout, x, weights):
         b = weights[offset:offset + out]
         offset += out
         z = ca.mtimes(w, a) + b
-        a = z if index == n_layers - 1 else ca.tanh(z)
+        a = z if index == n_layers - 1 and layout.output == "affine" else ca.tanh(z)
     return a
 
 
@@ -199,7 +280,7 @@ def mlp_numpy(layout: MlpLayout, weights: np.ndarray, points: np.ndarray) -> tup
         offset += out
         z = w @ a + b[:, None]
         jac = np.einsum("oi,ijn->ojn", w, jac)
-        if index < n_layers - 1:
+        if index < n_layers - 1 or layout.output == "tanh":
             a = np.tanh(z)
             jac = jac * (1 - a ** 2)[:, None, :]
         else:
@@ -228,11 +309,12 @@ class BarrierLearner:
     """The DeepNN of Sec. 3.5.2 trained incrementally (Adam, MSE), warm-started from step to step.
 
     ``batch_size=None`` is full-batch Adam (one step per epoch). ``dtype`` is the training precision;
-    :meth:`weights` are always float64 (the NLP's parameters).
+    :meth:`weights` are always float64 (the NLP's parameters). ``eps`` is Adam's epsilon (torch's 1e-8;
+    Keras' is 1e-7 and enters as 1e-7 / sqrt(1 - beta2^t) beside sqrt(v_hat), a difference far below the gradients').
     """
 
     def __init__(self, layout: MlpLayout, learning_rate: float, batch_size: int | None, seed: int,
-                 dtype: str = "float64") -> None:
+                 dtype: str = "float64", eps: float = 1e-8) -> None:
         torch = _torch()
         if dtype not in DTYPES:
             raise ParameterError(f"dtype must be one of {DTYPES}, got {dtype!r}")
@@ -245,11 +327,11 @@ class BarrierLearner:
         layers = []
         for index, (out, inp) in enumerate(layout.shapes):
             layers.append(torch.nn.Linear(inp, out, dtype=self.dtype))
-            if index < len(layout.shapes) - 1:
+            if index < len(layout.shapes) - 1 or layout.output == "tanh":
                 layers.append(torch.nn.Tanh())
         self.model = torch.nn.Sequential(*layers)
         self.set_weights(glorot_weights(layout, seed))
-        self.optimizer = torch.optim.Adam(self.model.parameters(), lr=learning_rate)
+        self.optimizer = torch.optim.Adam(self.model.parameters(), lr=learning_rate, eps=require_positive("eps", eps))
         self.generator = torch.Generator().manual_seed(int(seed))
         self.epochs_done = 0
 

@@ -26,6 +26,7 @@ import numpy as np
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
 
 SHOOTING = ("multiple", "single")
+DISTANCE_STAGES = ("next", "current")   # PairwiseDistance rows on X(1)..X(N) (Eq. 3.69) or X(0)..X(N-1) (scripts)
 
 
 @dataclass(frozen=True)
@@ -181,7 +182,8 @@ class QuadraticCost:
     """Stage cost Eq. (3.67): ``sum_k ||X(k) - X_ref||^2_Qm + ||U(k) - U_ref||^2_Rm``, k = 0..N-1.
 
     ``Q`` (nx x nx) and ``R`` (nu x nu) weight each agent (block-diagonal ``I_m (x) Q``,
-    Eq. 3.78 read per agent). ``reference="goal"`` reads a constant parameter ``x_ref``
+    Eq. 3.78 read per agent); a vector of nx (nu) entries is taken as the diagonal of Q (R), so
+    ``QuadraticCost([1, 1, 0.1], [0.5, 0.05])`` is ``diag(1, 1, 0.1)``, ``diag(0.5, 0.05)``. ``reference="goal"`` reads a constant parameter ``x_ref``
     (nx m, 1) (pose regulation, Eq. 3.66); ``"trajectory"`` reads ``x_ref`` (nx m, N+1)
     and ``u_ref`` (nu m, N) (trajectory tracking, Eq. 3.59).
     """
@@ -254,14 +256,22 @@ class PairwiseDistance:
     change without a rebuild. ``soft_weight > 0`` makes the rows soft with an exact L1 penalty
     (slack s >= 0 per row, cost ``soft_weight * sum(s)``): a step is never infeasible, and with a
     weight above the rows' multipliers the solution is the hard one whenever that exists.
+
+    ``stages`` says which predicted states carry the rows: ``"next"`` (default) X(1)..X(N), Eq. (3.69)'s
+    rows on x(k+1) for k = 0..N-1; ``"current"`` X(0)..X(N-1), the rows as the author's Sec. 3.3 scripts
+    build them (on ``X[:, k]`` inside the loop over k): X(0) is the fixed measured state, so a measured pair
+    inside d_min makes the NLP infeasible, and X(N) carries no row.
     """
 
     soft_weight: float = 0.0
-    staged = True   # its rows come in N equal blocks, one per step k = 1..N (their duals shift)
+    stages: str = "next"
+    staged = True   # its rows come in N equal blocks, one per step (their duals shift)
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.soft_weight) and self.soft_weight >= 0):
             raise ParameterError(f"soft_weight must be a finite number >= 0, got {self.soft_weight}")
+        if self.stages not in DISTANCE_STAGES:
+            raise ParameterError(f"stages must be one of {DISTANCE_STAGES}, got {self.stages!r}")
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
         return {"d_min": (1, 1)}
@@ -278,7 +288,8 @@ class PairwiseDistance:
 
     def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]:
         rows = []
-        for k in range(1, ctx.horizon + 1):
+        first = 1 if self.stages == "next" else 0
+        for k in range(first, first + ctx.horizon):
             for i in range(ctx.n_agents):
                 for j in range(i + 1, ctx.n_agents):
                     d = ctx.position(i, k) - ctx.position(j, k)
@@ -368,6 +379,11 @@ class Transcription:
         unknown = sorted(set(values) - set(self.parameter_slices))
         if unknown:
             raise ParameterError(f"unknown NMPC parameter(s) {unknown}; known: {sorted(self.parameter_slices)}")
+        for name in self.parameter_slices:
+            value = np.asarray(values[name], dtype=float)
+            if not np.all(np.isfinite(value)):
+                raise ParameterError(f"NMPC parameter {name!r} must be finite, got {np.count_nonzero(~np.isfinite(value))} "
+                                     f"NaN or infinite entries")
         self.check(values)
         for name, (where, shape) in self.parameter_slices.items():
             value = np.asarray(values[name], dtype=float)

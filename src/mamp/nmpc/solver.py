@@ -19,6 +19,11 @@ poses, zero inputs, cold duals, the same cap), the step's time covering both. A 
 input of the previous plan is applied (or zero, a safe stop, when no plan is left); the next solve starts from the last iterate, with its duals only if
 that iterate came from a regular or a timed-out interior-point run (a restoration failure
 leaves unusable multipliers, so then the duals start cold).
+
+Two options replay the author's Sec. 3.3 scripts instead (``mamp.nmpc_pose.author``): ``on_failure =
+"iterate"`` applies the first input of a failed solve's iterate (the scripts never read IPOPT's status),
+and ``guess = "script"`` shifts the guess as they do (X(0) of the guess is the previous X(1), not the
+measured state, and the horizon is closed with X(N-1), not X(N)).
 """
 
 from __future__ import annotations
@@ -39,6 +44,9 @@ from mamp.repro.errors import ParameterError
 SOLVERS = ("ipopt", "fatrop", "sqp")
 SQP_OPTIONS = ("qp_solver", "max_iter", "tol", "qp_options", "require_convergence", "regularization")   # the reference NLP solver, a structure-exploiting one, Gauss-Newton SQP
 
+ON_FAILURE = ("fallback", "iterate")   # after a failed solve: the last plan's next input, or the failed iterate's U(0)
+GUESSES = ("measured", "script")       # shifted guess of Algorithm 3: X(0) = measured state, or the scripts' shift
+
 REFERENCE_IPOPT = {"acceptable_tol": 1e-8, "acceptable_obj_change_tol": 1e-6, "max_iter": 2000}  # Algorithm 1
 
 
@@ -56,10 +64,19 @@ class SolverConfig:
     rescue_soft_weight: float | None = None  # a failed step is solved again by IPOPT with soft rows of this weight
     sqp: Mapping[str, Any] = field(default_factory=dict)    # solver="sqp": qp_solver, max_iter, tol, qp_options
     fatrop: Mapping[str, Any] = field(default_factory=dict)  # solver="fatrop": options passed to FATROP
+    # replays of the author's Sec. 3.3 scripts (defaults: this engine's Algorithms 1 and 3):
+    on_failure: str = "fallback"   # "iterate": apply U(0) of a failed solve's (finite) iterate, as the scripts do
+    guess: str = "measured"        # "script": the shifted guess keeps the previous X(1) as X(0) and closes with X(N-1)
 
     def __post_init__(self) -> None:
         if self.solver not in SOLVERS:
             raise ParameterError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
+        if self.on_failure not in ON_FAILURE:
+            raise ParameterError(f"on_failure must be one of {ON_FAILURE}, got {self.on_failure!r}")
+        if self.guess not in GUESSES:
+            raise ParameterError(f"guess must be one of {GUESSES}, got {self.guess!r}")
+        if self.guess == "script" and self.model_tail:
+            raise ParameterError("guess='script' closes the shifted guess with X(N-1): it excludes model_tail")
         if self.max_cpu_time_s is not None and not self.max_cpu_time_s > 0:
             raise ParameterError(f"max_cpu_time_s must be positive, got {self.max_cpu_time_s}")
         unknown = sorted(set(self.sqp) - set(SQP_OPTIONS))
@@ -297,6 +314,11 @@ class NmpcController:
             # The horizon is closed with the last input repeated (and, tuned, one model step).
             xp, up = self._guess
             ug = np.hstack([up[:, 1:], up[:, -1:]])
+            if self.config.guess == "script":
+                # the author's scripts: X0 = [X(1), ..., X(N), X(N-1)] (rows 1: and N-1:N of the (N+1)-row
+                # solution), the measured state not put in: X(0) = x0 is left to the solver's first iteration
+                xg = np.hstack([xp[:, 1:], xp[:, n - 1:n]])
+                return self.transcription.pack_guess(xg, ug)
             tail = (np.asarray(self._model(xp[:, -1], ug[:, -1])).reshape(-1, 1) if self.config.model_tail
                     else xp[:, -1:])
             xg = np.hstack([xp[:, 1:], tail])
@@ -377,6 +399,10 @@ class NmpcController:
             self._plan = (X, U)
             self._since_plan = 0
             u, fallback = U[:, 0], False
+        elif finite and self.config.on_failure == "iterate":
+            # the scripts apply sol['x'] whatever IPOPT returned: the failed iterate's first input (still a
+            # failure in the count; its plan is reported, the last successful plan stays for nothing)
+            success, u, fallback = False, U[:, 0], False
         else:
             success = False
             u, fallback = self._fallback(), True

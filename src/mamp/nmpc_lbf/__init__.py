@@ -15,6 +15,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from mamp.nmpc_lbf import figures
+from mamp.nmpc_lbf.author import author_lbf_from_params, simulate_author
 from mamp.nmpc_lbf.observations import observations
 from mamp.nmpc_lbf.settings import lbf_from_params
 from mamp.nmpc_lbf.simulation import simulate_lbf
@@ -28,6 +29,10 @@ def run_lbf(params: Mapping[str, Any]) -> SimulationResult:
     return simulate_lbf(lbf_from_params(params))
 
 
+def run_author(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_author(author_lbf_from_params(params))
+
+
 SUMMARY = (
     "Every robot runs its own NMPC (Eq. 3.105: loss 3.96 with Q = diag(5, 5, 0.05), R = diag(2, 0.5), the Euler "
     "modified unicycle 3.94 with a = 0.05 m, multiple shooting) with the CBC (3.98) on a barrier that a tanh network "
@@ -38,9 +43,13 @@ SUMMARY = (
     "world (obstacles at constant velocity, the other robots' discs) is known only to the simulation, which judges "
     "every run on the truth: clearance between samples, the CBC along the applied inputs, the learned barrier's "
     "error on held-out points (Proposition 1's sigma_h) and condition (3.107). The runs of scenarios 1-3 hold a baseline: the "
-    "same NMPC with the true barrier of Eq. 3.89 on the obstacles it is told. `sc1_script` is Scenario 1 with the "
-    "author's published script's choices (2-32-32-16-8-1, label d_lidar - margin - d on the band around returns, "
-    "Np = 20 with the CBC on the first 10 steps, 30 epochs per step after 5000). Layouts of scenarios 2-4 are ours. "
+    "same NMPC with the true barrier of Eq. 3.89 on the obstacles it is told. `sc1_script` is Scenario 1 with some "
+    "of the author's published script's choices (2-32-32-16-8-1, label d_lidar - margin - d on a band around "
+    "returns, Np = 20 with the CBC on the first 10 steps, 30 epochs per step after 5000); it is not the script: its "
+    "band is +-0.3 m (the script's +-0.15 m), it keeps only rays with a return, and its output layer, R, beta, "
+    "offset point and Hessian are ours. `author_sc1` replays the script itself (mamp.nmpc_lbf.author: standard "
+    "unicycle, tanh output, the script's sample tests, Q and QF as it leaves them, exact Hessian; each defect a "
+    "switch whose default is the script). Layouts of scenarios 2-4 are ours. "
     "`tables/lbf_timing.csv` splits the step time; animations of scenarios 2 and 3: "
     "`figures/anim_nmpc_lbf_sc2.gif`, `figures/anim_nmpc_lbf_sc3.gif`."
 )
@@ -51,7 +60,7 @@ STUDY = Study(
     title="Pose stabilization of multiple nonholonomic robots with static and dynamic obstacle avoidance (NMPC-LBF)",
     summary=SUMMARY,
     observations=observations,
-    kinds={"lbf": run_lbf},
+    kinds={"lbf": run_lbf, "author": run_author},
     timed_kinds=("lbf",),      # every run feeds the per-step speed table (tables/lbf_timing) and its claims
     figures=(
         FigureSpec("fig_3_49", "An Illustration of Ground-Truth BF, h(x), and Approximation of BF by the DeepNN, "

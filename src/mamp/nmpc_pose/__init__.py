@@ -14,6 +14,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from mamp.nmpc_pose import figures
+from mamp.nmpc_pose.author import author_from_params, simulate_author
 from mamp.nmpc_pose.distributed import distributed_from_params, simulate_distributed
 from mamp.nmpc_pose.observations import observations
 from mamp.nmpc_pose.settings import pose_from_params, scale_from_params, shooting_from_params, timing_from_params
@@ -21,7 +22,7 @@ from mamp.nmpc_pose.simulation import simulate_pose, simulate_scale, simulate_sh
 from mamp.repro.results import SimulationResult
 from mamp.repro.study import BenchmarkSpec, FigureSpec, Study, TableSpec
 
-__all__ = ["STUDY", "simulate_pose", "simulate_scale", "simulate_shooting", "simulate_timing"]
+__all__ = ["STUDY", "simulate_author", "simulate_pose", "simulate_scale", "simulate_shooting", "simulate_timing"]
 
 
 def run_pose(params: Mapping[str, Any]) -> SimulationResult:
@@ -44,6 +45,10 @@ def run_distributed(params: Mapping[str, Any]) -> SimulationResult:
     return simulate_distributed(distributed_from_params(params))
 
 
+def run_author(params: Mapping[str, Any]) -> SimulationResult:
+    return simulate_author(author_from_params(params))
+
+
 SUMMARY = (
     "The centralized NMPC of Eq. (3.69) drives m unicycles to goal poses: multiple shooting, Euler prediction "
     "model (3.57), pairwise distance constraints (3.68), no terminal cost or constraint, IPOPT with the options "
@@ -62,7 +67,10 @@ SUMMARY = (
     "(the lateral-offset equilibria without terminal cost), soft distance rows with an exact L1 penalty (false "
     "infeasibility reports of the warm start), a stall detector that re-plans from straight and detour guesses (the "
     "head-on deadlocks at d_min = 0.4 m) and the exact prediction model (the Euler-plant distance margin); each literal "
-    "row names its repair (repaired_by)."
+    "row names its repair (repaired_by). The author's Sec. 3.3 scripts (fourth/fifth/sixth_scenario.py) are replayed "
+    "against the same plant (scenarios author_*, `tables/table_3_author`): their numbers and logic, each defect a "
+    "switch whose default is the script (distance rows on the fixed X(0), the unwrapped 2 arcsin(qz) heading, the "
+    "failed iterate applied, the scripts' shifted guess); they are the second witness of the failed claims' causes."
 )
 
 SIM = "Gazebo Simulation"
@@ -74,7 +82,7 @@ STUDY = Study(
     summary=SUMMARY,
     observations=observations,
     kinds={"pose": run_pose, "shooting": run_shooting, "timing": run_timing, "scale": run_scale,
-           "distributed": run_distributed},
+           "distributed": run_distributed, "author": run_author},
     timed_kinds=("timing", "scale", "shooting", "distributed"),
     figures=(
         FigureSpec("fig_3_24", "Snapshots of the Gazebo Simulation of Scenario 1. The robots' Goal Poses Are: "
@@ -155,6 +163,10 @@ STUDY = Study(
         TableSpec("table_3_1", "Table 3.1: sampling time and prediction horizon per scenario (as used), with the "
                   "measured outcomes (solve times measured alone: tables/nmpc_timing)", figures.TABLE_3_1,
                   figures.table_3_1),
+        TableSpec("table_3_author", "The author's Sec. 3.3 scripts (fourth/fifth/sixth_scenario.py) replayed against the "
+                  "exact plant beside our reference configuration on the same problem: failed solves, final errors, "
+                  "closest pair, cost, full turns and CPU ratio. Script defects kept (switches, default = the script): "
+                  + figures.AUTHOR_DEFECTS, figures.AUTHOR, figures.table_3_author),
         TableSpec("table_3_shooting", "Multiple versus single shooting on the same closed-loop steps",
                   ("shooting",), figures.table_3_shooting),
         TableSpec("table_3_tuning", "Sec. 3.3.5, tuning Ts and N_P on Scenario 1 (simulation parameters): CPU time "

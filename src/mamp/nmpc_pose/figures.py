@@ -513,6 +513,39 @@ def table_3_1(results) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+AUTHOR = ("author_fourth", "author_fifth", "author_sixth", "author_fourth_np25", "author_fifth_sc2")
+# what each default switch of the replays (mamp.nmpc_pose.author) changes, for the table's reader
+AUTHOR_DEFECTS = ("rows on X(0)..X(N-1): a measured pair inside d_min makes the NLP infeasible (Eq. 3.69: X(1)..X(N)); "
+                  "heading 2 arcsin(qz) compared unwrapped: a robot past +-pi turns a full turn; failed iterate "
+                  "applied; guess X(1..N), X(N-1); time.sleep(T) commented out (not replayed: one loop = one Ts)")
+
+
+def table_3_author(results) -> pd.DataFrame:
+    """The author's Sec. 3.3 scripts replayed (scenarios author_*) beside our reference on the same problem: final
+    errors, closest pair at the samples and between them, cost, failed solves and CPU ratio (ours: blank where the
+    scenario does not run our reference, compare_reference false; its own run is named in the config)."""
+    rows = []
+    for name in AUTHOR:
+        m = results[name].metrics
+        ours = "reference_failures" in m
+        rows.append({
+            "scenario": name, "m": m["n_robots"], "Ts [s]": m["ts_s"], "Np": m["horizon"], "d_min [m]": m["d_min_m"],
+            "script: failed solves": m["failures"],
+            "of which measured inside d_min": m["failures_measured_inside_dmin"],
+            "ours: failed solves": m["reference_failures"] if ours else np.nan,
+            "script: max final pos. error [m]": m["max_final_position_error_m"],
+            "ours: max final pos. error [m]": m["reference_max_final_position_error_m"] if ours else np.nan,
+            "script: stop-test norm (min)": m["script_stop_norm_min"], "delta": m["stop_state_norm"],
+            "script: min distance - d_min [m]": m["min_pairwise_distance_m"] - m["d_min_m"],
+            "script: same between samples [m]": m["min_pairwise_distance_continuous_m"] - m["d_min_m"],
+            "script: cost": m["closed_loop_cost"], "ours: cost": m["reference_closed_loop_cost"] if ours else np.nan,
+            "script: full turns": m["full_turns"], "ours: full turns": m["reference_full_turns"] if ours else np.nan,
+            "max position difference [m]": m["max_position_difference_m"] if ours else np.nan,
+            "CPU per step, script / ours": m["cpu_ratio_median"] if ours else np.nan,
+        })
+    return pd.DataFrame(rows)
+
+
 TUNING = ("sc1_ts005", "sc1_sim", "sc1_ts02", "sc1_ts005_np100", "sc1_ts02_np25", "sc1_np25", "sc1_np110")
 
 

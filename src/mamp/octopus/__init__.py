@@ -64,13 +64,15 @@ TRAJECTORIES = ("line", "ellipse", "sinusoid", "reach", "fetch")
 
 SUMMARY = (
     "A 20-segment arm of 6-DoF Gough-Stewart platforms, 5 m long with a 0.25 m base radius, starts vertical. "
-    "Primary reading of alpha = 0.095 (errata, chosen from the text alone): the tip / base radius of the whole arm; "
-    "the segments share their platforms (Eq. 2.41), so each has alpha = 0.095^(1/20) = 0.889, the volume is shared "
-    "equally and Eq. 2.43 gives lengths that increase from 1.2 cm at the base to 1.06 m at the tip, as the text "
-    "says; every segment keeps its own volume by Eq. 2.44 along the run. The other readings (alpha = 0.095 in every "
-    "segment with equal segments; 0.95 per segment) are in table_2_alpha_readings and beside the claims. The arm "
+    "Primary reading of alpha = 0.095 (errata, issue 26, by the rule that definitions and figures outweigh a "
+    "descriptive remark): Eq. 2.42's ratio r_b,i / r_a,i in each of 20 identical segments (Fig. 2.11), 0.25 m long "
+    "each; every segment keeps its own volume by Eq. 2.44 along the run. The whole-arm taper (0.095 = tip / base "
+    "radius of the arm, alpha = 0.095^(1/20) = 0.889 per segment, lengths 1.2 cm at the base to 1.06 m at the tip, as "
+    "the text's remark on increasing lengths says) is run beside it on every claim, with plain Eq. 2.54 and with a "
+    "limit-aware weighted least-norm resolution (weights max(1, (h0/h)^4), not in the text, errata). The arm "
     "tracks five references (Eq. 2.63-2.67) with the switching pseudo-inverse tracker (Eq. 2.58), K = 20, "
-    "m = 21 points, gamma = 0.05 m. The simulation integrates every segment's pose under the twist that its "
+    "m = 21 points, gamma = 0.05 m; the RMSE is measured against the polyline of the 21 points the figures plot "
+    "(the curve is the alternative). The simulation integrates every segment's pose under the twist that its "
     "Jacobian (Eq. 2.48) makes of the commanded leg rates; the tip and the frames are recomputed from the poses, "
     "the radii follow the isovolumetric rule (Eq. 2.44) and the leg lengths come from inverse kinematics "
     "(Eq. 2.40), so E' = -K E (Eq. 2.56) is checked, not assumed. The saved leg lengths are those of Eq. 2.40; "
@@ -121,9 +123,9 @@ STUDY = Study(
         TableSpec("table_2_rmse_segments", "Tracking RMSE against the number of segments N (Sec. 2.2.3)",
                   ("segment_sweep",), figures.table_2_rmse_segments),
         TableSpec("table_2_alpha_readings", "Not in the dissertation: the five references at N = 20 under the "
-                  "readings of alpha = 0.095: the whole-arm taper (tip / base radius of the arm = 0.095, primary, "
-                  "the claims' reading; alpha per segment = taper^(1/N)), per segment (r_b,i / r_a,i = 0.095 for "
-                  "every segment, equal segments), and the tapers 0.358 = 0.95^20, 0.7 and 1 = no taper",
+                  "readings of alpha = 0.095: the whole-arm taper (tip / base radius of the arm = 0.095, the claims' "
+                  "reading row taper; alpha per segment = taper^(1/N)), per segment (r_b,i / r_a,i = 0.095 for "
+                  "every segment, identical segments, primary), and the tapers 0.358 = 0.95^20, 0.7 and 1 = no taper",
                   ("alpha_readings",), figures.table_2_alpha_readings),
     ),
     initial_state=('initial_length_m',),  # perturbed under a numeric personality

@@ -11,6 +11,18 @@ half of each block is the tip's linear velocity per unit leg rate:
 ``J_v J_v^T = sum_i J_v,i J_v,i^T`` (3 x 3), so one step is linear in N and never forms
 the 6 x 6N matrix. :func:`joint_rates_dense` is the baseline: the dense Jacobian built
 segment by segment in a Python loop and ``numpy.linalg.pinv``.
+
+Both take optional per-segment ``weights`` w_i >= 1: the weighted least-norm resolution (not
+in the dissertation, a documented alternative to Eq. 2.54, errata and config ``redundancy``)
+
+    Q_dot = -K W^{-1} J_v^T (J_v W^{-1} J_v^T)^{-1} E,   W = diag(w_1 I_6, ..., w_N I_6),
+
+the rates that minimise ``sum_i w_i ||Q_dot_i||^2`` subject to ``J_v Q_dot = -K E``. With every
+w_i = 1 it is Eq. (2.54); it keeps ``J_v Q_dot = -K E`` exactly (Eq. 2.55-2.56), so the tip
+path of Eq. (2.60) is unchanged, and only the split of the motion among the segments moves.
+:func:`limit_weights` gives the limit-aware weights ``max(1, (h0_i / h_i)^p)`` (p = 4) from
+each segment's height: a segment that flattens toward its base (h_i -> 0, where Eq. 2.48 is
+singular) gets an ever larger weight, so the redundancy is spent on the other segments.
 """
 
 from __future__ import annotations
@@ -27,7 +39,7 @@ from mamp.octopus.model import (
     hat,
     inverse_jacobians,
 )
-from mamp.repro.errors import require_positive
+from mamp.repro.errors import ParameterError, require_positive
 
 RANK_TOLERANCE = 1e-12  # smallest eigenvalue of J_v J_v^T relative to the largest
 
@@ -53,6 +65,54 @@ def _blocks(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float, frame
     return inverse, M
 
 
+REDUNDANCY = ("least_norm", "weighted_least_norm")
+"""Redundancy resolutions: ``least_norm`` is Eq. (2.54) (the dissertation's); ``weighted_least_norm`` the
+limit-aware alternative with the weights of :func:`limit_weights` (errata)."""
+
+
+def require_redundancy(name: str) -> str:
+    """One of :data:`REDUNDANCY`, else a ParameterError."""
+    if name not in REDUNDANCY:
+        raise ParameterError(f"redundancy must be one of {list(REDUNDANCY)}, got {name!r}")
+    return name
+
+
+def limit_weights(heights: np.ndarray, initial_heights: np.ndarray, exponent: float = 4.0) -> np.ndarray:
+    """Limit-aware weights ``w_i = max(1, (h0_i / h_i)^p)`` of the weighted least norm (N,).
+
+    ``h_i`` is segment i's height (the axial extent ``p_z`` of its end-effector in its base frame),
+    ``h0_i`` its initial value. A segment at or above its initial height keeps weight 1 (plain
+    Eq. 2.54); one that flattens toward its base (``h_i -> 0``, Eq. 2.48 singular) is penalised
+    by ``(h0_i / h_i)^p``. A height <= 0 (a segment folded onto or through its base) has no
+    weight: SingularJacobianError, as for the singular Jacobian it is.
+    """
+    h = np.asarray(heights, float)
+    h0 = np.asarray(initial_heights, float)
+    if h.ndim != 1 or h.shape != h0.shape:
+        raise ParameterError(f"heights and initial_heights must be two (N,) arrays, got {h.shape} and {h0.shape}")
+    if not (np.all(np.isfinite(h)) and np.all(np.isfinite(h0))):
+        raise ParameterError("heights and initial_heights must be finite")
+    if np.any(h0 <= 0):
+        raise ParameterError(f"initial_heights must be positive, got min {h0.min()!r}")
+    exponent = require_positive("weight exponent p", exponent)
+    if np.any(h <= 0):
+        i = int(np.argmin(h))
+        raise SingularJacobianError(f"segment {i + 1} has height {h[i]:.3g} m <= 0 (folded onto its base): "
+                                    "its weight (h0 / h)^p is undefined and Eq. (2.48) is singular there")
+    return np.maximum(1.0, (h0 / h) ** exponent)
+
+
+def _check_weights(weights: np.ndarray | None, n: int) -> np.ndarray | None:
+    if weights is None:
+        return None
+    w = np.asarray(weights, float)
+    if w.shape != (n,):
+        raise ParameterError(f"weights must hold one weight per segment, shape ({n},), got {w.shape}")
+    if not np.all(np.isfinite(w)) or np.any(w <= 0):
+        raise ParameterError(f"weights must be finite and positive, got {w!r}")
+    return w
+
+
 def velocity_gram(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float) -> np.ndarray:
     """``J_v J_v^T = sum_i J_v,i J_v,i^T`` (3 x 3): J_v has full row rank when it is positive definite."""
     inverse, M = _blocks(p, R, radii, alpha, frames_from_base(p, R))
@@ -70,22 +130,31 @@ def _solve_error(G: np.ndarray, error: np.ndarray) -> np.ndarray:
 
 
 def joint_rates(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float, target: np.ndarray,
-                gain: float, tip: np.ndarray | None = None) -> Step:
+                gain: float, tip: np.ndarray | None = None, weights: np.ndarray | None = None) -> Step:
     """Eq. (2.54) for the whole arm in O(N): the least-norm leg rates ``-K J_v^+ E``.
 
     ``tip`` is the measured tip pose ``G T_N`` (assumption 3); the other frames follow
-    from it by Eq. (2.52). Without it, the tip is computed by Eq. (2.45).
+    from it by Eq. (2.52). Without it, the tip is computed by Eq. (2.45). With ``weights``
+    (N,), one positive weight per segment, the weighted least norm of the module docstring:
+    ``-K W^{-1} J_v^T (J_v W^{-1} J_v^T)^{-1} E``, still O(N); all ones give Eq. (2.54).
     """
     require_positive("gain K", gain)
+    w = _check_weights(weights, np.asarray(p).shape[0])
     if tip is None:
         tip = frames_from_base(p, R)[-1]
     frames = frames_from_tip(tip, p, R)
     error = tip[:3, 3] - np.asarray(target, float)                      # Eq. (2.53)
     inverse, M = _blocks(p, R, radii, alpha, frames)
     X = np.linalg.solve(inverse.transpose(0, 2, 1), M.transpose(0, 2, 1))  # J_v,i^T = J_i^T M_i^T (N, 6, 3)
-    G = np.einsum("nki,nkj->ij", X, X)                                  # J_v J_v^T
-    y = _solve_error(G, error)
-    rates = -gain * (X @ y)                                             # Eq. (2.54)
+    if w is None:
+        G = np.einsum("nki,nkj->ij", X, X)                              # J_v J_v^T
+        y = _solve_error(G, error)
+        rates = -gain * (X @ y)                                         # Eq. (2.54)
+    else:
+        Xw = X / w[:, None, None]                                       # W^{-1} J_v^T, block by block
+        G = np.einsum("nki,nkj->ij", X, Xw)                             # J_v W^{-1} J_v^T
+        y = _solve_error(G, error)
+        rates = -gain * (Xw @ y)                                        # weighted least norm (errata)
     twists = np.linalg.solve(inverse, rates[..., None])[..., 0]         # xi_i = J_i Q_dot_i
     return Step(rates, twists, error, frames)
 
@@ -109,9 +178,17 @@ def robot_jacobian_dense(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha:
 
 
 def joint_rates_dense(p: np.ndarray, R: np.ndarray, radii: np.ndarray, alpha: float, target: np.ndarray,
-                      gain: float) -> np.ndarray:
-    """Baseline Eq. (2.54): dense J_robot (Eq. 2.50), ``numpy.linalg.pinv`` of its upper half; (N, 6)."""
+                      gain: float, weights: np.ndarray | None = None) -> np.ndarray:
+    """Baseline Eq. (2.54): dense J_robot (Eq. 2.50), ``numpy.linalg.pinv`` of its upper half; (N, 6).
+
+    With ``weights`` the weighted least norm by the substitution ``Q_dot = W^{-1/2} u``:
+    ``-K W^{-1/2} pinv(J_v W^{-1/2}) E``, the least-norm u of the scaled Jacobian (a second route)."""
+    require_positive("gain K", gain)
+    w = _check_weights(weights, np.asarray(p).shape[0])
     frames = frames_from_base(p, R)
     J = robot_jacobian_dense(p, R, radii, alpha, frames)
     error = frames[-1, :3, 3] - np.asarray(target, float)
-    return (-gain * np.linalg.pinv(J[:3]) @ error).reshape(-1, 6)
+    if w is None:
+        return (-gain * np.linalg.pinv(J[:3]) @ error).reshape(-1, 6)
+    scale = np.repeat(1.0 / np.sqrt(w), 6)                               # W^{-1/2}
+    return (-gain * scale * (np.linalg.pinv(J[:3] * scale[None, :]) @ error)).reshape(-1, 6)

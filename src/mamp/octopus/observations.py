@@ -23,13 +23,13 @@ def observations(results_dir: Path) -> str:
     base = results_dir / "octopus"
     runs = {name: load_result(base / name, trajectory=False) for name in TRAJECTORIES}
     lines = ["", "**Observations beyond the claims.**", ""]
-    lines.append("| trajectory | RMSE vs curve [cm] | RMSE vs polyline of P [cm] | % of 5 m | duration [s] | "
+    lines.append("| trajectory | RMSE vs curve [cm] | RMSE vs polyline of P [cm] | % of 5 m (polyline) | duration [s] | "
                  "length range [m] | max bending [deg] | max segment torsion [deg] | segment 1 length range [m] |")
     lines.append("|---|---|---|---|---|---|---|---|---|")
     for name, r in runs.items():
         m, a = r.metrics, r.arrays
         lines.append(
-            f"| {name} | {m['rmse_cm']:.3f} | {m['rmse_polyline_cm']:.3f} | {m['rmse_percent_of_length']:.3f} | "
+            f"| {name} | {m['rmse_curve_cm']:.3f} | {m['rmse_polyline_cm']:.3f} | {m['rmse_polyline_percent_of_length']:.3f} | "
             f"{m['total_time_s']:.2f} | {a['total_length'].min():.2f}-{a['total_length'].max():.2f} | "
             f"{m['bending_max_deg']:.1f} | {m['twist_max_deg']:.3g} | "
             f"{a['lengths'][:, 0].min():.3f}-{a['lengths'][:, 0].max():.3f} |")
@@ -50,13 +50,15 @@ def observations(results_dir: Path) -> str:
         + "; largest elongation: "
         + ", ".join(f"{name} {100 * r.metrics['elongation_fraction']:.1f} %" for name, r in runs.items())
         + ". The least-norm rates of Eq. (2.54) reach nearer points by bending and twisting rather than by "
-        "shortening, so the total length hardly falls below 5 m (where it does, on a run that stopped, it is the "
-        "collapse of the flat base segment).",
+        "shortening, so the total length hardly falls below 5 m (under the taper with plain Eq. 2.54, where the "
+        "ellipse and reach runs stop, the fall is the collapse of the flat base segment; the weighted least norm "
+        "shortens the taper by about 3 % there).",
         "- Readings of alpha (table_2_alpha_readings, N = 20, effective runs of 5): "
         + ", ".join(f"{key.removeprefix('effective_runs_').removesuffix('_n_20').replace('_', ' ')} {value}"
                     for key, value in readings.items() if key.startswith("effective_runs_") and key.endswith("_n_20"))
-        + ". The primary reading is the whole-arm taper 0.095 (errata), whose base segments start 1.2 cm tall and "
-        "25 cm wide.",
+        + ". The primary reading is per segment (errata, issue 26); the whole-arm taper 0.095, whose base segments "
+        "start 1.2 cm tall and 25 cm wide, is each claim's reading row taper (plain Eq. 2.54) and taper_wln (weighted "
+        "least norm).",
         f"- Timing: {timing['fast_ms_at_30']:.3f} ms per step at N = 30 against the paper's 192.66 ms "
         f"({timing['speedup_vs_paper_at_30']:.0f} x), {timing['fast_ms_at_1000']:.2f} ms at N = 1000, "
         f"log-log slope {timing['loglog_slope_fast_n_ge_100']:.2f} for N >= 100; the dense baseline takes "
@@ -64,8 +66,8 @@ def observations(results_dir: Path) -> str:
         f"- The RMSE of each reference is the same for every N of the segment sweep (largest spread {spread:.2g} cm "
         "over N for one reference) and for every reading of alpha that reaches all points: by Eq. (2.56) the tip "
         "runs straight to each point of P, so the RMSE is set by the reference, m and gamma alone, not by the arm.",
-        "- The chord path of Eq. (2.60) alone (no arm; switching_chord_path) gives the RMSE in % of 5 m for "
-        "gamma = 0.05 m / 0.01 m with m = 21: "
+        "- The chord path of Eq. (2.60) alone (no arm; switching_chord_path) gives the RMSE against the polyline "
+        "of P in % of 5 m for gamma = 0.05 m / 0.01 m with m = 21: "
         + ", ".join(f"{name} {chord_rmse_percent(name, 21, 0.05):.3f} / {chord_rmse_percent(name, 21, 0.01):.3f}"
                     for name in TRAJECTORIES)
         + ". The switching radius and the number of points, not the arm, decide whether the text's 0.3 % holds.",

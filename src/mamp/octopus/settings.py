@@ -8,12 +8,17 @@ from dataclasses import dataclass
 from typing import Any
 
 from mamp.consensus.settings import Integrator, from_params
+from mamp.octopus.controller import require_redundancy
 from mamp.octopus.model import require_alpha, require_alpha_reading
 from mamp.octopus.trajectories import REFERENCES
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
 
 __all__ = ["TrackingSettings", "SweepSettings", "TimingSettings", "from_params", "tracking_from_params",
            "sweep_from_params"]
+
+
+RMSE_REFERENCES = ("polyline", "curve")
+"""The RMSE's reference (errata): the polyline through the m points of P (primary) or the curve of Eq. 2.63-2.67."""
 
 
 def _integrator(value: Any) -> Integrator:
@@ -29,7 +34,7 @@ class TrackingSettings:
     base_radius_m: float             # Sec. 2.2.3: 0.25 m
     initial_length_m: float          # Sec. 2.2.3: 5 m
     alpha: float                     # Sec. 2.2.3: "alpha initially 0.095" (Eq. 2.42)
-    alpha_reading: str               # "arm_taper" (primary: tip / base radius of the arm) or "per_segment" (errata)
+    alpha_reading: str               # "per_segment" (primary: r_b,i / r_a,i of every segment) or "arm_taper" (errata)
     gain: float                      # K [1/s], Sec. 2.2.3: 20
     n_points: int                    # m, Sec. 2.2.3: 21 including start and end
     gamma_m: float                   # gamma [m], Sec. 2.2.3: 0.05
@@ -38,6 +43,11 @@ class TrackingSettings:
     snapshot_count: int              # configurations drawn in Figs 2.12a-2.15a (chosen)
     rmse_step_m: float               # arc-length sampling step of the tip path for the RMSE (chosen)
     integrator: Integrator
+    rmse_reference: str = "polyline"  # the RMSE's reference (errata): "polyline" of the 21 points of P (primary,
+                                      # Figs 2.12b-2.15c plot them) or the continuous "curve" of Eq. 2.63-2.67
+    redundancy: str = "least_norm"    # "least_norm": Eq. (2.54); "weighted_least_norm": limit-aware alternative
+                                      # (controller.limit_weights, errata), not in the dissertation
+    weight_exponent: float = 4.0      # p of the weights max(1, (h0 / h)^p) (weighted_least_norm only; errata)
 
     def __post_init__(self) -> None:
         if self.trajectory not in REFERENCES:
@@ -54,6 +64,10 @@ class TrackingSettings:
         require_int_at_least("samples_per_interval", self.samples_per_interval, 2)
         require_int_at_least("snapshot_count", self.snapshot_count, 2)
         require_positive("rmse_step_m", self.rmse_step_m)
+        if self.rmse_reference not in RMSE_REFERENCES:
+            raise ParameterError(f"rmse_reference must be one of {list(RMSE_REFERENCES)}, got {self.rmse_reference!r}")
+        require_redundancy(self.redundancy)
+        require_positive("weight_exponent", self.weight_exponent)
         object.__setattr__(self, "integrator", _integrator(self.integrator))
 
 
@@ -99,6 +113,8 @@ class TimingSettings:
     initial_length_m: float
     alpha: float                     # Sec. 2.2.3 (Eq. 2.42)
     alpha_reading: str               # errata
+    redundancy: str = "least_norm"   # as TrackingSettings: Eq. (2.54) or the weighted least norm (errata)
+    weight_exponent: float = 4.0     # p of the weights max(1, (h0 / h)^p)
 
     def __post_init__(self) -> None:
         if not self.n_segments_list:
@@ -114,6 +130,8 @@ class TimingSettings:
         require_positive("initial_length_m", self.initial_length_m)
         require_alpha(self.alpha)
         require_alpha_reading(self.alpha_reading)
+        require_redundancy(self.redundancy)
+        require_positive("weight_exponent", self.weight_exponent)
 
 
 def tracking_from_params(params: Mapping[str, Any]) -> TrackingSettings:

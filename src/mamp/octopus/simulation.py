@@ -2,7 +2,8 @@
 and the controller timing of Table 2.1. Pure functions: settings in, SimulationResult out.
 
 The state is each segment's end-effector pose in its base frame, ``(p_i, q_i)`` with a
-unit quaternion ``q_i``. The controller (Eq. 2.54) gives leg rates, each segment
+unit quaternion ``q_i``. The controller (Eq. 2.54, or the weighted least norm of
+:func:`mamp.octopus.controller.limit_weights` when ``redundancy`` says so) gives leg rates, each segment
 Jacobian (Eq. 2.48) turns them into a twist ``xi_i = J_i Q_dot_i`` that moves the pose,
 the base radius follows Eq. (2.44) and the leg lengths are recovered by Eq. (2.40).
 """
@@ -17,7 +18,7 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 from scipy.spatial import cKDTree
 
-from mamp.octopus.controller import joint_rates, joint_rates_dense, velocity_gram
+from mamp.octopus.controller import joint_rates, joint_rates_dense, limit_weights, require_redundancy, velocity_gram
 from mamp.octopus.model import (
     SingularJacobianError,
     frames_from_base,
@@ -88,12 +89,13 @@ class Arm:
 
 
 def vertical_arm(n_segments: int = 20, base_radius_m: float = 0.25, initial_length_m: float = 5.0,
-                 alpha: float = 0.095, alpha_reading: str = "arm_taper") -> tuple[Arm, np.ndarray]:
+                 alpha: float = 0.095, alpha_reading: str = "per_segment") -> tuple[Arm, np.ndarray]:
     """An arm standing vertical (Sec. 2.2.3's initial configuration) and its state vector.
 
     The defaults are Sec. 2.2.3's (20 segments, 0.25 m base radius, 5 m, alpha = 0.095) under the
-    primary reading of alpha (``"arm_taper"``, errata; ``"per_segment"`` is the alternative). The
-    segment lengths follow from equal volumes by Eq. (2.43), the radii by Eq. (2.42).
+    primary reading of alpha (``"per_segment"``: r_b,i / r_a,i = 0.095 in each of N identical
+    segments, issue 26, errata; ``"arm_taper"`` is the alternative, whose lengths follow from equal
+    volumes by Eq. (2.43) with the radii of Eq. (2.42)).
     """
     lengths, _, alpha_value, volumes = initial_arm(n_segments, base_radius_m, initial_length_m, alpha, alpha_reading)
     p = np.column_stack([np.zeros(n_segments), np.zeros(n_segments), lengths])
@@ -107,23 +109,43 @@ def initial_state(settings: TrackingSettings) -> tuple[Arm, np.ndarray]:
                         settings.alpha_reading)
 
 
-def closed_loop(arm: Arm, target: np.ndarray, gain: float) -> RightHandSide:
+def resolution_weights(arm: Arm, p: np.ndarray, redundancy: str = "least_norm",
+                       weight_exponent: float = 4.0) -> np.ndarray | None:
+    """The segment weights of the redundancy resolution at positions p: None for Eq. (2.54) (``least_norm``),
+    ``max(1, (h0 / h)^p)`` of each segment's height p_z against its initial height for ``weighted_least_norm``.
+
+    The height is floored at the collapse threshold ``COLLAPSE_FRACTION h0``, where a run stops anyway (the
+    collapse event): only an integrator's trial stage, which its error control then rejects, sees a state below
+    it, and the right-hand side must be defined there (the weight saturates at ``COLLAPSE_FRACTION^-p``)."""
+    if require_redundancy(redundancy) == "least_norm":
+        return None
+    return limit_weights(np.maximum(p[:, 2], COLLAPSE_FRACTION * arm.initial_axial), arm.initial_axial,
+                         weight_exponent)
+
+
+def closed_loop(arm: Arm, target: np.ndarray, gain: float, redundancy: str = "least_norm",
+                weight_exponent: float = 4.0) -> RightHandSide:
     """Right-hand side: poses driven by the twists of Eq. (2.54)'s leg rates (Eq. 2.47-2.48), fixed ``target``.
 
     Each segment's twist ``xi_i = J_i Q_dot_i`` (Eq. 2.48) moves its pose; the base radii follow
-    Eq. (2.44). With ``target`` fixed the tip error obeys Eq. (2.56), ``E' = -K E``.
+    Eq. (2.44). With ``target`` fixed the tip error obeys Eq. (2.56), ``E' = -K E``. With
+    ``redundancy="weighted_least_norm"`` the rates are the weighted least norm (errata), which keeps
+    ``E' = -K E`` and moves only the split among the segments.
     """
+    require_redundancy(redundancy)
 
     def rhs(_t: float, y: np.ndarray) -> np.ndarray:
         p, q, R = arm.unpack(y)
-        step = joint_rates(p, R, arm.radii(p), arm.alpha, target, gain)
+        weights = resolution_weights(arm, p, redundancy, weight_exponent)
+        step = joint_rates(p, R, arm.radii(p), arm.alpha, target, gain, weights=weights)
         return np.concatenate([step.twists[:, :3].ravel(), quaternion_rate(q, step.twists[:, 3:]).ravel()])
 
     return rhs
 
 
 def moving_target_loop(arm: Arm, path: Callable[[float], np.ndarray], gain: float,
-                       velocity: Callable[[float], np.ndarray] | None = None) -> RightHandSide:
+                       velocity: Callable[[float], np.ndarray] | None = None, redundancy: str = "least_norm",
+                       weight_exponent: float = 4.0) -> RightHandSide:
     """Right-hand side of Eq. (2.54) with a target ``path(t)`` (metres) that moves with time t (seconds).
 
     Eq. (2.54)-(2.56) assume a fixed target (``p_d' = 0``). Without ``velocity`` the target is simply
@@ -137,7 +159,7 @@ def moving_target_loop(arm: Arm, path: Callable[[float], np.ndarray], gain: floa
         target = np.asarray(path(t), float)
         if velocity is not None:
             target = target + np.asarray(velocity(t), float) / gain
-        return closed_loop(arm, target, gain)(t, y)
+        return closed_loop(arm, target, gain, redundancy, weight_exponent)(t, y)
 
     return rhs
 
@@ -150,7 +172,8 @@ def velocity_gram_min_ratio(arm: Arm, y: np.ndarray) -> float:
 
 
 def leg_rates_commanded_and_geometric(arm: Arm, y: np.ndarray, target: np.ndarray, gain: float,
-                                      relative_step: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
+                                      relative_step: float = 1e-6, redundancy: str = "least_norm",
+                                      weight_exponent: float = 4.0) -> tuple[np.ndarray, np.ndarray]:
     """The leg rates Eq. (2.54) commands, and the time derivative of Eq. (2.40)'s leg lengths along the motion.
 
     Eq. (2.48) treats the joint radii as fixed, while Eq. (2.44) changes each segment's radius with its length,
@@ -158,8 +181,9 @@ def leg_rates_commanded_and_geometric(arm: Arm, y: np.ndarray, target: np.ndarra
     rate, with the radii recomputed by Eq. (2.44) on both sides; the tip velocity is unaffected.
     """
     p, _, R = arm.unpack(y)
-    commanded = joint_rates(p, R, arm.radii(p), arm.alpha, target, gain).rates
-    ydot = closed_loop(arm, target, gain)(0.0, y)
+    weights = resolution_weights(arm, p, redundancy, weight_exponent)
+    commanded = joint_rates(p, R, arm.radii(p), arm.alpha, target, gain, weights=weights).rates
+    ydot = closed_loop(arm, target, gain, redundancy, weight_exponent)(0.0, y)
     h = relative_step / max(float(np.max(np.abs(ydot))), 1e-300)
     legs = []
     for sign in (1.0, -1.0):
@@ -168,9 +192,11 @@ def leg_rates_commanded_and_geometric(arm: Arm, y: np.ndarray, target: np.ndarra
     return commanded, (legs[0] - legs[1]) / (2 * h)
 
 
-def leg_rate_mismatch(arm: Arm, y: np.ndarray, target: np.ndarray, gain: float) -> float:
+def leg_rate_mismatch(arm: Arm, y: np.ndarray, target: np.ndarray, gain: float, redundancy: str = "least_norm",
+                      weight_exponent: float = 4.0) -> float:
     """||d/dt Eq. (2.40) legs - commanded Eq. (2.54) rates|| / ||commanded|| over all 6N legs (errata)."""
-    commanded, geometric = leg_rates_commanded_and_geometric(arm, y, target, gain)
+    commanded, geometric = leg_rates_commanded_and_geometric(arm, y, target, gain, redundancy=redundancy,
+                                                             weight_exponent=weight_exponent)
     return float(np.linalg.norm(geometric - commanded) / np.linalg.norm(commanded))
 
 
@@ -211,8 +237,9 @@ def curve_of(name_or_curve: str | Curve) -> Curve:
 def tracking_rmse(tip_path: np.ndarray, name: str | Curve, points: np.ndarray, step: float) -> dict[str, float]:
     """RMSE of the tip path against the reference, sampled uniformly in arc length along the path.
 
-    ``rmse_m`` (primary): distance to the exact curve of Eq. (2.63)-(2.67) (or the :data:`Curve` given);
-    ``rmse_polyline_m``: distance to the polyline through the m points of P.
+    ``rmse_m``: distance to the exact curve of Eq. (2.63)-(2.67) (or the :data:`Curve` given);
+    ``rmse_polyline_m``: distance to the polyline through the m points of P (the primary reading of the
+    RMSE's reference, errata: Figs 2.12b-2.15c plot the 21 points); ``max_deviation_m`` is to the curve.
     """
     samples = arclength_resample(tip_path, step)
     curve = np.asarray(curve_of(name)(np.linspace(0.0, 1.0, CURVE_SAMPLES)), float)
@@ -240,14 +267,20 @@ def switching_chord_path(start: np.ndarray, points: np.ndarray, gamma: float) ->
     return np.array(vertices)
 
 
-def chord_rmse_percent(name: str, m: int, gamma: float, initial_length: float = 5.0, step: float = 0.005) -> float:
+def chord_rmse_percent(name: str, m: int, gamma: float, initial_length: float = 5.0, step: float = 0.005,
+                       reference: str = "polyline") -> float:
     """RMSE of :func:`switching_chord_path` from the vertical start, in % of the initial length.
 
-    Measured like :func:`tracking_rmse` on a run: from the entry into the first ball on, distance to the curve.
+    Measured like :func:`tracking_rmse` on a run: from the entry into the first ball on, distance to the
+    polyline of P (``reference="polyline"``, primary) or to the curve (``"curve"``).
     """
     points = target_points(name, m)
     path = switching_chord_path(np.array([0.0, 0.0, initial_length]), points, gamma)
-    return 100 * tracking_rmse(path[1:], name, points, step)["rmse_m"] / initial_length
+    rmse = tracking_rmse(path[1:], name, points, step)
+    return 100 * rmse[_RMSE_KEY[reference]] / initial_length
+
+
+_RMSE_KEY = {"polyline": "rmse_polyline_m", "curve": "rmse_m"}
 
 
 def simulate_tracking(settings: TrackingSettings, curve: Curve | None = None) -> SimulationResult:
@@ -292,7 +325,8 @@ def simulate_tracking(settings: TrackingSettings, curve: Curve | None = None) ->
         inside.terminal = collapse.terminal = True
         inside.direction = collapse.direction = -1.0
         try:
-            sol = solve_ivp(closed_loop(arm, point, gain), (t_now, t_now + settings.max_dwell_factor * predicted), y,
+            sol = solve_ivp(closed_loop(arm, point, gain, settings.redundancy, settings.weight_exponent),
+                            (t_now, t_now + settings.max_dwell_factor * predicted), y,
                             method="DOP853", events=[inside, collapse], dense_output=True,
                             rtol=settings.integrator.rtol, atol=settings.integrator.atol)
         except SingularJacobianError as error:
@@ -363,6 +397,7 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
     tracking = t >= switch_times[1] if len(switch_times) > 1 else np.zeros(count, bool)
     path = tip[tracking] if tracking.sum() >= 2 else tip
     rmse = tracking_rmse(path, shape, points, settings.rmse_step_m)
+    primary = _RMSE_KEY[settings.rmse_reference]
     valid = dwell_predicted > 0
     snapshot_times = np.linspace(0.0, t[-1], settings.snapshot_count)
     snapshot_index = np.array([int(np.argmin(np.abs(t - s))) for s in snapshot_times])
@@ -372,7 +407,8 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
     mismatch = []
     for k in moving:
         try:
-            mismatch.append(leg_rate_mismatch(arm, Y[:, k], points[target_index[k]], settings.gain))
+            mismatch.append(leg_rate_mismatch(arm, Y[:, k], points[target_index[k]], settings.gain,
+                                              settings.redundancy, settings.weight_exponent))
         except SingularJacobianError:  # the sample where a segment collapsed
             continue
     initial = settings.initial_length_m
@@ -380,6 +416,8 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
         "trajectory": name,
         "n_segments": n,
         "alpha_reading": settings.alpha_reading,
+        "redundancy": settings.redundancy,
+        "rmse_reference": settings.rmse_reference,
         "alpha": arm.alpha,
         "segment_volume_m3": float(arm.volumes[0]),
         "segment_volume_max_m3": float(arm.volumes.max()),
@@ -394,11 +432,14 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
         "volume_max_rel_deviation": float(np.max(np.abs(volumes / arm.volumes - 1.0))),
         "alpha_end_over_base": float(arm.alpha),              # r_b,i / r_a,i, by construction of Eq. (2.41)
         "initial_length_m": initial,
-        "rmse_cm": 100 * rmse["rmse_m"],
+        "rmse_cm": 100 * rmse[primary],                                  # against settings.rmse_reference
+        "rmse_curve_cm": 100 * rmse["rmse_m"],
         "rmse_polyline_cm": 100 * rmse["rmse_polyline_m"],
         "max_deviation_cm": 100 * rmse["max_deviation_m"],
-        "rmse_percent_of_length": 100 * rmse["rmse_m"] / initial,
-        "rmse_per_mean_segment_length": rmse["rmse_m"] / (initial / n),  # the captions' numbers if 5 m were N units
+        "rmse_percent_of_length": 100 * rmse[primary] / initial,
+        "rmse_curve_percent_of_length": 100 * rmse["rmse_m"] / initial,
+        "rmse_polyline_percent_of_length": 100 * rmse["rmse_polyline_m"] / initial,
+        "rmse_per_mean_segment_length": rmse[primary] / (initial / n),  # the captions' numbers if 5 m were N units
         "elongation_fraction": float(total.max() / initial - 1.0),
         "shortening_fraction": float(1.0 - total.min() / initial),
         "segment_elongation_max": float(np.max(lengths / lengths[0] - 1.0)),
@@ -497,8 +538,10 @@ def simulate_sweep(settings: SweepSettings) -> SimulationResult:
     return SimulationResult(arrays, metrics)
 
 
-def timing_state(n: int, settings: TimingSettings) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, np.ndarray]:
-    """A seeded bent arm of N segments and a target near its tip, for timing."""
+def timing_state(n: int, settings: TimingSettings
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, np.ndarray, np.ndarray | None]:
+    """A seeded bent arm of N segments, a target near its tip, and the weights of the settings' redundancy
+    resolution there (None for Eq. 2.54; the bent segments are lower than their initial heights), for timing."""
     lengths, _, alpha, volumes = initial_arm(n, settings.base_radius_m, settings.initial_length_m, settings.alpha,
                                              settings.alpha_reading)
     rng = np.random.default_rng(settings.seed + n)
@@ -508,7 +551,9 @@ def timing_state(n: int, settings: TimingSettings) -> tuple[np.ndarray, np.ndarr
     p = lengths[:, None] * (rotation_exp(w / 2) @ np.array([0.0, 0.0, 1.0]))
     radii = isovolumetric_radius(volumes, np.linalg.norm(p, axis=1), alpha)
     target = frames_from_base(p, R)[-1][:3, 3] + np.array([0.1, -0.1, 0.1])
-    return p, R, radii, alpha, target
+    weights = None if require_redundancy(settings.redundancy) == "least_norm" else \
+        limit_weights(p[:, 2], lengths, settings.weight_exponent)
+    return p, R, radii, alpha, target, weights
 
 
 PAPER_TABLE_2_1_MS = {10: 32.14, 15: 77.48, 20: 91.17, 25: 135.84, 30: 192.66}
@@ -529,18 +574,20 @@ def shape_scaled(ours: np.ndarray, paper: np.ndarray) -> np.ndarray:
 
 
 def simulate_timing(settings: TimingSettings) -> SimulationResult:
-    """Table 2.1: time per controller step, O(N) solve and dense baseline, in the same process."""
+    """Table 2.1: time per controller step, O(N) solve and dense baseline, in the same process (both with the
+    settings' redundancy resolution: Eq. 2.54, or the weighted least norm with the weights of the timed state)."""
     rows = []
     for n in settings.n_segments_list:
-        p, R, radii, alpha, target = timing_state(n, settings)
-        fast = joint_rates(p, R, radii, alpha, target, settings.gain).rates
-        dense = joint_rates_dense(p, R, radii, alpha, target, settings.gain)
+        p, R, radii, alpha, target, w = timing_state(n, settings)
+        fast = joint_rates(p, R, radii, alpha, target, settings.gain, weights=w).rates
+        dense = joint_rates_dense(p, R, radii, alpha, target, settings.gain, weights=w)
         agreement = float(np.max(np.abs(fast - dense)) / np.max(np.abs(dense)))
         repeats = settings.repeats if n < settings.large_n else settings.large_repeats
         number = max(1, settings.calls_per_sample if n < settings.large_n else 1)
-        t_fast = time_per_call(lambda: joint_rates(p, R, radii, alpha, target, settings.gain), repeats, number) * 1e3
-        t_dense = time_per_call(lambda: joint_rates_dense(p, R, radii, alpha, target, settings.gain), repeats,
-                                number) * 1e3
+        t_fast = time_per_call(lambda: joint_rates(p, R, radii, alpha, target, settings.gain, weights=w), repeats,
+                               number) * 1e3
+        t_dense = time_per_call(lambda: joint_rates_dense(p, R, radii, alpha, target, settings.gain, weights=w),
+                                repeats, number) * 1e3
         rows.append({"N": n, "fast_median_ms": np.median(t_fast), "fast_q25_ms": np.percentile(t_fast, 25),
                      "fast_q75_ms": np.percentile(t_fast, 75), "dense_median_ms": np.median(t_dense),
                      "dense_q25_ms": np.percentile(t_dense, 25), "dense_q75_ms": np.percentile(t_dense, 75),

@@ -63,7 +63,8 @@ STUDY = Study(
         "the bounded real lemma. The mass, the initial state, the cycle of the maxima and whether the errors are true "
         "or measured are not given: the figures use the primary reading (m = 1 kg, printed feedforward, start at rest "
         "at the origin, true-state errors, maxima over the first whole cycle after the per-cycle maxima stop decreasing by "
-        "more than 5 %) and the readings table runs all 48 readings. The experiments' error-norm figures (3.9, 3.11) get "
+        "more than 5 %) and the readings table runs all 64 readings (four windows since issue 26 added the on-trajectory one; "
+        "the measured-error reading of Eq. 3.10-3.11 is judged beside each claim). The experiments' error-norm figures (3.9, 3.11) get "
         "simulated counterparts: the same runs over the experiments' 25 s and 10 s, beside the maxima stated for the "
         "experiments."
     ),

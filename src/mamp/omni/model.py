@@ -109,11 +109,23 @@ def disturbance(t: np.ndarray) -> np.ndarray:
     return np.stack([0.05 * np.sin(t / 2), 0.15 * np.sin(t / 4), np.zeros_like(t)], -1)
 
 
+NOISE_TERMS = ((0.15, 2.0), (0.1, 3.0), (0.0, 0.0), (0.25, 4.0), (0.25, 2.0), (0.0, 0.0))
+"""``(amplitude, rad/s)`` of each entry of ``n``, Eq. (3.19): ``n_i = a_i sin(w_i t)``."""
+
+
 def noise(t: np.ndarray) -> np.ndarray:
     """``n``, Eq. (3.19): entries 1-3 on the measured pose, 4-6 on the measured twist."""
     t = np.asarray(t, dtype=float)
-    zero = np.zeros_like(t)
-    return np.stack([0.15 * np.sin(2 * t), 0.1 * np.sin(3 * t), zero, 0.25 * np.sin(4 * t), 0.25 * np.sin(2 * t), zero], -1)
+    return np.stack([amplitude * np.sin(rate * t) for amplitude, rate in NOISE_TERMS], -1)
+
+
+def pose_noise_bound() -> float:
+    """``sqrt(0.15^2 + 0.1^2 + 0^2) = 0.180 m``: the largest the pose noise of Eq. (3.19) can make ``||n_pose||``.
+
+    Below it the robot's pose sensors cannot tell the robot's distance from the reference from zero: the
+    threshold of "on the trajectory" (mamp.omni.windows.on_trajectory_cycle).
+    """
+    return float(np.sqrt(sum(amplitude**2 for amplitude, _ in NOISE_TERMS[:3])))
 
 
 def rotation(phi: float) -> np.ndarray:

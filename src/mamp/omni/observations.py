@@ -40,6 +40,18 @@ def observations(results_dir: Path) -> str:
   bowtie classical {bowtie['classical_pose_max']:.3f} m / {bowtie['classical_twist_max']:.3f} m/s, Eq. 3.20
   {bowtie['hinf_eq_3_20_pose_max']:.3f} m / {bowtie['hinf_eq_3_20_twist_max']:.3f} m/s, our gain
   {bowtie['hinf_own_pose_max']:.3f} m / {bowtie['hinf_own_twist_max']:.3f} m/s.
+- Measured errors (Eq. 3.10-3.11) over the on-trajectory window (the first whole cycle after the noise-free approach
+  stays under the 0.180-m pose-noise bound of Eq. 3.19; circle classical from
+  {circle['classical_window_start_s_measured_on_trajectory']:.2f} s, Eq. 3.20 from
+  {circle['hinf_eq_3_20_window_start_s_measured_on_trajectory']:.2f} s; bowtie from
+  {bowtie['classical_window_start_s_measured_on_trajectory']:.2f} s and
+  {bowtie['hinf_eq_3_20_window_start_s_measured_on_trajectory']:.2f} s): circle classical
+  {circle['classical_pose_max_measured_on_trajectory']:.3f} m / {circle['classical_twist_max_measured_on_trajectory']:.3f} m/s,
+  Eq. 3.20 {circle['hinf_eq_3_20_pose_max_measured_on_trajectory']:.3f} m /
+  {circle['hinf_eq_3_20_twist_max_measured_on_trajectory']:.3f} m/s; bowtie classical
+  {bowtie['classical_pose_max_measured_on_trajectory']:.3f} m / {bowtie['classical_twist_max_measured_on_trajectory']:.3f} m/s,
+  Eq. 3.20 {bowtie['hinf_eq_3_20_pose_max_measured_on_trajectory']:.3f} m /
+  {bowtie['hinf_eq_3_20_twist_max_measured_on_trajectory']:.3f} m/s (the readings rows "measured" of the claims).
 - With M = I and the printed feedforward the reference drops out of the error dynamics: past the transient both
   references give the same steady state (the Eq. 3.20 twist maxima {circle['hinf_eq_3_20_twist_max']:.3f} and
   {bowtie['hinf_eq_3_20_twist_max']:.3f} m/s). The Eq. 3.20 loop passes the measurement noise of Eq. 3.19 to the true

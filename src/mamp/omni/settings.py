@@ -15,9 +15,11 @@ REFERENCES = ("circle", "bowtie")
 INITIAL_STATES = ("origin", "reference")   # at rest at the origin, or on the reference with its twist
 FEEDFORWARDS = ("printed", "mass")          # u_ff = x_r'' as printed in Eq. 3.9/3.14, or M x_r''
 ERROR_SIGNALS = ("true", "measured")        # plotted errors from the true or the noisy state
-WINDOWS = ("settled", "second_cycle", "last_cycle")
+WINDOWS = ("settled", "second_cycle", "last_cycle", "on_trajectory")
 # settled: the first whole cycle after the per-cycle maxima stop decreasing by more than
-# settle_fraction (mamp.omni.windows); second_cycle: [T, 2T]; last_cycle: the last T of the run
+# settle_fraction (mamp.omni.windows); second_cycle: [T, 2T]; last_cycle: the last T of the run;
+# on_trajectory: the first whole cycle after the noise-free approach exp(A_cl t) E(0) has its pose part
+# at or below the pose noise bound of Eq. 3.19 for good (mamp.omni.windows, issue 26)
 
 
 def positive_definite(name: str, matrix: np.ndarray) -> np.ndarray:
@@ -83,11 +85,12 @@ class Design:
     control_weight: float   # W_u of the weighted formulation
     margin: float           # strictness margin of the LMIs
     p_floor: float          # P >= p_floor I in the min-gamma problems
+    author_p_floor: float   # the author's script's Y >= eta I (Hinf_holonomic_robot_trajTrack.m: eta = 0.1)
 
     def __post_init__(self) -> None:
         if not self.backoff_factor > 1:
             raise ParameterError(f"backoff_factor must exceed 1, got {self.backoff_factor}")
-        for name in ("error_weight", "control_weight", "margin", "p_floor"):
+        for name in ("error_weight", "control_weight", "margin", "p_floor", "author_p_floor"):
             require_positive(name, getattr(self, name))
 
 

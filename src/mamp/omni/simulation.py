@@ -25,12 +25,14 @@ from mamp.omni.model import (
     mass_matrix,
     noise,
     plant_matrices,
+    pose_noise_bound,
     rotation,
     tracking_realization,
     weighted_error_realization,
     wheel_jacobian,
 )
 from mamp.omni.settings import WINDOWS, LMISettings, Reading, ReadingsSettings, TrackingSettings, WheelSettings
+from mamp.repro.errors import ParameterError
 from mamp.repro.results import SimulationResult
 
 CONTROLLERS = ("classical", "hinf_eq_3_20", "hinf_own")
@@ -57,7 +59,8 @@ def initial_state(kind: str, reference: Reference) -> np.ndarray:
 
 def simulate_loop(gain: np.ndarray, reading: Reading, wheel_distance: float, reference: Reference,
                   duration: float, dt: float) -> dict[str, np.ndarray]:
-    """One closed-loop run; returns t, the true state X, the reference and the noise."""
+    """One closed-loop run; returns t, the true state X, the reference, the noise, the control, and the
+    approach data of the on-trajectory window: ``a_cl = A - B_p G`` and the initial offset ``E(0) = X(0) - X_r(0)``."""
     m = mass_matrix(reading.mass_kg, wheel_distance)
     a, bp = plant_matrices(m)
     ff = feedforward_matrix(reading.feedforward, m)
@@ -75,26 +78,40 @@ def simulate_loop(gain: np.ndarray, reading: Reading, wheel_distance: float, ref
         x[k + 1] = phi @ x[k] + drive[k]
     measured = x + n
     u = control(gain, measured[:, :3] - pose_r, measured[:, 3:] - twist_r, accel_r, ff)
-    return {"t": t, "x": x, "x_ref": x_ref, "noise": n, "u": u}
+    return {"t": t, "x": x, "x_ref": x_ref, "noise": n, "u": u, "a_cl": a - bp @ gain, "offset": x[0] - x_ref[0]}
 
 
 def error_norms(run: dict[str, np.ndarray], signal: str) -> tuple[np.ndarray, np.ndarray]:
-    """``||e(t)||`` and ``||e'(t)||`` from the true or the measured state."""
+    """``||e(t)||`` and ``||e'(t)||`` from the true or the measured state.
+
+    ``measured``: Eq. (3.10)-(3.11), e and e' between the *measured* pose and twist ``X + n`` (Eq. 3.6,
+    ``y_2 = n + y_p``; Eq. 3.19) and the reference, the errors the controller acts on; ``true``: between the
+    true state and the reference (the performance output ``z_1`` of Eq. 3.6).
+    """
+    if signal not in ("true", "measured"):
+        raise ParameterError(f"error signal must be 'true' or 'measured', got {signal!r}")
     x = run["x"] + (run["noise"] if signal == "measured" else 0.0)
     error = x - run["x_ref"]
     return np.linalg.norm(error[:, :3], axis=1), np.linalg.norm(error[:, 3:], axis=1)
 
 
 def window_mask(t: np.ndarray, window: str, period: float, signals: tuple[np.ndarray, ...],
-                settle_fraction: float) -> np.ndarray:
+                settle_fraction: float, approach: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """The cycle over which the maxima are taken (Sec. 3.1.3, "one complete cycle ... after the
     initial transient").
 
     ``settled``: the first whole cycle after the per-cycle maxima of ``signals`` (the pose and
     twist error norms of this run) stop decreasing by more than ``settle_fraction``
     (:func:`mamp.omni.windows.settled_cycle`); ``second_cycle``: ``[T, 2T]``; ``last_cycle``:
-    the last ``T`` of the run.
+    the last ``T`` of the run; ``on_trajectory``: the first whole cycle after the run's approach
+    ``exp(A_cl t) E(0)``, ``approach = (A_cl, E(0))``, has its pose part at or below the pose noise
+    bound of Eq. 3.19 for good (:func:`mamp.omni.windows.on_trajectory_cycle`, issue 26).
     """
+    if window == "on_trajectory":
+        if approach is None:
+            raise ParameterError("the on_trajectory window needs the run's approach (A_cl, E(0))")
+        a_cl, offset = approach
+        return windows.cycle_mask(t, windows.on_trajectory_cycle(t, a_cl, offset, pose_noise_bound(), period), period)
     if window == "settled":
         return windows.cycle_mask(t, windows.settled_cycle(t, signals, period, settle_fraction), period)
     if window == "second_cycle":
@@ -105,14 +122,16 @@ def window_mask(t: np.ndarray, window: str, period: float, signals: tuple[np.nda
 
 
 def window_maxima(t: np.ndarray, pose: np.ndarray, twist: np.ndarray, window: str, period: float,
-                  settle_fraction: float) -> dict[str, float]:
+                  settle_fraction: float, approach: tuple[np.ndarray, np.ndarray] | None = None) -> dict[str, float]:
     """Maxima of both norms over the window, where the pose maximum falls, and the window's ends.
 
-    NaN everywhere when the run has no settled cycle (the metric is then missing, never
-    replaced by another cycle).
+    NaN everywhere when the run has no settled (or on-trajectory) cycle (the metric is then missing,
+    never replaced by another cycle); a bad argument (ParameterError) is raised.
     """
     try:
-        mask = window_mask(t, window, period, (pose, twist), settle_fraction)
+        mask = window_mask(t, window, period, (pose, twist), settle_fraction, approach)
+    except ParameterError:
+        raise
     except ValueError:
         return dict.fromkeys(("pose_max", "twist_max", "pose_argmax_s", "window_start_s", "window_end_s"), float("nan"))
     return {"pose_max": float(pose[mask].max()), "twist_max": float(twist[mask].max()),
@@ -153,7 +172,8 @@ def simulate_tracking(settings: TrackingSettings) -> SimulationResult:
             arrays[f"{name}_pose_error_{signal}"] = pose
             arrays[f"{name}_twist_error_{signal}"] = twist
             for window in WINDOWS:
-                found = window_maxima(run["t"], pose, twist, window, reference.period_s, settings.settle_fraction)
+                found = window_maxima(run["t"], pose, twist, window, reference.period_s, settings.settle_fraction,
+                                      (run["a_cl"], run["offset"]))
                 for quantity, value in found.items():
                     metrics[f"{name}_{quantity}_{signal}_{window}"] = value
             for quantity, values in (("pose", pose), ("twist", twist)):
@@ -183,8 +203,11 @@ def design_rows(settings: LMISettings) -> tuple[list[dict], dict[str, float]]:
     backed = lmi.bounded_gain(literal_sys, d.backoff_factor * literal.gamma, "literal: backed off", d.margin)
     weighted_opt = lmi.minimum_gamma(weighted_sys, "weighted: min gamma", d.margin, d.p_floor)
     weighted = lmi.bounded_gain(weighted_sys, d.backoff_factor * weighted_opt.gamma, "weighted: backed off", d.margin)
+    # the author's own code (issue 27): the literal min-gamma LMI with the script's floor Y >= eta I, eta = 0.1
+    author = lmi.minimum_gamma(literal_sys, "author's script: min gamma, P >= 0.1 I", d.margin, d.author_p_floor)
     rows = []
-    for design, sys in ((literal, literal_sys), (backed, literal_sys), (weighted_opt, weighted_sys), (weighted, weighted_sys)):
+    for design, sys in ((literal, literal_sys), (backed, literal_sys), (weighted_opt, weighted_sys), (weighted, weighted_sys),
+                        (author, literal_sys)):
         k = -design.gain
         rows.append({
             "formulation": design.name, "gamma (LMI)": design.gamma, "norm (sweep)": design.norm_sweep,
@@ -205,12 +228,14 @@ def design_rows(settings: LMISettings) -> tuple[list[dict], dict[str, float]]:
         "literal_p_min_eigenvalue": float(np.linalg.eigvalsh(literal.p).min()),
         "backed_gamma": backed.gamma, "backed_gain_norm": float(np.linalg.norm(backed.gain, 2)),
         "weighted_gamma": weighted.gamma, "weighted_optimal_gamma": weighted_opt.gamma,
-        "eq_3_20_max_real_eigenvalue": rows[4]["max Re eig"],
-        "eq_3_20_norm_literal": rows[4]["norm (sweep)"],
-        "eq_3_20_over_literal_gamma": rows[4]["norm (sweep)"] / literal.gamma,
-        "eq_3_20_norm_weighted": rows[5]["norm (sweep)"],
+        "eq_3_20_max_real_eigenvalue": rows[5]["max Re eig"],
+        "eq_3_20_norm_literal": rows[5]["norm (sweep)"],
+        "eq_3_20_over_literal_gamma": rows[5]["norm (sweep)"] / literal.gamma,
+        "eq_3_20_norm_weighted": rows[6]["norm (sweep)"],
+        "author_gamma": author.gamma,
     }
-    designs = {"literal_min": literal, "literal_backed": backed, "weighted_min": weighted_opt, "weighted_backed": weighted}
+    designs = {"literal_min": literal, "literal_backed": backed, "weighted_min": weighted_opt, "weighted_backed": weighted,
+               "author_eta": author}
     for key, design in designs.items():
         metrics.update({f"{key}_{name}": value for name, value in gain_entries(-design.gain).items()})
     metrics["literal_dc_bound_ratio"] = dc_bound_ratio(-literal.gain, literal.gamma)
@@ -279,7 +304,7 @@ def simulate_readings(settings: ReadingsSettings) -> SimulationResult:
                     pose, twist = error_norms(run, signal)
                     for window in settings.windows:
                         found = window_maxima(run["t"], pose, twist, window, reference.period_s,
-                                              settings.settle_fraction)
+                                              settings.settle_fraction, (run["a_cl"], run["offset"]))
                         rows.append({"mass_kg": mass, "feedforward": ff, "initial_state": init, "error_signal": signal,
                                      "window": window, "reference": ref_name, "controller": controller,
                                      "pose_max": found["pose_max"], "twist_max": found["twist_max"]})
@@ -377,8 +402,9 @@ def simulate_wheels(settings: WheelSettings) -> SimulationResult:
         direct = simulate_loop(gain, s.reading, s.robot.wheel_distance_m, reference, s.duration_s, s.dt_s)
         pose_w, twist_w = error_norms(wheel_run, "true")
         pose_d, twist_d = error_norms(direct, "true")
-        found_w = window_maxima(t, pose_w, twist_w, s.window, reference.period_s, s.settle_fraction)
-        found_d = window_maxima(t, pose_d, twist_d, s.window, reference.period_s, s.settle_fraction)
+        approach = (direct["a_cl"], direct["offset"])
+        found_w = window_maxima(t, pose_w, twist_w, s.window, reference.period_s, s.settle_fraction, approach)
+        found_d = window_maxima(t, pose_d, twist_d, s.window, reference.period_s, s.settle_fraction, approach)
         arrays[f"{name}_pose_error_wheels"] = pose_w
         arrays[f"{name}_pose_error_direct"] = pose_d
         arrays[f"{name}_odometry_drift"] = np.linalg.norm(sol.y[6:9].T - sol.y[:3].T, axis=1)

@@ -15,6 +15,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from mamp.quaternion import figures
+from mamp.quaternion.author import author_avoidance_from_params, replay_avoidance
 from mamp.quaternion.controller import avoidance_control, avoidance_control_gradient, position_control
 from mamp.quaternion.observations import observations
 from mamp.quaternion.settings import AvoidanceSettings, PortraitSettings, PositionSettings, from_params
@@ -32,6 +33,11 @@ def run_portrait(params: Mapping[str, Any]) -> SimulationResult:
 
 def run_position(params: Mapping[str, Any]) -> SimulationResult:
     return simulate_position(from_params(PositionSettings, params))
+
+
+def run_author_avoidance(params: Mapping[str, Any]) -> SimulationResult:
+    """The author's MATLAB obstacle-avoidance script, replayed (:mod:`mamp.quaternion.author`)."""
+    return replay_avoidance(author_avoidance_from_params(params))
 
 
 def run_avoidance(params: Mapping[str, Any]) -> SimulationResult:
@@ -67,7 +73,8 @@ STUDY = Study(
     title="Position stabilization of a nonholonomic robot with static obstacle avoidance",
     summary=SUMMARY,
     observations=observations,
-    kinds={"portrait": run_portrait, "position": run_position, "avoidance": run_avoidance},
+    kinds={"portrait": run_portrait, "position": run_position, "avoidance": run_avoidance,
+           "author_avoidance": run_author_avoidance},
     figures=(
         FigureSpec("fig_3_13", "The Phase Portrait of the Closed-Loop System when the (a) Negative and (b) "
                    "Positive Controller Gains are Used.", ("portrait_negative", "portrait_positive"), figures.fig_3_13,

@@ -49,6 +49,22 @@ its failure is reported without stopping the check, and a known failure on it is
 ``alternatives: {reading: metric}`` lists other readings of an ambiguous quantity; their
 spread (min, max, the reading nearest the paper value) is shown beside the claim and never
 used to pass: the ``metric`` is the one pre-registered primary reading.
+
+Every known failure says whose it is, ``known_failure.cause`` (:data:`CAUSES`):
+
+- ``dissertation``: a [not-Re] finding. ``route`` (:data:`ROUTES`) says how its evidence test is
+  independent of the failing run (a closed form, another code path, the author's own code, every
+  plausible reading tried); the test carries ``@pytest.mark.evidence(route)`` and never reads the
+  saved runs (``tests/test_registry.py`` checks both);
+- ``reproduction``: ours. ``choice`` (:data:`CHOICES`) names what we chose, and the claim has a repair
+  beside it (``readings`` rows or ``repaired_by``), or ``no_repair`` says why none exists yet;
+- ``undecided``: ``settle`` says what would settle it.
+
+``readings: {name: {metric, note[, known_failure]}}`` runs the claim under another documented reading
+or method as its own judged row ``<id>@<name>`` (:func:`reading_rows`): same statement, kind and band
+(a reading can never change the band), ``reading_of`` the parent. Reading rows gate the check like any
+claim but are not counted in the dissertation's scorecard; they repair a parent whose cause is ours,
+and they show both sides of a self-contradiction of the text.
 """
 
 from __future__ import annotations
@@ -60,7 +76,7 @@ import operator
 import re
 import subprocess
 from collections.abc import Callable, Collection, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -72,6 +88,9 @@ from mamp.repro.config import load_yaml
 from mamp.repro.errors import ClaimError, ResultsError
 from mamp.repro.results import load_metrics
 
+CAUSES = ("dissertation", "reproduction", "undecided")  # whose failure it is (known_failure.cause)
+ROUTES = ("closed_form", "other_code_path", "author_code", "every_reading")  # a [not-Re] finding's independent route
+CHOICES = ("reading", "parameter", "layout", "start", "run_length", "threshold", "solver")  # what of ours fails
 KINDS = ("quantitative", "qualitative", "identity", "target", "not-computational")
 DISSERTATION_KINDS = ("quantitative", "qualitative", "not-computational")  # what the scorecard counts
 PASSING = {"quantitative": "reproduced", "qualitative": "qualitative", "identity": "holds", "target": "met"}
@@ -81,9 +100,13 @@ NOT_IN_TIER = "not-in-tier"  # its study's runs are not in the tier this pipelin
 ALL_STATUSES = (*STATUSES, "holds", "met", "error", NOT_APPLICABLE, NOT_IN_TIER)
 COLUMNS = ("id", "study", "kind", "where", "statement", "paper", "reproduced", "unit", "band", "status", "note",
            "metric", "band_reason", "known_failure", "evidence", "expected", "explained", "machine_dependent",
-           "alternatives", "error", "not_applicable", "repaired_by")
+           "alternatives", "error", "not_applicable", "repaired_by", "cause", "cause_detail", "reading_of")
 REQUIRED = ("id", "study", "where", "statement", "paper", "unit", "kind", "note")
-OPTIONAL = ("metric", "band", "band_reason", "known_failure", "machine_dependent", "alternatives", "repaired_by")
+OPTIONAL = ("metric", "band", "band_reason", "known_failure", "machine_dependent", "alternatives", "repaired_by",
+            "readings")
+KNOWN_FIELDS = ("reason", "evidence", "expected", "cause", "route", "choice", "no_repair", "settle")
+READING_FIELDS = ("metric", "note", "known_failure")
+READING_NAME = re.compile(r"^[a-z0-9_]+$")
 REFERENCE = re.compile(r"\{([A-Za-z0-9_.\-]+):([A-Za-z0-9_.\-]+)\}")
 
 
@@ -181,6 +204,23 @@ class Claim:
     machine_dependent: bool = False  # a measured time: reported, never gating (performance is benchmarked, never timed in tests)
     alternatives: dict[str, str] = field(default_factory=dict)  # other readings: shown, never used to pass
     repaired_by: tuple[str, ...] = ()  # claims of a documented repair (another reading or method) of this literal row
+    cause: str = ""           # whose failure a known failure is (CAUSES)
+    route: str = ""           # cause dissertation: how its evidence is independent of the failing run (ROUTES)
+    choice: str = ""          # cause reproduction: what we chose (CHOICES)
+    no_repair: str = ""       # cause reproduction: why no repair exists yet
+    settle: str = ""          # cause undecided: what would settle it
+    reading_of: str = ""      # a reading row: the claim it runs under another reading or method
+
+    def cause_detail(self) -> str:
+        """The cause's own field in words (route, choice and repair, or what would settle it)."""
+        if self.cause == "dissertation":
+            return f"route: {self.route.replace('_', ' ')}"
+        if self.cause == "reproduction":
+            repair = f"repaired by {', '.join(self.repaired_by)}" if self.repaired_by else f"no repair yet: {self.no_repair}"
+            return f"our {self.choice.replace('_', ' ')}; {repair}"
+        if self.cause == "undecided":
+            return f"would settle it: {self.settle}"
+        return ""
 
     def references(self) -> list[tuple[str, str]]:
         """The ``(scenario, key)`` pairs the metric expression and the alternatives read."""
@@ -203,18 +243,51 @@ def expression_references(expression: str) -> list[tuple[str, str]]:
     return [(scenario, key)]
 
 
-def _known_failure(entry: Mapping[str, Any], claim_id: str) -> tuple[str, str, Band | None]:
+@dataclass(frozen=True)
+class KnownFailure:
+    """A ``known_failure`` entry: why the claim fails, whose failure it is, and where its metric must lie."""
+
+    reason: str = ""
+    evidence: str = ""
+    expected: Band | None = None
+    cause: str = ""
+    route: str = ""
+    choice: str = ""
+    no_repair: str = ""
+    settle: str = ""
+
+
+def _known_failure(entry: Mapping[str, Any], claim_id: str) -> KnownFailure:
     known = entry.get("known_failure") or {}
     if not known:
-        return "", "", None
-    if not isinstance(known, Mapping) or not {"reason", "evidence"} <= set(known) <= {"reason", "evidence", "expected"} \
-            or not known["reason"] or not known["evidence"]:
+        return KnownFailure()
+    if not isinstance(known, Mapping) or not {"reason", "evidence"} <= set(known) or not known["reason"] \
+            or not known["evidence"]:
         raise ClaimError(f"claim {claim_id}: known_failure needs a reason, an evidence (a test) and the expected "
                          f"range of the failing metric, got {known}")
-    if "expected" not in known:  # unpinned: loads, but is never an explained failure (and a registry test fails)
-        return str(known["reason"]), str(known["evidence"]), None
-    expected = parse_band(known["expected"], entry.get("paper"), f"{claim_id} (known_failure.expected)")
-    return str(known["reason"]), str(known["evidence"]), expected
+    unknown = sorted(set(known) - set(KNOWN_FIELDS))
+    if unknown:
+        raise ClaimError(f"claim {claim_id}: known_failure has unknown fields {unknown} (known: {list(KNOWN_FIELDS)})")
+    cause = known.get("cause")
+    if cause not in CAUSES:
+        raise ClaimError(f"claim {claim_id}: known_failure.cause must be one of {CAUSES} (whose failure it is), "
+                         f"got {cause!r}")
+    wanted = {"dissertation": ("route", ROUTES), "reproduction": ("choice", CHOICES), "undecided": ("settle", None)}
+    field_name, allowed = wanted[cause]
+    value = known.get(field_name)
+    if not value or (allowed is not None and value not in allowed):
+        needs = f"one of {allowed}" if allowed else "a sentence"
+        raise ClaimError(f"claim {claim_id}: a known failure with cause {cause} needs {field_name}: {needs}, "
+                         f"got {value!r}")
+    stray = sorted(f for f in ("route", "choice", "no_repair", "settle") if known.get(f) and f != field_name
+                   and not (cause == "reproduction" and f == "no_repair"))
+    if stray:
+        raise ClaimError(f"claim {claim_id}: cause {cause} takes {field_name}, not {stray}")
+    expected = None  # unpinned: loads, but is never an explained failure (and a registry test fails)
+    if "expected" in known:
+        expected = parse_band(known["expected"], entry.get("paper"), f"{claim_id} (known_failure.expected)")
+    return KnownFailure(str(known["reason"]), str(known["evidence"]), expected, cause,
+                        **{f: str(known.get(f) or "") for f in ("route", "choice", "no_repair", "settle")})
 
 
 def _inside(expected: Band, band: Band) -> bool:
@@ -254,18 +327,51 @@ def claim_from_entry(entry: Mapping[str, Any]) -> Claim:
     repaired = entry.get("repaired_by") or []
     if not isinstance(repaired, list) or not all(isinstance(r, str) and r for r in repaired):
         raise ClaimError(f"claim {claim_id}: repaired_by must list claim ids, got {repaired!r}")
-    reason, evidence, expected = _known_failure(entry, claim_id)
-    if expected is not None and _inside(expected, band):
-        raise ClaimError(f"claim {claim_id}: known_failure.expected {expected.text()} lies inside the band "
+    known = _known_failure(entry, claim_id)
+    if known.expected is not None and _inside(known.expected, band):
+        raise ClaimError(f"claim {claim_id}: known_failure.expected {known.expected.text()} lies inside the band "
                              f"{band.text()}: a failure cannot be there")
+    readings = entry.get("readings") or {}
+    if not isinstance(readings, Mapping):
+        raise ClaimError(f"claim {claim_id}: readings must map reading names to {{metric, note}}, got {readings!r}")
+    children = tuple(row.id for row in reading_rows(entry))  # validates each reading
     return Claim(**{k: entry[k] for k in REQUIRED}, metric=entry["metric"], band=band,
-                 band_reason=entry["band_reason"], known_failure=reason, evidence=evidence, expected=expected,
-                 machine_dependent=machine, alternatives=dict(alternatives), repaired_by=tuple(repaired))
+                 band_reason=entry["band_reason"], known_failure=known.reason, evidence=known.evidence,
+                 expected=known.expected, machine_dependent=machine, alternatives=dict(alternatives),
+                 repaired_by=tuple(repaired) + children, cause=known.cause, route=known.route,
+                 choice=known.choice, no_repair=known.no_repair, settle=known.settle)
+
+
+def reading_rows(entry: Mapping[str, Any]) -> list[Claim]:
+    """The judged rows ``<id>@<name>`` of an entry's ``readings``: the parent's statement, kind and band.
+
+    A reading names its metric and a note (what the reading or method is, where it is documented), and
+    may carry its own ``known_failure``; it can change nothing else, so its band is the parent's.
+    """
+    readings = entry.get("readings") or {}
+    rows = []
+    for name, spec in readings.items():
+        where = f"claim {entry.get('id')}, reading {name!r}"
+        if not isinstance(name, str) or not READING_NAME.match(name):
+            raise ClaimError(f"{where}: a reading's name is lower case letters, digits and _")
+        if not isinstance(spec, Mapping) or not spec.get("metric") or not spec.get("note"):
+            raise ClaimError(f"{where}: a reading needs a metric and a note, got {spec!r}")
+        unknown = sorted(set(spec) - set(READING_FIELDS))
+        if unknown:
+            raise ClaimError(f"{where}: unknown fields {unknown} (a reading takes {list(READING_FIELDS)}; "
+                             "its band is the claim's)")
+        child = {k: v for k, v in entry.items() if k not in ("readings", "known_failure", "repaired_by",
+                                                                "alternatives")}
+        child.update(id=f"{entry['id']}@{name}", metric=spec["metric"], note=spec["note"])
+        if spec.get("known_failure"):
+            child["known_failure"] = spec["known_failure"]
+        rows.append(replace(claim_from_entry(child), reading_of=str(entry["id"])))
+    return rows
 
 
 def load_claims(path: Path | None = None) -> list[Claim]:
     entries = load_yaml(path or paths.claims_file()) or []
-    claims = [claim_from_entry(entry) for entry in entries]
+    claims = [claim for entry in entries for claim in (claim_from_entry(entry), *reading_rows(entry))]
     ids = [claim.id for claim in claims]
     duplicates = sorted({i for i in ids if ids.count(i) > 1})
     if duplicates:
@@ -409,7 +515,8 @@ def evaluate(claim: Claim, lookup: MetricLookup, applies: Applicability | None =
         "band_reason": claim.band_reason, "known_failure": claim.known_failure, "evidence": claim.evidence,
         "expected": claim.expected.text() if claim.expected else "", "explained": False,
         "machine_dependent": claim.machine_dependent, "alternatives": "", "error": "", "not_applicable": "",
-        "repaired_by": ", ".join(claim.repaired_by),
+        "repaired_by": ", ".join(claim.repaired_by), "cause": claim.cause, "cause_detail": claim.cause_detail(),
+        "reading_of": claim.reading_of,
     }
     if claim.kind == "not-computational":
         return {**row, "reproduced": "", "status": "not-computational"}
@@ -475,41 +582,82 @@ def _kind(table: pd.DataFrame) -> pd.Series:
     return table["kind"] if "kind" in table else pd.Series("quantitative", index=table.index)
 
 
+def _reading_row(table: pd.DataFrame) -> pd.Series:
+    if "reading_of" not in table:
+        return pd.Series(False, index=table.index)
+    return table["reading_of"].fillna("").astype(str) != ""
+
+
 def dissertation_claims(table: pd.DataFrame) -> pd.DataFrame:
-    """Rows that are the dissertation's own values and statements (what the scorecard counts)."""
-    return table[_kind(table).isin(DISSERTATION_KINDS)]
+    """Rows that are the dissertation's own values and statements (what the scorecard counts); reading rows
+    (``<id>@<reading>``) are shown beside their claim, never counted."""
+    return table[_kind(table).isin(DISSERTATION_KINDS) & ~_reading_row(table)]
 
 
 def claims_of_kind(table: pd.DataFrame, kind: str) -> pd.DataFrame:
-    return table[_kind(table) == kind]
+    return table[(_kind(table) == kind) & ~_reading_row(table)]
+
+
+def reading_claims(table: pd.DataFrame) -> pd.DataFrame:
+    """The reading rows: claims run under another documented reading or method (repairs, and both sides of a
+    self-contradiction of the text)."""
+    return table[_reading_row(table)]
+
+
+FAILURE_LABELS = tuple(f"failed ({cause})" for cause in CAUSES)  # explained failures, by whose they are
+MACHINE_LABEL = "failed (machine-dependent)"
+
+
+def _cause(table: pd.DataFrame) -> pd.Series:
+    if "cause" not in table:
+        return pd.Series("", index=table.index)
+    return table["cause"].fillna("").astype(str)
 
 
 def scorecard_label(table: pd.DataFrame) -> pd.Series:
-    """Status, with failures split into explained (pinned), machine-dependent, or neither."""
+    """Status, with failures split by cause: explained (pinned) failures by whose they are (``failed
+    (dissertation)``, ``failed (reproduction)``, ``failed (undecided)``), measured times ``failed
+    (machine-dependent)``; plain ``failed`` is a failure nobody has explained (it stops the check)."""
     failed = table["status"] == "failed"
-    labels = table["status"].where(~(failed & _flag(table, "explained")), "failed (explained)")
-    return labels.where(~(failed & _flag(table, "machine_dependent")), "failed (machine-dependent)")
+    explained = failed & _flag(table, "explained") & (_cause(table) != "")
+    labels = table["status"].where(~explained, "failed (" + _cause(table) + ")")
+    return labels.where(~(failed & _flag(table, "machine_dependent")), MACHINE_LABEL)
 
 
-def status_counts(table: pd.DataFrame) -> pd.DataFrame:
-    """Dissertation claims by study and status (the report's scorecard); identities and targets are not counted."""
-    claims = dissertation_claims(table)
-    columns = [*STATUSES[:3], "failed (explained)", "failed (machine-dependent)", STATUSES[3], "error",
-               NOT_APPLICABLE, NOT_IN_TIER]
-    counts = pd.crosstab(claims["study"], scorecard_label(claims)).reindex(columns=columns, fill_value=0)
-    counts = counts.drop(columns=[c for c in ("error", NOT_APPLICABLE, NOT_IN_TIER) if not counts[c].any()])
+def _counts(rows: pd.DataFrame, columns: list[str], optional: tuple[str, ...]) -> pd.DataFrame:
+    counts = pd.crosstab(rows["study"], scorecard_label(rows)).reindex(columns=columns, fill_value=0)
+    counts = counts.drop(columns=[c for c in optional if not counts[c].any()])
     counts.loc["all"] = counts.sum()
     return counts
 
 
+def status_counts(table: pd.DataFrame) -> pd.DataFrame:
+    """Dissertation claims by study and status, failures by cause (the report's scorecard); identities, targets
+    and reading rows are not counted."""
+    columns = [*STATUSES[:3], *FAILURE_LABELS, MACHINE_LABEL, STATUSES[3], "error", NOT_APPLICABLE, NOT_IN_TIER]
+    return _counts(dissertation_claims(table), columns, ("error", NOT_APPLICABLE, NOT_IN_TIER))
+
+
 def kind_counts(table: pd.DataFrame, kind: str) -> pd.DataFrame:
     """Identities or targets by study and status."""
-    rows = claims_of_kind(table, kind)
-    columns = [PASSING[kind], "failed", "failed (explained)", "failed (machine-dependent)", "error", NOT_APPLICABLE,
-               NOT_IN_TIER]
-    counts = pd.crosstab(rows["study"], scorecard_label(rows)).reindex(columns=columns, fill_value=0)
-    counts = counts.drop(columns=[c for c in (NOT_APPLICABLE, NOT_IN_TIER) if not counts[c].any()])
-    counts.loc["all"] = counts.sum()
+    columns = [PASSING[kind], "failed", *FAILURE_LABELS, MACHINE_LABEL, "error", NOT_APPLICABLE, NOT_IN_TIER]
+    return _counts(claims_of_kind(table, kind), columns, (NOT_APPLICABLE, NOT_IN_TIER))
+
+
+def reading_counts(table: pd.DataFrame) -> pd.DataFrame:
+    """Reading rows by study and status (every kind's passing status in one column, ``holds``)."""
+    rows = reading_claims(table).copy()
+    rows["status"] = rows["status"].where(~rows["status"].isin(list(PASSING.values())), "passes")
+    columns = ["passes", "failed", *FAILURE_LABELS, MACHINE_LABEL, "error", NOT_APPLICABLE, NOT_IN_TIER]
+    return _counts(rows, columns, ("error", NOT_APPLICABLE, NOT_IN_TIER))
+
+
+def cause_counts(table: pd.DataFrame) -> dict[str, int]:
+    """How many claims fail, by cause (``unexplained`` for failures no one has explained; measured times apart)."""
+    labels = scorecard_label(table[table["status"] == "failed"])
+    counts = {cause: int((labels == f"failed ({cause})").sum()) for cause in CAUSES}
+    counts["machine-dependent"] = int((labels == MACHINE_LABEL).sum())
+    counts["unexplained"] = int((labels == "failed").sum())
     return counts
 
 

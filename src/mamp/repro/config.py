@@ -8,11 +8,12 @@ before anything runs, whichever way the pipeline is started.
 from __future__ import annotations
 
 import copy
+import difflib
 import hashlib
 import json
 import math
 import re
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -132,15 +133,26 @@ def validate_scenario(study: str, scenario: str, params: Mapping[str, Any],
         raise ConfigError(f"{study}/{scenario}: parameters do not match the schema:\n  " + "\n  ".join(errors))
 
 
+def config_studies(config: Mapping[str, Any]) -> list[str]:
+    """The studies of a config: its top-level entries that have scenarios (not ``tier``, ``campaigns``, ...)."""
+    return sorted(k for k, v in config.items() if isinstance(v, Mapping) and "scenarios" in v)
+
+
+def did_you_mean(name: str, known: Iterable[str]) -> str:
+    """``" (did you mean 'x'?)"`` for the closest known name, or ``""``."""
+    close = difflib.get_close_matches(name, list(known), n=1)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
 def scenario_params(config: Mapping[str, Any], study: str, scenario: str) -> dict[str, Any]:
     """A deep copy of ``config[study]['scenarios'][scenario]``, with a clear error if absent."""
-    if study not in config:
-        raise ConfigError(f"unknown study {study!r}; the config has {sorted(config)}")
+    studies = config_studies(config)
+    if study not in studies:
+        raise ConfigError(f"unknown study {study!r}{did_you_mean(study, studies)}; the studies are {studies}")
     scenarios = config[study].get("scenarios", {})
     if scenario not in scenarios:
-        raise ConfigError(
-            f"unknown scenario {scenario!r} of study {study!r}; known: {sorted(scenarios)}"
-        )
+        raise ConfigError(f"unknown scenario {scenario!r} of study {study!r}{did_you_mean(scenario, scenarios)}; "
+                          f"known: {sorted(scenarios)}")
     return copy.deepcopy(scenarios[scenario])
 
 

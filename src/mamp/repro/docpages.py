@@ -137,16 +137,22 @@ def claims_section(claims: Sequence[Mapping[str, Any]]) -> str:
     failures = [c for c in claims if c.get("known_failure")]
     if failures:
         lines.append("\n### Known failures\n\nStatements the project has shown not to hold as read; each stays "
-                     "failed and names the test that demonstrates why.\n")
-        lines += [f"- {code(c['id'])}: {cell(c['known_failure'].get('reason', ''))} *Evidence:* "
+                     "failed, says whose failure it is ([causes](../architecture.md#known-failures-and-whose-they-are)) "
+                     "and names the test that demonstrates why.\n")
+        lines += [f"- {code(c['id'])} (*cause:* {cell(c['known_failure'].get('cause', ''))}): "
+                  f"{cell(c['known_failure'].get('reason', ''))} *Evidence:* "
                   f"{code(c['known_failure'].get('evidence', ''))}; *expected:* "
                   f"{cell(band_text(c['known_failure'].get('expected')))}."
                   for c in failures]
-    repaired = [c for c in claims if c.get("repaired_by")]
+    repaired = [c for c in claims if c.get("repaired_by") or c.get("readings")]
     if repaired:
-        lines.append("\n### Repairs\n\nWhere a failure is the project's own (a solver, a discretization, a chosen "
-                     "parameter), a documented alternative method stands beside the literal row.\n")
-        lines += [f"- {code(c['id'])} is repaired by " + ", ".join(code(r) for r in c["repaired_by"]) + "."
+        lines.append("\n### Repairs and reading rows\n\nWhere a failure is the project's own (a reading, a solver, a "
+                     "discretization, a chosen parameter), a documented alternative stands beside the literal row; a "
+                     "reading row `<id>@<name>` is the claim under another reading or method, judged with its band.\n")
+        lines += [f"- {code(c['id'])}: " + ", ".join(
+                      [code(r) for r in c.get("repaired_by") or []]
+                      + [f"{code(c['id'] + '@' + name)} ({cell(spec.get('note', ''))})"
+                         for name, spec in (c.get("readings") or {}).items()]) + "."
                   for c in repaired]
     return "\n".join(lines) + "\n"
 

@@ -23,13 +23,16 @@ from mamp.repro.claims import (
     expression_references,
     format_value,
     kind_counts,
+    reading_claims,
+    scorecard_label,
     status_counts,
 )
 from mamp.repro.config import load_yaml
 from mamp.repro.study import FigureSpec, Study
 
 STATUS_COLOURS = {"reproduced": "#d9f2d9", "qualitative": "#fff3c4", "failed": "#f8d0d0",
-                  "failed (explained)": "#f3c6e0", "failed (machine-dependent)": "#dcd0f0",
+                  "failed (dissertation)": "#f3c6e0", "failed (reproduction)": "#fbe3c8",
+                  "failed (undecided)": "#f6dcc4", "failed (machine-dependent)": "#dcd0f0", "passes": "#d9f2d9",
                   "not-computational": "#e4e4e4", "holds": "#d9ecf2", "met": "#d9ecf2", "error": "#ff9c9c",
                   "not-applicable": "#cfd8dc",  # a run with other parameters than registered, or none
                   "not-in-tier": "#f4f4f4"}  # its study is not in the tier the pipeline built
@@ -56,6 +59,8 @@ def toc_html(studies: Sequence[Study], extra_figures: Sequence[str] = (), left_o
         figures = "".join(f"<li><a href='#{anchor('fig', name)}'>{html.escape(name)}</a></li>" for name in extra_figures)
         items.append(f"<li><a href='#campaigns'>Robustness campaigns</a><ul class='toc-figures'>{figures}</ul></li>")
     items.append("<li><a href='#sensitivity'>Sensitivity to the machine</a></li>")
+    items.append("<li><a href='#findings'>Failures by cause: [not-Re] findings</a>, <a href='#ours'>ours</a>, "
+                 "<a href='#undecided'>undecided</a></li>")
     items.append("<li><a href='#errata'>Errata: ambiguities and the readings chosen</a></li>")
     return f"<nav id='toc'><h2>Contents</h2><ul>{''.join(items)}</ul></nav>"
 
@@ -98,20 +103,20 @@ def kind_counts_html(table: pd.DataFrame, kind: str) -> str:
 
 
 def _status_cell(row: pd.Series, statuses: dict[str, str] | None = None) -> str:
-    label = row["status"]
-    if label == "failed" and str(row.get("explained", "")) == "True":
-        label = "failed (explained)"
-    elif label == "failed" and str(row.get("machine_dependent", "")) == "True":
-        label = "failed (machine-dependent)"
+    label = scorecard_label(pd.DataFrame([row])).iloc[0]
     notes = []
     if str(row.get("known_failure", "")):
-        notes.append(f"<b>explained:</b> {html.escape(str(row['known_failure']))} (evidence: "
-                     f"<code>{html.escape(str(row['evidence']))}</code>; expected {html.escape(str(row['expected']))})")
+        cause = str(row.get("cause", ""))
+        whose = {"dissertation": "[not-Re] finding", "reproduction": "ours", "undecided": "undecided"}.get(cause, cause)
+        notes.append(f"<b>cause: {html.escape(whose)}</b> ({html.escape(str(row.get('cause_detail', '')))}). "
+                     f"{html.escape(str(row['known_failure']))} (evidence: <code>{html.escape(str(row['evidence']))}"
+                     f"</code>; expected {html.escape(str(row['expected']))})")
     repaired = [r.strip() for r in str(row.get("repaired_by", "") or "").split(",") if r.strip()]
     if repaired:
         listed = ", ".join(f"<code>{html.escape(r)}</code> ({html.escape((statuses or {}).get(r, '?'))})"
                            for r in repaired)
-        notes.append(f"<b>repaired by:</b> {listed}")
+        notes.append(f"<b>{'repaired by' if str(row.get('cause', '')) == 'reproduction' else 'other readings'}:</b> "
+                     f"{listed}")
     if str(row.get("error", "")):
         notes.append(f"<b>error:</b> {html.escape(str(row['error']))}")
     if str(row.get("not_applicable", "")):
@@ -136,7 +141,7 @@ def claims_html(table: pd.DataFrame, study: str, commits: dict[str, tuple[str, s
             pass
         alternatives = str(row.get("alternatives", ""))
         spread = f"<br><small><i>other readings:</i> {html.escape(alternatives)}</small>" if alternatives else ""
-        commit, date = commits.get(row["id"], ("", ""))
+        commit, date = commits.get(row["id"]) or commits.get(str(row.get("reading_of", "")), ("", ""))
         written = f"<br><small>band written in <code>{commit}</code> {date}</small>" if commit else ""
         shown = claim_figures(str(row.get("metric", "")), figures)
         links = ("<br><small>figure: " + ", ".join(f"<a class='claim-figure' href='#{anchor('fig', name)}'>"
@@ -161,7 +166,10 @@ def study_claims_html(table: pd.DataFrame, study: str, figures: Sequence[FigureS
     commits = band_commits()
     parts = [("Claims of the dissertation", dissertation_claims(table)),
              ("Identities of the implementation (sanity checks, not reproductions)", claims_of_kind(table, "identity")),
-             ("Project targets (beyond the dissertation; not in the scorecard)", claims_of_kind(table, "target"))]
+             ("Project targets (beyond the dissertation; not in the scorecard)", claims_of_kind(table, "target")),
+             ("Readings and repairs (a claim under another documented reading or method, <code>&lt;claim&gt;@"
+              "&lt;reading&gt;</code>: judged with the claim's own band, shown beside it, not in the scorecard)",
+              reading_claims(table))]
     return "".join(f"<h4>{title}</h4>" + claims_html(rows, study, commits, figures)
                    for title, rows in parts if (rows["study"] == study).any() or title.startswith("Claims"))
 
@@ -223,6 +231,35 @@ def table_html(name: str, root: Path | None = None) -> str:
     return pd.read_csv(path).to_html(index=False, float_format=lambda v: f"{v:.4g}", classes="data")
 
 
+def findings_html(table: pd.DataFrame) -> str:
+    """The failures by whose they are: the dissertation's ([not-Re] findings, each with its independent evidence),
+    then this project's open work (failures of ours with their repairs, and undecided ones with what would
+    settle them). Reading rows are listed with their claims' cause."""
+    failed = table[(table["status"] == "failed") & (table["known_failure"].astype(str) != "")]
+    statuses = dict(zip(table["id"], table["status"]))
+    parts = []
+    titles = {"dissertation": ("findings", "[not-Re] findings: the dissertation's statement does not hold under "
+                               "any reasonable reading, shown by a route independent of the failing run"),
+              "reproduction": ("ours", "Open work of this project: failures whose cause is a choice of ours "
+                               "(each with its repair beside it)"),
+              "undecided": ("undecided", "Open work of this project: failures whose cause is undecided "
+                            "(with what would settle it)")}
+    for cause, (ident, title) in titles.items():
+        rows = failed[failed["cause"].astype(str) == cause]
+        items = []
+        for _, row in rows.iterrows():
+            repaired = [r.strip() for r in str(row.get("repaired_by", "") or "").split(",") if r.strip()]
+            repair = ("; beside it: " + ", ".join(f"<code>{html.escape(r)}</code> {html.escape(statuses.get(r, '?'))}"
+                                                  for r in repaired)) if repaired else ""
+            items.append(f"<li><code>{html.escape(row['id'])}</code> ({html.escape(row['where'])}): paper "
+                         f"{html.escape(str(row['paper']))}, reproduced {html.escape(_shown(row['reproduced']))}; "
+                         f"{html.escape(str(row.get('cause_detail', '')))}; evidence "
+                         f"<code>{html.escape(str(row['evidence']))}</code>{repair}</li>")
+        body = f"<ul>{''.join(items)}</ul>" if items else "<p>None.</p>"
+        parts.append(f"<h3 id='{ident}'>{html.escape(title)} ({len(items)})</h3>{body}")
+    return "".join(parts)
+
+
 def errata_html(root: Path | None = None) -> str:
     entries = load_yaml(paths.errata_file(root)) or []
     rows = "".join(
@@ -244,6 +281,7 @@ figure { margin: 1em 0 2em 0; } figcaption { font-size: 0.9em; color: #333; }
 
 
 TIER_VARIABLE = "MAMP_TIER"  # the tier the pipeline built, for paper/report.py (its kernel inherits it)
+REPORT_TITLE = "mamp: results report of the dissertation's reproduction"  # the HTML <title>
 
 
 def render_report(timeout: int = 600, root: Path | None = None, tier: str = "all") -> Path:
@@ -259,6 +297,7 @@ def render_report(timeout: int = 600, root: Path | None = None, tier: str = "all
     root = root or paths.project_root()
     notebook = jupytext.read(paths.paper_dir(root) / "report.py")
     notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    notebook.metadata["title"] = REPORT_TITLE
     previous = os.environ.get(TIER_VARIABLE)
     os.environ[TIER_VARIABLE] = tier
     try:
@@ -270,7 +309,7 @@ def render_report(timeout: int = 600, root: Path | None = None, tier: str = "all
         else:
             os.environ[TIER_VARIABLE] = previous
     exporter = HTMLExporter(exclude_input=True, exclude_input_prompt=True, exclude_output_prompt=True)
-    body, _ = exporter.from_notebook_node(nbformat.from_dict(notebook))
+    body, _ = exporter.from_notebook_node(nbformat.from_dict(notebook), resources={"metadata": {"name": REPORT_TITLE}})
     out = paths.paper_dir(root) / "report.html"
     out.write_text(body)
     return out

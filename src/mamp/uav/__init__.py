@@ -18,6 +18,7 @@ from typing import Any
 from mamp.repro.results import SimulationResult
 from mamp.repro.study import FigureSpec, Study, TableSpec
 from mamp.uav import figures
+from mamp.uav.author import author_from_params, replay
 from mamp.uav.model import GroundTarget, control, lyapunov, lyapunov_rate, potential, potential_gradient_sum
 from mamp.uav.observations import observations
 from mamp.uav.settings import Gains, sweep_from_params, tracking_from_params
@@ -33,6 +34,11 @@ def run_tracking(params: Mapping[str, Any]) -> SimulationResult:
 
 def run_failure_sweep(params: Mapping[str, Any]) -> SimulationResult:
     return simulate_failure_sweep(sweep_from_params(params))
+
+
+def run_author_replay(params: Mapping[str, Any]) -> SimulationResult:
+    """The author's published tracking script, replayed without ROS (:mod:`mamp.uav.author`)."""
+    return replay(author_from_params(params))
 
 
 SUMMARY = (
@@ -74,7 +80,7 @@ STUDY = Study(
     title="Velocity tracking of a ground target by multiple UAVs with collision avoidance",
     summary=SUMMARY,
     observations=observations,
-    kinds={"tracking": run_tracking, "failure_sweep": run_failure_sweep},
+    kinds={"tracking": run_tracking, "failure_sweep": run_failure_sweep, "author_replay": run_author_replay},
     figures=(
         FigureSpec("fig_3_56", "Robot Trajectories During a MATLAB Simulation of Scenario 1.", ("matlab_1",),
                    figures.fig_3_56, note="Gains, start positions and the target's plan are chosen (errata). " + START),

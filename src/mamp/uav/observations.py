@@ -10,7 +10,8 @@ from mamp.repro.results import load_metrics
 def observations(results_dir: Path) -> str:
     base = results_dir / "uav"
     m = {name: load_metrics(base / name) for name in ("matlab_1", "matlab_2", "gazebo_1", "gazebo_2",
-                                                      "script_circle", "failure_sweep")}
+                                                      "script_circle", "failure_sweep", "author_five_fail_one",
+                                                      "author_five_real_time")}
     lines = ["", "**Observations beyond the claims.**", ""]
     for name in ("matlab_1", "matlab_2", "gazebo_1", "gazebo_2"):
         r = m[name]
@@ -31,6 +32,18 @@ def observations(results_dir: Path) -> str:
         f"without the mass) is *not* monotone: it rises by {100 * s['H_printed_max_increase_rel']:.0f} % of H(t0) "
         f"between samples, while the mass-weighted H falls as Eq. 3.123 says (largest rise "
         f"{s['H_max_increase_rel']:.1e}). The dissertation's 'm = 1 without loss of generality' hides this.",
+    ]
+    a, r = m["author_five_fail_one"], m["author_five_real_time"]
+    lines += [
+        f"- The author's five-UAV script, replayed without ROS (issue 27, `author_five_fail_one`): it integrates its own "
+        f"unit-mass model (x' += u dt) while the feedforward uses m = 0.05, drops only the first pair farther than "
+        f"sqrt(p) from the potential, and sleeps 0.5 s of wall time per 0.05-s model step, so in its 50 s of wall time "
+        f"the model covers {a['model_time_s']:.2f} s while the ground robot drives on: the centroid ends "
+        f"{a['centroid_lag_final_m']:.3f} m from the target (closest pair {a['min_pair_distance_m']:.3f} m). Paced in "
+        f"real time (`author_five_real_time`) the same loop keeps a steady lag of {r['centroid_lag_last_period_max_m']:.4f} m "
+        f"(the closed form of its discrete loop: {r['centroid_lag_closed_form_m']:.4f} m), against under 1 mm for the "
+        "model of Eq. 3.114 (x' += u / m dt). As published, the script calls `update_params` before defining it and has "
+        "no failure logic: no UAV fails in it.",
     ]
     w = m["failure_sweep"]
     lines += [
