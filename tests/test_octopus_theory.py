@@ -69,9 +69,9 @@ def distance_to_curve(name: str, samples: np.ndarray, grid: int = 4001, iteratio
     return np.sqrt(f((lo + hi) / 2))
 
 
-def path_rms_distance(name: str, path: np.ndarray, piece: float = 0.002) -> float:
-    """RMS over arc length of the distance of a polyline to the curve: every edge cut into pieces of at
-    most ``piece`` metres, the squared distance at each piece's midpoint weighted by its length."""
+def path_rms(path: np.ndarray, distance, piece: float = 0.002) -> float:
+    """RMS over arc length of ``distance`` along a polyline path: every edge cut into pieces of at most
+    ``piece`` metres, the squared distance at each piece's midpoint weighted by its length."""
     mids, weights = [], []
     for a, b in zip(path[:-1], path[1:]):
         length = float(np.linalg.norm(b - a))
@@ -82,8 +82,13 @@ def path_rms_distance(name: str, path: np.ndarray, piece: float = 0.002) -> floa
         mids.append(a + u[:, None] * (b - a))
         weights.append(np.full(k, length / k))
     mids, weights = np.vstack(mids), np.concatenate(weights)
-    d = distance_to_curve(name, mids)
+    d = distance(mids)
     return float(np.sqrt(np.sum(weights * d**2) / np.sum(weights)))
+
+
+def path_rms_distance(name: str, path: np.ndarray, piece: float = 0.002) -> float:
+    """RMS over arc length of the distance of a polyline path to the curve ``name``."""
+    return path_rms(path, lambda points: distance_to_curve(name, points), piece)
 
 
 def chord_path(name: str, m: int = M, gamma: float = GAMMA) -> np.ndarray:
@@ -261,18 +266,7 @@ def distance_to_polyline_exact(samples: np.ndarray, vertices: np.ndarray) -> np.
 
 def path_rms_distance_polyline(path: np.ndarray, vertices: np.ndarray, piece: float = 0.002) -> float:
     """RMS over arc length of the distance of a polyline path to the polyline through ``vertices`` [m]."""
-    mids, weights = [], []
-    for a, b in zip(path[:-1], path[1:]):
-        length = float(np.linalg.norm(b - a))
-        if length == 0.0:
-            continue
-        k = int(np.ceil(length / piece))
-        u = (np.arange(k) + 0.5) / k
-        mids.append(a + u[:, None] * (b - a))
-        weights.append(np.full(k, length / k))
-    mids, weights = np.vstack(mids), np.concatenate(weights)
-    d = distance_to_polyline_exact(mids, vertices)
-    return float(np.sqrt(np.sum(weights * d**2) / np.sum(weights)))
+    return path_rms(path, lambda points: distance_to_polyline_exact(points, vertices), piece)
 
 
 @pytest.mark.parametrize("name, polyline_percent, curve_percent", [

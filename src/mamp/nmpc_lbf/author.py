@@ -64,7 +64,7 @@ from mamp.nmpc.ocp import EULER_UNICYCLE, TerminalCost
 from mamp.nmpc.solver import GUESSES, ON_FAILURE
 from mamp.nmpc_lbf.simulation import circles_seen_by, clearance_between_samples, clearances
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
-from mamp.repro.params import from_params, weight_diagonal
+from mamp.repro.params import from_params, moving_obstacles, start_and_goal_poses, weight_diagonal
 from mamp.repro.results import SimulationResult
 from mamp.robots.lidar import LidarSpec
 from mamp.robots.lidar import scan as lidar_scan
@@ -75,12 +75,6 @@ STATE_DELAYS = ("previous", "current")
 HEADINGS = ("arcsin", "continuous")
 HESSIANS = ("exact", "limited-memory")
 
-
-def _poses(name: str, value: Any) -> tuple[tuple[float, float, float], ...]:
-    array = np.asarray(value, dtype=float)
-    if array.ndim != 2 or array.shape[1] != 3 or len(array) < 1 or not np.all(np.isfinite(array)):
-        raise ParameterError(f"{name} must be a list of finite [x, y, theta] poses, got shape {array.shape}")
-    return tuple(tuple(float(v) for v in row) for row in array)
 
 
 @dataclass(frozen=True)
@@ -134,15 +128,10 @@ class AuthorLbfSettings:
     delta_m: float                   # delta of Eq. 3.101 for the error against the text's field (0.2)
 
     def __post_init__(self) -> None:
-        starts, goals = _poses("starts", self.starts), _poses("goals", self.goals)
-        if len(starts) != len(goals):
-            raise ParameterError(f"starts and goals need one pose per robot, got {len(starts)} and {len(goals)}")
+        starts, goals = start_and_goal_poses(self.starts, self.goals)
         object.__setattr__(self, "starts", starts)
         object.__setattr__(self, "goals", goals)
-        obstacles = np.asarray(self.obstacles, dtype=float).reshape(-1, 5) if len(self.obstacles) else np.zeros((0, 5))
-        if not np.all(np.isfinite(obstacles)) or np.any(obstacles[:, 2] <= 0):
-            raise ParameterError("obstacles must be finite [x, y, r, vx, vy] rows with r > 0")
-        object.__setattr__(self, "obstacles", tuple(tuple(float(v) for v in row) for row in obstacles))
+        object.__setattr__(self, "obstacles", moving_obstacles(self.obstacles))
         for name in ("robot_radius_m", "ts_s", "beta", "v_max_mps", "w_max_radps", "xy_bound_m", "theta_bound_rad",
                      "lidar_range_m", "margin_m", "learning_rate", "adam_epsilon", "stop_tolerance",
                      "goal_tolerance_m", "max_duration_s", "delta_m"):

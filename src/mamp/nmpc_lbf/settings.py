@@ -17,17 +17,11 @@ import numpy as np
 from mamp.nmpc.barriers import FORMS, check_beta
 from mamp.nmpc.learned import DTYPES, LABELS, SAMPLINGS, MlpLayout, SamplingSpec
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
-from mamp.repro.params import from_params, weight_diagonal
+from mamp.repro.params import from_params, moving_obstacles, start_and_goal_poses, weight_diagonal
 from mamp.robots.lidar import LidarSpec
 
 PLANTS = ("exact", "rk4")
 
-
-def _poses(name: str, value: Any) -> tuple[tuple[float, float, float], ...]:
-    array = np.asarray(value, dtype=float)
-    if array.ndim != 2 or array.shape[1] != 3 or array.shape[0] < 1 or not np.all(np.isfinite(array)):
-        raise ParameterError(f"{name} must be a list of finite [x, y, theta] poses, got shape {array.shape}")
-    return tuple(tuple(float(v) for v in row) for row in array)
 
 
 @dataclass(frozen=True)
@@ -74,15 +68,10 @@ class LbfSettings:
     baseline: bool                   # also run the NMPC with the true barrier of the known obstacles
 
     def __post_init__(self) -> None:
-        starts, goals = _poses("starts", self.starts), _poses("goals", self.goals)
-        if len(starts) != len(goals):
-            raise ParameterError(f"starts and goals need one pose per robot, got {len(starts)} and {len(goals)}")
+        starts, goals = start_and_goal_poses(self.starts, self.goals)
         object.__setattr__(self, "starts", starts)
         object.__setattr__(self, "goals", goals)
-        obstacles = np.asarray(self.obstacles, dtype=float).reshape(-1, 5) if len(self.obstacles) else np.zeros((0, 5))
-        if not np.all(np.isfinite(obstacles)) or np.any(obstacles[:, 2] <= 0):
-            raise ParameterError("obstacles must be finite [x, y, r, vx, vy] rows with r > 0")
-        object.__setattr__(self, "obstacles", tuple(tuple(float(v) for v in row) for row in obstacles))
+        object.__setattr__(self, "obstacles", moving_obstacles(self.obstacles))
         require_positive("ts_s", self.ts_s)
         require_int_at_least("horizon", self.horizon, 1)
         if self.cbc_steps is not None:

@@ -15,18 +15,12 @@ from typing import Any
 import numpy as np
 
 from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
-from mamp.repro.params import from_params, weight_diagonal
+from mamp.repro.params import from_params, start_and_goal_poses, weight_diagonal
 
 SOLVERS = ("reference", "tuned", "rti", "sqp2")   # IPOPT (Algorithm 1), tuned IPOPT, RTI-HPIPM, 2 SQP steps
 PLANTS = ("exact", "rk4")
 PREDICTIONS = ("euler", "exact")
 
-
-def _poses(name: str, value: Any) -> tuple[tuple[float, float, float], ...]:
-    array = np.asarray(value, dtype=float)
-    if array.ndim != 2 or array.shape[1] != 3 or array.shape[0] < 1:
-        raise ParameterError(f"{name} must be a list of [x, y, theta] poses, got shape {array.shape}")
-    return tuple(tuple(float(v) for v in row) for row in array)
 
 
 @dataclass(frozen=True)
@@ -59,9 +53,7 @@ class PoseSettings:
     d_min_margin_m: float = 0.0      # the NLP keeps measured positions d_min + margin apart (noise tightening)
 
     def __post_init__(self) -> None:
-        starts, goals = _poses("starts", self.starts), _poses("goals", self.goals)
-        if len(starts) != len(goals):
-            raise ParameterError(f"starts and goals need one pose per robot, got {len(starts)} and {len(goals)}")
+        starts, goals = start_and_goal_poses(self.starts, self.goals)
         object.__setattr__(self, "starts", starts)
         object.__setattr__(self, "goals", goals)
         require_positive("ts_s", self.ts_s)

@@ -216,22 +216,25 @@ def design_rows(settings: LMISettings) -> tuple[list[dict], dict[str, float]]:
             "K phi,phi": k[2, 2], "K phi,phi'": k[2, 5], "solver status": design.status,
         })
     eq320 = settings.gains.eq_3_20()
-    for label, sys, optimum in (("Eq. 3.20 in the literal channels", literal_sys, literal.gamma),
-                                ("Eq. 3.20 in the weighted channels", weighted_sys, weighted_opt.gamma)):
+    eq320_rows = {}
+    for channels, label, sys, optimum in (("literal", "Eq. 3.20 in the literal channels", literal_sys, literal.gamma),
+                                          ("weighted", "Eq. 3.20 in the weighted channels", weighted_sys, weighted_opt.gamma)):
         eig, sweep, ham = lmi.gain_norm_of(sys, -eq320)
-        rows.append({"formulation": label, "gamma (LMI)": optimum, "norm (sweep)": sweep, "norm (Hamiltonian)": ham,
-                     "max Re eig": eig, "||K||": float(np.linalg.norm(eq320, 2)), "K x,x": eq320[0, 0],
-                     "K x,x'": eq320[0, 3], "K phi,phi": eq320[2, 2], "K phi,phi'": eq320[2, 5],
-                     "solver status": "(given gain)"})
+        eq320_rows[channels] = {
+            "formulation": label, "gamma (LMI)": optimum, "norm (sweep)": sweep, "norm (Hamiltonian)": ham,
+            "max Re eig": eig, "||K||": float(np.linalg.norm(eq320, 2)), "K x,x": eq320[0, 0],
+            "K x,x'": eq320[0, 3], "K phi,phi": eq320[2, 2], "K phi,phi'": eq320[2, 5],
+            "solver status": "(given gain)"}
+    rows.extend(eq320_rows.values())
     metrics = {
         "literal_gamma": literal.gamma, "literal_gain_norm": float(np.linalg.norm(literal.gain, 2)),
         "literal_p_min_eigenvalue": float(np.linalg.eigvalsh(literal.p).min()),
         "backed_gamma": backed.gamma, "backed_gain_norm": float(np.linalg.norm(backed.gain, 2)),
         "weighted_gamma": weighted.gamma, "weighted_optimal_gamma": weighted_opt.gamma,
-        "eq_3_20_max_real_eigenvalue": rows[5]["max Re eig"],
-        "eq_3_20_norm_literal": rows[5]["norm (sweep)"],
-        "eq_3_20_over_literal_gamma": rows[5]["norm (sweep)"] / literal.gamma,
-        "eq_3_20_norm_weighted": rows[6]["norm (sweep)"],
+        "eq_3_20_max_real_eigenvalue": eq320_rows["literal"]["max Re eig"],
+        "eq_3_20_norm_literal": eq320_rows["literal"]["norm (sweep)"],
+        "eq_3_20_over_literal_gamma": eq320_rows["literal"]["norm (sweep)"] / literal.gamma,
+        "eq_3_20_norm_weighted": eq320_rows["weighted"]["norm (sweep)"],
         "author_gamma": author.gamma,
     }
     designs = {"literal_min": literal, "literal_backed": backed, "weighted_min": weighted_opt, "weighted_backed": weighted,

@@ -35,6 +35,12 @@ def require_positive(name: str, value: float) -> float:
     return number
 
 
+def require_positive_fields(settings: object, labels: dict[str, str]) -> None:
+    """Check and convert the fields ``labels`` names of a frozen dataclass to positive floats (errors name the label)."""
+    for name, label in labels.items():
+        object.__setattr__(settings, name, require_positive(label, getattr(settings, name)))
+
+
 def require_int_at_least(name: str, value: int, minimum: int) -> int:
     """Return ``value`` if it is an integer >= ``minimum``, else raise naming ``name``."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):

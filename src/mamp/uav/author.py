@@ -38,7 +38,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from mamp.repro.errors import ConfigError, ParameterError, require_positive
+from mamp.repro.errors import ConfigError, ParameterError, require_positive, require_positive_fields
 from mamp.repro.results import SimulationResult
 from mamp.robots.unicycle import step_exact
 from mamp.uav.model import control
@@ -60,8 +60,7 @@ class ScriptGains:
     a: float
 
     def __post_init__(self) -> None:
-        for name in ("m", "k1", "k2", "k3", "a"):
-            object.__setattr__(self, name, require_positive(f"script gain {name}", getattr(self, name)))
+        require_positive_fields(self, {name: f"script gain {name}" for name in ("m", "k1", "k2", "k3", "a")})
 
 
 @dataclass(frozen=True)

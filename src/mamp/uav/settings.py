@@ -13,7 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from mamp.repro.errors import ConfigError, ParameterError, require_int_at_least, require_positive
+from mamp.repro.errors import (ConfigError, ParameterError, require_int_at_least, require_positive,
+                               require_positive_fields)
 from mamp.repro.params import Integrator
 
 LAWS = ("dissertation", "script")
@@ -47,9 +48,8 @@ class Gains:
     a: float
 
     def __post_init__(self) -> None:
-        for name in ("m", "k1", "lam", "k2", "a"):
-            label = {"m": "mass m", "a": "potential constant a", "lam": "gain lambda"}.get(name, f"gain {name}")
-            object.__setattr__(self, name, require_positive(label, getattr(self, name)))
+        require_positive_fields(self, {"m": "mass m", "k1": "gain k1", "lam": "gain lambda", "k2": "gain k2",
+                                       "a": "potential constant a"})
 
     @classmethod
     def from_script(cls, m: float, k1: float, k2: float, k3: float, a: float) -> Gains:
