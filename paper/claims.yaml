@@ -1849,40 +1849,40 @@
   band_reason: Both are read on the same 0.02-s sample grid; the band is two samples.
   note: 'Beyond the dissertation: reconvergence is set by the centroid ODE, not by the formation. An identity (since issue 16) - it follows from uav.centroid_closed_form, which holds by construction.'
 
-- id: uav.script_circle.converges
+- id: uav.script_gains_circle.converges
   study: uav
-  where: Author's script (documented alternative)
+  where: The author's script's law and gains on the text's model (documented alternative; the script itself is author_five_*)
   statement: With the published script's law and values (k1 = 1, k2 = 1, k3 = 0.02, a = 1, m = 0.05) and its circle (v = 0.1 m/s, r = 0.25 m), the velocity errors converge to zero.
   paper: -> 0
   unit: m/s (max over the last 5 s)
   kind: target
-  metric: script_circle:velocity_error_final_mps
+  metric: script_gains_circle:velocity_error_final_mps
   band:
     max: 0.001
   band_reason: 'Predicate as for the dissertation''s law: below 1 mm/s over the last 5 s.'
   note: The script's law is Eq. 3.116 with lam = k2/k1 and K2 = k3 (same family); 3 UAVs and their start are chosen. A project target (since issue 16), the author's script, not the dissertation's text.
 
-- id: uav.script_circle.min_distance
+- id: uav.script_gains_circle.min_distance
   study: uav
-  where: Author's script (documented alternative)
+  where: The author's script's law and gains on the text's model (documented alternative; the script itself is author_five_*)
   statement: With the script's values the UAVs stay above the safety distance 0.1 m.
   paper: '> 0'
   unit: m
   kind: target
-  metric: script_circle:min_distance_m
+  metric: script_gains_circle:min_distance_m
   band:
     min: 0.1
   band_reason: Chosen safety distance 0.1 m, as for the other runs; the weak potential (k3 = 0.02) gives a tighter formation.
   note: Recomputed from the sampled trajectories. A project target (since issue 16), the author's script, not the dissertation's text.
 
-- id: uav.script_circle.lyapunov_nonincreasing
+- id: uav.script_gains_circle.lyapunov_nonincreasing
   study: uav
   where: Eq. 3.123 (script's law)
   statement: With the script's values the mass-weighted H is non-increasing.
   paper: 0
   unit: max increase of H between samples / H(t0)
   kind: identity
-  metric: script_circle:H_max_increase_rel
+  metric: script_gains_circle:H_max_increase_rel
   band:
     max: 1.0e-08
   band_reason: Exact for the continuous-time loop; allowed discretization error 1e-8 H(t0) with rtol 1e-11 (samples every 0.05 s).
@@ -8195,7 +8195,7 @@
     0.2 m/s).'
   note: 'Layout of Sec. 3.2 (six obstacles, radius 0.2 m on a 1.2 m ring, as the quaternion study sets it); start chosen.'
   alternatives:
-    sc1_script: sc1_script:max_final_distance_m
+    sc1_script_label: sc1_script_label:max_final_distance_m
     true_barrier_baseline: sc1:true_max_final_distance_m
 
 - id: nmpc_lbf.sc1.no_collision
@@ -8211,7 +8211,7 @@
   band_reason: 'A collision is a negative clearance between the robot''s disc and a true obstacle circle; recomputed from the
     exact plant at 10 points per Ts, so a contact between samples counts.'
   alternatives:
-    sc1_script: sc1_script:min_clearance_m
+    sc1_script_label: sc1_script_label:min_clearance_m
     true_barrier_baseline: sc1:true_min_clearance_m
 
 - id: nmpc_lbf.sc1.cbc_learned
@@ -8229,7 +8229,7 @@
     constraint tolerance (1e-8 scale), so -1e-6 is the tolerance. A step whose solve fails applies the previous plan''s input,
     which need not satisfy the new network''s CBC: such a step fails the predicate.'
   alternatives:
-    sc1_script: sc1_script:cbc_learned_min
+    sc1_script_label: sc1_script_label:cbc_learned_min
 
 - id: nmpc_lbf.sc2.reached
   study: nmpc_lbf
@@ -8364,7 +8364,7 @@
     refutes it. The true barrier is Eq. 3.101''s label as a field of the plane (noise-free ray casting from the same
     sensor pose), sigma_h its largest error on 200 held-out points of the step, gradients by central differences.'
   alternatives:
-    sc1_script: sc1_script:prop1_counterexamples
+    sc1_script_label: sc1_script_label:prop1_counterexamples
   known_failure:
     cause: dissertation
     route: closed_form
@@ -8430,7 +8430,7 @@
     held-out point; the text gives no value (issue 13: report sigma_h per step).'
   alternatives:
     rmse_median: sc1:rmse_h_median_m
-    sc1_script: sc1_script:sigma_h_median_m
+    sc1_script_label: sc1_script_label:sigma_h_median_m
   readings:
     author_code:
       metric: author_sc1:eq101_sigma_h_median_m

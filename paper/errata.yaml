@@ -244,7 +244,7 @@
   issue: >-
       The author's script uses u = m a_t - k1 e - k2 e' - k3 grad V (k1 = 1, k2 = 1, k3 = 0.02, a = 1, m = 0.05, dt = 0.05) with a circle of v = 0.1 m/s, r = 0.25 m, not the s_i = e_i + Lambda e_i' form.
   reading: >-
-      The two are the same family: K1 = k1, lam = k2 / k1, K2 = k3. The dissertation's form is primary; the script's values are run as scenario script_circle (3 UAVs, chosen starts), integrated with the same adaptive solver and recorded every dt = 0.05 s.
+      The two are the same family: K1 = k1, lam = k2 / k1, K2 = k3. The dissertation's form is primary; the script's values are run as scenario script_gains_circle (3 UAVs, chosen starts), integrated with the same adaptive solver and recorded every dt = 0.05 s.
 - study: uav
   where: Sec. 3.6.3 (failure)
   issue: >-
@@ -572,7 +572,7 @@
   issue: >-
       A ray without a return reads d_max, so the label |d - d_lidar| - delta marks the last delta of every empty ray unsafe (a ring at the edge of the sensing range), and points behind an obstacle (d > d_lidar + delta) safe. The label is an egocentric cone: moving away from the sensor lowers it in every direction, so the CBC caps the speed at about beta (d_lidar - delta) even in free space.
   reading: >-
-      Eq. 3.101 as printed with the clipped range (the primary reading; the unsafe ring is drawn in Figs 3.49 and fig_3_lbf_field). The author's script's label d_lidar - margin - d on the band around returns is the documented alternative (scenario sc1_script).
+      Eq. 3.101 as printed with the clipped range (the primary reading; the unsafe ring is drawn in Figs 3.49 and fig_3_lbf_field). The author's script's label d_lidar - margin - d on the band around returns is the documented alternative (scenario sc1_script_label).
 - study: nmpc_lbf
   where: Sec. 3.5.2, Eq. 3.102
   issue: >-
@@ -584,7 +584,7 @@
   issue: >-
       The script differs from the text and has defects of its own: its safe-sample test "Ds < d-b and Ds > d+b" is never true, so it trains on the band (d-b, d+b) around each return only, labels d-b-Ds in (-0.3, 0]; an empty ray reads d_max, so its band is a ring of unsafe labels at 1.35-1.5 m; Angles = linspace(0, 2 pi, 72) counts 0 and 2 pi twice; the lines meant for QF overwrite Q (Q = diag(5, 5, 0.05), QF = 0); it uses the standard unicycle (lc = 0, h_hat at the axle), R = diag(0.05, 0.05), beta = 0.1, the CBC on the first N/2 = 10 of N = 20 steps, a 2-32-32-16-8-1 network with a tanh output, margin b = 0.15 m, IPOPT's exact Hessian with max_iter 100; it sets x0 = Xr after the solve (each solve starts from the previous loop's pose), applies sol['x'] whatever IPOPT's status, and reads the heading as 2 arcsin(qz).
   reading: >-
-      Replayed as published in scenario author_sc1 (src/mamp/nmpc_lbf/author.py), every defect a switch whose default is the script's behaviour, on our sc1 layout, start and goal (the script's own world is Gazebo's). Replay choices (the script leaves them to ROS and Gazebo): one loop is one T of plant time (time.sleep(T) is commented out, the ROS loop runs as fast as it computes); the plant is the exact unicycle of the axle; the odometry quaternion has q_w >= 0, so 2 arcsin(qz) is the heading wrapped to [-pi, pi]; the simulated LiDAR casts 72 rays at 2 pi r / 72 with range 1.5 m, where the script places its samples at 2 pi r / 71; the clearance disc is sc1's 0.105 m about the axle. sc1_script is not the script (band +-0.3 m, rays with a return only, affine output, R, beta, offset point and Hessian ours); its alternatives rows are named sc1_script.
+      Replayed as published in scenario author_sc1 (src/mamp/nmpc_lbf/author.py), every defect a switch whose default is the script's behaviour, on our sc1 layout, start and goal (the script's own world is Gazebo's). Replay choices (the script leaves them to ROS and Gazebo): one loop is one T of plant time (time.sleep(T) is commented out, the ROS loop runs as fast as it computes); the plant is the exact unicycle of the axle; the odometry quaternion has q_w >= 0, so 2 arcsin(qz) is the heading wrapped to [-pi, pi]; the simulated LiDAR casts 72 rays at 2 pi r / 72 with range 1.5 m, where the script places its samples at 2 pi r / 71; the clearance disc is sc1's 0.105 m about the axle. sc1_script_label is not the script (band +-0.3 m, rays with a return only, affine output, R, beta, offset point and Hessian ours); its alternatives rows are named sc1_script_label.
 - study: nmpc_lbf
   where: Sec. 3.5.2, Eq. 3.104
   issue: >-
@@ -596,4 +596,4 @@
   issue: >-
       The number of rays R, the offset a of Eq. 3.94, the batch size, the start of the network (the script: 5000 epochs), the solver options, the layouts of scenarios 1-2 (Figs 3.51-3.52 are snapshots) and of the dynamic-obstacle runs (videos) are not given.
   reading: >-
-      R = 36 in the default runs (the script's 72 in sc1_script), a = 0.15 m (with 0.05 the NMPC without terminal cost stalls short of the goals), full-batch Adam, 500 initial epochs, IPOPT with a quasi-Newton Hessian and at most 100 iterations, scenario 1 on Sec. 3.2's six-obstacle ring, the other layouts ours, all in workflow/config/config.yaml.
+      R = 36 in the default runs (the script's 72 in sc1_script_label), a = 0.15 m (with 0.05 the NMPC without terminal cost stalls short of the goals), full-batch Adam, 500 initial epochs, IPOPT with a quasi-Newton Hessian and at most 100 iterations, scenario 1 on Sec. 3.2's six-obstacle ring, the other layouts ours, all in workflow/config/config.yaml.

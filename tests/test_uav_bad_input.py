@@ -32,7 +32,7 @@ def test_non_positive_gains_are_rejected(config, gain, value, pattern):
 
 
 def test_non_positive_script_gain_is_rejected(config):
-    params = scenario(config, "script_circle")
+    params = scenario(config, "script_gains_circle")
     params["gains"] = {**params["gains"], "k3": 0.0}
     with pytest.raises(ParameterError, match="gain k3"):
         run_tracking(params)

@@ -203,7 +203,7 @@ def z_rows(n: int) -> np.ndarray:
     return np.concatenate([3 * np.arange(n) + 2, 3 * n + 3 * np.arange(n) + 2])
 
 
-@pytest.mark.parametrize("scenario", ["matlab_2", "script_circle"])
+@pytest.mark.parametrize("scenario", ["matlab_2", "script_gains_circle"])
 def test_level_square_of_four_uavs_is_a_saddle_out_of_the_plane(scenario):
     """The level formation of four UAVs (a square, Eq. 3.127) is unstable in R^3: Eq. (3.119) linearized there
     has one real eigenvalue > 0, its eigenvector is purely vertical and alternates around the square (the
@@ -238,7 +238,7 @@ def test_level_square_of_four_uavs_is_a_saddle_out_of_the_plane(scenario):
         assert mu.real == pytest.approx(0.92527, abs=1e-5)
 
 
-@pytest.mark.parametrize("scenario", ["matlab_2", "script_circle"])
+@pytest.mark.parametrize("scenario", ["matlab_2", "script_gains_circle"])
 def test_level_triangle_of_three_uavs_has_only_neutral_rotations(scenario):
     """The level equilateral triangle (Eq. 3.127, N = 3) is not a saddle: no eigenvalue of the linearized
     Eq. (3.119) has a real part > 1e-9, and the three at zero are the rigid rotations (tilting the triangle

@@ -141,7 +141,7 @@ def test_uav_stay_on_the_ground_position_during_take_off(failure_run):
 
 def test_script_law_with_m_not_1_breaks_printed_h_but_not_the_mass_weighted_h(config):
     """With m = 0.05, Eq. (3.122) as printed (no mass on e'.e') can rise; the mass-weighted H cannot."""
-    params = scenario_params(config, "uav", "script_circle")
+    params = scenario_params(config, "uav", "script_gains_circle")
     params["duration_s"] = 20.0
     params["settle_window_s"] = 2.0
     m = run_tracking(params).metrics
@@ -149,7 +149,7 @@ def test_script_law_with_m_not_1_breaks_printed_h_but_not_the_mass_weighted_h(co
     assert m["H_printed_max_increase_rel"] > 1e-3
 
 
-@pytest.mark.parametrize(("scenario", "gain_ratio"), [("matlab_1", 1.0), ("script_circle", 0.02)])
+@pytest.mark.parametrize(("scenario", "gain_ratio"), [("matlab_1", 1.0), ("script_gains_circle", 0.02)])
 def test_three_uavs_settle_in_the_equilateral_triangle_of_eq_3127(config, scenario, gain_ratio):
     """Eq. (3.127) for N = 3: an equilateral triangle of side r around the target with
     k1 r / sqrt(3) = k2 sqrt(3) (a / r^2 - 1), i.e. r^3 + 3 (k2/k1) r^2 - 3 (k2/k1) a = 0 (a = 1)."""

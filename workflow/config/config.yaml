@@ -243,7 +243,8 @@ uav:                             # Sec. 3.6, UAVs tracking a ground robot, robus
         - [-2.0, 1.0]
       failures:
         - {uav: 3, time_s: 30.0} # Sec. 3.6.3: one UAV fails at t = 30 s (which one: chosen)
-    script_circle:               # the author's published script, run as a documented alternative
+    script_gains_circle:         # the author's script's LAW AND GAINS on the text's model m x'' = u (not the script: author_five_*
+                                 # replays it with its unit-mass integration and its 4 cm lag); a documented alternative
       <<: *matlab
       law: script                # u = m a_t - k1 e - k2 e' - k3 grad V
       gains: {m: 0.05, k1: 1.0, k2: 1.0, k3: 0.02, a: 1.0}   # the script's values
@@ -1136,7 +1137,7 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
       offset_m: 0.15             # a of Eq. 3.94, "a small positive constant" (chosen): the offset point's sideways speed is a w; with a = 0.05 the NMPC (Np = 10, no terminal cost) stalls 0.1-0.26 m from the goals of scenarios 2-3 (baseline runs), with a = 0.15 it reaches them. The robot's disc and LiDAR are centred on the controlled point
       robot_radius_m: 0.105      # chosen: the circle around a TB3 Burger's footprint (138 x 178 mm)
       beta: 0.2                  # Sec. 3.5.2: beta = 0.1-0.2 (the upper end, chosen: Eq. 3.101 caps the speed at beta (d_max - delta))
-      lidar_rays: 36             # chosen: the text gives no R; the author's script's 72 (sc1_script, the campaign) doubles the training time
+      lidar_rays: 36             # chosen: the text gives no R; the author's script's 72 (sc1_script_label, the campaign) doubles the training time
       lidar_range_m: 1.5         # d_max: the author's script
       lidar_noise_std_m: 0.0     # chosen: noise-free ranges (configurable)
       n_samples: 50              # Sec. 3.5.2: S = 50 samples per ray
@@ -1181,7 +1182,7 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
         - [-1.3, 0.0, 0.15, 0.3, 0.0]    # chosen: from behind at 0.3 m/s > v_max = 0.2 m/s
       max_duration_s: 6.0        # chosen: the obstacle reaches the robot within about 5 s
       baseline: false            # chosen (CPU budget): the baseline's CBC, told the obstacle's velocity, is infeasible from the start and every step runs to the iteration cap (80 CPU-s); it is run by the campaign overlay
-    sc1_script:                  # Scenario 1 with SOME of the author's script's choices (documented alternative). It is NOT the script (the script is author_sc1): its band is +-0.3 m where the script's is +-0.15 m; it keeps only rays with a return (the script also labels the last 0.15 m of every empty ray); and its affine output layer, R = diag(2, 0.5) (script 0.05, 0.05), beta = 0.2 (script 0.1), offset point a = 0.15 m (script: the axle, lc = 0) and quasi-Newton Hessian (script: exact) are ours
+    sc1_script_label:            # Scenario 1 with SOME of the author's script's choices (documented alternative). It is NOT the script (the script is author_sc1): its band is +-0.3 m where the script's is +-0.15 m; it keeps only rays with a return (the script also labels the last 0.15 m of every empty ray); and its affine output layer, R = diag(2, 0.5) (script 0.05, 0.05), beta = 0.2 (script 0.1), offset point a = 0.15 m (script: the axle, lc = 0) and quasi-Newton Hessian (script: exact) are ours
       <<: *lbf
       lidar_rays: 72             # the author's script
       horizon: 20                # the script: Np = 20

@@ -9,4 +9,4 @@ nmpc_lbf:
     sc2: {lidar_rays: 72, heldout_points: 400, max_duration_s: 40.0}
     sc3: {lidar_rays: 72, heldout_points: 400, max_duration_s: 40.0}
     sc4: {lidar_rays: 72, heldout_points: 400, max_duration_s: 15.0, baseline: true}
-    sc1_script: {heldout_points: 400, max_duration_s: 60.0}
+    sc1_script_label: {heldout_points: 400, max_duration_s: 60.0}

@@ -11,7 +11,7 @@ rule lbf_timing:
     message:
         "Tabulating the NMPC-LBF speed table"
     input:
-        [f for s in ("sc1", "sc2", "sc3", "sc4", "sc1_script") for f in result_files("nmpc_lbf", s)],
+        [f for s in ("sc1", "sc2", "sc3", "sc4", "sc1_script_label") for f in result_files("nmpc_lbf", s)],
         str(SRC / "nmpc_lbf" / "figures.py"),
     output:
         csv="tables/lbf_timing.csv",

@@ -43,7 +43,7 @@ SUMMARY = (
     "world (obstacles at constant velocity, the other robots' discs) is known only to the simulation, which judges "
     "every run on the truth: clearance between samples, the CBC along the applied inputs, the learned barrier's "
     "error on held-out points (Proposition 1's sigma_h) and condition (3.107). The runs of scenarios 1-3 hold a baseline: the "
-    "same NMPC with the true barrier of Eq. 3.89 on the obstacles it is told. `sc1_script` is Scenario 1 with some "
+    "same NMPC with the true barrier of Eq. 3.89 on the obstacles it is told. `sc1_script_label` is Scenario 1 with some "
     "of the author's published script's choices (2-32-32-16-8-1, label d_lidar - margin - d on a band around "
     "returns, Np = 20 with the CBC on the first 10 steps, 30 epochs per step after 5000); it is not the script: its "
     "band is +-0.3 m (the script's +-0.15 m), it keeps only rays with a return, and its output layer, R, beta, "
@@ -89,7 +89,7 @@ STUDY = Study(
                    "of Sec. 3.5.4).", ("sc3", "sc4"), figures.fig_3_lbf_dynamic),
         FigureSpec("fig_3_lbf_error", "Not in the dissertation: the learned barrier's held-out error per step "
                    "(Proposition 1's sigma_h and the RMS) and the right side of condition (3.107) against beta.",
-                   ("sc1", "sc2", "sc1_script"), figures.fig_3_lbf_error),
+                   ("sc1", "sc2", "sc1_script_label"), figures.fig_3_lbf_error),
     ),
     benchmarks=(
         BenchmarkSpec("lbf_timing", "NMPC-LBF per-step time: LiDAR and sampling, training, NLP solve, against Ts "

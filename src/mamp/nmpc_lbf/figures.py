@@ -377,7 +377,7 @@ def fig_3_lbf_error(results):
     """Held-out approximation error per step (sigma_h, RMS) and the right side of Eq. (3.107) against beta."""
     fig, axes = new_figure(1, 2, figsize=(6.4, 4.6), sharex=False)
     rows = []
-    for name, ls in (("sc1", "-"), ("sc2", "--"), ("sc1_script", ":")):
+    for name, ls in (("sc1", "-"), ("sc2", "--"), ("sc1_script_label", ":")):
         if name not in results:
             continue
         a, m = results[name].arrays, results[name].metrics
@@ -418,7 +418,7 @@ def speed_table(results) -> pd.DataFrame:
     return pd.concat(frames, ignore_index=True)
 
 
-SPEED_SCENARIOS = ("sc1", "sc2", "sc3", "sc4", "sc1_script")
+SPEED_SCENARIOS = ("sc1", "sc2", "sc3", "sc4", "sc1_script_label")
 
 
 def lbf_timing_table() -> pd.DataFrame:

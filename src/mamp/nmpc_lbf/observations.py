@@ -6,7 +6,7 @@ from pathlib import Path
 
 from mamp.repro.results import load_metrics
 
-RUNS = ("sc1", "sc2", "sc3", "sc4", "sc1_script")
+RUNS = ("sc1", "sc2", "sc3", "sc4", "sc1_script_label")
 ANIMATED = ("sc2", "sc3")
 
 

@@ -10,7 +10,7 @@ from mamp.repro.results import load_metrics
 def observations(results_dir: Path) -> str:
     base = results_dir / "uav"
     m = {name: load_metrics(base / name) for name in ("matlab_1", "matlab_2", "gazebo_1", "gazebo_2",
-                                                      "script_circle", "failure_sweep", "author_five_fail_one",
+                                                      "script_gains_circle", "failure_sweep", "author_five_fail_one",
                                                       "author_five_real_time")}
     lines = ["", "**Observations beyond the claims.**", ""]
     for name in ("matlab_1", "matlab_2", "gazebo_1", "gazebo_2"):
@@ -24,7 +24,7 @@ def observations(results_dir: Path) -> str:
             f"{r['min_distance_time_s']:.1f} s (the H-bound of Eq. 3.122 guarantees only {r['distance_bound_m']:.3f} m); "
             f"final formation's closest pair {r['formation_min_distance_final_m']:.3f} m; centroid within 2 cm "
             f"{r['initial_convergence_time_s']:.1f} s after take-off{extra}.")
-    s = m["script_circle"]
+    s = m["script_gains_circle"]
     lines += [
         f"- The published script's values (m = 0.05, k3 = 0.02) track the 0.25-m circle with a tighter formation "
         f"(final closest pair {s['formation_min_distance_final_m']:.3f} m against "
