@@ -20,7 +20,8 @@ reproduce: $(STAMP)
 # `make test` builds tier quick (workflow/config/config.yaml: tiers): every study but Secs. 3.3-3.5, every
 # campaign, claims and report, under 20 min on a fresh clone of 2 cores; the claims of the studies it leaves
 # out are not-in-tier and the tests of their saved results are skipped, with the reason shown.
-# `make test-all` builds every study (tier all, as `make reproduce`) and runs every test; CI runs both.
+# `make test-all` builds every study (tier all, as `make reproduce`) and runs every test. CI runs `make test` only:
+# `make test-all` takes about 95 min here since session 10, past CI's 90-min limit (issue 28; .ci/run says why).
 test: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) all --config tier=quick
 	$(BIN)/python tools/pipeline_time.py --latest --top 10

@@ -7,10 +7,15 @@
    temporary folder: ``ProctrackType=proctrack/linuxproc``, ``TaskPlugin=task/none``,
    ``SelectType=select/cons_tres``, no cgroup.conf (slurm 22.05 knows no ``CgroupPlugin=disabled``), no
    accounting daemon. Nothing outside the machine is contacted.
-3. Copies the project to the temporary folder and runs a campaign of three batches through
-   ``snakemake --profile <the project's SLURM profile>``, with two changes the one-node cluster needs:
-   ``--slurm-status-command squeue`` (no slurmdbd, so no sacct) and no conda deployment (conda is not
-   installed here, and building its environment would download packages); ``--slurm-no-account``.
+3. Copies the project to the temporary folder and runs a campaign of three batches there through
+   ``snakemake --profile workflow/profiles/slurm-venv`` (the shipped file, unmodified: the script checks it is
+   byte for byte the repository's) plus the one switch docs/cluster.md gives for a cluster without
+   accounting, ``--slurm-status-command squeue`` (no slurmdbd, so sacct cannot answer; ``MinJobAge=600``
+   keeps finished jobs visible to squeue). No account is set (the profile sets none; the plugin's guess with
+   sacct fails here and it submits without one), no conda is needed (the profile runs the jobs with the
+   interpreter running this script, the project's .venv, which it checks in the printed shell commands), and
+   the copy's ``src`` is put first on PYTHONPATH (sbatch passes the environment on), so the jobs import the
+   copy. On one machine every path is "shared", as the profile requires of a real cluster.
 4. Runs the same campaign locally (``--cores 1``) in a second copy and compares the aggregated tables.
 5. Stops the daemons it started (by their pid files), also on failure.
 
@@ -185,19 +190,17 @@ def copy_project(dest: Path) -> Path:
     return dest
 
 
-def test_profile(project: Path) -> Path:
-    """The project's SLURM profile with the one-node cluster's two changes (see the module docstring)."""
-    import yaml
+PROFILE = "workflow/profiles/slurm-venv"
+# docs/cluster.md's switch for a cluster without accounting (no slurmdbd): the only option added to the profile
+NO_ACCOUNTING = ("--slurm-status-command", "squeue")
 
-    profile = yaml.safe_load((project / "workflow/profiles/slurm/config.yaml").read_text())
-    profile.pop("software-deployment-method")
-    profile.pop("conda-frontend", None)
-    profile.update({"slurm-status-command": "squeue", "slurm-no-account": True, "jobs": 2, "cores": os.cpu_count() or 1,
-                    "slurm-init-seconds-before-status-checks": 1, "latency-wait": 5})
-    folder = project / "profile-one-node"
-    folder.mkdir()
-    (folder / "config.yaml").write_text(yaml.safe_dump(profile))
-    return folder
+
+def shipped_profile(project: Path) -> Path:
+    """The copy's slurm-venv profile folder, after checking its file is the repository's, byte for byte."""
+    copied, shipped = project / PROFILE / "config.yaml", ROOT / PROFILE / "config.yaml"
+    if copied.read_bytes() != shipped.read_bytes():
+        raise RuntimeError(f"{copied} differs from the shipped {shipped}")
+    return copied.parent
 
 
 def snakemake(project: Path, env: dict, *args: str) -> subprocess.CompletedProcess:
@@ -232,7 +235,7 @@ def main(argv: list[str] | None = None) -> int:
         cluster.start()
         remote = copy_project(work / "on-slurm")
         started = time.monotonic()
-        done = snakemake(remote, cluster.env, "--profile", str(test_profile(remote)))
+        done = snakemake(remote, cluster.env, "--profile", str(shipped_profile(remote)), *NO_ACCOUNTING)
         if done.returncode != 0:
             log("the SLURM run failed:\n" + done.stdout[-4000:] + done.stderr[-4000:] + cluster.logs())
             return 1
@@ -243,6 +246,11 @@ def main(argv: list[str] | None = None) -> int:
         if not submitted:
             log("no job went through sbatch:\n" + done.stderr[-4000:])
             return 1
+        interpreter = f"{sys.executable} -m mamp campaign-batch"
+        if interpreter not in done.stdout + done.stderr:
+            log(f"the jobs did not run {sys.executable}:\n" + done.stderr[-4000:])
+            return 1
+        log(f"the jobs ran {sys.executable} (no conda)")
         local = copy_project(work / "local")
         done = snakemake(local, os.environ.copy(), "--cores", "1")
         if done.returncode != 0:
