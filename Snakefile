@@ -6,7 +6,11 @@
 import sys
 from pathlib import Path
 
-from snakemake.utils import min_version, validate
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import min_version
+
+from mamp.repro.config import load_yaml, validate_workflow
+from mamp.repro.errors import ConfigError
 
 min_version("9.0")
 
@@ -16,7 +20,12 @@ CONFIGFILE = "workflow/config/config.yaml"
 configfile: CONFIGFILE
 
 
-validate(config, "workflow/config/schema.yaml")
+# the merged config (with any --configfile overlay) against the schema; a bad scenario key is the error
+# `mamp run` gives (study/scenario and the key), not jsonschema's dump of the schema
+try:
+    validate_workflow(config, load_yaml(Path(workflow.basedir) / "workflow" / "config" / "schema.yaml"))
+except ConfigError as error:
+    raise WorkflowError(str(error)) from None  # the message alone, without a traceback
 
 
 include: "workflow/rules/common.smk"

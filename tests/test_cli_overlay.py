@@ -64,4 +64,4 @@ def test_snakemake_reads_overlays_as_yaml_1_1(project):
     dry = snakemake(project, "-n", "fig_2_6", "--configfile", "overlay_11.yaml")
     out = dry.stdout + dry.stderr
     assert dry.returncode != 0 and "'5e-1' is not of type 'number'" in out
-    assert "['regulation_fast']['gain']" in out
+    assert "consensus/regulation_fast: parameters do not match the schema" in out   # the CLI's one line, naming the run

@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 from mamp.nmpc import (
     EULER_UNICYCLE,
     NmpcController,
+    ObstacleDistance,
     OcpSpec,
     PairwiseDistance,
     QuadraticCost,
@@ -268,7 +269,8 @@ def test_bad_input_is_named():
         controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(6)})
     with pytest.raises(ParameterError, match="needs shape"):
         controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(5), "d_min": 0.3})
-    with pytest.raises(ParameterError, match=r"unknown NMPC parameter\(s\) \['d_minimum'\]"):
+    with pytest.raises(ParameterError, match=r"unknown NMPC parameter 'd_minimum' \(did you mean 'd_min'\?\); "
+                                             r"expected \['d_min', 'x0', 'x_ref'\]$"):
         controller.solve(np.zeros((2, 3)), {"x_ref": np.zeros(6), "d_min": 0.3, "d_minimum": 0.3})
     goal = np.zeros(6)
     goal[2] = np.nan
@@ -276,6 +278,68 @@ def test_bad_input_is_named():
         controller.solve(np.zeros((2, 3)), {"x_ref": goal, "d_min": 0.3})
     with pytest.raises(ParameterError, match="'x0' must be finite"):
         controller.solve(np.full((2, 3), np.inf), {"x_ref": np.zeros(6), "d_min": 0.3})
+
+
+OBSTACLE = {"x_ref": np.ones(3), "robot_radii": 0.1, "obstacle_radii": 0.1, "obstacle_velocities": np.zeros((2, 1))}
+
+
+def test_a_misspelt_parameter_is_named_with_the_right_one():
+    """A misspelt name is a one-line ParameterError naming it, the expected names and the closest one, from the
+    closed loop's start check (once a bare KeyError) as from a solve."""
+    controller = NmpcController(OcpSpec(1, 3, DT, (QuadraticCost(Q, R),), (ObstacleDistance(1),)))
+    params = {**OBSTACLE, "obstacle_centers": np.full((2, 1), 2.0)}
+    for run in (lambda: run_closed_loop(controller, np.zeros((1, 3)), params, 2),
+                lambda: controller.solve(np.zeros((1, 3)), params)):
+        with pytest.raises(ParameterError) as error:
+            run()
+        message = str(error.value)
+        assert message.startswith("unknown NMPC parameter 'obstacle_centers' (did you mean 'obstacle_centres'?); "
+                                  "missing ['obstacle_centres']; expected ['obstacle_centres', 'obstacle_radii', ")
+        assert "\n" not in message
+
+
+def test_a_missing_parameter_lists_the_expected_names():
+    with pytest.raises(ParameterError,
+                       match=r"^missing NMPC parameter\(s\) \['d_min'\]; expected \['d_min', 'x0', 'x_ref'\]$"):
+        run_closed_loop(NmpcController(swap_spec(3)), np.zeros((2, 3)), {"x_ref": np.zeros(6)}, 2)
+
+
+def test_a_nan_reference_stops_the_closed_loop_instead_of_counting_failures():
+    """NaN in a reference is refused before the first solve, or at the step that brings it; never a failed step."""
+    spec = OcpSpec(1, 4, DT, (QuadraticCost(Q, R, reference="trajectory"),))
+    controller = NmpcController(spec)
+    good = {"x_ref": np.zeros((3, 5)), "u_ref": np.zeros((2, 4))}
+    bad = {**good, "x_ref": np.where(np.arange(15).reshape(3, 5) == 14, np.nan, 0.0)}
+    solves = []
+    controller.solve = lambda *args: solves.append(args) or pytest.fail("a solve ran on a NaN reference")
+    with pytest.raises(ParameterError, match="'x_ref' must be finite, got 1 NaN"):
+        run_closed_loop(controller, np.zeros((1, 3)), bad, 3)
+    assert solves == []
+    del controller.solve
+    with pytest.raises(ParameterError, match="'u_ref' must be finite"):
+        run_closed_loop(controller, np.zeros((1, 3)),
+                        lambda k: good if k < 2 else {**good, "u_ref": np.full((2, 4), np.inf)}, 5)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.floats(0.01, 10.0), min_size=1, max_size=6), st.integers(1, 3))
+def test_a_weight_must_be_a_square_matrix(diagonal, extra):
+    """Q, R and P are square matrices: a vector is refused with the np.diag call to write, never read as a diagonal."""
+    vector = np.array(diagonal)
+    n = vector.size
+    for make in (lambda w: QuadraticCost(w, R), lambda w: QuadraticCost(Q, w), TerminalCost):
+        with pytest.raises(ParameterError, match=r"must be a square matrix, got shape \(%d,\)" % n) as error:
+            make(vector)
+        assert str(error.value).endswith(f"; for a diagonal weight pass np.diag({vector.tolist()})")
+        with pytest.raises(ParameterError, match=r"must be a square matrix, got shape \(%d, %d\)" % (n, n + extra)):
+            make(np.ones((n, n + extra)))
+    assert QuadraticCost(np.diag(vector), R).parameters(2, 5) == {"x_ref": (2 * n, 1)}
+    assert TerminalCost(np.diag(vector)).parameters(1, 5) == {"x_ref": (n, 1)}
+
+
+def test_a_square_weight_of_the_wrong_size_is_refused_at_build():
+    with pytest.raises(ParameterError, match=r"Q must be 3 x 3, got shape \(2, 2\)"):
+        build(OcpSpec(1, 3, DT, (QuadraticCost(np.eye(2), R),)))
 
 
 # --- Mechanisms behind the timing claims of Sec. 3.3 (iteration counts, deterministic; nothing is timed) ---

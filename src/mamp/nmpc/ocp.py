@@ -162,12 +162,18 @@ class Constraint(Piece, Protocol):
 # solve), and, when ``start`` is True (before the first solve of a run), for an infeasible start.
 
 
+def _require_square(name: str, matrix: np.ndarray) -> None:
+    """Refuse a weight that is not a square 2-D matrix: a vector is not read as a diagonal."""
+    shape = np.shape(matrix)
+    if len(shape) != 2 or shape[0] != shape[1]:
+        hint = f"np.diag({np.asarray(matrix, dtype=float).tolist()})" if len(shape) == 1 else "np.diag(...)"
+        raise ParameterError(f"{name} must be a square matrix, got shape {shape}; for a diagonal weight pass {hint}")
+
+
 def _weight(name: str, matrix: np.ndarray, size: int, definite: bool) -> np.ndarray:
-    matrix = np.atleast_2d(np.asarray(matrix, dtype=float))
-    if matrix.shape == (1, size):
-        matrix = np.diag(matrix[0])
+    matrix = np.asarray(matrix, dtype=float)
     if matrix.shape != (size, size):
-        raise ParameterError(f"{name} must be {size} x {size} (or its diagonal), got shape {matrix.shape}")
+        raise ParameterError(f"{name} must be {size} x {size}, got shape {matrix.shape}")
     if not np.allclose(matrix, matrix.T):
         raise ParameterError(f"{name} must be symmetric")
     eig = np.linalg.eigvalsh(matrix)
@@ -182,10 +188,10 @@ class QuadraticCost:
     """Stage cost Eq. (3.67): ``sum_k ||X(k) - X_ref||^2_Qm + ||U(k) - U_ref||^2_Rm``, k = 0..N-1.
 
     ``Q`` (nx x nx) and ``R`` (nu x nu) weight each agent (block-diagonal ``I_m (x) Q``,
-    Eq. 3.78 read per agent); a vector of nx (nu) entries is taken as the diagonal of Q (R), so
-    ``QuadraticCost([1, 1, 0.1], [0.5, 0.05])`` is ``diag(1, 1, 0.1)``, ``diag(0.5, 0.05)``. ``reference="goal"`` reads a constant parameter ``x_ref``
-    (nx m, 1) (pose regulation, Eq. 3.66); ``"trajectory"`` reads ``x_ref`` (nx m, N+1)
-    and ``u_ref`` (nu m, N) (trajectory tracking, Eq. 3.59).
+    Eq. 3.78 read per agent). Both must be square matrices: a diagonal weight is written
+    ``np.diag([1, 1, 0.1])``, and a vector is refused (ParameterError), never read as a diagonal.
+    ``reference="goal"`` reads a constant parameter ``x_ref`` (nx m, 1) (pose regulation, Eq. 3.66);
+    ``"trajectory"`` reads ``x_ref`` (nx m, N+1) and ``u_ref`` (nu m, N) (trajectory tracking, Eq. 3.59).
     """
 
     Q: np.ndarray
@@ -195,9 +201,11 @@ class QuadraticCost:
     def __post_init__(self) -> None:
         if self.reference not in ("goal", "trajectory"):
             raise ParameterError(f"reference must be 'goal' or 'trajectory', got {self.reference!r}")
+        _require_square("Q", self.Q)
+        _require_square("R", self.R)
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
-        nx, nu = np.atleast_2d(self.Q).shape[-1], np.atleast_2d(self.R).shape[-1]
+        nx, nu = np.shape(self.Q)[0], np.shape(self.R)[0]
         if self.reference == "goal":
             return {"x_ref": (nx * n_agents, 1)}
         return {"x_ref": (nx * n_agents, horizon + 1), "u_ref": (nu * n_agents, horizon)}
@@ -221,6 +229,9 @@ class TerminalCost:
 
     P: np.ndarray
     reference: str = "goal"     # "trajectory": the last column of an (nx m, N+1) x_ref
+
+    def __post_init__(self) -> None:
+        _require_square("P", self.P)
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
         return {"x_ref": (np.asarray(self.P).shape[0], 1 if self.reference == "goal" else horizon + 1)}
@@ -365,25 +376,40 @@ class Transcription:
     checks: tuple = ()                    # pieces' ``check(values, start, n_agents)``: bad values raise before a solve
     slack: slice = field(default_factory=lambda: slice(0, 0))   # the soft rows' slack variables in w (empty: every row hard)
 
-    def check(self, values: Mapping[str, np.ndarray], start: bool = False) -> None:
-        """Run every piece's ``check``; ``start=True`` also tests the start (nothing overlapping at X(0))."""
-        for check in self.checks:
-            check(values, start, self.spec.n_agents)
+    def check_names(self, values: Mapping[str, np.ndarray]) -> None:
+        """Raise a one-line ParameterError naming any unknown or missing parameter, with a did-you-mean."""
+        expected = sorted(self.parameter_slices)
+        missing = sorted(set(expected) - set(values))
+        unknown = sorted(set(values) - set(expected))
+        if not (missing or unknown):
+            return
+        from mamp.repro.config import did_you_mean   # here, not at the top: the engine imports no yaml or jsonschema
 
-    def parameter_vector(self, values: Mapping[str, np.ndarray]) -> np.ndarray:
-        """Flatten named parameter values (column-major, as CasADi) into the NLP's p."""
-        p = np.zeros(self.n_parameters)
-        missing = sorted(set(self.parameter_slices) - set(values))
-        if missing:
-            raise ParameterError(f"missing NMPC parameter(s) {missing}")
-        unknown = sorted(set(values) - set(self.parameter_slices))
+        parts = []
         if unknown:
-            raise ParameterError(f"unknown NMPC parameter(s) {unknown}; known: {sorted(self.parameter_slices)}")
+            named = ", ".join(f"{name!r}{did_you_mean(name, missing or expected)}" for name in unknown)
+            parts.append(f"unknown NMPC parameter{'s' if len(unknown) > 1 else ''} {named}")
+        if missing:
+            parts.append(f"missing {missing}" if unknown else f"missing NMPC parameter(s) {missing}")
+        raise ParameterError("; ".join(parts) + f"; expected {expected}")
+
+    def check(self, values: Mapping[str, np.ndarray], start: bool = False) -> None:
+        """Check the names and finiteness of ``values``, then run every piece's ``check``.
+
+        ``start=True`` also tests the start (nothing overlapping at X(0)).
+        """
+        self.check_names(values)
         for name in self.parameter_slices:
             value = np.asarray(values[name], dtype=float)
             if not np.all(np.isfinite(value)):
                 raise ParameterError(f"NMPC parameter {name!r} must be finite, got {np.count_nonzero(~np.isfinite(value))} "
                                      f"NaN or infinite entries")
+        for check in self.checks:
+            check(values, start, self.spec.n_agents)
+
+    def parameter_vector(self, values: Mapping[str, np.ndarray]) -> np.ndarray:
+        """Flatten named parameter values (column-major, as CasADi) into the NLP's p, after :meth:`check`."""
+        p = np.zeros(self.n_parameters)
         self.check(values)
         for name, (where, shape) in self.parameter_slices.items():
             value = np.asarray(values[name], dtype=float)

@@ -1,8 +1,8 @@
 """Load the workflow configuration and validate it against its JSON schema.
 
-The same schema is applied by the Snakefile (``snakemake.utils.validate``) and by the
+The same schema is applied by the Snakefile (:func:`validate_workflow`) and by the
 command-line entry point, so a misspelled key or a value of the wrong type is rejected
-before anything runs, whichever way the pipeline is started.
+before anything runs, whichever way the pipeline is started, with the same message.
 """
 
 from __future__ import annotations
@@ -131,6 +131,22 @@ def validate_scenario(study: str, scenario: str, params: Mapping[str, Any],
     errors = validation_errors(params, scenario_schema(schema, study), separator=".")  # the keys --set takes
     if errors:
         raise ConfigError(f"{study}/{scenario}: parameters do not match the schema:\n  " + "\n  ".join(errors))
+
+
+def validate_workflow(config: Mapping[str, Any], schema: Mapping[str, Any]) -> None:
+    """The Snakefile's check of its merged config (config.yaml and any ``--configfile`` overlay).
+
+    A scenario that breaks the schema raises what ``mamp run`` raises (:func:`validate_scenario`:
+    study/scenario, then each bad key), not jsonschema's dump of the schema; any other
+    violation raises as :func:`validate` does.
+    """
+    studies = config_studies(config)
+    errors = jsonschema.Draft202012Validator(schema).iter_errors(config)
+    for path in sorted((tuple(error.absolute_path) for error in errors), key=lambda p: [str(k) for k in p]):
+        if len(path) >= 3 and path[0] in studies and path[1] == "scenarios":
+            study, scenario = path[0], path[2]
+            validate_scenario(study, str(scenario), config[study]["scenarios"][scenario], schema)
+    validate(config, schema)
 
 
 def config_studies(config: Mapping[str, Any]) -> list[str]:
