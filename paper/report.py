@@ -43,6 +43,44 @@
 # documented reading or method runs as its own row `<claim>@<reading>` beside the claim, judged with the
 # same band and never counted in the scorecard, and other readings' values are shown as a spread.
 
+# %% tags=["whatif_only"]
+# A what-if report (`mamp report --results DIR`): only the cells tagged whatif/whatif_only run.
+import os
+from pathlib import Path
+
+from IPython.display import HTML, Markdown, display
+
+from mamp.repro import paths
+from mamp.repro import report as R
+from mamp.repro.claims import others_line, whatif_claims
+from mamp.repro.config import load_config
+from mamp.repro.provenance import git_revision, package_versions
+from mamp.studies import all_studies, tier_studies
+
+os.chdir(paths.project_root())
+whatif_root = Path(os.environ[R.RESULTS_VARIABLE])
+tier = os.environ.get(R.TIER_VARIABLE, "all")
+config = load_config()
+claims, affected = whatif_claims(whatif_root, (tier, tier_studies(config, tier)), config)
+display(HTML(R.CSS))
+display(Markdown(
+    f"# {R.whatif_title(whatif_root)}\n\n"
+    f"The runs in `{whatif_root}` (`python -m mamp run STUDY SCENARIO [--set KEY=VALUE] --outdir {whatif_root}`), "
+    "not the registered ones of `results/`: this is no reproduction of the dissertation (that is "
+    "`paper/report.html`). Each claim's band was written for the registered parameters; a claim on a run with "
+    "other parameters is **not-applicable** in the claims table, and its value on the what-if runs is shown "
+    "beside the band with where it lies (*inside* with the status a pass gets, or *outside (failed)*).\n\n"
+    f"Git revision `{git_revision()}`; " + ", ".join(f"{k} {v}" for k, v in package_versions().items())))
+
+# %% tags=["whatif_only"]
+display(Markdown("## Claims on the what-if runs"))
+display(HTML(R.whatif_claims_html(affected, others_line(claims, affected, whatif_root))))
+
+# %% tags=["whatif_only"]
+display(Markdown("## Figures and tables of the what-if runs"))
+studies = sorted(all_studies(), key=lambda s: tuple(int(x) for x in s.section.split(".")))
+display(HTML(R.whatif_outputs_html(whatif_root, studies, config)))
+
 # %%
 import os
 from pathlib import Path

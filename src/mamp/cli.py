@@ -4,7 +4,9 @@
     python -m mamp run consensus regulation_fast --set gain=5e-1 --outdir /tmp/k05
     python -m mamp run consensus regulation_slow --outdir /tmp/k05
     python -m mamp figure fig_2_6 --results /tmp/k05     # -> /tmp/k05/figures/fig_2_6.{pdf,png,csv}
-    python -m mamp claims --results /tmp/k05             # -> /tmp/k05/tables/claims.{csv,md}
+    python -m mamp claims --results /tmp/k05             # -> /tmp/k05/tables/{claims,whatif_claims}.{csv,md}
+    python -m mamp claims --results /tmp/k05 --study consensus
+    python -m mamp report --results /tmp/k05             # a what-if report -> /tmp/k05/report.html
     python -m mamp figure fig_2_6 && python -m mamp claims && python -m mamp check
     python -m mamp report
     python -m mamp new-study formation --title "Formation control" --section 4.1
@@ -13,8 +15,10 @@ A results root holds ``<root>/<study>/<scenario>/`` (data.npz, metrics.json, tra
 provenance.json); ``results/`` is the registered one. ``run --outdir`` writes one, ``figure``,
 ``table`` and ``claims --results`` read one and then write their outputs beside it (under
 ``<results>/figures`` and ``<results>/tables``) unless ``--root`` says where, so a what-if run
-never overwrites the registered outputs. The workflow rules call the same commands, so a rule
-and a hand-run do the same thing.
+never overwrites the registered outputs; ``claims --results`` lists the claims that read the runs present
+first, with their value beside the band, and ``report --results`` renders a what-if report into the root.
+``--results`` must be an existing folder (it is never created). The workflow rules call the same
+commands, so a rule and a hand-run do the same thing.
 """
 
 from __future__ import annotations
@@ -28,8 +32,16 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from mamp.repro import paths, progress
-from mamp.repro.config import apply_overrides, load_config, parse_yaml, scenario_params, validate_scenario
-from mamp.repro.errors import MampError, ResultsError
+from mamp.repro.config import (
+    apply_overrides,
+    config_studies,
+    did_you_mean,
+    load_config,
+    parse_yaml,
+    scenario_params,
+    validate_scenario,
+)
+from mamp.repro.errors import ConfigError, MampError, ResultsError
 from mamp.repro.provenance import elapsed_seconds, format_duration, provenance_record, run_applicability
 from mamp.repro.results import SimulationResult, load_result, save_result, save_table
 from mamp.studies import all_studies, find_benchmark, find_figure, find_table, get_study
@@ -217,32 +229,90 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def known_study(name: str, config: dict) -> str:
+    """``name`` when it is a study of the config, else a one-line error with the nearest name."""
+    studies = config_studies(config)
+    if name not in studies:
+        raise ConfigError(f"unknown study {name!r}{did_you_mean(name, studies)}; the studies are {', '.join(studies)}")
+    return name
+
+
+def results_folder(results: Path | None) -> Path | None:
+    """``--results``, which must be an existing folder (it is never created: a typo would make an empty root)."""
+    if results is not None and not results.is_dir():
+        raise ResultsError(f"--results {results} is not a folder of results (<study>/<scenario>/): nothing to "
+                           "evaluate, and nothing is written")
+    return results
+
+
+def affected_lines(affected, value: str = "what-if value") -> list[str]:
+    """The affected claims as an aligned text table: id, band, value (its header ``value``), verdict, status,
+    parameters."""
+    from mamp.repro.claims import format_value
+
+    head = ("id", "band", value, "verdict", "status", "parameters")
+    rows = [(row["id"], row["band"], format_value(row["whatif_value"]), row["verdict"], row["status"],
+             row["parameters"]) for _, row in affected.iterrows()]
+    widths = [max(len(str(r[k])) for r in [head, *rows]) for k in range(len(head) - 1)]
+    return ["  " + "  ".join(str(cell).ljust(width) for cell, width in zip(r, widths)) + "  " + str(r[-1])
+            for r in [head, *rows]]
+
+
 def cmd_claims(args: argparse.Namespace) -> int:
     from mamp.repro.claims import (
+        AFFECTED_COLUMNS,
         claims_table,
         kind_counts,
         load_claims,
+        others_line,
         reading_claims,
         reading_counts,
         results_lookup,
         status_counts,
+        whatif_claims,
         write_claims_table,
     )
 
     from mamp.studies import tier_studies
 
-    if args.results is not None and not args.results.is_dir():
-        raise ResultsError(f"--results {args.results} is not a folder of results (<study>/<scenario>/): nothing to "
-                           "evaluate, and no tables are written")
-    tier = (args.tier, tier_studies(load_config(), args.tier))
-    table = claims_table(load_claims(), results_lookup(args.results), run_applicability(args.results), tier)
-    for path in write_claims_table(table, output_root(args)):
+    results = results_folder(args.results)
+    config = load_config()
+    study = known_study(args.study, config) if args.study is not None else None
+    tier = (args.tier, tier_studies(config, args.tier))
+    if results is None and study is None:  # the registered results: the scorecard's counts
+        table = claims_table(load_claims(), results_lookup(None), run_applicability(None), tier)
+        for path in write_claims_table(table, output_root(args)):
+            print(path)
+        print("Dissertation claims:\n" + status_counts(table).to_string())
+        for kind in ("identity", "target"):
+            print(f"{kind.capitalize()} claims:\n" + kind_counts(table, kind).to_string())
+        if len(reading_claims(table)):
+            print("Reading rows (repairs and other readings, beside their claims):\n"
+                  + reading_counts(table).to_string())
+        return 0
+    root = results or paths.results_dir()
+    table, affected = whatif_claims(root, tier, config)
+    written = list(write_claims_table(table, output_root(args)))   # every claim, whatever --study
+    if results is not None:   # a what-if: its claims with their values beside claims.csv
+        out = output_root(args)
+        csv_path, md_path = paths.table_file("whatif_claims", "csv", out), paths.table_file("whatif_claims", "md", out)
+        save_table(affected[list(AFFECTED_COLUMNS)], csv_path, md_path,
+                   f"Claims on the runs in {root} (bands written for the registered parameters)")
+        written += [csv_path, md_path]
+    shown = affected if study is None else affected[affected["study"] == study]
+    of = f" of {study}" if study is not None else ""
+    if len(shown):
+        print(f"Claims{of} on the runs in {root} ({len(shown)}; each band was written for the registered "
+              "parameters; verdict: the value against the band):")
+        print("\n".join(affected_lines(shown, "what-if value" if results is not None else "value")))
+    else:
+        print(f"No claim{of} reads a run in {root}.")
+    print(others_line(table, affected, root, study))
+    counts = table["status"].value_counts()
+    print(f"{paths.table_file('claims', 'csv', output_root(args))}: {len(table)} claims, "
+          + ", ".join(f"{n} {status}" for status, n in counts.items()))
+    for path in written:
         print(path)
-    print("Dissertation claims:\n" + status_counts(table).to_string())
-    for kind in ("identity", "target"):
-        print(f"{kind.capitalize()} claims:\n" + kind_counts(table, kind).to_string())
-    if len(reading_claims(table)):
-        print("Reading rows (repairs and other readings, beside their claims):\n" + reading_counts(table).to_string())
     return 0
 
 
@@ -282,6 +352,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         gating_problems,
         machine_dependent_failures,
         not_in_tier,
+        not_run_claims,
     )
 
     table_path = args.table or paths.table_file("claims", "csv")
@@ -292,6 +363,8 @@ def cmd_check(args: argparse.Namespace) -> int:
     if "explained" not in table.columns:
         print(f"{table_path} predates the current checker: run 'snakemake claims' again", file=sys.stderr)
         return 2
+    if args.study is not None:
+        table = table[table["study"] == known_study(args.study, load_config())]
     counts = table.groupby("kind", sort=False)["status"].value_counts()
     print(f"{len(table)} claims: " + "; ".join(
         f"{kind}: " + ", ".join(f"{n} {status}" for status, n in counts[kind].items())
@@ -313,7 +386,13 @@ def cmd_check(args: argparse.Namespace) -> int:
     if len(left_out):
         print(f"  not judged (not-in-tier, not gating): {len(left_out)} claims of the studies "
               + ", ".join(dict.fromkeys(left_out["study"])) + f": {left_out['not_applicable'].iloc[0]}")
-    problems = gating_problems(table)
+    absent = not_run_claims(table)  # runs not in the results (a what-if root holds a few): one line, not one each
+    problems = gating_problems(table[~table.index.isin(absent.index)])
+    if len(absent):
+        runs = sorted({part.removeprefix("not run: ").removesuffix(" has no results")
+                       for text in absent["not_applicable"] for part in str(text).split("; ")})
+        problems.append(f"NOT APPLICABLE: {len(absent)} other claims: their runs are not in the results "
+                        f"({len(runs)} runs not run, e.g. {', '.join(runs[:3])})")
     for line in problems:
         print(line, file=sys.stderr)
     return 1 if problems else 0
@@ -399,7 +478,10 @@ def cmd_new_study(args: argparse.Namespace) -> int:
 def cmd_report(args: argparse.Namespace) -> int:
     from mamp.repro.report import render_report
 
-    print(render_report(timeout=args.timeout, tier=args.tier))
+    if args.out is not None and args.results is None:
+        raise MampError("--out is for a what-if report (--results DIR); the registered report is paper/report.html")
+    results = results_folder(args.results)
+    print(render_report(timeout=args.timeout, tier=args.tier, results=results, out=args.out))
     return 0
 
 
@@ -465,8 +547,16 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--config-json", help="the validated config (campaign, campaigns) as JSON instead")
         p.set_defaults(func=func)
     p = sub.add_parser("claims", help="evaluate paper/claims.yaml into tables/claims.{csv,md}; claims on runs "
-                                      "with other parameters than registered, or not run, are not-applicable")
-    p.add_argument("--results", type=Path, help="results root holding <study>/<scenario>/ (default results/)")
+                                      "with other parameters than registered, or not run, are not-applicable",
+                       description="Evaluate every claim into tables/claims.{csv,md}. With --results DIR (a what-if "
+                       "root, which must exist) the claims whose metric reads a run in DIR are listed first, with "
+                       "their band, the value on DIR's runs, its verdict against the band (inside (reproduced) ..., "
+                       "outside (failed)), their status and the parameters that differ from the registered run, "
+                       "then one line counts the others; DIR/tables/whatif_claims.{csv,md} hold that list, "
+                       "DIR/tables/claims.csv every claim.")
+    p.add_argument("--results", type=Path, help="an existing results root holding <study>/<scenario>/ (default "
+                                                "results/)")
+    p.add_argument("--study", help="list only this study's claims (claims.csv keeps every claim)")
     p.add_argument("--root", type=Path, help="where tables/ goes (default: beside --results when it is given, "
                                              "else this project)")
     p.add_argument("--tier", default="all", help="the tier the pipeline built (config: tiers): claims of the "
@@ -486,6 +576,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("check", help="exit 1 when any claim failed")
     p.add_argument("--table", type=Path, help="claims table (default tables/claims.csv)")
+    p.add_argument("--study", help="check only this study's claims")
     p.set_defaults(func=cmd_check)
     p = sub.add_parser("new-study", help="write a new study from the template (package, config and schema, "
                                          "claims, tests) and register it; its targets come from its STUDY")
@@ -494,8 +585,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--section", required=True, help="the dissertation's section number, such as 4.2")
     p.add_argument("--root", type=Path, help="project root to write into (default: this project)")
     p.set_defaults(func=cmd_new_study)
-    p = sub.add_parser("report", help="execute paper/report.py and render paper/report.html")
+    p = sub.add_parser("report", help="execute paper/report.py and render paper/report.html (with --results DIR: "
+                                      "a what-if report, DIR/report.html)")
     p.add_argument("--timeout", type=int, default=600, help="seconds allowed per notebook cell")
+    p.add_argument("--results", type=Path, help="an existing what-if results root (mamp run ... --outdir DIR): "
+                                                "render a what-if report of its runs (the claims that read them "
+                                                "first, then the figures and tables they allow, drawn into "
+                                                "DIR/figures and DIR/tables) into DIR/report.html, or --out; "
+                                                "paper/report.html is never written")
+    p.add_argument("--out", type=Path, help="with --results: the HTML file to write (default DIR/report.html)")
     p.add_argument("--tier", default="all", help="the tier the pipeline built (config: tiers): the studies it "
                                                  "left out are listed, not drawn (default all)")
     p.set_defaults(func=cmd_report)

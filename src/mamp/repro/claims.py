@@ -757,3 +757,142 @@ def band_commits(path: Path | None = None) -> dict[str, tuple[str, str]]:
                 committed = commit.strip("0") != ""
                 commits[current_id] = (commit[:10], date) if committed else ("uncommitted", "")
     return commits
+
+
+# --------------------------------------------------------------------------- what-if runs
+#
+# A what-if results root (``mamp run ... --outdir DIR``) holds a few runs, some with other parameters than
+# registered. Its claims table marks nearly every claim not-applicable; the claims that read a run present in
+# DIR are the ones the what-if is about: :func:`affected_claims` evaluates them anyway (the band was written
+# for the registered parameters, so the value is compared with it, never counted as a reproduction).
+
+AFFECTED_COLUMNS = ("id", "study", "kind", "statement", "band", "whatif_value", "verdict", "status", "parameters",
+                    "metric")
+
+
+def metric_runs(claim: Claim) -> list[str]:
+    """The scenarios the claim's metric (its primary reading) reads, in order, without repeats."""
+    return list(dict.fromkeys(scenario for scenario, _ in expression_references(claim.metric))) if claim.metric else []
+
+
+def run_present(results_root: Path, study: str, scenario: str) -> bool:
+    """Whether ``results_root`` holds the run's metrics (``<study>/<scenario>/`` or a campaign's aggregate)."""
+    return (metrics_folder(results_root, study, scenario) / "metrics.json").is_file()
+
+
+def reads_present_run(claim: Claim, results_root: Path) -> bool:
+    """Whether the claim's metric reads at least one run present in ``results_root`` (the what-if touches it)."""
+    return any(run_present(results_root, claim.study, scenario) for scenario in metric_runs(claim))
+
+
+def run_parameters(results_root: Path, study: str, scenario: str, config: Mapping[str, Any]) -> str:
+    """How a run of ``results_root`` differs from the registered scenario of ``config``: ``""`` when it has the
+    registered parameters, else the dotted keys that differ (``gain = 0.5 (registered 0.764)``) or why they are
+    unknown."""
+    from mamp.repro.config import params_hash
+    from mamp.repro.provenance import params_difference, read_provenance
+
+    if scenario.startswith(CAMPAIGN_PREFIX):
+        registered = config.get("campaigns", {}).get(scenario[len(CAMPAIGN_PREFIX):])
+    else:
+        registered = config.get(study, {}).get("scenarios", {}).get(scenario)
+    if registered is None:
+        return "not a scenario of the registered config"
+    record = read_provenance(metrics_folder(results_root, study, scenario))
+    if record is None:
+        return "parameters unknown (no provenance.json)"
+    if record.get("params_hash") == params_hash(registered):
+        return ""
+    return params_difference(record.get("params") or {}, registered) or f"params_hash {record.get('params_hash')}"
+
+
+def whatif_verdict(claim: Claim, lookup: MetricLookup) -> tuple[Any, str]:
+    """The claim's value on the runs as they are (whatever their parameters) and where it lies: ``inside
+    (<the status a pass gets>)``, ``outside (failed)``, or ``error: ...`` as :func:`evaluate` would say."""
+    assert claim.band is not None
+    try:
+        value = metric_value(claim, lookup)
+    except (ResultsError, KeyError, ClaimError, ZeroDivisionError, TypeError) as error:
+        return "", f"error: metric missing: {error}"
+    if not claim.band.accepts(value):
+        wanted = "a boolean" if claim.band.equals is not None else "a finite number"
+        return value, f"error: metric is {value!r}, not {wanted}"
+    return value, f"inside ({PASSING[claim.kind]})" if claim.band.contains(value) else "outside (failed)"
+
+
+def affected_claims(claims: Sequence[Claim], table: pd.DataFrame, results_root: Path,
+                    config: Mapping[str, Any] | None = None) -> pd.DataFrame:
+    """The claims whose metric reads a run present in ``results_root``, in the registry's order (columns
+    :data:`AFFECTED_COLUMNS`): the band, the value on the runs as they are (``whatif_value``), its ``verdict``
+    against the band, the claim's ``status`` in ``table`` (its claims table: not-applicable when a run it reads
+    has other parameters) and, in ``parameters``, each run it reads that differs from the registered one.
+
+    A claim that also reads a run absent from ``results_root`` has no value: its verdict names the missing run.
+    """
+    from mamp.repro.config import load_config
+
+    config = load_config() if config is None else config
+    statuses = dict(zip(table["id"], table["status"]))
+    lookup = results_lookup(results_root)
+    rows = []
+    for claim in claims:
+        if claim.band is None or not reads_present_run(claim, results_root):
+            continue
+        runs = metric_runs(claim)
+        missing = [s for s in runs if not run_present(results_root, claim.study, s)]
+        changed = [f"{s}: {difference}" for s in runs if s not in missing
+                   and (difference := run_parameters(results_root, claim.study, s, config))]
+        if missing:
+            value, verdict = "", "not computed: " + ", ".join(f"{claim.study}/{s}" for s in missing) + " not run"
+        else:
+            value, verdict = whatif_verdict(claim, lookup)
+        rows.append({"id": claim.id, "study": claim.study, "kind": claim.kind, "statement": claim.statement,
+                     "band": claim.band.text(), "whatif_value": value, "verdict": verdict,
+                     "status": statuses.get(claim.id, ""), "parameters": "; ".join(changed) or "registered",
+                     "metric": claim.metric})
+    return pd.DataFrame(rows, columns=list(AFFECTED_COLUMNS))
+
+
+def whatif_claims(results_root: Path, tier: Tier | None = None,
+                  config: Mapping[str, Any] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The claims table of a results root (every claim, as ``mamp claims --results`` writes it) and its
+    :func:`affected_claims`."""
+    from mamp.repro.config import load_config
+    from mamp.repro.provenance import run_applicability
+
+    config = load_config() if config is None else config
+    claims = load_claims()
+    table = claims_table(claims, results_lookup(results_root), run_applicability(results_root, config), tier)
+    return table, affected_claims(claims, table, results_root, config)
+
+
+def others_line(table: pd.DataFrame, affected: pd.DataFrame, results_root: Path, study: str | None = None) -> str:
+    """One line for the claims a what-if does not touch: ``N other claims not applicable: their runs are not in
+    DIR``, then the other statuses among them (not-computational, not-in-tier) and, with ``study``, how many
+    claims of the other studies are left out."""
+    rest = table[~table["id"].isin(affected["id"])]
+    left_out = 0
+    if study is not None:
+        left_out = int((rest["study"] != study).sum())
+        rest = rest[rest["study"] == study]
+    counts = rest["status"].value_counts()
+    shown = int(counts.get(NOT_APPLICABLE, 0))
+    of = f" of {study}" if study is not None else ""
+    line = f"{shown} other claims{of} not applicable: their runs are not in {results_root}"
+    besides = [f"{n} {status}" for status, n in counts.items() if status != NOT_APPLICABLE]
+    if besides:
+        line += f" (besides them: {', '.join(besides)})"
+    if left_out:
+        line += f"; {left_out} claims of the other studies not listed (--study {study})"
+    return line
+
+
+def not_run_claims(table: pd.DataFrame) -> pd.DataFrame:
+    """Not-applicable claims whose every run is absent (each reason is ``not run: ...``): the claims a what-if
+    results root does not touch (:func:`mamp.repro.provenance.applicability_reason`)."""
+    if "not_applicable" not in table:
+        return table.iloc[0:0]
+    reasons = table["not_applicable"].fillna("").astype(str)
+    only_missing = reasons.map(lambda text: bool(text) and all(part.startswith("not run: ")
+                                                               for part in text.split("; ")))
+    return table[(table["status"] == NOT_APPLICABLE) & only_missing]

@@ -3,6 +3,13 @@
 ``paper/report.py`` is a jupytext (percent format) notebook; :func:`render_report`
 executes it from the project root with a per-cell timeout and writes a self-contained
 ``paper/report.html`` (figures embedded, code cells hidden).
+
+The same notebook renders a *what-if report* of another results root (``mamp report --results DIR``,
+``render_report(results=DIR)``): only its cells tagged ``whatif`` or ``whatif_only`` run (the registered
+report leaves out the ``whatif_only`` ones), with the root in the environment (:data:`RESULTS_VARIABLE`). It
+shows the claims that read a run of DIR first (:func:`mamp.repro.claims.affected_claims`), then the figures
+and tables those runs allow (drawn into ``DIR/figures``, ``DIR/tables``) and the ones skipped, and is written
+to ``DIR/report.html`` (or ``out``), never over ``paper/report.html``.
 """
 
 from __future__ import annotations
@@ -28,6 +35,7 @@ from mamp.repro.claims import (
     status_counts,
 )
 from mamp.repro.config import load_yaml
+from mamp.repro.errors import MampError
 from mamp.repro.study import FigureSpec, Study
 
 STATUS_COLOURS = {"reproduced": "#d9f2d9", "qualitative": "#fff3c4", "failed": "#f8d0d0",
@@ -281,12 +289,129 @@ figure { margin: 1em 0 2em 0; } figcaption { font-size: 0.9em; color: #333; }
 
 
 TIER_VARIABLE = "MAMP_TIER"  # the tier the pipeline built, for paper/report.py (its kernel inherits it)
+RESULTS_VARIABLE = "MAMP_REPORT_RESULTS"  # a what-if report's results root, for paper/report.py
 REPORT_TITLE = "mamp: results report of the dissertation's reproduction"  # the HTML <title>
+WHATIF_TAGS = ("whatif", "whatif_only")  # the notebook cells a what-if report runs (whatif_only: only it)
 
 
-def render_report(timeout: int = 600, root: Path | None = None, tier: str = "all") -> Path:
+def whatif_title(results_root: Path) -> str:
+    """The heading of a what-if report (the HTML <title> is ``mamp: `` and this)."""
+    return f"What-if report on {results_root}"
+
+
+def _verdict_colour(verdict: str) -> str:
+    """The colour of a what-if verdict: that of the status word it carries (``inside (met)``, ``outside (failed)``)."""
+    found = re.search(r"\(([^)]*)\)", verdict)
+    word = found[1] if verdict.startswith(("inside", "outside")) and found else (
+        "error" if verdict.startswith("error") else "not-applicable")
+    return STATUS_COLOURS.get(word, "white")
+
+
+def whatif_claims_html(affected: pd.DataFrame, summary: str = "") -> str:
+    """The claims that read a run of the what-if root (``mamp.repro.claims.affected_claims``): id and statement,
+    band, the value on the what-if runs, its verdict against the band, the claims table's status, and the
+    parameters of the runs that differ from the registered ones; ``summary`` (one line for the others) below."""
+    rows = []
+    for _, row in affected.iterrows():
+        rows.append(
+            f"<tr><td><code>{html.escape(str(row['id']))}</code><br><small>{html.escape(str(row['statement']))}"
+            f"</small></td><td>{html.escape(str(row['band']))}</td><td>{html.escape(_shown(row['whatif_value']))}</td>"
+            f"<td style='background:{_verdict_colour(str(row['verdict']))}'><b>{html.escape(str(row['verdict']))}</b>"
+            f"</td><td>{html.escape(str(row['status']))}</td><td><small>{html.escape(str(row['parameters']))}"
+            f"</small></td></tr>")
+    head = "".join(f"<th>{h}</th>" for h in ("claim", "band", "what-if value", "verdict", "status", "parameters"))
+    body = (f"<table class='claims' id='whatif-claims'><tr>{head}</tr>{''.join(rows)}</table>" if rows
+            else "<p id='whatif-claims'>No claim reads a run of this results root.</p>")
+    return body + (f"<p id='whatif-others'>{html.escape(summary)}.</p>" if summary else "")
+
+
+def present_scenarios(results_root: Path, study_id: str) -> list[str]:
+    """The scenarios of a study whose run (``data.npz``) is in ``results_root``."""
+    folder = results_root / study_id
+    return sorted(p.name for p in folder.iterdir() if (p / "data.npz").is_file()) if folder.is_dir() else []
+
+
+def _skipped_html(study_id: str, skipped: Sequence[tuple[str, Sequence[str]]], results_root: Path) -> str:
+    items = "".join(
+        f"<li><b>{html.escape(name)}</b>: needs " + ", ".join(
+            f"<code>{html.escape(study_id)}/{html.escape(s)}</code> (<code>python -m mamp run {html.escape(study_id)} "
+            f"{html.escape(s)} --outdir {html.escape(str(results_root))}</code>)" for s in missing) + "</li>"
+        for name, missing in skipped)
+    return (f"<p class='whatif-skipped'>Skipped, their runs are not in <code>{html.escape(str(results_root))}</code>:"
+            f"</p><ul class='whatif-skipped'>{items}</ul>" if items else "")
+
+
+def whatif_outputs_html(results_root: Path, studies: Sequence[Study], config: dict) -> str:
+    """For each study with a run in ``results_root``: which runs differ from the registered ones, every figure
+    and table its runs allow (drawn into ``<results_root>/figures`` and ``/tables``, as ``mamp figure NAME
+    --results`` does), and the ones skipped with the runs they need; then the studies with no run there."""
+    from mamp.repro.claims import run_parameters
+    from mamp.repro.results import load_result, save_table
+    from mamp.repro.style import save_figure
+
+    parts, untouched = [], []
+    for study in studies:
+        present = present_scenarios(results_root, study.id)
+        if not present:
+            untouched.append(study.id)
+            continue
+        changes = {s: run_parameters(results_root, study.id, s, config) for s in present}
+        runs = ", ".join(f"<code>{html.escape(s)}</code> ({html.escape(changes[s] or 'registered parameters')})"
+                         for s in present)
+        parts.append(study_heading_html(study)
+                     + f"<p>Runs in <code>{html.escape(str(results_root))}</code>: {runs}.</p>")
+        skipped = []
+        for spec in (*study.figures, *study.tables):
+            missing = [s for s in spec.scenarios if s not in present]
+            if missing:
+                skipped.append((spec.name, missing))
+                continue
+            try:
+                loaded = {s: load_result(results_root / study.id / s) for s in spec.scenarios}
+                if isinstance(spec, FigureSpec):
+                    fig, data = spec.draw(loaded)
+                    save_figure(fig, data, spec.name, results_root)
+                else:
+                    frame = spec.build(loaded)
+                    save_table(frame, paths.table_file(spec.name, "csv", results_root),
+                               paths.table_file(spec.name, "md", results_root), spec.title)
+            except Exception as error:  # one figure that cannot be drawn from these runs must not hide the others
+                parts.append(f"<p><b>{html.escape(spec.name)}</b>: could not be drawn from these runs: "
+                             f"{html.escape(type(error).__name__)}: {html.escape(str(error))}</p>")
+                continue
+            differ = "; ".join(f"{s}: {changes[s]}" for s in spec.scenarios if changes[s])
+            whatif = (f"<br><i>What-if:</i> drawn from the runs in {html.escape(str(results_root))}"
+                      + (f" ({html.escape(differ)})" if differ else " (registered parameters)"))
+            if isinstance(spec, FigureSpec):
+                parts.append(figure_html(spec.name, spec.caption, spec.note, results_root, whatif))
+            else:
+                parts.append(f"<p><b>{html.escape(spec.name)}</b>: {html.escape(spec.title)}{whatif}</p>"
+                             + table_html(spec.name, results_root))
+        parts.append(_skipped_html(study.id, skipped, results_root))
+    if untouched:
+        parts.append(f"<p id='whatif-untouched'>No run of the studies {', '.join(untouched)} in "
+                     f"<code>{html.escape(str(results_root))}</code>: their figures and tables are not drawn.</p>")
+    return "\n".join(parts)
+
+
+def _notebook_cells(notebook, whatif: bool) -> None:
+    """Keep the cells of one kind of report: a what-if report runs the cells tagged :data:`WHATIF_TAGS`, the
+    registered report every cell but those tagged ``whatif_only``."""
+    def tags(cell) -> set[str]:
+        return set(cell.get("metadata", {}).get("tags", []))
+
+    notebook.cells = [cell for cell in notebook.cells
+                      if (tags(cell) & set(WHATIF_TAGS) if whatif else "whatif_only" not in tags(cell))]
+
+
+def render_report(timeout: int = 600, root: Path | None = None, tier: str = "all", results: Path | None = None,
+                  out: Path | None = None) -> Path:
     """Execute ``paper/report.py`` from the project root and write ``paper/report.html``; ``tier`` is the tier
-    the pipeline built (:func:`mamp.studies.tier_studies`): the report draws only its studies."""
+    the pipeline built (:func:`mamp.studies.tier_studies`): the report draws only its studies.
+
+    With ``results`` (a what-if results root), render its what-if report instead into ``out`` (default
+    ``<results>/report.html``); writing it over ``paper/report.html`` is refused.
+    """
     import os
 
     import jupytext
@@ -295,21 +420,39 @@ def render_report(timeout: int = 600, root: Path | None = None, tier: str = "all
     from nbconvert import HTMLExporter
 
     root = root or paths.project_root()
+    registered = paths.paper_dir(root) / "report.html"
+    title = REPORT_TITLE
+    if results is not None:
+        results = results.resolve()
+        if not results.is_dir():
+            raise MampError(f"{results} is not a folder of results (<study>/<scenario>/)")
+        out = (out or results / "report.html").resolve()
+        if out == registered.resolve():
+            raise MampError(f"a what-if report is never written over the registered report {registered}")
+        title = "mamp: " + whatif_title(results)
     notebook = jupytext.read(paths.paper_dir(root) / "report.py")
+    _notebook_cells(notebook, results is not None)
     notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-    notebook.metadata["title"] = REPORT_TITLE
-    previous = os.environ.get(TIER_VARIABLE)
-    os.environ[TIER_VARIABLE] = tier
+    notebook.metadata["title"] = title
+    settings = {TIER_VARIABLE: tier, RESULTS_VARIABLE: None if results is None else str(results)}
+    previous = {name: os.environ.get(name) for name in settings}
+    for name, value in settings.items():
+        if value is None:
+            os.environ.pop(name, None)
+        else:
+            os.environ[name] = value
     try:
         NotebookClient(notebook, timeout=timeout, kernel_name="python3",
                        resources={"metadata": {"path": str(root)}}).execute()
     finally:
-        if previous is None:
-            os.environ.pop(TIER_VARIABLE)
-        else:
-            os.environ[TIER_VARIABLE] = previous
+        for name, value in previous.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
     exporter = HTMLExporter(exclude_input=True, exclude_input_prompt=True, exclude_output_prompt=True)
-    body, _ = exporter.from_notebook_node(nbformat.from_dict(notebook), resources={"metadata": {"name": REPORT_TITLE}})
-    out = paths.paper_dir(root) / "report.html"
+    body, _ = exporter.from_notebook_node(nbformat.from_dict(notebook), resources={"metadata": {"name": title}})
+    out = out or registered
+    out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(body)
     return out
