@@ -41,7 +41,10 @@ myst_heading_anchors = 3          # [text](page.md#a-heading) links, as on the r
 
 autodoc_member_order = "bysource"
 autodoc_typehints = "signature"
-autodoc_default_options = {"undoc-members": False}
+# every member is listed, documented or not (a public function without a docstring still shows, and
+# tests/test_api_docs.py asks for the docstring); a class's data attributes (dataclass fields) are left out by
+# skip_members below: the class's numpydoc Parameters section describes them
+autodoc_default_options = {"undoc-members": True}
 numpydoc_show_class_members = False   # autodoc lists the members; numpydoc only formats the sections
 numpydoc_class_members_toctree = False
 numpydoc_validation_checks: set[str] = set()
@@ -61,8 +64,11 @@ def link_included_files(app, docname: str, source: list[str]) -> None:
         source[0] = source[0].replace(f"]({path}", f"]({page}")
 
 
-def skip_foreign_members(app, what: str, name: str, obj, skip: bool, options) -> bool | None:
-    """Document what mamp defines, not what a module imports (a compiled class may not say where it is from)."""
+def skip_members(app, what: str, name: str, obj, skip: bool, options) -> bool | None:
+    """Document what mamp defines, not what a module imports (a compiled class may not say where it is from),
+    and no class data attributes (a dataclass's fields are its Parameters)."""
+    if what == "class" and not (inspect.isroutine(obj) or inspect.isclass(obj) or isinstance(obj, property)):
+        return True
     if what != "module" or not (inspect.isclass(obj) or inspect.isroutine(obj)):
         return None
     module = getattr(obj, "__module__", None)
@@ -71,4 +77,4 @@ def skip_foreign_members(app, what: str, name: str, obj, skip: bool, options) ->
 
 def setup(app) -> None:
     app.connect("source-read", link_included_files)
-    app.connect("autodoc-skip-member", skip_foreign_members)
+    app.connect("autodoc-skip-member", skip_members)

@@ -11,6 +11,10 @@
 - :mod:`mamp.nmpc.barriers`: control barrier conditions (Sec. 3.4), continuous or discrete form.
 - :mod:`mamp.nmpc.obstacle_distance`: the plain distance rows of Eq. 3.68 on circular obstacles
   (:class:`ObstacleDistance`, interchangeable with :class:`ObstacleCbc`).
+- :mod:`mamp.nmpc.learned`: the barrier learned from LiDAR (Sec. 3.5), its constraint :class:`LearnedBarrierCbc`.
+- :mod:`mamp.nmpc.distributed`: one NLP per robot against its neighbours' plans (:class:`NeighbourDistance`).
+
+Every name of ``__all__`` is listed, with a link to its entry, under *Exports* on the API page.
 
 Bad input raises :class:`ParameterError` (a ``ValueError``) naming the parameter.
 

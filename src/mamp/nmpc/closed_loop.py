@@ -20,7 +20,53 @@ from mamp.robots.unicycle import STEPPERS
 
 @dataclass(frozen=True)
 class ClosedLoopLog:
-    """What happened: plant states (K+1, m, 3), inputs (K, m, 2) and the solver record per step."""
+    """What happened: plant states (K+1, m, 3), inputs (K, m, 2) and the solver record per step.
+
+    K is the number of steps solved (fewer than ``max_steps`` when the stop test ended the loop).
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Times of the plant states (K+1,) [s].
+    states : numpy.ndarray
+        Plant states (K+1, m, 3).
+    measured : numpy.ndarray
+        What the controller read at each step (K or K+1, m, nx): the last one is the measurement the
+        stop test held on.
+    inputs : numpy.ndarray
+        Applied inputs (K, m, 2).
+    solve_time_s : numpy.ndarray
+        Wall time of each step's solve (K,) [s].
+    iterations : numpy.ndarray
+        Solver iterations per step (K,).
+    success : numpy.ndarray
+        The step's solve succeeded (K,).
+    fallback : numpy.ndarray
+        The applied input did not come from the step's solve (K,).
+    status : numpy.ndarray
+        The solver's status per step (K,).
+    predicted_next : numpy.ndarray
+        The plan's X(1) at each step (K, m, 3), the model's prediction.
+    stopped_by_test : bool
+        The loop ended because the stop test held.
+    cpu_time_s : numpy.ndarray or None, optional
+        CPU time of each solve (K,) [s].
+    retried : numpy.ndarray or None, optional
+        Steps solved again from rest after a local infeasibility (K,).
+    max_slack : numpy.ndarray or None, optional
+        The largest slack of the soft rows per step (K,); 0: every row held as a hard one.
+    replanned : numpy.ndarray or None, optional
+        The stall detector's winning guess per step (K,), ``""`` when none.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import NmpcController, OcpSpec, QuadraticCost, run_closed_loop
+    >>> spec = OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),))
+    >>> log = run_closed_loop(NmpcController(spec), np.zeros((1, 3)), {"x_ref": np.array([1.0, 0.0, 0.0])}, 2)
+    >>> log.states.shape, log.inputs.shape, log.failures
+    ((3, 1, 3), (2, 1, 2), 0)
+    """
 
     t: np.ndarray
     states: np.ndarray
@@ -40,6 +86,7 @@ class ClosedLoopLog:
 
     @property
     def failures(self) -> int:
+        """The number of steps whose solve failed."""
         return int(np.sum(~self.success))
 
 
@@ -64,6 +111,48 @@ def run_closed_loop(
     constraint piece (nothing overlapping at X(0)) before the first solve. ``measure(state)`` maps the
     (noisy) plant state (m, nx) to what the controller reads (Algorithm 2's measurement; default: the state
     itself), for example the heading an odometry message's quaternion gives.
+
+    Parameters
+    ----------
+    controller : NmpcController
+        The controller; it is reset first (a new run).
+    x0 : array_like
+        The plant's start (m, 3).
+    parameters : Mapping of str to array_like, or callable
+        The NMPC parameters other than ``x0``, or ``parameters(k)`` giving them at step k.
+    max_steps : int
+        At most this many steps, >= 1.
+    plant : str or callable, optional
+        A name of :data:`mamp.robots.unicycle.STEPPERS` (default ``"exact"``) or ``step(state, control, dt)``.
+    stop : callable or None, optional
+        ``stop(measured) -> bool``, tested before each solve.
+    noise_std : tuple of float, optional
+        Std of the Gaussian measurement noise on x, y and theta.
+    seed : int, optional
+        Seed of the noise.
+    measure : callable or None, optional
+        ``measure(state) -> measured``, applied after the noise.
+
+    Returns
+    -------
+    ClosedLoopLog
+        The plant states, inputs and the solver's record of every step.
+
+    Raises
+    ------
+    ParameterError
+        An unknown plant, ``max_steps`` < 1, or a start a constraint piece refuses (or a bad parameter).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import NmpcController, OcpSpec, QuadraticCost, run_closed_loop
+    >>> spec = OcpSpec(1, 5, 0.1, (QuadraticCost(np.diag([1.0, 1.0, 0.1]), np.diag([0.1, 0.1])),),
+    ...                input_lower=(-0.22, -2.84), input_upper=(0.22, 2.84))
+    >>> log = run_closed_loop(NmpcController(spec), np.zeros((1, 3)), {"x_ref": np.array([1.0, 0.0, 0.0])},
+    ...                       max_steps=3)
+    >>> log.states[-1].round(3).tolist()   # 3 steps at the speed limit, 0.22 m/s
+    [[0.066, 0.0, 0.0]]
     """
     step = resolve_plant(plant)
     require_int_at_least("max_steps", max_steps, 1)
@@ -109,7 +198,29 @@ def run_closed_loop(
 
 def resolve_plant(plant: str | Callable[[np.ndarray, np.ndarray, float], np.ndarray]
                   ) -> Callable[[np.ndarray, np.ndarray, float], np.ndarray]:
-    """A plant stepper from its name in STEPPERS, or the callable itself."""
+    """A plant stepper from its name in STEPPERS, or the callable itself.
+
+    Parameters
+    ----------
+    plant : str or callable
+        A name of :data:`mamp.robots.unicycle.STEPPERS` or a stepper ``step(state, control, dt)``.
+
+    Returns
+    -------
+    callable
+        ``step(state, control, dt) -> next state``.
+
+    Raises
+    ------
+    ParameterError
+        An unknown name.
+
+    Examples
+    --------
+    >>> from mamp.nmpc import resolve_plant
+    >>> resolve_plant("rk4").__name__
+    'step_rk4'
+    """
     if callable(plant):
         return plant
     if plant not in STEPPERS:
@@ -118,7 +229,25 @@ def resolve_plant(plant: str | Callable[[np.ndarray, np.ndarray, float], np.ndar
 
 
 def pairwise_min_distance(states: np.ndarray) -> float:
-    """Smallest distance between any two agents over the samples of (T, m, >=2) positions."""
+    """Smallest distance between any two agents over the samples of (T, m, >=2) positions.
+
+    Parameters
+    ----------
+    states : array_like
+        States (T, m, >= 2); the first two of each are its position.
+
+    Returns
+    -------
+    float
+        The distance; inf for one agent.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import pairwise_min_distance
+    >>> pairwise_min_distance(np.array([[[0, 0], [1, 0]], [[0, 0], [0.5, 0]]]))
+    0.5
+    """
     p = np.asarray(states)[..., :2]
     m = p.shape[1]
     if m < 2:
@@ -130,7 +259,42 @@ def pairwise_min_distance(states: np.ndarray) -> float:
 def pairwise_min_distance_continuous(states: np.ndarray, inputs: np.ndarray, dt: float, substeps: int = 10,
                                      plant: str | Callable[[np.ndarray, np.ndarray, float], np.ndarray] = "exact"
                                      ) -> float:
-    """The same between samples: each step re-integrated by the plant in ``substeps`` pieces."""
+    """The same between samples: each step re-integrated by the plant in ``substeps`` pieces.
+
+    Parameters
+    ----------
+    states : numpy.ndarray
+        Plant states (K+1, m, 3).
+    inputs : numpy.ndarray
+        The inputs held over each step (K, m, 2).
+    dt : float
+        Sample time Ts [s].
+    substeps : int, optional
+        Pieces per step, >= 1.
+    plant : str or callable, optional
+        The plant (:func:`resolve_plant`).
+
+    Returns
+    -------
+    float
+        The smallest distance at the samples and the substeps.
+
+    Raises
+    ------
+    ParameterError
+        ``substeps`` < 1 or an unknown plant.
+
+    Examples
+    --------
+    Two robots passing each other 0.1 m apart between the samples:
+
+    >>> import numpy as np
+    >>> from mamp.nmpc import pairwise_min_distance, pairwise_min_distance_continuous
+    >>> states = np.array([[[0, 0, 0], [1, 0.1, np.pi]], [[1, 0, 0], [0, 0.1, np.pi]]])
+    >>> inputs = np.array([[[1.0, 0.0], [1.0, 0.0]]])
+    >>> round(pairwise_min_distance(states), 3), round(pairwise_min_distance_continuous(states, inputs, 1.0), 3)
+    (1.005, 0.1)
+    """
     require_int_at_least("substeps", substeps, 1)
     exact = resolve_plant(plant)
     best = pairwise_min_distance(states)

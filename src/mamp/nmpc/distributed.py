@@ -151,6 +151,25 @@ class NeighbourDistance:
     (K, 1): 1 where the slot holds a neighbour, 0 where it is empty (its rows are then the constant
     ``0 >= 0``); ``separation`` (1, 1): the distance D the rows keep. Row:
     ``active_s (||p(k) - q_s(k)||^2 - D^2) >= 0``, k = 1..N. The set of neighbours changes by value.
+
+    Parameters
+    ----------
+    max_neighbours : int
+        K, the neighbour slots, >= 0.
+
+    Raises
+    ------
+    ParameterError
+        ``max_neighbours`` is not an integer >= 0; at :func:`~mamp.nmpc.ocp.build`, a problem of more than one
+        agent.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import NeighbourDistance, OcpSpec, QuadraticCost, build
+    >>> spec = OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),), (NeighbourDistance(2),))
+    >>> {name: shape for name, (_, shape) in build(spec).parameter_slices.items() if name.startswith("neigh")}
+    {'neighbour_positions': (4, 5), 'neighbour_active': (2, 1)}
     """
 
     max_neighbours: int
@@ -160,12 +179,47 @@ class NeighbourDistance:
         require_int_at_least("max_neighbours", self.max_neighbours, 0)
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        """The neighbours' predicted positions, their mask and the separation D.
+
+        Parameters
+        ----------
+        n_agents : int
+            Must be 1 (one robot's problem).
+        horizon : int
+            N.
+
+        Returns
+        -------
+        dict of str to (int, int)
+            ``neighbour_positions`` (2K, N), ``neighbour_active`` (K, 1), ``separation`` (1, 1).
+
+        Raises
+        ------
+        ParameterError
+            ``n_agents`` is not 1.
+        """
         if n_agents != 1:
             raise ParameterError(f"NeighbourDistance is a single robot's piece (n_agents = 1), got n_agents = {n_agents}")
         k = self.max_neighbours
         return {"neighbour_positions": (2 * k, horizon), "neighbour_active": (k, 1), "separation": (1, 1)}
 
     def check(self, values: Mapping[str, np.ndarray], start: bool, n_agents: int) -> None:
+        """Refuse a bad separation, a mask entry other than 0 or 1, or non-finite neighbour positions.
+
+        Parameters
+        ----------
+        values : Mapping of str to array_like
+            The named parameter values.
+        start : bool
+            Unused (the start is checked by :class:`DistributedNmpc`).
+        n_agents : int
+            Agents m (1).
+
+        Raises
+        ------
+        ParameterError
+            A value out of its domain.
+        """
         d = float(np.asarray(values["separation"]).ravel()[0])
         if not (np.isfinite(d) and d > 0):
             raise ParameterError(f"separation must be a finite distance > 0, got {d}")
@@ -177,6 +231,20 @@ class NeighbourDistance:
             raise ParameterError("neighbour_positions must be finite (use neighbour_active = 0 for an empty slot)")
 
     def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]:
+        """One masked row per slot and step k = 1..N.
+
+        Parameters
+        ----------
+        ctx : Context
+            The symbols of the problem being built.
+
+        Returns
+        -------
+        rows : list of casadi.SX
+            N blocks of K rows.
+        lower, upper : numpy.ndarray
+            Their bounds, 0 and +inf.
+        """
         q, active, d = ctx.p["neighbour_positions"], ctx.p["neighbour_active"], ctx.p["separation"]
         rows = []
         for k in range(1, ctx.horizon + 1):

@@ -394,6 +394,31 @@ class LearnedBarrierCbc:
     N_s = N_p of Sec. 3.5.2; the author's script: the first N_p / 2); f is the prediction model's
     vector field (the modified unicycle, Eq. 3.94). ``form="discrete"`` is the discrete-time alternative
     of the engine. NLP parameters: ``beta`` (1, 1) and ``mlp_weights`` (n_weights, 1).
+
+    Parameters
+    ----------
+    layout : MlpLayout
+        The network (its weights are the parameter ``mlp_weights``).
+    steps : int or None, optional
+        Impose the CBC on k = 0..steps-1; None: the whole horizon.
+    form : {"continuous", "discrete"}, optional
+        The CBC's form.
+
+    Raises
+    ------
+    ParameterError
+        ``steps`` is not an integer >= 1, or an unknown form; at :func:`~mamp.nmpc.ocp.build`, more than one
+        agent.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import LearnedBarrierCbc, OcpSpec, QuadraticCost, build, offset_unicycle
+    >>> from mamp.nmpc.learned import MlpLayout
+    >>> piece = LearnedBarrierCbc(MlpLayout(hidden=(4,)), steps=2)
+    >>> spec = OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),), (piece,), dynamics=offset_unicycle(0.1))
+    >>> build(spec).parameter_slices["mlp_weights"][1]   # 2 x 4 + 4, then 4 x 1 + 1
+    (17, 1)
     """
 
     layout: MlpLayout
@@ -408,15 +433,62 @@ class LearnedBarrierCbc:
             raise ParameterError(f"form must be one of {CBC_FORMS}, got {self.form!r}")
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        """``beta`` and the network's weights.
+
+        Parameters
+        ----------
+        n_agents, horizon : int
+            Agents m and horizon N.
+
+        Returns
+        -------
+        dict of str to (int, int)
+            ``{"beta": (1, 1), "mlp_weights": (n_weights, 1)}``.
+        """
         return {"beta": (1, 1), "mlp_weights": (self.layout.n_weights, 1)}
 
     def check(self, values: Mapping[str, np.ndarray], start: bool = False, n_agents: int = 1) -> None:
+        """Refuse a bad beta, or weights of the wrong size or not finite.
+
+        Parameters
+        ----------
+        values : Mapping of str to array_like
+            The named parameter values.
+        start : bool, optional
+            Unused (no start condition).
+        n_agents : int, optional
+            Agents m (1).
+
+        Raises
+        ------
+        ParameterError
+            A value out of its domain.
+        """
         check_beta(values["beta"], self.form)
         w = np.asarray(values["mlp_weights"], dtype=float)
         if w.size != self.layout.n_weights or not np.all(np.isfinite(w)):
             raise ParameterError(f"mlp_weights must be {self.layout.n_weights} finite numbers, got size {w.size}")
 
     def build(self, ctx) -> tuple[list, np.ndarray, np.ndarray]:
+        """One CBC per step k = 0..steps-1 (:func:`~mamp.nmpc.barriers.barrier_condition`).
+
+        Parameters
+        ----------
+        ctx : Context
+            The symbols of the problem being built (one agent).
+
+        Returns
+        -------
+        rows : list of casadi.SX
+            The CBCs.
+        lower, upper : numpy.ndarray
+            Their bounds, 0 and +inf.
+
+        Raises
+        ------
+        ParameterError
+            More than one agent.
+        """
         if ctx.n_agents != 1:
             raise ParameterError(f"LearnedBarrierCbc is decentralized: one agent per NLP, got n_agents={ctx.n_agents}")
         h_fn, _ = mlp_functions(self.layout)

@@ -22,7 +22,29 @@ from mamp.repro.errors import ParameterError
 
 @dataclass(frozen=True)
 class ObstacleDistance:
-    """``||p_i(k) - z_j(k)|| >= r_i + r_obs,j``, k = 1..N, written squared (smooth)."""
+    """``||p_i(k) - z_j(k)|| >= r_i + r_obs,j``, k = 1..N, written squared (smooth).
+
+    NLP parameters: ``robot_radii`` (1, m), ``obstacle_centres`` (2, s), ``obstacle_radii`` (1, s),
+    ``obstacle_velocities`` (2, s), as :class:`~mamp.nmpc.barriers.ObstacleCbc`.
+
+    Parameters
+    ----------
+    n_obstacles : int
+        s, >= 1.
+
+    Raises
+    ------
+    ParameterError
+        ``n_obstacles`` is not a positive integer.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import ObstacleDistance, OcpSpec, QuadraticCost, build
+    >>> spec = OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),), (ObstacleDistance(1),))
+    >>> build(spec).lbg.size   # X(0) = x0 (3), the model (5 x 3), one row per step (5)
+    23
+    """
 
     n_obstacles: int
     staged = True
@@ -33,11 +55,39 @@ class ObstacleDistance:
             raise ParameterError(f"n_obstacles must be a positive integer, got {self.n_obstacles!r}")
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        """The robots' radii and the obstacles' centres, radii and velocities.
+
+        Parameters
+        ----------
+        n_agents, horizon : int
+            Agents m and horizon N.
+
+        Returns
+        -------
+        dict of str to (int, int)
+            Name -> shape, as in the class docstring.
+        """
         s = self.n_obstacles
         return {"robot_radii": (1, n_agents), "obstacle_centres": (2, s), "obstacle_radii": (1, s),
                 "obstacle_velocities": (2, s)}
 
     def check(self, values: Mapping[str, np.ndarray], start: bool, n_agents: int) -> None:
+        """Refuse a bad radius and, before the first solve, an obstacle on a robot's start.
+
+        Parameters
+        ----------
+        values : Mapping of str to array_like
+            The named parameter values, ``x0`` included.
+        start : bool
+            True before the first solve of a run: the start is checked too.
+        n_agents : int
+            Agents m.
+
+        Raises
+        ------
+        ParameterError
+            A radius out of its domain, or (``start``) an obstacle overlapping a robot.
+        """
         radii = np.asarray(values["robot_radii"], dtype=float).ravel()
         obstacle_radii = np.asarray(values["obstacle_radii"], dtype=float).ravel()
         if np.any(~np.isfinite(radii) | (radii <= 0)):
@@ -55,6 +105,20 @@ class ObstacleDistance:
                                              f"{gap:.3g} m < r_i + r_obs = {radii[i] + obstacle_radii[j]:g} m")
 
     def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]:
+        """One row per robot, obstacle and step k = 1..N, the obstacles moved by Eq. (3.85).
+
+        Parameters
+        ----------
+        ctx : Context
+            The symbols of the problem being built.
+
+        Returns
+        -------
+        rows : list of casadi.SX
+            The rows, step by step.
+        lower, upper : numpy.ndarray
+            Their bounds, 0 and +inf.
+        """
         radii, centres = ctx.p["robot_radii"], ctx.p["obstacle_centres"]
         obstacle_radii, velocities = ctx.p["obstacle_radii"], ctx.p["obstacle_velocities"]
         rows = []

@@ -31,7 +31,26 @@ DISTANCE_STAGES = ("next", "current")   # PairwiseDistance rows on X(1)..X(N) (E
 
 @dataclass(frozen=True)
 class Dynamics:
-    """A discrete model ``x+ = step(x, u, dt)`` of one agent (symbolic CasADi)."""
+    """A discrete model ``x+ = step(x, u, dt)`` of one agent (symbolic CasADi).
+
+    Parameters
+    ----------
+    nx, nu : int
+        Sizes of the agent's state and input.
+    step : callable
+        ``step(x, u, dt) -> x+`` on CasADi symbols: x (nx,), u (nu,), dt the sample time Ts [s].
+    name : str, optional
+        A label for reports.
+    rhs : callable or None, optional
+        The continuous vector field ``f(x, u)``, needed by the continuous CBCs (their Lie derivatives,
+        :mod:`mamp.nmpc.barriers`); None when the model has none.
+
+    Examples
+    --------
+    >>> from mamp.nmpc import EULER_UNICYCLE
+    >>> EULER_UNICYCLE.nx, EULER_UNICYCLE.nu, EULER_UNICYCLE.name
+    (3, 2, 'Euler unicycle, Eq. (3.57)')
+    """
 
     nx: int
     nu: int
@@ -41,15 +60,59 @@ class Dynamics:
 
 
 def euler_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
-    """Forward-Euler unicycle, Eq. (3.57)-(3.58): ``x + f(x, u) Ts`` with f of Eq. (3.56)."""
+    """Forward-Euler unicycle, Eq. (3.57)-(3.58): ``x + f(x, u) Ts`` with f of Eq. (3.56).
+
+    Parameters
+    ----------
+    x : casadi.SX
+        State ``[x, y, theta]`` (3,).
+    u : casadi.SX
+        Input ``[v, omega]`` (2,).
+    dt : float
+        Sample time Ts [s].
+
+    Returns
+    -------
+    casadi.SX
+        The next state (3,).
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> from mamp.nmpc import euler_unicycle_step
+    >>> print(euler_unicycle_step(ca.DM([0, 0, 0]), ca.DM([1, 0.5]), 0.1))
+    [0.1, 0, 0.05]
+    """
     return ca.vertcat(x[0] + u[0] * ca.cos(x[2]) * dt, x[1] + u[0] * ca.sin(x[2]) * dt, x[2] + u[1] * dt)
 
 
 def unicycle_rhs(x: ca.SX, u: ca.SX) -> ca.SX:
-    """Eq. (3.56): ``[v cos(theta), v sin(theta), omega]``."""
+    """Eq. (3.56): ``[v cos(theta), v sin(theta), omega]``.
+
+    Parameters
+    ----------
+    x : casadi.SX
+        State ``[x, y, theta]`` (3,).
+    u : casadi.SX
+        Input ``[v, omega]`` (2,).
+
+    Returns
+    -------
+    casadi.SX
+        The state's rate (3,).
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> from mamp.nmpc import unicycle_rhs
+    >>> print(unicycle_rhs(ca.DM([0, 0, 0]), ca.DM([1, 0.5])))
+    [1, 0, 0.5]
+    """
     return ca.vertcat(u[0] * ca.cos(x[2]), u[0] * ca.sin(x[2]), u[1])
 
 
+#: The forward-Euler unicycle of Eq. (3.57)-(3.58), with its vector field (Eq. 3.56): the default prediction
+#: model of :class:`OcpSpec`.
 EULER_UNICYCLE = Dynamics(3, 2, euler_unicycle_step, "Euler unicycle, Eq. (3.57)", unicycle_rhs)
 
 
@@ -59,6 +122,28 @@ def exact_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
     With h = w Ts / 2 the chord is ``v Ts sinc(h)`` along the mid-step heading ``theta + h``
     (``sinc(h) = sin(h) / h``, its Taylor series near 0): the plant of the closed loop, used as
     an alternative prediction model to Eq. (3.57).
+
+    Parameters
+    ----------
+    x : casadi.SX
+        State ``[x, y, theta]`` (3,).
+    u : casadi.SX
+        Input ``[v, omega]`` (2,), held over the step.
+    dt : float
+        Sample time Ts [s].
+
+    Returns
+    -------
+    casadi.SX
+        The state after Ts (3,).
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> from mamp.nmpc import exact_unicycle_step
+    >>> x = exact_unicycle_step(ca.DM([0, 0, 0]), ca.DM([1, 0.5]), 0.1)
+    >>> [round(float(value), 4) for value in ca.vertsplit(x)]
+    [0.1, 0.0025, 0.05]
     """
     half = u[1] * dt / 2
     sinc = ca.if_else(ca.fabs(half) < 1e-4, 1 - half**2 / 6, ca.sin(half) / half)
@@ -66,8 +151,12 @@ def exact_unicycle_step(x: ca.SX, u: ca.SX, dt: float) -> ca.SX:
     return ca.vertcat(x[0] + chord * ca.cos(x[2] + half), x[1] + chord * ca.sin(x[2] + half), x[2] + u[1] * dt)
 
 
+#: The unicycle integrated exactly over Ts with the inputs held (:func:`exact_unicycle_step`), with the vector
+#: field of Eq. (3.56): the plant as a prediction model (``prediction: exact`` in a Sec. 3.3 scenario).
 EXACT_UNICYCLE = Dynamics(3, 2, exact_unicycle_step, "exact unicycle over Ts (Eq. 3.56, zero-order hold)",
                           unicycle_rhs)
+#: The prediction models by name (a scenario's ``prediction``): ``"euler"`` (:data:`EULER_UNICYCLE`) and
+#: ``"exact"`` (:data:`EXACT_UNICYCLE`).
 PREDICTION_MODELS = {"euler": EULER_UNICYCLE, "exact": EXACT_UNICYCLE}
 
 
@@ -83,6 +172,29 @@ def offset_unicycle(a: float, model: str = "euler") -> Dynamics:
 
     ``"euler"``: ``x + f(x, u) Ts`` (Eq. 3.94, the model of Sec. 3.4-3.5); ``"exact"``: the axle's exact
     arc over Ts (:func:`exact_unicycle_step`) with the point kept ``a`` ahead (the plant, zero-order hold).
+
+    Parameters
+    ----------
+    a : float
+        Offset of the controlled point ahead of the wheel axle [m], > 0.
+    model : {"euler", "exact"}, optional
+        The discretization.
+
+    Returns
+    -------
+    Dynamics
+        3 states (the point's pose), 2 inputs, with the continuous vector field of Eq. (3.94) as ``rhs``.
+
+    Raises
+    ------
+    ParameterError
+        ``a`` is not a positive number, or ``model`` is neither name.
+
+    Examples
+    --------
+    >>> from mamp.nmpc import offset_unicycle
+    >>> offset_unicycle(0.1).name
+    'Euler modified unicycle, Eq. (3.94), a = 0.1 m'
     """
     a = require_positive("a", a)
     if model not in ("euler", "exact"):
@@ -104,7 +216,34 @@ def offset_unicycle(a: float, model: str = "euler") -> Dynamics:
 
 
 def linear_dynamics(a: np.ndarray, b: np.ndarray) -> Dynamics:
-    """``x+ = A x + B u`` (for cross-checks against the discrete LQR); ``dt`` is unused."""
+    """``x+ = A x + B u`` (for cross-checks against the discrete LQR); ``dt`` is unused.
+
+    Parameters
+    ----------
+    a : array_like
+        A, square (n, n).
+    b : array_like
+        B (n, p).
+
+    Returns
+    -------
+    Dynamics
+        n states, p inputs, no continuous vector field.
+
+    Raises
+    ------
+    ParameterError
+        A is not square or B has not as many rows.
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> import numpy as np
+    >>> from mamp.nmpc import linear_dynamics
+    >>> model = linear_dynamics(np.eye(2), np.eye(2))
+    >>> print(model.step(ca.DM([1, 2]), ca.DM([0.5, 0.5]), 0.1))
+    [1.5, 2.5]
+    """
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if a.ndim != 2 or a.shape[0] != a.shape[1] or b.ndim != 2 or b.shape[0] != a.shape[0]:
         raise ParameterError(f"A must be square and B have as many rows, got A {a.shape}, B {b.shape}")
@@ -114,7 +253,36 @@ def linear_dynamics(a: np.ndarray, b: np.ndarray) -> Dynamics:
 
 @dataclass(frozen=True)
 class Context:
-    """What a piece sees: the stacked states ``X`` (nx m, N+1), inputs ``U`` (nu m, N), parameters."""
+    """What a piece sees: the stacked states ``X`` (nx m, N+1), inputs ``U`` (nu m, N), parameters.
+
+    :func:`build` makes it; a piece reads it in ``expression(ctx)`` or ``build(ctx)``.
+
+    Parameters
+    ----------
+    X : casadi.SX
+        Predicted states (nx m, N+1), agent by agent in each column (Eq. 3.65); in single shooting,
+        expressions of ``x0`` and ``U``.
+    U : casadi.SX
+        Inputs (nu m, N).
+    p : Mapping of str to casadi.SX
+        The NLP parameters by name (``x0`` and every piece's), with their declared shapes.
+    n_agents, horizon : int
+        Agents m and horizon N.
+    dt : float
+        Sample time Ts [s].
+    nx, nu : int
+        State and input size of one agent.
+    dynamics : Dynamics or None, optional
+        The prediction model (for its vector field, :meth:`velocity`).
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> from mamp.nmpc import EULER_UNICYCLE, Context
+    >>> ctx = Context(ca.SX.sym("X", 6, 3), ca.SX.sym("U", 4, 2), {}, 2, 2, 0.1, 3, 2, EULER_UNICYCLE)
+    >>> print(ctx.state(1, 0))
+    [X_3, X_4, X_5]
+    """
 
     X: ca.SX
     U: ca.SX
@@ -127,35 +295,174 @@ class Context:
     dynamics: Dynamics | None = None
 
     def state(self, agent: int, k: int) -> ca.SX:
-        """State of one agent at step k of the horizon (Eq. 3.65 stacks them by agent)."""
+        """State of one agent at step k of the horizon (Eq. 3.65 stacks them by agent).
+
+        Parameters
+        ----------
+        agent : int
+            Agent index, 0..m-1.
+        k : int
+            Step, 0..N.
+
+        Returns
+        -------
+        casadi.SX
+            The state (nx, 1).
+        """
         return self.X[agent * self.nx:(agent + 1) * self.nx, k]
 
     def input(self, agent: int, k: int) -> ca.SX:
-        """Input of one agent at step k (k = 0..N-1)."""
+        """Input of one agent at step k (k = 0..N-1).
+
+        Parameters
+        ----------
+        agent : int
+            Agent index, 0..m-1.
+        k : int
+            Step, 0..N-1.
+
+        Returns
+        -------
+        casadi.SX
+            The input (nu, 1).
+        """
         return self.U[agent * self.nu:(agent + 1) * self.nu, k]
 
     def velocity(self, agent: int, k: int) -> ca.SX:
-        """The agent's position rate ``f(x(k), u(k))[:2]`` from the model's continuous vector field."""
+        """The agent's position rate ``f(x(k), u(k))[:2]`` from the model's continuous vector field.
+
+        Parameters
+        ----------
+        agent : int
+            Agent index, 0..m-1.
+        k : int
+            Step, 0..N-1 (an input must exist).
+
+        Returns
+        -------
+        casadi.SX
+            The rate of the position (2, 1).
+
+        Raises
+        ------
+        ParameterError
+            The prediction model has no continuous vector field (``Dynamics.rhs``).
+        """
         if self.dynamics is None or self.dynamics.rhs is None:
             raise ParameterError("this piece needs a prediction model with a continuous vector field (Dynamics.rhs)")
         return self.dynamics.rhs(self.state(agent, k), self.input(agent, k))[:2]
 
     def position(self, agent: int, k: int) -> ca.SX:
+        """The agent's position (its first two states) at step k.
+
+        Parameters
+        ----------
+        agent : int
+            Agent index, 0..m-1.
+        k : int
+            Step, 0..N.
+
+        Returns
+        -------
+        casadi.SX
+            The position (2, 1).
+        """
         return self.X[agent * self.nx:agent * self.nx + 2, k]
 
 
 class Piece(Protocol):
     """A cost or constraint piece declares the parameters it reads: name -> (rows, cols)."""
 
-    def parameters(self, n_agents: int, horizon: int) -> Mapping[str, tuple[int, int]]: ...
+    def parameters(self, n_agents: int, horizon: int) -> Mapping[str, tuple[int, int]]:
+        """The NLP parameters the piece reads, with their shapes.
+
+        Parameters
+        ----------
+        n_agents, horizon : int
+            Agents m and horizon N of the problem.
+
+        Returns
+        -------
+        Mapping of str to (int, int)
+            Name -> (rows, cols); pieces that read the same name must agree on its shape.
+        """
+        ...
 
 
 class Cost(Piece, Protocol):
-    def expression(self, ctx: Context) -> ca.SX: ...
+    """A cost piece: its ``parameters`` and a scalar ``expression(ctx)`` added to the objective.
+
+    Any class with these two methods is one (structural typing); see :class:`QuadraticCost`.
+
+    Examples
+    --------
+    >>> import casadi as ca
+    >>> from mamp.nmpc import OcpSpec, build
+    >>> class InputEffort:
+    ...     def parameters(self, n_agents, horizon):
+    ...         return {}
+    ...     def expression(self, ctx):
+    ...         return ca.sumsqr(ctx.U)
+    >>> build(OcpSpec(1, 5, 0.1, (InputEffort(),))).n_parameters   # x0 only
+    3
+    """
+
+    def expression(self, ctx: Context) -> ca.SX:
+        """The piece's term of the objective.
+
+        Parameters
+        ----------
+        ctx : Context
+            The symbols of the problem being built.
+
+        Returns
+        -------
+        casadi.SX
+            A scalar expression of ``ctx.X``, ``ctx.U`` and ``ctx.p``.
+        """
+        ...
 
 
 class Constraint(Piece, Protocol):
-    def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]: ...
+    """A constraint piece: its ``parameters`` and ``build(ctx)``, rows with their lower and upper bounds.
+
+    A piece may also define ``check(values, start, n_agents)``, which raises a ParameterError naming the
+    parameter for a value the piece cannot work with (called before every solve with the named values, ``x0``
+    included) and, when ``start`` is True, for an infeasible start; ``soft_weight`` (soft rows, as
+    :class:`PairwiseDistance`); and ``staged = True``: its rows come in N equal blocks, one per step (so the
+    controller shifts their multipliers).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import OcpSpec, QuadraticCost, build
+    >>> class RightHalfPlane:
+    ...     def parameters(self, n_agents, horizon):
+    ...         return {}
+    ...     def build(self, ctx):
+    ...         rows = [ctx.position(0, k)[0] for k in range(1, ctx.horizon + 1)]   # x(k) >= 0
+    ...         return rows, np.zeros(len(rows)), np.full(len(rows), np.inf)
+    >>> spec = OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),), (RightHalfPlane(),))
+    >>> build(spec).lbg.size   # X(0) = x0 (3 rows), the model (5 x 3), the piece (5)
+    23
+    """
+
+    def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]:
+        """The piece's constraint rows.
+
+        Parameters
+        ----------
+        ctx : Context
+            The symbols of the problem being built.
+
+        Returns
+        -------
+        rows : list of casadi.SX
+            Scalar expressions.
+        lower, upper : numpy.ndarray
+            Their bounds, one per row (``lower <= row <= upper``).
+        """
+        ...
 
 # A piece may also define ``check(values, start, n_agents)``: raise a ParameterError naming the parameter for a
 # value it cannot work with (called with the named parameter values, ``x0`` included, before every
@@ -192,6 +499,33 @@ class QuadraticCost:
     ``np.diag([1, 1, 0.1])``, and a vector is refused (ParameterError), never read as a diagonal.
     ``reference="goal"`` reads a constant parameter ``x_ref`` (nx m, 1) (pose regulation, Eq. 3.66);
     ``"trajectory"`` reads ``x_ref`` (nx m, N+1) and ``u_ref`` (nu m, N) (trajectory tracking, Eq. 3.59).
+
+    Parameters
+    ----------
+    Q : array_like
+        State weight of one agent (nx, nx), symmetric positive semi-definite.
+    R : array_like
+        Input weight of one agent (nu, nu), symmetric positive definite.
+    reference : {"goal", "trajectory"}, optional
+        What ``x_ref`` is: a constant goal, or a reference trajectory with ``u_ref``.
+
+    Raises
+    ------
+    ParameterError
+        ``Q`` or ``R`` is not a square matrix, or ``reference`` is neither name; at :func:`build`, a weight of
+        the wrong size, not symmetric or not (semi-)definite.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import QuadraticCost
+    >>> cost = QuadraticCost(np.diag([1.0, 1.0, 0.1]), np.diag([0.1, 0.1]))
+    >>> cost.parameters(n_agents=2, horizon=5)
+    {'x_ref': (6, 1)}
+    >>> QuadraticCost(np.ones(3), np.eye(2))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    mamp.repro.errors.ParameterError: Q must be a square matrix, got shape (3,); ... pass np.diag([1.0, 1.0, 1.0])
     """
 
     Q: np.ndarray
@@ -205,12 +539,41 @@ class QuadraticCost:
         _require_square("R", self.R)
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        """The reference it reads: ``x_ref`` (and ``u_ref`` for a trajectory).
+
+        Parameters
+        ----------
+        n_agents, horizon : int
+            Agents m and horizon N.
+
+        Returns
+        -------
+        dict of str to (int, int)
+            ``{"x_ref": (nx m, 1)}`` (goal) or ``{"x_ref": (nx m, N+1), "u_ref": (nu m, N)}`` (trajectory).
+        """
         nx, nu = np.shape(self.Q)[0], np.shape(self.R)[0]
         if self.reference == "goal":
             return {"x_ref": (nx * n_agents, 1)}
         return {"x_ref": (nx * n_agents, horizon + 1), "u_ref": (nu * n_agents, horizon)}
 
     def expression(self, ctx: Context) -> ca.SX:
+        """The stage cost summed over k = 0..N-1.
+
+        Parameters
+        ----------
+        ctx : Context
+            The symbols of the problem being built.
+
+        Returns
+        -------
+        casadi.SX
+            A scalar.
+
+        Raises
+        ------
+        ParameterError
+            A weight of the wrong size, not symmetric, or not (semi-)definite.
+        """
         q = np.kron(np.eye(ctx.n_agents), _weight("Q", self.Q, ctx.nx, False))
         r = np.kron(np.eye(ctx.n_agents), _weight("R", self.R, ctx.nu, True))
         total = 0
@@ -225,7 +588,27 @@ class QuadraticCost:
 
 @dataclass(frozen=True)
 class TerminalCost:
-    """``||X(N) - X_ref||^2_P`` with a full (nx m x nx m) matrix P (not used by Sec. 3.3; cross-checks)."""
+    """``||X(N) - X_ref||^2_P`` with a full (nx m x nx m) matrix P (not used by Sec. 3.3; cross-checks).
+
+    Parameters
+    ----------
+    P : array_like
+        Terminal weight (nx m, nx m), symmetric positive semi-definite.
+    reference : {"goal", "trajectory"}, optional
+        ``x_ref`` is a goal (nx m, 1), or a trajectory (nx m, N+1) of which the last column is used.
+
+    Raises
+    ------
+    ParameterError
+        ``P`` is not a square matrix; at :func:`build`, of the wrong size, not symmetric or indefinite.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import TerminalCost
+    >>> TerminalCost(np.eye(3)).parameters(n_agents=1, horizon=5)
+    {'x_ref': (3, 1)}
+    """
 
     P: np.ndarray
     reference: str = "goal"     # "trajectory": the last column of an (nx m, N+1) x_ref
@@ -234,9 +617,38 @@ class TerminalCost:
         _require_square("P", self.P)
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        """The reference it reads, ``x_ref``.
+
+        Parameters
+        ----------
+        n_agents, horizon : int
+            Agents m and horizon N.
+
+        Returns
+        -------
+        dict of str to (int, int)
+            ``{"x_ref": (nx m, 1)}`` (goal) or ``{"x_ref": (nx m, N+1)}`` (trajectory).
+        """
         return {"x_ref": (np.asarray(self.P).shape[0], 1 if self.reference == "goal" else horizon + 1)}
 
     def expression(self, ctx: Context) -> ca.SX:
+        """The terminal cost on X(N).
+
+        Parameters
+        ----------
+        ctx : Context
+            The symbols of the problem being built.
+
+        Returns
+        -------
+        casadi.SX
+            A scalar.
+
+        Raises
+        ------
+        ParameterError
+            ``P`` of the wrong size, not symmetric, or indefinite.
+        """
         p = _weight("P", self.P, ctx.nx * ctx.n_agents, False)
         ref = ctx.p["x_ref"] if ctx.p["x_ref"].shape[1] == 1 else ctx.p["x_ref"][:, -1]
         e = ctx.X[:, ctx.horizon] - ref
@@ -272,6 +684,26 @@ class PairwiseDistance:
     rows on x(k+1) for k = 0..N-1; ``"current"`` X(0)..X(N-1), the rows as the author's Sec. 3.3 scripts
     build them (on ``X[:, k]`` inside the loop over k): X(0) is the fixed measured state, so a measured pair
     inside d_min makes the NLP infeasible, and X(N) carries no row.
+
+    Parameters
+    ----------
+    soft_weight : float, optional
+        Weight of the exact L1 penalty on the rows' slacks; 0 (default): hard rows.
+    stages : {"next", "current"}, optional
+        The predicted states that carry the rows.
+
+    Raises
+    ------
+    ParameterError
+        ``soft_weight`` negative or not finite, or ``stages`` is neither name.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import OcpSpec, PairwiseDistance, QuadraticCost, build
+    >>> spec = OcpSpec(3, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),), (PairwiseDistance(),))
+    >>> build(spec).n_distance_rows   # 3 pairs at k = 1..5
+    15
     """
 
     soft_weight: float = 0.0
@@ -285,9 +717,37 @@ class PairwiseDistance:
             raise ParameterError(f"stages must be one of {DISTANCE_STAGES}, got {self.stages!r}")
 
     def parameters(self, n_agents: int, horizon: int) -> dict[str, tuple[int, int]]:
+        """The distance it keeps, ``d_min``.
+
+        Parameters
+        ----------
+        n_agents, horizon : int
+            Agents m and horizon N.
+
+        Returns
+        -------
+        dict of str to (int, int)
+            ``{"d_min": (1, 1)}``.
+        """
         return {"d_min": (1, 1)}
 
     def check(self, values: Mapping[str, np.ndarray], start: bool, n_agents: int) -> None:
+        """Refuse a bad ``d_min`` and, before the first solve, a start with two robots inside it.
+
+        Parameters
+        ----------
+        values : Mapping of str to array_like
+            The named parameter values, ``x0`` included.
+        start : bool
+            True before the first solve of a run: the start is checked too.
+        n_agents : int
+            Agents m.
+
+        Raises
+        ------
+        ParameterError
+            ``d_min`` negative or not finite; with ``start``, two robots closer than ``d_min``.
+        """
         d_min = float(np.asarray(values["d_min"]).ravel()[0])
         if not (np.isfinite(d_min) and d_min >= 0):
             raise ParameterError(f"d_min must be a finite distance >= 0, got {d_min}")
@@ -298,6 +758,20 @@ class PairwiseDistance:
                                      f"apart, inside d_min = {d_min:g} m (Eq. 3.68)")
 
     def build(self, ctx: Context) -> tuple[list[ca.SX], np.ndarray, np.ndarray]:
+        """The rows ``||p_i(k) - p_j(k)||^2 - d_min^2 >= 0``, stage by stage.
+
+        Parameters
+        ----------
+        ctx : Context
+            The symbols of the problem being built.
+
+        Returns
+        -------
+        rows : list of casadi.SX
+            N blocks of m (m - 1) / 2 rows.
+        lower, upper : numpy.ndarray
+            Their bounds, 0 and +inf.
+        """
         rows = []
         first = 1 if self.stages == "next" else 0
         for k in range(first, first + ctx.horizon):
@@ -311,7 +785,47 @@ class PairwiseDistance:
 
 @dataclass(frozen=True)
 class OcpSpec:
-    """Everything that fixes the NLP's structure (its numbers that change are parameters)."""
+    """Everything that fixes the NLP's structure (its numbers that change are parameters).
+
+    Parameters
+    ----------
+    n_agents : int
+        Agents m, >= 1.
+    horizon : int
+        N_P = N_C (Sec. 3.3.2), >= 1.
+    dt : float
+        Sample time T_s [s], > 0.
+    costs : tuple
+        At least one cost piece (:class:`Cost`), their sum the objective.
+    constraints : tuple, optional
+        Constraint pieces (:class:`Constraint`).
+    dynamics : Dynamics, optional
+        The prediction model of one agent (default :data:`EULER_UNICYCLE`).
+    state_lower, state_upper : tuple of float or None, optional
+        Bounds of one agent's state, e.g. ``(-10, -10, -inf)``, on X(1)..X(N); None: unbounded.
+    input_lower, input_upper : tuple of float or None, optional
+        Bounds of one agent's input, e.g. ``(-0.22, -2.84)``; None: unbounded.
+    shooting : {"multiple", "single"}, optional
+        The transcription (module docstring).
+
+    Raises
+    ------
+    ParameterError
+        A size, a bound or a name out of its domain (the message names it).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import OcpSpec, QuadraticCost
+    >>> cost = QuadraticCost(np.diag([1.0, 1.0, 0.1]), np.eye(2))
+    >>> spec = OcpSpec(2, 5, 0.1, (cost,), input_lower=(-0.22, -2.84), input_upper=(0.22, 2.84))
+    >>> spec.dynamics.name
+    'Euler unicycle, Eq. (3.57)'
+    >>> OcpSpec(1, 0, 0.1, (cost,))
+    Traceback (most recent call last):
+    ...
+    mamp.repro.errors.ParameterError: horizon must be an integer >= 1, got 0
+    """
 
     n_agents: int
     horizon: int                       # N_P = N_C (Sec. 3.3.2)
@@ -423,7 +937,32 @@ class Transcription:
 
 
 def build(spec: OcpSpec) -> Transcription:
-    """Transcribe Eq. (3.69) (multiple shooting) or Eq. (3.60)-style single shooting, once."""
+    """Transcribe Eq. (3.69) (multiple shooting) or Eq. (3.60)-style single shooting, once.
+
+    Parameters
+    ----------
+    spec : OcpSpec
+        The problem.
+
+    Returns
+    -------
+    Transcription
+        The CasADi NLP (``x``, ``p``, ``f``, ``g``), the layout of its parameters and variables, and its
+        bounds.
+
+    Raises
+    ------
+    ParameterError
+        Two pieces declare the same parameter with different shapes, or soft rows are two-sided.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import OcpSpec, QuadraticCost, build
+    >>> t = build(OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),)))
+    >>> sorted(t.parameter_slices), t.lbw.size   # X (3 x 6) and U (2 x 5)
+    (['x0', 'x_ref'], 28)
+    """
     m, n, nx, nu = spec.n_agents, spec.horizon, spec.dynamics.nx, spec.dynamics.nu
     shapes: dict[str, tuple[int, int]] = {"x0": (nx * m, 1)}
     for piece in (*spec.costs, *spec.constraints):

@@ -41,6 +41,8 @@ from mamp.nmpc.ocp import OcpSpec, Transcription, build
 from mamp.nmpc.structured import QP_SOLVERS, GaussNewtonSqp, StagedNlpSolver
 from mamp.repro.errors import ParameterError
 
+#: The NLP solvers of :class:`SolverConfig`: ``"ipopt"`` (the reference), ``"fatrop"`` (structure-exploiting
+#: interior point) and ``"sqp"`` (Gauss-Newton SQP / real-time iteration), the last two in :mod:`mamp.nmpc.structured`.
 SOLVERS = ("ipopt", "fatrop", "sqp")
 SQP_OPTIONS = ("qp_solver", "max_iter", "tol", "qp_options", "require_convergence", "regularization")   # the reference NLP solver, a structure-exploiting one, Gauss-Newton SQP
 
@@ -52,7 +54,53 @@ REFERENCE_IPOPT = {"acceptable_tol": 1e-8, "acceptable_obj_change_tol": 1e-6, "m
 
 @dataclass(frozen=True)
 class SolverConfig:
-    """How the NLP is solved: IPOPT options, dual warm start, CPU-time cap [s]."""
+    """How the NLP is solved: IPOPT options, dual warm start, CPU-time cap [s].
+
+    Build one with :func:`reference_config`, :func:`tuned_config`, :func:`rti_config` or :func:`fatrop_config`.
+
+    Parameters
+    ----------
+    name : str, optional
+        A label for reports.
+    ipopt : Mapping, optional
+        IPOPT options (default: Algorithm 1's).
+    warm_dual : bool, optional
+        Warm-start the multipliers too, shifted like the primal guess (IPOPT only).
+    max_cpu_time_s : float or None, optional
+        CPU-time cap of a solve [s]; None: none.
+    solver : {"ipopt", "fatrop", "sqp"}, optional
+        The NLP solver (:data:`SOLVERS`).
+    model_tail : bool, optional
+        Close the shifted guess with a model step (else repeat the last state).
+    retry_from_rest : bool, optional
+        After a local-infeasibility report, solve once more from rest, duals cold.
+    rescue_soft_weight : float or None, optional
+        A failed step is solved again by IPOPT with soft rows of this weight; None: no rescue.
+    sqp : Mapping, optional
+        ``solver="sqp"``: ``qp_solver``, ``max_iter``, ``tol``, ``qp_options``, ``require_convergence``,
+        ``regularization``.
+    fatrop : Mapping, optional
+        ``solver="fatrop"``: options passed to FATROP.
+    on_failure : {"fallback", "iterate"}, optional
+        After a failed solve, apply the last plan's next input, or the failed iterate's U(0) (the author's scripts).
+    guess : {"measured", "script"}, optional
+        The shifted guess of Algorithm 3 with X(0) the measured state, or the scripts' shift.
+
+    Raises
+    ------
+    ParameterError
+        An unknown name or option, a non-positive cap or weight, or options that exclude each other.
+
+    Examples
+    --------
+    >>> from mamp.nmpc import SolverConfig
+    >>> SolverConfig().options()["ipopt"]["max_iter"]
+    2000
+    >>> SolverConfig(solver="sqp", warm_dual=True)
+    Traceback (most recent call last):
+    ...
+    mamp.repro.errors.ParameterError: warm_dual is an IPOPT option (the Gauss-Newton SQP needs no multipliers)
+    """
 
     name: str = "reference"
     ipopt: Mapping[str, Any] = field(default_factory=lambda: dict(REFERENCE_IPOPT))
@@ -97,6 +145,13 @@ class SolverConfig:
         return self.solver == "sqp" and int(self.sqp.get("max_iter", 1)) == 1
 
     def options(self) -> dict[str, Any]:
+        """The options of CasADi's ``nlpsol`` for IPOPT: quiet, no error on failure, the cap and warm start.
+
+        Returns
+        -------
+        dict
+            ``{"ipopt": {...}, "print_time": False, "error_on_fail": False}``.
+        """
         ipopt = {"print_level": 0, "sb": "yes", **self.ipopt}
         if self.warm_dual:
             ipopt.setdefault("warm_start_init_point", "yes")
@@ -110,7 +165,42 @@ def rti_config(qp_solver: str = "hpipm", max_iter: int = 1, tol: float = 1e-6,
                regularization: float = 1e-8, rescue_soft_weight: float | None = None) -> SolverConfig:
     """Gauss-Newton SQP on the stage-ordered NLP: a budget of ``max_iter`` QPs per sample (1: the real-time
     iteration) from the shifted plan closed by a model step; ``hpipm`` is the Riccati-based QP solver.
-    ``rescue_soft_weight``: a step whose QP fails is solved by IPOPT with soft rows (the robust step)."""
+    ``rescue_soft_weight``: a step whose QP fails is solved by IPOPT with soft rows (the robust step).
+
+    Parameters
+    ----------
+    qp_solver : {"hpipm", "osqp", "qrqp"}, optional
+        The QP solver.
+    max_iter : int, optional
+        QPs per sample.
+    tol : float, optional
+        Stop when the largest step entry is at most this.
+    require_convergence : bool, optional
+        A step that has not converged within ``max_iter`` counts as a failure.
+    max_cpu_time_s : float or None, optional
+        CPU-time cap of a step [s] (below Ts).
+    regularization : float, optional
+        Added to the Gauss-Newton Hessian's diagonal, > 0.
+    rescue_soft_weight : float or None, optional
+        Weight of the soft rows of the rescue solve; None: no rescue.
+
+    Returns
+    -------
+    SolverConfig
+        Named ``rti-<qp_solver>`` (one QP) or ``sqp<max_iter>-<qp_solver>``.
+
+    Raises
+    ------
+    ParameterError
+        An unknown QP solver, or a CPU-time cap or rescue weight that is not positive.
+
+    Examples
+    --------
+    >>> from mamp.nmpc import rti_config
+    >>> config = rti_config()
+    >>> config.name, config.real_time
+    ('rti-hpipm', True)
+    """
     name = f"rti-{qp_solver}" if max_iter == 1 else f"sqp{max_iter}-{qp_solver}"
     return SolverConfig(name, {}, solver="sqp", model_tail=True, max_cpu_time_s=max_cpu_time_s,
                         rescue_soft_weight=rescue_soft_weight, sqp={"qp_solver": qp_solver, "max_iter": max_iter, "tol": tol,
@@ -118,12 +208,41 @@ def rti_config(qp_solver: str = "hpipm", max_iter: int = 1, tol: float = 1e-6,
 
 
 def fatrop_config(tol: float = 1e-8) -> SolverConfig:
-    """FATROP (structure-exploiting interior point) on the stage-ordered NLP, with the reference's tolerance."""
+    """FATROP (structure-exploiting interior point) on the stage-ordered NLP, with the reference's tolerance.
+
+    Parameters
+    ----------
+    tol : float, optional
+        FATROP's convergence tolerance.
+
+    Returns
+    -------
+    SolverConfig
+        ``solver="fatrop"``, the shifted guess closed by a model step.
+
+    Examples
+    --------
+    >>> from mamp.nmpc import fatrop_config
+    >>> fatrop_config().fatrop
+    {'tol': 1e-08}
+    """
     return SolverConfig("fatrop", {}, solver="fatrop", model_tail=True, fatrop={"tol": tol})
 
 
 def reference_config() -> SolverConfig:
-    """Algorithm 1's IPOPT options, primal warm start only (Algorithm 3)."""
+    """Algorithm 1's IPOPT options, primal warm start only (Algorithm 3).
+
+    Returns
+    -------
+    SolverConfig
+        IPOPT with acceptable_tol = 1e-8, acceptable_obj_change_tol = 1e-6, max_iter = 2000.
+
+    Examples
+    --------
+    >>> from mamp.nmpc import reference_config
+    >>> reference_config().ipopt
+    {'acceptable_tol': 1e-08, 'acceptable_obj_change_tol': 1e-06, 'max_iter': 2000}
+    """
     return SolverConfig()
 
 
@@ -138,6 +257,32 @@ def tuned_config(dt: float, cpu_fraction: float = 0.5, mu_init: float = 1e-4) ->
     """Warm primal and (shifted) dual start, a low adaptive barrier, CPU time capped at a fraction of Ts.
 
     The termination test is the reference's (``REFERENCE_IPOPT`` and IPOPT's default tol).
+
+    Parameters
+    ----------
+    dt : float
+        Sample time Ts [s].
+    cpu_fraction : float, optional
+        The CPU-time cap as a fraction of Ts.
+    mu_init : float, optional
+        IPOPT's initial barrier parameter.
+
+    Returns
+    -------
+    SolverConfig
+        Named ``"tuned"``: dual warm start, a model step closing the shifted guess, the cap.
+
+    Raises
+    ------
+    ParameterError
+        A cap that is not positive.
+
+    Examples
+    --------
+    >>> from mamp.nmpc import tuned_config
+    >>> config = tuned_config(0.1)
+    >>> config.warm_dual, config.max_cpu_time_s, config.ipopt["mu_strategy"]
+    (True, 0.05, 'adaptive')
     """
     ipopt = {**REFERENCE_IPOPT, "mu_init": mu_init, **TUNED_IPOPT}
     return SolverConfig("tuned", ipopt, warm_dual=True, max_cpu_time_s=cpu_fraction * dt, model_tail=True)
@@ -160,6 +305,31 @@ class StallPolicy:
     step the NLP is also solved from a straight-line guess and from guesses that detour every robot to its
     own side by ``detour_m`` (left and right), and the cheapest successful plan is kept (the regular,
     warm-started one included, so a re-plan never worsens the objective). Then the window restarts.
+
+    Parameters
+    ----------
+    window_steps : int, optional
+        Measurements in the window, >= 2.
+    min_motion_m : float, optional
+        Every robot moved less than this over the window [m].
+    goal_tolerance_m : float, optional
+        Some robot is farther than this from its goal [m].
+    detour_m : float, optional
+        Side offset of the detour guesses [m].
+
+    Raises
+    ------
+    ParameterError
+        ``window_steps`` is not an integer >= 2, or a distance is not positive.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import NmpcController, OcpSpec, QuadraticCost, StallPolicy
+    >>> spec = OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),), input_upper=(0.22, 2.84))
+    >>> controller = NmpcController(spec, stall=StallPolicy(window_steps=10))
+    >>> controller.stall.detour_m
+    0.5
     """
 
     window_steps: int = 20
@@ -178,7 +348,46 @@ class StallPolicy:
 
 @dataclass(frozen=True)
 class StepSolution:
-    """One NMPC step: the applied input, the optimal plan and the solver's record."""
+    """One NMPC step: the applied input, the optimal plan and the solver's record.
+
+    Parameters
+    ----------
+    u : numpy.ndarray
+        The applied input U*(0) (or the fallback) (m, nu).
+    X : numpy.ndarray
+        Predicted states of the plan used (N+1, m, nx).
+    U : numpy.ndarray
+        Its inputs (N, m, nu).
+    success : bool
+        The solve succeeded.
+    status : str
+        The solver's status (or ``Rescued_Soft (...)``, ``Replanned_...``).
+    iterations : int
+        Solver iterations of the step (retries and re-plans included).
+    solve_time_s : float
+        Wall time of the step: warm start and solver call [s].
+    fallback : bool
+        The input did not come from this step's solve.
+    objective : float
+        The objective at the returned point.
+    cpu_time_s : float, optional
+        CPU time of this process for the same [s].
+    retried : bool, optional
+        The step was solved again from rest after a local infeasibility.
+    max_slack : float, optional
+        Largest slack of the soft rows (0: every soft row holds as a hard one).
+    replanned : str, optional
+        The stall detector's winning guess at this step (``""``: none).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import NmpcController, OcpSpec, QuadraticCost
+    >>> step = NmpcController(OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),))).solve(
+    ...     np.zeros((1, 3)), {"x_ref": np.array([1.0, 0.0, 0.0])})
+    >>> step.success, step.u.shape, step.X.shape, step.U.shape
+    (True, (1, 2), (6, 1, 3), (5, 1, 2))
+    """
 
     u: np.ndarray                 # (m, nu) applied input U*(0) (or the fallback)
     X: np.ndarray                 # (N+1, m, nx) predicted states (of the plan used)
@@ -209,7 +418,46 @@ def _make_solver(t: Transcription, config: SolverConfig):
 
 
 class NmpcController:
-    """Eq. (3.69) solved once per step; the NLP is built once, at construction."""
+    """Eq. (3.69) solved once per step; the NLP is built once, at construction.
+
+    The first solve of a run is cold (Algorithm 1's IPOPT options, whatever the configuration); each later one
+    starts from the previous solution shifted by one step (Algorithm 3). A failed solve never raises: the
+    step reports it and applies the fallback (module docstring).
+
+    Parameters
+    ----------
+    spec : OcpSpec
+        The problem.
+    config : SolverConfig or None, optional
+        How it is solved (default :func:`reference_config`).
+    stall : StallPolicy or None, optional
+        Re-plan when the robots stall; None: never.
+
+    Attributes
+    ----------
+    spec : OcpSpec
+        The problem.
+    config : SolverConfig
+        How it is solved.
+    transcription : Transcription
+        The built NLP (:func:`build`).
+
+    Raises
+    ------
+    ParameterError
+        A bad problem, or a CPU-time cap of the real-time (SQP) mode not below Ts.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import NmpcController, OcpSpec, QuadraticCost
+    >>> spec = OcpSpec(1, 5, 0.1, (QuadraticCost(np.diag([1.0, 1.0, 0.1]), np.diag([0.1, 0.1])),),
+    ...                input_lower=(-0.22, -2.84), input_upper=(0.22, 2.84))
+    >>> controller = NmpcController(spec)
+    >>> step = controller.solve(np.zeros((1, 3)), {"x_ref": np.array([1.0, 0.0, 0.0])})
+    >>> step.status, step.u.round(3).tolist()   # full speed ahead
+    ('Solve_Succeeded', [[0.22, 0.0]])
+    """
 
     def __init__(self, spec: OcpSpec, config: SolverConfig | None = None, stall: StallPolicy | None = None) -> None:
         self.spec = spec
@@ -286,7 +534,20 @@ class NmpcController:
         return soft, ca.nlpsol("nmpc_rescue", "ipopt", soft.nlp, rescue.options())
 
     def check_start(self, x0: np.ndarray, parameters: Mapping[str, np.ndarray]) -> None:
-        """Raise a ParameterError naming the parameter when a piece cannot start from ``x0`` (before any solve)."""
+        """Raise a ParameterError naming the parameter when a piece cannot start from ``x0`` (before any solve).
+
+        Parameters
+        ----------
+        x0 : array_like
+            The measured start, m x nx states.
+        parameters : Mapping of str to array_like
+            The NMPC parameters other than ``x0``.
+
+        Raises
+        ------
+        ParameterError
+            ``x0`` of the wrong size, an unknown, missing or non-finite parameter, or a start a piece refuses.
+        """
         m, nx = self.spec.n_agents, self.spec.dynamics.nx
         x0 = np.asarray(x0, dtype=float)
         if x0.size != m * nx:
@@ -294,7 +555,7 @@ class NmpcController:
         self.transcription.check({"x0": x0.reshape(m * nx), **parameters}, start=True)
 
     def reset(self) -> None:
-        """Forget the warm start (a new run)."""
+        """Forget the warm start (a new run): the next solve is cold."""
         self._plan: tuple[np.ndarray, np.ndarray] | None = None   # last successful (X (nx m, N+1), U (nu m, N))
         self._guess: tuple[np.ndarray, np.ndarray] | None = None  # last iterate (successful or not)
         self._lam: tuple[np.ndarray, np.ndarray] | None = None
@@ -326,7 +587,36 @@ class NmpcController:
         return self.transcription.pack_guess(xg, ug)
 
     def solve(self, x0: np.ndarray, parameters: Mapping[str, np.ndarray]) -> StepSolution:
-        """One step: X(0) = x0 (m, nx) measured, the other parameters by name."""
+        """One step: X(0) = x0 (m, nx) measured, the other parameters by name.
+
+        Parameters
+        ----------
+        x0 : array_like
+            The measured state (m, nx).
+        parameters : Mapping of str to array_like
+            Every parameter the pieces declare (``x_ref``, ``d_min``, ...), by name.
+
+        Returns
+        -------
+        StepSolution
+            The input to apply, the plan and the solver's record.
+
+        Raises
+        ------
+        ParameterError
+            An unknown, missing, misshapen or non-finite parameter, or a value a piece refuses (checked before
+            the solve; a failed solve does not raise).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from mamp.nmpc import NmpcController, OcpSpec, QuadraticCost
+        >>> controller = NmpcController(OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),)))
+        >>> controller.solve(np.zeros((1, 3)), {"x_rf": np.ones(3)})  # doctest: +ELLIPSIS
+        Traceback (most recent call last):
+        ...
+        mamp.repro.errors.ParameterError: unknown NMPC parameter 'x_rf' (did you mean 'x_ref'?); missing ['x_ref']; ...
+        """
         m, nx, nu, n = self.spec.n_agents, self.spec.dynamics.nx, self.spec.dynamics.nu, self.spec.horizon
         x0 = np.asarray(x0, dtype=float).reshape(m * nx)
         start, cpu_start = time.perf_counter(), time.process_time()   # the warm start is part of the solve

@@ -42,7 +42,8 @@ class StageLayout:
 
     ``w_order``: variable indices in stage order; ``g_order``: row indices of the staged problem
     (model rows and stage rows, the initial row X(0) = x0 left out: it becomes a bound);
-    ``init_rows``: the rows of X(0) = x0; ``nx``, ``nu``, ``ng``: sizes per stage (length N + 1).
+    ``init_rows``: the rows of X(0) = x0; ``x0_vars``: the variables of X(0); ``nx``, ``nu``, ``ng``: sizes
+    per stage (length N + 1).
     """
 
     w_order: np.ndarray
@@ -55,11 +56,36 @@ class StageLayout:
 
     @property
     def horizon(self) -> int:
+        """N, the number of stages with an input."""
         return len(self.nx) - 1
 
 
 def stage_layout(t: Transcription) -> StageLayout:
-    """Order variables and rows by stage (see the module docstring); raise if a row spans two stages."""
+    """Order variables and rows by stage (see the module docstring); raise if a row spans two stages.
+
+    Parameters
+    ----------
+    t : Transcription
+        A multiple-shooting transcription without soft rows.
+
+    Returns
+    -------
+    StageLayout
+        The permutations and the sizes per stage.
+
+    Raises
+    ------
+    ParameterError
+        Single shooting, soft rows, or a row that involves two stages.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import OcpSpec, QuadraticCost, build, stage_layout
+    >>> layout = stage_layout(build(OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),))))
+    >>> layout.horizon, layout.nx, layout.nu
+    (5, [3, 3, 3, 3, 3, 3], [2, 2, 2, 2, 2, 0])
+    """
     spec = t.spec
     if spec.shooting != "multiple":
         raise ParameterError("the structure-exploiting solvers need shooting='multiple' (states as variables)")
@@ -99,7 +125,34 @@ def stage_layout(t: Transcription) -> StageLayout:
 
 class StagedNlpSolver:
     """FATROP on the stage-ordered NLP (the initial rows kept as stage-0 equality rows), same calling
-    convention as a CasADi ``nlpsol`` function in the transcription's order."""
+    convention as a CasADi ``nlpsol`` function in the transcription's order.
+
+    Called as ``solver(x0=..., p=..., lbx=..., ubx=..., lbg=..., ubg=..., lam_x0=..., lam_g0=...)`` it returns
+    ``{"x", "f", "lam_x", "lam_g"}``; :meth:`stats` reports the last call.
+
+    Parameters
+    ----------
+    t : Transcription
+        A multiple-shooting transcription (:func:`stage_layout`).
+    options : Mapping or None, optional
+        ``{"fatrop": {...}}``: options passed to FATROP.
+
+    Raises
+    ------
+    ParameterError
+        The transcription cannot be ordered by stage (:func:`stage_layout`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import OcpSpec, QuadraticCost, StagedNlpSolver, build
+    >>> t = build(OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),)))
+    >>> solver = StagedNlpSolver(t)
+    >>> p = t.parameter_vector({"x0": np.zeros(3), "x_ref": np.array([1.0, 0.0, 0.0])})
+    >>> out = solver(x0=np.zeros(t.lbw.size), p=p, lbx=t.lbw, ubx=t.ubw, lbg=t.lbg, ubg=t.ubg)
+    >>> solver.stats()["success"]
+    True
+    """
 
     def __init__(self, t: Transcription, options: Mapping[str, Any] | None = None) -> None:
         layout = stage_layout(t)
@@ -131,6 +184,13 @@ class StagedNlpSolver:
         return {"x": x, "f": float(out["f"]), "lam_x": lam_x, "lam_g": lam_g}
 
     def stats(self) -> dict[str, Any]:
+        """The last call's record, as a CasADi solver's.
+
+        Returns
+        -------
+        dict
+            ``success`` (bool), ``return_status`` (str) and ``iter_count`` (int).
+        """
         st = self._solver.stats()
         success = bool(st.get("success", False))
         return {"success": success, "return_status": str(st.get("return_status", "unknown")),
@@ -152,6 +212,47 @@ class GaussNewtonSqp:
     infeasible where the NLP is not (one linearized step cannot push a measured pair out of d_min): the
     controller's ``rescue_soft_weight`` then solves the step by IPOPT with soft rows. Infinite bounds are replaced by ``big`` times the scale of the row (interior-point QP
     solvers need finite ones).
+
+    Called like a CasADi ``nlpsol`` function (``x0``, ``p``, ``lbx``, ``ubx``, ``lbg``, ``ubg``) it returns
+    ``{"x", "f", "lam_x", "lam_g"}``; :meth:`stats` reports the last call.
+
+    Parameters
+    ----------
+    t : Transcription
+        A multiple-shooting transcription (:func:`stage_layout`).
+    qp_solver : {"hpipm", "osqp", "qrqp"}, optional
+        The QP solver.
+    max_iter : int, optional
+        QPs per call, >= 1.
+    tol : float, optional
+        Converged when the largest step entry is at most this.
+    qp_options : Mapping or None, optional
+        ``{"hpipm": {...}}`` or ``{"osqp": {...}}``: options passed to the QP solver.
+    regularization : float, optional
+        Added to the Hessian's diagonal, > 0.
+    big : float, optional
+        Scale of the finite stand-ins of infinite bounds.
+    require_convergence : bool, optional
+        A call that has not converged within ``max_iter`` is a failure.
+    max_cpu_time_s : float or None, optional
+        No further QP once this CPU time has passed [s].
+
+    Raises
+    ------
+    ParameterError
+        An unknown QP solver, a bad ``max_iter`` or ``regularization``, or a transcription that cannot be
+        ordered by stage.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.nmpc import GaussNewtonSqp, OcpSpec, QuadraticCost, build
+    >>> t = build(OcpSpec(1, 5, 0.1, (QuadraticCost(np.eye(3), np.eye(2)),)))
+    >>> sqp = GaussNewtonSqp(t)
+    >>> p = t.parameter_vector({"x0": np.zeros(3), "x_ref": np.array([1.0, 0.0, 0.0])})
+    >>> out = sqp(x0=np.zeros(t.lbw.size), p=p, lbx=t.lbw, ubx=t.ubw, lbg=t.lbg, ubg=t.ubg)
+    >>> sqp.stats()
+    {'success': True, 'return_status': 'Real_Time_Iteration', 'iter_count': 1}
     """
 
     def __init__(self, t: Transcription, qp_solver: str = "hpipm", max_iter: int = 1, tol: float = 1e-6,
@@ -274,4 +375,11 @@ class GaussNewtonSqp:
         return alpha
 
     def stats(self) -> dict[str, Any]:
+        """The last call's record, as a CasADi solver's.
+
+        Returns
+        -------
+        dict
+            ``success`` (bool), ``return_status`` (str) and ``iter_count`` (int).
+        """
         return dict(self._stats)

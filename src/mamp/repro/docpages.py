@@ -5,7 +5,8 @@ study's ``STUDY`` (:class:`mamp.repro.study.Study`: summary, figures, tables, be
 its scenarios in ``workflow/config/config.yaml``, its claims in ``paper/claims.yaml`` and its
 readings in ``paper/errata.yaml``; the run times come from the last runs' provenance
 (``elapsed_s``), "unknown" where a scenario has not been run here. The API reference has
-one page per shared package and one per study. Every study of
+one page per shared package and one per study; a package with ``__all__`` opens with a table of its
+exports, each linked to the entry that documents it. Every study of
 :data:`mamp.studies.STUDY_MODULES` and :data:`mamp.studies.PENDING_STUDIES` gets its pages,
 so a new study appears by itself. Pure text generation, plus :func:`write_pages`, which
 writes only the files whose text changed (Sphinx then rebuilds only those).
@@ -14,10 +15,12 @@ writes only the files whose text changed (Sphinx then rebuilds only those).
 from __future__ import annotations
 
 import importlib
+import inspect
 import os
 import pkgutil
+import re
 from collections import Counter
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -33,7 +36,8 @@ SHARED_API = {   # package -> title of its API page
     "mamp.robots": "Robot models",
     "mamp.repro": "Pipeline machinery",
 }
-REPRO_API = ("study", "results", "provenance", "progress", "config", "claims", "newstudy")   # the machinery a study author uses
+REPRO_API = ("study", "results", "provenance", "progress", "config", "claims", "newstudy",
+             "errors")   # the machinery a study author uses
 KIND_ORDER = ("quantitative", "qualitative", "not-computational", "identity", "target")
 
 RunTime = Callable[[str, str], float | None]
@@ -214,10 +218,85 @@ def module_names(package: str, skip: Sequence[str] = ()) -> list[str]:
                   if info.name not in skip and not info.name.startswith("_"))
 
 
-def api_page(package: str, title: str, modules: Sequence[str]) -> str:
-    """A package's docstring, then each module's members from their docstrings (numpydoc)."""
+def own_docstring(obj: Any) -> str:
+    """The docstring a class or function defines itself ("" if none: not inherited, not a dataclass's
+    generated ``Name(field, ...)`` signature)."""
+    doc = obj.__dict__.get("__doc__") if inspect.isclass(obj) else getattr(obj, "__doc__", None)
+    if not isinstance(doc, str) or (inspect.isclass(obj) and doc.startswith(f"{obj.__name__}(")):
+        return ""
+    return inspect.cleandoc(doc)
+
+
+def attribute_docs(module: str) -> dict[str, str]:
+    """The module-level names of ``module`` that have a ``#:`` comment (or a string after them), with that
+    text: the entries Sphinx autodoc writes for constants. Empty when the source cannot be read."""
+    try:
+        from sphinx.pycode import ModuleAnalyzer
+
+        docs = ModuleAnalyzer.for_module(module).find_attr_docs()
+    except Exception:   # no Sphinx, or no source: no entries
+        return {}
+    return {name: "\n".join(lines).strip() for (scope, name), lines in docs.items() if scope == ""}
+
+
+def export_entry(package: str, name: str, documented: Collection[str]) -> tuple[str | None, str]:
+    """Where the reference documents ``package.name`` (the documented object's full name, or None) and the
+    first paragraph of its docstring (or of its ``#:`` entry, for a constant).
+
+    ``documented``: the modules whose members the reference documents. A class or function is documented where
+    it is defined; a constant in the documented module that assigns it with a ``#:`` entry (a re-export keeps
+    the object, so ``CBC_FORMS`` is found as ``mamp.nmpc.barriers.FORMS``).
+    """
+    obj = getattr(importlib.import_module(package), name)
+    if inspect.isclass(obj) or inspect.isroutine(obj):
+        module, qualname = getattr(obj, "__module__", None), getattr(obj, "__qualname__", name)
+        home = f"{module}.{qualname}" if module in documented and own_docstring(obj) else None
+        return home, own_docstring(obj).split("\n\n")[0]
+    candidates = [m for m in documented if m.startswith(package + ".")]
+    candidates += [m for m in documented if m not in candidates]
+    found = [(module, attribute, text) for module in candidates
+             for attribute, text in attribute_docs(module).items()
+             if vars(importlib.import_module(module)).get(attribute, None) is obj]
+    if not found:
+        return None, ""
+    module, attribute, text = min(found, key=lambda entry: entry[1] != name)   # the same name first, else the first
+    return f"{module}.{attribute}", text.split("\n\n")[0]
+
+
+ROLE = re.compile(r":[a-z:]+:`(~?)([^`<]*?)\s*(?:<[^`]*>)?`")   # :func:`name`, :class:`~a.b.Name`, :ref:`text <x>`
+
+
+def literal_roles(text: str) -> str:
+    """Roles as literals: ``:class:`~a.b.Name``` -> ````Name````, ``:mod:`a.b``` -> ````a.b````."""
+    return ROLE.sub(lambda m: "``" + (m.group(2).split(".")[-1] if m.group(1) else m.group(2)) + "``", text)
+
+
+def exports_section(package: str, documented: Collection[str]) -> str:
+    """A table of ``package.__all__`` (sorted): each name linked to its entry, with its summary; "" without
+    ``__all__``. Roles in a summary become literals (they are written relative to their own module)."""
+    names = getattr(importlib.import_module(package), "__all__", None)
+    if not names:
+        return ""
+    rows = []
+    for name in sorted(names, key=str.lower):
+        home, summary = export_entry(package, name, documented)
+        link = f":py:obj:`{name} <{home}>`" if home else f"``{name}``"
+        text = " ".join(literal_roles(summary).split())
+        rows.append(f"   * - {link}\n     - {text or '(undocumented)'}")
+    return (f"## Exports\n\nEvery name of `{package}.__all__`, linked to the entry that documents it.\n\n"
+            "```{eval-rst}\n.. list-table::\n   :header-rows: 1\n   :widths: 28 72\n\n   * - Name\n     - Summary\n"
+            + "\n".join(rows) + "\n```\n")
+
+
+def api_page(package: str, title: str, modules: Sequence[str], documented: Collection[str] | None = None) -> str:
+    """A package's docstring and a table of its exports, then each module's members from their docstrings
+    (numpydoc). ``documented``: every module the reference documents (default ``modules``), where the
+    exports' entries are looked up."""
     blocks = [f"<!-- generated by mamp.repro.docpages: do not edit -->\n# {title} (`{package}`)\n",
               f"```{{eval-rst}}\n.. automodule:: {package}\n   :no-members:\n```\n"]
+    exports = exports_section(package, list(modules) if documented is None else documented)
+    if exports:
+        blocks.append(exports)
     for name in modules:
         blocks.append(f"## `{name}`\n\n```{{eval-rst}}\n.. automodule:: {name}\n   :members:\n```\n")
     return "\n".join(blocks)
@@ -276,16 +355,17 @@ def pages(root: Path | None = None, results_root: Path | None = None, docs_dir: 
     scenarios = {study.id: config.get(study.id, {}).get("scenarios", {}) for study, _ in studies}
     out = {"studies/index.md": index_page(studies, claims, scenarios, run_time),
            "api/index.md": api_index_page(studies)}
+    api = {package: (title, [f"mamp.repro.{m}" for m in REPRO_API] if package == "mamp.repro"
+                     else module_names(package)) for package, title in SHARED_API.items()}
     for study, pending in studies:
         out[f"studies/{study.id}.md"] = study_page(
             study, scenarios[study.id], [c for c in claims if c.get("study") == study.id],
             [e for e in errata if e.get("study") == study.id], run_time, pending,
             paths.figures_dir(root), docs_dir / "studies")
-        out[f"api/{study.id}.md"] = api_page(f"mamp.{study.id}", f"Sec. {study.section}: {study.title}",
-                                             module_names(f"mamp.{study.id}", API_SKIP))
-    for package, title in SHARED_API.items():
-        modules = ([f"mamp.repro.{m}" for m in REPRO_API] if package == "mamp.repro" else module_names(package))
-        out[f"api/{package.split('.')[-1]}.md"] = api_page(package, title, modules)
+        api[f"mamp.{study.id}"] = (f"Sec. {study.section}: {study.title}", module_names(f"mamp.{study.id}", API_SKIP))
+    documented = [module for _, modules in api.values() for module in modules]
+    for package, (title, modules) in api.items():
+        out[f"api/{package.split('.')[-1]}.md"] = api_page(package, title, modules, documented)
     return out
 
 

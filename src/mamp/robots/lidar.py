@@ -20,7 +20,28 @@ from mamp.repro.errors import ParameterError, require_int_at_least, require_posi
 
 @dataclass(frozen=True)
 class LidarSpec:
-    """Number of rays R, range d_max [m] and the std of the range noise [m]."""
+    """Number of rays R, range d_max [m] and the std of the range noise [m].
+
+    Parameters
+    ----------
+    n_rays : int
+        R, >= 1.
+    range_m : float
+        d_max [m], > 0.
+    noise_std_m : float, optional
+        Std of the Gaussian noise on a ray that hits [m], >= 0.
+
+    Raises
+    ------
+    ParameterError
+        A value out of its domain.
+
+    Examples
+    --------
+    >>> from mamp.robots.lidar import LidarSpec
+    >>> LidarSpec(n_rays=4, range_m=5.0).angles.round(4).tolist()
+    [0.0, 1.5708, 3.1416, 4.7124]
+    """
 
     n_rays: int
     range_m: float
@@ -40,7 +61,29 @@ class LidarSpec:
 
 @dataclass(frozen=True)
 class Scan:
-    """One scan: the sensor's pose [x, y, theta] and the R ranges [m] at ``angles`` (relative)."""
+    """One scan: the sensor's pose [x, y, theta] and the R ranges [m] at ``angles`` (relative).
+
+    Made by :func:`scan`.
+
+    Parameters
+    ----------
+    pose : numpy.ndarray
+        The sensor's pose [x, y, theta] (3,).
+    angles : numpy.ndarray
+        The rays' angles relative to the heading (R,) [rad].
+    ranges : numpy.ndarray
+        The readings (R,) [m]; ``range_m`` where a ray hits nothing.
+    range_m : float
+        d_max [m].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.lidar import LidarSpec, scan
+    >>> reading = scan(np.zeros(3), LidarSpec(4, 5.0), centres=np.array([[2.0, 0.0]]), radii=np.array([0.5]))
+    >>> reading.ranges.tolist(), reading.hits.tolist()
+    ([1.5, 5.0, 5.0, 5.0], [True, False, False, False])
+    """
 
     pose: np.ndarray
     angles: np.ndarray
@@ -77,6 +120,37 @@ def ray_distances(origins: np.ndarray, directions: np.ndarray, centres: np.ndarr
     Solves ``|o + t d - c|^2 = r^2`` for the smallest ``t >= 0`` over all circles at once:
     ``t = b - sqrt(b^2 - (|o - c|^2 - r^2))`` with ``b = d . (c - o)``; an origin inside a circle gives 0.
     ``origins`` (..., 2) broadcast against ``directions`` (..., 2); the result has their broadcast shape.
+
+    Parameters
+    ----------
+    origins : array_like
+        Ray origins (..., 2).
+    directions : array_like
+        Unit directions (..., 2).
+    centres : array_like
+        Circle centres (n, 2).
+    radii : array_like
+        Their radii (n,), > 0.
+    max_range : float
+        The cap [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        The distances, of the broadcast shape of origins and directions without the last axis.
+
+    Raises
+    ------
+    ParameterError
+        Not one radius per centre, or a radius not positive or not finite.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.lidar import ray_distances
+    >>> ray_distances(np.zeros(2), np.array([[1.0, 0.0], [0.0, 1.0]]), np.array([[2.0, 0.0]]), np.array([0.5]),
+    ...               5.0).tolist()
+    [1.5, 5.0]
     """
     o = np.asarray(origins, dtype=float)[..., None, :]
     d = np.asarray(directions, dtype=float)[..., None, :]
@@ -98,7 +172,40 @@ def ray_distances(origins: np.ndarray, directions: np.ndarray, centres: np.ndarr
 
 def scan(pose: np.ndarray, spec: LidarSpec, centres: np.ndarray, radii: np.ndarray,
          rng: np.random.Generator | None = None) -> Scan:
-    """One scan from ``pose`` against the circles; noise needs ``rng`` when ``noise_std_m > 0``."""
+    """One scan from ``pose`` against the circles; noise needs ``rng`` when ``noise_std_m > 0``.
+
+    Parameters
+    ----------
+    pose : array_like
+        The sensor's pose [x, y, theta].
+    spec : LidarSpec
+        The sensor.
+    centres : array_like
+        Circle centres (n, 2).
+    radii : array_like
+        Their radii (n,).
+    rng : numpy.random.Generator or None, optional
+        The noise's generator.
+
+    Returns
+    -------
+    Scan
+        The readings.
+
+    Raises
+    ------
+    ParameterError
+        A noisy sensor without ``rng``, or bad circles (:func:`ray_distances`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.lidar import LidarSpec, scan
+    >>> spec = LidarSpec(4, 5.0, noise_std_m=0.01)
+    >>> reading = scan(np.zeros(3), spec, np.array([[2.0, 0.0]]), np.array([0.5]), np.random.default_rng(0))
+    >>> bool(abs(reading.ranges[0] - 1.5) < 0.05), reading.ranges[1:].tolist()   # no noise without a return
+    (True, [5.0, 5.0, 5.0])
+    """
     pose = np.asarray(pose, dtype=float).reshape(3)
     angles = spec.angles
     world = pose[2] + angles

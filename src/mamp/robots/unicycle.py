@@ -26,7 +26,32 @@ def _check(state: np.ndarray, control: np.ndarray) -> tuple[np.ndarray, np.ndarr
 
 
 def rhs(state: np.ndarray, control: np.ndarray) -> np.ndarray:
-    """``[v cos(theta), v sin(theta), omega]``, Eq. (3.23)."""
+    """``[v cos(theta), v sin(theta), omega]``, Eq. (3.23).
+
+    Parameters
+    ----------
+    state : array_like
+        States (..., 3), ``[x, y, theta]``.
+    control : array_like
+        Inputs (..., 2), ``[v, omega]``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The state's rate (..., 3).
+
+    Raises
+    ------
+    ParameterError
+        A state not ending in size 3 or an input not ending in size 2.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import rhs
+    >>> rhs(np.zeros(3), np.array([1.0, 0.5])).tolist()
+    [1.0, 0.0, 0.5]
+    """
     state, control = _check(state, control)
     v, omega = control[..., 0], control[..., 1]
     theta = state[..., 2]
@@ -34,12 +59,66 @@ def rhs(state: np.ndarray, control: np.ndarray) -> np.ndarray:
 
 
 def step_euler(state: np.ndarray, control: np.ndarray, dt: float) -> np.ndarray:
-    """Forward Euler, Eq. (3.57)-(3.58): the NMPC prediction model."""
+    """Forward Euler, Eq. (3.57)-(3.58): the NMPC prediction model.
+
+    Parameters
+    ----------
+    state : array_like
+        States (..., 3), ``[x, y, theta]``.
+    control : array_like
+        Inputs (..., 2), ``[v, omega]``, held over the step.
+    dt : float
+        Step [s], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The next states (..., 3).
+
+    Raises
+    ------
+    ParameterError
+        ``dt`` not positive, or misshapen arrays.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import step_euler
+    >>> step_euler(np.zeros(3), np.array([1.0, 0.5]), 0.1).tolist()
+    [0.1, 0.0, 0.05]
+    """
     return np.asarray(state, dtype=float) + require_positive("dt", dt) * rhs(state, control)
 
 
 def step_rk4(state: np.ndarray, control: np.ndarray, dt: float) -> np.ndarray:
-    """One classical Runge-Kutta step with the input held constant."""
+    """One classical Runge-Kutta step with the input held constant.
+
+    Parameters
+    ----------
+    state : array_like
+        States (..., 3), ``[x, y, theta]``.
+    control : array_like
+        Inputs (..., 2), ``[v, omega]``, held over the step.
+    dt : float
+        Step [s], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The next states (..., 3).
+
+    Raises
+    ------
+    ParameterError
+        ``dt`` not positive, or misshapen arrays.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import step_rk4
+    >>> step_rk4(np.zeros(3), np.array([1.0, 0.5]), 0.1).round(6).tolist()
+    [0.099958, 0.002499, 0.05]
+    """
     dt = require_positive("dt", dt)
     k1 = rhs(state, control)
     k2 = rhs(state + 0.5 * dt * k1, control)
@@ -54,6 +133,34 @@ def step_exact(state: np.ndarray, control: np.ndarray, dt: float) -> np.ndarray:
     Along an arc, ``x += v (sin(theta + omega dt) - sin(theta)) / omega`` and
     ``y -= v (cos(theta + omega dt) - cos(theta)) / omega``; written with
     ``sinc`` so that ``omega -> 0`` gives the straight line without a branch.
+
+    Parameters
+    ----------
+    state : array_like
+        States (..., 3), ``[x, y, theta]``.
+    control : array_like
+        Inputs (..., 2), ``[v, omega]``, held over the step.
+    dt : float
+        Step [s], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The states after ``dt`` (..., 3); theta is not wrapped.
+
+    Raises
+    ------
+    ParameterError
+        ``dt`` not positive, or misshapen arrays.
+
+    Examples
+    --------
+    Half a turn at 1 m/s: a half circle of radius 1 / pi.
+
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import step_exact
+    >>> step_exact(np.zeros(3), np.array([1.0, np.pi]), 1.0).round(5).tolist()
+    [0.0, 0.63662, 3.14159]
     """
     state, control = _check(state, control)
     dt = require_positive("dt", dt)
@@ -68,6 +175,8 @@ def step_exact(state: np.ndarray, control: np.ndarray, dt: float) -> np.ndarray:
     )
 
 
+#: The plant integrators by name, each ``step(state, control, dt)``: ``"exact"`` (:func:`step_exact`),
+#: ``"rk4"`` (:func:`step_rk4`) and ``"euler"`` (:func:`step_euler`).
 STEPPERS: dict[str, Callable[[np.ndarray, np.ndarray, float], np.ndarray]] = {
     "exact": step_exact, "rk4": step_rk4, "euler": step_euler,
 }
@@ -83,6 +192,41 @@ def simulate(
     """Zero-order-hold closed loop: ``u_k = controller(t_k, x_k)``, then one plant step.
 
     Returns times (steps + 1,), states (steps + 1, ..., 3) and inputs (steps, ..., 2).
+
+    Parameters
+    ----------
+    state0 : array_like
+        The start (..., 3).
+    controller : callable
+        ``controller(t, x) -> u`` (..., 2).
+    dt : float
+        Sample time [s].
+    steps : int
+        Number of steps, >= 1.
+    method : {"exact", "rk4", "euler"}, optional
+        The plant (:data:`STEPPERS`).
+
+    Returns
+    -------
+    t : numpy.ndarray
+        Times (steps + 1,) [s].
+    states : numpy.ndarray
+        States (steps + 1, ..., 3).
+    inputs : numpy.ndarray
+        Inputs (steps, ..., 2).
+
+    Raises
+    ------
+    ParameterError
+        An unknown method, ``steps`` < 1, or ``dt`` not positive.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import simulate
+    >>> t, states, inputs = simulate(np.zeros(3), lambda t, x: np.array([1.0, 0.0]), dt=0.1, steps=5)
+    >>> t.shape, states[-1].round(6).tolist(), inputs.shape
+    ((6,), [0.5, 0.0, 0.0], (5, 2))
     """
     if method not in STEPPERS:
         raise ParameterError(f"method must be one of {sorted(STEPPERS)}, got {method!r}")
@@ -98,12 +242,48 @@ def simulate(
 
 
 def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
-    """Angle(s) wrapped to [-pi, pi)."""
+    """Angle(s) wrapped to [-pi, pi).
+
+    Parameters
+    ----------
+    angle : float or array_like
+        Angles [rad].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        The wrapped angles.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import wrap_angle
+    >>> wrap_angle(np.array([1.5 * np.pi, np.pi])).round(4).tolist()
+    [-1.5708, -3.1416]
+    """
     return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
 
 
 def heading_quaternion(theta: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
-    """``(q_z, q_w) = (sin(theta/2), cos(theta/2))``, the planar heading quaternion, Eq. (3.25)."""
+    """``(q_z, q_w) = (sin(theta/2), cos(theta/2))``, the planar heading quaternion, Eq. (3.25).
+
+    Parameters
+    ----------
+    theta : float or array_like
+        Headings [rad].
+
+    Returns
+    -------
+    q_z, q_w : numpy.ndarray
+        The quaternion's z and w components.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import heading_quaternion
+    >>> [round(float(q), 4) for q in heading_quaternion(np.pi / 2)]
+    [0.7071, 0.7071]
+    """
     half = 0.5 * np.asarray(theta, dtype=float)
     return np.sin(half), np.cos(half)
 
@@ -114,6 +294,32 @@ def offset_rhs(state: np.ndarray, control: np.ndarray, a: float) -> np.ndarray:
     ``[v cos(theta) - a omega sin(theta), v sin(theta) + a omega cos(theta), omega]``: the velocity of
     ``p = c + a (cos theta, sin theta)`` when the axle centre c moves as Eq. (3.23). Eq. (3.81) writes
     the same model with ``a omega`` inside g and the sign of the y row flipped (erratum).
+
+    Parameters
+    ----------
+    state : array_like
+        Poses of the point (..., 3).
+    control : array_like
+        Inputs (..., 2), ``[v, omega]``.
+    a : float
+        Offset of the point ahead of the axle [m], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The rate of the point's pose (..., 3).
+
+    Raises
+    ------
+    ParameterError
+        ``a`` not positive, or misshapen arrays.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import offset_rhs
+    >>> offset_rhs(np.zeros(3), np.array([1.0, 1.0]), a=0.1).tolist()
+    [1.0, 0.1, 1.0]
     """
     state, control = _check(state, control)
     a = require_positive("a", a)
@@ -124,14 +330,54 @@ def offset_rhs(state: np.ndarray, control: np.ndarray, a: float) -> np.ndarray:
 
 
 def axle_from_offset(state: np.ndarray, a: float) -> np.ndarray:
-    """The axle-centre pose of a robot whose offset point (Eq. 3.94) has pose ``state``."""
+    """The axle-centre pose of a robot whose offset point (Eq. 3.94) has pose ``state``.
+
+    Parameters
+    ----------
+    state : array_like
+        Poses of the point (..., 3).
+    a : float
+        Offset of the point ahead of the axle [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Poses of the axle centre (..., 3).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import axle_from_offset
+    >>> axle_from_offset(np.array([1.0, 0.0, 0.0]), 0.1).tolist()
+    [0.9, 0.0, 0.0]
+    """
     state = np.asarray(state, dtype=float)
     theta = state[..., 2]
     return np.stack([state[..., 0] - a * np.cos(theta), state[..., 1] - a * np.sin(theta), theta], axis=-1)
 
 
 def offset_from_axle(state: np.ndarray, a: float) -> np.ndarray:
-    """The offset-point pose ``p = c + a (cos theta, sin theta)`` of an axle-centre pose."""
+    """The offset-point pose ``p = c + a (cos theta, sin theta)`` of an axle-centre pose.
+
+    Parameters
+    ----------
+    state : array_like
+        Poses of the axle centre (..., 3).
+    a : float
+        Offset of the point ahead of the axle [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Poses of the point (..., 3).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import offset_from_axle
+    >>> offset_from_axle(np.array([0.9, 0.0, 0.0]), 0.1).tolist()
+    [1.0, 0.0, 0.0]
+    """
     state = np.asarray(state, dtype=float)
     theta = state[..., 2]
     return np.stack([state[..., 0] + a * np.cos(theta), state[..., 1] + a * np.sin(theta), theta], axis=-1)
@@ -139,13 +385,73 @@ def offset_from_axle(state: np.ndarray, a: float) -> np.ndarray:
 
 def step_offset_exact(state: np.ndarray, control: np.ndarray, dt: float, a: float) -> np.ndarray:
     """Exact solution of Eq. (3.94) over ``dt`` for held ``(v, omega)``: the axle follows the exact arc
-    of Eq. (3.23) (:func:`step_exact`) and the point stays ``a`` ahead of it."""
+    of Eq. (3.23) (:func:`step_exact`) and the point stays ``a`` ahead of it.
+
+    Parameters
+    ----------
+    state : array_like
+        Poses of the point (..., 3).
+    control : array_like
+        Inputs (..., 2), ``[v, omega]``, held over the step.
+    dt : float
+        Step [s], > 0.
+    a : float
+        Offset of the point ahead of the axle [m], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The point's poses after ``dt`` (..., 3).
+
+    Raises
+    ------
+    ParameterError
+        ``a`` or ``dt`` not positive, or misshapen arrays.
+
+    Examples
+    --------
+    Turning on the spot moves the point along an arc of radius a:
+
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import step_offset_exact
+    >>> step_offset_exact(np.zeros(3), np.array([0.0, 1.0]), 0.1, a=0.1).round(6).tolist()
+    [-0.0005, 0.009983, 0.1]
+    """
     a = require_positive("a", a)
     return offset_from_axle(step_exact(axle_from_offset(state, a), control, dt), a)
 
 
 def step_offset_rk4(state: np.ndarray, control: np.ndarray, dt: float, a: float) -> np.ndarray:
-    """One classical Runge-Kutta step of Eq. (3.94) with the input held."""
+    """One classical Runge-Kutta step of Eq. (3.94) with the input held.
+
+    Parameters
+    ----------
+    state : array_like
+        Poses of the point (..., 3).
+    control : array_like
+        Inputs (..., 2), ``[v, omega]``, held over the step.
+    dt : float
+        Step [s], > 0.
+    a : float
+        Offset of the point ahead of the axle [m], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The point's poses after ``dt`` (..., 3).
+
+    Raises
+    ------
+    ParameterError
+        ``a`` or ``dt`` not positive, or misshapen arrays.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import step_offset_rk4
+    >>> step_offset_rk4(np.zeros(3), np.array([1.0, 0.0]), 0.1, a=0.1).tolist()
+    [0.1, 0.0, 0.0]
+    """
     dt = require_positive("dt", dt)
     k1 = offset_rhs(state, control, a)
     k2 = offset_rhs(state + 0.5 * dt * k1, control, a)
@@ -155,7 +461,36 @@ def step_offset_rk4(state: np.ndarray, control: np.ndarray, dt: float, a: float)
 
 
 def step_offset_euler(state: np.ndarray, control: np.ndarray, dt: float, a: float) -> np.ndarray:
-    """Forward Euler of Eq. (3.94): ``x + f(x, u) Ts``, the NMPC prediction model of Sec. 3.4-3.5."""
+    """Forward Euler of Eq. (3.94): ``x + f(x, u) Ts``, the NMPC prediction model of Sec. 3.4-3.5.
+
+    Parameters
+    ----------
+    state : array_like
+        Poses of the point (..., 3).
+    control : array_like
+        Inputs (..., 2), ``[v, omega]``, held over the step.
+    dt : float
+        Step [s], > 0.
+    a : float
+        Offset of the point ahead of the axle [m], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The point's poses after ``dt`` (..., 3).
+
+    Raises
+    ------
+    ParameterError
+        ``a`` or ``dt`` not positive, or misshapen arrays.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import step_offset_euler
+    >>> step_offset_euler(np.zeros(3), np.array([0.0, 1.0]), 0.1, a=0.1).round(6).tolist()
+    [0.0, 0.01, 0.1]
+    """
     return np.asarray(state, dtype=float) + require_positive("dt", dt) * offset_rhs(state, control, a)
 
 
@@ -163,7 +498,33 @@ _OFFSET_STEPPERS = {"exact": step_offset_exact, "rk4": step_offset_rk4, "euler":
 
 
 def offset_stepper(a: float, method: str = "exact") -> Callable[[np.ndarray, np.ndarray, float], np.ndarray]:
-    """A plant ``step(state, control, dt)`` of the modified unicycle (Eq. 3.94) with offset ``a`` [m]."""
+    """A plant ``step(state, control, dt)`` of the modified unicycle (Eq. 3.94) with offset ``a`` [m].
+
+    Parameters
+    ----------
+    a : float
+        Offset of the point ahead of the axle [m], > 0.
+    method : {"exact", "rk4", "euler"}, optional
+        The integrator.
+
+    Returns
+    -------
+    callable
+        ``step(state, control, dt) -> next state``, named ``offset_<method>_a<a>``.
+
+    Raises
+    ------
+    ParameterError
+        ``a`` not positive, or an unknown method.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mamp.robots.unicycle import offset_stepper
+    >>> step = offset_stepper(0.1)
+    >>> step.__name__, step(np.zeros(3), np.array([1.0, 0.0]), 0.1).round(6).tolist()
+    ('offset_exact_a0.1', [0.1, 0.0, 0.0])
+    """
     a = require_positive("a", a)
     if method not in _OFFSET_STEPPERS:
         raise ParameterError(f"method must be one of {sorted(_OFFSET_STEPPERS)}, got {method!r}")
