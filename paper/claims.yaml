@@ -5009,13 +5009,13 @@
   statement: 'Deadlock type 1: with a horizon that is too short the robots stall before their goals.'
   paper: too small N_P -> deadlock
   unit: m (largest final distance of a robot from its goal position)
-  kind: qualitative
+  kind: target
   metric: deadlock1_short:max_final_position_error_m
   band: {min: 0.1}
   band_reason: 'Sec. 3.3.5: if N_P is too small robots ''can become stuck in immobile deadlock configurations''. Predicate:
     with Np = 3 (far below the recommended 25) not every robot is within 0.1 m of its goal at the time cap (the largest final
     distance is at least 0.1 m).'
-  note: Same layout and time cap as the resolved run; only Np differs.
+  note: 'A target since issue 27 (a demonstration of ours, not a test of the text): the text says robots ''can become'' stuck with a too-small N_P and gives no horizon; Np = 3 is our choice, picked to show it, so this passes by construction. Same layout and time cap as the resolved run; only Np differs.'
 
 - id: nmpc_pose.deadlock2_resolved
   study: nmpc_pose
@@ -5039,13 +5039,13 @@
   statement: 'Deadlock type 2: with a horizon that is too short the robots stall before their goals.'
   paper: too small N_P -> deadlock
   unit: m (largest final distance of a robot from its goal position)
-  kind: qualitative
+  kind: target
   metric: deadlock2_short:max_final_position_error_m
   band: {min: 0.1}
   band_reason: 'Sec. 3.3.5: if N_P is too small robots ''can become stuck in immobile deadlock configurations''. Predicate:
     with Np = 3 (far below the recommended 25) not every robot is within 0.1 m of its goal at the time cap (the largest final
     distance is at least 0.1 m).'
-  note: Same layout and time cap as the resolved run; only Np differs.
+  note: 'A target since issue 27 (a demonstration of ours, not a test of the text): the text says robots ''can become'' stuck with a too-small N_P and gives no horizon; Np = 3 is our choice, picked to show it, so this passes by construction. Same layout and time cap as the resolved run; only Np differs.'
 
 - id: nmpc_pose.deadlock3_resolved
   study: nmpc_pose
@@ -8341,13 +8341,13 @@
     might collide, since the robot''s inputs are bounded and nothing constrains the obstacle.'
   paper: might collide
   unit: m (smallest surface-to-surface clearance, between samples)
-  kind: qualitative
+  kind: target
   metric: sc4:min_clearance_m
   band: {max: 0.0}
   band_reason: 'The limitation shows when the run collides (clearance <= 0): an obstacle at 0.3 m/s from behind, faster than
     v_max = 0.2 m/s. A run that escapes (positive clearance) would not refute "might", but it would not show the limitation
     either, and is reported as failed.'
-  note: 'chosen; the true-barrier baseline of this scenario runs in the campaign overlay only (its infeasible steps cost 80 CPU-s).'
+  note: 'A target since issue 27 (a demonstration of ours): the scenario is built to show the limitation (an obstacle from behind faster than v_max, baseline off), so it collides by construction; it tests our scenario, not the text. Chosen; the true-barrier baseline of this scenario runs in the campaign overlay only (its infeasible steps cost 80 CPU-s).'
 
 - id: nmpc_lbf.sc1.prop1_guarantee
   study: nmpc_lbf
