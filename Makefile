@@ -65,6 +65,9 @@ $(STAMP): environment.lock pyproject.toml
 clean:
 	rm -rf results logs .snakemake build/docs docs/studies docs/api figures/*.pdf figures/*.png figures/*.csv tables/*.csv tables/*.md paper/report.html
 
-# `pip install .` (no lock) into a fresh virtual environment: every module imports, an example runs (network; minutes)
-check-install:
-	tools/check_install.sh
+# `python -m build` (sdist, then the wheel from it), the wheel into a fresh virtual environment (--no-deps --no-index:
+# the lock's packages are .venv's), then outside the source tree every file and module of the package, mamp --help,
+# mamp list, an NMPC example (offline, about 30 s). tools/check_install.sh --resolve: pyproject's ranges instead of
+# the lock, resolved from the package index (network; minutes).
+check-install: $(STAMP)
+	PYTHON=$(PYTHON) tools/check_install.sh

@@ -128,3 +128,12 @@ def test_claims_refuses_a_results_folder_that_does_not_exist(tmp_path, capsys):
     assert main(["claims", "--results", str(missing)]) == 2
     assert "is not a folder of results" in capsys.readouterr().err
     assert not missing.exists()
+
+
+def test_outside_a_project_the_cli_says_where_it_looked_and_how_to_point_it(tmp_path, monkeypatch, capsys):
+    """An installed wheel run outside the project: one line naming the missing config and MAMP_ROOT, no traceback."""
+    monkeypatch.setenv("MAMP_ROOT", str(tmp_path))
+    assert main(["list"]) == 2
+    err = capsys.readouterr().err
+    assert f"no configuration at {tmp_path}/workflow/config/config.yaml" in err and "MAMP_ROOT" in err
+    assert "Traceback" not in err

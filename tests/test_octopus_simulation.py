@@ -62,7 +62,7 @@ def test_tip_enters_each_gamma_ball_recomputed_from_the_trajectory_csv(line_run)
 
 def test_volumes_constant_recomputed_from_lengths_and_radii(line_run):
     a, m = line_run.arrays, line_run.metrics
-    volumes = segment_volume(a["lengths"], a["radii"], m["alpha"])   # Eq. (2.43)
+    volumes = segment_volume(a["lengths"], a["radii"], m["alpha_per_segment"])   # Eq. (2.43)
     np.testing.assert_allclose(volumes, a["initial_volumes"][None, :].repeat(len(a["t"]), 0), rtol=1e-12)
     assert np.ptp(a["lengths"]) > 0.01  # the segments did change length
 
@@ -93,7 +93,7 @@ def test_primary_reading_is_per_segment_alpha_with_identical_segments():
     assert (settings.n_segments, settings.rmse_reference) == (20, "polyline")
     run = simulate_tracking(dataclasses.replace(settings, n_points=2, samples_per_interval=2))
     a, m = run.arrays, run.metrics
-    assert m["alpha"] == 0.095 and m["alpha_reading"] == "per_segment"
+    assert m["alpha_per_segment"] == 0.095 and m["alpha_reading"] == "per_segment"
     np.testing.assert_allclose(a["radii"][0], 0.25, rtol=1e-12)
     np.testing.assert_allclose(a["lengths"][0], 0.25, rtol=1e-12)
     volumes = np.pi / 3 * a["lengths"][0] * a["radii"][0] ** 2 * (1 + 0.095 + 0.095**2)   # Eq. (2.43) by hand
@@ -114,7 +114,7 @@ def test_taper_reading_is_the_whole_arm_taper_with_lengths_increasing_from_base_
     run = simulate_tracking(dataclasses.replace(settings, n_points=2, samples_per_interval=2))
     a, m = run.arrays, run.metrics
     alpha = 0.095 ** (1 / 20)
-    assert m["alpha"] == pytest.approx(alpha, rel=1e-12)
+    assert m["alpha_per_segment"] == pytest.approx(alpha, rel=1e-12)
     radii, lengths = a["radii"][0], a["lengths"][0]
     np.testing.assert_allclose(radii, 0.25 * alpha ** np.arange(20), rtol=1e-10)   # shared platforms at the start
     assert radii[-1] * alpha == pytest.approx(0.25 * 0.095, rel=1e-10)             # tip / base radius = 0.095
@@ -125,13 +125,36 @@ def test_taper_reading_is_the_whole_arm_taper_with_lengths_increasing_from_base_
     assert m["length_ratio_min_initial"] == pytest.approx(alpha**-2, rel=1e-9)
 
 
+@pytest.mark.parametrize("scenario, per_segment, taper", [("line_taper", 0.095 ** (1 / 20), 0.095),
+                                                          ("line", 0.095, 0.095)])
+def test_metrics_name_both_alphas_the_segment_ratio_and_the_arm_taper(scenario, per_segment, taper):
+    """The config's alpha = 0.095 is one of two radius ratios, as its alpha_reading says; a run's metrics give both by
+    name: alpha_per_segment = r_b,i / r_a,i of every segment (Eq. 2.42, 0.889 under arm_taper with N = 20) and
+    alpha_arm_taper = the arm's tip / base radius r_b,N / r_a,1 at the start, recomputed here from the saved radii.
+    Under arm_taper the segments share their platforms, so the taper is alpha_per_segment ** N; under per_segment
+    every segment starts at the base radius and the two are equal. No metric is called plain "alpha"."""
+    settings = tracking_from_params(CONFIG[scenario])
+    assert settings.alpha == 0.095 and settings.n_segments == 20
+    run = simulate_tracking(dataclasses.replace(settings, n_points=2, samples_per_interval=2))
+    m, radii = run.metrics, run.arrays["radii"][0]
+    assert "alpha" not in m and "alpha_end_over_base" not in m
+    assert m["alpha_per_segment"] == pytest.approx(per_segment, rel=1e-12)
+    assert m["alpha_arm_taper"] == pytest.approx(taper, rel=1e-10)
+    assert m["alpha_arm_taper"] == pytest.approx(m["alpha_per_segment"] * radii[-1] / radii[0], rel=1e-12)
+    if settings.alpha_reading == "arm_taper":
+        assert round(m["alpha_per_segment"], 3) == 0.889
+        assert m["alpha_arm_taper"] == pytest.approx(m["alpha_per_segment"] ** 20, rel=1e-10)
+    else:
+        assert m["alpha_arm_taper"] == pytest.approx(m["alpha_per_segment"], rel=1e-12)
+
+
 def test_per_segment_reading_keeps_every_segment_alpha_and_volume_along_the_run():
     """Alternative reading (errata): every segment starts as a 0.25 m frustum from r_a = 0.25 m to 0.02375 m, and
     along the run r_b,i / r_a,i = 0.095 (Eq. 2.42), recovered from the saved leg lengths and poses, while each
     segment's own volume stays at its initial value (Eq. 2.43-2.44) although its length changes."""
     line_run = simulate_tracking(short("line", alpha_reading="per_segment"))
     a, m = line_run.arrays, line_run.metrics
-    assert m["alpha_reading"] == "per_segment" and m["alpha"] == 0.095
+    assert m["alpha_reading"] == "per_segment" and m["alpha_per_segment"] == 0.095
     assert m["length_ratio_min_initial"] == pytest.approx(1.0, abs=1e-12)
     n, L0 = m["n_segments"], m["initial_length_m"]
     np.testing.assert_allclose(a["lengths"][0], L0 / n, rtol=1e-12)
@@ -159,11 +182,11 @@ def test_poses_and_leg_lengths_stay_consistent(line_run):
     for k in (0, len(a["t"]) // 2, len(a["t"]) - 1):
         state = a["state"][k]
         p, R = state[: 3 * n].reshape(n, 3), quaternion_to_matrix(state[3 * n:].reshape(n, 4))
-        np.testing.assert_allclose(leg_lengths(p, R, a["radii"][k], m["alpha"]), a["legs"][k], rtol=1e-12)
+        np.testing.assert_allclose(leg_lengths(p, R, a["radii"][k], m["alpha_per_segment"]), a["legs"][k], rtol=1e-12)
         guess = a["state"][max(k - 1, 0)]
         p0, R0 = guess[: 3 * n].reshape(n, 3), quaternion_to_matrix(guess[3 * n:].reshape(n, 4))
         for i in (0, n - 1):
-            p_fk, R_fk = forward_kinematics(a["legs"][k][i], a["radii"][k][i], m["alpha"], p0[i], R0[i])
+            p_fk, R_fk = forward_kinematics(a["legs"][k][i], a["radii"][k][i], m["alpha_per_segment"], p0[i], R0[i])
             np.testing.assert_allclose(p_fk, p[i], atol=1e-9)
             np.testing.assert_allclose(R_fk, R[i], atol=1e-9)
 

@@ -180,3 +180,20 @@ def test_every_public_constraint_piece_of_the_engine_is_exported():
                    and not name.startswith("_") and (hasattr(obj, "build") or hasattr(obj, "expression"))}
     assert pieces and pieces <= set(engine.__all__), sorted(pieces - set(engine.__all__))
     assert "ParameterError" in engine.__all__ and issubclass(engine.ParameterError, ValueError)
+
+
+def test_the_supported_python_versions_agree():
+    """One supported version (README, "Python versions"): the minors requires-python admits are the classifiers'
+    and the version the Makefile builds .venv with, environment.lock is resolved for, the cluster's conda
+    environment pins, and this suite runs on."""
+    from packaging.specifiers import SpecifierSet
+
+    supported = SpecifierSet(PROJECT["requires-python"])
+    admitted = {f"3.{minor}" for minor in range(6, 20) if supported.contains(f"3.{minor}.0")}
+    named = [c.removeprefix("Programming Language :: Python :: ") for c in PROJECT["classifiers"]]
+    classified = {version for version in named if re.fullmatch(r"3\.\d+", version)}
+    assert admitted == classified == {"3.11"}
+    assert re.search(r"^PYTHON \?= python3\.11$", (ROOT / "Makefile").read_text(), re.M)
+    assert "\n# Python 3.11." in (ROOT / "environment.lock").read_text()
+    assert "  - python=3.11\n" in (ROOT / "workflow" / "envs" / "mamp.yaml").read_text()
+    assert f"{sys.version_info.major}.{sys.version_info.minor}" in admitted

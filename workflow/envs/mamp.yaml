@@ -20,6 +20,7 @@ dependencies:
       - babel==2.19.0
       - beautifulsoup4==4.15.0
       - bleach==6.4.0
+      - build==1.6.1
       - casadi==3.8.2
       - certifi==2026.10.19.post1
       - cffi==2.1.1
@@ -101,6 +102,7 @@ dependencies:
       - pydantic_core==2.50.5
       - Pygments==2.21.0
       - pyparsing==3.3.3
+      - pyproject_hooks==1.3.3
       - pytest==9.2.0
       - pytest-xdist==3.9.0
       - python-dateutil==4.0.0

@@ -242,7 +242,7 @@ def sweep_frame(result: SimulationResult) -> pd.DataFrame:
     a = result.arrays
     return pd.DataFrame({
         "N": a["N"].astype(int), "alpha reading": a["alpha_reading"], "alpha (config)": a["alpha_value"],
-        "alpha per segment": a["alpha"], "trajectory": a["trajectory"], "RMSE [cm]": a["rmse_cm"],
+        "alpha per segment": a["alpha_per_segment"], "trajectory": a["trajectory"], "RMSE [cm]": a["rmse_cm"],
         "RMSE [% of 5 m]": a["rmse_percent"], "points reached": a["points_reached"].astype(int),
         "late switches": a["switch_failures"].astype(int), "singular J": a["singular"].astype(bool),
         "min axial extent [m]": a["min_axial_extent_m"], "max torsion [deg]": a["twist_max_deg"],

@@ -82,13 +82,13 @@ def initial_arm(n_segments: int, base_radius: float, total_length: float, alpha_
                 reading: str) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
     """The vertical initial arm of Sec. 2.2.3: ``(lengths, radii, alpha, volumes)``, all per segment.
 
-    ``reading = "arm_taper"`` (primary, errata): ``alpha_value`` is the arm's tip / base radius,
+    ``reading = "arm_taper"`` (reading row ``taper``, errata): ``alpha_value`` is the arm's tip / base radius,
     each segment has ``alpha = alpha_value ** (1/N)`` and base radius
     ``base_radius * alpha ** (i-1)`` (the platforms are shared, Eq. 2.41); the total volume is
     shared equally and Eq. (2.43) gives each length, so that the lengths sum to
     ``total_length`` and increase from base to tip (Sec. 2.2.3).
 
-    ``reading = "per_segment"`` (alternative): Eq. (2.42) with every segment's own
+    ``reading = "per_segment"`` (the primary reading since issue 26, errata): Eq. (2.42) with every segment's own
     ``alpha = r_b,i / r_a,i = alpha_value``; the N segments are equal, ``total_length / N``
     long with base radius ``base_radius``, and each volume ``s_i`` follows from that
     geometry by Eq. (2.43). Consecutive segments share the platform's pose, not its radius.

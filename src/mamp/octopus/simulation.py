@@ -418,7 +418,13 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
         "alpha_reading": settings.alpha_reading,
         "redundancy": settings.redundancy,
         "rmse_reference": settings.rmse_reference,
-        "alpha": arm.alpha,
+        # Two radius ratios, both called alpha in Sec. 2.2.3 (errata; the config's `alpha` is one of them, as its
+        # `alpha_reading` says): r_b,i / r_a,i of every segment (Eq. 2.42), the one the model runs with, and the
+        # whole arm's tip / base radius r_b,N / r_a,1 at the start. Under arm_taper the segments share their
+        # platforms, so the taper is alpha_per_segment ** N (0.889 ** 20 = 0.095); under per_segment every
+        # segment starts at the base radius, so the two are equal (0.095).
+        "alpha_per_segment": float(arm.alpha),
+        "alpha_arm_taper": float(arm.alpha * radii[0, -1] / radii[0, 0]),
         "segment_volume_m3": float(arm.volumes[0]),
         "segment_volume_max_m3": float(arm.volumes.max()),
         "points_reached": int(len(dwell)),
@@ -430,7 +436,6 @@ def _tracking_result(settings: TrackingSettings, arm: Arm, points: np.ndarray, t
         "dwell_max_rel_error": float(np.max(np.abs(dwell[valid] - dwell_predicted[valid]) / dwell_predicted[valid]))
         if valid.any() else None,
         "volume_max_rel_deviation": float(np.max(np.abs(volumes / arm.volumes - 1.0))),
-        "alpha_end_over_base": float(arm.alpha),              # r_b,i / r_a,i, by construction of Eq. (2.41)
         "initial_length_m": initial,
         "rmse_cm": 100 * rmse[primary],                                  # against settings.rmse_reference
         "rmse_curve_cm": 100 * rmse["rmse_m"],
@@ -507,7 +512,8 @@ def simulate_sweep(settings: SweepSettings) -> SimulationResult:
         for n in progress.each("segment counts", settings.n_segments_list):
             for name in settings.trajectories:
                 metrics = simulate_tracking(with_segments(settings.tracking, n, name, reading, value)).metrics
-                row = {"N": n, "alpha_reading": reading, "alpha_value": value, "alpha": metrics["alpha"],
+                row = {"N": n, "alpha_reading": reading, "alpha_value": value,
+                       "alpha_per_segment": metrics["alpha_per_segment"], "alpha_arm_taper": metrics["alpha_arm_taper"],
                        "trajectory": name, "rmse_cm": metrics["rmse_cm"],
                        "rmse_percent": metrics["rmse_percent_of_length"],
                        "points_reached": metrics["points_reached"],

@@ -103,8 +103,18 @@ def validate(config: Mapping[str, Any], schema: Mapping[str, Any]) -> None:
 
 
 def load_config(path: Path | None = None, schema_path: Path | None = None) -> dict[str, Any]:
-    """The validated configuration (``workflow/config/config.yaml`` by default)."""
-    config = load_yaml(path or paths.config_file())
+    """The validated configuration (``workflow/config/config.yaml`` by default).
+
+    Raises
+    ------
+    ConfigError
+        When the file is missing (outside a project: set ``MAMP_ROOT``), is not a mapping, or breaks the schema.
+    """
+    path = path or paths.config_file()
+    if not path.is_file():
+        raise ConfigError(f"no configuration at {path}: run mamp inside the project (the folder with the Snakefile) "
+                          "or set MAMP_ROOT to it")
+    config = load_yaml(path)
     if not isinstance(config, dict):
         raise ConfigError(f"{path}: the configuration must be a mapping")
     validate(config, load_yaml(schema_path or paths.schema_file()))
