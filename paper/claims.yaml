@@ -5746,22 +5746,25 @@
 - id: nmpc_cbf.cross_free_cbc01.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Intersection Cross without obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution,
-    recomputed from the plant in the form imposed.'
+  statement: 'Intersection Cross without obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: cross_free_cbc01:cbc_residual_imposed_min
+  metric: cross_free_cbc01:cbc_residual_between_samples_min
   band:
     min: -0.0001
-  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
-    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
-    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
-    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
-    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: grad h . f(x(t), u(k)) + beta h(x(t)) >= 0
+    at every t = t_k + j Ts / S (S = substeps) with the input held, the condition whose hold along the
+    continuous-time plant makes the safe set forward invariant (Eq. 3.84, 3.86, 3.88). At t_k it is the NLP''s own
+    k = 0 row, so the former predicate (alternative at_samples) held up to IPOPT''s tolerance by construction;
+    between samples the held input is not re-checked, and the text says the CBCs are satisfied: the band allows
+    only that tolerance (constr_viol_tol = 1e-4), written before any between-samples value was computed.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed).'
   alternatives:
+    at_samples: cross_free_cbc01:cbc_residual_imposed_min
+    between_samples_solved_steps_only: cross_free_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: cross_free_cbc01:cbc_residual_imposed_min_solved
     discrete_form: cross_free_cbc01:cbc_residual_discrete_min
 
@@ -5858,22 +5861,25 @@
 - id: nmpc_cbf.cross_obs_cbc01.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution,
-    recomputed from the plant in the form imposed.'
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: cross_obs_cbc01:cbc_residual_imposed_min
+  metric: cross_obs_cbc01:cbc_residual_between_samples_min
   band:
     min: -0.0001
-  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
-    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
-    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
-    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
-    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: grad h . f(x(t), u(k)) + beta h(x(t)) >= 0
+    at every t = t_k + j Ts / S (S = substeps) with the input held, the condition whose hold along the
+    continuous-time plant makes the safe set forward invariant (Eq. 3.84, 3.86, 3.88). At t_k it is the NLP''s own
+    k = 0 row, so the former predicate (alternative at_samples) held up to IPOPT''s tolerance by construction;
+    between samples the held input is not re-checked, and the text says the CBCs are satisfied: the band allows
+    only that tolerance (constr_viol_tol = 1e-4), written before any between-samples value was computed.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed).'
   alternatives:
+    at_samples: cross_obs_cbc01:cbc_residual_imposed_min
+    between_samples_solved_steps_only: cross_obs_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: cross_obs_cbc01:cbc_residual_imposed_min_solved
     discrete_form: cross_obs_cbc01:cbc_residual_discrete_min
 
@@ -5968,22 +5974,25 @@
 - id: nmpc_cbf.cross_obs_cbc02.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.2: the CBCs hold along the applied solution,
-    recomputed from the plant in the form imposed.'
+  statement: 'Intersection Cross with three obstacles, continuous CBCs, beta = 0.2: the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: cross_obs_cbc02:cbc_residual_imposed_min
+  metric: cross_obs_cbc02:cbc_residual_between_samples_min
   band:
     min: -0.0001
-  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
-    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
-    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
-    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
-    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: grad h . f(x(t), u(k)) + beta h(x(t)) >= 0
+    at every t = t_k + j Ts / S (S = substeps) with the input held, the condition whose hold along the
+    continuous-time plant makes the safe set forward invariant (Eq. 3.84, 3.86, 3.88). At t_k it is the NLP''s own
+    k = 0 row, so the former predicate (alternative at_samples) held up to IPOPT''s tolerance by construction;
+    between samples the held input is not re-checked, and the text says the CBCs are satisfied: the band allows
+    only that tolerance (constr_viol_tol = 1e-4), written before any between-samples value was computed.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed).'
   alternatives:
+    at_samples: cross_obs_cbc02:cbc_residual_imposed_min
+    between_samples_solved_steps_only: cross_obs_cbc02:cbc_residual_between_samples_min_solved
     solved_steps_only: cross_obs_cbc02:cbc_residual_imposed_min_solved
     discrete_form: cross_obs_cbc02:cbc_residual_discrete_min
 
@@ -6182,22 +6191,25 @@
 - id: nmpc_cbf.merge_free_cbc01.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Lane Merging without obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution, recomputed
-    from the plant in the form imposed.'
+  statement: 'Lane Merging without obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: merge_free_cbc01:cbc_residual_imposed_min
+  metric: merge_free_cbc01:cbc_residual_between_samples_min
   band:
     min: -0.0001
-  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
-    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
-    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
-    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
-    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: grad h . f(x(t), u(k)) + beta h(x(t)) >= 0
+    at every t = t_k + j Ts / S (S = substeps) with the input held, the condition whose hold along the
+    continuous-time plant makes the safe set forward invariant (Eq. 3.84, 3.86, 3.88). At t_k it is the NLP''s own
+    k = 0 row, so the former predicate (alternative at_samples) held up to IPOPT''s tolerance by construction;
+    between samples the held input is not re-checked, and the text says the CBCs are satisfied: the band allows
+    only that tolerance (constr_viol_tol = 1e-4), written before any between-samples value was computed.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed).'
   alternatives:
+    at_samples: merge_free_cbc01:cbc_residual_imposed_min
+    between_samples_solved_steps_only: merge_free_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: merge_free_cbc01:cbc_residual_imposed_min_solved
     discrete_form: merge_free_cbc01:cbc_residual_discrete_min
 
@@ -6294,22 +6306,25 @@
 - id: nmpc_cbf.merge_obs_cbc01.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution, recomputed
-    from the plant in the form imposed.'
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: merge_obs_cbc01:cbc_residual_imposed_min
+  metric: merge_obs_cbc01:cbc_residual_between_samples_min
   band:
     min: -0.0001
-  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
-    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
-    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
-    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
-    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: grad h . f(x(t), u(k)) + beta h(x(t)) >= 0
+    at every t = t_k + j Ts / S (S = substeps) with the input held, the condition whose hold along the
+    continuous-time plant makes the safe set forward invariant (Eq. 3.84, 3.86, 3.88). At t_k it is the NLP''s own
+    k = 0 row, so the former predicate (alternative at_samples) held up to IPOPT''s tolerance by construction;
+    between samples the held input is not re-checked, and the text says the CBCs are satisfied: the band allows
+    only that tolerance (constr_viol_tol = 1e-4), written before any between-samples value was computed.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed).'
   alternatives:
+    at_samples: merge_obs_cbc01:cbc_residual_imposed_min
+    between_samples_solved_steps_only: merge_obs_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: merge_obs_cbc01:cbc_residual_imposed_min_solved
     discrete_form: merge_obs_cbc01:cbc_residual_discrete_min
 
@@ -6402,22 +6417,25 @@
 - id: nmpc_cbf.merge_obs_cbc02.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.2: the CBCs hold along the applied solution, recomputed
-    from the plant in the form imposed.'
+  statement: 'Lane Merging with three obstacles, continuous CBCs, beta = 0.2: the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: merge_obs_cbc02:cbc_residual_imposed_min
+  metric: merge_obs_cbc02:cbc_residual_between_samples_min
   band:
     min: -0.0001
-  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
-    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
-    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
-    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
-    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: grad h . f(x(t), u(k)) + beta h(x(t)) >= 0
+    at every t = t_k + j Ts / S (S = substeps) with the input held, the condition whose hold along the
+    continuous-time plant makes the safe set forward invariant (Eq. 3.84, 3.86, 3.88). At t_k it is the NLP''s own
+    k = 0 row, so the former predicate (alternative at_samples) held up to IPOPT''s tolerance by construction;
+    between samples the held input is not re-checked, and the text says the CBCs are satisfied: the band allows
+    only that tolerance (constr_viol_tol = 1e-4), written before any between-samples value was computed.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed).'
   alternatives:
+    at_samples: merge_obs_cbc02:cbc_residual_imposed_min
+    between_samples_solved_steps_only: merge_obs_cbc02:cbc_residual_between_samples_min_solved
     solved_steps_only: merge_obs_cbc02:cbc_residual_imposed_min_solved
     discrete_form: merge_obs_cbc02:cbc_residual_discrete_min
 
@@ -6612,22 +6630,25 @@
 - id: nmpc_cbf.change_free_cbc01.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Lane Changing without obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution, recomputed
-    from the plant in the form imposed.'
+  statement: 'Lane Changing without obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: change_free_cbc01:cbc_residual_imposed_min
+  metric: change_free_cbc01:cbc_residual_between_samples_min
   band:
     min: -0.0001
-  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
-    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
-    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
-    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
-    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: grad h . f(x(t), u(k)) + beta h(x(t)) >= 0
+    at every t = t_k + j Ts / S (S = substeps) with the input held, the condition whose hold along the
+    continuous-time plant makes the safe set forward invariant (Eq. 3.84, 3.86, 3.88). At t_k it is the NLP''s own
+    k = 0 row, so the former predicate (alternative at_samples) held up to IPOPT''s tolerance by construction;
+    between samples the held input is not re-checked, and the text says the CBCs are satisfied: the band allows
+    only that tolerance (constr_viol_tol = 1e-4), written before any between-samples value was computed.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed).'
   alternatives:
+    at_samples: change_free_cbc01:cbc_residual_imposed_min
+    between_samples_solved_steps_only: change_free_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: change_free_cbc01:cbc_residual_imposed_min_solved
     discrete_form: change_free_cbc01:cbc_residual_discrete_min
 
@@ -6710,22 +6731,25 @@
 - id: nmpc_cbf.change_obs_cbc01.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the applied solution, recomputed
-    from the plant in the form imposed.'
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.1: the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: change_obs_cbc01:cbc_residual_imposed_min
+  metric: change_obs_cbc01:cbc_residual_between_samples_min
   band:
     min: -0.0001
-  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
-    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
-    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
-    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
-    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: grad h . f(x(t), u(k)) + beta h(x(t)) >= 0
+    at every t = t_k + j Ts / S (S = substeps) with the input held, the condition whose hold along the
+    continuous-time plant makes the safe set forward invariant (Eq. 3.84, 3.86, 3.88). At t_k it is the NLP''s own
+    k = 0 row, so the former predicate (alternative at_samples) held up to IPOPT''s tolerance by construction;
+    between samples the held input is not re-checked, and the text says the CBCs are satisfied: the band allows
+    only that tolerance (constr_viol_tol = 1e-4), written before any between-samples value was computed.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed).'
   alternatives:
+    at_samples: change_obs_cbc01:cbc_residual_imposed_min
+    between_samples_solved_steps_only: change_obs_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: change_obs_cbc01:cbc_residual_imposed_min_solved
     discrete_form: change_obs_cbc01:cbc_residual_discrete_min
 
@@ -6818,22 +6842,25 @@
 - id: nmpc_cbf.change_obs_cbc02.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.2: the CBCs hold along the applied solution, recomputed
-    from the plant in the form imposed.'
+  statement: 'Lane Changing with three obstacles, continuous CBCs, beta = 0.2: the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: change_obs_cbc02:cbc_residual_imposed_min
+  metric: change_obs_cbc02:cbc_residual_between_samples_min
   band:
     min: -0.0001
-  band_reason: 'At k = 0 the CBC (Eq. 3.84, 3.86, 3.88) is imposed on X(0) = the plant state and U(0) = the applied input,
-    with the model''s vector field f, which is the plant''s at the sample: the recomputed residual grad h . f + beta h equals
-    the NLP row, so it is >= 0 up to IPOPT''s constraint-violation tolerance (constr_viol_tol = 1e-4, unscaled) on every step
-    whose input came from that step''s solve. A step that falls back to a previous plan''s input (solver failure or CPU cap)
-    applies an input whose CBC was imposed on a predicted state: it can violate, which this band then shows.'
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: grad h . f(x(t), u(k)) + beta h(x(t)) >= 0
+    at every t = t_k + j Ts / S (S = substeps) with the input held, the condition whose hold along the
+    continuous-time plant makes the safe set forward invariant (Eq. 3.84, 3.86, 3.88). At t_k it is the NLP''s own
+    k = 0 row, so the former predicate (alternative at_samples) held up to IPOPT''s tolerance by construction;
+    between samples the held input is not re-checked, and the text says the CBCs are satisfied: the band allows
+    only that tolerance (constr_viol_tol = 1e-4), written before any between-samples value was computed.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed).'
   alternatives:
+    at_samples: change_obs_cbc02:cbc_residual_imposed_min
+    between_samples_solved_steps_only: change_obs_cbc02:cbc_residual_between_samples_min_solved
     solved_steps_only: change_obs_cbc02:cbc_residual_imposed_min_solved
     discrete_form: change_obs_cbc02:cbc_residual_discrete_min
 
@@ -6929,21 +6956,24 @@
 - id: nmpc_cbf.change_obs_dcbc01.cbc_holds
   study: nmpc_cbf
   where: Sec. 3.4.2 (recursive feasibility, statement (b)), Eq. 3.84, 3.86, 3.88
-  statement: 'Lane Changing with three obstacles, discrete-form CBCs, beta = 0.1 (alternative reading): the CBCs hold along
-    the applied solution, recomputed from the plant in the form imposed.'
+  statement: 'Lane Changing with three obstacles, discrete-form CBCs, beta = 0.1 (alternative reading): the CBCs hold along the plant''s
+    trajectory, between samples too (each input held over its interval), in the form imposed.'
   paper: CBCs satisfied
   unit: 'm^2/s (continuous form) or m^2 (discrete form): smallest residual over steps and barriers'
   kind: qualitative
-  metric: change_obs_dcbc01:cbc_residual_imposed_min
+  metric: change_obs_dcbc01:cbc_residual_between_samples_min
   band:
     min: -0.005
-  band_reason: The discrete CBC h(k+1) - h(k) + beta h(k) >= 0 is imposed on the Euler prediction of X(1); the plant's x(k+1)
-    differs from it by at most 0.5 mm per robot (1 mm per pair), which changes h = |p_i - p_j|^2 - R^2 by at most 2 d 1 mm,
-    4e-3 m^2 at the arena's largest separation (d = 2 m); 5e-3 m^2 covers it and IPOPT's 1e-4 tolerance. Fallback steps as
-    for the continuous form.
+  band_reason: 'Since issue 27 the predicate judges the plant, not the solver: the discrete CBC read between samples as
+    a geometric decay, h(x(t)) - (1 - beta)^(j/S) h(x(k)) at t = t_k + j Ts / S (S = substeps), which at j = S is
+    the row h(k+1) - (1 - beta) h(k) on the plant''s x(k+1). The NLP imposes that row on the Euler prediction of X(1),
+    so the plant misses it by the prediction error; -0.005 m^2 is the allowance for it written before the runs
+    (the former predicate''s band, unchanged). The former predicate (the row at the samples) is alternative at_samples.'
   note: 'Primary: every applied step (fallbacks included); alternatives: the steps solved that step only, and the other form''s
     residual (not imposed). Alternative reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
   alternatives:
+    at_samples: change_obs_dcbc01:cbc_residual_imposed_min
+    between_samples_solved_steps_only: change_obs_dcbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: change_obs_dcbc01:cbc_residual_imposed_min_solved
     continuous_form: change_obs_dcbc01:cbc_residual_continuous_min
 

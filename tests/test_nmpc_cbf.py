@@ -8,8 +8,9 @@ from hypothesis import strategies as st
 
 from mamp.nmpc.obstacle_distance import ObstacleDistance
 from mamp.nmpc_cbf.settings import track_from_params
-from mamp.nmpc_cbf.simulation import (barrier_values, cbc_residuals, obstacle_clearance, robot_clearance,
-                                      settle_time, simulate_layout, simulate_track, static_parameters)
+from mamp.nmpc_cbf.simulation import (barrier_values, cbc_residuals, cbc_residuals_between_samples, dense_states,
+                                      obstacle_clearance, robot_clearance, settle_time, simulate_layout, simulate_track,
+                                      static_parameters)
 from mamp.nmpc_cbf.trajectories import LanePath, desired, smoothstep, start_states
 from mamp.repro.config import load_config
 from mamp.repro.errors import ParameterError
@@ -171,6 +172,34 @@ def test_clearances_and_residuals_by_hand():
     # head-on at 0.1 m/s each: d|p1 - p2|^2/dt = 2 (p1 - p2) . (v1 - v2) = 2 (-1)(0.2) = -0.4
     assert res["continuous"][0, 0] == pytest.approx(-0.4 + 0.1 * h[0, 0])
     assert res["discrete"][0, 0] == pytest.approx(h[1, 0] - h[0, 0] + 0.1 * h[0, 0])
+
+
+@settings(max_examples=30, deadline=None)
+@given(v=st.floats(0.0, 0.2), w=st.floats(-1.5, 1.5), beta=st.floats(0.05, 0.5), substeps=st.integers(1, 6))
+def test_between_samples_the_cbc_agrees_with_the_sampled_rows_at_the_samples(v, w, beta, substeps):
+    """At t_k the continuous residual between samples is the sampled one; at t_k+1 the discrete one is."""
+    states0 = np.array([[0.0, 0.0, 0.0], [0.6, 0.1, np.pi]])
+    inputs = np.tile(np.array([[v, w], [v, -w]]), (3, 1, 1))
+    plant = offset_stepper(0.05, "exact")
+    dense = dense_states(np.stack([states0] * 4), inputs, 0.05, substeps, plant)
+    states = dense[::substeps]
+    obstacles = np.array([[0.3, 0.4, 0.1]])
+    sampled = cbc_residuals(states, inputs, 0.1, obstacles, 0.05, beta)
+    between = cbc_residuals_between_samples(dense, inputs, substeps, 0.1, obstacles, 0.05, beta)
+    np.testing.assert_allclose(between["continuous"][::substeps], sampled["continuous"], atol=1e-12)
+    np.testing.assert_allclose(between["discrete"][substeps - 1::substeps], sampled["discrete"], atol=1e-12)
+
+
+def test_between_samples_catches_a_cbc_violation_that_the_sample_does_not_show():
+    """One held input straight at an obstacle: the continuous CBC holds at t_0 and fails inside the interval."""
+    a, beta, r, substeps = 0.05, 0.6, 0.1, 10
+    obstacles = np.array([[1.0, 0.0, 0.1]])
+    x0 = np.array([[0.5, 0.0, 0.0]])                      # h = 0.25 - 0.04 = 0.21; dh/dt = -2 (0.5) v
+    u = np.array([[[0.1, 0.0]]])                          # -0.1 + 0.6 (0.21) = +0.026 at t_0
+    dense = dense_states(x0[None], u, 1.0, substeps, offset_stepper(a, "exact"))
+    sampled = cbc_residuals(dense[::substeps], u, r, obstacles, a, beta)["continuous"]
+    between = cbc_residuals_between_samples(dense, u, substeps, r, obstacles, a, beta)["continuous"]
+    assert sampled.min() == pytest.approx(0.026) and between.min() < 0   # t = 0.9: -0.082 + 0.6 (0.1281) < 0
 
 
 def test_settle_time():

@@ -144,7 +144,11 @@ def barrier_values(states: np.ndarray, radius: float, obstacles: np.ndarray) -> 
 def barrier_rates(states: np.ndarray, inputs: np.ndarray, radius: float, obstacles: np.ndarray,
                   a: float) -> np.ndarray:
     """dh/dt = grad h . f(x, u) of every barrier at the samples k = 0..K-1 with the applied inputs (Eq. 3.86, 3.88)."""
-    x = states[:-1]
+    return barrier_rates_at(states[:-1], inputs, obstacles, a)
+
+
+def barrier_rates_at(x: np.ndarray, inputs: np.ndarray, obstacles: np.ndarray, a: float) -> np.ndarray:
+    """dh/dt = grad h . f(x, u) of every barrier (Eq. 3.86, 3.88) at the states ``x`` (T, m, 3) with inputs (T, m, 2)."""
     p = x[..., :2]
     pdot = offset_rhs(x, inputs, a)[..., :2]
     i, j = np.triu_indices(p.shape[1], 1)
@@ -165,6 +169,26 @@ def cbc_residuals(states: np.ndarray, inputs: np.ndarray, radius: float, obstacl
     h = barrier_values(states, radius, obstacles)
     return {"continuous": barrier_rates(states, inputs, radius, obstacles, a) + beta * h[:-1],
             "discrete": h[1:] - h[:-1] + beta * h[:-1]}
+
+
+def cbc_residuals_between_samples(dense: np.ndarray, inputs: np.ndarray, substeps: int, radius: float,
+                                  obstacles: np.ndarray, a: float, beta: float) -> dict[str, np.ndarray]:
+    """The CBC along the plant's trajectory between samples, each input held over its interval (K S, rows).
+
+    ``dense`` is :func:`dense_states` (K S + 1 points, S = ``substeps``). Continuous form (Eq. 3.84, the
+    condition whose hold along the continuous-time plant makes the safe set forward invariant):
+    ``grad h . f(x(t), u(k)) + beta h(x(t))`` at t = t_k + j Ts / S, j = 0..S-1. Discrete form, read between
+    samples as a geometric decay: ``h(x(t)) - (1 - beta)^(j/S) h(x(k))`` at j = 1..S (at j = S it is the
+    discrete residual of :func:`cbc_residuals`).
+    """
+    K, S = inputs.shape[0], substeps
+    held = np.repeat(inputs, S, axis=0)
+    h = barrier_values(dense, radius, obstacles)
+    continuous = barrier_rates_at(dense[:-1], held, obstacles, a) + beta * h[:-1]
+    at_sample = np.repeat(h[:-1:S][:K], S, axis=0)
+    decay = (1.0 - beta) ** (np.tile(np.arange(1, S + 1), K) / S)
+    discrete = h[1:] - decay[:, None] * at_sample
+    return {"continuous": continuous, "discrete": discrete}
 
 
 def tracking_error(states: np.ndarray, desired: np.ndarray) -> np.ndarray:
@@ -210,8 +234,10 @@ def track_metrics(s: TrackSettings, log: ClosedLoopLog) -> tuple[dict, dict]:
     per_step = lambda c: np.append(np.minimum.reduceat(c[:-1], np.arange(0, len(c) - 1, S)), c[-1])  # noqa: E731
     rr_t, ro_t = per_step(rr_dense), per_step(ro_dense)
     residual = cbc_residuals(states, u, r, obstacles, s.offset_a_m, s.beta)
+    between = cbc_residuals_between_samples(dense, u, S, r, obstacles, s.offset_a_m, s.beta)
     if residual["continuous"].shape[1] == 0:      # one robot, no obstacle: no barrier at all
         residual = {form: np.full((len(u), 1), np.inf) for form in residual}
+        between = {form: np.full((len(u) * S, 1), np.inf) for form in between}
     error = tracking_error(states, xd)
     window = t >= t[-1] - s.settle_window_s - 1e-9
     end = np.linalg.norm(states[-1, :, :2] - xd[-1, :, :2], axis=1)
@@ -246,11 +272,20 @@ def track_metrics(s: TrackSettings, log: ClosedLoopLog) -> tuple[dict, dict]:
     # the steps whose input came from this step's solve: only there was the CBC imposed at the plant state
     solved = ~log.fallback
     metrics["cbc_residual_imposed_min_solved"] = float(imposed[solved].min()) if solved.any() else float("nan")
+    # between samples (issue 27): the plant under the held input, not the NLP's own k = 0 row
+    form = s.form if s.constraint == "cbc" else "continuous"
+    for name, values in between.items():
+        metrics[f"cbc_residual_between_samples_{name}_min"] = float(values.min())
+    metrics["cbc_residual_between_samples_min"] = float(between[form].min())
+    solved_dense = np.repeat(solved, S)
+    metrics["cbc_residual_between_samples_min_solved"] = (float(between[form][solved_dense].min())
+                                                          if solved.any() else float("nan"))
     arrays = {
         "t": t, "states": states, "inputs": u, "desired_states": xd, "desired_inputs": ud, "obstacles": obstacles,
         "tracking_error": error, "robot_clearance": rr_t, "obstacle_clearance": ro_t,
         "cbc_residual_continuous": residual["continuous"].min(axis=1),
         "cbc_residual_discrete": residual["discrete"].min(axis=1),
+        "cbc_residual_between_samples": between[form].min(axis=1).reshape(len(u), S).min(axis=1),  # per interval
         "solve_time_s": log.solve_time_s, "cpu_time_s": log.cpu_time_s, "iterations": log.iterations,
         "success": log.success, "fallback": log.fallback, "status": log.status,
         "robot_radius": np.array([r]), "offset_a": np.array([s.offset_a_m]),
