@@ -76,6 +76,19 @@ def test_real_time_iteration_swaps_two_robots_without_collision():
     assert np.linalg.norm(log.states[-1, :, :2] - CROSS_GOALS[:, :2], axis=1).max() < 0.1
 
 
+def test_every_step_reports_the_nonlinear_row_violation_it_leaves():
+    """A converged IPOPT step leaves its rows to the tolerance; a real-time iteration (one QP on the
+    linearization) leaves the linearization error, which the record shows; the closed loop keeps it per step."""
+    params = {"x_ref": CROSS_GOALS.ravel(), "d_min": 0.3}
+    ipopt = NmpcController(spec(2), reference_config())
+    converged = [ipopt.solve(CROSS, params) for _ in range(2)][-1]
+    assert converged.success and 0.0 <= converged.row_violation < 1e-6
+    rti = NmpcController(spec(2), rti_config("hpipm"))
+    log = run_closed_loop(rti, CROSS, params, 10)
+    assert log.row_violation.shape == (10,) and np.all(log.row_violation >= 0.0)
+    assert log.status[1] == "Real_Time_Iteration" and log.row_violation[1:].max() > 1e-6
+
+
 def test_soft_rows_equal_the_hard_solution_when_it_is_feasible():
     hard, _, (_, u_hard) = _one_step(reference_config())
     controller = NmpcController(spec(2, soft=1e5), reference_config())

@@ -57,6 +57,8 @@ class ClosedLoopLog:
         The largest slack of the soft rows per step (K,); 0: every row held as a hard one.
     replanned : numpy.ndarray or None, optional
         The stall detector's winning guess per step (K,), ``""`` when none.
+    row_violation : numpy.ndarray or None, optional
+        The largest violation of the nonlinear rows at each step's returned point (K,).
 
     Examples
     --------
@@ -83,6 +85,7 @@ class ClosedLoopLog:
     retried: np.ndarray | None = None      # steps solved again from rest after a local infeasibility
     max_slack: np.ndarray | None = None    # per step: the largest slack of soft rows (0: all held as hard rows)
     replanned: np.ndarray | None = None    # per step: the stall detector's winning guess ("" when none)
+    row_violation: np.ndarray | None = None  # per step: largest violation of the nonlinear rows at the returned point
 
     @property
     def failures(self) -> int:
@@ -164,7 +167,7 @@ def run_closed_loop(
     x = np.asarray(x0, dtype=float).copy()
     controller.reset()
     states, measured, inputs, times, iters, ok, fb, status, predicted = [x.copy()], [], [], [], [], [], [], [], []
-    cpu, retried, slack, replanned = [], [], [], []
+    cpu, retried, slack, replanned, violation = [], [], [], [], []
     stopped = False
     for k in range(max_steps):
         y = x + rng.normal(0.0, 1.0, x.shape) * noise if noise.any() else x.copy()   # Algorithm 2
@@ -180,6 +183,7 @@ def run_closed_loop(
         inputs.append(u)
         times.append(sol.solve_time_s), iters.append(sol.iterations), ok.append(sol.success), cpu.append(sol.cpu_time_s)
         retried.append(sol.retried), slack.append(sol.max_slack), replanned.append(sol.replanned)
+        violation.append(sol.row_violation)
         fb.append(sol.fallback), status.append(sol.status), predicted.append(sol.X[min(1, len(sol.X) - 1)])
         x = step(x, u, dt)
         states.append(x.copy())
@@ -192,7 +196,7 @@ def run_closed_loop(
         status=np.array(status, dtype=str), predicted_next=np.stack(predicted) if K else np.zeros((0, m, 3)),
         stopped_by_test=stopped, cpu_time_s=np.array(cpu, dtype=float),
         retried=np.array(retried, dtype=bool), max_slack=np.array(slack, dtype=float),
-        replanned=np.array(replanned, dtype=str),
+        replanned=np.array(replanned, dtype=str), row_violation=np.array(violation, dtype=float),
     )
 
 

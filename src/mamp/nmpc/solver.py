@@ -378,6 +378,10 @@ class StepSolution:
         Largest slack of the soft rows (0: every soft row holds as a hard one).
     replanned : str, optional
         The stall detector's winning guess at this step (``""``: none).
+    row_violation : float, optional
+        The largest violation of the NLP's nonlinear rows (dynamics, distances, CBCs) at the returned point:
+        about the solver's tolerance after a converged solve, the linearization error a real-time iteration
+        leaves, the slack a soft rescue used. Computed after the step's timing.
 
     Examples
     --------
@@ -402,6 +406,7 @@ class StepSolution:
     retried: bool = False               # the step was solved again from rest after a local infeasibility
     max_slack: float = 0.0              # largest slack of the soft rows (0: every soft row holds as a hard one)
     replanned: str = ""                 # the stall detector's winning guess at this step ("" none, "shifted", ...)
+    row_violation: float = float("nan")  # largest violation of the nonlinear rows at the returned point (RTI leaves some)
 
 
 def _make_solver(t: Transcription, config: SolverConfig):
@@ -485,6 +490,7 @@ class NmpcController:
             replan = SolverConfig("replan", dict(REFERENCE_IPOPT), max_cpu_time_s=self.config.max_cpu_time_s)
             self.replan_solver = ca.nlpsol("nmpc_replan", "ipopt", t.nlp, replan.options())
         self.rescue = self._rescue_solver(self.config.rescue_soft_weight)
+        self._rows = ca.Function("rows", [t.nlp["x"], t.nlp["p"]], [t.nlp["g"]])   # the nonlinear rows, for the record
         self._initial_dual = self._initial_dual_function() if self.config.warm_dual else None
         x, u = ca.SX.sym("x", spec.dynamics.nx * spec.n_agents), ca.SX.sym("u", spec.dynamics.nu * spec.n_agents)
         nx, nu = spec.dynamics.nx, spec.dynamics.nu
@@ -704,7 +710,15 @@ class NmpcController:
         if status.startswith("Rescued_Soft"):
             max_slack = max(max_slack, rescued_slack)
         return StepSolution(u.reshape(m, nu), shape_x, shape_u, success, status, iterations, elapsed, fallback,
-                            float(out["f"]), cpu, retried, max_slack, replanned)
+                            float(out["f"]), cpu, retried, max_slack, replanned, self._row_violation(w_out, p))
+
+    def _row_violation(self, w: np.ndarray, p: np.ndarray) -> float:
+        """The largest violation of the NLP's nonlinear rows at ``w`` (0: every row holds; after the timing)."""
+        t = self.transcription
+        if t.lbg.size == 0:
+            return 0.0
+        g = np.asarray(self._rows(w, p)).ravel()
+        return float(max(0.0, np.max(t.lbg - g), np.max(g - t.ubg)))
 
     def _input_bound(self, bound: tuple[float, ...] | None, fill: float) -> np.ndarray:
         nu = self.spec.dynamics.nu

@@ -162,6 +162,9 @@ def solve_time_metrics(log: ClosedLoopLog, ts: float, prefix: str = "") -> dict[
         f"{prefix}retried_steps": int(log.retried.sum()) if log.retried is not None else 0,
         f"{prefix}max_slack": float(log.max_slack.max()) if log.max_slack is not None and log.max_slack.size else 0.0,
         f"{prefix}replanned_steps": int(np.sum(log.replanned != "")) if log.replanned is not None else 0,
+        f"{prefix}rescued_steps": int(sum(str(x).startswith("Rescued_Soft") for x in log.status)),
+        f"{prefix}max_row_violation": (float(np.nanmax(log.row_violation)) if log.row_violation is not None
+                                       and np.isfinite(log.row_violation).any() else float("nan")),
         f"{prefix}failure_statuses": ", ".join(sorted(set(log.status[~log.success].tolist()))),
         f"{prefix}steps": int(times.size),
     }
