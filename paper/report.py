@@ -205,6 +205,40 @@ if PENDING_STUDIES:
     ))
 
 # %% [markdown]
+# <h2 id="author-code">The author's code</h2>
+#
+# The author's published scripts, replayed without ROS (issue 27): each replay keeps the script's numbers, logic
+# and order of operations, and every way the script departs from the dissertation is a switch whose default is
+# what the script does. Per replayed scenario, side by side: the author's script, the text's method on the same
+# problem (ours), and the registered repair of the failure they share (if any); then the study's list of script
+# defects and what each changes. The replays are judged in the claims as reading rows (`@author_code`,
+# `@author_script`, `@author_eta`) and project targets, never in the scorecard.
+
+# %%
+from mamp.repro.author import author_modules
+
+_lmi_file = paths.scenario_dir("omni", "lmi") / "metrics.json"
+if "omni" in built and _lmi_file.is_file():
+    import json
+
+    _lmi = json.loads(_lmi_file.read_text())
+    _omni = load_config()["omni"]["scenarios"]["lmi"]
+    _eq = _omni["gains"]["hinf_eq_3_20"]
+    display(Markdown(
+        "**Sec. 3.1 (`omni`): the author's LMI script is a design, not a run.** "
+        "`Hinf_holonomic_robot_trajTrack.m` solves min gamma of Eq. 3.16 with a floor Y >= eta I, "
+        f"eta = {_omni['design']['author_p_floor']:g}, that the text does not state (config `author_p_floor`); its "
+        f"gains are the reading rows `omni.eq_3_20_k_*@author_eta`: K_xx = {_lmi['author_eta_k_xx']:.3g} and "
+        f"K_xx' = {_lmi['author_eta_k_xxd']:.3g} (gamma = {_lmi['author_gamma']:.4g}; `lmi:author_eta_*`), where "
+        f"Eq. 3.20 prints {_eq[0][0]:g} and {_eq[0][3]:g} (errata omni, Eq. 3.16 and Eq. 3.20)."))
+else:
+    display(Markdown(f"**Sec. 3.1 (`omni`)**, the author's LMI design row: "
+                     + (f"not built in tier `{tier}`." if "omni" not in built else f"`{_lmi_file}` missing.")))
+_modules = author_modules()
+_titles = {s.id: f"Sec. {s.section}: {s.title}" for s in studies}
+display(HTML(R.author_code_html(_modules, built, tier, titles=_titles)))
+
+# %% [markdown]
 # <h2 id="campaigns">Robustness campaigns</h2>
 #
 # Beyond the dissertation, which shows each method on a few hand-picked starts: many seeded runs of one

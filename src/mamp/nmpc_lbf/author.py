@@ -63,6 +63,7 @@ from mamp.nmpc.learned import (DTYPES, EMPTY_RAYS, OUTPUTS, RAY_ANGLES, SAFE_TES
 from mamp.nmpc.ocp import EULER_UNICYCLE, TerminalCost
 from mamp.nmpc.solver import GUESSES, ON_FAILURE
 from mamp.nmpc_lbf.simulation import circles_seen_by, clearance_between_samples, clearances
+from mamp.repro.author import ComparisonRow, ReplayPairing, ScriptDefect
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
 from mamp.repro.params import from_params, moving_obstacles, start_and_goal_poses, weight_diagonal
 from mamp.repro.results import SimulationResult
@@ -394,3 +395,95 @@ def trajectory_table(t: np.ndarray, states: np.ndarray) -> pd.DataFrame:
 
 def simulate_author(s: AuthorLbfSettings) -> SimulationResult:
     return run_author(s)
+
+
+# ---- the script's defects, and what the report sets beside the replay (issue 27; mamp.repro.author) ----
+
+#: Every defect of the script, with the switch of :class:`AuthorLbfSettings` whose registered value is the script's.
+SCRIPT_DEFECTS: tuple[ScriptDefect, ...] = (
+    ScriptDefect(
+        "safe_test", value="as_published",
+        script="a sample is safe when Ds < d - b and Ds > d + b: never true for b > 0",
+        text="Eq. 3.100-3.101 and Algorithm 7: every sample of every ray, each labelled by its distance from the "
+             "return (switch value either_side: the samples off the band enter)",
+        effect="No sample is ever labelled safe (claim nmpc_lbf.author_sc1.no_safe_sample: author_sc1:safe_samples) "
+               "and every label lies in (-2b, 0] (claim nmpc_lbf.author_sc1.labels_in_band): the network's zero "
+               "level is not a learned boundary."),
+    ScriptDefect(
+        "empty_rays", value="at_range",
+        script="an empty ray reads d_max, so its band is a ring of unsafe labels at d_max - b .. d_max",
+        text="Eq. 3.101 with the clipped range reads an empty ray as d_max too (errata: the unsafe ring at the "
+             "edge of the range); the text does not say to drop it",
+        effect="Unsafe labels all round the robot at the edge of its range (claim nmpc_lbf.author_sc1.unsafe_ring; "
+               "author_sc1:first_scan_empty_rays of the first scan's rays are empty)."),
+    ScriptDefect(
+        "ray_angles", value="linspace",
+        script="Angles = linspace(0, 2 pi, 72): 0 and 2 pi both, so ray r is placed at 2 pi r / 71 while the sensor "
+               "cast it at 2 pi r / 72",
+        text="the scan's own ray angles (the text gives no R)",
+        effect="Fewer directions than rays (claim nmpc_lbf.author_sc1.ray_directions: author_sc1:ray_directions); "
+               "a sample is placed further off its ray the higher its index."),
+    ScriptDefect(
+        "terminal_weight", value="as_published",
+        script="the lines meant for QF write Q[0,0] = 5; Q[1,1] = 5; Q[2,2] = 0.05: Q = diag(5, 5, 0.05) and QF "
+               "stays 0, where its Q line says diag(2.5, 2.5, 0.05)",
+        text="Eq. 3.96 with Sec. 3.5.2's Q = diag(5, 5, 0.05) and no terminal term",
+        effect="The NLP has the text's stage weight and no terminal weight, not the script's intended ones (claims "
+               "nmpc_lbf.author_sc1.stage_weight_overwritten: author_sc1:stage_q_xy, "
+               "nmpc_lbf.author_sc1.terminal_weight_zero: author_sc1:terminal_q_max)."),
+    ScriptDefect(
+        "state_delay", value="previous",
+        script="x0 = Xr after the solve: each solve starts from the pose read after the previous solve, one loop "
+               "old, while the samples use this loop's pose",
+        text="Eq. 3.105 predicts from the robot's current state",
+        effect="Every plan starts one T behind the robot (tests/test_nmpc_lbf_author.py::"
+               "test_each_solve_starts_from_the_pose_read_after_the_previous_solve); not run apart."),
+    ScriptDefect(
+        "heading", value="arcsin",
+        script="thr = 2 arcsin(qz) (the heading wrapped to [-pi, pi] for q_w >= 0), compared unwrapped with the goal "
+               "heading in the cost and the stop test",
+        text="the text says nothing on wrapping (ours: the plant's continuous heading)",
+        effect="At sc1's goal heading pi the read heading jumps by 2 pi and the cost asks for a full turn: the "
+               "replay does not reach the goal within its cap (claim nmpc_lbf.author_sc1.time_to_goal: "
+               "author_sc1:all_reached, author_sc1:heading_turned_rad)."),
+    ScriptDefect(
+        "on_failure", value="iterate",
+        script="U(0) of sol['x'] applied whatever IPOPT's status",
+        text="no rule for a failed solve (ours: the engine's fallback, the last successful plan's next input)",
+        effect="Only where a solve fails (author_sc1:failures)."),
+    ScriptDefect(
+        "guess", value="script",
+        script="X0 = [X(1..N), X(N-1)], u0 = [U(1..N-1), U(N-1)]: the previous solution shifted, X(0)'s guess the "
+               "previous X(1)",
+        text="no warm start stated (ours: the shift with X(0) = the measured state)",
+        effect="Only IPOPT's start; with max_iter 100 it can move where a solve stops. Not run apart."),
+)
+
+#: Replayed scenario -> the text's method on the same problem and the repair.
+REPLAYS: dict[str, ReplayPairing] = {
+    # config: author_sc1 is "replayed on Scenario 1": sc1's start, goal and obstacles, where sc1 runs the text's
+    # method (Eq. 3.105, Eq. 3.101's label). sc1_script_label takes some of the script's choices but is not a repair
+    # of its defects; no registered run switches them off, so no repair.
+    "author_sc1": ReplayPairing(
+        ours="sc1", repair=None,
+        why="sc1: the text's method (Eq. 3.105 with Eq. 3.101's label) from the same start to the same goal among "
+            "the same obstacles. No registered run switches the script's defects off (sc1_script_label takes some "
+            "of its choices, not its fixes), so no repair."),
+}
+
+#: Where the table's rows are: author_metrics and run_metrics (nmpc_lbf.simulation).
+COMPARISON_ROWS: tuple[ComparisonRow, ...] = (
+    ComparisonRow("final error", "distance of the robot from its goal position at the end [m]",
+                  replay="max_final_distance_m", ours="max_final_distance_m"),
+    ComparisonRow("closest approach", "smallest clearance to an obstacle or a robot, between samples [m]",
+                  replay="min_clearance_m", ours="min_clearance_m"),
+    ComparisonRow("cost", "", absent="not recorded by the study"),
+    ComparisonRow("failed solves", "IPOPT returns without success",
+                  replay="failures", ours="failures"),
+    ComparisonRow("CPU ratio", "", absent="not recorded: the study times its solves in wall time (next row)"),
+    ComparisonRow("solve-time ratio", "median wall time of an NLP solve, over ours",
+                  ours="solve_time_median_s", ratio=True),
+    ComparisonRow("reached", "the robot came within e_ref of its goal", replay="all_reached", ours="all_reached"),
+    ComparisonRow("time to goal", "first time within e_ref of the goal [s] (never: the replay gives its duration, "
+                  "ours nan)", replay="time_to_goal_s", ours="time_to_goal_s"),
+)

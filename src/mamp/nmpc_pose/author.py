@@ -50,6 +50,7 @@ from mamp.nmpc.ocp import DISTANCE_STAGES, EULER_UNICYCLE
 from mamp.nmpc_pose.settings import PoseSettings, pose_from_params
 from mamp.nmpc_pose.simulation import nmpc_parameters, pose_metrics, run_pose, state_error_norm, trajectory_table
 from mamp.repro import progress
+from mamp.repro.author import ComparisonRow, ReplayPairing, ScriptDefect
 from mamp.repro.errors import ConfigError, ParameterError
 from mamp.repro.results import SimulationResult
 from mamp.robots.unicycle import wrap_angle
@@ -226,3 +227,99 @@ def simulate_author(s: AuthorSettings) -> SimulationResult:
         })
         arrays["reference_states"] = ref.states
     return SimulationResult(arrays, metrics, trajectory_table(log))
+
+
+# ---- the scripts' defects, and what the report sets beside each replay (issue 27; mamp.repro.author) ----
+
+#: Every way the three scripts depart from the dissertation, with the switch of :class:`AuthorSettings` that keeps it.
+SCRIPT_DEFECTS: tuple[ScriptDefect, ...] = (
+    ScriptDefect(
+        "distance_stages", value="current",
+        script="the squared pair distances >= d_min^2 built from st = X[:, k], k = 0..N-1: on X(0), which the first "
+               "row fixes to the measured state, and not on X(N)",
+        text="Eq. 3.69: the rows on the predicted states x(k+1), X(1)..X(N)",
+        effect="A measured pair inside d_min (the exact plant ends a few mm closer than the Euler prediction) makes "
+               "the NLP infeasible at once, and X(N) is free: most of the scripts' failed solves start there (claims "
+               "nmpc_pose.author_fourth.failures_from_stage0_rows, nmpc_pose.author_fifth.failures_from_stage0_rows, "
+               "nmpc_pose.author_sixth.failures_from_stage0_rows: failures_measured_inside_dmin over failures)."),
+    ScriptDefect(
+        "heading", value="arcsin",
+        script="th = 2 arcsin(qz) of the odometry quaternion (the yaw wrapped to [-pi, pi]), compared unwrapped with "
+               "the goal heading in the NLP's X(0) and in the stop test ||x0 - xs||",
+        text="Algorithm 1 compares the measured state with X_ref; the text says nothing on wrapping (ours: the "
+             "plant's continuous heading)",
+        effect="A robot whose heading passes +-pi is seen 2 pi from its goal and turns a full turn back "
+               "(author_fourth:full_turns; tests/test_nmpc_pose_author.py::"
+               "test_unwrapped_comparison_plans_a_full_turn_past_pi), arriving later (claim "
+               "nmpc_pose.author_fourth.same_time_to_goal)."),
+    ScriptDefect(
+        "on_failure", value="iterate",
+        script="u = sol['x'] applied whatever IPOPT's status (the status is never read)",
+        text="Algorithm 1 applies the optimal U*(0) and says nothing of a failed solve (ours: the last successful "
+             "plan's next input, fallback)",
+        effect="Each failed solve (claims nmpc_pose.author_fourth.failed_solves, nmpc_pose.author_fifth.failed_solves, "
+               "nmpc_pose.author_sixth.failed_solves: failures) applies an iterate that need not keep the distance "
+               "rows, and the next step starts from it."),
+    ScriptDefect(
+        "guess", value="script",
+        script="X0 = [X0[1:], X0[N-1:N]]: the previous X(1) as the guess of X(0) and X(N-1) as the last state",
+        text="Algorithm 3 as we read it (errata): the previous solution shifted, X(0) = the measured state, the "
+             "tail X(N)",
+        effect="Only IPOPT's start: where it converges to the same local optimum nothing changes; with every switch "
+               "off a replay is our reference run (tests/test_nmpc_pose_author.py::"
+               "test_every_switch_off_is_our_reference_configuration)."),
+)
+
+#: Replayed scenario -> the text's method on the same problem and the repair.
+REPLAYS: dict[str, ReplayPairing] = {
+    # config: "the square swap (= sc1_sim's problem)"; sc1_sim_terminal repairs nmpc_pose.sc1_plateau (repaired_by),
+    # the stop test the script misses too (reading row author_code, nmpc_pose.author_fourth.stop_test_not_met)
+    "author_fourth": ReplayPairing(
+        ours="sc1_sim", repair="sc1_sim_terminal",
+        why="sc1_sim: the same problem (config: fourth_scenario.py's numbers are sc1_sim's). sc1_sim_terminal: the "
+            "repair of nmpc_pose.sc1_plateau, the stop test neither run meets (nmpc_pose.author_fourth."
+            "stop_test_not_met)."),
+    # the script's own starts and goals are not Fig. 3.26's (errata), so no scenario of ours has this problem: the
+    # ours column is the replay's own run of our reference configuration on it (compare_reference)
+    "author_fifth": ReplayPairing(
+        ours=None, repair=None,
+        why="No scenario of ours has fifth_scenario.py's starts and goals (not Fig. 3.26's, errata): ours is the "
+            "replay's own run of our reference configuration on them (compare_reference). No repair registered."),
+    # T = 0.3 s, where Table 3.1 (sc3_sim) has 0.35 s: ours is the replay's own reference run on the script's problem
+    # (nmpc_pose.author_sixth.reference_no_failures); sc3_sim_soft is that claim's repair (repaired_by), at 0.35 s
+    "author_sixth": ReplayPairing(
+        ours=None, repair="sc3_sim_soft",
+        why="sixth_scenario.py runs at T = 0.3 s where Table 3.1 (sc3_sim) has 0.35 s (errata): ours is the "
+            "replay's own run of our reference configuration on the script's problem (claim "
+            "nmpc_pose.author_sixth.reference_no_failures). sc3_sim_soft: that claim's repair, the same hexagon at "
+            "Ts = 0.35 s (soft distance rows)."),
+    # config: "our run of this problem is sc1_np25"; sc1_np25_terminal repairs nmpc_pose.sc1_np25.reached, whose
+    # reading row author_code this replay is
+    "author_fourth_np25": ReplayPairing(
+        ours="sc1_np25", repair="sc1_np25_terminal",
+        why="sc1_np25: the same problem (config: N = 25, everything else sc1_sim's). sc1_np25_terminal: the repair "
+            "of nmpc_pose.sc1_np25.reached, whose reading row author_code this replay is."),
+    # config: "our run of this problem is sc2_sim"; sc2_sim_terminal repairs nmpc_pose.sc2_sim.reached, whose
+    # reading row author_code this replay is
+    "author_fifth_sc2": ReplayPairing(
+        ours="sc2_sim", repair="sc2_sim_terminal",
+        why="sc2_sim: the same problem (config: Fig. 3.26's goals, our V start, d_min 0.2). sc2_sim_terminal: the "
+            "repair of nmpc_pose.sc2_sim.reached, whose reading row author_code this replay is."),
+}
+
+#: Where the table's rows are: pose_metrics and simulate_author's additions (reference_*: our run in the replay's job).
+COMPARISON_ROWS: tuple[ComparisonRow, ...] = (
+    ComparisonRow("final error", "largest final distance of a robot from its goal position [m]",
+                  replay="max_final_position_error_m", ours="max_final_position_error_m",
+                  reference="reference_max_final_position_error_m"),
+    ComparisonRow("closest pair", "smallest distance between two robots, between samples (plant arcs) [m]",
+                  replay="min_pairwise_distance_continuous_m", ours="min_pairwise_distance_continuous_m"),
+    ComparisonRow("cost", "Eq. 3.67's stage cost summed along the plant, headings wrapped",
+                  replay="closed_loop_cost", ours="closed_loop_cost", reference="reference_closed_loop_cost"),
+    ComparisonRow("failed solves", "IPOPT returns without success",
+                  replay="failures", ours="failures", reference="reference_failures"),
+    ComparisonRow("CPU ratio", "median CPU time per solve after the first, over ours",
+                  replay="cpu_ratio_median", ours="cpu_time_median_s", ratio=True),
+    ComparisonRow("time to goal", "every robot within the goal tolerance for good [s]",
+                  replay="time_to_goal_s", ours="time_to_goal_s", reference="reference_time_to_goal_s"),
+)

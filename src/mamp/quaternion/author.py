@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from mamp.repro.author import ComparisonRow, ReplayPairing, ScriptDefect
 from mamp.repro.errors import ConfigError, ParameterError, require_positive
 from mamp.repro.results import SimulationResult
 
@@ -174,3 +175,65 @@ def replay_avoidance(arena: AuthorAvoidance) -> SimulationResult:
               for i, r in enumerate(runs)]
     arrays = {f"run_{i + 1}": r for i, r in enumerate(runs)}
     return SimulationResult(arrays, metrics, pd.concat(frames, ignore_index=True))
+
+
+# ---- the script's defects, and what the report sets beside the replay (issue 27; mamp.repro.author) ----
+
+#: Every way the script departs from the dissertation. The replay has no switch for them: its law and field are the
+#: script's, so each names the function that keeps it, or the field that holds the script's number.
+SCRIPT_DEFECTS: tuple[ScriptDefect, ...] = (
+    ScriptDefect(
+        "replay_start()",
+        script="v = kr ||grad phi||, w = kq sin(theta - alpha) with alpha the angle of grad phi (myAtan2), "
+               "no mu / rho",
+        text="Eq. 3.44: w = k_w (mu / rho) sin(theta - alpha) with alpha the polar angle of the position "
+             "(the proof, Eqs. 3.45-3.52)",
+        effect="The script's law avoids every obstacle and converges from its four starts in its own arena "
+               "(claims quaternion.fig_3_15_nav_no_collision@author_script and "
+               "quaternion.fig_3_15_nav_converge@author_script: author_nav:collisions, "
+               "author_nav:converged_fraction); Eq. 3.44 as printed keeps the obstacle-free circle whatever the "
+               "field and collides from some of our starts (claim quaternion.fig_3_15_nav_no_collision: "
+               "fig_3_15_nav:collisions). Fig. 3.15a's behaviour is the script's law's."),
+    ScriptDefect(
+        "kq", value=5.0,
+        script="kr = 2 and kq = 5: both positive, kq / kr = 2.5",
+        text="Theorem 3.2.7: k_w = 2 k_v < 0",
+        effect="With v = kr ||grad phi|| >= 0 and kq > 0 the heading settles where theta - alpha = pi, the stable "
+               "equilibrium of theta' = kq sin(theta - alpha): the robot drives forward down the gradient. Part of "
+               "the script's law; not run apart from it."),
+    ScriptDefect(
+        "obstacle_function()",
+        script="the ellipse factor's gradient 2 ((x - cx) / a, (y - cy) / b)",
+        text="the navigation function's gradient (Sec. 3.2, Koditschek 1987), whose ellipse factor has the "
+             "derivative 2 ((x - cx) / a^2, (y - cy) / b^2)",
+        effect="Near the ellipse the field the law follows is not the gradient of the script's phi; kept as the "
+               "script has it, not measured apart."),
+)
+
+#: Replayed scenario -> the text's method on the same problem and the repair.
+REPLAYS: dict[str, ReplayPairing] = {
+    # ours: fig_3_15_nav is Eq. 3.44 with a navigation function (Theorem 3.2.7, Fig. 3.15a): the claims
+    # quaternion.fig_3_15_nav_{no_collision,converge} have this replay as their reading row @author_script. Its
+    # layout and 7 starts are ours, the script's arena and 4 starts its own, so the problem is the same task, not
+    # the same numbers. No repair: the literal rows fail by a closed form (cause dissertation).
+    "author_nav": ReplayPairing(
+        ours="fig_3_15_nav", repair=None,
+        why="fig_3_15_nav: Eq. 3.44 with the navigation function (Fig. 3.15a), the claims this replay is the reading "
+            "row @author_script of; our layout and 7 starts, where the script has its own arena and 4 starts. "
+            "No repair: Eq. 3.44's failure is the dissertation's (closed form)."),
+}
+
+#: Where the table's rows are: replay_avoidance's metrics and our navigation runs'.
+COMPARISON_ROWS: tuple[ComparisonRow, ...] = (
+    ComparisonRow("final error", "largest final distance of a run from the origin [m]",
+                  replay="final_distance_max_m", ours="final_distance_max_m"),
+    ComparisonRow("closest approach", "smallest clearance to an obstacle or the boundary [m] (one robot: no pair)",
+                  replay="min_clearance_m", ours="min_clearance_m"),
+    ComparisonRow("collisions", "runs whose clearance reached the contact threshold",
+                  replay="collisions", ours="collisions"),
+    ComparisonRow("converged", "fraction of the starts that reach the origin",
+                  replay="converged_fraction", ours="converged_fraction"),
+    ComparisonRow("cost", "", absent="not defined: a feedback law, no optimization"),
+    ComparisonRow("failed solves", "", absent="no solver: a closed-form law"),
+    ComparisonRow("CPU ratio", "", absent="not recorded: neither run measures its CPU time"),
+)

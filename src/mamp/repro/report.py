@@ -54,7 +54,7 @@ def anchor(kind: str, name: str) -> str:
 
 def toc_html(studies: Sequence[Study], extra_figures: Sequence[str] = (), left_out: Sequence[str] = ()) -> str:
     """The table of contents: the scorecard, one entry per study with one per figure, the campaigns' figures
-    (``extra_figures``) and the errata; every link points at an id the report defines. A study of ``left_out``
+    (``extra_figures``), the author's code, the sensitivity and the errata; every link points at an id the report defines. A study of ``left_out``
     (not in the tier the pipeline built) has its entry, without figures."""
     items = ["<li><a href='#scorecard'>Scorecard</a></li>"]
     for study in studies:
@@ -66,6 +66,7 @@ def toc_html(studies: Sequence[Study], extra_figures: Sequence[str] = (), left_o
     if extra_figures:
         figures = "".join(f"<li><a href='#{anchor('fig', name)}'>{html.escape(name)}</a></li>" for name in extra_figures)
         items.append(f"<li><a href='#campaigns'>Robustness campaigns</a><ul class='toc-figures'>{figures}</ul></li>")
+    items.append("<li><a href='#author-code'>The author's code</a></li>")
     items.append("<li><a href='#sensitivity'>Sensitivity to the machine</a></li>")
     items.append("<li><a href='#findings'>Failures by cause: [not-Re] findings</a>, <a href='#ours'>ours</a>, "
                  "<a href='#undecided'>undecided</a></li>")
@@ -237,6 +238,75 @@ def table_html(name: str, root: Path | None = None) -> str:
     if not path.is_file():
         return f"<p><b>{name}</b>: missing</p>"
     return pd.read_csv(path).to_html(index=False, float_format=lambda v: f"{v:.4g}", classes="data")
+
+
+def _metrics_or_none(study: str, scenario: str | None, root: Path | None) -> dict | None:
+    """A run's metrics, or None when its metrics.json is not there."""
+    import json
+
+    if scenario is None:
+        return None
+    path = paths.scenario_dir(study, scenario, root) / "metrics.json"
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def replay_table_html(frame: pd.DataFrame, scenario: str, pairing) -> str:
+    """One replay's table (:func:`mamp.repro.author.comparison_table`), with the three runs named in its head."""
+    from mamp.repro.author import COLUMNS, REFERENCE_MARK
+
+    runs = (scenario, pairing.ours or f"the replay's reference run{REFERENCE_MARK}", pairing.repair or "-")
+    head = "<tr><th>quantity</th>" + "".join(
+        f"<th>{html.escape(c)}<br><code>{html.escape(r)}</code></th>" for c, r in zip(COLUMNS, runs)) + "</tr>"
+    body = "".join(f"<tr><td>{html.escape(str(label))}</td>"
+                   + "".join(f"<td>{html.escape(str(v))}</td>" for v in row) + "</tr>"
+                   for label, row in zip(frame.index, frame.itertuples(index=False)))
+    return f"<table class='data author-replay'>{head}{body}</table>"
+
+
+def script_defects_html(defects) -> str:
+    """The list of a study's script defects (:class:`mamp.repro.author.ScriptDefect`) and what each changes."""
+    items = []
+    for d in defects:
+        switch = (f"switch <code>{html.escape(d.switch)}</code> = <code>{html.escape(str(d.value))}</code>"
+                  if d.switchable else f"no switch, kept in <code>{html.escape(d.switch)}</code>")
+        items.append(f"<li>{switch}: <b>the script</b> {html.escape(d.script)}; <b>the text</b> "
+                     f"{html.escape(d.text)}. <b>What it changes:</b> {html.escape(d.effect)}</li>")
+    return f"<ul class='script-defects'>{''.join(items)}</ul>"
+
+
+def author_code_html(modules: dict, built: Sequence[str], tier: str, root: Path | None = None,
+                     titles: dict[str, str] | None = None) -> str:
+    """The section "The author's code": per study with an author module (:func:`mamp.repro.author.author_modules`),
+    per replayed scenario its table beside ours and the repair, then the study's script defects. A study outside
+    the tier the pipeline built gets its tables with every cell "not built in tier ...", never an error."""
+    from mamp.repro.author import MISSING, NOT_BUILT, REFERENCE_MARK, comparison_table
+
+    parts = []
+    for study, module in modules.items():
+        title = (titles or {}).get(study, study)
+        parts.append(f"<h3 id='{anchor('author', study)}'>{html.escape(title)} (<code>{html.escape(study)}</code>)"
+                     "</h3>")
+        inside = study in built
+        if not inside:
+            parts.append(f"<p><i>{html.escape(NOT_BUILT.format(tier=tier))}</i>: <code>snakemake all</code> builds "
+                         "these runs.</p>")
+        for scenario, pairing in module.REPLAYS.items():
+            runs = [_metrics_or_none(study, name, root) if inside else None
+                    for name in (scenario, pairing.ours, pairing.repair)]
+            frame = comparison_table(module.COMPARISON_ROWS, pairing, *runs,
+                                     repair_is_replay=pairing.repair in module.REPLAYS,
+                                     unavailable=MISSING if inside else NOT_BUILT.format(tier=tier))
+            names = ", ".join(f"<code>{html.escape(x)}</code>" for x in pairing.switched)
+            switched = f" Switched off the script's behaviour here: {names}." if names else ""
+            parts.append(f"<h4><code>{html.escape(scenario)}</code></h4><p><small>{html.escape(pairing.why)}"
+                         f"{switched}</small></p>" + replay_table_html(frame, scenario, pairing))
+        parts.append("<p><b>The script's defects</b> and what each changes (<code>SCRIPT_DEFECTS</code> of "
+                     f"<code>{html.escape(module.__name__)}</code>; each switch's default is what the script does):</p>"
+                     + script_defects_html(module.SCRIPT_DEFECTS))
+    parts.append(f"<p><small>{REFERENCE_MARK.strip()}: our reference configuration run in the replay's own job "
+                 "on the replay's problem (<code>compare_reference</code>), where no scenario of ours has that "
+                 "problem or ours does not record the quantity; a CPU ratio so marked was measured there.</small></p>")
+    return "\n".join(parts)
 
 
 def findings_html(table: pd.DataFrame) -> str:

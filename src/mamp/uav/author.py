@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from mamp.repro.author import ComparisonRow, ReplayPairing, ScriptDefect
 from mamp.repro.errors import ConfigError, ParameterError, require_positive, require_positive_fields
 from mamp.repro.results import SimulationResult
 from mamp.robots.unicycle import step_exact
@@ -273,3 +274,82 @@ def replay_trajectory(t: np.ndarray, positions: np.ndarray, targets: np.ndarray)
                             "z": positions[:, i, 2]}) for i in range(positions.shape[1])]
     frames.append(pd.DataFrame({"t": t, "agent": "target", "x": targets[:, 0], "y": targets[:, 1], "z": 0.0}))
     return pd.concat(frames, ignore_index=True)
+
+
+# ---- the script's defects, and what the report sets beside each replay (issue 27; mamp.repro.author) ----
+
+#: Every way the script departs from the dissertation, with the switch of :class:`AuthorScript` that keeps it.
+SCRIPT_DEFECTS: tuple[ScriptDefect, ...] = (
+    ScriptDefect(
+        "integration", value="unit_mass",
+        script="x' += u dt; x += x' dt: a unit-mass model, while the law's feedforward m x_t'' uses m = 0.05",
+        text="Eq. 3.114: m x'' = u (switch value mass: x' += u / m dt, the same Euler step)",
+        effect="The feedforward does not cancel the model's inertia, so the centroid keeps a steady lag on the "
+               "target's circle (author_five_real_time:centroid_lag_last_period_max_m; claims "
+               "uav.author_five_real_time.four_cm_lag and uav.author_five_real_time.lag_closed_form); the "
+               "continuous loop's lag has the factor 1 - m / mu, zero with mass (centroid_lag_closed_form)."),
+    ScriptDefect(
+        "potential_weight", value="sqrt_a",
+        script="p = sqrt(a) in (1 - p / r^2)",
+        text="Eq. 3.118: (1 - a / r^2)",
+        effect="None at the script's a = 1, where sqrt(a) = a: no number of the replays depends on it."),
+    ScriptDefect(
+        "pair_drop", value="first_far_pair",
+        script="an if/elif chain over the pairs 12, 13, 23, 14, 15, 24, 25, 34, 35, 45: only the first pair "
+               "farther than sqrt(p) loses its term in both UAVs' gradients, the other far pairs keep theirs",
+        text="Eq. 3.118: every pair's term in every gradient",
+        effect="The formation's spacing, not its centroid: the pair terms cancel in the centroid, so the lag "
+               "metrics do not depend on it. Switched off (with potential_weight) only to show the law is "
+               "Eq. 3.116 (claim uav.author_five.law_equals_eq_3_116: author_five_fail_one:law_max_abs_difference)."),
+    ScriptDefect(
+        "wall_s_per_step", value=0.5,
+        script="five set-point publications per loop pass, each followed by rospy.sleep(0.1): 0.5 s of wall time "
+               "per pass while the model advances dt = 0.05 s and the ground robot drives on in real time; the "
+               "loop stops after t_final = 50 s of wall time",
+        text="Eqs. 3.114-3.118 in continuous time: the UAVs and the target share one clock",
+        effect="The model covers author_five_fail_one:model_time_s of the target's "
+               "author_five_fail_one:wall_time_s and trails it by up to "
+               "author_five_fail_one:centroid_lag_last_period_max_m; paced at dt (author_five_real_time, this one "
+               "switch) what remains is the steady lag of the unit-mass model (switch integration)."),
+    ScriptDefect(
+        "update_params", value="skipped",
+        script="calls update_params before defining it: a NameError before take-off, as published",
+        text="no such step: the law's parameters are constants (Sec. 3.6)",
+        effect="As published the script does not run; the replay skips the call (the switch's only value) and "
+               "runs the rest as written."),
+    ScriptDefect(
+        "replay()",
+        script="no failure logic: despite its name (fiveCF_failOne) no UAV fails",
+        text="Sec. 3.6.3: a UAV fails and the others reconverge (the closed form of Eq. 3.128)",
+        effect="The replays say nothing about failures; the failure claims are judged on our runs "
+               "(matlab_2, gazebo_2)."),
+)
+
+#: Replayed scenario -> the text's method on the same problem and the repair.
+REPLAYS: dict[str, ReplayPairing] = {
+    # ours: script_gains_circle is the script's law and gains on the text's model m x'' = u (errata "Published
+    # script vs Eq. 3.116-3.117"; config: "not the script: author_five_* replays it"), on the script's circle
+    # (v = 0.1 m/s, r = 0.25 m), with 3 UAVs from chosen starts where the script has 5. repair: the config's
+    # author_five_real_time is this replay with one switch, the loop paced at dt (the target read in real time).
+    "author_five_fail_one": ReplayPairing(
+        ours="script_gains_circle", repair="author_five_real_time",
+        why="script_gains_circle: the script's law and gains on the text's model m x'' = u and the script's circle "
+            "(3 UAVs, chosen starts; the script flies 5). author_five_real_time: this replay with the loop paced "
+            "at dt (switch wall_s_per_step), so the target is read in real time."),
+    # the paced replay keeps the unit-mass model; no registered run switches integration to mass, so no repair
+    "author_five_real_time": ReplayPairing(
+        ours="script_gains_circle", repair=None, switched=("wall_s_per_step",),
+        why="script_gains_circle as for author_five_fail_one. No registered run switches integration to mass "
+            "(the defect behind the steady lag), so no repair."),
+}
+
+#: Where the table's rows are: the replay's metrics (replay_metrics) and our tracking runs'.
+COMPARISON_ROWS: tuple[ComparisonRow, ...] = (
+    ComparisonRow("final error", "the formation centroid's distance from the target in the plane at the end [m]",
+                  replay="centroid_lag_final_m", ours="centroid_error_xy_final_m"),
+    ComparisonRow("closest pair", "smallest distance between two UAVs, at the samples [m]",
+                  replay="min_pair_distance_m", ours="min_distance_m"),
+    ComparisonRow("cost", "", absent="not defined: a feedback law, no optimization"),
+    ComparisonRow("failed solves", "", absent="no solver: a closed-form law"),
+    ComparisonRow("CPU ratio", "", absent="not recorded: neither run measures its CPU time"),
+)
