@@ -167,10 +167,19 @@ def test_the_lone_uav_far_from_the_target_is_marked_in_both_one_uav_figures():
         plt.close(fig)
 
 
+def named_points(texts) -> set[str]:
+    """What labels name: "target, UAV 1 end" (labels of one point, merged) names "target end" and "UAV 1 end"."""
+    named = set()
+    for text in texts:
+        who, _, where = text.rpartition(" ")
+        named |= {f"{part} {where}" for part in who.split(", ")} if who else {text}
+    return named
+
+
 def test_fig_3_61_points_out_the_start_and_end_of_the_uav_and_the_target(uav_runs):
     fig, _ = uav_figures.fig_3_61_sim({"exp_one_uav": uav_runs["exp_one_uav"]})
     texts = {child.get_text() for child in fig.axes[0].texts}
-    assert {"target start", "target end", "UAV 1 start", "UAV 1 end"} <= texts
+    assert {"target start", "target end", "UAV 1 start", "UAV 1 end"} <= named_points(texts)
     plt.close(fig)
 
 

@@ -8,6 +8,7 @@ import pytest
 
 from mamp.omni import figures
 from mamp.repro.config import apply_overrides, load_config, scenario_params
+from mamp.repro.style import plotted_rows
 from mamp.studies import get_study
 
 
@@ -24,7 +25,7 @@ def circle():
 @pytest.fixture(scope="module")
 def drawn(circle):
     fig, data = figures.fig_3_4({"circle": circle})
-    yield fig, data
+    yield fig, plotted_rows(data)          # the plotted samples (the claims' rows follow them in the CSV)
     plt.close(fig)
 
 
@@ -66,6 +67,7 @@ def test_an_inset_shows_the_maxima_when_the_transient_dwarfs_them(drawn, circle)
 def test_no_inset_when_the_steady_state_is_comparable():
     """Fig. 3.6: the bowtie's transient is under 2.5 times its steady part, so no inset, and no sample is cut."""
     fig, data = figures.fig_3_6({"bowtie": simulate("bowtie")})
+    data = plotted_rows(data)
     assert not _axes(fig, "inset ")
     for name, ax in _axes(fig, "panel ").items():
         rows = data[data["controller"] == name]

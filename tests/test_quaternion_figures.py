@@ -82,12 +82,16 @@ def test_different_paths_are_reported_as_different(avoidance):
 
 
 def test_fig_3_17_sim_shows_the_whole_run():
+    from mamp.repro.style import plotted_rows
+
     fig, data = figures.fig_3_17_sim({"fig_3_16_sim": simulate("fig_3_16_sim")})
-    ax = fig.axes[0]
-    assert ax.get_xlim()[0] <= data["t_s"].min() and data["t_s"].max() <= ax.get_xlim()[1]
-    assert ax.get_ylim()[0] <= data["rho_m"].min() and data["rho_m"].max() <= ax.get_ylim()[1]
-    labels = [line.get_label() for line in ax.get_lines()]
-    assert len(labels) == len(set(labels)) == data["run"].nunique()
+    data = plotted_rows(data)
+    assert len(fig.axes) == 2                                      # (a) negative, (b) positive gains, as Fig. 3.16
+    for ax, (panel, rows) in zip(fig.axes, data.groupby("panel", sort=True)):
+        assert ax.get_xlim()[0] <= rows["t_s"].min() and rows["t_s"].max() <= ax.get_xlim()[1]
+        assert ax.get_ylim()[0] <= rows["rho_m"].min() and rows["rho_m"].max() <= ax.get_ylim()[1]
+        labels = [line.get_label() for line in ax.get_lines()]
+        assert len(labels) == len(set(labels)) == rows["run"].nunique()
     plt.close(fig)
 
 

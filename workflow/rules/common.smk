@@ -63,7 +63,8 @@ def table_files(name):
 
 def drawing_inputs(study, scenarios):
     data = [f"results/{study}/{s}/{f}" for s in scenarios for f in ("data.npz", "metrics.json")]
-    return data + [str(SRC / study / "figures.py"), str(SRC / "repro" / "style.py")]
+    # the registry too: figures print the paper's values and mark the failed claims on their runs (repro.style)
+    return data + [str(SRC / study / "figures.py"), str(SRC / "repro" / "style.py"), "paper/claims.yaml"]
 
 
 def study_outputs(study_id):

@@ -14,10 +14,25 @@ from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 
 from mamp.repro.results import SimulationResult
-from mamp.repro.style import PALETTE, new_figure, place_clear_labels
+from mamp.repro.style import (
+    PALETTE,
+    draw_claim_points,
+    draw_failed_claims,
+    failed_claim_marks,
+    freeze_layout,
+    new_figure,
+    paper_marks,
+    paper_text,
+    paper_value,
+    place_clear_labels,
+    with_marks,
+)
 
 CM = 100.0
-PAPER_ASU_RMSE_CM = 0.024  # Fig. 2.9's caption: "The Average RMSE of Tracking is 0.024 cm"
+STUDY = "consensus"
+ASU_RMSE, ASU_RMSE_PERCENT = "consensus.asu_rmse", "consensus.asu_rmse_percent"   # Fig. 2.9's numbers (claims)
+FIFTH_LINK = "consensus.fifth_link_large_elongation"   # Fig. 2.8: "the fifth link undergoes a large elongation"
+SETTLED_REL = 1e-3  # Fig. 2.8 (b) ends 25 % after the last time a link is more than 0.1 % off its final length
 GAMMA_CM = 0.01  # Sec. 2.1.4: gamma = 0.01 cm "in all simulations" (the asu_spacing results do not store it)
 ROUNDING_REL = 0.01  # Fig. 2.6's floor: below it the integrated error departs from Eq. 2.26 by more than 1 %
 SLOW, FAST = "regulation_slow", "regulation_fast"
@@ -102,13 +117,16 @@ def rounding_floor(runs: list[tuple[np.ndarray, np.ndarray]], rel: float = ROUND
     return float(10 ** np.ceil(np.log10(low)))
 
 
-def configuration_snapshots(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
-    """Figs 2.7 / 2.8: the robot's links at the snapshot times; intermediate in grey."""
+def _snapshots_panel(ax, result: SimulationResult, highlight: int | None = None):
+    """The robot's links at the snapshot times (intermediate in grey); with ``highlight`` (a link index) that
+    link drawn over every snapshot in its colour of Figs 2.4-2.5, so that its length change shows.
+
+    Returns the plotted data and the placement of the time labels, to call once everything else of the figure
+    is drawn (the labels are sized from the axes' final scale)."""
     joints = result.arrays["joints"] * CM
     index = result.arrays["snapshot_index"]
     t = result.arrays["t"]
     target = result.arrays["target"] * CM
-    fig, ax = new_figure(figsize=(5.6, 4.6))
     rows = []
     labelled: list[np.ndarray] = []
     texts: list[str] = []
@@ -117,6 +135,11 @@ def configuration_snapshots(result: SimulationResult) -> tuple[Figure, pd.DataFr
         colour = "k" if first else (PALETTE[0] if last else "0.65")
         label = "initial" if first else ("final" if last else ("intermediate" if k == 1 else None))
         ax.plot(joints[i, :, 0], joints[i, :, 1], "-o", color=colour, ms=3, lw=1.4 if first or last else 1, label=label)
+        if highlight is not None:
+            link = joints[i, highlight:highlight + 2, :2]
+            ax.plot(link[:, 0], link[:, 1], "-", color=PALETTE[highlight], lw=3.0 if first or last else 2.0,
+                    alpha=1.0 if first or last else 0.6, solid_capstyle="butt", zorder=3,
+                    label=f"link {highlight + 1} (its length: panel b)" if k == 0 else None)
         tip = joints[i, -1, :2]
         if all(np.linalg.norm(tip - other) > 0.12 for other in labelled):  # one label per 0.12 cm of tip positions
             labelled.append(tip)
@@ -128,27 +151,84 @@ def configuration_snapshots(result: SimulationResult) -> tuple[Figure, pd.DataFr
     ax.set_aspect("equal")
     ax.set_xlabel("x [cm]")
     ax.set_ylabel("y [cm]")
-    ax.set_title(f"K = {result.metrics['gain']:g}")
     ax.legend(fontsize=8, loc="upper left")
     drawn = [joints[i, :, :2] for i in index]
     obstacles = np.vstack([_polyline_samples(line, 0.02) for line in drawn] + [target[None, :2], np.zeros((1, 2))])
-    place_clear_labels(ax, np.array(labelled), texts, obstacles)
-    return fig, pd.DataFrame(rows)
+    return pd.DataFrame(rows), lambda: place_clear_labels(ax, np.array(labelled), texts, obstacles)
+
+
+def configuration_snapshots(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
+    """Fig. 2.7 (and panel (a) of Fig. 2.8): the robot's links at the snapshot times; intermediate in grey."""
+    fig, ax = new_figure(figsize=(5.6, 4.6))
+    data, place_time_labels = _snapshots_panel(ax, result)
+    ax.set_title(f"K = {result.metrics['gain']:g}")
+    place_time_labels()
+    return fig, data
 
 
 def fig_2_7(results) -> tuple[Figure, pd.DataFrame]:
     return configuration_snapshots(results[SLOW])
 
 
+def _settled_until(t: np.ndarray, lengths: np.ndarray, rel: float = SETTLED_REL) -> float:
+    """25 % past the last time any length is more than ``rel`` off its final value (the whole run if never settled)."""
+    off = np.abs(lengths / lengths[-1] - 1.0).max(axis=1) > rel
+    last = float(t[np.flatnonzero(off)[-1]]) if off.any() else float(t[0])
+    return float(min(t[-1], max(1.25 * last, t[min(1, len(t) - 1)])))
+
+
 def fig_2_8(results) -> tuple[Figure, pd.DataFrame]:
-    return configuration_snapshots(results[FAST])
+    """Fig. 2.8 (K = 0.764): (a) the configurations with link 5 drawn over each, (b) every link's length change from
+    its initial length until the lengths settle, link 5 bold, its extreme written and the failed claim marked."""
+    r = results[FAST]
+    t, lengths = r.arrays["t"], r.arrays["lengths"] * CM
+    n = lengths.shape[1]
+    fifth = n - 1
+    fig, (ax, bx) = new_figure(ncols=2, figsize=(11.0, 4.9), width_ratios=(1.0, 1.1))
+    snaps, place_time_labels = _snapshots_panel(ax, r, highlight=fifth)
+    ax.set_title(f"(a) K = {r.metrics['gain']:g}: configurations; link {n} in colour", fontsize=9)
+    until = _settled_until(t, lengths)
+    keep = t <= until + 1e-12
+    change = 100.0 * (lengths / lengths[0] - 1.0)
+    for i in range(n):
+        bold = i == fifth
+        bx.plot(t[keep], change[keep, i], color=PALETTE[i], lw=2.4 if bold else 1.1, label=f"link {i + 1}",
+                zorder=4 if bold else 3)
+    final = 100.0 * (r.metrics["final_link_length_m"] * CM / lengths[0] - 1.0)
+    bx.axhline(0.0, color="0.3", ls=":", lw=1.0, label="initial length (1 cm each)")
+    bx.axhline(final.mean(), color="k", ls="--", lw=1.0,
+               label=rf"final length $\|p_d\|/N$ = {r.metrics['final_link_length_m'] * CM:.3g} cm (Eq. 2.33)")
+    k_min, k_max = int(np.argmin(lengths[:, fifth])), int(np.argmax(lengths[:, fifth]))
+    grows = lengths[k_max, fifth] > lengths[0, fifth] * (1 + 1e-6)
+    words = (f"link {n}: {lengths[0, fifth]:.3g} cm at t = 0, shortest {lengths[k_min, fifth]:.3g} cm "
+             f"({change[k_min, fifth]:+.0f} %) at t = {t[k_min]:.2g} s;\n"
+             + (f"longest {lengths[k_max, fifth]:.3g} cm ({change[k_max, fifth]:+.1f} %)" if grows
+                else "it never grows beyond its initial length: it contracts"))
+    bx.annotate(words, (t[k_min], change[k_min, fifth]), xytext=(0.97, 0.40), textcoords="axes fraction",
+                ha="right", va="center", fontsize=7.5, color=PALETTE[fifth],
+                bbox={"boxstyle": "round,pad=0.3", "fc": "w", "ec": PALETTE[fifth], "lw": 0.6},
+                arrowprops={"arrowstyle": "-", "color": PALETTE[fifth], "lw": 0.8})
+    bx.set_xlim(float(t[0]), until)
+    bx.set_xlabel("time t [s]")
+    bx.set_ylabel(r"length change from the initial length [%]")
+    bx.set_title(f"(b) link lengths until they settle (Fig. 2.5 shows the whole {t[-1]:g} s)", fontsize=9)
+    bx.legend(fontsize=7, loc="lower right", ncol=2)
+    marks = failed_claim_marks(STUDY, {FAST: r}, where={FIFTH_LINK: (float(t[k_min]), float(change[k_min, fifth]), "b")})
+    draw_claim_points(bx, marks, "b")
+    draw_failed_claims(fig, marks, ncol=1)
+    freeze_layout(fig)      # the labels are sized from the final scale: no layout pass may change it after them
+    place_time_labels()
+    snaps["panel"] = "a"
+    series = pd.DataFrame({"panel": "b", "t_s": np.repeat(t[keep], n), "link": np.tile(np.arange(1, n + 1), keep.sum()),
+                           "length_cm": lengths[keep].ravel(), "change_percent": change[keep].ravel()})
+    return fig, with_marks(pd.concat([snaps, series], ignore_index=True), marks)
 
 
 def fig_2_9(results) -> tuple[Figure, pd.DataFrame]:
     """Fig. 2.9: the 15-link robot's tip through the points of "ASU", with snapshots."""
     r = results["asu"]
     a = r.arrays
-    fig, ax = new_figure(figsize=(7.0, 5.2))
+    fig, ax = new_figure(figsize=(7.4, 6.2))
     for name in ("A", "S", "U"):
         outline = a[f"outline_{name}"] * CM
         ax.plot(outline[:, 0], outline[:, 1], color=PALETTE[3], lw=4, alpha=0.35,
@@ -170,13 +250,18 @@ def fig_2_9(results) -> tuple[Figure, pd.DataFrame]:
     ax.set_aspect("equal")
     ax.set_xlabel("x [cm]")
     ax.set_ylabel("y [cm]")
-    ax.set_title(f"N = 15, K = 0.25, average RMSE = {r.metrics['rmse_mean_cm']:.4f} cm")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title(f"N = 15, K = 0.25, average RMSE = {r.metrics['rmse_mean_cm']:.4f} cm ({paper_text(ASU_RMSE)}), "
+                 f"{r.metrics['rmse_mean_percent_of_length']:.3f} % of the length ({paper_text(ASU_RMSE_PERCENT)})",
+                 fontsize=9)
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=8, loc="outside lower center", ncol=3)  # clear of the arm
+    marks = failed_claim_marks(STUDY, {"asu": r})
+    draw_failed_claims(fig, marks, ncol=1)
+    freeze_layout(fig)      # the labels are sized from the final scale: no layout pass may change it after them
     drawn = [a[f"outline_{name}"] * CM for name in ("A", "S", "U")] + [j[:, :2] for j in snapshots]
     obstacles = np.vstack([_polyline_samples(line, 0.05) for line in drawn] + [tip[::5, :2], points[:, :2]])
     place_clear_labels(ax, snapshots[:, -1, :2], [f"{time:.0f} s" for time in a["snapshot_times"]], obstacles)
     data = pd.DataFrame({"t_s": a["t"], "tip_x_cm": tip[:, 0], "tip_y_cm": tip[:, 1], "target_index": a["target_index"]})
-    return fig, data
+    return fig, with_marks(data, marks + paper_marks((ASU_RMSE, ASU_RMSE_PERCENT), {"asu": r}, STUDY))
 
 
 def _log_limits(values, margin_decades: float = 0.15) -> tuple[float, float]:
@@ -257,7 +342,7 @@ def fig_2_rmse_spacing(results) -> tuple[Figure, pd.DataFrame]:
     ax.loglog(spacing, a["rmse_mean_cm"], "o-", color=PALETTE[0], label="arc-length samples vs outline (primary)")
     ax.loglog(spacing, a["rmse_time_mean_cm"], "s--", color=PALETTE[2], label="time samples vs outline")
     ax.loglog(spacing, a["rmse_polyline_mean_cm"], "^:", color=PALETTE[4], label="arc-length samples vs polyline of P")
-    ax.axhline(PAPER_ASU_RMSE_CM, color=PALETTE[1], lw=1, label=f"paper: {PAPER_ASU_RMSE_CM:g} cm")
+    ax.axhline(paper_value(ASU_RMSE), color=PALETTE[1], lw=1, label=paper_text(ASU_RMSE).replace("paper", "paper:"))
     ax.axhline(GAMMA_CM, color="0.4", ls=":", lw=1, label=f"$\\gamma$ = {GAMMA_CM:g} cm")
     ax.set_xlabel("largest spacing of the points of P [cm]")
     ax.set_ylabel("average RMSE [cm]")

@@ -28,6 +28,7 @@ from mamp.repro.style import (
     goal_misses,
     mark_legend_handles,
     new_figure,
+    robot_colour,
     with_marks,
 )
 
@@ -57,7 +58,7 @@ VIOLATION_TOLERANCE_M = 0.002    # marked when the clearance is below -2 mm: the
 
 
 def _colour(i: int) -> str:
-    return PALETTE[i % len(PALETTE)]
+    return robot_colour(i)       # robot i: the one robot palette of mamp.repro.style (same colours as before)
 
 
 def scenarios_of(layout: str) -> tuple[str, ...]:

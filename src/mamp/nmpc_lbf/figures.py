@@ -23,6 +23,7 @@ from mamp.repro.style import (
     mark_legend_handles,
     new_figure,
     place_labels,
+    robot_colour,
     set_data_limits,
     with_marks,
 )
@@ -34,7 +35,7 @@ OBSTACLE_COLOUR = "0.6"
 
 
 def _colour(i: int) -> str:
-    return PALETTE[i % len(PALETTE)]
+    return robot_colour(i)       # robot i: the one robot palette of mamp.repro.style (same colours as before)
 
 
 def layout_of(result: SimulationResult) -> MlpLayout:

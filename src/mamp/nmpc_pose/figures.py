@@ -29,6 +29,7 @@ from mamp.repro.style import (
     new_figure,
     pair_violations,
     place_labels,
+    robot_colour,
     set_data_limits,
     stall_onset,
     stalls,
@@ -45,7 +46,7 @@ TIME_LABEL_MIN_PT = 14.0         # time labels closer than this (points) are mer
 
 
 def _colour(i: int) -> str:
-    return PALETTE[i % len(PALETTE)]
+    return robot_colour(i)       # robot i: the one robot palette of mamp.repro.style (same colours as before)
 
 
 def failure_marks(result: SimulationResult, panel: str = "") -> list[Mark]:

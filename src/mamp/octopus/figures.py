@@ -14,7 +14,19 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from mamp.repro.results import SimulationResult
-from mamp.repro.style import PALETTE, STYLE, new_figure
+from mamp.repro.style import (
+    PALETTE,
+    STYLE,
+    draw_claim_points,
+    draw_failed_claims,
+    failed_claim_marks,
+    new_figure,
+    paper_marks,
+    paper_text,
+    with_marks,
+)
+
+STUDY = "octopus"
 
 XYZ_COLOURS = (PALETTE[0], PALETTE[1], PALETTE[2])
 STILL_FRACTION = 0.01  # snapshots whose joints moved less than 1 % of the arm's reach are said to coincide
@@ -80,13 +92,19 @@ def _time_evolution(ax, result: SimulationResult) -> pd.DataFrame:
                 label=f"desired ${name}$")
     ax.set_xlabel(f"time t [{unit}]")
     ax.set_ylabel("position [m]")
-    ax.legend(fontsize=7, ncol=3)
+    ax.legend(fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))   # under the axes, off the curves
     return pd.DataFrame({"t_s": t, "x_tip_m": tip[:, 0], "y_tip_m": tip[:, 1], "z_tip_m": tip[:, 2]})
 
 
-def _title(result: SimulationResult) -> str:
+def rmse_claim(scenario: str) -> str:
+    """The claim of the RMSE a caption states for a trajectory (Figs 2.12-2.15), e.g. octopus.rmse_line_cm."""
+    return f"octopus.rmse_{scenario}_cm"
+
+
+def _title(result: SimulationResult, scenario: str) -> str:
     m = result.metrics
-    title = f"{m['trajectory']}: N = {m['n_segments']}, average RMSE = {m['rmse_cm']:.3f} cm"
+    title = (f"{m['trajectory']}: N = {m['n_segments']}, average RMSE = {m['rmse_cm']:.3f} cm "
+             f"({paper_text(rmse_claim(scenario))})")
     if m["singular"] != "none":
         segment = m["singular"].split("segment ")[1].split(" ")[0] if "segment " in m["singular"] else "?"
         title += f"\nSTOPPED after {m['points_reached']} of 21 points: segment {segment} collapsed (Eq. 2.48 singular)"
@@ -99,49 +117,60 @@ def _styled():
         yield
 
 
-def single_trajectory(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
-    """Figs 2.12-2.14: (a) snapshots in 3D, (b) desired and tracked x, y, z over time."""
-    fig = new_figure(figsize=(10.5, 4.6))[0]
+def _claims(fig: Figure, results, data: pd.DataFrame) -> pd.DataFrame:
+    """The figure's failed claims listed above the panels and, with the paper's RMSEs beside ours, in its data."""
+    marks = failed_claim_marks(STUDY, results)
+    draw_failed_claims(fig, marks)
+    return with_marks(data, marks + paper_marks([rmse_claim(name) for name in results], results, STUDY))
+
+
+def single_trajectory(result: SimulationResult, scenario: str) -> tuple[Figure, pd.DataFrame]:
+    """Figs 2.12-2.14: (a) snapshots in 3D, (b) desired and tracked x, y, z over time; the paper's RMSE beside ours."""
+    fig = new_figure(figsize=(10.5, 4.9))[0]
     fig.clf()
     with _styled():
         ax = fig.add_subplot(1, 2, 1, projection="3d")
         bx = fig.add_subplot(1, 2, 2)
-    snaps = _snapshots(ax, result, "(a) " + _title(result))
+    snaps = _snapshots(ax, result, "(a) " + _title(result, scenario))
     series = _time_evolution(bx, result)
     bx.set_title("(b) desired and tracked tip position", fontsize=9)
     snaps["panel"], series["panel"] = "a", "b"
-    return fig, pd.concat([snaps, series], ignore_index=True)
+    return fig, _claims(fig, {scenario: result}, pd.concat([snaps, series], ignore_index=True))
 
 
 def fig_2_12(results) -> tuple[Figure, pd.DataFrame]:
-    return single_trajectory(results["line"])
+    return single_trajectory(results["line"], "line")
 
 
 def fig_2_13(results) -> tuple[Figure, pd.DataFrame]:
-    return single_trajectory(results["ellipse"])
+    return single_trajectory(results["ellipse"], "ellipse")
 
 
 def fig_2_14(results) -> tuple[Figure, pd.DataFrame]:
-    return single_trajectory(results["sinusoid"])
+    return single_trajectory(results["sinusoid"], "sinusoid")
+
+
+FIG_2_15_PANELS = {"reach": ("(a1)", "(b)"), "fetch": ("(a2)", "(c)")}   # the caption's (a) is both snapshot panels
 
 
 def fig_2_15(results) -> tuple[Figure, pd.DataFrame]:
-    """Fig. 2.15: (a) snapshots for reaching and fetching, (b), (c) their time evolutions."""
-    fig = new_figure(figsize=(10.5, 8.6))[0]
+    """Fig. 2.15: (a1), (a2) snapshots for reaching and fetching (the caption's (a)), (b), (c) their time evolutions."""
+    fig = new_figure(figsize=(10.5, 9.2))[0]
     fig.clf()
     frames = []
     for col, name in enumerate(("reach", "fetch")):
+        snap_tag, time_tag = FIG_2_15_PANELS[name]
         with _styled():
             ax = fig.add_subplot(2, 2, 1 + col, projection="3d")
             bx = fig.add_subplot(2, 2, 3 + col)
-        frame = _snapshots(ax, results[name], f"(a) {_title(results[name])}")
-        frame["trajectory"] = name
+        frame = _snapshots(ax, results[name], f"{snap_tag} {_title(results[name], name)}")
+        frame["trajectory"], frame["panel"] = name, snap_tag.strip("()")
         frames.append(frame)
         frame = _time_evolution(bx, results[name])
-        bx.set_title(f"({'bc'[col]}) {name}: desired and tracked tip position", fontsize=9)
-        frame["trajectory"] = name
+        bx.set_title(f"{time_tag} {name}: desired and tracked tip position", fontsize=9)
+        frame["trajectory"], frame["panel"] = name, time_tag.strip("()")
         frames.append(frame)
-    return fig, pd.concat(frames, ignore_index=True)
+    return fig, _claims(fig, {name: results[name] for name in ("reach", "fetch")}, pd.concat(frames, ignore_index=True))
 
 
 TORSION_FLOOR_DEG = 1e-3  # torsions below 1e-3 deg are rounding (down to 1e-14 deg): drawn at this floor
@@ -232,10 +261,22 @@ def fig_2_timing(results) -> tuple[Figure, pd.DataFrame]:
     ax.loglog(n[paper], a["paper_ms"][paper], "^", color=PALETTE[1], label="paper, Table 2.1 (MATLAB, i7-8750H)")
     ref = a["fast_median_ms"][-1] * n / n[-1]
     ax.loglog(n, ref, "k:", lw=0.8, label=r"$\propto N$")
+    # the claims octopus.table_2_1_n<N> compare the baseline's shape (one factor to the paper's geometric mean)
+    m = results["timing"].metrics
+    table_n = [int(k) for k in n[paper] if f"dense_shape_ms_at_{int(k)}" in m]
+    shape = np.array([m[f"dense_shape_ms_at_{k}"] for k in table_n], float)
+    if table_n:
+        ax.loglog(table_n, shape, "s", mfc="none", mec=PALETTE[3], ms=8, mew=1.2, ls="none",
+                  label="baseline scaled by one factor to the paper's geometric mean (claims octopus.table_2_1_n*)")
+    where = {f"octopus.table_2_1_n{k}": (float(k), float(v), "") for k, v in zip(table_n, shape)}
+    marks = failed_claim_marks(STUDY, results, where=where)
+    draw_claim_points(ax, marks)
     ax.set_xlabel("number of segments N")
     ax.set_ylabel("time per controller step [ms]")
-    ax.legend(fontsize=8)
-    return fig, frame
+    fig.set_size_inches(7.6, 6.4)
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=7, loc="outside lower center", ncol=1)  # clear of the data
+    draw_failed_claims(fig, marks, ncol=1)
+    return fig, with_marks(frame, marks)
 
 
 def sweep_frame(result: SimulationResult) -> pd.DataFrame:

@@ -53,6 +53,15 @@ EXPERIMENT_NOTE = ("Simulated, not the experiment: the first seconds of the Sec.
                    "not-computational). Dotted: the maxima the text states for the experiment, for comparison only. A panel "
                    "whose start-up transient is more than 2.5 times its later part gets an inset from the second cycle on.")
 
+EXPERIMENT_NOTE_PATHS = (
+    "Simulated, not the experiment: the runs of Figs 3.3-3.6 (and of 3.9_sim, 3.11_sim) over the first 25 s (circle) and "
+    "10 s (bowtie), the durations of the experiments' error-norm figures 3.9 and 3.11; no new scenario. The text says the "
+    "experiment figures show 'one full cycle' (Sec. 3.1.4): the last whole reference cycle [k T, (k+1) T], T = 2 pi s, "
+    "that ends within that time is bold, with the robot's pose every T/8 (triangle along its heading) and a grey segment "
+    "to the reference point of the same instant. For the bowtie that is the first cycle, start-up included (10 s hold "
+    "one whole cycle). The failed claims of the run (its maxima) are named above the panels; Figs 3.4 / 3.6 give their "
+    "values.")
+
 STUDY = Study(
     id="omni",
     section="3.1",
@@ -85,10 +94,20 @@ STUDY = Study(
                    "the Bowtie Reference Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The "
                    "Full-State Feedback H-infinity-Optimal Controller.", ("bowtie",), figures.fig_3_6,
                    note=THIRD_PANEL + ERROR_NORMS),
+        FigureSpec("fig_3_8_sim", "Simulated counterpart of Fig. 3.8 (an experiment in the dissertation): Snapshots "
+                   "of the Trajectory of the Simulated Three-wheeled Omnidirectional Robot Tracking the Circular Reference "
+                   "Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The Full-State Feedback "
+                   "H-infinity-Optimal Controller, over the first 25 s (the duration of Fig. 3.9).", ("circle",),
+                   figures.fig_3_8_sim, note=EXPERIMENT_NOTE_PATHS),
         FigureSpec("fig_3_9_sim", "Simulated counterpart of Fig. 3.9 (an experiment in the dissertation): Norm of the "
                    "Pose and Twist Errors Over 25 s of the Simulation in which the Robot Tracks the Circular Reference "
                    "Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The Full-State Feedback "
                    "H-infinity-Optimal Controller.", ("circle",), figures.fig_3_9_sim, note=EXPERIMENT_NOTE),
+        FigureSpec("fig_3_10_sim", "Simulated counterpart of Fig. 3.10 (an experiment in the dissertation): Snapshots "
+                   "of the Simulated Robot's Trajectory Tracking the Bowtie Reference Trajectory Using (a) The Classical "
+                   "Full-State Feedback Controller; (b) the Full-State Feedback H-infinity-Optimal Controller, over the "
+                   "first 10 s (the duration of Fig. 3.11).", ("bowtie",), figures.fig_3_10_sim,
+                   note=EXPERIMENT_NOTE_PATHS),
         FigureSpec("fig_3_11_sim", "Simulated counterpart of Fig. 3.11 (an experiment in the dissertation): Norm of the "
                    "Pose and Twist Errors Over 10 s of the Simulation in which the Robot Tracks the Bowtie Reference "
                    "Trajectory Using (a) The Classical Full-State Feedback Controller; (b) The Full-State Feedback "

@@ -8,7 +8,23 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from mamp.omni.simulation import CONTROLLERS
-from mamp.repro.style import PALETTE, new_figure, top_limit
+from mamp.repro.style import (
+    PALETTE,
+    data_limits,
+    draw_claim_points,
+    draw_failed_claims,
+    equal_span_limits,
+    failed_claim_marks,
+    heading_marker,
+    new_figure,
+    paper_marks,
+    paper_text,
+    paper_value,
+    top_limit,
+    with_marks,
+)
+
+STUDY = "omni"
 
 TITLES = {"classical": "(a) classical (Eq. 3.9)", "hinf_eq_3_20": "(b) H-infinity, Eq. 3.20 gain",
           "hinf_own": "(c) H-infinity, our LMI gain"}
@@ -36,6 +52,19 @@ def trajectories(result) -> tuple:
 
 MARGIN = 0.05  # fraction of the data range added above the data (limits from the data, never fixed)
 INSET_RATIO = 2.5  # an inset zooms on the steady state when the transient peak exceeds 2.5 x its top
+QUANTITIES = {"pose": "m", "twist": "m/s"}
+
+
+def maximum_claim(reference: str, controller: str, quantity: str) -> str | None:
+    """The claim of a maximum Sec. 3.1.3 states (Figs 3.4, 3.6), e.g. omni.circle_classical_pose; None for our gain."""
+    return None if controller == "hinf_own" else f"omni.{reference}_{controller}_{quantity}"
+
+
+def _maximum_text(m, reference: str, controller: str, quantity: str) -> str:
+    """``0.36 m (paper 0.62 m)``: our maximum over the shaded cycle beside the paper's (registry), if it states one."""
+    claim = maximum_claim(reference, controller, quantity)
+    ours = f"{m[f'{controller}_{quantity}_max']:.2f} {QUANTITIES[quantity]}"
+    return ours + (f" ({paper_text(claim)})" if claim else "")
 
 
 def error_norms(result) -> tuple:
@@ -47,16 +76,21 @@ def error_norms(result) -> tuple:
     """
     a, m = result.arrays, result.metrics
     signal = m["error_signal"]
-    fig, axes = new_figure(ncols=3, figsize=(12, 4.4), sharey=True)
+    fig, axes = new_figure(ncols=3, figsize=(12, 5.8), sharey=True)
     series = {name: (a[f"{name}_pose_error_{signal}"], a[f"{name}_twist_error_{signal}"]) for name in CONTROLLERS}
     t = a["t"]
     top = top_limit([np.nanmax(v) for pair in series.values() for v in pair])
     steady_from = min(m[f"{name}_window_start_s"] for name in CONTROLLERS)
     steady = t >= steady_from
+    reference = m["reference"]
+    papers = {(name, q): paper_value(claim) for name in CONTROLLERS for q in QUANTITIES
+              if (claim := maximum_claim(reference, name, q))}
     steady_top = top_limit([np.nanmax(v[steady]) for pair in series.values() for v in pair]
-                      + [m[f"{name}_{q}_max"] for name in CONTROLLERS for q in ("pose", "twist")])
+                      + [m[f"{name}_{q}_max"] for name in CONTROLLERS for q in ("pose", "twist")]
+                      + list(papers.values()))
     inset = top > INSET_RATIO * steady_top
     frames = []
+    where, readable = {}, {}
     for ax, name in zip(axes, CONTROLLERS):
         pose, twist = series[name]
         ax.set_label(f"panel {name}")
@@ -75,20 +109,37 @@ def error_norms(result) -> tuple:
             target.plot(t, twist, color=PALETTE[0], lw=1.0)
             target.axhline(m[f"{name}_pose_max"], color="k", ls="--", lw=0.9)
             target.axhline(m[f"{name}_twist_max"], color=PALETTE[0], ls="--", lw=0.9)
+            for q, colour in (("pose", "k"), ("twist", PALETTE[0])):
+                if (name, q) in papers:   # the paper's maximum, dotted, in the colour of its norm
+                    target.axhline(papers[name, q], color=colour, ls=":", lw=1.3)
             target.axvspan(m[f"{name}_window_start_s"], m[f"{name}_window_end_s"], color="0.88", zorder=0)
+        cycle = (t >= m[f"{name}_window_start_s"]) & (t <= m[f"{name}_window_end_s"])
+        for q, values in (("pose", pose), ("twist", twist)):
+            if (claim := maximum_claim(reference, name, q)) and cycle.any():   # a failed maximum: crossed where it is
+                k = np.flatnonzero(cycle)[int(np.nanargmax(values[cycle]))]
+                where[claim] = (float(t[k]), float(m[f"{name}_{q}_max"]), name)
         ax.set_xlabel("time t [s]")
         ax.set_xlim(t[0], t[-1])
-        ax.set_title(f"{TITLES[name]}\nmax over the shaded cycle: {m[f'{name}_pose_max']:.2f} m, "
-                     f"{m[f'{name}_twist_max']:.2f} m/s", fontsize=9)
+        ax.set_title(f"{TITLES[name]}\nmax over the shaded cycle:\n{_maximum_text(m, reference, name, 'pose')}, "
+                     f"{_maximum_text(m, reference, name, 'twist')}", fontsize=9)
+        readable[name] = targets[-1]      # where the maxima are readable: the inset, if any
         ax.set_ylim(0, top)
         frames.append(pd.DataFrame({"controller": name, "t_s": t, "pose_error_m": pose, "twist_error_m_s": twist}))
     axes[0].set_ylabel(f"error norm ({signal} state): $\\|e\\|$ [m], $\\|\\dot e\\|$ [m/s]")
     handles = [Line2D([], [], color="k", lw=1.0, label=r"$\|e(t)\|_2$ [m]"),
                Line2D([], [], color=PALETTE[0], lw=1.0, label=r"$\|\dot e(t)\|_2$ [m/s]"),
                Line2D([], [], color="0.3", ls="--", lw=0.9, label="maximum over the shaded cycle"),
+               Line2D([], [], color="0.3", ls=":", lw=1.3,
+                      label="the paper's maximum (Sec. 3.1.3), in the colour of its norm"),
                Patch(color="0.88", label="cycle of the maxima")]
-    fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8)
-    return fig, pd.concat(frames, ignore_index=True)
+    fig.legend(handles=handles, loc="outside lower center", ncol=5, fontsize=8)
+    run = {reference: result}
+    marks = failed_claim_marks(STUDY, run, where=where)
+    for name in CONTROLLERS:
+        draw_claim_points(readable[name], marks, name)
+    draw_failed_claims(fig, marks, ncol=2)
+    shown = [claim for claim in where]
+    return fig, with_marks(pd.concat(frames, ignore_index=True), marks + paper_marks(shown, run, STUDY))
 
 
 def fig_3_3(results):
@@ -220,3 +271,85 @@ def fig_3_9_sim(results):
 
 def fig_3_11_sim(results):
     return experiment_error_norms(results["bowtie"], 10.0)
+
+
+# --------------------------------------------------------------------------- simulated counterparts of Figs 3.8, 3.10
+#
+# Figs 3.8 and 3.10 are experiments (Sec. 3.1.4): "snapshots of the robot's trajectory over one full cycle of the
+# circular and bowtie reference trajectories for both controllers". Their counterparts draw the same runs as
+# Figs 3.9_sim and 3.11_sim (scenarios circle and bowtie, the primary reading) over the same first 25 s and 10 s
+# (the durations of Figs 3.9 and 3.11): the whole path thin, the last whole reference cycle [k T, (k+1) T] inside
+# that time bold, with snapshots of the robot's pose (a triangle along its heading) and a grey segment to the
+# reference point of the same instant (the pose error).
+
+PERIOD_S = 2 * np.pi      # Eq. 3.17-3.18: both references repeat every 2 pi s (the cycles of mamp.omni.windows)
+SNAPSHOTS_PER_CYCLE = 8   # chosen: one snapshot every T/8 over the shown cycle
+
+
+def shown_cycle(duration_s: float, period_s: float = PERIOD_S) -> tuple[float, float]:
+    """The last whole reference cycle [k T, (k+1) T] that ends by ``duration_s`` (the first if none ends by it)."""
+    k = max(int(np.floor(duration_s / period_s + 1e-9)) - 1, 0)
+    return k * period_s, min((k + 1) * period_s, duration_s)
+
+
+def experiment_trajectories(result, duration_s: float, experiment: str) -> tuple:
+    """The robot's x-y path over the first ``duration_s`` against the reference, (a) classical and (b) Eq. 3.20;
+    the last whole cycle in that time bold with pose snapshots (Figs 3.8 and 3.10 show one full cycle)."""
+    a, m = result.arrays, result.metrics
+    t = a["t"]
+    keep = t <= duration_s + 1e-9
+    start, end = shown_cycle(duration_s)
+    cycle = keep & (t >= start - 1e-9) & (t <= end + 1e-9)
+    snaps = np.flatnonzero(cycle)[np.linspace(0, cycle.sum() - 1, SNAPSHOTS_PER_CYCLE + 1).round().astype(int)[:-1]]
+    ref = a["x_ref"]
+    fig, axes = new_figure(ncols=2, figsize=(10.5, 5.4))
+    frames, extent = [], []
+    for ax, name in zip(axes, EXPERIMENT_CONTROLLERS):
+        x = a[f"{name}_x"]
+        ax.plot(ref[cycle, 0], ref[cycle, 1], "r--", lw=1.2, label="reference, one cycle (Eq. 3.17 / 3.18)")
+        ax.plot(x[keep, 0], x[keep, 1], color=PALETTE[0], lw=0.7, alpha=0.6, label=f"robot, 0-{duration_s:g} s")
+        ax.plot(x[cycle, 0], x[cycle, 1], color=PALETTE[0], lw=2.0,
+                label=f"robot over the cycle {start:.1f}-{end:.1f} s (snapshots)")
+        for k in snaps:
+            ax.plot([x[k, 0], ref[k, 0]], [x[k, 1], ref[k, 1]], color="0.55", lw=0.8, zorder=3)
+            ax.plot(x[k, 0], x[k, 1], ls="none", marker=heading_marker(x[k, 2]), ms=9, color=PALETTE[0],
+                    mec="k", mew=0.6, zorder=5)
+            ax.plot(ref[k, 0], ref[k, 1], "o", color="r", ms=3.5, zorder=4)
+        ax.plot(*x[0, :2], "ko", ms=5, zorder=7, label="start (t = 0)")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        worst = float(np.max(np.hypot(*(x[cycle, :2] - ref[cycle, :2]).T)))
+        ax.set_title(f"{EXPERIMENT_TITLES[name]}\nsimulated counterpart of Fig. {experiment} (an experiment), "
+                     f"0-{duration_s:g} s\nlargest distance to the reference point over the bold cycle: {worst:.2f} m",
+                     fontsize=9)
+        extent.append(np.vstack([x[keep, :2], ref[keep, :2]]))
+        frames.append(pd.DataFrame({"controller": name, "t_s": t[keep], "x_m": x[keep, 0], "y_m": x[keep, 1],
+                                    "phi_rad": x[keep, 2], "x_ref_m": ref[keep, 0], "y_ref_m": ref[keep, 1],
+                                    "in_cycle": cycle[keep], "snapshot": np.isin(np.flatnonzero(keep), snaps)}))
+    points = np.vstack(extent)     # both panels on one equal-aspect scale, every plotted point inside
+    (x0, x1, y0, y1), = equal_span_limits([(*data_limits(points[:, 0], margin=MARGIN),
+                                            *data_limits(points[:, 1], margin=MARGIN))])
+    for ax in axes:
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect("equal", adjustable="box")
+    handles, labels = axes[0].get_legend_handles_labels()
+    handles += [Line2D([], [], ls="none", marker=heading_marker(0.0), ms=9, color=PALETTE[0], mec="k", mew=0.6),
+                Line2D([], [], color="0.55", lw=0.8, marker="o", mfc="r", mec="r", ms=3.5)]
+    still = max(np.ptp(a[f"{name}_x"][keep, 2]) for name in EXPERIMENT_CONTROLLERS) < 1e-9
+    labels += [f"robot's pose every T/{SNAPSHOTS_PER_CYCLE} over the cycle (triangle along its heading"
+               + ("; phi stays 0: it translates)" if still else ")"),
+               "its reference point at the same instant (grey: the position error)"]
+    fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=7.5)
+    marks = failed_claim_marks(STUDY, {m["reference"]: result})
+    # the run's failed claims are its maxima over 50 s (Figs 3.4 / 3.6, where they are listed with their values)
+    draw_failed_claims(fig, marks, listed_in=f"Fig. {'3.4' if m['reference'] == 'circle' else '3.6'}")
+    return fig, with_marks(pd.concat(frames, ignore_index=True), marks)
+
+
+def fig_3_8_sim(results):
+    return experiment_trajectories(results["circle"], 25.0, "3.8")
+
+
+def fig_3_10_sim(results):
+    return experiment_trajectories(results["bowtie"], 10.0, "3.10")

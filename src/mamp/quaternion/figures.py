@@ -13,7 +13,9 @@ from matplotlib.patches import Circle
 
 from mamp.quaternion.fields import AttractiveRepulsive, NavigationFunction, Obstacles
 from mamp.repro.results import SimulationResult
-from mamp.repro.style import PALETTE, new_figure, padded_limits
+from mamp.repro.style import PALETTE, draw_failed_claims, failed_claim_marks, new_figure, padded_limits, with_marks
+
+STUDY = "quaternion"
 
 MARGIN = 0.04  # fraction of the data range added on each side of a data-driven axis limit
 GREEN = "#2ca02c"
@@ -27,6 +29,16 @@ def runs_of(result: SimulationResult) -> list[tuple[np.ndarray, np.ndarray]]:
     """The (t, state) of every run of a result."""
     a = result.arrays
     return [(a["t"][a["run"] == k], a["state"][a["run"] == k]) for k in np.unique(a["run"])]
+
+
+def gain_panel_runs(result: SimulationResult, prefix: str):
+    """The runs of one gain panel of fig_3_16_sim: (label, t, state, colour, dash) of every label with ``prefix``."""
+    labels = [str(v) for v in result.arrays["labels"]]
+    runs = runs_of(result)
+    for k, label in enumerate(labels):
+        if label.startswith(prefix):
+            t, s = runs[k]
+            yield (label, t, s, *scenario_style(label))
 
 
 def heading_arrow(ax, state: np.ndarray, length: float) -> None:
@@ -244,20 +256,32 @@ def fig_3_15_gradient(results) -> tuple[Figure, pd.DataFrame]:
                       r" [$\alpha$ = direction of $\nabla\varphi$]")
 
 
+GAIN_PANELS = (("a", "(a) $k_v$ = -0.5, $k_\\omega$ = -1.5 (backward)"), ("b", "(b) $k_v$ = 0.5, $k_\\omega$ = 1.5 (forward)"))
+
+
+def scenario_style(label: str) -> tuple[str, str]:
+    """Colour and dash of a run of fig_3_16_sim (label ``a1``, ``b2``: panel and scenario), the same in Figs 3.16_sim
+    and 3.17_sim: scenario 1 the caption's yellow dashes, scenario 2 purple dash-dots."""
+    return SCENARIO_STYLES[(int(label[1:]) - 1) % len(SCENARIO_STYLES)]
+
+
+def _figure_legend_below(fig: Figure, axes, title: str = "") -> None:
+    """One legend under the panels (each label once), so that none covers a path or a curve."""
+    seen: dict[str, object] = {}
+    for axis in axes:
+        for handle, label in zip(*axis.get_legend_handles_labels()):
+            seen.setdefault(label, handle)
+    fig.legend(list(seen.values()), list(seen), loc="outside lower center", ncol=len(seen), fontsize=8,
+               title=title.strip() or None, title_fontsize=8)
+
+
 def fig_3_16_sim(results) -> tuple[Figure, pd.DataFrame]:
     """Simulated counterpart of Fig. 3.16: (a) negative gains (backward), (b) positive (forward)."""
     r = results["fig_3_16_sim"]
-    labels = [str(v) for v in r.arrays["labels"]]
     fig, axes = new_figure(ncols=2, figsize=(10, 4.8))
     frames = []
-    runs = runs_of(r)
-    for axis, prefix, title in ((axes[0], "a", "(a) $k_v$ = -0.5, $k_\\omega$ = -1.5 (backward)"),
-                                (axes[1], "b", "(b) $k_v$ = 0.5, $k_\\omega$ = 1.5 (forward)")):
-        for k, label in enumerate(labels):
-            if not label.startswith(prefix):
-                continue
-            t, s = runs[k]
-            colour, dash = SCENARIO_STYLES[(int(label[1:]) - 1) % len(SCENARIO_STYLES)]
+    for axis, (prefix, title) in zip(axes, GAIN_PANELS):
+        for label, t, s, colour, dash in gain_panel_runs(r, prefix):
             axis.plot(s[:, 0], s[:, 1], color=colour, ls=dash, lw=2, label=f"scenario {label[1:]}")
             heading_arrow(axis, s[0], 0.3)
             axis.annotate(f"scenario {label[1:]}", s[0, :2], xytext=(5, 5), textcoords="offset points", fontsize=8)
@@ -267,28 +291,35 @@ def fig_3_16_sim(results) -> tuple[Figure, pd.DataFrame]:
         axis.set_xlabel("x [m]")
         axis.set_ylabel("y [m]")
         axis.set_title(title + " [simulated]", fontsize=9)
-        axis.legend(fontsize=7)
-    return fig, pd.concat(frames, ignore_index=True)
+    axes[0].plot([], [], color=GREEN, lw=1.8, label="initial heading")
+    _figure_legend_below(fig, axes)
+    marks = failed_claim_marks(STUDY, {"fig_3_16_sim": r})
+    draw_failed_claims(fig, marks)
+    return fig, with_marks(pd.concat(frames, ignore_index=True), marks)
 
 
 def fig_3_17_sim(results) -> tuple[Figure, pd.DataFrame]:
-    """Simulated counterpart of Fig. 3.17: rho over time, with the closed form of Eq. (3.42)."""
+    """Simulated counterpart of Fig. 3.17: rho over time in the runs of fig_3_16_sim, in their colours there:
+    (a) negative gains, (b) positive gains; scenario 1 yellow dashes, scenario 2 purple dash-dots."""
     r = results["fig_3_16_sim"]
-    labels = [str(v) for v in r.arrays["labels"]]
-    fig, ax = new_figure()
+    fig, axes = new_figure(ncols=2, figsize=(10, 4.4), sharey=True)
     frames = []
-    for k, (t, s) in enumerate(runs_of(r)):
-        rho = np.hypot(s[:, 0], s[:, 1])
-        gains = f"$k_v$ = {r.arrays['k_v'][k]:g}, $k_\\omega$ = {r.arrays['k_w'][k]:g}"
-        ax.plot(t, rho, color=PALETTE[k], label=f"{gains}, scenario {labels[k][1:]}")
-        frames.append(pd.DataFrame({"run": labels[k], "t_s": t, "rho_m": rho}))
-    ax.set_xlabel("time t [s]")
-    ax.set_ylabel(r"distance to target $\rho$ [m]")
-    ax.set_title("simulated counterpart of the experiments")
-    ax.legend(fontsize=8)
+    for axis, (prefix, title) in zip(axes, GAIN_PANELS):
+        for label, t, s, colour, dash in gain_panel_runs(r, prefix):
+            rho = np.hypot(s[:, 0], s[:, 1])
+            axis.plot(t, rho, color=colour, ls=dash, lw=2, label=f"scenario {label[1:]}")
+            frames.append(pd.DataFrame({"run": label, "panel": prefix, "t_s": t, "rho_m": rho}))
+        axis.set_xlabel("time t [s]")
+        axis.set_title(title + "\nsimulated counterpart of Fig. 3.17 (an experiment)", fontsize=9)
+    axes[0].set_ylabel(r"distance to target $\rho$ [m]")
     data = pd.concat(frames, ignore_index=True)
-    ax.set_xlim(0, float(data["t_s"].max()))   # the whole run (it was cut at 20 s of 40)
-    return fig, data
+    for axis in axes:
+        axis.set_xlim(0, float(data["t_s"].max()))   # the whole run (it was cut at 20 s of 40)
+        axis.set_ylim(*padded_limits(0.0, float(data["rho_m"].max()), MARGIN))
+    _figure_legend_below(fig, axes, " (colours and dashes as in fig_3_16_sim)")
+    marks = failed_claim_marks(STUDY, {"fig_3_16_sim": r})
+    draw_failed_claims(fig, marks)
+    return fig, with_marks(data, marks)
 
 
 def fig_3_18_sim(results) -> tuple[Figure, pd.DataFrame]:

@@ -380,20 +380,44 @@ def ecdf(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return values, np.arange(1, values.size + 1) / max(values.size, 1)
 
 
+def success_line(summary: pd.DataFrame, runner: Runner, variants: Sequence[str], title: str) -> str:
+    """``success = <rule>; result: <variant> k/n, ...``: the rule the title states and what the runs did, from the
+    summary (a title ``<what>: <rule>`` gives the rule; else the success key names it)."""
+    rule = title.rsplit(": ", 1)[1] if ": " in title else runner.success.replace("_", " ")
+    counts = []
+    for variant in variants:
+        row = summary[summary["variant"] == variant].iloc[0]
+        counts.append(f"{variant} {int(row[f'{runner.success}_count'])}/{int(row['runs'])}")
+    lines, line = [], f"success = {rule} ({runner.success}); result:"
+    for count in counts:        # wrapped, so that the suptitle stays inside the figure
+        if len(line) + len(count) > 95:
+            lines.append(line)
+            line = " "
+        line += f" {count}," if count != counts[-1] else f" {count}"
+    return "\n".join(lines + [line.rstrip(",")])
+
+
+ECDF_MARKERS_UP_TO = 2   # an ECDF of one or two points is a step too short to see: its points get markers
+
+
 def campaign_figure(runs: pd.DataFrame, summary: pd.DataFrame, runner: Runner, variants: Sequence[str], title: str):
     """Rates with Wilson 95 % intervals (left) and the ECDF of each plotted value per variant.
 
-    Returns the figure and the plotted data (one row per rate bar and per ECDF step). A
-    variant whose runs failed (error, timeout) says how many in its legend entry.
+    Returns the figure and the plotted data (one row per rate bar and per ECDF step, and one ``note`` row per
+    variant with its success count, the suptitle's result). The suptitle states the success rule and the result
+    k/n of every variant, from the summary; a bar of height 0 is labelled with its count (0/n), so that an
+    empty rate is read, not guessed; an ECDF of one or two points is drawn with markers. A variant whose runs failed
+    (error, timeout) says how many in its legend entry.
     """
-    from mamp.repro.style import PALETTE, new_figure
+    from mamp.repro.style import NOTE, PALETTE, Mark, new_figure, with_marks
 
     panels = 1 + len(runner.plotted)
-    fig, axes = new_figure(ncols=panels, figsize=(3.6 * panels, 3.6))
+    fig, axes = new_figure(ncols=panels, figsize=(3.9 * panels, 3.9))
     axes = np.atleast_1d(axes)
     rate_keys = list(dict.fromkeys([runner.success, *runner.rates]))
     width = 0.8 / max(len(variants), 1)
     rows = []
+    notes = []
     for j, variant in enumerate(variants):
         row = summary[summary["variant"] == variant].iloc[0]
         failed = int(row["errors"] + row["timeouts"])
@@ -402,20 +426,31 @@ def campaign_figure(runs: pd.DataFrame, summary: pd.DataFrame, runner: Runner, v
         rate = np.array([row[f"{k}_rate"] for k in rate_keys])
         low = np.array([row[f"{k}_ci_low"] for k in rate_keys])
         high = np.array([row[f"{k}_ci_high"] for k in rate_keys])
+        count = np.array([int(row[f"{k}_count"]) for k in rate_keys])
         colour = PALETTE[j % len(PALETTE)]
         axes[0].bar(x, rate, width=width * 0.9, color=colour, alpha=0.75, label=label)
         axes[0].errorbar(x, rate, yerr=[np.clip(rate - low, 0, None), np.clip(high - rate, 0, None)], fmt="none", ecolor="k", capsize=2, lw=0.9)
+        for xi, r, hi in zip(x, rate, high):
+            if r == 0:      # a bar of height 0 is invisible: its count, above its interval, says it is there and empty
+                axes[0].annotate(f"0/{int(row['runs'])}", (xi, hi), xytext=(0, 3), textcoords="offset points",
+                                 ha="center", va="bottom", rotation=90, fontsize=6.5, color=colour)
         rows += [{"panel": "rates", "variant": variant, "quantity": k, "x": float(k_i), "y": r, "ci_low": lo,
-                  "ci_high": hi} for k_i, (k, r, lo, hi) in enumerate(zip(rate_keys, rate, low, high))]
+                  "ci_high": hi, "count": c, "runs": int(row["runs"]), "value_printed": bool(r == 0)}
+                 for k_i, (k, r, lo, hi, c) in enumerate(zip(rate_keys, rate, low, high, count))]
+        notes.append(Mark(NOTE, f"{variant}: {runner.success} {count[0]}/{int(row['runs'])}", value=float(count[0]),
+                          unit=f"of {int(row['runs'])} runs", who=variant, panel="suptitle"))
         ok = runs[(runs["variant"] == variant) & (runs["status"] == "ok")]
         for p, key in enumerate(runner.plotted, start=1):
             values, cdf = ecdf(pd.to_numeric(ok[key], errors="coerce").to_numpy(dtype=float))
-            axes[p].step(values, cdf, where="post", color=colour, label=label, ls=LINESTYLES[j % len(LINESTYLES)])
-            rows += [{"panel": key, "variant": variant, "quantity": key, "x": v, "y": c} for v, c in zip(values, cdf)]
+            few = 0 < values.size <= ECDF_MARKERS_UP_TO
+            axes[p].step(values, cdf, where="post", color=colour, label=label, ls=LINESTYLES[j % len(LINESTYLES)],
+                         marker="o" if few else None, ms=5, mfc="none")
+            rows += [{"panel": key, "variant": variant, "quantity": key, "x": v, "y": c, "marker": few}
+                     for v, c in zip(values, cdf)]
     axes[0].set_xticks(np.arange(len(rate_keys)), [k.replace("_", " ") for k in rate_keys], rotation=20, ha="right")
     axes[0].set_ylim(0.0, 1.05)
     axes[0].set_ylabel("rate (bars: Wilson 95 % interval)")
-    axes[0].set_title("rates per run", fontsize=9)
+    axes[0].set_title("rates per run (0/n: an empty bar)", fontsize=9)
     for p, key in enumerate(runner.plotted, start=1):
         unit = runner.units.get(key, "")
         axes[p].set_xlabel(quantity_label(key, unit))
@@ -428,9 +463,10 @@ def campaign_figure(runs: pd.DataFrame, summary: pd.DataFrame, runner: Runner, v
             axes[p].annotate(text, (x, 0.03), xytext=(3, 0), textcoords="offset points", fontsize=7, rotation=90,
                              va="bottom")
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.suptitle(title, fontsize=9)
+    head = title.rsplit(": ", 1)[0] if ": " in title else title
+    fig.suptitle(f"{head}\n{success_line(summary, runner, variants, title)}", fontsize=9)
     fig.legend(handles, labels, loc="outside lower center", ncol=min(len(variants), 4), fontsize=7)
-    return fig, pd.DataFrame(rows)
+    return fig, with_marks(pd.DataFrame(rows), notes)
 
 
 def quantity_label(key: str, unit: str) -> str:

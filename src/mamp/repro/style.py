@@ -4,14 +4,20 @@ Every figure is written as PDF (print) and PNG (report) with the data it plots a
 next to it, so tests compare data, never pixels. A figure marks what went wrong where it
 happened (an agent that ends outside its goal tolerance, a stall, a constraint violation),
 takes its axis limits from its data with a stated margin, places labels so they do not
-overprint, and records the marks it drew in its CSV.
+overprint, and records the marks it drew in its CSV. A number the dissertation states is shown
+with the paper's value beside it, read from paper/claims.yaml, and every claim on a figure's runs
+that fails is marked in the image and in the CSV (see "claims on a figure's runs" below). One robot
+has one colour in every study (:func:`robot_colour`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import functools
+import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -42,6 +48,15 @@ STYLE = {
 }
 PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2",
            "#7f7f7f", "#bcbd22", "#17becf")
+# One colour per robot in every study: robot i (R#i+1 of the NMPC studies, UAV i+1) is ROBOT_PALETTE[i], so the
+# first robot is blue, the second red, ... wherever it appears. Colours of other things (a target, a centre, a
+# reference) are chosen outside the first robots' colours.
+ROBOT_PALETTE = PALETTE
+
+
+def robot_colour(i: int) -> str:
+    """The colour of robot ``i`` (0-based: R#1 and UAV 1 are ``robot_colour(0)``), the same in every figure."""
+    return ROBOT_PALETTE[i % len(ROBOT_PALETTE)]
 
 
 def new_figure(ncols: int = 1, nrows: int = 1, **kwargs) -> tuple[Figure, object]:
@@ -75,7 +90,9 @@ def save_figure(fig: Figure, data: pd.DataFrame, name: str, root: Path | None = 
 # tests check which marks a figure drew from its data, never its pixels.
 
 NOT_REACHED, STALL, VIOLATION, NOTE = "not_reached", "stall", "violation", "note"
-MARK_KINDS = (NOT_REACHED, STALL, VIOLATION, NOTE)
+# a claim of paper/claims.yaml on the figure's runs that failed, and the paper's value drawn beside a reproduced number
+FAILED_CLAIM, PAPER_VALUE = "failed_claim", "paper_value"
+MARK_KINDS = (NOT_REACHED, STALL, VIOLATION, NOTE, FAILED_CLAIM, PAPER_VALUE)
 MARK_COLUMNS = ("mark", "panel", "who", "mark_x", "mark_y", "mark_t_s", "mark_value", "mark_unit", "mark_label")
 FAIL_COLOUR = "k"
 MARK_STYLE = {  # one look per kind, in every figure
@@ -379,7 +396,7 @@ def draw_marks(ax, marks: Sequence[Mark], labels: bool = True) -> list[tuple[tup
     """Draw each mark's marker at (x, y); return the (anchor, text) pairs to label (see :func:`place_labels`)."""
     pending = []
     for m in marks:
-        if m.kind == NOTE:
+        if m.kind not in MARK_STYLE:      # notes, claims and paper values are written, not drawn as markers
             continue
         if m.segment is not None and m.kind in SEGMENT_STYLE:
             x0, y0, x1, y1 = m.segment
@@ -399,7 +416,7 @@ def draw_note(ax, text: str, where: tuple[float, float] = (0.02, 0.98)) -> None:
 def mark_legend_handles(kinds: Sequence[str]) -> list[Line2D]:
     """Legend proxies for the mark kinds used (in ``MARK_KINDS`` order)."""
     return [Line2D([], [], label=MARK_LEGEND[k], **{**MARK_STYLE[k], **SEGMENT_STYLE.get(k, {})})
-            for k in MARK_KINDS if k in kinds and k != NOTE]
+            for k in MARK_KINDS if k in kinds and k in MARK_STYLE]
 
 
 # --------------------------------------------------------------------------- shared drawing helpers
@@ -480,6 +497,168 @@ def place_clear_labels(ax, anchors: np.ndarray, texts: list[str], obstacles: np.
                                                    "shrinkB": 1}))
     return annotations
 
+
+
+# --------------------------------------------------------------------------- claims on a figure's runs
+#
+# A figure that shows a number the dissertation states shows the paper's value beside it, read from the claims
+# registry (paper/claims.yaml, ``paper:``), never typed into the figure; and every claim on the figure's runs that
+# fails is marked: a FAILED_CLAIM row in the figure's CSV (who: the claim id, value: our value) and an entry in the
+# figure's list of failed claims (:func:`draw_failed_claims`). A claim is on a figure's runs when every run its
+# metric reads is one of the figure's scenarios (campaign aggregates and other runs excluded). The verdict is
+# computed here from the metrics of the results the figure draws, with the registry's bands.
+
+CLAIMS_TITLE = "failed claims on these runs (paper/claims.yaml): paper, ours, band"
+FAILED_CLAIM_HANDLE = {"marker": "x", "ms": 6, "mew": 1.6, "color": "k", "ls": "none"}
+
+
+@functools.lru_cache(maxsize=4)
+def _registry(path: str) -> dict[str, Any]:
+    from mamp.repro.claims import load_claims
+
+    return {claim.id: claim for claim in load_claims(Path(path))} if Path(path).is_file() else {}
+
+
+def claims_registry() -> dict[str, Any]:
+    """The claims of paper/claims.yaml by id (empty outside a project, where there is no registry)."""
+    return _registry(str(paths.claims_file()))
+
+
+def paper_value(claim_id: str) -> Any:
+    """The paper's value of a registered claim (its ``paper:``); KeyError names a claim that is not registered."""
+    registry = claims_registry()
+    if claim_id not in registry:
+        raise KeyError(f"claim {claim_id!r} is not in {paths.claims_file()}")
+    return registry[claim_id].paper
+
+
+def _short(value: Any) -> str:
+    if isinstance(value, (bool, np.bool_)):
+        return str(bool(value)).lower()
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        return f"{float(value):.3g}"
+    return str(value)
+
+
+def short_unit(unit: str) -> str:
+    """A claim's unit when it is a unit (cm, m/s, deg; "%" of "% of the initial length"), else nothing (a unit that is
+    a sentence stays out of a label)."""
+    if unit and len(unit) <= 6 and " " not in unit:
+        return unit
+    return "%" if unit.startswith("% ") else ""
+
+
+def paper_text(claim_id: str, digits: str = "g") -> str:
+    """``paper 0.032 cm``: the registered paper value of a claim with its unit, for a title or a label."""
+    claim = claims_registry().get(claim_id)
+    if claim is None:
+        return "paper: not registered"
+    value = f"{claim.paper:{digits}}" if isinstance(claim.paper, (int, float)) and not isinstance(claim.paper, bool) \
+        else str(claim.paper)
+    unit = short_unit(claim.unit)
+    return f"paper {value}" + (f" {unit}" if unit else "")
+
+
+def _metric_scenarios(claim) -> set[str]:
+    from mamp.repro.claims import expression_references
+
+    return {scenario for scenario, _ in expression_references(claim.metric)}
+
+
+def claims_on_runs(study: str, scenarios: Sequence[str]) -> list:
+    """The registered claims of ``study`` whose metric reads only runs among ``scenarios`` (in registry order)."""
+    from mamp.repro.claims import CAMPAIGN_PREFIX
+
+    shown = set(scenarios)
+    out = []
+    for claim in claims_registry().values():
+        if claim.study != study or not claim.metric or claim.kind == "not-computational":
+            continue
+        runs = _metric_scenarios(claim)
+        if runs and runs <= shown and not any(r.startswith(CAMPAIGN_PREFIX) for r in runs):
+            out.append(claim)
+    return out
+
+
+def claim_verdicts(study: str, results: Mapping[str, Any]) -> list[tuple[Any, Any, str]]:
+    """(claim, our value, status) of every claim on the runs in ``results`` (scenario -> result), judged from
+    their metrics with the registry's bands (mamp.repro.claims.evaluate)."""
+    from mamp.repro.claims import evaluate
+
+    def lookup(_study: str, scenario: str, key: str) -> Any:
+        metrics = results[scenario].metrics
+        if key not in metrics:
+            raise KeyError(f"{scenario} has no metric {key!r}")
+        return metrics[key]
+
+    verdicts = []
+    for claim in claims_on_runs(study, list(results)):
+        row = evaluate(claim, lookup)
+        verdicts.append((claim, row["reproduced"], row["status"]))
+    return verdicts
+
+
+def failed_claim_marks(study: str, results: Mapping[str, Any],
+                       where: Mapping[str, tuple[float, float, str]] | None = None) -> list[Mark]:
+    """A FAILED_CLAIM mark per failed claim on the runs in ``results``; ``where`` places a claim's mark at the data
+    point that shows the failure (claim id -> x, y, panel), else the mark has no position (it is in the list)."""
+    where = where or {}
+    marks = []
+    for claim, value, status in claim_verdicts(study, results):
+        if status != "failed":
+            continue
+        x, y, panel = where.get(claim.id, (float("nan"), float("nan"), ""))
+        number = float(value) if isinstance(value, (bool, int, float, np.bool_, np.integer, np.floating)) else math.nan
+        band = claim.band.text() if claim.band is not None else ""
+        unit = short_unit(claim.unit)
+        suffix = f" {unit}" if unit and isinstance(claim.paper, (int, float)) else ""
+        label = (f"{claim.id}: paper {_short(claim.paper)}{suffix}, ours {_short(value)}" + (f" {unit}" if unit else "")
+                 + (f", band {band}" if band else ""))
+        marks.append(Mark(FAILED_CLAIM, label, x, y, float("nan"), number, claim.unit, claim.id, panel))
+    return marks
+
+
+def paper_marks(claim_ids: Sequence[str], results: Mapping[str, Any], study: str, panel: str = "") -> list[Mark]:
+    """A PAPER_VALUE row per claim whose paper value the figure shows beside ours (value: the paper's; label: both)."""
+    ours = {claim.id: value for claim, value, _ in claim_verdicts(study, results)}
+    marks = []
+    for claim_id in claim_ids:
+        paper = paper_value(claim_id)
+        number = float(paper) if isinstance(paper, (int, float)) and not isinstance(paper, bool) else math.nan
+        claim = claims_registry()[claim_id]
+        label = f"{claim_id}: {paper_text(claim_id)} beside ours {_short(ours.get(claim_id, 'not judged'))}"
+        marks.append(Mark(PAPER_VALUE, label, value=number, unit=claim.unit, who=claim_id, panel=panel))
+    return marks
+
+
+def draw_claim_points(ax, marks: Sequence[Mark], panel: str = "") -> None:
+    """The list's cross at the data point of each failed claim placed in ``panel`` (drawn on top)."""
+    for m in marks:
+        if m.kind == FAILED_CLAIM and m.panel == panel and np.isfinite(m.x) and np.isfinite(m.y):
+            ax.plot([m.x], [m.y], zorder=8, **{**FAILED_CLAIM_HANDLE, "ms": 9, "mew": 2.0})
+
+
+def draw_failed_claims(fig: Figure, marks: Sequence[Mark], ncol: int | None = None, listed_in: str = "") -> None:
+    """List the failed claims of ``marks`` above the panels (a figure legend, the layout makes room for it).
+
+    With ``listed_in`` (a figure that lists them with their values) only their ids are named, in one entry.
+    """
+    failed = [m for m in marks if m.kind == FAILED_CLAIM]
+    if not failed:
+        return
+    if listed_in:
+        words, lines = [m.who for m in failed], [""]
+        for word in words:
+            lines[-1:] = [lines[-1] + (", " if lines[-1] else "") + word] if len(lines[-1]) + len(word) < 150 \
+                else [lines[-1] + ",", word]
+        fig.legend([Line2D([], [], **FAILED_CLAIM_HANDLE)], ["\n".join(lines)], loc="outside upper center", fontsize=7,
+                   title=f"{len(failed)} failed claims on this run (paper/claims.yaml; their values: {listed_in})",
+                   title_fontsize=7.5, frameon=True, edgecolor="0.6", handletextpad=0.3)
+        return
+    handles = [Line2D([], [], **FAILED_CLAIM_HANDLE) for _ in failed]
+    fig.legend(handles, [m.label for m in failed], loc="outside upper center", fontsize=7, title=CLAIMS_TITLE,
+               title_fontsize=7.5, ncol=ncol or (1 if len(failed) <= 3 else 2), frameon=True, edgecolor="0.6",
+               handletextpad=0.3, columnspacing=1.2)
 
 
 # --------------------------------------------------------------------------- audits (for tests)

@@ -20,19 +20,29 @@ from mamp.repro.style import (
     VIOLATION,
     Mark,
     data_limits,
+    draw_failed_claims,
     draw_marks,
     equal_span_limits,
+    failed_claim_marks,
     failure_circle,
     freeze_layout,
     goal_misses,
     heading_marker,
     mark_legend_handles,
+    merge_close_labels,
     new_figure,
     padded_limits,
     pair_violations,
+    place_clear_labels,
     place_labels,
+    robot_colour,
     with_marks,
 )
+
+STUDY = "uav"
+# the centre of the UAV formation: not a robot, so a colour outside the first robots' (UAV i is robot_colour(i - 1))
+CENTRE_COLOUR = PALETTE[6]
+RESIMULATION = "re-simulation, not Gazebo"    # Figs 3.59, 3.60: the double integrator, not the Gazebo run
 
 SCENARIOS = ("matlab_1", "matlab_2", "gazebo_1", "gazebo_2")
 # centroid errors below 1e-11 m are integration rounding (rtol 1e-11 on metre-sized states): drawn at this floor
@@ -58,7 +68,7 @@ def _xy_panel(ax, result: SimulationResult) -> pd.DataFrame:
     frames = [pd.DataFrame({"agent": "target", "t_s": t, "x_m": target[:, 0], "y_m": target[:, 1]})]
     failed = {int(u) - 1: k for k, u in enumerate(result.arrays["failure_uavs"])}
     for i in range(pos.shape[1]):
-        colour = PALETTE[(i + 1) % len(PALETTE)]
+        colour = robot_colour(i)
         ax.plot(pos[:, i, 0], pos[:, i, 1], color=colour, lw=1.1, label=f"UAV {i + 1}")
         ax.plot(*pos[0, i, :2], "s", color=colour, ms=5, mfc="none")
         if i not in failed:
@@ -83,11 +93,12 @@ def _centroid_panel(ax, result: SimulationResult) -> pd.DataFrame:
     keep = t >= takeoff
     ax.plot(target[:, 0], target[:, 1], color="k", lw=2.2, label="target (WMR), whole run")
     _target_start(ax, result)
-    ax.plot(c[keep, 0], c[keep, 1], color=PALETTE[1], lw=1.1, ls="--", label=f"centre of the UAVs, from t = {takeoff:g} s")
+    ax.plot(c[keep, 0], c[keep, 1], color=CENTRE_COLOUR, lw=1.3, ls="--",
+            label=f"centre of the UAVs, from t = {takeoff:g} s")
     first = int(np.argmax(keep))
     ax.plot(*target[first, :2], "D", color="k", mfc="white", ms=6, zorder=6,
             label=f"target at t = {takeoff:g} s (take-off ends, tracking starts)")
-    ax.plot(*c[first, :2], "D", color=PALETTE[1], mfc="white", ms=6, zorder=6, label=f"centre at t = {takeoff:g} s")
+    ax.plot(*c[first, :2], "D", color=CENTRE_COLOUR, mfc="white", ms=6, zorder=6, label=f"centre at t = {takeoff:g} s")
     for k, t_f in enumerate(result.arrays["failure_times"]):
         at = int(np.argmin(np.abs(t - t_f)))
         failure_circle(ax, *c[at, :2], f"failure, back within {result.metrics['reconvergence_tolerance_m'] * 100:g} cm "
@@ -105,14 +116,18 @@ def xy_figure(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
     return fig, _xy_panel(ax, result)
 
 
-def two_panel_figure(result: SimulationResult) -> tuple[Figure, pd.DataFrame]:
-    fig, (ax_a, ax_b) = new_figure(ncols=2, figsize=(12.0, 4.8))
+def two_panel_figure(result: SimulationResult, scenario: str) -> tuple[Figure, pd.DataFrame]:
+    """Figs 3.59 / 3.60 (Gazebo in the dissertation): our double-integrator re-simulation, said in both panels."""
+    fig, (ax_a, ax_b) = new_figure(ncols=2, figsize=(11.0, 5.8))
     paths = _xy_panel(ax_a, result)
     centre = _centroid_panel(ax_b, result)
-    ax_a.set_title("(a) target and UAV trajectories", fontsize=9)
-    ax_b.set_title("(b) target and centre of the UAV formation", fontsize=9)
+    ax_a.set_title(f"(a) target and UAV trajectories\n{RESIMULATION}", fontsize=9)
+    ax_b.set_title(f"(b) target and centre of the UAV formation\n{RESIMULATION}", fontsize=9)
+    _figure_legend(fig, [], ncol=4)      # under the panels: (b)'s legend sat on the centre's path
+    marks = failed_claim_marks(STUDY, {scenario: result})
+    draw_failed_claims(fig, marks)
     paths["panel"], centre["panel"] = "a", "b"
-    return fig, pd.concat([paths, centre], ignore_index=True)
+    return fig, with_marks(pd.concat([paths, centre], ignore_index=True), marks)
 
 
 def fig_3_56(results) -> tuple[Figure, pd.DataFrame]:
@@ -124,11 +139,11 @@ def fig_3_57(results) -> tuple[Figure, pd.DataFrame]:
 
 
 def fig_3_59(results) -> tuple[Figure, pd.DataFrame]:
-    return two_panel_figure(results["gazebo_1"])
+    return two_panel_figure(results["gazebo_1"], "gazebo_1")
 
 
 def fig_3_60(results) -> tuple[Figure, pd.DataFrame]:
-    return two_panel_figure(results["gazebo_2"])
+    return two_panel_figure(results["gazebo_2"], "gazebo_2")
 
 
 def fig_3_lyapunov(results) -> tuple[Figure, pd.DataFrame]:
@@ -211,6 +226,11 @@ def fig_3_failure_sweep(results) -> tuple[Figure, pd.DataFrame]:
 EXPERIMENT = "Simulated counterpart of an experiment, not the experiment"
 
 
+def _counterpart(number: str) -> str:
+    """What the figure is, in its image: Fig. 3.58 and 3.61-3.63 are Crazyflie experiments in the dissertation."""
+    return f"simulated counterpart of Fig. {number} (an experiment)"
+
+
 def _lifted_target(result: SimulationResult) -> np.ndarray:
     """The target raised to the flight altitude (what e_i is measured from, errata), (T, 3)."""
     target = np.array(result.arrays["target_pos"], float)
@@ -277,18 +297,18 @@ def fig_3_58_sim(results) -> tuple[Figure, pd.DataFrame]:
     r = results["exp_one_uav"]
     a, m = r.arrays, r.metrics
     t, uav, target = a["t"], a["pos"][:, 0, :], a["target_pos"]
-    fig, (ax_p, ax_d) = new_figure(ncols=2, figsize=(11.5, 4.2))
-    colour = PALETTE[1]
+    fig, (ax_p, ax_d) = new_figure(ncols=2, figsize=(11.5, 4.6))
+    colour = robot_colour(0)      # UAV 1, as in every figure
     ax_p.plot(t, target[:, 0], color="k", lw=1.8, label="target x")
     ax_p.plot(t, target[:, 1], color="k", lw=1.8, ls="--", label="target y")
-    ax_p.plot(t, uav[:, 0], color=colour, lw=1.2, label="UAV x")
-    ax_p.plot(t, uav[:, 1], color=colour, lw=1.2, ls="--", label="UAV y")
-    ax_p.plot(t, uav[:, 2], color=PALETTE[2], lw=1.2, ls="-.", label="UAV altitude z")
+    ax_p.plot(t, uav[:, 0], color=colour, lw=1.2, label="UAV 1 x")
+    ax_p.plot(t, uav[:, 1], color=colour, lw=1.2, ls="--", label="UAV 1 y")
+    ax_p.plot(t, uav[:, 2], color=colour, lw=1.2, ls="-.", label="UAV 1 altitude z")
     horizontal = np.linalg.norm(uav[:, :2] - target[:, :2], axis=1)
     distance = np.linalg.norm(uav - target, axis=1)
     h = _altitude(r)
-    ax_d.plot(t, distance, color=PALETTE[0], lw=1.4, label="distance UAV - target (3-D)")
-    ax_d.plot(t, horizontal, color=PALETTE[3], lw=1.2, ls="--", label="horizontal distance (x-y)")
+    ax_d.plot(t, distance, color=colour, lw=1.4, label="distance UAV 1 - target (3-D)")
+    ax_d.plot(t, horizontal, color=colour, lw=1.2, ls="--", label="horizontal distance (x-y)")
     ax_d.axhline(h, color="0.4", ls=":", lw=1.1, label=f"flight altitude {h:g} m above the target (the distance kept)")
     for ax in (ax_p, ax_d):
         ax.axvline(m["takeoff_s"], color="0.6", lw=0.9, ls="-.", label=f"take-off ends ({m['takeoff_s']:g} s)")
@@ -298,24 +318,26 @@ def fig_3_58_sim(results) -> tuple[Figure, pd.DataFrame]:
     ax_d.set_ylabel("distance [m]")
     ax_p.set_ylim(*data_limits(target[:, :2], uav, margin=MARGIN))
     ax_d.set_ylim(*data_limits(distance, horizontal, [0.0, h], margin=MARGIN))
-    ax_p.set_title("(a) target and UAV positions", fontsize=9)
-    ax_d.set_title("(b) how far the UAV is from the target", fontsize=9)
+    ax_p.set_title(f"(a) target and UAV positions\n{_counterpart('3.58')}", fontsize=9)
+    ax_d.set_title(f"(b) how far the UAV is from the target\n{_counterpart('3.58')}", fontsize=9)
     marks = experiment_marks(r, panel="b")
     for mark in marks:            # in (b) a miss is drawn at the end time and the final horizontal distance
         if mark.kind == NOT_REACHED:
             ax_d.plot([float(t[-1])], [mark.value], zorder=6, **MARK_STYLE[NOT_REACHED])
+    below = {"fontsize": 7, "loc": "upper center", "bbox_to_anchor": (0.5, -0.13), "ncol": 2}   # off the curves
     if marks:
-        ax_d.legend(handles=[*ax_d.get_legend_handles_labels()[0], *_mark_handles(r, marks)],
-                    fontsize=7, loc="upper right")
+        ax_d.legend(handles=[*ax_d.get_legend_handles_labels()[0], *_mark_handles(r, marks)], **below)
     else:
-        ax_d.legend(fontsize=7, loc="upper right")
+        ax_d.legend(**below)
     ax_p.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     data = pd.concat([pd.DataFrame({"panel": "a", "t_s": t, "target_x_m": target[:, 0], "target_y_m": target[:, 1],
                                     "uav_x_m": uav[:, 0], "uav_y_m": uav[:, 1], "uav_z_m": uav[:, 2]}),
                       pd.DataFrame({"panel": "b", "t_s": t, "distance_m": distance, "horizontal_distance_m": horizontal})],
                      ignore_index=True)
     marks = [Mark(x.kind, x.label, float(t[-1]), x.value, x.t_s, x.value, x.unit, x.who, x.panel) for x in marks]
-    return fig, with_marks(data, marks)
+    claims = failed_claim_marks(STUDY, {"exp_one_uav": r})
+    draw_failed_claims(fig, claims)
+    return fig, with_marks(data, marks + claims)
 
 
 def _figure_legend(fig: Figure, extra: list, ncol: int = 3) -> None:
@@ -373,32 +395,57 @@ def _place_pending(fig: Figure) -> None:
             place_labels(ax, [p for p, _ in pending], [text for _, text in pending], fontsize=7)
 
 
+LABEL_MERGE_PT = 14.0   # start/end labels whose points are closer than this (points) become one label
+
+
+def _place_clear(fig: Figure, ax, result: SimulationResult) -> None:
+    """Fig. 3.61's start/end (and mark) labels: merged where their points coincide, then placed clear of every
+    drawn path (place_clear_labels), after the layout is frozen so that the placement holds when saved."""
+    freeze_layout(fig)
+    pending = getattr(ax, "_pending_labels", [])
+    ax._pending_labels = []
+    if not pending:
+        return
+    anchors = np.array([p for p, _ in pending], float)
+    points = ax.transData.transform(anchors) * 72.0 / fig.dpi
+    merged = merge_close_labels(points, [text for _, text in pending], LABEL_MERGE_PT)
+    a = result.arrays
+    drawn = [a["target_pos"][:, :2]] + [a["pos"][:, i, :2] for i in range(a["pos"].shape[1])]
+    obstacles = np.vstack([np.vstack([line, (line[1:] + line[:-1]) / 2]) for line in drawn] + [anchors])
+    place_clear_labels(ax, anchors[[k for k, _ in merged]], [text for _, text in merged], obstacles, fontsize=7)
+
+
 def fig_3_61_sim(results) -> tuple[Figure, pd.DataFrame]:
-    """Fig. 3.61 (one UAV, 20 s) simulated: the x-y paths with the start and end points labelled."""
+    """Fig. 3.61 (one UAV, 20 s) simulated: the x-y paths with the start and end points labelled, clear of the paths."""
     r = results["exp_one_uav"]
-    fig, ax = new_figure(figsize=(8.2, 5.0))
+    fig, ax = new_figure(figsize=(8.6, 5.6))
     data, marks = _paths_panel(ax, r, "", labels=True)
+    ax.set_title(f"{_counterpart('3.61')}: one UAV, {r.metrics['duration_s']:g} s", fontsize=9)
     miss = [mk for mk in experiment_marks(r) if mk.kind == NOT_REACHED]
     pending = ax._pending_labels + draw_marks(ax, miss)
     if miss:
         handles = ax.get_legend_handles_labels()[0] + _mark_handles(r, miss)
         ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax._pending_labels = pending
-    _place_pending(fig)
-    return fig, with_marks(data, marks + miss)
+    claims = failed_claim_marks(STUDY, {"exp_one_uav": r})
+    draw_failed_claims(fig, claims)
+    _place_clear(fig, ax, r)
+    return fig, with_marks(data, marks + miss + claims)
 
 
 def fig_3_62_sim(results) -> tuple[Figure, pd.DataFrame]:
     """Fig. 3.62 (three UAVs, 30 s) simulated: (a) target and UAV paths, (b) target and centre."""
     r = results["exp_1"]
-    fig, (ax_a, ax_b) = new_figure(ncols=2, figsize=(10.5, 6.0))
+    fig, (ax_a, ax_b) = new_figure(ncols=2, figsize=(10.5, 7.0))
     paths, marks_a = _paths_panel(ax_a, r, "a", legend=False)
     centre, marks_b = _centre_panel(ax_b, r, "b")
-    ax_a.set_title("(a) target and UAV trajectories", fontsize=9)
-    ax_b.set_title("(b) target and centre of the UAVs", fontsize=9)
+    ax_a.set_title(f"(a) target and UAV trajectories\n{_counterpart('3.62')}", fontsize=9)
+    ax_b.set_title(f"(b) target and centre of the UAVs\n{_counterpart('3.62')}", fontsize=9)
     _figure_legend(fig, _mark_handles(r, marks_a + marks_b))
+    claims = failed_claim_marks(STUDY, {"exp_1": r})
+    draw_failed_claims(fig, claims)
     _place_pending(fig)
-    return fig, with_marks(pd.concat([paths, centre], ignore_index=True), marks_a + marks_b)
+    return fig, with_marks(pd.concat([paths, centre], ignore_index=True), marks_a + marks_b + claims)
 
 
 def _failure_arrow(ax, x: float, y: float) -> None:
@@ -419,7 +466,7 @@ def fig_3_63_sim(results) -> tuple[Figure, pd.DataFrame]:
         _failure_arrow(ax_a, *a["failure_positions"][k, :2])
         _failure_arrow(ax_b, *a["centroid"][int(np.argmin(np.abs(t - t_f))), :2])
     keep = t >= m["takeoff_s"]
-    ax_c.plot(t[keep], err[keep], color=PALETTE[1], lw=1.3, label="centre of the flying UAVs to the target")
+    ax_c.plot(t[keep], err[keep], color=CENTRE_COLOUR, lw=1.3, label="centre of the flying UAVs to the target")
     tol = m["reconvergence_tolerance_m"]
     ax_c.axhline(tol, color="0.4", ls=":", lw=1.1, label=f"reconvergence tolerance {100 * tol:g} cm")
     for k, t_f in enumerate(a["failure_times"]):
@@ -434,10 +481,12 @@ def fig_3_63_sim(results) -> tuple[Figure, pd.DataFrame]:
     ax_c.set_xlabel("time t [s]")
     ax_c.set_ylabel("distance centre - target [m] (log)")
 
-    ax_a.set_title("(a) target and UAV trajectories", fontsize=9)
-    ax_b.set_title("(b) target and centre of the flying UAVs", fontsize=9)
-    ax_c.set_title("(c) distance of the centre from the target (added)", fontsize=9)
+    ax_a.set_title(f"(a) target and UAV trajectories\n{_counterpart('3.63')}", fontsize=9)
+    ax_b.set_title(f"(b) target and centre of the flying UAVs\n{_counterpart('3.63')}", fontsize=9)
+    ax_c.set_title(f"(c) distance of the centre from the target (added)\n{_counterpart('3.63')}", fontsize=9)
     _figure_legend(fig, _mark_handles(r, marks_a + marks_b), ncol=4)
+    claims = failed_claim_marks(STUDY, {"exp_2": r})
+    draw_failed_claims(fig, claims)
     _place_pending(fig)
     distance = pd.DataFrame({"panel": "c", "t_s": t[keep], "centroid_error_m": err[keep]})
-    return fig, with_marks(pd.concat([paths, centre, distance], ignore_index=True), marks_a + marks_b)
+    return fig, with_marks(pd.concat([paths, centre, distance], ignore_index=True), marks_a + marks_b + claims)
