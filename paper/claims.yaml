@@ -8248,17 +8248,20 @@
   study: nmpc_lbf
   where: Sec. 3.5.2, Eq. 3.105 (scenario 1)
   statement: 'Each applied input satisfies the CBC of Eq. 3.105 with the barrier learned at that step: grad h_hat . f + beta
-    h_hat >= 0 at the measured pose.'
+    h_hat >= 0 at the measured pose and along the plant until the next sample.'
   paper: CBC holds
   unit: smallest CBC value along the applied inputs (m/s)
   note: 'Evaluated with the network the NLP used at that step (NumPy forward and gradient of the same weights).'
   kind: qualitative
-  metric: sc1:cbc_learned_min
+  metric: sc1:cbc_learned_between_samples_min
   band: {min: -1.0e-06}
-  band_reason: 'The CBC is a constraint of the NLP at k = 0, where X(0) is the measured pose; a solved step keeps it to IPOPT''s
-    constraint tolerance (1e-8 scale), so -1e-6 is the tolerance. A step whose solve fails applies the previous plan''s input,
-    which need not satisfy the new network''s CBC: such a step fails the predicate.'
+  band_reason: 'Since issue 27 judged along the plant between samples, not at the NLP''s own k = 0 row: grad h_hat . f
+    + beta h_hat with the step''s network at t_k + j Ts / S (j = 0..S-1, S = substeps), the input held. At j = 0 it is
+    the NLP row (alternative at_samples), which a solved step keeps to IPOPT''s tolerance (1e-8 scale), so -1e-6 is the
+    tolerance; between samples the held input is not re-checked, and the text says the CBC holds. Band unchanged,
+    written before any between-samples value of this run.'
   alternatives:
+    at_samples: sc1:cbc_learned_min
     sc1_script_label: sc1_script_label:cbc_learned_min
 
 - id: nmpc_lbf.sc2.reached
@@ -8305,22 +8308,29 @@
 - id: nmpc_lbf.sc2.cbc_learned
   study: nmpc_lbf
   where: Sec. 3.5.2, Eq. 3.105 (scenario 2)
-  statement: 'Each applied input of every robot satisfies its CBC with its own learned barrier at that step.'
+  statement: 'Each applied input of every robot satisfies its CBC with its own learned barrier at that step, at its pose
+    and along the plant until the next sample.'
   paper: CBC holds
   unit: smallest CBC value over the robots' applied inputs (m/s)
   note: 'Each robot''s own network and NLP.'
   kind: qualitative
-  metric: sc2:cbc_learned_min
+  metric: sc2:cbc_learned_between_samples_min
   band: {min: -1.0e-06}
-  band_reason: 'As in scenario 1: a constraint at k = 0, kept to IPOPT''s tolerance by every solved step; a fallback step can
-    violate it.'
+  band_reason: 'Since issue 27 judged along the plant between samples, not at the NLP''s own k = 0 row: grad h_hat . f
+    + beta h_hat with the step''s network at t_k + j Ts / S (j = 0..S-1, S = substeps), the input held. At j = 0 it is
+    the NLP row (alternative at_samples), which a solved step keeps to IPOPT''s tolerance (1e-8 scale), so -1e-6 is the
+    tolerance; between samples the held input is not re-checked, and the text says the CBC holds. Band unchanged,
+    written before any between-samples value of this run.'
+  alternatives:
+    at_samples: sc2:cbc_learned_min
   known_failure:
     cause: undecided
     settle: 'The replay on sc2 (author_sc2, not run): the script applies a failed solve''s iterate, not the previous plan, so
       the failure is the method''s if the script''s applied inputs violate its CBC at its failed steps too, ours (the
       fallback, choice solver) if they hold. The sc1 replay has no failed solve (author_sc1:failures), so it cannot
       witness it.'
-    reason: 'Four of the 1173 solves stop at the 100-iteration cap (Maximum_Iterations_Exceeded) and the engine applies
+    reason: '(Written for the k = 0 row, alternative at_samples; the
+      primary now includes that point, so its value is at most the k = 0 one.) Four of the 1173 solves stop at the 100-iteration cap (Maximum_Iterations_Exceeded) and the engine applies
       the previous plan''s next input, which was planned for the previous network; the new network''s CBC at the new pose
       need not hold for it (the worst, -5.98, on robot 1 at step 179). On every solved step the CBC holds to -1e-8
       (metric cbc_learned_min_solved). Expected: negative, bounded by the network''s gradient times the speed (|grad

@@ -12,11 +12,11 @@ from mamp.nmpc.learned import LearnedBarrierCbc, glorot_weights, label_field, ml
 from mamp.nmpc.ocp import build
 from mamp.nmpc_lbf.controller import ControllerSettings, LbfController, controller_settings, ocp_spec
 from mamp.nmpc_lbf.settings import lbf_from_params
-from mamp.nmpc_lbf.simulation import clearances, simulate_lbf
+from mamp.nmpc_lbf.simulation import clearances, learned_cbc_between_samples, simulate_lbf
 from mamp.repro.config import load_config
 from mamp.repro.errors import ParameterError
 from mamp.robots.lidar import scan
-from mamp.robots.unicycle import offset_rhs
+from mamp.robots.unicycle import offset_rhs, offset_stepper
 
 SCENARIOS = load_config()["nmpc_lbf"]["scenarios"]
 
@@ -324,3 +324,23 @@ def test_the_nlp_is_built_once_per_run_not_per_step(monkeypatch):
     result = simulate_lbf(quick("sc2", max_duration_s=0.25))
     assert result.metrics["steps"] == 4 * 5
     assert len(builds) == 2
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_the_learned_cbc_between_samples_starts_at_the_nlps_row_and_follows_the_plant(seed):
+    """With one piece (S = 1) it is the k = 0 row, grad h_hat . f + beta h_hat at X(0); with S pieces it is the
+    smallest value at the plant's poses under the held input, each recomputed here by hand."""
+    s = quick()
+    weights = glorot_weights(s.layout, seed)
+    pose, u = np.array([0.3, -0.2, 0.7]), np.array([0.15, 0.8])
+    stepper = offset_stepper(s.offset_m, s.plant)
+    h0, g0 = mlp_numpy(s.layout, weights, pose[None, :2])
+    row = float(g0[0] @ offset_rhs(pose, u, s.offset_m)[:2] + s.beta * h0[0])
+    assert learned_cbc_between_samples(dataclasses.replace(s, substeps=1), weights, pose, u, stepper) == \
+        pytest.approx(row, abs=1e-12)
+    values, x = [row], pose[None].copy()
+    for _ in range(s.substeps - 1):
+        x = stepper(x, u[None], s.ts_s / s.substeps)
+        h, g = mlp_numpy(s.layout, weights, x[:, :2])
+        values.append(float(g[0] @ offset_rhs(x[0], u, s.offset_m)[:2] + s.beta * h[0]))
+    assert learned_cbc_between_samples(s, weights, pose, u, stepper) == pytest.approx(min(values), abs=1e-12)

@@ -93,6 +93,7 @@ class BarrierCheck:
     rmse_h: float
     grad_error_median: float
     cbc_applied: float                 # grad h_hat . f + beta h_hat at X(0) with the applied input
+    cbc_between: float = float("nan")  # ... its smallest value along the plant over [t_k, t_k+1), the input held
     points: int = 0                    # predicted points k >= 1 checked
     cond_107: int = 0                  # ... where (3.107) holds
     cond_107_not_112: int = 0          # ... where (3.107) holds and (3.112) does not
@@ -101,9 +102,24 @@ class BarrierCheck:
     ratio_107_median: float = float("nan")   # ||e_grad|| ||f|| / sigma_h over the points, median
 
 
+def learned_cbc_between_samples(s: LbfSettings, weights: np.ndarray, pose: np.ndarray, u: np.ndarray,
+                                stepper) -> float:
+    """The learned CBC (Eq. 3.105) of one step along the plant between samples: ``grad h_hat . f + beta h_hat`` at
+    t_k + j Ts / S, j = 0..S-1 (S = ``s.substeps``), the step's network and input held (the NLP imposes it at j = 0
+    only)."""
+    poses, x = [pose], pose[None].copy()
+    for _ in range(1, s.substeps):
+        x = stepper(x, u[None], s.ts_s / s.substeps)
+        poses.append(x[0])
+    poses = np.stack(poses)
+    h, g = mlp_numpy(s.layout, weights, poses[:, :2])
+    f = offset_rhs(poses, np.broadcast_to(u, (len(poses), 2)), s.offset_m)[:, :2]
+    return float(np.min(np.sum(g * f, axis=1) + s.beta * h))
+
+
 def check_barrier(s: LbfSettings, weights: np.ndarray, pose: np.ndarray, centres: np.ndarray, radii: np.ndarray,
                   plan_states: np.ndarray, plan_inputs: np.ndarray, u: np.ndarray,
-                  rng: np.random.Generator) -> BarrierCheck:
+                  rng: np.random.Generator, stepper=None) -> BarrierCheck:
     """The learned barrier of one step against the noise-free label field of the same scan origin."""
     layout, delta, d_max = s.layout, s.delta_m, s.lidar_range_m
 
@@ -121,6 +137,8 @@ def check_barrier(s: LbfSettings, weights: np.ndarray, pose: np.ndarray, centres
     f0 = offset_rhs(pose, u, s.offset_m)[:2]
     check = BarrierCheck(sigma, float(np.sqrt(np.mean(e_h ** 2))), float(np.median(np.linalg.norm(e_g, axis=1))),
                          float(g0[0] @ f0 + s.beta * h0[0]))
+    if stepper is not None:
+        check.cbc_between = learned_cbc_between_samples(s, weights, pose, u, stepper)
     steps = s.horizon if s.cbc_steps is None else min(s.cbc_steps, s.horizon)
     if steps < 2:
         return check
@@ -193,7 +211,7 @@ def run_learned(s: LbfSettings) -> tuple[RunLog, dict]:
     states, inputs = [x.copy()], []
     active, success, fallback = _empty(K, m, False, bool), _empty(K, m, True, bool), _empty(K, m, False, bool)
     iterations, sense, train, solve = _empty(K, m), _empty(K, m), _empty(K, m), _empty(K, m)
-    loss, n_samples, sigma, rmse, grad_err, cbc_applied = (_empty(K, m) for _ in range(6))
+    loss, n_samples, sigma, rmse, grad_err, cbc_applied, cbc_between = (_empty(K, m) for _ in range(7))
     ranges = np.full((K, m, s.lidar_rays), np.nan)
     plans = np.full((K, m, s.horizon + 1, 3), np.nan)
     n_w = s.layout.n_weights
@@ -220,9 +238,10 @@ def run_learned(s: LbfSettings) -> tuple[RunLog, dict]:
             loss[k, i], n_samples[k, i] = rec.loss, rec.n_samples
             ranges[k, i], plans[k, i] = scan.ranges, rec.plan_states
             chk = check_barrier(s, rec.weights, x[i], centres, radii, rec.plan_states, rec.plan_inputs, rec.u,
-                                heldout[i])
+                                heldout[i], step)
             sigma[k, i], rmse[k, i], grad_err[k, i], cbc_applied[k, i] = (chk.sigma_h, chk.rmse_h,
                                                                           chk.grad_error_median, chk.cbc_applied)
+            cbc_between[k, i] = chk.cbc_between
             ratio_107[k, i] = chk.ratio_107_median
             for key in totals:
                 totals[key] += getattr(chk, key)
@@ -239,7 +258,8 @@ def run_learned(s: LbfSettings) -> tuple[RunLog, dict]:
                  np.stack(inputs) if n else np.zeros((0, m, 2)), active[:n], reached_at, success[:n], fallback[:n],
                  iterations[:n], sense[:n], train[:n], solve[:n])
     extra = {"loss": loss[:n], "n_samples": n_samples[:n], "sigma_h": sigma[:n], "rmse_h": rmse[:n],
-             "grad_error": grad_err[:n], "cbc_applied": cbc_applied[:n], "ranges": ranges[:n], "plans": plans[:n],
+             "grad_error": grad_err[:n], "cbc_applied": cbc_applied[:n], "cbc_between": cbc_between[:n],
+             "ranges": ranges[:n], "plans": plans[:n],
              "ratio_107": ratio_107[:n], "snapshot_steps": np.array([k for k in snap_steps if k < max(n, 1)]),
              "initial_train_time_s": np.array([r.initial_train_time_s for r in robots])}
     extra["snapshots"] = snapshots[:len(extra["snapshot_steps"])]
@@ -404,6 +424,9 @@ def simulate_lbf(s: LbfSettings) -> SimulationResult:
         "cbc_learned_min": _stat(np.min, cbc),
         "cbc_learned_min_solved": _stat(np.min, cbc[ok]),
         "cbc_learned_violations": int(np.sum(cbc < -CBC_TOLERANCE)),
+        # between samples (issue 27): the plant under the held input, not the NLP's own k = 0 row
+        "cbc_learned_between_samples_min": _stat(np.min, ex["cbc_between"][act]),
+        "cbc_learned_between_samples_min_solved": _stat(np.min, ex["cbc_between"][act][ok]),
         "sigma_h_median_m": _stat(np.median, ex["sigma_h"][act]), "sigma_h_max_m": _stat(np.max, ex["sigma_h"][act]),
         "rmse_h_median_m": _stat(np.median, ex["rmse_h"][act]),
         "grad_error_median": _stat(np.median, ex["grad_error"][act]),
