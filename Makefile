@@ -18,7 +18,7 @@ reproduce: $(STAMP)
 # (pytest-xdist, one worker per file; the claim tests find the results up to date). Between the two, where
 # the pipeline's wall time went (tools/pipeline_time.py), for the log of CI.
 # `make test` builds tier quick (workflow/config/config.yaml: tiers): every study but Secs. 3.3-3.5, every
-# campaign, claims and report, about 45-55 min on a fresh clone of 2 cores since session 10 (the aim is 20: issue 28); the claims of the studies it leaves
+# campaign, claims and report, about 30 min on a quiet 2-core machine since session 10 (pipeline 1,039 s alone; the aim is 20: issue 28); the claims of the studies it leaves
 # out are not-in-tier and the tests of their saved results are skipped, with the reason shown.
 # `make test-all` builds every study (tier all, as `make reproduce`) and runs every test. CI runs `make test` only:
 # `make test-all` takes about 95 min here since session 10, past CI's 90-min limit (issue 28; .ci/run says why).

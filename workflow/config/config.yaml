@@ -1249,7 +1249,7 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
 # and the report), never reproduced or failed. `make test-all` and `make reproduce` build tier all.
 tier: all
 tiers:
-  quick:                         # make test: the aim is 20 min on a fresh 2-core clone (55 min since session 10: issue 28). Leaves out Secs.
+  quick:                         # make test: the aim is 20 min on a fresh 2-core clone (about 30 min alone since session 10: issue 28). Leaves out Secs.
                                  # 3.3-3.5 (nmpc_pose, nmpc_cbf, nmpc_lbf): about 2,000 job-seconds of NMPC runs,
                                  # most of them timed and so run with the machine to themselves (measured on the
                                  # clean clone of 2d91cce: 1,700 s with one job running); their campaigns stay
