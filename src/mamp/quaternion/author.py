@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from mamp.repro.author import ComparisonRow, ReplayPairing, ScriptDefect
+from mamp.repro.author import FEEDBACK_LAW_ROWS, ComparisonRow, ReplayPairing, ScriptDefect
 from mamp.repro.errors import ConfigError, ParameterError, require_positive
 from mamp.repro.results import SimulationResult
 
@@ -233,7 +233,5 @@ COMPARISON_ROWS: tuple[ComparisonRow, ...] = (
                   replay="collisions", ours="collisions"),
     ComparisonRow("converged", "fraction of the starts that reach the origin",
                   replay="converged_fraction", ours="converged_fraction"),
-    ComparisonRow("cost", "", absent="not defined: a feedback law, no optimization"),
-    ComparisonRow("failed solves", "", absent="no solver: a closed-form law"),
-    ComparisonRow("CPU ratio", "", absent="not recorded: neither run measures its CPU time"),
+    *FEEDBACK_LAW_ROWS,
 )

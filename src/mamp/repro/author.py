@@ -99,6 +99,14 @@ class ComparisonRow:
     absent: str = ""
 
 
+
+#: The rows a replayed feedback law (no optimization, no solver, no CPU timing) has no number for, with why.
+FEEDBACK_LAW_ROWS: tuple[ComparisonRow, ...] = (
+    ComparisonRow("cost", "", absent="not defined: a feedback law, no optimization"),
+    ComparisonRow("failed solves", "", absent="no solver: a closed-form law"),
+    ComparisonRow("CPU ratio", "", absent="not recorded: neither run measures its CPU time"),
+)
+
 def _shown(value: Any) -> str:
     if isinstance(value, bool):
         return str(value).lower()

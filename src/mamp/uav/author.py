@@ -38,7 +38,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from mamp.repro.author import ComparisonRow, ReplayPairing, ScriptDefect
+from mamp.repro.author import FEEDBACK_LAW_ROWS, ComparisonRow, ReplayPairing, ScriptDefect
 from mamp.repro.errors import ConfigError, ParameterError, require_positive, require_positive_fields
 from mamp.repro.results import SimulationResult
 from mamp.robots.unicycle import step_exact
@@ -349,7 +349,5 @@ COMPARISON_ROWS: tuple[ComparisonRow, ...] = (
                   replay="centroid_lag_final_m", ours="centroid_error_xy_final_m"),
     ComparisonRow("closest pair", "smallest distance between two UAVs, at the samples [m]",
                   replay="min_pair_distance_m", ours="min_distance_m"),
-    ComparisonRow("cost", "", absent="not defined: a feedback law, no optimization"),
-    ComparisonRow("failed solves", "", absent="no solver: a closed-form law"),
-    ComparisonRow("CPU ratio", "", absent="not recorded: neither run measures its CPU time"),
+    *FEEDBACK_LAW_ROWS,
 )
