@@ -79,6 +79,18 @@ def test_params_json_is_validated_too(tmp_path, capsys):
     assert "gain: '5e-1' is not of type 'number'" in capsys.readouterr().err
 
 
+def test_params_json_reads_a_file_and_refuses_what_is_neither_json_nor_a_file(tmp_path, capsys):
+    params = scenario_params(load_config(), "consensus", "regulation_fast")
+    source = tmp_path / "params.json"
+    source.write_text(json.dumps({**params, "gain": "5e-1"}))
+    assert main(["run", "consensus", "regulation_fast", "--params-json", str(source), "--outdir", str(tmp_path)]) == 2
+    assert "gain: '5e-1' is not of type 'number'" in capsys.readouterr().err
+    missing = str(tmp_path / "no_such.json")
+    assert main(["run", "consensus", "regulation_fast", "--params-json", missing, "--outdir", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "--params-json is neither a JSON object nor a file holding one" in err and "Traceback" not in err
+
+
 @pytest.fixture(scope="module")
 def whatif(tmp_path_factory):
     """A results root with one changed run: regulation_fast at K = 5e-1 for 15 s."""

@@ -77,6 +77,17 @@ def personality_settings(name: str, config_path: Path | None) -> dict[str, str]:
     return settings
 
 
+def parse_params_json(text: str) -> object:
+    """``--params-json``: a JSON object, or the path of a file that holds one (MampError naming which failed)."""
+    source = Path(text)
+    if not text.lstrip().startswith("{") and source.is_file():
+        text = source.read_text()
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as error:
+        raise MampError(f"--params-json is neither a JSON object nor a file holding one: {error}") from None
+
+
 def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], config_path: Path | None,
                  outdir: Path | None, params_json: str | None = None, progress_interval_s: float = 10.0,
                  personality: str | None = None, perturb_initial: float = 0.0
@@ -99,7 +110,7 @@ def run_scenario(study_id: str, scenario: str, overrides: dict[str, object], con
     from mamp.repro.sensitivity import PersonalityError, numeric_environment, perturb_initial_state, personality_problems
 
     if params_json is not None:
-        base = json.loads(params_json)
+        base = parse_params_json(params_json)
         if not isinstance(base, dict):
             raise MampError("--params-json must be a JSON object")
     else:
@@ -503,7 +514,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--outdir", type=Path,
                    help="results root: writes <outdir>/<study>/<scenario>/ (default results/), which "
                         "'figure', 'table' and 'claims' read with --results <outdir>")
-    p.add_argument("--params-json", help="the scenario's parameters as JSON instead of the config file")
+    p.add_argument("--params-json", help="the scenario's parameters as a JSON object, or a file holding one, instead of the config file")
     p.add_argument("--progress-interval", type=float, default=10.0, metavar="SECONDS",
                    help="a long simulation reports its progress (steps done, time left) on stderr at most this "
                         "often (default 10; 0: every step)")
