@@ -17,8 +17,7 @@ rule campaign_batch:
     message:
         "Campaign {wildcards.campaign} ({wildcards.size}): {wildcards.variant}, batch {wildcards.index}"
     input:
-        lambda wc: study_sources(CAMPAIGNS[wc.campaign].study),
-        lambda wc: f"src/mamp/{CAMPAIGNS[wc.campaign].study}/campaign.py",
+        lambda wc: study_sources(CAMPAIGNS[wc.campaign].study, campaign=True),
         "src/mamp/repro/campaign.py",
         "src/mamp/repro/obstacle_fields.py",
     output:

@@ -12,6 +12,7 @@ from snakemake.settings.types import DeploymentMethod
 from mamp.repro.campaign import batch_spec, campaign_from_config, campaign_threads, check_campaign
 from mamp.repro.claims import load_claims, machine_dependent_scenarios
 from mamp.repro.sensitivity import sensitivity_plan
+from mamp.repro.sources import study_simulation_sources
 from mamp.studies import (STUDY_MODULES, all_studies, find_benchmark, find_figure, find_table, get_study,
                           scenario_threads, tier_studies)
 
@@ -27,16 +28,17 @@ SRC = Path("src/mamp")
 RESULT_FILES = ("data.npz", "metrics.json", "trajectory.csv", "provenance.json")
 SIMULATION_SUPPORT = [str(SRC / "repro" / f) for f in ("results.py", "provenance.py", "config.py", "errors.py",
                                                          "params.py")]
-SHARED_PACKAGES = ("robots", "nmpc")  # models and engines several studies use
-REPORT_ONLY = ("figures.py", "observations.py")  # their changes redraw, they do not resimulate
+REPORT_ONLY = ("figures.py", "observations.py", "animation.py")  # their changes redraw, they do not resimulate
 CAMPAIGN_ONLY = ("campaign.py",)  # a study's campaign runners: inputs of its campaign batches, not of its scenarios
 
 
-def study_sources(study):
-    """Source files whose change must rerun a study's simulations (not its plotting or report code)."""
-    files = sorted(str(p) for p in (SRC / study).rglob("*.py") if p.name not in REPORT_ONLY + CAMPAIGN_ONLY)
-    shared = sorted(str(p) for package in SHARED_PACKAGES for p in (SRC / package).rglob("*.py"))
-    return files + shared + SIMULATION_SUPPORT
+def study_sources(study, campaign=False):
+    """Source files whose change must rerun a study's simulations (or, ``campaign``, its campaign batches): the
+    study's own modules but its plotting code, and every shared module they import, followed through the
+    shared packages' re-exports (mamp.repro.sources), so a change in the learned barrier reruns Sec. 3.5
+    only, not every study of the engine."""
+    skipped = REPORT_ONLY if campaign else REPORT_ONLY + CAMPAIGN_ONLY
+    return sorted(set(study_simulation_sources(study, SRC.parent, skipped)) | set(SIMULATION_SUPPORT))
 
 
 TIMED_BY_CLAIMS = machine_dependent_scenarios(load_claims())  # runs a measured time (a claim) is read from
