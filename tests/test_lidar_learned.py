@@ -14,10 +14,12 @@ from mamp.nmpc.learned import (
     glorot_weights,
     label_eq_3_101,
     label_field,
+    label_nearest_return,
     mlp_functions,
     mlp_numpy,
     sample_distances,
     sample_positions,
+    scan_returns,
     training_set,
 )
 from mamp.repro.errors import ParameterError
@@ -117,6 +119,44 @@ def test_band_sampling_keeps_only_samples_near_returns_with_the_script_label():
                                               "script"), atol=1e-9)
     full_x, _ = training_set(s, SamplingSpec(50, 0.2))
     assert len(full_x) == 36 * 50
+
+
+def test_a_sample_beside_an_obstacle_on_a_ray_that_misses_it_is_safe_by_eq_3_101_and_unsafe_by_the_nearest_return():
+    """Eq. 3.101 has no sideways margin: the sample of ray 0 at 0.99 m lies 5 cm below a circle that ray 0 misses,
+    so its label is |0.99 - d_max| - delta > 0; its distance to the nearest return is 5 cm plus a chord, below delta."""
+    centres, radii = np.array([[1.0, 0.25]]), np.array([0.2])
+    s = scan(np.zeros(3), LidarSpec(72, 1.5), centres, radii)
+    assert not s.hits[0]
+    x101, h101 = training_set(s, SamplingSpec(50, 0.2))
+    xnr, hnr = training_set(s, SamplingSpec(50, 0.2, label="nearest_return"))
+    np.testing.assert_array_equal(x101, xnr)
+    at = np.argmin(np.linalg.norm(xnr - [1.0, 0.0], axis=1))
+    assert abs(xnr[at, 1]) < 1e-12 and h101[at] == pytest.approx(abs(xnr[at, 0] - 1.5) - 0.2) and h101[at] > 0 > hnr[at]
+    gap = np.linalg.norm(xnr[at] - centres[0]) - radii[0]
+    assert gap - 0.2 <= hnr[at] <= gap - 0.2 + 1.5 * np.deg2rad(5)
+
+
+@given(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(0.05, 0.5))
+@settings(max_examples=40, deadline=None)
+def test_the_nearest_return_label_is_the_distance_to_the_nearest_return_minus_delta_capped(px, py, delta):
+    centres, radii = np.array([[0.6, 0.2], [-0.4, -0.7]]), np.array([0.2, 0.25])
+    s = scan(np.array([0.0, 0.0, 0.3]), LidarSpec(36, 1.5), centres, radii)
+    returns = scan_returns(s)
+    assert len(returns) and np.allclose(np.abs(np.linalg.norm(returns[:, None] - centres, axis=2) - radii).min(axis=1), 0,
+                                        atol=1e-9)
+    h = label_nearest_return(np.array([px, py]), returns, 1.5, delta)
+    assert h == pytest.approx(min(np.linalg.norm(returns - [px, py], axis=1).min() - delta, 1.5 - delta))
+    assert label_nearest_return(np.array([px, py]), np.zeros((0, 2)), 1.5, delta) == pytest.approx(1.5 - delta)
+
+
+def test_the_nearest_return_field_of_dense_rays_lies_at_or_below_the_scan_s_labels_and_within_a_chord():
+    """label_field's rays (every 0.5 degrees) include the scan's 36 (every 10 degrees at heading 0): its returns are
+    a superset, so its labels are at most the scan's, and at most a chord 2 d_max sin(5 deg) lower."""
+    centres, radii = np.array([[0.8, 0.3], [-0.5, -0.9]]), np.array([0.2, 0.3])
+    s = scan(np.zeros(3), LidarSpec(36, 1.5), centres, radii)
+    x, h = training_set(s, SamplingSpec(50, 0.2, label="nearest_return"))
+    field = label_field(x, s.pose, centres, radii, 1.5, 0.2, "nearest_return")
+    assert np.all(field <= h + 1e-9) and np.all(h - field <= 2 * 1.5 * np.sin(np.deg2rad(5)))
 
 
 def test_delta_not_below_the_range_is_rejected():

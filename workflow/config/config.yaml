@@ -1004,9 +1004,11 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     # Desired trajectories: the wheel axle's path (a lane along heading_rad at speed_mps, lane changes
     # [t_start_s, duration_s, shift_m] as quintic smoothsteps), heading along its tangent, v_d and w_d its speed
     # and turn rate; the controlled point is a ahead (Eq. 3.94 then holds exactly, mamp.nmpc_cbf.trajectories).
-    # Run budget (3 CPU-minutes for the study): 18 s of simulated time per run (1.8 m at 0.1 m/s; the desired
-    # trajectories keep moving to the end of the run, see hold_s); without obstacles only beta = 0.1 is run (the other variants with obstacles), the
-    # discrete form by default on Lane Changing only, the a sweep at a = 0.02, 0.05, 0.15 m (0.1 m on demand).
+    # Run length (issue 27): 40 s of simulated time per run, the desired trajectories 4 m long and moving to the
+    # end of the run (no hold, see hold_s), so every robot has 25 s after the last conflict to settle back (the
+    # 18-s runs of sessions 5-11 left 3 s, a CPU-budget choice). Without obstacles only beta = 0.1 is run (the
+    # other variants with obstacles); both CBC forms on every layout, with and without obstacles (<layout>_dcbc01);
+    # the a sweep at a = 0.02, 0.05, 0.15 m (0.1 m on demand).
     cross_obs_cbc01: &cross
       kind: track
       layout: intersection_cross # Fig. 3.45: robot 1's path crosses the three parallel paths of robots 2-4
@@ -1016,7 +1018,7 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
         - {origin: [-0.7, 0.0], heading_rad: 0.0, speed_mps: 0.1, changes: []}
         - {origin: [-1.1, 0.4], heading_rad: 0.0, speed_mps: 0.1, changes: []}
       start_lateral_m: [0.0, 0.0, 0.0, 0.0]   # Fig. 3.45: the robots start on their desired trajectories
-      path_duration_s: 18.0      # chosen: 1.8 m of motion (CPU budget, see above); the last conflict ends by t = 13 s
+      path_duration_s: 40.0      # chosen: 4 m of motion, to the end of the run; the last designed conflict ends by t = 15 s (issue 27: 18 s, a CPU-budget choice, left 3 s to settle)
       hold_s: 0.0                # chosen: no hold at the end (a robot past a held end pose cannot reverse, v >= 0)
       obstacles: [[0.6, -0.3, 0.15], [0.3, 0.07, 0.15], [-0.35, 0.3, 0.15]]  # Fig. 3.45: the paths of robots 2-4 cut an obstacle, 0.07-0.1 m off its centre (chosen)
       robot_radius_m: 0.16       # chosen: the Burger's enclosing circle (0.105 m, Sec. 3.3.3) about the point a = 0.05 m ahead of the axle, rounded up
@@ -1028,7 +1030,7 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
       v_min_mps: 0.0             # Sec. 3.4.3 (no reversing)
       v_max_mps: 0.2             # Sec. 3.4.3
       w_max_radps: 1.5           # Sec. 3.4.3
-      xy_bound_m: 2.0            # chosen: a 4 m x 4 m arena (x_min, x_max of Eq. 3.93)
+      xy_bound_m: 4.5            # chosen: a 9 m x 9 m arena (x_min, x_max of Eq. 3.93) that holds the 4-m paths
       constraint: cbc            # Eq. 3.93: inter-robot (3.86) and robot-obstacle (3.88) CBCs
       form: continuous           # Eq. 3.84 as written (the Lie derivative at each predicted step)
       beta: 0.1                  # Sec. 3.4.3: beta in [0.1, 0.2], lower end
@@ -1046,13 +1048,18 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     cross_obs_dist:
       <<: *cross
       constraint: distance       # Sec. 3.3's distance constraints instead of CBCs
-    # on demand (CPU budget): the discrete form on Intersection Cross and Lane Merging, a = 0.1 m:
-    #   mamp run nmpc_cbf cross_obs_cbc01 --set form=discrete --outdir /tmp/cbf
-    #   mamp run nmpc_cbf merge_obs_cbc01 --set form=discrete --outdir /tmp/cbf
+    cross_obs_dcbc01:
+      <<: *cross
+      form: discrete             # the discrete form (beta per sample), the alternative reading, on every layout (issue 27)
+    # on demand (CPU budget): a = 0.1 m:
     #   mamp run nmpc_cbf change_obs_cbc01 --set offset_a_m=0.1 --outdir /tmp/cbf
     cross_free_cbc01:
       <<: *cross
       obstacles: []              # Sec. 3.4.3: the same scenario without obstacles
+    cross_free_dcbc01:
+      <<: *cross
+      obstacles: []
+      form: discrete
     merge_obs_cbc01: &merge
       <<: *cross
       layout: lane_merging       # Fig. 3.46: every desired trajectory on one line (y = 0), tangent to three obstacles
@@ -1069,9 +1076,16 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     merge_obs_dist:
       <<: *merge
       constraint: distance
+    merge_obs_dcbc01:
+      <<: *merge
+      form: discrete
     merge_free_cbc01:
       <<: *merge
       obstacles: []
+    merge_free_dcbc01:
+      <<: *merge
+      obstacles: []
+      form: discrete
     change_obs_cbc01: &change
       <<: *cross
       layout: lane_changing      # Fig. 3.47: the robots exchange their parallel paths twice
@@ -1094,6 +1108,10 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     change_free_cbc01:
       <<: *change
       obstacles: []
+    change_free_dcbc01:
+      <<: *change
+      obstacles: []
+      form: discrete
     change_obs_cbc01_a002:       # the offset a (not given): swept on Lane Changing with obstacles, beta = 0.1
       <<: *change
       offset_a_m: 0.02           # chosen

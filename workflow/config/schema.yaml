@@ -1109,7 +1109,7 @@ $defs:
       lidar_noise_std_m: {type: number, minimum: 0}
       n_samples: {type: integer, minimum: 1, description: S samples per ray}
       delta_m: {$ref: "#/$defs/positive", description: delta of Eq. 3.101 (the script's margin for its label)}
-      label: {enum: [eq_3_101, script]}
+      label: {enum: [eq_3_101, script, nearest_return]}
       sampling: {enum: [full, band]}
       band_half_width_m: {$ref: "#/$defs/positive"}
       hidden: {type: array, minItems: 1, items: {type: integer, minimum: 1}}

@@ -2,7 +2,11 @@
 
 - Data (Algorithm 7): samples along every ray at ``d_{r,s} = d_max s / S`` (Eq. 3.100) labelled
   ``h = |d_{r,s} - d_{r,lidar}| - delta`` (Eq. 3.101); or ``h = d_{r,lidar} - margin - d_{r,s}`` on the
-  samples of the band around each return only (``label="script"``, ``sampling="band"``).
+  samples of the band around each return only (``label="script"``, ``sampling="band"``); or, beyond the
+  dissertation, ``h = min_j ||x_{r,s} - q_j|| - delta``, the distance to the nearest return q_j of the scan
+  (``label="nearest_return"``), which is negative within delta of a return in every direction, so it has the
+  sideways margin Eq. 3.101 lacks (a sample beside an obstacle, on a ray that misses it, is labelled safe
+  there).
 - The author's script's own sampling, test for test (:func:`script_training_set`, the replay
   ``mamp.nmpc_lbf.author``): the grid ``linspace(0, d_max, S)``, the ray angles ``linspace(0, 2 pi, R)``
   (or the scan's own), its two sample tests ``d < d_lidar - b and d > d_lidar + b`` (safe, never true)
@@ -33,7 +37,8 @@ from mamp.nmpc.barriers import barrier_condition, check_beta
 from mamp.repro.errors import ParameterError, require_int_at_least, require_positive
 from mamp.robots.lidar import Scan, ray_distances
 
-LABELS = ("eq_3_101", "script")
+LABELS = ("eq_3_101", "script", "nearest_return")
+DENSE_RAYS = 720   # rays of the noise-free nearest-return field (label_field): the returns every 0.5 degrees
 SAMPLINGS = ("full", "band")
 DTYPES = ("float64", "float32")   # the float32 of Keras, or float64
 OUTPUTS = ("affine", "tanh")      # the output node: affine (our reading) or tanh (Eq. 3.102 as printed, the script)
@@ -64,6 +69,25 @@ def label_eq_3_101(distances: np.ndarray, ranges: np.ndarray, delta: float) -> n
 def label_script(distances: np.ndarray, ranges: np.ndarray, margin: float) -> np.ndarray:
     """The author's script: ``d_{r,lidar} - margin - d_{r,s}`` (positive before the return, negative past it)."""
     return np.asarray(ranges)[:, None] - margin - np.asarray(distances)[None, :]
+
+
+def label_nearest_return(points: np.ndarray, returns: np.ndarray, range_m: float, delta: float) -> np.ndarray:
+    """``h(x) = min_j ||x - q_j|| - delta`` over the scan's returns q_j (beyond the dissertation), capped at
+    ``d_max - delta`` (Eq. 3.101's largest label); no return at all: ``d_max - delta`` everywhere. Shape of
+    ``points`` without its last axis."""
+    points = np.asarray(points, dtype=float)
+    returns = np.asarray(returns, dtype=float).reshape(-1, 2)
+    cap = range_m - delta
+    if not len(returns):
+        return np.full(points.shape[:-1], cap)
+    d = np.linalg.norm(points[..., None, :] - returns, axis=-1).min(axis=-1)
+    return np.minimum(d - delta, cap)
+
+
+def scan_returns(scan: Scan) -> np.ndarray:
+    """The world-frame points where the scan's rays returned (H, 2)."""
+    hits = scan.hits
+    return scan.pose[:2] + scan.directions[hits] * scan.ranges[hits, None]
 
 
 def linspace_ray_angles(n_rays: int) -> np.ndarray:
@@ -141,7 +165,7 @@ class SamplingSpec:
 
     n_samples: int                 # S (Sec. 3.5.2: 50)
     delta_m: float                 # delta of Eq. (3.101) (0.2 m); for the script label, its margin
-    label: str = "eq_3_101"        # "eq_3_101" or "script"
+    label: str = "eq_3_101"        # LABELS: "eq_3_101", "script" or "nearest_return"
     sampling: str = "full"         # "full": every sample of Eq. (3.100); "band": |d - d_lidar| <= band of hit rays
     band_half_width_m: float = 0.3
 
@@ -163,6 +187,8 @@ def training_set(scan: Scan, spec: SamplingSpec) -> tuple[np.ndarray, np.ndarray
     x = sample_positions(scan, d)
     if spec.label == "eq_3_101":
         h = label_eq_3_101(d, scan.ranges, spec.delta_m)
+    elif spec.label == "nearest_return":
+        h = label_nearest_return(x, scan_returns(scan), scan.range_m, spec.delta_m)
     else:
         h = label_script(d, scan.ranges, spec.delta_m)
     if spec.sampling == "full":
@@ -177,8 +203,16 @@ def label_field(points: np.ndarray, origin: np.ndarray, centres: np.ndarray, rad
     """The label of Eq. (3.101) (or the script's) as a field of the plane: the ray from ``origin`` through each point.
 
     The noise-free ground truth of Proposition 1 at any point (not only on the sample grid): ``rho`` is the
-    point's distance from the sensor and ``D`` the range of the ray through it.
+    point's distance from the sensor and ``D`` the range of the ray through it. For ``"nearest_return"`` the
+    returns are those of a scan from ``origin`` with DENSE_RAYS rays (the visible obstacle surface within range).
     """
+    if label == "nearest_return":
+        angles = np.linspace(0.0, 2 * np.pi, DENSE_RAYS, endpoint=False)
+        directions = np.column_stack([np.cos(angles), np.sin(angles)])
+        ranges = ray_distances(np.asarray(origin, dtype=float)[:2], directions, centres, radii, range_m)
+        hits = ranges < range_m
+        returns = np.asarray(origin, dtype=float)[:2] + directions[hits] * ranges[hits, None]
+        return label_nearest_return(points, returns, range_m, delta)
     points = np.asarray(points, dtype=float)
     rel = points - np.asarray(origin, dtype=float)[:2]
     rho = np.linalg.norm(rel, axis=-1)

@@ -7,7 +7,7 @@ import pandas as pd
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
-from mamp.nmpc.learned import MlpLayout, label_field, mlp_numpy, sample_distances
+from mamp.nmpc.learned import MlpLayout, label_field, label_nearest_return, mlp_numpy, sample_distances
 from mamp.repro import paths
 from mamp.repro.results import SimulationResult, load_result
 from mamp.repro.style import (
@@ -256,8 +256,14 @@ def fig_3_49(results):
     angles = pose[2] + a["angles"]
     ranges = a["ranges"][k, 0]
     pts = pose[:2] + samples[None, :, None] * np.stack([np.cos(angles), np.sin(angles)], -1)[:, None, :]
-    label = np.abs(samples[None, :] - ranges[:, None]) - delta if m["label"] == "eq_3_101" else \
-        ranges[:, None] - delta - samples[None, :]
+    if m["label"] == "eq_3_101":
+        label = np.abs(samples[None, :] - ranges[:, None]) - delta
+    elif m["label"] == "nearest_return":
+        hit = ranges < d_max
+        returns = pose[:2] + ranges[hit, None] * np.stack([np.cos(angles[hit]), np.sin(angles[hit])], -1)
+        label = label_nearest_return(pts, returns, d_max, delta)
+    else:
+        label = ranges[:, None] - delta - samples[None, :]
     unsafe = label < 0
     ax.plot(pts[~unsafe][:, 0], pts[~unsafe][:, 1], ".", ms=1.2, color=_colour(2), label="safe samples (h >= 0)")
     ax.plot(pts[unsafe][:, 0], pts[unsafe][:, 1], ".", ms=1.6, color=_colour(1), label="unsafe samples (h < 0)")

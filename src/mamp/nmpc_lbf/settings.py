@@ -49,7 +49,7 @@ class LbfSettings:
     lidar_noise_std_m: float         # range noise (chosen: 0)
     n_samples: int                   # S (Sec. 3.5.2: 50)
     delta_m: float                   # delta of Eq. (3.101) (0.2 m); the script's margin for its label
-    label: str                       # "eq_3_101" or "script" (d_lidar - margin - d)
+    label: str                       # "eq_3_101", "script" (d_lidar - margin - d) or "nearest_return" (beyond the text)
     sampling: str                    # "full" (Eq. 3.100) or "band" (the script: the band around returns only)
     band_half_width_m: float         # the band's half width (band sampling only)
     hidden: tuple                    # hidden widths (Sec. 3.5.2: 32-32-16-16-8; the script: 32-32-16-8)
