@@ -8294,15 +8294,17 @@
     from the exact plant at 10 points per Ts.'
   alternatives:
     true_barrier_baseline: sc2:true_min_clearance_m
+  readings:
+    nearest_return:
+      metric: sc2_nearest:min_clearance_m
+      note: 'Beyond the dissertation (issue 27): each sample labelled by its distance to the nearest LiDAR return minus delta
+        (label nearest_return, scenario sc2_nearest), negative within delta of a return in every direction; everything else
+        as sc2. Chosen from the audit''s mechanism before this run; the band is the claim''s.'
   known_failure:
-    cause: undecided
-    settle: 'The replay of the author''s script on sc2 itself (scenario author_sc2: mamp.nmpc_lbf.author with sc2''s starts,
-      goals and obstacles, one script node per robot; not run in issue 27''s session, about 25 CPU-minutes with the exact
-      Hessian): a collision there is the method''s (cause dissertation, route author_code), none is ours. The sc1 replay
-      (author_sc1) cannot witness it: no collision there, and its barrier is negative everywhere (no safe label), a
-      mechanism of its own.'
-    reason: 'Eq. 3.101''s labels are egocentric: all rays meet at the sensor, where the rays to a near obstacle (labels below 0 within delta of its surface) alternate with empty rays (labels near d_max - delta = 1.3 m). The network fits their average, so h_hat at the robot and one step ahead stays positive (about 1.2 in the run, 0.7 after a fresh training) while the truth on the obstacle''s ray is negative; the CBC at X(0) and X(1) then lets the robot approach, and a robot pushed inside the unsafe band (a narrow passage, another robot, a moving obstacle) can reach the surface. The baseline with the true barrier keeps its clearance in the same runs. Scenario 2: robot 1 passes over the obstacle at (0, 0.4) between the other robots.'
-    evidence: tests/test_nmpc_lbf.py::test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle
+    cause: dissertation
+    route: closed_form
+    reason: 'Eq. 3.101 makes a sample unsafe only on a ray that returns: it has no sideways margin. A disc robot whose sensor ray straight ahead misses an obstacle (the line passes it closer than the robot radius but beyond its own radius) moves along samples labelled safe all the way to contact: from a safe start 1 m away, the exact, noise-free Eq. 3.101 field of each step''s scan is above 0.2 at every predicted point and the CBC of Eq. 3.98 with it holds at beta (evidence: no network involved, so neither the training nor sigma_h is the cause; the audit measured the field at +0.2 to +1.2 at every predicted point before the contact in this run). The labelling that measures the distance to the nearest return instead (reading nearest_return, beyond the dissertation) keeps the robots clear in the same scenario. Scenario 2: robot 1 passes over the obstacle at (0, 0.4) between the other robots.'
+    evidence: tests/test_nmpc_lbf.py::test_the_exact_eq_3_101_field_lets_a_disc_robot_pass_obliquely_into_an_obstacle_from_a_safe_start
     expected: {min: -0.225, max: 0.0}
 
 - id: nmpc_lbf.sc2.cbc_learned
@@ -8364,14 +8366,17 @@
     points per Ts.'
   alternatives:
     true_barrier_baseline: sc3:true_min_clearance_m
+  readings:
+    nearest_return:
+      metric: sc3_nearest:min_clearance_m
+      note: 'Beyond the dissertation (issue 27): each sample labelled by its distance to the nearest LiDAR return minus delta
+        (label nearest_return, scenario sc3_nearest), negative within delta of a return in every direction; everything else
+        as sc3. Chosen from the audit''s mechanism before this run; the band is the claim''s.'
   known_failure:
-    cause: undecided
-    settle: 'The replay of the author''s script on sc3 itself (scenario author_sc3, not run in issue 27''s session): a
-      collision there is the method''s (cause dissertation, route author_code), none is ours; the sc1 replay has no moving
-      obstacle and cannot witness it.'
-    reason: 'Eq. 3.101''s labels are egocentric: all rays meet at the sensor, where the rays to a near obstacle (labels below 0 within delta of its surface) alternate with empty rays (labels near d_max - delta = 1.3 m). The network fits their average, so h_hat at the robot and one step ahead stays positive (about 1.2 in the run, 0.7 after a fresh training) while the truth on the obstacle''s ray is negative; the CBC at X(0) and X(1) then lets the robot approach, and a robot pushed inside the unsafe band (a narrow passage, another robot, a moving obstacle) can reach the surface. The baseline with the true barrier keeps its clearance in the same runs. Scenario 3: the crossing obstacle (0.1 m/s) pushes into the band; the CBC of a snapshot barrier has
-      no term for the obstacle''s motion either.'
-    evidence: tests/test_nmpc_lbf.py::test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle
+    cause: dissertation
+    route: closed_form
+    reason: 'Eq. 3.101 makes a sample unsafe only on a ray that returns: it has no sideways margin. A disc robot whose sensor ray straight ahead misses an obstacle (the line passes it closer than the robot radius but beyond its own radius) moves along samples labelled safe all the way to contact: from a safe start 1 m away, the exact, noise-free Eq. 3.101 field of each step''s scan is above 0.2 at every predicted point and the CBC of Eq. 3.98 with it holds at beta (evidence: no network involved, so neither the training nor sigma_h is the cause; the audit measured the field at +0.2 to +1.2 at every predicted point before the contact in this run). The labelling that measures the distance to the nearest return instead (reading nearest_return, beyond the dissertation) keeps the robots clear in the same scenario. Scenario 3: the crossing obstacle (0.1 m/s) meets the robot obliquely; a snapshot barrier has no term for its motion either.'
+    evidence: tests/test_nmpc_lbf.py::test_the_exact_eq_3_101_field_lets_a_disc_robot_pass_obliquely_into_an_obstacle_from_a_safe_start
     expected: {min: -0.255, max: 0.0}
 
 - id: nmpc_lbf.sc4.limitation_collides

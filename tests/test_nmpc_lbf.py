@@ -8,7 +8,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from mamp.nmpc.learned import LearnedBarrierCbc, glorot_weights, label_field, mlp_numpy
+from mamp.nmpc.learned import LearnedBarrierCbc, field_gradient, glorot_weights, label_field, mlp_numpy
 from mamp.nmpc.ocp import build
 from mamp.nmpc_lbf.controller import ControllerSettings, LbfController, controller_settings, ocp_spec
 from mamp.nmpc_lbf.settings import lbf_from_params
@@ -264,6 +264,45 @@ def test_eq_3_101_learned_at_the_sensor_does_not_see_a_near_obstacle():
         learner.fit(x, h, c.initial_epochs + c.epochs_per_step)
         learned, _ = learner.value_and_gradient(towards)
         assert np.all(learned > 0.0), (seed, learned)   # the learned barrier at X(0) and X(1): safe
+
+
+@pytest.mark.evidence("closed_form")
+@pytest.mark.parametrize("offset", [0.13, 0.17, 0.2, 0.22])
+def test_the_exact_eq_3_101_field_lets_a_disc_robot_pass_obliquely_into_an_obstacle_from_a_safe_start(offset):
+    """Eq. 3.101 makes a sample unsafe only on a ray that returns: it has no sideways margin. A robot (disc of
+    0.105 m about its sensor, as configured) drives straight at v_max on a line passing ``offset`` from the centre
+    of sc2's obstacle (radius 0.12 m): the line misses the obstacle (offset > 0.12) but not the robot's disc
+    (offset < 0.225), so the run ends in contact. It starts 1 m away, clear. At every step before contact, the
+    exact, noise-free field of the scan from the robot's pose (no learning at all) is positive at every predicted
+    point of Sec. 3.5.2's horizon, and the CBC of Eq. 3.98 with that exact field holds along the plan at beta (the
+    points lie on the ray straight ahead, which returns nothing): the method's barrier permits the collision.
+    Scenarios 2-3's robots meet their obstacles this way (Eq. 3.101's failure, not the network's). The nearest-return
+    label (the repair, beyond the dissertation) is negative on that plan before contact."""
+    s = lbf_from_params(SCENARIOS["sc2"])
+    c = controller_settings(s)
+    centre, radius = np.array([[0.0, 0.0]]), np.array([0.12])
+    contact = s.robot_radius_m + radius[0]
+    v, dt = s.v_max_mps, s.ts_s
+    x_start = -1.0
+    assert np.hypot(x_start, offset) > contact                                  # a safe start
+    positions = np.column_stack([np.arange(x_start, 0.0 + 1e-9, v * dt), np.full(int(round(-x_start / (v * dt))) + 1, offset)])
+    before = np.hypot(positions[:, 0], offset) > contact
+    assert not before[-1] and before[0]                                          # the straight run ends in contact
+    for p in positions[before]:
+        pose = np.array([p[0], p[1], 0.0])
+        plan = p + np.arange(1, s.horizon + 1)[:, None] * np.array([v * dt, 0.0])
+
+        def field(points, pose=pose):
+            return label_field(points, pose, centre, radius, c.lidar.range_m, c.delta_m)
+
+        h = field(plan)
+        assert np.all(h > 0.2), (p, h.min())                                    # safe by Eq. 3.101, everywhere ahead
+        cbc = field_gradient(field, plan) @ np.array([v, 0.0]) + s.beta * h      # Eq. 3.98, f = (v, 0)
+        assert np.all(cbc >= 0), (p, cbc.min())
+    last = np.array([*positions[before][-1], 0.0])                                # the repair's field sees it
+    nearest = label_field(last[:2] + np.arange(1, s.horizon + 1)[:, None] * np.array([v * dt, 0.0]), last, centre,
+                          radius, c.lidar.range_m, c.delta_m, "nearest_return")
+    assert nearest.min() < 0
 
 
 def test_the_configured_network_cannot_fit_eq_3_101_to_delta_over_2_rms():

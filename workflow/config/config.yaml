@@ -1177,7 +1177,7 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
       substeps: 10               # chosen: clearance recomputed 10 times per Ts
       snapshot_every: 5          # chosen: the network's weights kept every 5 steps (figures, animation)
       baseline: true             # the same NMPC with the true barrier (Eq. 3.89) of the known obstacles
-    sc2:                         # Scenario 2 (Fig. 3.52): four robots, two unknown static obstacles (layout chosen: not given)
+    sc2: &lbf_sc2                # Scenario 2 (Fig. 3.52): four robots, two unknown static obstacles (layout chosen: not given)
       <<: *lbf
       starts: [[-0.8, 0.4, 0.0], [0.8, -0.4, 3.14159], [-0.4, -0.8, 1.5708], [0.4, 0.8, -1.5708]]   # chosen: a pinwheel, each path crossing two others at different times
       goals: [[0.8, 0.4, 0.0], [-0.8, -0.4, 3.14159], [-0.4, 0.8, 1.5708], [0.4, -0.8, -1.5708]]     # chosen: goal headings along the paths
@@ -1185,7 +1185,7 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
         - [0.0, 0.4, 0.12, 0.0, 0.0]
         - [0.0, -0.4, 0.12, 0.0, 0.0]
       max_duration_s: 25.0
-    sc3:                         # dynamic obstacle crossing the robot's path, slower than the robot (videos only; chosen)
+    sc3: &lbf_sc3                # dynamic obstacle crossing the robot's path, slower than the robot (videos only; chosen)
       <<: *lbf
       starts: [[-1.0, 0.0, 0.0]]
       goals: [[1.0, 0.0, 0.0]]
@@ -1200,6 +1200,14 @@ nmpc_lbf:                        # Sec. 3.5, decentralized NMPC with a barrier l
         - [-1.3, 0.0, 0.15, 0.3, 0.0]    # chosen: from behind at 0.3 m/s > v_max = 0.2 m/s
       max_duration_s: 6.0        # chosen: the obstacle reaches the robot within about 5 s
       baseline: false            # chosen (CPU budget): the baseline's CBC, told the obstacle's velocity, is infeasible from the start and every step runs to the iteration cap (80 CPU-s); it is run by the campaign overlay
+    sc2_nearest:                 # beyond the dissertation (issue 27's repair): scenario 2 with every sample labelled by its distance to the nearest LiDAR return minus delta, which is negative within delta of a return in every direction (the sideways margin Eq. 3.101 lacks); everything else as sc2
+      <<: *lbf_sc2
+      label: nearest_return
+      baseline: false            # the baseline (the true barrier) is sc2's
+    sc3_nearest:                 # beyond the dissertation: scenario 3 with the nearest-return label
+      <<: *lbf_sc3
+      label: nearest_return
+      baseline: false            # the baseline is sc3's
     sc1_script_label:            # Scenario 1 with SOME of the author's script's choices (documented alternative). It is NOT the script (the script is author_sc1): its band is +-0.3 m where the script's is +-0.15 m; it keeps only rays with a return (the script also labels the last 0.15 m of every empty ray); and its affine output layer, R = diag(2, 0.5) (script 0.05, 0.05), beta = 0.2 (script 0.1), offset point a = 0.15 m (script: the axle, lc = 0) and quasi-Newton Hessian (script: exact) are ours
       <<: *lbf
       lidar_rays: 72             # the author's script
