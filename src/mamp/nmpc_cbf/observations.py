@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from mamp.nmpc_cbf.figures import LAYOUTS, VARIANTS, VARIANTS_OF
+import numpy as np
+
+from mamp.nmpc_cbf.figures import LAYOUTS, PRIMARY, VARIANTS, VARIANTS_OF
 from mamp.repro import paths
 from mamp.repro.results import load_result
 
@@ -16,10 +18,26 @@ def animation_file(layout: str, root: Path | None = None) -> Path:
     return paths.figure_file(ANIMATIONS[layout], "gif", root)
 
 
+def outcome(metrics: dict, x: np.ndarray, xd: np.ndarray) -> str:
+    """The run's outcome in words: robots at their path's end (within the end tolerance), the closest approach."""
+    end = np.linalg.norm(x[-1, :, :2] - xd[-1, :, :2], axis=1)
+    tol = float(metrics["end_tolerance_m"])
+    reached = int(np.sum(end <= tol))
+    closest = float(metrics["min_clearance_m"])
+    contact = "contact" if closest < -COLLISION_TOLERANCE_M else "no contact"
+    return (f"{reached}/{len(end)} at their path's end (within {tol:g} m; worst {end.max():.2f} m off), "
+            f"closest {closest * 100:.1f} cm, {contact}")
+
+
 def observations(results_dir: Path) -> str:
     lines = ["### Animations", ""]
     for layout, title in LAYOUTS.items():
-        lines.append(f"- {title}, CBC beta = 0.1 with obstacles: [figures/{ANIMATIONS[layout]}.gif]"
+        folder = results_dir / "nmpc_cbf" / f"{layout}_{PRIMARY}"
+        result = ""
+        if (folder / "data.npz").is_file():
+            r = load_result(folder, trajectory=False)
+            result = f" (result: {outcome(r.metrics, r.arrays['states'], r.arrays['desired_states'])})"
+        lines.append(f"- {title}, CBC beta = 0.1 with obstacles{result}: [figures/{ANIMATIONS[layout]}.gif]"
                      f"(../figures/{ANIMATIONS[layout]}.gif)")
     lines += ["", "### What the runs show", ""]
     speeds = []
