@@ -228,6 +228,12 @@ def test_the_api_page_lists_every_export_with_its_entry(pages, documented):
     assert "mamp.repro.errors" in documented   # where ParameterError's entry is
 
 
+def test_no_exports_table_has_an_undocumented_row(pages):
+    """Every study's exports, its ``STUDY`` declaration included, carry a summary (a ``#:`` entry for a constant)."""
+    rows = [path for path, text in pages.items() if "(undocumented)" in text]
+    assert not rows, f"pages with an undocumented export: {rows}"
+
+
 def test_autodoc_lists_only_documented_members():
     """autodoc reads any value of a flag option as "on", so ``{"undoc-members": False}`` would list every
     member without a description: the configuration sets no flag option to False."""

@@ -71,6 +71,8 @@ SUMMARY = (
 TIME_LABELS = ("Time labels are placed where they keep clear of the links, letters and other labels, with thin "
                "leader lines to the tips they name.")
 
+#: The study's declaration for the pipeline: its id, section, scenario kinds and runners, figures, tables and
+#: benchmarks (a :class:`~mamp.repro.study.Study`, listed by :mod:`mamp.studies`).
 STUDY = Study(
     id="consensus",
     section="2.1",

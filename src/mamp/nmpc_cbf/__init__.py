@@ -55,6 +55,8 @@ SUMMARY = (
     "obstacles) are separate targets, linked below."
 )
 
+#: The study's declaration for the pipeline: its id, section, scenario kinds and runners, figures, tables and
+#: benchmarks (a :class:`~mamp.repro.study.Study`, listed by :mod:`mamp.studies`).
 STUDY = Study(
     id="nmpc_cbf",
     section="3.4",

@@ -54,6 +54,8 @@ SUMMARY = (
     "`figures/anim_nmpc_lbf_sc2.gif`, `figures/anim_nmpc_lbf_sc3.gif`."
 )
 
+#: The study's declaration for the pipeline: its id, section, scenario kinds and runners, figures, tables and
+#: benchmarks (a :class:`~mamp.repro.study.Study`, listed by :mod:`mamp.studies`).
 STUDY = Study(
     id="nmpc_lbf",
     section="3.5",

@@ -75,6 +75,8 @@ SUMMARY = (
 
 SIM = "Gazebo Simulation"
 
+#: The study's declaration for the pipeline: its id, section, scenario kinds and runners, figures, tables and
+#: benchmarks (a :class:`~mamp.repro.study.Study`, listed by :mod:`mamp.studies`).
 STUDY = Study(
     id="nmpc_pose",
     section="3.3",

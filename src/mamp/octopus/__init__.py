@@ -81,6 +81,8 @@ SUMMARY = (
     "N = 10 to 1000; only the growth shape is compared with the paper's MATLAB times."
 )
 
+#: The study's declaration for the pipeline: its id, section, scenario kinds and runners, figures, tables and
+#: benchmarks (a :class:`~mamp.repro.study.Study`, listed by :mod:`mamp.studies`).
 STUDY = Study(
     id="octopus",
     section="2.2",

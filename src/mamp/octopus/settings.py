@@ -135,6 +135,7 @@ class TimingSettings:
 
 
 def tracking_from_params(params: Mapping[str, Any]) -> TrackingSettings:
+    """A tracking scenario's settings (Sec. 2.2.4) from its config entry; unknown or missing keys are a ParameterError."""
     return from_params(TrackingSettings, params)
 
 

@@ -35,6 +35,7 @@ def fetch(t: np.ndarray) -> np.ndarray:
     return np.column_stack([3 * np.exp(s) - 2, 2 * np.cos(TWO_PI * s), 2 + 6 * s])
 
 
+#: The tip reference trajectories by name (config `trajectory`): name -> its function of normalized time (Eqs. 2.63-2.67).
 REFERENCES = {"line": line, "ellipse": ellipse, "sinusoid": sinusoid, "reach": reach, "fetch": fetch}
 EQUATIONS = {"line": "2.63", "ellipse": "2.64", "sinusoid": "2.65", "reach": "2.66", "fetch": "2.67"}
 

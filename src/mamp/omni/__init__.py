@@ -62,6 +62,8 @@ EXPERIMENT_NOTE_PATHS = (
     "one whole cycle). The failed claims of the run (its maxima) are named above the panels; Figs 3.4 / 3.6 give their "
     "values.")
 
+#: The study's declaration for the pipeline: its id, section, scenario kinds and runners, figures, tables and
+#: benchmarks (a :class:`~mamp.repro.study.Study`, listed by :mod:`mamp.studies`).
 STUDY = Study(
     id="omni",
     section="3.1",

@@ -67,6 +67,8 @@ SAME_PATHS = ("The finding drawn in the figure's note: both fields give the same
               "below 1 cm), because mu = ||grad phi|| multiplies v and omega alike in Eq. (3.44); the field changes "
               "only the speed along the path (Fig. 3.19). Colour bars: the field's contour values.")
 
+#: The study's declaration for the pipeline: its id, section, scenario kinds and runners, figures, tables and
+#: benchmarks (a :class:`~mamp.repro.study.Study`, listed by :mod:`mamp.studies`).
 STUDY = Study(
     id="quaternion",
     section="3.2",

@@ -257,8 +257,8 @@ def export_entry(package: str, name: str, documented: Collection[str]) -> tuple[
     found = [(module, attribute, text) for module in candidates
              for attribute, text in attribute_docs(module).items()
              if vars(importlib.import_module(module)).get(attribute, None) is obj]
-    if not found:
-        return None, ""
+    if not found:   # a constant of the package itself, whose page has no members: its ``#:`` text, unlinked
+        return None, attribute_docs(package).get(name, "").split("\n\n")[0]
     module, attribute, text = min(found, key=lambda entry: entry[1] != name)   # the same name first, else the first
     return f"{module}.{attribute}", text.split("\n\n")[0]
 

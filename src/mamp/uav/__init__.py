@@ -74,6 +74,8 @@ CENTRE_EXP = ("Panel (b) draws the centre of the flying UAVs from the end of tak
               "that does not end within the 2-cm reconvergence tolerance, and a pair of UAVs closer than the 0.1-m "
               "safety distance, would be marked (the legend lists the marks drawn).")
 
+#: The study's declaration for the pipeline: its id, section, scenario kinds and runners, figures, tables and
+#: benchmarks (a :class:`~mamp.repro.study.Study`, listed by :mod:`mamp.studies`).
 STUDY = Study(
     id="uav",
     section="3.6",
