@@ -63,7 +63,7 @@ $(STAMP): environment.lock pyproject.toml
 	touch $(STAMP)
 
 clean:
-	rm -rf results logs .snakemake build/docs docs/studies docs/api figures/*.pdf figures/*.png figures/*.csv tables/*.csv tables/*.md paper/report.html
+	rm -rf results logs .snakemake build/docs docs/studies docs/api docs/gallery.md docs/gallery figures/*.pdf figures/*.png figures/*.csv tables/*.csv tables/*.md paper/report.html
 
 # `python -m build` (sdist, then the wheel from it), the wheel into a fresh virtual environment (--no-deps --no-index:
 # the lock's packages are .venv's), then outside the source tree every file and module of the package, mamp --help,

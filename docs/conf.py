@@ -3,7 +3,9 @@
 The Markdown pages are read by MyST; the API reference comes from the docstrings (autodoc
 with numpydoc). The per-study pages and the API pages (``docs/studies/``, ``docs/api/``,
 git-ignored) are generated here, before every build, by :mod:`mamp.repro.docpages` from the
-studies' declarations, the config, ``paper/claims.yaml`` and ``paper/errata.yaml``.
+studies' declarations, the config, ``paper/claims.yaml`` and ``paper/errata.yaml``; the examples
+gallery (``docs/gallery.md`` and ``docs/gallery/``, git-ignored) by :mod:`mamp.repro.gallery`,
+which runs every script of ``examples/`` and times it.
 """
 
 from __future__ import annotations
@@ -18,8 +20,10 @@ sys.path.insert(0, str(ROOT / "src"))   # this checkout's package, installed or 
 
 import mamp  # noqa: E402
 from mamp.repro.docpages import write_pages  # noqa: E402
+from mamp.repro.gallery import write_gallery  # noqa: E402
 
 write_pages(DOCS, ROOT)
+write_gallery(DOCS, ROOT)   # runs every example: the gallery's results and times are this build's
 
 project = "mamp"
 author = "mamp contributors"

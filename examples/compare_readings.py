@@ -18,10 +18,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from collections.abc import Sequence
 
 from mamp.octopus import simulate_tracking, tracking_from_params, vertical_arm
 from mamp.repro.config import apply_overrides, load_config, scenario_params, validate_scenario
+from mamp.repro.errors import MampError
 
 READINGS = ("arm_taper", "per_segment")          # the primary reading first (errata)
 # only the metrics are kept: fewer stored samples and a looser tolerance than the registered runs (seconds, not tens)
@@ -57,7 +59,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--scenario", default="ellipse", help="a tracking scenario of octopus (line, ellipse, ...)")
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON line")
     args = parser.parse_args(argv)
-    summary = run(args.scenario)
+    try:
+        summary = run(args.scenario)
+    except MampError as error:
+        print(f"compare_readings.py: error: {error}", file=sys.stderr)
+        return 2
     if args.json:
         print(json.dumps(summary))
         return 0

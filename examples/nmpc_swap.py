@@ -12,13 +12,16 @@ need not read ``mamp/nmpc/ocp.py`` to know what ``controller.solve`` expects.
 
     python examples/nmpc_swap.py            # prints the parameters and a summary
     python examples/nmpc_swap.py --json     # the summary as one JSON line (the test reads it)
+    python examples/nmpc_swap.py --figure swap.png   # and the paths, drawn
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -27,6 +30,7 @@ from mamp.nmpc import (
     NmpcController,
     OcpSpec,
     PairwiseDistance,
+    ParameterError,
     QuadraticCost,
     pairwise_min_distance,
     pairwise_min_distance_continuous,
@@ -76,7 +80,37 @@ def run(horizon: int = 20, dt: float = 0.1, d_min: float = 0.4, v_max: float = 0
         "min_distance_continuous_m": pairwise_min_distance_continuous(log.states, log.inputs, dt),
         "max_speed_mps": float(np.abs(log.inputs[..., 0]).max()), "v_max_mps": v_max,
         "solver_failures": log.failures,
+        "_": {"states": log.states, "goals": goals, "d_min": d_min},
     }
+
+
+def draw(summary: dict, path: Path) -> Path:
+    """The two robots' paths, with a circle of diameter d_min at each end (overlapping circles: closer than d_min)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle
+
+    data = summary["_"]
+    x, goals, half = data["states"], data["goals"], data["d_min"] / 2
+    fig, ax = plt.subplots(figsize=(4.8, 4.6), layout="constrained")
+    for i in range(x.shape[1]):
+        ax.plot(x[:, i, 0], x[:, i, 1], color=f"C{i}", lw=1.2, label=f"robot {i + 1}")
+        ax.add_patch(Circle(x[0, i, :2], half, fc="none", ec=f"C{i}", lw=0.8, ls="--"))
+        ax.add_patch(Circle(x[-1, i, :2], half, fc="none", ec=f"C{i}", lw=1.2))
+        ax.plot(*goals[i, :2], "x", color=f"C{i}", ms=6)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    outcome = "both at their goals" if summary["arrived"] else "not both at their goals"
+    ax.set_title(f"Two robots swap corners: {outcome} after {summary['steps']} steps;\nclosest "
+                 f"{summary['min_distance_continuous_m']:.3f} m between samples (d_min = {data['d_min']} m)", fontsize=8)
+    fig.legend(fontsize=7, loc="outside lower center", ncols=2)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -87,8 +121,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--v-max", type=float, default=0.5, help="speed bound [m/s]")
     parser.add_argument("--max-steps", type=int, default=120, help="closed-loop steps at most")
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON line")
+    parser.add_argument("--figure", type=Path, default=None, help="draw the paths into this file")
     args = parser.parse_args(argv)
-    summary = run(args.horizon, args.dt, args.d_min, args.v_max, max_steps=args.max_steps)
+    try:
+        summary = run(args.horizon, args.dt, args.d_min, args.v_max, max_steps=args.max_steps)
+    except ParameterError as error:
+        print(f"nmpc_swap.py: error: {error}", file=sys.stderr)
+        return 2
+    if args.figure is not None:
+        draw(summary, args.figure)
+    summary = {k: v for k, v in summary.items() if k != "_"}
     if args.json:
         print(json.dumps(summary))
         return 0

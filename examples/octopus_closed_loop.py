@@ -20,12 +20,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from collections.abc import Sequence
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
 from mamp.octopus import TrackingSettings, collapse_margin, moving_target_loop, simulate_tracking, vertical_arm
+from mamp.repro.errors import ParameterError
 
 PERIOD_S, RADIUS_M, HEIGHT_M, WAVE_M = 4.0, 0.3, 5.0, 0.1   # this example's reference (chosen)
 OMEGA = 2 * np.pi / PERIOD_S
@@ -89,7 +91,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--gain", type=float, default=20.0, help="controller gain K [1/s] (Sec. 2.2.3: 20)")
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON line")
     args = parser.parse_args(argv)
-    summary = run(args.gain)
+    try:
+        summary = run(args.gain)
+    except ParameterError as error:
+        print(f"octopus_closed_loop.py: error: {error}", file=sys.stderr)
+        return 2
     if args.json:
         print(json.dumps(summary))
         return 0

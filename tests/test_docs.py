@@ -50,6 +50,29 @@ def test_the_site_builds_with_warnings_as_errors_and_has_every_page(site):
         assert (site / "api" / f"{study_id}.html").is_file(), study_id
 
 
+def test_the_gallery_shows_every_example_with_its_measured_time_and_the_figures(site):
+    """The build ran every example (a failing one fails the build) and shows its time and, where it draws one,
+    its figure, copied into the site."""
+    page = (site / "gallery.html").read_text(encoding="utf-8")
+    for path in sorted((ROOT / "examples").glob("*.py")):
+        assert path.name in page, path.name
+    assert page.count("measured in this build") == len(list((ROOT / "examples").glob("*.py")))
+    for name in ("obstacle_swap", "nmpc_swap"):
+        assert f"{name}.png" in page and any(site.rglob(f"{name}.png")), name
+
+
+def test_gallery_rows_keep_scalars_and_a_figure_is_found_in_the_source(tmp_path):
+    from mamp.repro.gallery import ExampleRun, draws_a_figure, gallery_markdown, scalar_rows
+
+    assert scalar_rows({"arrived": True, "time_s": 7.60000001, "rows": [1, 2], "name": "x"}) == [
+        ("arrived", "True"), ("time_s", "7.6"), ("name", "x")]
+    script = tmp_path / "s.py"
+    script.write_text('p.add_argument("--figure")\n')
+    assert draws_a_figure(script) and not draws_a_figure(ROOT / "examples" / "compare_readings.py")
+    text = gallery_markdown([ExampleRun("a.py", "Does a.", 1.234, {"ok": True}, "gallery/a.png")])
+    assert "Ran in 1.2 s" in text and "![a.py](gallery/a.png)" in text and "| `ok` | True |" in text
+
+
 def test_the_api_pages_hold_the_docstrings(site):
     nmpc = (site / "api" / "nmpc.html").read_text(encoding="utf-8")
     for name in ("run_closed_loop", "NmpcController", "QuadraticCost", "PairwiseDistance", "ClosedLoopLog"):

@@ -84,3 +84,30 @@ def test_compare_readings_shows_the_errata_difference_of_the_alpha_readings():
     assert "segment 1 collapsed" in taper["singular"] and taper["points_reached"] < taper["n_points"]
     assert per_segment["singular"] == "none" and per_segment["points_reached"] == per_segment["n_points"]
     assert per_segment["rmse_cm"] < taper["rmse_cm"]
+
+
+def test_obstacle_swap_crosses_around_the_obstacle_safe_at_every_sample_and_nearly_so_between(tmp_path):
+    """Four robots to the opposite corners around a central obstacle: every robot arrives, no solve fails, and the
+    clearances recomputed from the plant between samples (not read from the solver) are those the rows impose
+    at the samples, up to the chord of a held input (below 1 mm at these speeds)."""
+    figure = tmp_path / "swap.png"
+    summary = summary_of("obstacle_swap.py", "--figure", str(figure))
+    assert summary["robots"] == 4 and summary["arrived"] and summary["solver_failures"] == 0
+    assert summary["final_position_error_max_m"] < summary["tolerance_m"]
+    assert summary["min_robot_clearance_m"] > -1e-3 and summary["min_obstacle_clearance_m"] > -1e-3
+    assert summary["max_speed_mps"] <= summary["v_max_mps"] + 1e-6
+    assert figure.is_file() and figure.stat().st_size > 10_000
+
+
+@pytest.mark.parametrize(("name", "args", "message"), [
+    ("obstacle_swap.py", ("--radius", "-1"), "radius must be a positive number"),
+    ("obstacle_swap.py", ("--obstacle-radius", "1.4"), "covers the starts"),
+    ("nmpc_swap.py", ("--horizon", "0"), "horizon must be an integer >= 1"),
+    ("octopus_closed_loop.py", ("--gain", "-1"), "gain K must be a positive finite number"),
+    ("compare_readings.py", ("--scenario", "nothere"), "unknown scenario 'nothere'"),
+])
+def test_a_bad_number_is_one_line_naming_it_not_a_traceback(name, args, message):
+    completed = run_example(ROOT / "examples" / name, *args)
+    assert completed.returncode == 2
+    assert completed.stderr.strip().count("\n") == 0 and message in completed.stderr
+    assert completed.stderr.startswith(f"{name}: error: ") and "Traceback" not in completed.stderr
