@@ -38,8 +38,11 @@ class ExampleError(RuntimeError):
 
 
 def docstring_summary(path: Path) -> str:
+    """The script's docstring's first line, its roles as literals (the page is Markdown)."""
+    from mamp.repro.docpages import literal_roles
+
     doc = ast.get_docstring(ast.parse(path.read_text(encoding="utf-8"))) or ""
-    return doc.strip().splitlines()[0] if doc.strip() else path.stem
+    return literal_roles(doc.strip().splitlines()[0]).replace("``", "`") if doc.strip() else path.stem
 
 
 def draws_a_figure(path: Path) -> bool:
