@@ -38,7 +38,7 @@ def test_the_outcome_counts_the_robots_at_their_path_s_end_and_states_contact():
     t = np.arange(0, 10.01, 0.05)
     x, xd = straight_runs(t, (0.1, 0.05))
     text = outcome({"end_tolerance_m": 0.1, "min_clearance_m": -0.01}, x, xd)
-    assert text.startswith("1/2 at their path's end") and "0.50 m off" in text and text.endswith("contact")
+    assert text.startswith("1/2 at their path's end") and "0.50 m off" in text and text.endswith("contact: 1.0 cm overlap")
     assert outcome({"end_tolerance_m": 0.1, "min_clearance_m": 0.2}, x, xd).endswith("no contact")
 
 

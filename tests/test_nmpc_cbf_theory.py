@@ -82,37 +82,26 @@ def _bound(run: str, window: bool) -> float:
     return float(tracking_error_lower_bound(s, s.beta, np.array([s.duration_s]))[0])
 
 
-# the runs whose returns (window) or no_deadlock (end) claim the bound rules out: filled from the design below
-RETURNS_RULED_OUT = [name for name in ("cross_free_cbc01", "cross_obs_cbc01", "cross_obs_cbc02", "merge_free_cbc01",
-                                       "merge_obs_cbc01", "merge_obs_cbc02", "change_free_cbc01", "change_obs_cbc01",
-                                       "change_obs_cbc02")
-                     if _bound(name, True) > TOLERANCE_M]
+RUNS = ("cross_free_cbc01", "cross_obs_cbc01", "cross_obs_cbc02", "merge_free_cbc01", "merge_obs_cbc01",
+        "merge_obs_cbc02", "change_free_cbc01", "change_obs_cbc01", "change_obs_cbc02")
 
 
-@pytest.mark.parametrize("run", RETURNS_RULED_OUT)
-def test_continuous_cbc_rules_out_the_return_to_the_trajectory(run):
-    """From the design alone: the last second's tracking error of some robot is at least the bound, above 5 cm."""
-    assert _bound(run, True) > TOLERANCE_M
+@pytest.mark.parametrize("run", RUNS)
+def test_the_40_s_runs_leave_the_gronwall_bound_no_hold_on_the_returns(run):
+    """The 18-s runs of sessions 5-11 were too short: for 9 of these claims the bound alone (design, no solver)
+    ruled the return or the path's end out. Since issue 27 the runs last 40 s and the bound vanishes at the end of
+    every run: what fails now fails for another reason (the slow return of the loop, below, or a stall)."""
+    assert _bound(run, True) <= 1e-9 and _bound(run, False) <= 1e-9
 
 
-def test_continuous_cbc_bound_vanishes_without_the_conflict():
-    """The bound is a property of the conflicts: a lone robot on its path (no one else, no obstacle) has none."""
-    p = {**SCENARIOS["cross_free_cbc01"]}
-    p["paths"], p["start_lateral_m"] = p["paths"][:1], p["start_lateral_m"][:1]
-    s = track_from_params(p)
-    assert tracking_error_lower_bound(s, 0.1, np.linspace(0, s.duration_s, 50)).max() == 0.0
-
-
-END_RULED_OUT = [name for name in ("cross_free_cbc01", "cross_obs_cbc01", "cross_obs_cbc02", "merge_free_cbc01",
-                                   "merge_obs_cbc01", "merge_obs_cbc02", "change_free_cbc01", "change_obs_cbc01",
-                                   "change_obs_cbc02")
-                 if _bound(name, False) > END_TOLERANCE_M]
-
-
-@pytest.mark.parametrize("run", END_RULED_OUT)
-def test_continuous_cbc_rules_out_reaching_the_end_of_the_path(run):
-    """From the design alone: at the end of the run some robot is farther than 0.1 m from its desired position."""
-    assert _bound(run, False) > END_TOLERANCE_M
+def test_the_18_s_design_was_ruled_out_by_the_bound():
+    """The same bound on the former 18-s runs: several returns were impossible from the design alone."""
+    ruled_out = []
+    for run in RUNS:
+        s = track_from_params({**SCENARIOS[run], "path_duration_s": 18.0})
+        if window_bound(s, s.beta) > TOLERANCE_M:
+            ruled_out.append(run)
+    assert len(ruled_out) >= 5, ruled_out
 
 
 def _lone_robot(lateral: float, duration: float):
@@ -141,20 +130,36 @@ def test_a_lone_robot_returns_to_its_trajectory_only_slowly():
     assert 0.0 < rate < 0.1
 
 
-def test_every_gronwall_known_failure_is_backed_by_the_bound():
-    """Each claim explained by the Gronwall bound names a run whose bound from the design is at least the claim's
-    expected minimum (so the explanation cannot outlive a change of the design)."""
-    from mamp.repro.claims import load_claims
 
-    tests = {"test_continuous_cbc_rules_out_the_return_to_the_trajectory": True,
-             "test_continuous_cbc_rules_out_reaching_the_end_of_the_path": False}
-    checked = 0
-    for claim in load_claims():
-        name = claim.evidence.partition("::")[2]
-        if claim.study != "nmpc_cbf" or name not in tests:
-            continue
-        run = claim.id.split(".")[1]
-        assert _bound(run, tests[name]) >= claim.expected.low, claim.id
-        assert run in (RETURNS_RULED_OUT if tests[name] else END_RULED_OUT), claim.id
-        checked += 1
-    assert checked >= 5
+def receding_lqr_time_constants(v_d: float, a: float, ts: float, horizon: int, q: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Time constants [s] of the tracking loop linearized about a straight desired trajectory, largest first.
+
+    The error e = (e_x, e_y, e_theta) of the Euler modified unicycle (Eq. 3.94) about x_d = (v_d t, 0, 0),
+    u_d = (v_d, 0): e(k+1) = A e(k) + B du(k) with A = I + Ts [[0,0,0],[0,0,v_d],[0,0,0]], B = Ts [[1,0],[0,a],[0,1]].
+    The NMPC of Eq. (3.93) without active constraints is then the finite-horizon LQR of Eq. (3.92)'s weights
+    (stage cost only, P_N = 0), applied in receding horizon: its first gain K_0 from the Riccati recursion. A
+    separate code path from the NMPC (numpy only, no CasADi, no IPOPT)."""
+    A = np.eye(3) + ts * np.array([[0.0, 0.0, 0.0], [0.0, 0.0, v_d], [0.0, 0.0, 0.0]])
+    B = ts * np.array([[1.0, 0.0], [0.0, a], [0.0, 1.0]])
+    P = np.zeros((3, 3))
+    for _ in range(horizon):
+        K = np.linalg.solve(r + B.T @ P @ B, B.T @ P @ A)
+        P = q + A.T @ P @ (A - B @ K)
+    K = np.linalg.solve(r + B.T @ P @ B, B.T @ P @ A)
+    return np.sort(-ts / np.log(np.abs(np.linalg.eigvals(A - B @ K))))[::-1]
+
+
+@pytest.mark.evidence("closed_form")
+def test_the_text_s_tracking_loop_closes_a_sideways_offset_with_a_16_s_time_constant():
+    """Sec. 3.4.3's Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30, Ts = 0.05 s, at v_d = 0.1 m/s and a = 0.05 m:
+    the linearized loop's slowest mode (the sideways offset, through the heading) has tau = 15-17 s; the other two
+    are below 1 s. A robot displaced d beside its trajectory is within the 5-cm tolerance only tau ln(d / 5 cm) later:
+    30 s from the 0.35 m of the merging lanes, 19 s from a robot radius past an avoidance. The runs' returns claims
+    need that long after their last conflict; faster desired speed, a larger a or a longer horizon shorten it."""
+    q, r = np.diag([2.0, 2.0, 0.5]), np.diag([0.5, 0.05])
+    tau = receding_lqr_time_constants(0.1, 0.05, 0.05, 30, q, r)
+    assert 15.0 < tau[0] < 17.0 and tau[1] < 1.0
+    assert tau[0] * np.log(0.35 / TOLERANCE_M) > 29.0
+    assert receding_lqr_time_constants(0.15, 0.05, 0.05, 30, q, r)[0] < 0.6 * tau[0]     # faster desired speed
+    assert receding_lqr_time_constants(0.1, 0.05, 0.05, 60, q, r)[0] < 0.6 * tau[0]      # longer horizon
+    assert receding_lqr_time_constants(0.1, 0.15, 0.05, 30, q, r)[0] < 0.75 * tau[0]     # larger a

@@ -1060,6 +1060,11 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
       <<: *cross
       obstacles: []
       form: discrete
+    cross_free_cbc01_settled:    # a repair of the run length (issue 27): run until a displaced robot has settled by the loop's own time constant
+      <<: *cross
+      obstacles: []
+      path_duration_s: 100.0     # chosen before the run: the last designed conflict ends by 15 s, then 5 tau of the linearized loop (tau = 15-17 s, tests/test_nmpc_cbf_theory.py), so any offset below 7 m decays under 5 cm
+      xy_bound_m: 11.0           # chosen: holds the 10-m paths
     merge_obs_cbc01: &merge
       <<: *cross
       layout: lane_merging       # Fig. 3.46: every desired trajectory on one line (y = 0), tangent to three obstacles
@@ -1082,6 +1087,11 @@ nmpc_cbf:                        # Sec. 3.4, centralized NMPC with control barri
     merge_free_cbc01:
       <<: *merge
       obstacles: []
+    merge_free_cbc01_settled:    # the run-length repair on Lane Merging (same rule as cross_free_cbc01_settled)
+      <<: *merge
+      obstacles: []
+      path_duration_s: 100.0
+      xy_bound_m: 11.0
     merge_free_dcbc01:
       <<: *merge
       obstacles: []

@@ -4,7 +4,7 @@
 (CBC beta = 0.1, with obstacles) from its saved results: the robots' safety circles with their
 heading, their trails, their desired positions (hollow dots) and the obstacles, one frame every
 ``FRAME_STEP_S`` of simulated time, written with matplotlib's PillowWriter. What the run did is drawn,
-not implied by the title (issue 29): a robot in contact (clearance below -COLLISION_TOLERANCE_M) is filled
+not implied by the title (issue 29): a robot in contact (an overlap beyond mamp.repro.outcomes.COLLISION_TOLERANCE_M) is filled
 red, a stalled robot (it moved less than STALL_FRACTION of its desired trajectory's advance over the last
 STALL_WINDOW_S) is marked "stalled", and the title and the held last frame give the outcome: how many robots
 ended within the end tolerance of their path's end, and the closest approach.
@@ -21,8 +21,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
 from mamp.nmpc_cbf.figures import LAYOUTS, LIMIT_MARGIN, PRIMARY, VARIANTS, _colour, _obstacles
-from mamp.nmpc_cbf.observations import COLLISION_TOLERANCE_M, animation_file, outcome
-from mamp.repro import paths
+from mamp.nmpc_cbf.observations import animation_file, outcome
+from mamp.repro import outcomes, paths
 from mamp.repro.results import SimulationResult, load_result
 from mamp.repro.style import agent_names, data_limits, new_figure
 
@@ -40,21 +40,14 @@ def stalled(x: np.ndarray, xd: np.ndarray, t: np.ndarray, k: int, window_s: floa
     j = int(np.searchsorted(t, t[k] - window_s))
     if t[k] - t[j] < window_s - 1e-9:
         return np.zeros(x.shape[1], dtype=bool)
-    moved = np.linalg.norm(x[k, :, :2] - x[j, :, :2], axis=1)
-    wanted = np.linalg.norm(xd[k, :, :2] - xd[j, :, :2], axis=1)
-    return (wanted > 0) & (moved < fraction * wanted)
+    return outcomes.stalled(np.linalg.norm(x[k, :, :2] - x[j, :, :2], axis=1),
+                            np.linalg.norm(xd[k, :, :2] - xd[j, :, :2], axis=1), fraction)
 
 
-def in_contact(x: np.ndarray, radius: float, obstacles: np.ndarray, tolerance: float = COLLISION_TOLERANCE_M) -> np.ndarray:
-    """Per robot at one sample ``x`` (m, 3): its disc overlaps another's or an obstacle's by more than ``tolerance``."""
-    p = x[:, :2]
-    gap = np.linalg.norm(p[:, None] - p[None], axis=-1) - 2 * radius
-    np.fill_diagonal(gap, np.inf)
-    hit = gap.min(axis=1) < -tolerance
-    if len(obstacles):
-        to_obs = np.linalg.norm(p[:, None] - obstacles[None, :, :2], axis=-1) - radius - obstacles[None, :, 2]
-        hit |= to_obs.min(axis=1) < -tolerance
-    return hit
+def in_contact(x: np.ndarray, radius: float, obstacles: np.ndarray) -> np.ndarray:
+    """Per robot at one sample ``x`` (m, 3): in contact with another robot or an obstacle ([x, y, r] rows)."""
+    obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+    return outcomes.in_contact(x[:, :2], radius, obstacles[:, :2], obstacles[:, 2])
 
 
 def frame_indices(t: np.ndarray, step_s: float = FRAME_STEP_S) -> np.ndarray:

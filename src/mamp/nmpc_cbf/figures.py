@@ -35,17 +35,17 @@ from mamp.repro.style import (
 LAYOUTS = {"cross": "Intersection Cross", "merge": "Lane Merging", "change": "Lane Changing"}
 VARIANTS = {  # suffix -> legend label, line style
     "free_cbc01": ("no obstacles, CBC beta = 0.1", "-"),
+    "free_dcbc01": ("no obstacles, CBC beta = 0.1 (discrete form)", (0, (5, 1))),
     "obs_cbc01": ("CBC beta = 0.1 (continuous)", "-"),
     "obs_cbc02": ("CBC beta = 0.2 (continuous)", "--"),
     "obs_dcbc01": ("CBC beta = 0.1 (discrete form)", "-."),
     "obs_dist": ("distance constraint (Sec. 3.3)", ":"),
 }
 PRIMARY = "obs_cbc01"
-# the variants run by default per scenario (CPU budget): the discrete form on Lane Changing only; the
-# the discrete form on cross and merge runs on demand (mamp run ... --set form=discrete; see the config)
-VARIANTS_OF = {"cross": ("free_cbc01", "obs_cbc01", "obs_cbc02", "obs_dist"),
-               "merge": ("free_cbc01", "obs_cbc01", "obs_cbc02", "obs_dist"),
-               "change": ("free_cbc01", "obs_cbc01", "obs_cbc02", "obs_dcbc01", "obs_dist")}
+# the variants run by default per scenario: both CBC forms with and without obstacles, beta = 0.2 and the
+# distance constraints with obstacles (issue 27)
+VARIANTS_OF = {layout: ("free_cbc01", "free_dcbc01", "obs_cbc01", "obs_cbc02", "obs_dcbc01", "obs_dist")
+               for layout in ("cross", "merge", "change")}
 VARIANT_COLOURS = {"free_cbc01": "#7f7f7f", "obs_cbc01": "#1f77b4", "obs_cbc02": "#ff7f0e",
                    "obs_dcbc01": "#2ca02c", "obs_dist": "#d62728"}
 A_SWEEP = ("change_obs_cbc01_a002", "change_obs_cbc01", "change_obs_cbc01_a015")   # a = 0.02, 0.05, 0.15 m
@@ -150,7 +150,8 @@ def _clearance_marks(result: SimulationResult, panel: str) -> list[Mark]:
 
 def paths_figure(results, layout: str) -> tuple[Figure, pd.DataFrame]:
     """Actual (solid) against desired (dashed) trajectories of every variant of one scenario, one panel each."""
-    fig, axes = new_figure(ncols=2, nrows=3, figsize=(12.5, 10.5))
+    rows = (len(VARIANTS_OF[layout]) + 2) // 2          # one panel per variant and one for the legend
+    fig, axes = new_figure(ncols=2, nrows=rows, figsize=(12.5, 3.5 * rows))
     axes = np.ravel(axes)
     frames, marks, spans = [], [], []
     names: list[str] = []

@@ -8,9 +8,10 @@ import numpy as np
 
 from mamp.nmpc_cbf.figures import LAYOUTS, PRIMARY, VARIANTS, VARIANTS_OF
 from mamp.repro import paths
+from mamp.repro.outcomes import COLLISION_TOLERANCE_M, contact_words
 from mamp.repro.results import load_result
 
-COLLISION_TOLERANCE_M = 0.002   # the no_collision claims' tolerance
+
 ANIMATIONS = {layout: f"anim_nmpc_cbf_{layout}" for layout in LAYOUTS}   # figures/<name>.gif
 
 
@@ -23,10 +24,8 @@ def outcome(metrics: dict, x: np.ndarray, xd: np.ndarray) -> str:
     end = np.linalg.norm(x[-1, :, :2] - xd[-1, :, :2], axis=1)
     tol = float(metrics["end_tolerance_m"])
     reached = int(np.sum(end <= tol))
-    closest = float(metrics["min_clearance_m"])
-    contact = "contact" if closest < -COLLISION_TOLERANCE_M else "no contact"
     return (f"{reached}/{len(end)} at their path's end (within {tol:g} m; worst {end.max():.2f} m off), "
-            f"closest {closest * 100:.1f} cm, {contact}")
+            f"{contact_words(float(metrics['min_clearance_m']))}")
 
 
 def observations(results_dir: Path) -> str:

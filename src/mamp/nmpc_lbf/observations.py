@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from mamp.repro.outcomes import contact_words
 from mamp.repro.results import load_metrics
 
 RUNS = ("sc1", "sc2", "sc3", "sc4", "sc1_script_label")
@@ -40,6 +41,12 @@ def observations(results_dir: Path) -> str:
                      f"min clearance {_m(m['true_min_clearance_m'])}.")
         lines.append(line)
     for name in ANIMATED:
-        lines.append(f"- Animation of {name} (robots, LiDAR rays, each robot's learned zero level): "
+        result = ""
+        if (base / name / "metrics.json").is_file():
+            m = load_metrics(base / name)
+            reached = int(m.get("robots_reached", 0))
+            result = (f" (result: {reached}/{m.get('n_robots', reached)} at their goals, "
+                      f"{contact_words(float(m['min_clearance_m']))})")
+        lines.append(f"- Animation of {name} (robots, LiDAR rays, each robot's learned zero level){result}: "
                      f"[figures/anim_nmpc_lbf_{name}.gif](../figures/anim_nmpc_lbf_{name}.gif)")
     return "\n".join(lines) + "\n"
