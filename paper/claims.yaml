@@ -5742,6 +5742,10 @@
   alternatives:
     robot_robot: cross_free_cbc01:min_robot_clearance_m
     robot_robot_at_samples: cross_free_cbc01:min_robot_clearance_samples_m
+  readings:
+    discrete:
+      metric: cross_free_dcbc01:min_clearance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
 
 - id: nmpc_cbf.cross_free_cbc01.cbc_holds
   study: nmpc_cbf
@@ -5783,11 +5787,19 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: cross_free_cbc01:max_tracking_error_m
     mean_over_run: cross_free_cbc01:mean_tracking_error_m
+  readings:
+    discrete:
+      metric: cross_free_dcbc01:max_tracking_error_window_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
+    settled:
+      metric: cross_free_cbc01_settled:max_tracking_error_window_m
+      note: 'The same run continued until a displaced robot has settled by the loop''s own time constant (scenario cross_free_cbc01_settled: 100 s, the last designed conflict over by 15 s, then 5 tau with tau = 15-17 s from the linearized loop, tests/test_nmpc_cbf_theory.py); rule written before the run.'
   known_failure:
     cause: undecided
     settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
@@ -5819,6 +5831,13 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  readings:
+    discrete:
+      metric: cross_free_dcbc01:max_end_distance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
+    settled:
+      metric: cross_free_cbc01_settled:max_end_distance_m
+      note: 'The same run continued until a displaced robot has settled by the loop''s own time constant (scenario cross_free_cbc01_settled: 100 s, the last designed conflict over by 15 s, then 5 tau with tau = 15-17 s from the linearized loop, tests/test_nmpc_cbf_theory.py); rule written before the run.'
   known_failure:
     cause: undecided
     settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
@@ -5857,6 +5876,10 @@
     robot_robot_at_samples: cross_obs_cbc01:min_robot_clearance_samples_m
     robot_obstacle: cross_obs_cbc01:min_obstacle_clearance_m
     robot_obstacle_at_samples: cross_obs_cbc01:min_obstacle_clearance_samples_m
+  readings:
+    discrete:
+      metric: cross_obs_dcbc01:min_clearance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
 
 - id: nmpc_cbf.cross_obs_cbc01.cbc_holds
   study: nmpc_cbf
@@ -5898,11 +5921,16 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: cross_obs_cbc01:max_tracking_error_m
     mean_over_run: cross_obs_cbc01:mean_tracking_error_m
+  readings:
+    discrete:
+      metric: cross_obs_dcbc01:max_tracking_error_window_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
   known_failure:
     cause: undecided
     settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
@@ -5932,6 +5960,10 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  readings:
+    discrete:
+      metric: cross_obs_dcbc01:max_end_distance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
   known_failure:
     cause: undecided
     settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
@@ -6011,7 +6043,8 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: cross_obs_cbc02:max_tracking_error_m
@@ -6187,6 +6220,10 @@
   alternatives:
     robot_robot: merge_free_cbc01:min_robot_clearance_m
     robot_robot_at_samples: merge_free_cbc01:min_robot_clearance_samples_m
+  readings:
+    discrete:
+      metric: merge_free_dcbc01:min_clearance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
 
 - id: nmpc_cbf.merge_free_cbc01.cbc_holds
   study: nmpc_cbf
@@ -6228,11 +6265,19 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: merge_free_cbc01:max_tracking_error_m
     mean_over_run: merge_free_cbc01:mean_tracking_error_m
+  readings:
+    discrete:
+      metric: merge_free_dcbc01:max_tracking_error_window_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
+    settled:
+      metric: merge_free_cbc01_settled:max_tracking_error_window_m
+      note: 'The same run continued until a displaced robot has settled by the loop''s own time constant (scenario merge_free_cbc01_settled: 100 s, the last designed conflict over by 15 s, then 5 tau with tau = 15-17 s from the linearized loop, tests/test_nmpc_cbf_theory.py); rule written before the run.'
   known_failure:
     cause: undecided
     settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
@@ -6264,6 +6309,13 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  readings:
+    discrete:
+      metric: merge_free_dcbc01:max_end_distance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
+    settled:
+      metric: merge_free_cbc01_settled:max_end_distance_m
+      note: 'The same run continued until a displaced robot has settled by the loop''s own time constant (scenario merge_free_cbc01_settled: 100 s, the last designed conflict over by 15 s, then 5 tau with tau = 15-17 s from the linearized loop, tests/test_nmpc_cbf_theory.py); rule written before the run.'
   known_failure:
     cause: undecided
     settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
@@ -6302,6 +6354,10 @@
     robot_robot_at_samples: merge_obs_cbc01:min_robot_clearance_samples_m
     robot_obstacle: merge_obs_cbc01:min_obstacle_clearance_m
     robot_obstacle_at_samples: merge_obs_cbc01:min_obstacle_clearance_samples_m
+  readings:
+    discrete:
+      metric: merge_obs_dcbc01:min_clearance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
 
 - id: nmpc_cbf.merge_obs_cbc01.cbc_holds
   study: nmpc_cbf
@@ -6343,11 +6399,16 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: merge_obs_cbc01:max_tracking_error_m
     mean_over_run: merge_obs_cbc01:mean_tracking_error_m
+  readings:
+    discrete:
+      metric: merge_obs_dcbc01:max_tracking_error_window_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
   known_failure:
     cause: undecided
     settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
@@ -6377,6 +6438,10 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  readings:
+    discrete:
+      metric: merge_obs_dcbc01:max_end_distance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
   known_failure:
     cause: undecided
     settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
@@ -6454,7 +6519,8 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: merge_obs_cbc02:max_tracking_error_m
@@ -6626,6 +6692,10 @@
   alternatives:
     robot_robot: change_free_cbc01:min_robot_clearance_m
     robot_robot_at_samples: change_free_cbc01:min_robot_clearance_samples_m
+  readings:
+    discrete:
+      metric: change_free_dcbc01:min_clearance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario change_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
 
 - id: nmpc_cbf.change_free_cbc01.cbc_holds
   study: nmpc_cbf
@@ -6667,11 +6737,16 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: change_free_cbc01:max_tracking_error_m
     mean_over_run: change_free_cbc01:mean_tracking_error_m
+  readings:
+    discrete:
+      metric: change_free_dcbc01:max_tracking_error_window_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario change_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
   known_failure:
     cause: undecided
     settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
@@ -6703,6 +6778,10 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: chosen tolerance
+  readings:
+    discrete:
+      metric: change_free_dcbc01:max_end_distance_m
+      note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario change_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
 
 - id: nmpc_cbf.change_obs_cbc01.no_collision
   study: nmpc_cbf
@@ -6768,7 +6847,8 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: change_obs_cbc01:max_tracking_error_m
@@ -6879,7 +6959,8 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only.'
   alternatives:
     max_over_run: change_obs_cbc02:max_tracking_error_m
@@ -6992,7 +7073,8 @@
     3.4.3): every robot''s position error from its desired trajectory is at most tracking_tolerance_m = 5 cm (chosen: a third
     of the safety radius) over the last settle_window_s = 1 s of the run. The desired trajectories keep moving straight at
     0.1 m/s to the end of the run; their last conflict (a crossing, lane change or obstacle passage) is over by t = 15 s,
-    which leaves 3 s to make up 0.3 m of lag at v_max - v_d = 0.1 m/s, so this is the return after the last avoidance.'
+    which leaves 25 s of the 40-s run (issue 27; the 18-s runs before it left 3 s), so this is the return after the last
+    avoidance. Band unchanged since it was written.'
   note: 'Alternatives: the largest error over the whole run, and the mean error (how far the run strays), reported only. Alternative
     reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
   alternatives:
