@@ -542,7 +542,8 @@
   reading: >-
       Primary (the text's form, as the issue asks): continuous, imposed at every k where u(k) exists (k = 0..Np-1,
       Eq. 3.84 says k = 1..Np but u(Np) is not a decision variable), beta = 0.1 and 0.2 in 1/s. Alternative, run beside
-      it on Lane Changing (cross_obs_dcbc01 and merge_obs_dcbc01 on demand): the discrete form at beta = 0.1 per step.
+      it on every layout with and without obstacles since issue 27 (<layout>_<obs|free>_dcbc01, the claims' discrete
+      reading rows): the discrete form at beta = 0.1 per step.
 - study: nmpc_cbf
   where: Sec. 3.4.3, Figs 3.45-3.47
   issue: >-
@@ -556,7 +557,9 @@
       starting 0.35 m either side (two merging lanes); Lane Changing, side-by-side robots swap lanes twice (5.5-s
       quintic lane changes, the side-by-side pairs staggered by 3 cm: in exact mirror symmetry a local solver's
       iterates stay symmetric and a pair cannot pass) with obstacles tangent to the lanes from outside. 0.1 m/s along
-      the lanes for the whole 18-s run (the first run held the end pose for the last 4 s, and every returns and no_deadlock claim failed on it:
+      the lanes for the whole run, 40 s since issue 27 (4-m paths in a 9-m arena; the 18-s runs before it, a CPU-budget
+      choice, left 3 s after the last conflict, and a design-only Gronwall bound ruled several returns out on them;
+      the first run held the end pose for the last 4 s, and every returns and no_deadlock claim failed on it:
       a robot that passes a held pose cannot come back with v >= 0, a parking problem the text does not pose);
       robot radius 0.16 m about the controlled point, obstacle radius 0.15 m. "Returns to its trajectory": every robot
       within 5 cm of its desired position over the last second; "no deadlock": every robot within 0.1 m of its path's

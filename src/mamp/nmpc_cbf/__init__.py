@@ -50,9 +50,10 @@ SUMMARY = (
     ">= 0, beta per step); the plain distance constraints of Sec. 3.3 replace the CBCs in a third variant. The "
     "desired trajectories (our design after Figs 3.45-3.47, in the config) are consistent with the model: the "
     "axle follows a lane path with its heading along the tangent, and the desired inputs are its speed and turn "
-    "rate. Clearances and CBC residuals are recomputed from the plant, between samples too. Run budget: 18 s "
-    "per run; without obstacles only beta = 0.1 is run. Animations of the three scenarios (beta = 0.1, with "
-    "obstacles) are separate targets, linked below."
+    "rate. Clearances and CBC residuals are recomputed from the plant, between samples too. Runs last 40 s "
+    "(4-m paths, 25 s after the last designed conflict; issue 27), 100 s for the run-length repairs of the free "
+    "layouts; both CBC forms on every layout, beta = 0.2 and the distance constraints with obstacles. Animations "
+    "of the three scenarios (beta = 0.1, with obstacles) are separate targets, linked below, each with its outcome."
 )
 
 #: The study's declaration for the pipeline: its id, section, scenario kinds and runners, figures, tables and
