@@ -61,3 +61,4 @@ rule all:
         "tables/claims.csv",
         SENSITIVITY_TABLES,
         "paper/report.html",
+        "paper/run_times.csv",

@@ -42,6 +42,7 @@ from mamp.repro.config import (
     validate_scenario,
 )
 from mamp.repro.errors import ConfigError, MampError, ResultsError
+from mamp.repro.runtimes import refresh, shipped_file, shipped_run_time
 from mamp.repro.provenance import elapsed_seconds, format_duration, provenance_record, run_applicability
 from mamp.repro.results import SimulationResult, load_result, save_result, save_table
 from mamp.studies import all_studies, find_benchmark, find_figure, find_table, get_study
@@ -171,13 +172,15 @@ def output_root(args: argparse.Namespace) -> Path | None:
     return args.root if args.root is not None else args.results
 
 
-def expected_run_time(results_root: Path, study_id: str, scenario: str, applies) -> str:
-    """The wall time of the scenario's last run in ``results_root`` (its provenance), or ``unknown``;
-    ``(other parameters)`` when that run does not match the registered scenario."""
+def expected_run_time(results_root: Path, study_id: str, scenario: str, applies, shipped=None) -> str:
+    """The wall time of the scenario's last run in ``results_root`` (its provenance), else the shipped one
+    (``paper/run_times.csv``, marked ``(shipped)``), or ``unknown``; ``(other parameters)`` when the local run
+    does not match the registered scenario."""
     folder = results_root / study_id / scenario
     seconds = elapsed_seconds(folder)
     if seconds is None:
-        return "unknown"
+        measured = shipped(study_id, scenario) if shipped is not None else None
+        return "unknown" if measured is None else f"{format_duration(measured)} (shipped)"
     return format_duration(seconds) + (" (other parameters)" if applies(study_id, scenario) else "")
 
 
@@ -185,11 +188,14 @@ def cmd_list(args: argparse.Namespace) -> int:
     config = load_config(args.config)
     root = args.results or paths.results_dir()
     applies = run_applicability(root, config)
-    for study in all_studies():
+    studies = all_studies()
+    shipped = shipped_run_time(shipped_file(), {s.id: config.get(s.id, {}).get("scenarios", {}) for s in studies})
+    for study in studies:
         print(f"{study.id}  (Sec. {study.section}) {study.title}")
         for name, params in config.get(study.id, {}).get("scenarios", {}).items():
             kind = f"kind={params['kind']}"
-            print(f"  scenario  {name:<20} {kind:<16} last run {expected_run_time(root, study.id, name, applies)}")
+            when = expected_run_time(root, study.id, name, applies, shipped)
+            print(f"  scenario  {name:<20} {kind:<16} last run {when}")
         for spec in study.figures:
             print(f"  figure    {spec.name:<20} from {', '.join(spec.scenarios)}")
         for spec in study.tables:
@@ -496,6 +502,23 @@ def cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_runtimes(args: argparse.Namespace) -> int:
+    """The wall times shipped in paper/run_times.csv; ``--write`` merges in those of the runs under --results."""
+    config = load_config(args.config)
+    scenarios = {s.id: config.get(s.id, {}).get("scenarios", {}) for s in all_studies()}
+    path = shipped_file()
+    if args.write:
+        rows = refresh(args.results or paths.results_dir(), scenarios, path)
+        print(f"wrote {path} ({len(rows)} scenarios)")
+        return 0
+    shipped = shipped_run_time(path, scenarios)
+    for study_id, entries in scenarios.items():
+        for name in entries:
+            seconds = shipped(study_id, name)
+            print(f"{study_id:<12} {name:<32} {format_duration(seconds)}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="mamp", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -505,6 +528,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--results", type=Path, help="results root whose provenance gives the run times "
                                                 "(default results/)")
     p.set_defaults(func=cmd_list)
+    p = sub.add_parser("runtimes", help="the wall times shipped in paper/run_times.csv (--write: refresh them from "
+                                        "the runs' provenance)")
+    p.add_argument("--config", type=Path, help="config file (default workflow/config/config.yaml)")
+    p.add_argument("--results", type=Path, help="results root whose provenance gives the times (default results/)")
+    p.add_argument("--write", action="store_true", help="merge the measured times into paper/run_times.csv")
+    p.set_defaults(func=cmd_runtimes)
     p = sub.add_parser("run", help="simulate one scenario and save its results")
     p.add_argument("study")
     p.add_argument("scenario")

@@ -63,3 +63,21 @@ rule report:
         "logs/report.log",
     shell:
         "timeout {params.timeout} {PY} -m mamp report --tier {params.tier} > {log} 2>&1"
+
+
+rule run_times:
+    message:
+        "Shipping the measured wall times (paper/run_times.csv)"
+    input:
+        # the provenance of every scenario of the tier: its elapsed_s is the time shipped for a fresh clone
+        [f"results/{study_id}/{name}/provenance.json" for study_id in TIER_STUDIES
+         for name in config[study_id].get("scenarios", {})],
+        "src/mamp/repro/runtimes.py",
+    output:
+        "paper/run_times.csv",
+    conda:
+        CONDA_ENV
+    log:
+        "logs/run_times.log",
+    shell:
+        "{PY} -m mamp runtimes --write > {log} 2>&1"

@@ -4,7 +4,8 @@ One page per study, written from the declarations the pipeline itself runs on: t
 study's ``STUDY`` (:class:`mamp.repro.study.Study`: summary, figures, tables, benchmarks),
 its scenarios in ``workflow/config/config.yaml``, its claims in ``paper/claims.yaml`` and its
 readings in ``paper/errata.yaml``; the run times come from the last runs' provenance
-(``elapsed_s``), "unknown" where a scenario has not been run here. The API reference has
+(``elapsed_s``), else the times shipped in ``paper/run_times.csv`` (:mod:`mamp.repro.runtimes`), "unknown" where
+neither has the scenario with its current parameters. The API reference has
 one page per shared package and one per study; a package with ``__all__`` opens with a table of its
 exports, each linked to the entry that documents it. Every study of
 :data:`mamp.studies.STUDY_MODULES` and :data:`mamp.studies.PENDING_STUDIES` gets its pages,
@@ -27,6 +28,7 @@ from typing import Any
 from mamp.repro import paths
 from mamp.repro.config import load_config, load_yaml
 from mamp.repro.provenance import elapsed_seconds, format_duration
+from mamp.repro.runtimes import shipped_file, shipped_run_time
 from mamp.repro.study import Study
 
 GENERATED = ("studies", "api")   # folders of docs/ that write_pages owns (git-ignored)
@@ -76,6 +78,14 @@ def provenance_run_time(results_root: Path | None = None) -> RunTime:
     return lambda study, scenario: elapsed_seconds(root / study / scenario)
 
 
+def first_known(*sources: RunTime) -> RunTime:
+    """The first source that knows a scenario's wall time (a local run's provenance, then the shipped times)."""
+    def run_time(study: str, scenario: str) -> float | None:
+        return next((t for t in (source(study, scenario) for source in sources) if t is not None), None)
+
+    return run_time
+
+
 def scenario_section(study: Study, scenarios: Mapping[str, Mapping[str, Any]], run_time: RunTime) -> str:
     rows, total, timed = [], 0.0, 0
     for name, params in scenarios.items():
@@ -90,9 +100,11 @@ def scenario_section(study: Study, scenarios: Mapping[str, Mapping[str, Any]], r
     else:
         summary = (f"Wall time of the {timed} scenarios run here, one after another: {format_duration(total)}"
                    + (f"; {len(rows) - timed} not run here (unknown)." if timed < len(rows) else "."))
-    return ("Each scenario's wall time is the one its last run recorded in `provenance.json` "
-            "(`python -m mamp list` shows the same); \"unknown\" when it has not been run where these pages "
-            "were built.\n\n" + table(("scenario", "kind", "last run"), rows) + "\n\n" + summary + "\n")
+    return ("Each scenario's wall time is the one its last run recorded in `provenance.json` where these pages "
+            "were built, else the one shipped in `paper/run_times.csv` (measured by the pipeline's `run_times` rule, "
+            "with the date and machine, and shown only while the scenario's parameters are those it was measured "
+            "with); `python -m mamp list` shows the same; \"unknown\" when neither has it.\n\n"
+            + table(("scenario", "kind", "last run"), rows) + "\n\n" + summary + "\n")
 
 
 def figure_section(study: Study, figures_dir: Path | None = None, page_dir: Path = Path(".")) -> str:
@@ -350,9 +362,10 @@ def pages(root: Path | None = None, results_root: Path | None = None, docs_dir: 
         entries = load_yaml(extra)
         claims += entries if isinstance(entries, list) else []   # the pending studies' claims (same format)
     errata = load_yaml(paths.errata_file(root)) or []
-    run_time = provenance_run_time(results_root or paths.results_dir(root))
     studies = registered_studies()
     scenarios = {study.id: config.get(study.id, {}).get("scenarios", {}) for study, _ in studies}
+    run_time = first_known(provenance_run_time(results_root or paths.results_dir(root)),
+                           shipped_run_time(shipped_file(root), scenarios))
     out = {"studies/index.md": index_page(studies, claims, scenarios, run_time),
            "api/index.md": api_index_page(studies)}
     api = {package: (title, [f"mamp.repro.{m}" for m in REPRO_API] if package == "mamp.repro"
