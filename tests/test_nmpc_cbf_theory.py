@@ -163,3 +163,50 @@ def test_the_text_s_tracking_loop_closes_a_sideways_offset_with_a_16_s_time_cons
     assert receding_lqr_time_constants(0.15, 0.05, 0.05, 30, q, r)[0] < 0.6 * tau[0]     # faster desired speed
     assert receding_lqr_time_constants(0.1, 0.05, 0.05, 60, q, r)[0] < 0.6 * tau[0]      # longer horizon
     assert receding_lqr_time_constants(0.1, 0.15, 0.05, 30, q, r)[0] < 0.75 * tau[0]     # larger a
+
+
+@pytest.mark.evidence("closed_form")
+@pytest.mark.parametrize("omega", [0.8, 1.2, 1.5])
+def test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle(omega):
+    """Eq. (3.84) is imposed at the samples only. With the input held, the offset point's velocity turns at omega
+    (p'' = omega J p'), so the residual r = 2 (p - z) . p' + beta h changes at the rate
+    r' = 2 |p'|^2 + 2 omega (p - z) . J p' + 2 beta (p - z) . p': a robot passing an obstacle (velocity along the
+    tangent) and turning towards it has r' < 0 as soon as |omega| d > |p'|. Started on the CBC's boundary (r = 0
+    at the sample, as an active row leaves it) 0.35 m from the centre of Sec. 3.4.3's obstacle (radius 0.15 m,
+    robot 0.16 m) at the text's bounds (v = 0.1 m/s, |omega| <= 1.5 rad/s), the exact plant's residual is below
+    the claims' -1e-4 within the sample interval, by about r'(0) Ts / 2. The bound on the violation over one Ts,
+    Ts (2 s^2 + 2 omega_max d s), with the relative speed s <= 0.43 m/s of two robots at the bounds and d <= 0.5 m
+    while a barrier is active, is 0.05 m^2/s."""
+    from mamp.nmpc_cbf.simulation import barrier_rates_at, barrier_values
+    from mamp.robots.unicycle import offset_rhs, offset_stepper
+
+    a, beta, ts, radius = 0.05, 0.1, 0.05, 0.16
+    obstacle = np.array([[0.0, 0.0, 0.15]])
+    d = 0.35
+    # the robot at (0, -d), its point moving along +x (the tangent), turning left (towards the obstacle)
+    v = 0.1
+    theta = np.arctan2(-a * omega, v)               # heading so that p' = R(theta) [v, a omega] is along +x
+    x = np.array([[[0.0, -d, theta]]])
+    u = np.array([[[v, omega]]])
+    assert abs(offset_rhs(x[0], u[0], a)[0, 1]) < 1e-12 and barrier_values(x, radius, obstacle)[0, 0] > 0
+    # move the robot along the outward normal until the CBC is active: 2 (p - z) . p' + beta h = 0 needs an inward
+    # velocity component; add it by tilting the heading a little and solve for r(0) = 0
+    from scipy.optimize import brentq
+
+    def residual_at_start(tilt: float) -> float:
+        xs = np.array([[[0.0, -d, theta + tilt]]])
+        return float(barrier_rates_at(xs, u, obstacle, a)[0, 0] + beta * barrier_values(xs, radius, obstacle)[0, 0])
+
+    tilt = brentq(residual_at_start, 0.0, 1.0)
+    x0 = np.array([0.0, -d, theta + tilt])
+    step = offset_stepper(a, "exact")
+    worst, state = 0.0, x0.copy()
+    for _ in range(10):                              # the held input over one Ts, at Ts / 10
+        state = step(state[None], u[0], ts / 10)[0]
+        r = barrier_rates_at(state[None, None], u, obstacle, a)[0, 0] + beta * barrier_values(
+            state[None, None], radius, obstacle)[0, 0]
+        worst = min(worst, float(r))
+    assert abs(residual_at_start(tilt)) < 1e-12      # on the boundary at the sample: the NLP row is met
+    assert worst < -1e-4                             # below the band within the interval
+    s_max, d_max = 0.43, 0.5
+    assert -worst < ts * (2 * s_max ** 2 + 2 * 1.5 * d_max * s_max)
