@@ -12,6 +12,7 @@
 # machine_dependent (a measured time: reported, never gating). CONTRIBUTING.md, "Claims".
 
 # ---------------------------------------------------------------- Sec. 2.1 consensus
+
 - id: consensus.lambda2
   study: consensus
   where: Sec. 2.1.4
@@ -402,6 +403,7 @@
   note: At least 10 samples inside the fit window for both signals. A sanity check of our sweep (its horizon is chosen to reach the window), not a statement of the dissertation (an identity since issue 16).
 
 # ---------------------------------------------------------------- Sec. 3.1 omni
+
 - id: omni.circle_classical_pose
   study: omni
   where: Sec. 3.1.3, Fig. 3.4a
@@ -1201,7 +1203,6 @@
       metric: "{circle:classical_twist_max_measured_on_trajectory} - {circle:hinf_eq_3_20_twist_max_measured_on_trajectory}"
       note: "Eq. 3.10-3.11 read by the rule (a definition and its equation outweigh a descriptive remark): e and e' from the MEASURED pose and twist X + n (Eq. 3.6 y_2, noise of Eq. 3.19); m = 1 kg, printed feedforward, start at rest at the origin as in the primary reading; on-trajectory window: the first whole cycle after the noise-free approach exp(A_cl t) E(0) stays under the 0.180-m pose-noise bound of Eq. 3.19 (mamp.omni.windows, config windows, errata), stated before its runs."
 
-
 - id: omni.bowtie_hinf_raises_twist
   study: omni
   where: Sec. 3.1.3, Fig. 3.6
@@ -1511,6 +1512,7 @@
   kind: not-computational
   note: The experimental numbers give 72.5 % / 45.8 % (circle) and 47.8 % / 41.7 % (bowtie); the abstract's pair mixes the two references. No data to recompute.
 # ---------------------------------------------------------------- Sec. 3.6 uav
+
 - id: uav.matlab_1.velocity_converges
   study: uav
   where: Eq. 3.124, Fig. 3.56
@@ -1563,7 +1565,6 @@
   band_reason: The paper only claims r_ij > 0; the safety distance 0.1 m (about a Crazyflie 2.1's 92 mm motor-to-motor size) is chosen. Recomputed from the sampled trajectories of all UAVs (flying and failed) in 3D.
   note: Also checked from trajectory.csv in the tests.
 
-
 - id: uav.matlab_1.encloses_target
   study: uav
   where: Sec. 3.6.3, Fig. 3.56
@@ -1576,6 +1577,7 @@
     min: 0.0
   band_reason: 'Written before the run. The text gives no number; the predicate is that the target''s x-y position lies inside the convex hull of the flying UAVs'' x-y positions (signed distance to the hull boundary, positive inside) at every sample from the initial convergence (the centroid stays within the 2-cm tolerance) to the end of the run.'
   note: A degenerate (collinear) formation has no interior and counts as not enclosing (the margin is then minus the target's distance to the hull).
+
 - id: uav.matlab_1.lyapunov_nonincreasing
   study: uav
   where: Eq. 3.122-3.123, Fig. 3.56
@@ -2003,6 +2005,7 @@
   kind: not-computational
   note: Gazebo is not run here; the gazebo_1 and gazebo_2 scenarios are the double-integrator simulation with the Gazebo scenarios' UAV counts and times.
 # ---------------------------------------------------------------- Sec. 3.2 quaternion
+
 - id: quaternion.portrait_negative_monotone
   study: quaternion
   where: Theorem 3.2.4, Fig. 3.13a
@@ -2448,6 +2451,7 @@
   note: Physical experiment; the simulated counterpart is fig_3_18_sim / fig_3_19_sim.
 # ---------------------------------------------------------------- Sec. 2.2 octopus
 # Bands written before the runs (helper commit 5ab52b9); moved here unchanged from paper/pending.
+
 - id: octopus.rmse_line_cm
   study: octopus
   where: Fig. 2.12 caption
@@ -5341,6 +5345,7 @@
   note: Tuned configuration.
 
 # ---- distributed NMPC (beyond the dissertation; targets of the real-time issue) ----
+
 - id: nmpc_pose.distributed_random_latency_median
   study: nmpc_pose
   where: 'Beyond the dissertation (issue: distributed NMPC at the scale Sec. 3.3 cannot reach)'
@@ -5771,6 +5776,14 @@
     between_samples_solved_steps_only: cross_free_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: cross_free_cbc01:cbc_residual_imposed_min_solved
     discrete_form: cross_free_cbc01:cbc_residual_discrete_min
+  known_failure:
+    cause: dissertation
+    route: closed_form
+    reason: 'The NMPC imposes Eq. 3.84 at the samples (on the Euler prediction); between samples the input is held while the offset point''s velocity turns at omega, so the residual r = 2 (p - z) . p'' + beta h changes at r'' = 2 |p''|^2 + 2 omega (p - z) . J p'' + 2 beta (p - z) . p'', negative whenever a robot passes a barrier turning towards it with |omega| d > |p''|: a row active at the sample (r = 0) is violated right after it. The bound over one Ts, Ts (2 s^2 + 2 omega_max d s) = 0.05 m^2/s for two robots at the bounds, covers the run''s smallest residual. The text''s sampled condition (Sec. 3.4.2, statement (b)) cannot make the continuous-time condition hold between samples; the clearances stay within the 2-mm band (no collision).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle
+    expected:
+      min: -0.05
+      max: 0.0
 
 - id: nmpc_cbf.cross_free_cbc01.returns
   study: nmpc_cbf
@@ -5801,19 +5814,13 @@
       metric: cross_free_cbc01_settled:max_tracking_error_window_m
       note: 'The same run continued until a displaced robot has settled by the loop''s own time constant (scenario cross_free_cbc01_settled: 100 s, the last designed conflict over by 15 s, then 5 tau with tau = 15-17 s from the linearized loop, tests/test_nmpc_cbf_theory.py); rule written before the run.'
   known_failure:
-    cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
-      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
-      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    cause: reproduction
+    choice: run_length
+    reason: 'The loop closes a sideways offset with a time constant tau = 15-17 s (the text''s Q, R, Np = 30, Ts at v_d = 0.1 m/s, a = 0.05 m: the receding-horizon LQR of the linearized model, a separate code path). The last robot to leave its conflict is 0.27 m off at t = 20 s and decays as exp(-t / 16 s) to 0.081 m at 40 s: 40 s is too short by about 8 s for 5 cm, a run length of ours. The repair reading settled runs the same scenario for 100 s (the last conflict''s end plus 5 tau, rule written before the run).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_the_text_s_tracking_loop_closes_a_sideways_offset_with_a_16_s_time_constant
     expected:
       min: 0.05
-      max: 5.65
+      max: 0.3
 
 - id: nmpc_cbf.cross_free_cbc01.no_deadlock
   study: nmpc_cbf
@@ -5838,20 +5845,6 @@
     settled:
       metric: cross_free_cbc01_settled:max_end_distance_m
       note: 'The same run continued until a displaced robot has settled by the loop''s own time constant (scenario cross_free_cbc01_settled: 100 s, the last designed conflict over by 15 s, then 5 tau with tau = 15-17 s from the linearized loop, tests/test_nmpc_cbf_theory.py); rule written before the run.'
-  known_failure:
-    cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
-      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
-      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
-    expected:
-      min: 0.1
-      max: 5.65
 
 - id: nmpc_cbf.cross_obs_cbc01.no_collision
   study: nmpc_cbf
@@ -5905,6 +5898,14 @@
     between_samples_solved_steps_only: cross_obs_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: cross_obs_cbc01:cbc_residual_imposed_min_solved
     discrete_form: cross_obs_cbc01:cbc_residual_discrete_min
+  known_failure:
+    cause: dissertation
+    route: closed_form
+    reason: 'The NMPC imposes Eq. 3.84 at the samples (on the Euler prediction); between samples the input is held while the offset point''s velocity turns at omega, so the residual r = 2 (p - z) . p'' + beta h changes at r'' = 2 |p''|^2 + 2 omega (p - z) . J p'' + 2 beta (p - z) . p'', negative whenever a robot passes a barrier turning towards it with |omega| d > |p''|: a row active at the sample (r = 0) is violated right after it. The bound over one Ts, Ts (2 s^2 + 2 omega_max d s) = 0.05 m^2/s for two robots at the bounds, covers the run''s smallest residual. The text''s sampled condition (Sec. 3.4.2, statement (b)) cannot make the continuous-time condition hold between samples; the clearances stay within the 2-mm band (no collision).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle
+    expected:
+      min: -0.05
+      max: 0.0
 
 - id: nmpc_cbf.cross_obs_cbc01.returns
   study: nmpc_cbf
@@ -5933,15 +5934,11 @@
       note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
-      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
-      is at least 0.17 m over the last second: the obstacles and robots that start far away cannot be approached as closely
-      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
-      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of cross_obs_cbc01 are still 3.6 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
-      min: 0.17
+      min: 0.1
       max: 5.65
 
 - id: nmpc_cbf.cross_obs_cbc01.no_deadlock
@@ -5966,15 +5963,9 @@
       note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
-      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
-      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of cross_obs_cbc01 are still 3.6 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
       min: 0.1
       max: 5.65
@@ -6027,6 +6018,14 @@
     between_samples_solved_steps_only: cross_obs_cbc02:cbc_residual_between_samples_min_solved
     solved_steps_only: cross_obs_cbc02:cbc_residual_imposed_min_solved
     discrete_form: cross_obs_cbc02:cbc_residual_discrete_min
+  known_failure:
+    cause: dissertation
+    route: closed_form
+    reason: 'The NMPC imposes Eq. 3.84 at the samples (on the Euler prediction); between samples the input is held while the offset point''s velocity turns at omega, so the residual r = 2 (p - z) . p'' + beta h changes at r'' = 2 |p''|^2 + 2 omega (p - z) . J p'' + 2 beta (p - z) . p'', negative whenever a robot passes a barrier turning towards it with |omega| d > |p''|: a row active at the sample (r = 0) is violated right after it. The bound over one Ts, Ts (2 s^2 + 2 omega_max d s) = 0.05 m^2/s for two robots at the bounds, covers the run''s smallest residual. The text''s sampled condition (Sec. 3.4.2, statement (b)) cannot make the continuous-time condition hold between samples; the clearances stay within the 2-mm band (no collision).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle
+    expected:
+      min: -0.05
+      max: 0.0
 
 - id: nmpc_cbf.cross_obs_cbc02.returns
   study: nmpc_cbf
@@ -6051,17 +6050,11 @@
     mean_over_run: cross_obs_cbc02:mean_tracking_error_m
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
-      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
-      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of cross_obs_cbc02 are still 3.6 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
-      min: 0.05
+      min: 0.1
       max: 5.65
 
 - id: nmpc_cbf.cross_obs_cbc02.no_deadlock
@@ -6082,15 +6075,9 @@
   note: chosen tolerance
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
-      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
-      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of cross_obs_cbc02 are still 3.6 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
       min: 0.1
       max: 5.65
@@ -6134,6 +6121,14 @@
   alternatives:
     robot_robot: '{cross_obs_cbc01:min_robot_clearance_m} - {cross_obs_cbc02:min_robot_clearance_m}'
     robot_obstacle: '{cross_obs_cbc01:min_obstacle_clearance_m} - {cross_obs_cbc02:min_obstacle_clearance_m}'
+  known_failure:
+    cause: undecided
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'In the 40-s runs both betas end in the same jam near the obstacles, on the boundary of the safe set (smallest clearance 1.0 mm at beta = 0.1, 0.7 mm at 0.2): the margin compares two stalls, not two passages. (Lane Merging, where the robots pass before they stall, shows the wider margin at the smaller beta.)'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
+    expected:
+      min: -0.005
+      max: 0.001
 
 - id: nmpc_cbf.cross.cbc_wider_than_distance
   study: nmpc_cbf
@@ -6249,6 +6244,14 @@
     between_samples_solved_steps_only: merge_free_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: merge_free_cbc01:cbc_residual_imposed_min_solved
     discrete_form: merge_free_cbc01:cbc_residual_discrete_min
+  known_failure:
+    cause: dissertation
+    route: closed_form
+    reason: 'The NMPC imposes Eq. 3.84 at the samples (on the Euler prediction); between samples the input is held while the offset point''s velocity turns at omega, so the residual r = 2 (p - z) . p'' + beta h changes at r'' = 2 |p''|^2 + 2 omega (p - z) . J p'' + 2 beta (p - z) . p'', negative whenever a robot passes a barrier turning towards it with |omega| d > |p''|: a row active at the sample (r = 0) is violated right after it. The bound over one Ts, Ts (2 s^2 + 2 omega_max d s) = 0.05 m^2/s for two robots at the bounds, covers the run''s smallest residual. The text''s sampled condition (Sec. 3.4.2, statement (b)) cannot make the continuous-time condition hold between samples; the clearances stay within the 2-mm band (no collision).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle
+    expected:
+      min: -0.05
+      max: 0.0
 
 - id: nmpc_cbf.merge_free_cbc01.returns
   study: nmpc_cbf
@@ -6278,20 +6281,6 @@
     settled:
       metric: merge_free_cbc01_settled:max_tracking_error_window_m
       note: 'The same run continued until a displaced robot has settled by the loop''s own time constant (scenario merge_free_cbc01_settled: 100 s, the last designed conflict over by 15 s, then 5 tau with tau = 15-17 s from the linearized loop, tests/test_nmpc_cbf_theory.py); rule written before the run.'
-  known_failure:
-    cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
-      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
-      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
-    expected:
-      min: 0.05
-      max: 5.65
 
 - id: nmpc_cbf.merge_free_cbc01.no_deadlock
   study: nmpc_cbf
@@ -6316,20 +6305,6 @@
     settled:
       metric: merge_free_cbc01_settled:max_end_distance_m
       note: 'The same run continued until a displaced robot has settled by the loop''s own time constant (scenario merge_free_cbc01_settled: 100 s, the last designed conflict over by 15 s, then 5 tau with tau = 15-17 s from the linearized loop, tests/test_nmpc_cbf_theory.py); rule written before the run.'
-  known_failure:
-    cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
-      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
-      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
-    expected:
-      min: 0.1
-      max: 5.65
 
 - id: nmpc_cbf.merge_obs_cbc01.no_collision
   study: nmpc_cbf
@@ -6383,6 +6358,14 @@
     between_samples_solved_steps_only: merge_obs_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: merge_obs_cbc01:cbc_residual_imposed_min_solved
     discrete_form: merge_obs_cbc01:cbc_residual_discrete_min
+  known_failure:
+    cause: dissertation
+    route: closed_form
+    reason: 'The NMPC imposes Eq. 3.84 at the samples (on the Euler prediction); between samples the input is held while the offset point''s velocity turns at omega, so the residual r = 2 (p - z) . p'' + beta h changes at r'' = 2 |p''|^2 + 2 omega (p - z) . J p'' + 2 beta (p - z) . p'', negative whenever a robot passes a barrier turning towards it with |omega| d > |p''|: a row active at the sample (r = 0) is violated right after it. The bound over one Ts, Ts (2 s^2 + 2 omega_max d s) = 0.05 m^2/s for two robots at the bounds, covers the run''s smallest residual. The text''s sampled condition (Sec. 3.4.2, statement (b)) cannot make the continuous-time condition hold between samples; the clearances stay within the 2-mm band (no collision).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle
+    expected:
+      min: -0.05
+      max: 0.0
 
 - id: nmpc_cbf.merge_obs_cbc01.returns
   study: nmpc_cbf
@@ -6411,15 +6394,11 @@
       note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
-      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
-      is at least 0.58 m over the last second: the obstacles and robots that start far away cannot be approached as closely
-      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
-      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of merge_obs_cbc01 are still 2.9 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
-      min: 0.58
+      min: 0.1
       max: 5.65
 
 - id: nmpc_cbf.merge_obs_cbc01.no_deadlock
@@ -6444,15 +6423,11 @@
       note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
-      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
-      is at least 0.58 m at the end of the run: the obstacles and robots that start far away cannot be approached as closely
-      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
-      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_reaching_the_end_of_the_path
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of merge_obs_cbc01 are still 2.9 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
-      min: 0.58
+      min: 0.1
       max: 5.65
 
 - id: nmpc_cbf.merge_obs_cbc02.no_collision
@@ -6503,6 +6478,14 @@
     between_samples_solved_steps_only: merge_obs_cbc02:cbc_residual_between_samples_min_solved
     solved_steps_only: merge_obs_cbc02:cbc_residual_imposed_min_solved
     discrete_form: merge_obs_cbc02:cbc_residual_discrete_min
+  known_failure:
+    cause: dissertation
+    route: closed_form
+    reason: 'The NMPC imposes Eq. 3.84 at the samples (on the Euler prediction); between samples the input is held while the offset point''s velocity turns at omega, so the residual r = 2 (p - z) . p'' + beta h changes at r'' = 2 |p''|^2 + 2 omega (p - z) . J p'' + 2 beta (p - z) . p'', negative whenever a robot passes a barrier turning towards it with |omega| d > |p''|: a row active at the sample (r = 0) is violated right after it. The bound over one Ts, Ts (2 s^2 + 2 omega_max d s) = 0.05 m^2/s for two robots at the bounds, covers the run''s smallest residual. The text''s sampled condition (Sec. 3.4.2, statement (b)) cannot make the continuous-time condition hold between samples; the clearances stay within the 2-mm band (no collision).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle
+    expected:
+      min: -0.05
+      max: 0.0
 
 - id: nmpc_cbf.merge_obs_cbc02.returns
   study: nmpc_cbf
@@ -6527,15 +6510,11 @@
     mean_over_run: merge_obs_cbc02:mean_tracking_error_m
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.2 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
-      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
-      is at least 0.16 m over the last second: the obstacles and robots that start far away cannot be approached as closely
-      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
-      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of merge_obs_cbc02 are still 2.8 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
-      min: 0.16
+      min: 0.1
       max: 5.65
 
 - id: nmpc_cbf.merge_obs_cbc02.no_deadlock
@@ -6556,15 +6535,11 @@
   note: chosen tolerance
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.2 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
-      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
-      is at least 0.13 m at the end of the run: the obstacles and robots that start far away cannot be approached as closely
-      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
-      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_reaching_the_end_of_the_path
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of merge_obs_cbc02 are still 2.8 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
-      min: 0.13
+      min: 0.1
       max: 5.65
 
 - id: nmpc_cbf.merge_obs_dist.no_collision
@@ -6721,6 +6696,14 @@
     between_samples_solved_steps_only: change_free_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: change_free_cbc01:cbc_residual_imposed_min_solved
     discrete_form: change_free_cbc01:cbc_residual_discrete_min
+  known_failure:
+    cause: dissertation
+    route: closed_form
+    reason: 'The NMPC imposes Eq. 3.84 at the samples (on the Euler prediction); between samples the input is held while the offset point''s velocity turns at omega, so the residual r = 2 (p - z) . p'' + beta h changes at r'' = 2 |p''|^2 + 2 omega (p - z) . J p'' + 2 beta (p - z) . p'', negative whenever a robot passes a barrier turning towards it with |omega| d > |p''|: a row active at the sample (r = 0) is violated right after it. The bound over one Ts, Ts (2 s^2 + 2 omega_max d s) = 0.05 m^2/s for two robots at the bounds, covers the run''s smallest residual. The text''s sampled condition (Sec. 3.4.2, statement (b)) cannot make the continuous-time condition hold between samples; the clearances stay within the 2-mm band (no collision).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle
+    expected:
+      min: -0.05
+      max: 0.0
 
 - id: nmpc_cbf.change_free_cbc01.returns
   study: nmpc_cbf
@@ -6747,20 +6730,6 @@
     discrete:
       metric: change_free_dcbc01:max_tracking_error_window_m
       note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario change_free_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
-  known_failure:
-    cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
-      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
-      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
-    expected:
-      min: 0.05
-      max: 5.65
 
 - id: nmpc_cbf.change_free_cbc01.no_deadlock
   study: nmpc_cbf
@@ -6943,6 +6912,14 @@
     between_samples_solved_steps_only: change_obs_cbc02:cbc_residual_between_samples_min_solved
     solved_steps_only: change_obs_cbc02:cbc_residual_imposed_min_solved
     discrete_form: change_obs_cbc02:cbc_residual_discrete_min
+  known_failure:
+    cause: dissertation
+    route: closed_form
+    reason: 'The NMPC imposes Eq. 3.84 at the samples (on the Euler prediction); between samples the input is held while the offset point''s velocity turns at omega, so the residual r = 2 (p - z) . p'' + beta h changes at r'' = 2 |p''|^2 + 2 omega (p - z) . J p'' + 2 beta (p - z) . p'', negative whenever a robot passes a barrier turning towards it with |omega| d > |p''|: a row active at the sample (r = 0) is violated right after it. The bound over one Ts, Ts (2 s^2 + 2 omega_max d s) = 0.05 m^2/s for two robots at the bounds, covers the run''s smallest residual. The text''s sampled condition (Sec. 3.4.2, statement (b)) cannot make the continuous-time condition hold between samples; the clearances stay within the 2-mm band (no collision).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle
+    expected:
+      min: -0.05
+      max: 0.0
 
 - id: nmpc_cbf.change_obs_cbc02.returns
   study: nmpc_cbf
@@ -6967,15 +6944,11 @@
     mean_over_run: change_obs_cbc02:mean_tracking_error_m
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.2 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
-      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
-      is at least 0.13 m over the last second: the obstacles and robots that start far away cannot be approached as closely
-      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
-      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of change_obs_cbc02 are still 3.2 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
-      min: 0.13
+      min: 0.1
       max: 5.65
 
 - id: nmpc_cbf.change_obs_cbc02.no_deadlock
@@ -6996,15 +6969,9 @@
   note: chosen tolerance
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.
-      Under the continuous CBCs with beta = 0.1-0.2 1/s the robots are moreover held back: h can shrink at most as exp(-beta
-      t), so a robot cannot close a gap fast (observed here as robots nearly frozen near their conflicts, errors of 1-2 m).'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of change_obs_cbc02 are still 3.2 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
       min: 0.1
       max: 5.65
@@ -7080,18 +7047,6 @@
   alternatives:
     max_over_run: change_obs_dcbc01:max_tracking_error_m
     mean_over_run: change_obs_dcbc01:mean_tracking_error_m
-  known_failure:
-    cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
-    expected:
-      min: 0.05
-      max: 5.65
 
 - id: nmpc_cbf.change_obs_dcbc01.no_deadlock
   study: nmpc_cbf
@@ -7109,18 +7064,6 @@
     the run (chosen: Sec. 3.3''s goal tolerance, the Burger''s enclosing radius): a robot held back for good ends farther
     behind.'
   note: 'Alternative reading: the discrete-form CBC (beta per step), beside the text''s continuous form.'
-  known_failure:
-    cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'With Sec. 3.4.3''s Q = diag(2, 2, 0.5), R = diag(0.5, 0.05), Np = 30 and Ts = 0.05 s the NMPC closes a sideways
-      offset from its trajectory with a time constant of about 15 s, with no constraint active: a lone robot 0.16 m (one robot
-      radius, the least sideways step of passing a tangent obstacle or another robot) beside its trajectory is still more
-      than 5 cm off 5 s later, and one 0.35 m off (the merging lanes) is still more than 0.1 m off after the whole 18-s run.
-      Every avoidance in the run leaves the robots displaced or behind, so they are not back within the tolerance at its end.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_returns_to_its_trajectory_only_slowly
-    expected:
-      min: 0.1
-      max: 5.65
 
 - id: nmpc_cbf.change_obs_dist.no_collision
   study: nmpc_cbf
@@ -7402,6 +7345,7 @@
   note: 'Not run here: our runs are kinematic simulations with the section''s parameters (exact modified-unicycle plant).'
 
 # Issue 11: readings that repair (bands written before the runs)
+
 - id: nmpc_pose.m1_terminal.reached
   study: nmpc_pose
   where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.m1.reached
@@ -7417,6 +7361,7 @@
     on this scenario (w = 10 ended 0.16 m short, w = 50 0.074 m), so this row is the calibration, and the other terminal-cost rows test
     it.'
   note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+
 - id: nmpc_pose.m3_terminal.reached
   study: nmpc_pose
   where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.m3.reached
@@ -7431,6 +7376,7 @@
   band_reason: 'The literal claim''s tolerance (goal_position_tolerance_m = 0.1 m), fixed before the run. Blind: w = 50 was chosen on
     m1 alone; this scenario had not been run with a terminal cost when the band was written.'
   note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+
 - id: nmpc_pose.sc2_sim_terminal.reached
   study: nmpc_pose
   where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.sc2_sim.reached
@@ -7445,6 +7391,7 @@
   band_reason: 'The literal claim''s tolerance (goal_position_tolerance_m = 0.1 m), fixed before the run. Blind: w = 50 was chosen on
     m1 alone; this scenario had not been run with a terminal cost when the band was written.'
   note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+
 - id: nmpc_pose.sc1_np25_terminal.reached
   study: nmpc_pose
   where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.sc1_np25.reached
@@ -7459,6 +7406,7 @@
   band_reason: 'The literal claim''s tolerance (goal_position_tolerance_m = 0.1 m), fixed before the run. Blind: w = 50 was chosen on
     m1 alone; this scenario had not been run with a terminal cost when the band was written.'
   note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+
 - id: nmpc_pose.sc1_sim_terminal.reached
   study: nmpc_pose
   where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.sc1_sim.all_reached
@@ -7473,6 +7421,7 @@
   band_reason: 'The literal claim''s tolerance (goal_position_tolerance_m = 0.1 m), fixed before the run. Blind: w = 50 was chosen on
     m1 alone; this scenario had not been run with a terminal cost when the band was written.'
   note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+
 - id: nmpc_pose.sc1_sim_terminal.plateau
   study: nmpc_pose
   where: repair reading (terminal cost P = 50 Q on X(N), beyond Eq. 3.67); literal row nmpc_pose.sc1_plateau
@@ -7485,6 +7434,7 @@
     max: 0.05
   band_reason: The literal claim's band (delta of the author's script), fixed before the run.
   note: Same settings as the literal scenario; only terminal_weight = 50 differs (TerminalCost, P = 50 Q per robot).
+
 - id: nmpc_pose.sc3_sim_soft.no_solver_failures
   study: nmpc_pose
   where: robust step (exact L1 penalty on Eq. 3.68, weight 1e5); literal row nmpc_pose.sc3_sim.no_solver_failures
@@ -7498,6 +7448,7 @@
     max: 0
   band_reason: 'Predicate fixed before the run: a soft problem is always feasible, so any remaining failure is a solver failure.'
   note: Same settings as sc3_sim (Table 3.1, Ts = 0.35 s); PairwiseDistance(soft_weight = 1e5), reference IPOPT.
+
 - id: nmpc_pose.sc3_sim_soft.slack_small
   study: nmpc_pose
   where: robust step; literal row nmpc_pose.sc3_sim.min_distance
@@ -7512,6 +7463,7 @@
   band_reason: 'Written before the run from the mechanism of nmpc_pose.sc3_sim.min_distance (a pair up to ~5 cm inside d_min after an
     exact plant step at Ts = 0.35 s): the slack only absorbs what the measured start already violates.'
   note: Same settings as sc3_sim (Table 3.1, Ts = 0.35 s); PairwiseDistance(soft_weight = 1e5), reference IPOPT.
+
 - id: nmpc_pose.sc1_exp_stall.reached
   study: nmpc_pose
   where: stall detector (beyond the dissertation); literal row nmpc_pose.sc1_exp.reached
@@ -7525,6 +7477,7 @@
     max: 0.1
   band_reason: The literal claim's tolerance, fixed before the run (the detector has not been run on this layout).
   note: Same settings as the literal experiment-condition scenario, with StallPolicy (window from config, 5 cm motion, 0.5 m detours).
+
 - id: nmpc_pose.sc3_exp_stall.reached
   study: nmpc_pose
   where: stall detector (beyond the dissertation); literal row nmpc_pose.sc3_exp.reached
@@ -7538,6 +7491,7 @@
     max: 0.1
   band_reason: The literal claim's tolerance, fixed before the run (the detector has not been run on this layout).
   note: Same settings as the literal experiment-condition scenario, with StallPolicy (window from config, 5 cm motion, 0.5 m detours).
+
 - id: nmpc_pose.rti_no_failures_sc1_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7550,6 +7504,7 @@
     max: 0
   band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_median_sc1_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7563,6 +7518,7 @@
     max: 0.05
   band_reason: The issue's target (Ts / 20), fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_speedup_sc1_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7577,6 +7533,7 @@
     min: 3.0
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_cost_sc1_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7611,6 +7568,7 @@
     max: 0
   band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_median_sc1_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7624,6 +7582,7 @@
     max: 0.05
   band_reason: The issue's target (Ts / 20), fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_speedup_sc1_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7638,6 +7597,7 @@
     min: 3.0
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_cost_sc1_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7652,6 +7612,7 @@
     max: 1.01
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_no_failures_sc2_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7664,6 +7625,7 @@
     max: 0
   band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_median_sc2_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7677,6 +7639,7 @@
     max: 0.05
   band_reason: The issue's target (Ts / 20), fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_speedup_sc2_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7691,6 +7654,7 @@
     min: 3.0
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_cost_sc2_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7705,6 +7669,7 @@
     max: 1.01
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_no_failures_sc2_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7717,6 +7682,7 @@
     max: 0
   band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_median_sc2_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7730,6 +7696,7 @@
     max: 0.05
   band_reason: The issue's target (Ts / 20), fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_speedup_sc2_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7744,6 +7711,7 @@
     min: 3.0
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_cost_sc2_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7758,6 +7726,7 @@
     max: 1.01
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_no_failures_sc3_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7770,6 +7739,7 @@
     max: 0
   band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_median_sc3_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7783,6 +7753,7 @@
     max: 0.05
   band_reason: The issue's target (Ts / 20), fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_speedup_sc3_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7797,6 +7768,7 @@
     min: 3.0
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.rti_cost_sc3_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7831,6 +7803,7 @@
     max: 0
   band_reason: 'The issue''s target, fixed before the run (the configuration has no CPU cap: a failure is a QP failure).'
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_median_sc3_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7844,6 +7817,7 @@
     max: 0.05
   band_reason: The issue's target (Ts / 20), fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_speedup_sc3_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7858,6 +7832,7 @@
     min: 3.0
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.sqp2_cost_sc3_sim
   study: nmpc_pose
   where: issue target (engine real time)
@@ -7872,6 +7847,7 @@
     max: 1.01
   band_reason: The issue's target, fixed before the run.
   note: 'Timing benchmark: reference, tuned, rti and sqp2 alternate in one process, 3 repeats, per-step median.'
+
 - id: nmpc_pose.scale_rti_success
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -7910,6 +7886,7 @@
     max: 0.1
   band_reason: The issue's target, fixed before the run.
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+
 - id: nmpc_pose.scale_rti_p99
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -7925,6 +7902,7 @@
     max: 0.5
   band_reason: The issue's target (p99 <= Ts / 2), fixed before the run (the earlier p95 reading is kept as an alternative).
   note: Scale sweep (Ts = 0.2 s, Np = 25, swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
+
 - id: nmpc_pose.scale_rti_max
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -7939,6 +7917,7 @@
   band_reason: The issue's target, fixed before the run.
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps on a 1.5-m circle), configuration rti beside tuned in the same run.
 # ---- scale sweep (issue targets: both layouts, 3 seeds, m <= 12 judged; bands from the issue, before the run) ----
+
 - id: nmpc_pose.scale_tuned_median
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -7952,6 +7931,7 @@
     max: 0.1
   band_reason: 'The issue''s target, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_tuned_p99
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -7965,6 +7945,7 @@
     max: 0.5
   band_reason: 'The issue''s target, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_tuned_max
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -7978,6 +7959,7 @@
     max: 1.0
   band_reason: 'The issue''s target, fixed before the run (the band''s edge, max = Ts, is a step at the CPU cap).'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_tuned_collisions
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -7991,6 +7973,7 @@
     max: 0
   band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance. Machine-dependent: timed-out steps change the trajectory.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_rti_collisions
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8013,6 +7996,7 @@
       for d_min = 0.3 m). The exact prediction removes it (rti_exact_p50).'
     evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_breaks_the_band_at_the_scale_sweeps_ts_0_2_and_exact_prediction_closes_it
     expected: {min: 1, max: 30}
+
 - id: nmpc_pose.scale_sqp2_median
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8026,6 +8010,7 @@
     max: 0.1
   band_reason: 'The issue''s target, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_sqp2_p99
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8039,6 +8024,7 @@
     max: 0.5
   band_reason: 'The issue''s target, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_sqp2_max
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8052,6 +8038,7 @@
     max: 1.0
   band_reason: 'The issue''s target, fixed before the run (the band''s edge, max = Ts, is a step at the CPU cap).'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_sqp2_success
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8074,6 +8061,7 @@
       for d_min = 0.3 m). Without terminal cost robots also stop at lateral-offset equilibria. Expected: the cases with m >= 4 fail, at most half succeed.'
     evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_breaks_the_band_at_the_scale_sweeps_ts_0_2_and_exact_prediction_closes_it
     expected: {min: 0.0, max: 0.5}
+
 - id: nmpc_pose.scale_sqp2_collisions
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8096,6 +8084,7 @@
       for d_min = 0.3 m). The exact prediction removes it (rti_exact_p50).'
     evidence: tests/test_nmpc_pose_theory.py::test_euler_prediction_breaks_the_band_at_the_scale_sweeps_ts_0_2_and_exact_prediction_closes_it
     expected: {min: 1, max: 30}
+
 - id: nmpc_pose.scale_rti_exact_p50_median
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8109,6 +8098,7 @@
     max: 0.1
   band_reason: 'The issue''s target, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_rti_exact_p50_p99
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8122,6 +8112,7 @@
     max: 0.5
   band_reason: 'The issue''s target, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_rti_exact_p50_max
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8135,6 +8126,7 @@
     max: 1.0
   band_reason: 'The issue''s target, fixed before the run (the band''s edge, max = Ts, is a step at the CPU cap).'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_rti_exact_p50_success
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8159,6 +8151,7 @@
       IPOPT on the same reading (same model, same terminal cost) keeps d_min and reaches every goal on both cases. Expected: a few cases fail, at most half.'
     evidence: tests/test_nmpc_pose_theory.py::test_one_real_time_iteration_is_feasible_to_first_order_only_where_ipopt_keeps_d_min
     expected: {min: 0.5, max: 0.99}
+
 - id: nmpc_pose.scale_rti_exact_p50_collisions
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8183,6 +8176,7 @@
       IPOPT on the same reading (same model, same terminal cost) keeps d_min and reaches every goal on both cases. Expected: a few cases, at most half of the 26 judged ones.'
     evidence: tests/test_nmpc_pose_theory.py::test_one_real_time_iteration_is_feasible_to_first_order_only_where_ipopt_keeps_d_min
     expected: {min: 1, max: 13}
+
 - id: nmpc_pose.scale_sqp2_exact_p50_median
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8196,6 +8190,7 @@
     max: 0.1
   band_reason: 'The issue''s target, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_sqp2_exact_p50_p99
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8209,6 +8204,7 @@
     max: 0.5
   band_reason: 'The issue''s target, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_sqp2_exact_p50_max
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8222,6 +8218,7 @@
     max: 1.0
   band_reason: 'The issue''s target, fixed before the run.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_sqp2_exact_p50_success
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8234,6 +8231,7 @@
     min: 1.0
   band_reason: 'The predicate of nmpc_pose.scale_success, fixed before the run (written after the first run of rti_exact_p50, before any run of this reading).'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.scale_sqp2_exact_p50_collisions
   study: nmpc_pose
   where: issue target (engine real time at scale)
@@ -8246,6 +8244,7 @@
     max: 0
   band_reason: 'The issue''s target (zero collisions between samples), fixed before the run; 1 cm is the study''s min-distance tolerance.'
   note: Scale sweep (Ts = 0.2 s, Np = 25, random swaps and swaps on a circle, radius 1.5 m), every configuration in the same run.
+
 - id: nmpc_pose.sc1_exp_margin.min_distance
   study: nmpc_pose
   where: repair reading (constraint tightened by the odometry noise margin); literal row nmpc_pose.sc1_exp.min_distance
@@ -8260,6 +8259,7 @@
   band_reason: 'The literal claim''s band, fixed before the run: the margin covers the measurement noise of a pair at three standard
     deviations, so the plant should stay within the literal 1-cm tolerance.'
   note: Same settings as sc1_exp; only d_min_margin_m = 0.021 differs.
+
 - id: nmpc_pose.sc2_exp_margin.min_distance
   study: nmpc_pose
   where: repair reading (constraint tightened by the odometry noise margin); literal row nmpc_pose.sc2_exp.min_distance
@@ -8274,6 +8274,7 @@
   band_reason: 'The literal claim''s band, fixed before the run: the margin covers the measurement noise of a pair at three standard
     deviations, so the plant should stay within the literal 1-cm tolerance.'
   note: Same settings as sc2_exp; only d_min_margin_m = 0.021 differs.
+
 - id: nmpc_pose.sc3_exp_margin.min_distance
   study: nmpc_pose
   where: repair reading (constraint tightened by the odometry noise margin); literal row nmpc_pose.sc3_exp.min_distance

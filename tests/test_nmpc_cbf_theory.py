@@ -210,3 +210,26 @@ def test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_tow
     assert worst < -1e-4                             # below the band within the interval
     s_max, d_max = 0.43, 0.5
     assert -worst < ts * (2 * s_max ** 2 + 2 * 1.5 * d_max * s_max)
+
+
+def _lone_robot_before_an_obstacle(duration: float, constraint: str = "cbc"):
+    """Robot 2 of Intersection Cross alone with the obstacle its lane cuts (0.1 m off its centre), the text's
+    Q, R, Np = 30, Ts, beta = 0.1 and our a = 0.05 m: no other robot, one barrier."""
+    from mamp.nmpc_cbf.simulation import simulate_track
+
+    p = {**SCENARIOS["cross_obs_cbc01"]}
+    p.update(paths=p["paths"][1:2], start_lateral_m=[0.0], obstacles=[p["obstacles"][0]], path_duration_s=duration,
+             constraint=constraint)
+    return simulate_track(track_from_params(p))
+
+
+def test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind():
+    """The stall of the obstacle scenarios without any other robot: heading along its lane into an obstacle 0.4 m
+    ahead (clearance), the robot may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the
+    NMPC's 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s (no detour is planned that early) and falls
+    behind its desired position by more than 0.5 m within 10 s. (At 40 s it has passed after about 33 s and is
+    2 m behind; with Np = 100 it passes after 18 s, with a = 0.15 m after 14 s: measured with mamp run, issue 27.)"""
+    r = _lone_robot_before_an_obstacle(10.0)
+    v, e = r.arrays["inputs"][:, 0, 0], r.arrays["tracking_error"][:, 0]
+    assert np.median(v) < 0.05 and e[-1] > 0.5
+    assert r.metrics["min_clearance_m"] > 0.1                       # still well clear: held back, not blocked
