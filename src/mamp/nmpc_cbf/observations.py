@@ -63,12 +63,15 @@ def observations(results_dir: Path) -> str:
         lines.append(f"{safe} of {len(runs)} runs are collision-free within the 2-mm tolerance; the CBCs hold "
                      f"where they were imposed in {held} of {len(cbc)} CBC runs; {returned} of {len(runs)} runs end "
                      f"with every robot within its tracking tolerance over the last second.")
-    lines += ["", "Why the robots end behind: under the continuous CBC (the text's form) with beta = 0.1-0.2 1/s a "
-              "barrier can shrink at most as exp(-beta t), so the robots crawl near their conflicts (the Gronwall "
-              "bound in tests/test_nmpc_cbf_theory.py shows from the design alone that several returns and "
-              "no_deadlock predicates cannot hold); and, with or without CBCs, the tracking NMPC with the section's "
-              "Q, R, Np and Ts closes a sideways offset only slowly (a lone robot with no constraint, same test "
-              "file).",
+    lines += ["", "Why the robots end behind (40-s runs, issue 27): without obstacles they return, slowly: the "
+              "tracking loop with the section's Q, R, Np and Ts closes a sideways offset with a time constant of "
+              "about 16 s (the linearized loop in tests/test_nmpc_cbf_theory.py), so Intersection Cross needs more "
+              "than 40 s for its last robot (the 100-s runs are the repair). With obstacles the robots stall in front "
+              "of them under both CBC forms, under the plain distance rows and at Np = 100: under the continuous CBC a "
+              "robot may approach an obstacle only as fast as dh/dt >= -beta h allows, and the local NMPC plans no "
+              "detour until it is close (a lone robot with one obstacle passes after about 33 s). Between samples the "
+              "CBC is not imposed, and a robot that turns towards a barrier with its row active violates it by up to "
+              "Ts (2 s^2 + 2 omega d s); the clearances stay within 2 mm.",
               "", "### The runs in numbers", "",
               "| scenario | variant | min robot-robot clearance [cm] | min robot-obstacle clearance [cm] | "
               "max tracking error [m] | error in the last second [m] | reaches every path end |",
