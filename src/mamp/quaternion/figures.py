@@ -206,8 +206,7 @@ def avoidance_panel(ax, result: SimulationResult, title: str, field_kind: str, e
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=7, loc="lower left")
-    return pd.concat(rows, ignore_index=True)
+    return pd.concat(rows, ignore_index=True)   # the legend goes under the panels (two_fields), off the contours
 
 
 # the field parameters are not in the arrays; the figures redraw the field from these
@@ -231,6 +230,8 @@ def two_fields(results, nav: str, art: str, extent: float, suffix: str = "") -> 
         frame = avoidance_panel(axis, r, title, kind, extent)
         frame.insert(0, "field", kind)
         frames.append(frame)
+    handles, labels = ax.get_legend_handles_labels()      # under the panels, above the note: off the contours
+    fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 0.035), ncol=len(labels), fontsize=8)
     apart = paths_apart(results[nav], results[art])
     if apart < SAME_PATH_M:
         note = (f"Finding: every start follows the same path under both fields (apart by at most {1e3 * apart:.2g} mm): "
@@ -239,7 +240,7 @@ def two_fields(results, nav: str, art: str, extent: float, suffix: str = "") -> 
     else:
         note = f"The paths of the same start differ between the fields by up to {apart:.2f} m (Hausdorff distance)."
     fig.text(0.5, 0.0, note, ha="center", va="bottom", fontsize=8, wrap=True)
-    fig.get_layout_engine().set(rect=(0, 0.04, 1, 0.96))
+    fig.get_layout_engine().set(rect=(0, 0.09, 1, 0.91))   # room for the legend and the note below it
     data = pd.concat(frames, ignore_index=True)
     data["paths_apart_max_m"] = apart
     return fig, data
