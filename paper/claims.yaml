@@ -6800,6 +6800,14 @@
     between_samples_solved_steps_only: change_obs_cbc01:cbc_residual_between_samples_min_solved
     solved_steps_only: change_obs_cbc01:cbc_residual_imposed_min_solved
     discrete_form: change_obs_cbc01:cbc_residual_discrete_min
+  known_failure:
+    cause: dissertation
+    route: closed_form
+    reason: 'The NMPC imposes Eq. 3.84 at the samples (on the Euler prediction); between samples the input is held while the offset point''s velocity turns at omega, so the residual r = 2 (p - z) . p'' + beta h changes at r'' = 2 |p''|^2 + 2 omega (p - z) . J p'' + 2 beta (p - z) . p'', negative whenever a robot passes a barrier turning towards it with |omega| d > |p''|: a row active at the sample (r = 0) is violated right after it. The bound over one Ts, Ts (2 s^2 + 2 omega_max d s) = 0.05 m^2/s for two robots at the bounds, covers the run''s smallest residual. The text''s sampled condition (Sec. 3.4.2, statement (b)) cannot make the continuous-time condition hold between samples; the clearances stay within the 2-mm band (no collision).'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_cbc_active_at_a_sample_fails_between_samples_when_the_robot_turns_towards_the_obstacle
+    expected:
+      min: -0.05
+      max: 0.0
 
 - id: nmpc_cbf.change_obs_cbc01.returns
   study: nmpc_cbf
@@ -6824,15 +6832,11 @@
     mean_over_run: change_obs_cbc01:mean_tracking_error_m
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
-      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
-      is at least 0.51 m over the last second: the obstacles and robots that start far away cannot be approached as closely
-      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
-      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_the_return_to_the_trajectory
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of change_obs_cbc01 are still 3.3 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
-      min: 0.51
+      min: 0.1
       max: 5.65
 
 - id: nmpc_cbf.change_obs_cbc01.no_deadlock
@@ -6853,15 +6857,11 @@
   note: chosen tolerance
   known_failure:
     cause: undecided
-    settle: 'The author''s NMPC-CBC script replayed on the same scenario (issue 27): a failure it shows too is the method''s, one only our code shows is ours.'
-    reason: 'Under the continuous CBC dh/dt >= -beta h (Eq. 3.84, beta = 0.1 1/s), Gronwall gives h(t) >= h(0) exp(-beta t)
-      for every barrier, so from the design alone (starts, desired trajectories, obstacles; no solver) some robot''s error
-      is at least 0.51 m at the end of the run: the obstacles and robots that start far away cannot be approached as closely
-      as the desired trajectories pass them within the 18-s run. The statement cannot hold under this reading in this scenario;
-      the slow return (test_a_lone_robot_returns_to_its_trajectory_only_slowly) adds to it.'
-    evidence: tests/test_nmpc_cbf_theory.py::test_continuous_cbc_rules_out_reaching_the_end_of_the_path
+    settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+    reason: 'At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of change_obs_cbc01 are still 3.3 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+    evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
     expected:
-      min: 0.51
+      min: 0.1
       max: 5.65
 
 - id: nmpc_cbf.change_obs_cbc02.no_collision
