@@ -46,7 +46,7 @@ PRIMARY = "obs_cbc01"
 # distance constraints with obstacles (issue 27)
 VARIANTS_OF = {layout: ("free_cbc01", "free_dcbc01", "obs_cbc01", "obs_cbc02", "obs_dcbc01", "obs_dist")
                for layout in ("cross", "merge", "change")}
-VARIANT_COLOURS = {"free_cbc01": "#7f7f7f", "obs_cbc01": "#1f77b4", "obs_cbc02": "#ff7f0e",
+VARIANT_COLOURS = {"free_cbc01": "#7f7f7f", "free_dcbc01": "#3f3f3f", "obs_cbc01": "#1f77b4", "obs_cbc02": "#ff7f0e",
                    "obs_dcbc01": "#2ca02c", "obs_dist": "#d62728"}
 A_SWEEP = ("change_obs_cbc01_a002", "change_obs_cbc01", "change_obs_cbc01_a015")   # a = 0.02, 0.05, 0.15 m
 # (a = 0.1 m runs on demand: mamp run nmpc_cbf change_obs_cbc01 --set offset_a_m=0.1; CPU budget)
@@ -259,7 +259,6 @@ def signals_figure(results, layout: str) -> tuple[Figure, pd.DataFrame]:
             ax.step(t[:-1], u[:, i, j], where="post", color=_colour(i), lw=1.0, label=names[i])
             frames.append(pd.DataFrame({"panel": panel, "series": f"{names[i]} {unit.split()[0]}", "t": t[:-1],
                                         "value": u[:, i, j]}))
-        bound = primary.metrics["ts_s"]  # placeholder overwritten below
         lo, hi = (0.0, 0.2) if j == 0 else (-1.5, 1.5)
         bound = a["input_bounds"][j] if "input_bounds" in a else (lo, hi)
         for b in bound:
