@@ -383,3 +383,12 @@ def test_the_learned_cbc_between_samples_starts_at_the_nlps_row_and_follows_the_
         h, g = mlp_numpy(s.layout, weights, x[:, :2])
         values.append(float(g[0] @ offset_rhs(x[0], u, s.offset_m)[:2] + s.beta * h[0]))
     assert learned_cbc_between_samples(s, weights, pose, u, stepper) == pytest.approx(min(values), abs=1e-12)
+
+
+def test_baseline_curves_that_coincide_are_drawn_once_and_labelled_for_every_robot_they_cover():
+    from mamp.nmpc_lbf.figures import coincident_groups
+
+    t = np.linspace(0, 1, 50)
+    curves = np.column_stack([t, t + 2e-4, 1 - t, 1 - t, t ** 2])
+    assert coincident_groups(curves, 1e-3) == [(0, (0, 1)), (2, (2, 3)), (4, (4,))]
+    assert coincident_groups(curves, 1e-5) == [(0, (0,)), (1, (1,)), (2, (2, 3)), (4, (4,))]

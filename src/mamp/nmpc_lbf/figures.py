@@ -189,6 +189,23 @@ def fig_3_53(results):
     return fig, pd.DataFrame(rows)
 
 
+SAME_CURVE_M = 1e-3   # two curves closer than 1 mm everywhere are one curve on the page (chosen: below a line width)
+
+
+def coincident_groups(curves: np.ndarray, tolerance: float) -> list[tuple[int, tuple[int, ...]]]:
+    """Columns of ``curves`` (T, n) grouped where they agree within ``tolerance`` everywhere: (first, members)."""
+    groups: list[tuple[int, tuple[int, ...]]] = []
+    taken: set[int] = set()
+    for i in range(curves.shape[1]):
+        if i in taken:
+            continue
+        same = tuple(j for j in range(i, curves.shape[1])
+                     if j not in taken and np.nanmax(np.abs(curves[:, j] - curves[:, i])) < tolerance)
+        taken.update(same)
+        groups.append((i, same))
+    return groups
+
+
 def fig_3_54(results):
     """Scenario 2: the four robots' distances to their goals (NMPC-LBF solid, baseline dashed)."""
     r = results["sc2"]
@@ -200,12 +217,17 @@ def fig_3_54(results):
     for i in range(d.shape[1]):
         ax.plot(a["t"], d[:, i], color=_colour(i), label=f"{names[i]} NMPC-LBF")
         rows += [{"series": f"{names[i]} NMPC-LBF", "t_s": float(x), "distance_m": float(y)} for x, y in zip(a["t"], d[:, i])]
-        if "true_states" in a:
-            db = distance_to_goal(a["true_states"], a["goals"])[:, i]
-            ax.plot(a["true_t"], db, color=_colour(i), ls="--", lw=1.0, label=f"{names[i]} baseline")
-            rows += [{"series": f"{names[i]} baseline", "t_s": float(x), "distance_m": float(y)}
-                     for x, y in zip(a["true_t"], db)]
-            ts.append(a["true_t"])
+    if "true_states" in a:
+        base = distance_to_goal(a["true_states"], a["goals"])
+        for i, same in coincident_groups(base, SAME_CURVE_M):
+            # a baseline curve that another robot's covers (a symmetric layout) is drawn once, labelled for both
+            who = ", ".join(names[j] for j in same)
+            ax.plot(a["true_t"], base[:, i], color=_colour(i), ls="--", lw=1.0,
+                    label=f"{who} baseline" + (" (the same curve)" if len(same) > 1 else ""))
+            for j in same:
+                rows += [{"series": f"{names[j]} baseline", "t_s": float(x), "distance_m": float(y)}
+                         for x, y in zip(a["true_t"], base[:, j])]
+        ts.append(a["true_t"])
     ax.axhline(m["goal_tolerance_m"], color="k", lw=0.8, ls=":", label=f"e_ref = {m['goal_tolerance_m']:g} m")
     ax.set_xlim(*data_limits(*ts, margin=0.02))
     ax.set_xlabel("t [s]")
