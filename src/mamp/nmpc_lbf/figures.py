@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import textwrap
+
 import numpy as np
 import pandas as pd
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
+from matplotlib.ticker import MaxNLocator
 
 from mamp.nmpc.learned import MlpLayout, label_field, label_nearest_return, mlp_numpy, sample_distances
 from mamp.repro import paths
@@ -22,7 +25,6 @@ from mamp.repro.style import (
     goal_misses,
     mark_legend_handles,
     new_figure,
-    place_labels,
     robot_colour,
     set_data_limits,
     with_marks,
@@ -121,7 +123,7 @@ def _overhead(result: SimulationResult, title: str):
     marks = goal_misses(states[-1, :, :2], goals[:, :2], m["goal_tolerance_m"], t_end, names) + collision_marks(result)
     if "true_states" in a:
         marks += collision_marks(result, "true_")
-    pending = draw_marks(ax, marks)
+    draw_marks(ax, marks, labels=False)   # the marks' texts go in the title: a label on the plane covers paths
     xs = [states[..., 0].ravel(), goals[:, 0], obstacles[:, 0] - obstacles[:, 2], obstacles[:, 0] + obstacles[:, 2]]
     ys = [states[..., 1].ravel(), goals[:, 1], obstacles[:, 1] - obstacles[:, 2], obstacles[:, 1] + obstacles[:, 2]]
     if "true_states" in a:
@@ -134,8 +136,9 @@ def _overhead(result: SimulationResult, title: str):
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(title, fontsize=9)
-    place_labels(ax, [p for p, _ in pending], [t for _, t in pending])
+    ax.xaxis.set_major_locator(MaxNLocator(nbins=5))
+    found = [mk.label for mk in marks if mk.kind in MARK_STYLE]
+    ax.set_title("\n".join([title] + textwrap.wrap("; ".join(found), 70)), fontsize=9 if not found else 8)
     if not marks:
         draw_note(ax, f"every robot within {m['goal_tolerance_m']:g} m of its goal; min clearance "
                       f"{m['min_clearance_m']:.3f} m (NMPC-LBF)", (0.02, 0.02 + 0.0))
