@@ -318,7 +318,8 @@ def _overlaps_axes(fig, legend) -> bool:
 
 
 LEGENDS_MOVED = [("octopus", "fig_2_timing"), ("consensus", "fig_2_9"), ("uav", "fig_3_59"), ("uav", "fig_3_60"),
-                 ("uav", "fig_3_58_sim"), ("quaternion", "fig_3_16_sim")]   # their legends covered data before
+                 ("uav", "fig_3_58_sim"), ("quaternion", "fig_3_16_sim"), ("quaternion", "fig_3_15"),
+                 ("quaternion", "fig_3_18_sim")]   # their legends covered data before
 
 
 @pytest.mark.pipeline
