@@ -238,7 +238,7 @@ def signals_figure(results, layout: str) -> tuple[Figure, pd.DataFrame]:
             c = r.arrays[key]
             if not np.isfinite(c).any():
                 continue
-            ax.plot(r.arrays["t"], c, ls, color=VARIANT_COLOURS[variant], label=label)
+            ax.plot(r.arrays["t"], c, ls=ls, color=VARIANT_COLOURS[variant], label=label)
             lows.append(np.nanmin(c))
             frames.append(pd.DataFrame({"panel": panel, "series": f"{label}: {what} clearance", "t": r.arrays["t"],
                                         "value": c}))
