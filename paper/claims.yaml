@@ -5932,6 +5932,12 @@
     discrete:
       metric: cross_obs_dcbc01:max_tracking_error_window_m
       note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
+      known_failure:
+        cause: undecided
+        settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+        reason: 'The discrete form (beta per sample) stalls in front of the obstacles too: At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of cross_obs_cbc01 are still 3.6 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+        evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
+        expected: {min: 0.1, max: 5.65}
   known_failure:
     cause: undecided
     settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
@@ -5961,6 +5967,12 @@
     discrete:
       metric: cross_obs_dcbc01:max_end_distance_m
       note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario cross_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
+      known_failure:
+        cause: undecided
+        settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+        reason: 'The discrete form (beta per sample) stalls in front of the obstacles too: At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of cross_obs_cbc01 are still 3.6 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+        evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
+        expected: {min: 0.1, max: 5.65}
   known_failure:
     cause: undecided
     settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
@@ -6392,6 +6404,12 @@
     discrete:
       metric: merge_obs_dcbc01:max_tracking_error_window_m
       note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
+      known_failure:
+        cause: undecided
+        settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+        reason: 'The discrete form (beta per sample) stalls in front of the obstacles too: At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of merge_obs_cbc01 are still 2.9 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+        evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
+        expected: {min: 0.1, max: 5.65}
   known_failure:
     cause: undecided
     settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
@@ -6421,6 +6439,12 @@
     discrete:
       metric: merge_obs_dcbc01:max_end_distance_m
       note: 'The same layout under the discrete form h(k+1) - h(k) + beta h(k) >= 0 (beta per sample; scenario merge_obs_dcbc01), the alternative reading of Eq. 3.84''s beta (issue 27: both forms on every scenario); written before its run.'
+      known_failure:
+        cause: undecided
+        settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
+        reason: 'The discrete form (beta per sample) stalls in front of the obstacles too: At 40 s (issue 27: the 18-s runs were a CPU-budget choice) robots of merge_obs_cbc01 are still 2.9 m off. The mechanism, shown on a lone robot with one obstacle (no other robot): heading along its lane into the obstacle it may approach only as fast as dh/dt >= -beta h allows (Gronwall), so with the 1.5-s look-ahead it creeps at a fraction of its 0.1 m/s and no detour is planned until it is close; it passes after about 33 s (Np = 30, a = 0.05 m), 18 s at Np = 100, 14 s at a = 0.15 m, and then needs tau ln(lag / 5 cm) with tau = 16 s to return. With four robots and three obstacles the robots jam near the obstacles and none of the variants frees them within the run.'
+        evidence: tests/test_nmpc_cbf_theory.py::test_a_lone_robot_crawls_towards_an_obstacle_on_its_path_and_falls_behind
+        expected: {min: 0.1, max: 5.65}
   known_failure:
     cause: undecided
     settle: 'The dissertation''s layouts (Figs 3.45-3.47 give no coordinates, speeds or obstacle offsets). With ours the robots stall in front of the obstacles under both CBC forms (the discrete form keeps Lane Changing only), under the plain distance rows of Sec. 3.3 with no CBC at all (cross_obs_dist, merge_obs_dist, change_obs_dist end 1.6-3.7 m off) and with Np = 100, the text''s own remedy (''deadlock-free ... if we set a large enough prediction horizon''; measured on demand, issue 27: Intersection Cross 3.49 m, Lane Merging 2.87 m off at 40 s). The stall is the local NMPC''s in front of an obstacle that our paths cut 0.07-0.1 m off its centre; whether the text''s layouts avoid it is what their coordinates would settle.'
@@ -8409,20 +8433,13 @@
   alternatives:
     at_samples: sc2:cbc_learned_min
   known_failure:
-    cause: undecided
-    settle: 'The replay on sc2 (author_sc2, not run): the script applies a failed solve''s iterate, not the previous plan, so
-      the failure is the method''s if the script''s applied inputs violate its CBC at its failed steps too, ours (the
-      fallback, choice solver) if they hold. The sc1 replay has no failed solve (author_sc1:failures), so it cannot
-      witness it.'
-    reason: '(Written for the k = 0 row, alternative at_samples; the
-      primary now includes that point, so its value is at most the k = 0 one.) Four of the 1173 solves stop at the 100-iteration cap (Maximum_Iterations_Exceeded) and the engine applies
-      the previous plan''s next input, which was planned for the previous network; the new network''s CBC at the new pose
-      need not hold for it (the worst, -5.98, on robot 1 at step 179). On every solved step the CBC holds to -1e-8
-      (metric cbc_learned_min_solved). Expected: negative, bounded by the network''s gradient times the speed (|grad
-      h_hat| up to about 80 near the sensor, times 0.2 m/s).'
-    evidence: tests/test_nmpc_lbf.py::test_a_failed_solve_applies_the_previous_plan_whatever_the_new_cbc
-    expected: {min: -20.0, max: -1.0e-06}
-
+    cause: dissertation
+    route: closed_form
+    reason: 'Judged between samples (issue 27) the learned CBC fails on solved steps, where the NLP row at k = 0 holds (-77 on robot 3 at step 157, whose k = 0 value is +6.8; the failed-solve fallback this reason named before, -18.8 at the samples, is no longer the worst). Closed form: at the sensor, where the robot is, Eq. 3.101''s labels of a ray that returns at D and of its empty neighbour differ by about d_max - D, across rho 2 pi / R (1.7 mm at one step from the sensor), so any barrier within 0.1 of them has a gradient above 400 there and grad h . f at 0.2 m/s beyond 80 m/s, while beta h is at most 0.26: a CBC imposed at the sample says nothing about the rest of the interval. The expected range was rewritten when the between-samples value was first seen (this session), from that bound: up to (d_max - delta) R v / (2 pi rho) = 150 m/s for rho = 1 cm.'
+    evidence: tests/test_nmpc_lbf.py::test_eq_3_101_jumps_between_neighbouring_rays_at_the_sensor_so_a_fitted_barrier_is_steep_where_the_robot_is
+    expected:
+      min: -150.0
+      max: -1e-06
 - id: nmpc_lbf.sc3.reached
   study: nmpc_lbf
   where: Sec. 3.5.3 ("the case where the environment changes over time", videos only)

@@ -392,3 +392,32 @@ def test_baseline_curves_that_coincide_are_drawn_once_and_labelled_for_every_rob
     curves = np.column_stack([t, t + 2e-4, 1 - t, 1 - t, t ** 2])
     assert coincident_groups(curves, 1e-3) == [(0, (0, 1)), (2, (2, 3)), (4, (4,))]
     assert coincident_groups(curves, 1e-5) == [(0, (0,)), (1, (1,)), (2, (2, 3)), (4, (4,))]
+
+
+@pytest.mark.evidence("closed_form")
+def test_eq_3_101_jumps_between_neighbouring_rays_at_the_sensor_so_a_fitted_barrier_is_steep_where_the_robot_is():
+    """Why the learned CBC fails between samples on solved steps (scenario 2): at the sensor, where the robot is, the
+    labels of a ray that returns at D (|rho - D| - delta, about D - delta) and of its empty neighbour (d_max - rho -
+    delta) differ by about d_max - D. At rho = 1 cm (one step at v_max) neighbouring rays are rho 2 pi / R = 1.7 mm
+    apart, so a barrier within sigma of the labels on both rays changes by at least d_max - D - 2 sigma across 1.7 mm:
+    its gradient there exceeds 400 for sc2's obstacle 0.3 m away, and grad h . f at 0.2 m/s exceeds 80 m/s, far beyond
+    beta h <= beta (d_max - delta) = 0.26. The CBC the NLP imposes at the sample (k = 0) says nothing about the rest
+    of the interval, and a held input sweeps the robot across such rays."""
+    s = lbf_from_params(SCENARIOS["sc2"])
+    c = controller_settings(s)
+    d_max, delta, n_rays = c.lidar.range_m, c.delta_m, c.lidar.n_rays
+    centre, radius = np.array([[0.3 + 0.12, 0.0]]), np.array([0.12])          # surface 0.3 m ahead on ray 0
+    sc = scan(np.zeros(3), c.lidar, centre, radius)
+    empty = int(np.flatnonzero(~sc.hits)[0])
+    hit = empty - 1                                                              # the last ray that returns
+    rho = s.v_max_mps * s.ts_s                                                   # one step: 1 cm
+    directions = sc.directions
+    points = rho * directions[[hit, empty]]
+    h = label_field(points, np.zeros(3), centre, radius, d_max, delta)
+    jump = float(h[1] - h[0])
+    assert sc.hits[hit] and jump == pytest.approx(d_max - sc.ranges[hit], abs=1e-9)        # d_max - D
+    spacing = float(np.linalg.norm(points[1] - points[0]))
+    assert spacing <= rho * 2 * np.pi / n_rays + 1e-12
+    sigma = 0.1                                                                  # a barrier 0.1-close to the labels
+    gradient = (jump - 2 * sigma) / spacing
+    assert gradient > 400 and gradient * s.v_max_mps > 80 > s.beta * (d_max - delta)
