@@ -4,6 +4,7 @@
 # Lint (mixed rules and functions): this file is where the generic rules live beside the input
 # functions they share with the targets and the studies' own rule files (docs/architecture.md); the
 # other rule files hold rules only.
+import functools
 import json
 from pathlib import Path
 
@@ -32,13 +33,15 @@ REPORT_ONLY = ("figures.py", "observations.py", "animation.py")  # their changes
 CAMPAIGN_ONLY = ("campaign.py",)  # a study's campaign runners: inputs of its campaign batches, not of its scenarios
 
 
+@functools.lru_cache(maxsize=None)
 def study_sources(study, campaign=False):
     """Source files whose change must rerun a study's simulations (or, ``campaign``, its campaign batches): the
     study's own modules but its plotting code, and every shared module they import, followed through the
     shared packages' re-exports (mamp.repro.sources), so a change in the learned barrier reruns Sec. 3.5
     only, not every study of the engine."""
     skipped = REPORT_ONLY if campaign else REPORT_ONLY + CAMPAIGN_ONLY
-    return sorted(set(study_simulation_sources(study, SRC.parent, skipped)) | set(SIMULATION_SUPPORT))
+    return sorted(set(study_simulation_sources(study, SRC.parent, skipped)) | set(SIMULATION_SUPPORT))  # cached: once per
+    # study and workflow run (the full campaign asks for it in each of its 1,847 jobs)
 
 
 TIMED_BY_CLAIMS = machine_dependent_scenarios(load_claims())  # runs a measured time (a claim) is read from
