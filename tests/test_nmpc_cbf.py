@@ -140,7 +140,7 @@ def test_bad_input_is_rejected_by_name(changes, message):
 def test_a_desired_speed_above_v_max_is_rejected():
     p = params()
     p["paths"] = [dict(path, speed_mps=0.25) for path in p["paths"]]
-    p["xy_bound_m"] = 5.0
+    p["xy_bound_m"] = 12.0                      # room for 40 s at 0.25 m/s: only the speed is wrong
     with pytest.raises(ParameterError, match="paths: a desired speed"):
         track_from_params(p)
 

@@ -132,7 +132,11 @@ def write_provenance(root, study, scenario, params, elapsed):
                                                         "elapsed_s": elapsed}))
 
 
-def test_mamp_list_shows_the_last_run_time_or_unknown(tmp_path, capsys):
+def test_mamp_list_shows_the_last_run_time_or_unknown(tmp_path, capsys, monkeypatch):
+    """A local run's time, else the shipped one (paper/run_times.csv, here none), else unknown."""
+    import mamp.cli
+
+    monkeypatch.setattr(mamp.cli, "shipped_file", lambda: tmp_path / "no_run_times.csv")
     scenarios = load_config()["consensus"]["scenarios"]
     write_provenance(tmp_path, "consensus", "asu", scenarios["asu"], 83.2)
     write_provenance(tmp_path, "consensus", "rate_sweep", {**scenarios["rate_sweep"], "changed": 1}, 4.25)
