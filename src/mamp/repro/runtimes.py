@@ -10,7 +10,6 @@ scenario has changed since is not shown as its time. Where a run exists locally 
 from __future__ import annotations
 
 import csv
-import math
 import platform
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -19,7 +18,7 @@ from typing import Any
 
 from mamp.repro import paths
 from mamp.repro.config import params_hash
-from mamp.repro.provenance import read_provenance
+from mamp.repro.provenance import elapsed_seconds, read_provenance
 
 COLUMNS = ("study", "scenario", "params_hash", "elapsed_s", "measured_utc", "machine")
 
@@ -51,14 +50,11 @@ def measured(results_root: Path, scenarios: Mapping[str, Mapping[str, Mapping[st
     rows = []
     for study, entries in scenarios.items():
         for scenario, params in entries.items():
-            record = read_provenance(results_root / study / scenario)
-            if not record:
+            folder = results_root / study / scenario
+            seconds, record = elapsed_seconds(folder), read_provenance(folder)
+            if seconds is None or not record or record.get("params_hash") != params_hash(params):
                 continue
-            seconds = record.get("elapsed_s")
-            if isinstance(seconds, bool) or not isinstance(seconds, (int, float)) or not math.isfinite(seconds) \
-                    or seconds < 0 or record.get("params_hash") != params_hash(params):
-                continue
-            rows.append(Shipped(study, scenario, record["params_hash"], float(seconds),
+            rows.append(Shipped(study, scenario, record["params_hash"], seconds,
                                 str(record.get("created_utc", "")), machine_label(record)))
     return rows
 
